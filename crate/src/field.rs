@@ -1,0 +1,108 @@
+//! Uniform box fields: "a uni-directional vector field in which all vectors inside this field
+//! have directions pointing" one way (paper section 4). Gravity over the whole scene, wind, and
+//! the driving force that pushes the airplane through the canyon are all this one thing.
+
+use crate::geometry::Aabb;
+use glam::Vec3;
+use serde::{Deserialize, Serialize};
+
+/// What a uniform field stands for. The kind changes only how it is named and drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FieldKind {
+    Gravity,
+    Wind,
+    Drive,
+}
+
+/// A constant acceleration inside a box, or everywhere when `region` is `None`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UniformField {
+    pub kind: FieldKind,
+    /// Acceleration, in units per second squared; particles have unit mass.
+    pub acceleration: Vec3,
+    #[serde(default)]
+    pub region: Option<Region>,
+}
+
+/// A field's box in world space, as the scene stores it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Region {
+    pub min: Vec3,
+    pub max: Vec3,
+}
+
+impl From<Region> for Aabb<Vec3> {
+    fn from(r: Region) -> Self {
+        Aabb::new(r.min, r.max)
+    }
+}
+
+/// The uniform fields of a scene, arranged for the per-particle loop: the ones that act
+/// everywhere are summed once, only boxed ones are tested per point.
+#[derive(Clone, Debug, Default)]
+pub struct FieldSet {
+    everywhere: Vec3,
+    boxed: Vec<(Aabb<Vec3>, Vec3)>,
+}
+
+impl FieldSet {
+    pub fn new(fields: &[UniformField]) -> Self {
+        let mut set = Self::default();
+        for f in fields {
+            match f.region {
+                None => set.everywhere += f.acceleration,
+                Some(r) => set.boxed.push((r.into(), f.acceleration)),
+            }
+        }
+        set
+    }
+
+    #[inline]
+    pub fn acceleration_at(&self, p: Vec3) -> Vec3 {
+        let mut a = self.everywhere;
+        for (b, acc) in &self.boxed {
+            if b.contains(p) {
+                a += *acc;
+            }
+        }
+        a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fields_add_up_inside_their_boxes_only() {
+        let gravity = UniformField {
+            kind: FieldKind::Gravity,
+            acceleration: Vec3::new(0.0, -9.8, 0.0),
+            region: None,
+        };
+        let wind = UniformField {
+            kind: FieldKind::Wind,
+            acceleration: Vec3::new(-3.0, 0.0, 0.0),
+            region: Some(Region {
+                min: Vec3::ZERO,
+                max: Vec3::splat(10.0),
+            }),
+        };
+        let set = FieldSet::new(&[gravity, wind]);
+        assert_eq!(
+            set.acceleration_at(Vec3::splat(5.0)),
+            Vec3::new(-3.0, -9.8, 0.0)
+        );
+        assert_eq!(
+            set.acceleration_at(Vec3::splat(10.0)),
+            Vec3::new(-3.0, -9.8, 0.0)
+        );
+        assert_eq!(
+            set.acceleration_at(Vec3::splat(11.0)),
+            Vec3::new(0.0, -9.8, 0.0)
+        );
+    }
+}

@@ -1,0 +1,124 @@
+use super::{GeometryError, Mesh};
+use glam::{Vec2, Vec3};
+
+/// A terrain: heights on a square grid of `resolution x resolution` vertices in the xz plane,
+/// y up. Its mesh has two triangles per grid cell, split along the diagonal from the cell's
+/// (x, z) corner to its (x + 1, z + 1) corner, facing up; `height_at` is exact on that mesh, which
+/// is what the penetration metric needs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Heightfield {
+    /// The (x, z) of vertex (0, 0).
+    origin: Vec2,
+    spacing: f32,
+    resolution: usize,
+    heights: Vec<f32>,
+}
+
+impl Heightfield {
+    /// Samples `height(x, z)` over the square `[origin, origin + size]` with `resolution` vertices
+    /// per side (at least 2).
+    pub fn from_fn(
+        origin: Vec2,
+        size: f32,
+        resolution: usize,
+        height: impl Fn(f32, f32) -> f32,
+    ) -> Self {
+        let resolution = resolution.max(2);
+        let spacing = size / (resolution - 1) as f32;
+        let mut heights = Vec::with_capacity(resolution * resolution);
+        for j in 0..resolution {
+            for i in 0..resolution {
+                let x = origin.x + i as f32 * spacing;
+                let z = origin.y + j as f32 * spacing;
+                heights.push(height(x, z));
+            }
+        }
+        Self {
+            origin,
+            spacing,
+            resolution,
+            heights,
+        }
+    }
+
+    pub fn resolution(&self) -> usize {
+        self.resolution
+    }
+
+    fn h(&self, i: usize, j: usize) -> f32 {
+        self.heights[j * self.resolution + i]
+    }
+
+    /// The surface height under (x, z), or `None` off the grid.
+    pub fn height_at(&self, x: f32, z: f32) -> Option<f32> {
+        let fx = (x - self.origin.x) / self.spacing;
+        let fz = (z - self.origin.y) / self.spacing;
+        let last = (self.resolution - 1) as f32;
+        if !(fx >= 0.0 && fx <= last && fz >= 0.0 && fz <= last) {
+            return None;
+        }
+        let i = (fx as usize).min(self.resolution - 2);
+        let j = (fz as usize).min(self.resolution - 2);
+        let (u, w) = (fx - i as f32, fz - j as f32);
+        let (h00, h10) = (self.h(i, j), self.h(i + 1, j));
+        let (h01, h11) = (self.h(i, j + 1), self.h(i + 1, j + 1));
+        Some(if w >= u {
+            h00 + (h11 - h01) * u + (h01 - h00) * w
+        } else {
+            h00 + (h10 - h00) * u + (h11 - h10) * w
+        })
+    }
+
+    pub fn mesh(&self) -> Result<Mesh, GeometryError> {
+        let n = self.resolution;
+        let mut positions = Vec::with_capacity(n * n);
+        for j in 0..n {
+            for i in 0..n {
+                let x = self.origin.x + i as f32 * self.spacing;
+                let z = self.origin.y + j as f32 * self.spacing;
+                positions.push(Vec3::new(x, self.h(i, j), z));
+            }
+        }
+        let mut triangles = Vec::with_capacity(2 * (n - 1) * (n - 1));
+        let at = |i: usize, j: usize| (j * n + i) as u32;
+        for j in 0..n - 1 {
+            for i in 0..n - 1 {
+                triangles.push([at(i, j), at(i, j + 1), at(i + 1, j + 1)]);
+                triangles.push([at(i, j), at(i + 1, j + 1), at(i + 1, j)]);
+            }
+        }
+        Mesh::new(positions, triangles)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Primitive;
+
+    #[test]
+    fn height_is_exact_on_the_mesh_triangles() {
+        // Heights 0, 1, 2, 4 at the corners of one cell of side 2.
+        let corners = |x: f32, z: f32| match (x > 1.0, z > 1.0) {
+            (false, false) => 0.0,
+            (true, false) => 1.0,
+            (false, true) => 2.0,
+            (true, true) => 4.0,
+        };
+        let hf = Heightfield::from_fn(Vec2::ZERO, 2.0, 2, corners);
+        assert_eq!(hf.height_at(0.0, 0.0), Some(0.0));
+        assert_eq!(hf.height_at(2.0, 2.0), Some(4.0));
+        // On the diagonal both triangles agree: half way from 0 to 4.
+        assert_eq!(hf.height_at(1.0, 1.0), Some(2.0));
+        // Below the diagonal (x > z) the triangle (0,0), (2,2), (2,0): at (1.5, 0.5) the height
+        // is 0 + (1 - 0) * 0.75 + (4 - 1) * 0.25 = 1.5.
+        assert_eq!(hf.height_at(1.5, 0.5), Some(1.5));
+        // Above it the triangle (0,0), (0,2), (2,2): 0 + (4 - 2) * 0.25 + (2 - 0) * 0.75 = 2.
+        assert_eq!(hf.height_at(0.5, 1.5), Some(2.0));
+        assert_eq!(hf.height_at(2.1, 1.0), None);
+        assert_eq!(hf.height_at(f32::NAN, 1.0), None);
+        let mesh = hf.mesh().unwrap();
+        assert_eq!(mesh.triangle_count(), 2);
+        assert!(mesh.triangles().all(|t| t.normal().y > 0.0));
+    }
+}

@@ -1,0 +1,18 @@
+//! Geometry the rest of the crate is built on: vectors over dimension, boxes, the object
+//! primitives (triangles and segments) with their exact box-overlap tests, meshes and polylines.
+
+mod aabb;
+mod heightfield;
+mod mesh;
+mod polyline;
+mod pose;
+mod primitive;
+mod vector;
+
+pub use aabb::Aabb;
+pub use heightfield::Heightfield;
+pub use mesh::{GeometryError, Mesh};
+pub use polyline::Polyline;
+pub use pose::Pose;
+pub use primitive::{Primitive, Segment, Triangle};
+pub use vector::Vector;

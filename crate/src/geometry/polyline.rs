@@ -1,0 +1,137 @@
+//! The 2D object of the paper's Figures 1-3: "each line of the figure is actually defined as many
+//! smaller line segments (imitating the 3D equivalent, the subdivided triangular mesh)".
+
+use super::{Aabb, GeometryError, Segment};
+use glam::Vec2;
+
+/// A validated open or closed chain of segments with finite vertices and no zero-length segment.
+/// Each segment's normal is its right-hand side, so a closed outline drawn counter-clockwise has
+/// outward normals.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Polyline {
+    vertices: Vec<Vec2>,
+    closed: bool,
+    segments: Vec<Segment>,
+    dropped: usize,
+}
+
+impl Polyline {
+    pub fn new(vertices: Vec<Vec2>, closed: bool) -> Result<Self, GeometryError> {
+        if vertices.is_empty() {
+            return Err(GeometryError::NoVertices);
+        }
+        if let Some(vertex) = vertices.iter().position(|p| !p.is_finite()) {
+            return Err(GeometryError::NonFinite { vertex });
+        }
+        let n = vertices.len();
+        let pairs = if closed && n > 2 { n } else { n - 1 };
+        let all = (0..pairs).map(|i| Segment([vertices[i], vertices[(i + 1) % n]]));
+        let segments: Vec<Segment> = all.filter(|s| s.length() > 0.0).collect();
+        let dropped = pairs - segments.len();
+        if segments.is_empty() {
+            return Err(GeometryError::NoPieces { dropped });
+        }
+        Ok(Self {
+            vertices,
+            closed,
+            segments,
+            dropped,
+        })
+    }
+
+    pub fn vertices(&self) -> &[Vec2] {
+        &self.vertices
+    }
+
+    pub fn is_closed(&self) -> bool {
+        self.closed
+    }
+
+    pub fn segments(&self) -> &[Segment] {
+        &self.segments
+    }
+
+    /// How many zero-length segments `new` dropped.
+    pub fn dropped_degenerate(&self) -> usize {
+        self.dropped
+    }
+
+    pub fn bounds(&self) -> Aabb<Vec2> {
+        Aabb::of_points(self.vertices.iter().copied()).expect("a Polyline has vertices")
+    }
+
+    /// The same outline with every segment cut into pieces no longer than `max_length`, as the
+    /// paper's Figure 1 draws its object "as many smaller line segments".
+    pub fn subdivided(&self, max_length: f32) -> Result<Self, GeometryError> {
+        if !(max_length.is_finite() && max_length > 0.0) {
+            return Err(GeometryError::BadEdgeLength(max_length));
+        }
+        let mut vertices = Vec::new();
+        for s in &self.segments {
+            let k = (s.length() / max_length).ceil().max(1.0) as usize;
+            vertices.extend((0..k).map(|i| s.0[0].lerp(s.0[1], i as f32 / k as f32)));
+        }
+        if !self.closed {
+            vertices.push(self.segments[self.segments.len() - 1].0[1]);
+        }
+        Self::new(vertices, self.closed)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Primitive;
+
+    fn square() -> Vec<Vec2> {
+        vec![
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(0.0, 1.0),
+        ]
+    }
+
+    #[test]
+    fn closed_counter_clockwise_square_has_outward_normals() {
+        let p = Polyline::new(square(), true).unwrap();
+        let normals: Vec<Vec2> = p.segments().iter().map(|s| s.normal()).collect();
+        assert_eq!(normals, vec![-Vec2::Y, Vec2::X, Vec2::Y, -Vec2::X]);
+        assert_eq!(Polyline::new(square(), false).unwrap().segments().len(), 3);
+    }
+
+    #[test]
+    fn bad_polylines() {
+        assert_eq!(Polyline::new(vec![], true), Err(GeometryError::NoVertices));
+        assert_eq!(
+            Polyline::new(vec![Vec2::ZERO, Vec2::new(f32::NAN, 0.0)], false),
+            Err(GeometryError::NonFinite { vertex: 1 })
+        );
+        assert_eq!(
+            Polyline::new(vec![Vec2::ONE, Vec2::ONE], false),
+            Err(GeometryError::NoPieces { dropped: 1 })
+        );
+        let repeated = vec![Vec2::ZERO, Vec2::ZERO, Vec2::X];
+        assert_eq!(
+            Polyline::new(repeated, false).unwrap().dropped_degenerate(),
+            1
+        );
+    }
+
+    #[test]
+    fn subdivision_keeps_the_outline() {
+        let p = Polyline::new(square(), true)
+            .unwrap()
+            .subdivided(0.25)
+            .unwrap();
+        assert_eq!(p.segments().len(), 16);
+        assert!(p.segments().iter().all(|s| s.length() <= 0.25 + 1e-6));
+        assert_eq!(p.bounds(), Aabb::new(Vec2::ZERO, Vec2::ONE));
+        let open = Polyline::new(square(), false)
+            .unwrap()
+            .subdivided(0.5)
+            .unwrap();
+        assert_eq!(open.segments().len(), 6);
+        assert_eq!(*open.vertices().last().unwrap(), Vec2::new(0.0, 1.0));
+    }
+}

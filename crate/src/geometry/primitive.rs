@@ -1,0 +1,225 @@
+//! The "pieces of the object" that the N-objects tree counts (paper section 3): triangles in 3D,
+//! line segments in 2D, each with the exact test of whether it overlaps a tree cell.
+//!
+//! The overlap tests use plain compare-and-select (`lo`/`hi` below) rather than `f32::min`/`max`:
+//! those are NaN-correct and cost about twice as much in WebAssembly, and every coordinate that
+//! reaches this module has been checked finite by `Mesh`/`Polyline`.
+
+use super::{Aabb, Vector};
+use glam::{Vec2, Vec3};
+
+/// What the tree needs of a primitive.
+pub trait Primitive: Copy + Send + Sync {
+    type V: Vector;
+    /// The unit normal, or zero if the piece has no area (validated meshes have none such).
+    fn normal(&self) -> Self::V;
+    fn centroid(&self) -> Self::V;
+    fn bounds(&self) -> Aabb<Self::V>;
+    /// Exact overlap with a closed box given by its centre and half extent; touching counts.
+    fn overlaps_box(&self, center: Self::V, half: Self::V) -> bool;
+}
+
+/// A triangle of a `Mesh`, in the mesh's own frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Triangle(pub [Vec3; 3]);
+
+/// A segment of a `Polyline`, from `0` to `1`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment(pub [Vec2; 2]);
+
+#[inline(always)]
+fn lo(a: f32, b: f32) -> f32 {
+    if a < b { a } else { b }
+}
+
+#[inline(always)]
+fn hi(a: f32, b: f32) -> f32 {
+    if a > b { a } else { b }
+}
+
+#[inline(always)]
+fn lo3(a: f32, b: f32, c: f32) -> f32 {
+    lo(lo(a, b), c)
+}
+
+#[inline(always)]
+fn hi3(a: f32, b: f32, c: f32) -> f32 {
+    hi(hi(a, b), c)
+}
+
+impl Triangle {
+    /// The unnormalised face normal, `(b - a) x (c - a)`: counter-clockwise faces point at the viewer.
+    pub fn cross(&self) -> Vec3 {
+        let [a, b, c] = self.0;
+        (b - a).cross(c - a)
+    }
+
+    pub fn area(&self) -> f32 {
+        0.5 * self.cross().length()
+    }
+}
+
+impl Primitive for Triangle {
+    type V = Vec3;
+
+    fn normal(&self) -> Vec3 {
+        self.cross().normalize_or_zero()
+    }
+
+    fn centroid(&self) -> Vec3 {
+        (self.0[0] + self.0[1] + self.0[2]) / 3.0
+    }
+
+    fn bounds(&self) -> Aabb<Vec3> {
+        let [a, b, c] = self.0;
+        Aabb::new(
+            Vec3::new(lo3(a.x, b.x, c.x), lo3(a.y, b.y, c.y), lo3(a.z, b.z, c.z)),
+            Vec3::new(hi3(a.x, b.x, c.x), hi3(a.y, b.y, c.y), hi3(a.z, b.z, c.z)),
+        )
+    }
+
+    /// The separating-axis test of Akenine-Möller ("Fast 3D Triangle-Box Overlap Testing", 2001):
+    /// the three box axes, the triangle's plane, and the nine edge-by-axis cross products.
+    fn overlaps_box(&self, center: Vec3, half: Vec3) -> bool {
+        let v = [self.0[0] - center, self.0[1] - center, self.0[2] - center];
+        for i in 0..3 {
+            if lo3(v[0][i], v[1][i], v[2][i]) > half[i] || hi3(v[0][i], v[1][i], v[2][i]) < -half[i]
+            {
+                return false;
+            }
+        }
+        let edges = [v[1] - v[0], v[2] - v[1], v[0] - v[2]];
+        let n = edges[0].cross(edges[1]);
+        if n.dot(v[0]).abs() > half.dot(n.abs()) {
+            return false;
+        }
+        for e in edges {
+            // The axis unit_i x e for i = x, y, z, written out so no zero components are multiplied.
+            let axes = [
+                Vec3::new(0.0, -e.z, e.y),
+                Vec3::new(e.z, 0.0, -e.x),
+                Vec3::new(-e.y, e.x, 0.0),
+            ];
+            for a in axes {
+                let (p0, p1, p2) = (a.dot(v[0]), a.dot(v[1]), a.dot(v[2]));
+                let r = half.dot(a.abs());
+                if lo3(p0, p1, p2) > r || hi3(p0, p1, p2) < -r {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+}
+
+impl Segment {
+    pub fn length(&self) -> f32 {
+        (self.0[1] - self.0[0]).length()
+    }
+}
+
+impl Primitive for Segment {
+    type V = Vec2;
+
+    /// The right-hand normal: outward for a closed counter-clockwise outline.
+    fn normal(&self) -> Vec2 {
+        let d = self.0[1] - self.0[0];
+        Vec2::new(d.y, -d.x).normalize_or_zero()
+    }
+
+    fn centroid(&self) -> Vec2 {
+        (self.0[0] + self.0[1]) * 0.5
+    }
+
+    fn bounds(&self) -> Aabb<Vec2> {
+        let [a, b] = self.0;
+        Aabb::new(
+            Vec2::new(lo(a.x, b.x), lo(a.y, b.y)),
+            Vec2::new(hi(a.x, b.x), hi(a.y, b.y)),
+        )
+    }
+
+    /// Separating axes in the plane: the two box axes and the segment's normal.
+    fn overlaps_box(&self, center: Vec2, half: Vec2) -> bool {
+        let (a, b) = (self.0[0] - center, self.0[1] - center);
+        for i in 0..2 {
+            if lo(a[i], b[i]) > half[i] || hi(a[i], b[i]) < -half[i] {
+                return false;
+            }
+        }
+        let d = b - a;
+        let n = Vec2::new(-d.y, d.x);
+        n.dot(a).abs() <= half.dot(n.abs())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tri(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> Triangle {
+        Triangle([a.into(), b.into(), c.into()])
+    }
+
+    #[test]
+    fn triangle_inside_and_far_away() {
+        let t = tri([0.1, 0.1, 0.1], [0.2, 0.1, 0.1], [0.1, 0.2, 0.1]);
+        assert!(t.overlaps_box(Vec3::ZERO, Vec3::ONE));
+        assert!(!t.overlaps_box(Vec3::splat(5.0), Vec3::ONE));
+    }
+
+    #[test]
+    fn triangle_whose_bounds_overlap_but_plane_misses_the_box() {
+        // A large slanted triangle x + y + z = 3.5 passes near the corner (1,1,1) of the unit box
+        // [-1,1]^3 without touching it: the box's farthest corner has x + y + z = 3.
+        let t = tri([3.5, 0.0, 0.0], [0.0, 3.5, 0.0], [0.0, 0.0, 3.5]);
+        assert!(
+            t.bounds()
+                .overlaps(&Aabb::new(Vec3::splat(-1.0), Vec3::ONE))
+        );
+        assert!(!t.overlaps_box(Vec3::ZERO, Vec3::ONE));
+        // x + y + z = 2.9 cuts the corner off.
+        let t = tri([2.9, 0.0, 0.0], [0.0, 2.9, 0.0], [0.0, 0.0, 2.9]);
+        assert!(t.overlaps_box(Vec3::ZERO, Vec3::ONE));
+    }
+
+    #[test]
+    fn triangle_separated_only_by_an_edge_axis() {
+        // In the plane z = 0 a thin triangle runs diagonally past the corner (1,1) of the box:
+        // its bounds overlap the box, its plane cuts the box, only an edge-cross axis separates.
+        let t = tri([0.0, 2.5, 0.0], [2.5, 0.0, 0.0], [3.0, 3.0, 0.0]);
+        assert!(!t.overlaps_box(Vec3::ZERO, Vec3::ONE));
+        let t = tri([0.0, 1.9, 0.0], [1.9, 0.0, 0.0], [3.0, 3.0, 0.0]);
+        assert!(t.overlaps_box(Vec3::ZERO, Vec3::ONE));
+    }
+
+    #[test]
+    fn touching_a_face_counts() {
+        let t = tri([1.0, -0.5, -0.5], [1.0, 0.5, -0.5], [1.0, 0.0, 0.5]);
+        assert!(t.overlaps_box(Vec3::ZERO, Vec3::ONE));
+        assert!(t.overlaps_box(Vec3::new(2.0, 0.0, 0.0), Vec3::ONE));
+    }
+
+    #[test]
+    fn segment_against_box() {
+        let s = Segment([Vec2::new(0.0, 2.5), Vec2::new(2.5, 0.0)]);
+        assert!(
+            s.bounds()
+                .overlaps(&Aabb::new(Vec2::splat(-1.0), Vec2::ONE))
+        );
+        assert!(!s.overlaps_box(Vec2::ZERO, Vec2::ONE));
+        let s = Segment([Vec2::new(0.0, 1.9), Vec2::new(1.9, 0.0)]);
+        assert!(s.overlaps_box(Vec2::ZERO, Vec2::ONE));
+        let s = Segment([Vec2::new(-3.0, 0.0), Vec2::new(3.0, 0.0)]);
+        assert!(s.overlaps_box(Vec2::ZERO, Vec2::ONE));
+    }
+
+    #[test]
+    fn outward_normals() {
+        // Counter-clockwise: the bottom edge of a square, left to right, faces down (outward).
+        let s = Segment([Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0)]);
+        assert_eq!(s.normal(), Vec2::new(0.0, -1.0));
+        let t = tri([0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+        assert_eq!(t.normal(), Vec3::Z);
+    }
+}

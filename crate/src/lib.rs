@@ -1,0 +1,24 @@
+//! octofield: collision-free object movement with octree vector fields, after Egbert and
+//! Winkler, "Collision Free Object Movement Using Vector Fields".
+//!
+//! Every object is a triangle mesh (`geometry`) inside a surrounding volume, split as an
+//! N-objects octree whose leaves carry repulsive forces (`tree`). Uniform box fields such as
+//! gravity and wind (`field`) and the repulsion of every field object move the particles of a
+//! `world`, which a `scene` describes completely. The 2D quadtree over a polyline is the same
+//! tree, for the paper's teaching figures (`figures`).
+
+pub mod field;
+pub mod figures;
+pub mod geometry;
+pub mod rng;
+pub mod scene;
+pub mod tree;
+pub mod world;
+
+pub use field::{FieldKind, UniformField};
+pub use geometry::{Aabb, GeometryError, Heightfield, Mesh, Polyline, Pose, Segment, Triangle};
+pub use scene::{Scene, SceneError};
+pub use tree::{
+    Cell, Hit, Leaf, LeafInfo, Octree, Quadtree, SurroundingVolume, Tree, TreeError, TreeParams,
+};
+pub use world::{FieldObject, Stats, World, WorldError};

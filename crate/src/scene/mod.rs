@@ -1,0 +1,238 @@
+//! The scene: everything needed to reproduce a run, as versioned JSON. Runs are seeded and
+//! deterministic, so the same scene gives the same particle positions after the same steps.
+
+mod terrain;
+
+pub use terrain::{TerrainPreset, TerrainSpec};
+
+use crate::field::{FieldKind, UniformField};
+use crate::tree::TreeParams;
+use glam::Vec3;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// The schema version this build writes and reads.
+pub const SCENE_VERSION: u32 = 1;
+
+/// Bounds that keep a scene within what a browser tab can run.
+pub mod limits {
+    pub const MAX_PARTICLES: u32 = 200_000;
+    pub const MAX_RESOLUTION: u32 = 1025;
+    pub const MAX_FIELDS: usize = 64;
+    pub const MAX_SUBSTEPS: u32 = 16;
+    /// Lengths (terrain size, radii, positions) stay within this many units of the origin.
+    pub const MAX_EXTENT: f32 = 100_000.0;
+    /// Accelerations and strengths stay below this.
+    pub const MAX_ACCELERATION: f32 = 10_000.0;
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    pub version: u32,
+    pub terrain: TerrainSpec,
+    /// Uniform fields: gravity, wind, driving forces.
+    pub fields: Vec<UniformField>,
+    pub emitter: Emitter,
+    /// The terrain's octree field.
+    pub tree: TreeParams,
+    pub step: StepSettings,
+}
+
+/// A cloud of particles, uniform in a ball, at rest.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Emitter {
+    pub count: u32,
+    pub center: Vec3,
+    pub radius: f32,
+    pub seed: u32,
+}
+
+/// The fixed time step: each `World::step` advances `dt` seconds in `substeps` equal parts.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepSettings {
+    pub dt: f32,
+    pub substeps: u32,
+    /// Linear drag: an acceleration of `-drag * velocity`.
+    pub drag: f32,
+}
+
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SceneError {
+    #[error("the scene is not valid JSON: {0}")]
+    Syntax(String),
+    #[error("scene field `{path}`: {message}")]
+    Field { path: String, message: String },
+    #[error("the scene is version {found}, newer than this build reads ({SCENE_VERSION})")]
+    FutureVersion { found: u64 },
+    #[error("the scene has no valid `version` number")]
+    NoVersion,
+}
+
+impl SceneError {
+    fn field(path: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::Field {
+            path: path.into(),
+            message: message.into(),
+        }
+    }
+}
+
+impl Default for Scene {
+    /// The paper's first demo (section 4, Figure 4): a cloud blown by wind over a valley and a
+    /// ridge, with gravity over the whole scene.
+    fn default() -> Self {
+        Self {
+            version: SCENE_VERSION,
+            terrain: TerrainSpec {
+                preset: TerrainPreset::ValleyRidge,
+                seed: 1,
+                size: 100.0,
+                resolution: 65,
+                amplitude: 14.0,
+            },
+            fields: vec![
+                UniformField {
+                    kind: FieldKind::Gravity,
+                    acceleration: Vec3::new(0.0, -9.8, 0.0),
+                    region: None,
+                },
+                UniformField {
+                    kind: FieldKind::Wind,
+                    acceleration: Vec3::new(-4.0, 0.0, 0.0),
+                    region: None,
+                },
+            ],
+            emitter: Emitter {
+                count: 2000,
+                center: Vec3::new(38.0, 8.0, 0.0),
+                radius: 7.0,
+                seed: 7,
+            },
+            tree: TreeParams::default(),
+            step: StepSettings {
+                dt: 1.0 / 60.0,
+                substeps: 2,
+                drag: 1.0,
+            },
+        }
+    }
+}
+
+impl Scene {
+    /// Parses and validates a scene. Errors name the field that is wrong, as a dotted path.
+    pub fn from_json(text: &str) -> Result<Self, SceneError> {
+        let value: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| SceneError::Syntax(e.to_string()))?;
+        match value.get("version").and_then(|v| v.as_u64()) {
+            None => return Err(SceneError::NoVersion),
+            Some(found) if found > SCENE_VERSION as u64 => {
+                return Err(SceneError::FutureVersion { found });
+            }
+            Some(_) => {}
+        }
+        let scene: Scene = serde_path_to_error::deserialize(value)
+            .map_err(|e| SceneError::field(e.path().to_string(), e.inner().to_string()))?;
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).expect("a Scene always serialises")
+    }
+
+    /// Checks every number against the limits, so that what reaches the core can be built.
+    pub fn validate(&self) -> Result<(), SceneError> {
+        use limits::*;
+        let t = &self.terrain;
+        positive("terrain.size", t.size, MAX_EXTENT)?;
+        within("terrain.amplitude", t.amplitude, 0.0, MAX_EXTENT)?;
+        if !(2..=MAX_RESOLUTION).contains(&t.resolution) {
+            return Err(SceneError::field(
+                "terrain.resolution",
+                format!("must be from 2 to {MAX_RESOLUTION}, not {}", t.resolution),
+            ));
+        }
+        if self.fields.len() > MAX_FIELDS {
+            return Err(SceneError::field(
+                "fields",
+                format!("at most {MAX_FIELDS} fields, not {}", self.fields.len()),
+            ));
+        }
+        for (i, f) in self.fields.iter().enumerate() {
+            vector(
+                &format!("fields[{i}].acceleration"),
+                f.acceleration,
+                MAX_ACCELERATION,
+            )?;
+            if let Some(r) = f.region {
+                vector(&format!("fields[{i}].region.min"), r.min, MAX_EXTENT)?;
+                vector(&format!("fields[{i}].region.max"), r.max, MAX_EXTENT)?;
+                if (0..3).any(|a| r.min[a] > r.max[a]) {
+                    return Err(SceneError::field(
+                        format!("fields[{i}].region"),
+                        "min must not exceed max on any axis",
+                    ));
+                }
+            }
+        }
+        let e = &self.emitter;
+        if e.count > MAX_PARTICLES {
+            return Err(SceneError::field(
+                "emitter.count",
+                format!("at most {MAX_PARTICLES} particles, not {}", e.count),
+            ));
+        }
+        vector("emitter.center", e.center, MAX_EXTENT)?;
+        within("emitter.radius", e.radius, 0.0, MAX_EXTENT)?;
+        self.tree.validate().map_err(|e| {
+            let path = format!("tree.{}", e.field().unwrap_or_default());
+            SceneError::field(path, e.to_string())
+        })?;
+        let s = &self.step;
+        within("step.dt", s.dt, 1e-5, 0.1)?;
+        if !(1..=MAX_SUBSTEPS).contains(&s.substeps) {
+            return Err(SceneError::field(
+                "step.substeps",
+                format!("must be from 1 to {MAX_SUBSTEPS}, not {}", s.substeps),
+            ));
+        }
+        within("step.drag", s.drag, 0.0, 100.0)?;
+        Ok(())
+    }
+}
+
+fn within(path: &str, v: f32, lo: f32, hi: f32) -> Result<(), SceneError> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(SceneError::field(
+            path,
+            format!("must be a number from {lo} to {hi}, not {v}"),
+        ))
+    }
+}
+
+fn positive(path: &str, v: f32, hi: f32) -> Result<(), SceneError> {
+    if v.is_finite() && v > 0.0 && v <= hi {
+        Ok(())
+    } else {
+        Err(SceneError::field(
+            path,
+            format!("must be a number above 0 and at most {hi}, not {v}"),
+        ))
+    }
+}
+
+fn vector(path: &str, v: Vec3, limit: f32) -> Result<(), SceneError> {
+    if v.is_finite() && v.abs().max_element() <= limit {
+        Ok(())
+    } else {
+        Err(SceneError::field(
+            path,
+            format!("each component must be a number within ±{limit}, not {v}"),
+        ))
+    }
+}

@@ -1,0 +1,240 @@
+//! Building the N-objects tree (paper section 3): "the surrounding volume is recursively
+//! subdivided into smaller cubes until no more than N pieces of the object's triangular mesh lie
+//! in any one octant".
+//!
+//! A piece belongs to every child its geometry overlaps, not only to the child of its centroid, so
+//! a leaf's count is the true number of pieces inside it. The build is depth first over one
+//! scratch list of piece indices: a node's children get their lists appended behind it, and the
+//! list shrinks back when the node is done, so nothing is allocated per node.
+
+use super::forces::NormalSum;
+use super::layout::{internal_slot, leaf_slot};
+use super::{Cell, MAX_NODES, SurroundingVolume, Tree, TreeError, TreeParams};
+use crate::geometry::{Aabb, Primitive, Vector};
+use std::marker::PhantomData;
+use std::ops::Range;
+
+impl<P: Primitive> Tree<P> {
+    /// Builds the tree around pieces that `Mesh` or `Polyline` validated (finite, nonzero size),
+    /// calling `progress` with the fraction of the volume done, at most about a hundred times.
+    pub(crate) fn from_primitives(
+        primitives: &[P],
+        params: &TreeParams,
+        progress: &mut dyn FnMut(f32),
+    ) -> Result<Self, TreeError> {
+        params.validate()?;
+        let corners = primitives.iter().flat_map(|p| {
+            let b = p.bounds();
+            [b.min, b.max]
+        });
+        let bounds = Aabb::of_points(corners).ok_or(TreeError::NoPieces)?;
+        let volume = SurroundingVolume::around(bounds, params.dead_space);
+        let mut builder = Builder {
+            primitives,
+            bounds: primitives.iter().map(|p| p.bounds()).collect(),
+            params: *params,
+            volume,
+            scratch: (0..primitives.len() as u32).collect(),
+            masks: Vec::new(),
+            slots: Vec::new(),
+            directions: Vec::new(),
+            counts: Vec::new(),
+            leaf_count: 0,
+            deepest: 1,
+            done: 0.0,
+            next_report: 0.01,
+            progress,
+        };
+        let root = builder.node(0..primitives.len(), Cell::ROOT)?;
+        (builder.progress)(1.0);
+        let finest = 1u32 << (params.max_depth - 1);
+        Ok(Tree {
+            volume,
+            params: *params,
+            root,
+            cells_per_unit: finest as f32 / volume.size,
+            finest,
+            slots: builder.slots,
+            directions: builder.directions,
+            counts: builder.counts,
+            leaf_count: builder.leaf_count,
+            deepest: builder.deepest,
+            primitive_count: primitives.len(),
+            _primitive: PhantomData,
+        })
+    }
+}
+
+struct Builder<'a, P: Primitive> {
+    primitives: &'a [P],
+    bounds: Vec<Aabb<P::V>>,
+    params: TreeParams,
+    volume: SurroundingVolume<P::V>,
+    /// Piece indices: the root's list, then each open node's children's lists behind it.
+    scratch: Vec<u32>,
+    /// Per piece of the node being split, the children it overlaps (bit `c` = child `c`).
+    masks: Vec<u8>,
+    slots: Vec<u32>,
+    directions: Vec<P::V>,
+    counts: Vec<u32>,
+    leaf_count: usize,
+    deepest: u8,
+    /// The fraction of the volume covered by finished leaves.
+    done: f64,
+    next_report: f64,
+    progress: &'a mut dyn FnMut(f32),
+}
+
+impl<P: Primitive> Builder<'_, P> {
+    fn cell_box(&self, cell: Cell) -> (P::V, P::V) {
+        let side = self.volume.size / (1u32 << (cell.depth - 1)) as f32;
+        let mut min = self.volume.min;
+        for a in 0..P::V::DIM {
+            min = min.with_axis(a, min.axis(a) + cell.coords[a] as f32 * side);
+        }
+        let half = P::V::splat(side * 0.5);
+        (min + half, half)
+    }
+
+    /// A nonempty cell: a surface leaf, or an internal node whose children are built in turn.
+    fn node(&mut self, items: Range<usize>, cell: Cell) -> Result<u32, TreeError> {
+        let (center, half) = self.cell_box(cell);
+        if items.len() <= self.params.max_per_leaf as usize || cell.depth >= self.params.max_depth {
+            let direction = self
+                .sum(items.clone())
+                .direction(center, half.axis(0) * 2.0);
+            let index = self.push_direction(direction, items.len());
+            self.finish_leaf(cell);
+            return Ok(leaf_slot(index, true));
+        }
+        let children = P::V::CHILDREN;
+        if self.slots.len() + children + 1 > MAX_NODES {
+            return Err(TreeError::TooManyNodes);
+        }
+        let group = self.slots.len() / children;
+        self.slots.resize(self.slots.len() + children, 0);
+        let lists_start = self.scratch.len();
+        let lists = self.partition(items.clone(), center, half * 0.5);
+        // The empty children share one direction: the average over this node's pieces.
+        let mut shared = None;
+        for (c, list) in lists.into_iter().enumerate().take(children) {
+            let child = cell.child(c);
+            let slot = if list.is_empty() {
+                let index = match shared {
+                    Some(index) => index,
+                    None => {
+                        let d = self
+                            .sum(items.clone())
+                            .direction(center, half.axis(0) * 2.0);
+                        *shared.insert(self.push_direction(d, items.len()))
+                    }
+                };
+                self.finish_leaf(child);
+                leaf_slot(index, false)
+            } else {
+                self.node(list, child)?
+            };
+            self.slots[group * children + c] = slot;
+        }
+        self.scratch.truncate(lists_start);
+        Ok(internal_slot(group as u32))
+    }
+
+    /// Appends to `scratch`, for each child of the cell centred at `mid`, the pieces of `items`
+    /// that overlap it, and returns where each child's list lies.
+    fn partition(&mut self, items: Range<usize>, mid: P::V, child_half: P::V) -> [Range<usize>; 8] {
+        let children = P::V::CHILDREN;
+        let all = (1u32 << children) - 1;
+        self.masks.clear();
+        for k in items.clone() {
+            let i = self.scratch[k] as usize;
+            let b = &self.bounds[i];
+            // Which children the piece's bounds reach, from where they lie against the mid planes.
+            let mut mask = all;
+            for (a, lower) in LOWER_HALF.iter().enumerate().take(P::V::DIM) {
+                if b.max.axis(a) < mid.axis(a) {
+                    mask &= lower;
+                } else if b.min.axis(a) > mid.axis(a) {
+                    mask &= !lower;
+                }
+            }
+            // A piece whose bounds reach one child overlaps it: it overlaps this cell, and its part
+            // inside the cell lies in that child. Only pieces that straddle need the exact test.
+            if !mask.is_power_of_two() {
+                let p = &self.primitives[i];
+                let mut m = mask;
+                while m != 0 {
+                    let c = m.trailing_zeros() as usize;
+                    m &= m - 1;
+                    if !p.overlaps_box(child_center(mid, child_half, c), child_half) {
+                        mask &= !(1 << c);
+                    }
+                }
+            }
+            self.masks.push(mask as u8);
+        }
+        let mut counts = [0usize; 8];
+        for &m in &self.masks {
+            for (c, count) in counts.iter_mut().enumerate().take(children) {
+                *count += (m >> c & 1) as usize;
+            }
+        }
+        let mut lists: [Range<usize>; 8] = Default::default();
+        let mut at = self.scratch.len();
+        for c in 0..children {
+            lists[c] = at..at + counts[c];
+            at += counts[c];
+        }
+        self.scratch.resize(at, 0);
+        let mut cursor: [usize; 8] = std::array::from_fn(|c| lists[c].start);
+        for (k, &m) in items.zip(&self.masks) {
+            let piece = self.scratch[k];
+            let mut m = m;
+            while m != 0 {
+                let c = m.trailing_zeros() as usize;
+                m &= m - 1;
+                self.scratch[cursor[c]] = piece;
+                cursor[c] += 1;
+            }
+        }
+        lists
+    }
+
+    fn sum(&self, items: Range<usize>) -> NormalSum<P::V> {
+        let mut sum = NormalSum::default();
+        for &i in &self.scratch[items] {
+            let p = &self.primitives[i as usize];
+            sum.add(p.normal(), p.centroid());
+        }
+        sum
+    }
+
+    fn push_direction(&mut self, direction: P::V, averaged_from: usize) -> u32 {
+        self.directions.push(direction);
+        self.counts.push(averaged_from as u32);
+        (self.directions.len() - 1) as u32
+    }
+
+    fn finish_leaf(&mut self, cell: Cell) {
+        self.leaf_count += 1;
+        self.deepest = self.deepest.max(cell.depth);
+        self.done += 0.5f64.powi((P::V::DIM * (cell.depth as usize - 1)) as i32);
+        if self.done >= self.next_report {
+            (self.progress)(self.done as f32);
+            self.next_report = self.done + 0.01;
+        }
+    }
+}
+
+/// Per axis, the children whose bit for that axis is 0 (the lower half along it), as a mask of
+/// child numbers; the same masks serve the quadtree's four children.
+const LOWER_HALF: [u32; 3] = [0b0101_0101, 0b0011_0011, 0b0000_1111];
+
+fn child_center<V: Vector>(mid: V, child_half: V, c: usize) -> V {
+    let mut p = mid;
+    for a in 0..V::DIM {
+        let sign = if c >> a & 1 == 1 { 1.0 } else { -1.0 };
+        p = p.with_axis(a, mid.axis(a) + sign * child_half.axis(a));
+    }
+    p
+}

@@ -1,0 +1,67 @@
+//! Leaf forces, as section 3 of the paper assigns them.
+//!
+//! Direction: "the normal vector of each triangle in the octant is calculated. These normals are
+//! then averaged and normalized to determine the repulsive direction." An empty leaf takes "the
+//! average normal of all object pieces that fall within the parent octant". Normals are unit
+//! normals, each piece counting once whatever its size, as the paper says.
+//!
+//! Magnitude: "increasing the force linearly according to the depth of the octree", and "in
+//! octants actually enclosing portions of the surface area the repulsive force is increased by an
+//! order of magnitude": `strength * depth`, times `surface_multiplier` in leaves with pieces.
+//!
+//! Where the normals cancel (a thin double-sided plate, a closed object inside one cell) the paper
+//! is silent and the average has no direction. The fallback, so that no NaN can come out:
+//! 1. the direction from the centroid of the pieces to the centre of the cell they were averaged
+//!    in, so the force still points away from the object;
+//! 2. if that too is (nearly) zero, "up": +y in both dimensions.
+
+use super::TreeParams;
+use crate::geometry::Vector;
+
+/// An average normal shorter than this has cancelled: the normals disagree too much to point
+/// anywhere.
+const CANCELLED: f32 = 1e-3;
+
+/// What a cell's pieces add up to; enough to give the cell its direction.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct NormalSum<V> {
+    pub normals: V,
+    pub centroids: V,
+    pub count: u32,
+}
+
+impl<V: Vector> NormalSum<V> {
+    pub fn add(&mut self, normal: V, centroid: V) {
+        self.normals += normal;
+        self.centroids += centroid;
+        self.count += 1;
+    }
+
+    /// The repulsion direction of a cell with these pieces, centred at `cell_center` with side
+    /// `cell_size`. Never NaN, always unit length.
+    pub fn direction(&self, cell_center: V, cell_size: f32) -> V {
+        debug_assert!(self.count > 0);
+        let inv = 1.0 / self.count as f32;
+        let average = self.normals * inv;
+        if average.length() > CANCELLED {
+            return average.normalize_or_zero();
+        }
+        let away = cell_center - self.centroids * inv;
+        if away.length() > CANCELLED * cell_size {
+            away.normalize_or_zero()
+        } else {
+            V::UP
+        }
+    }
+}
+
+/// A leaf's magnitude, from its depth and whether it holds surface.
+#[inline(always)]
+pub(crate) fn magnitude(params: &TreeParams, depth: u8, surface: bool) -> f32 {
+    let m = params.strength * depth as f32;
+    if surface {
+        m * params.surface_multiplier
+    } else {
+        m
+    }
+}

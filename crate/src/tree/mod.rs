@@ -1,0 +1,287 @@
+//! The N-objects tree of the paper's section 3, one implementation for both dimensions: the
+//! octree over a triangle mesh and the quadtree over a polyline (the paper's 2D Figures 1-3).
+//!
+//! - `build`: the surrounding volume is split until no cell holds more than N pieces;
+//! - `forces`: each leaf's repulsion direction and magnitude;
+//! - `query`: `leaf_at`, `hit_test` and the enumeration of leaves.
+
+mod build;
+mod forces;
+mod layout;
+mod query;
+
+pub use query::{Hit, Leaf, LeafInfo};
+
+use crate::geometry::{Aabb, Mesh, Polyline, Primitive, Segment, Triangle, Vector};
+use serde::{Deserialize, Serialize};
+use std::marker::PhantomData;
+use thiserror::Error;
+
+/// The deepest tree allowed. Cell coordinates are integers with `MAX_DEPTH - 1` bits, and an
+/// `f32` position resolves no finer than about 2^-20 of the volume anyway.
+pub const MAX_DEPTH: u8 = 20;
+
+/// The most nodes a tree may have (64 MiB of slots): past it the build stops with an error
+/// rather than exhausting the memory of a browser tab.
+pub const MAX_NODES: usize = 1 << 24;
+
+/// How the tree is split and how strong its field is (paper section 3).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TreeParams {
+    /// N of the N-objects tree: a cell with more pieces than this is split.
+    pub max_per_leaf: u32,
+    /// The deepest level; the root is depth 1. Cells at this depth are leaves whatever they hold.
+    pub max_depth: u8,
+    /// The user-set "dead space" between the object's bounds and the faces of the surrounding cube.
+    pub dead_space: f32,
+    /// Magnitude per level of depth: a leaf at depth `d` has magnitude `strength * d`.
+    pub strength: f32,
+    /// Extra factor in leaves that hold surface; the paper uses an order of magnitude.
+    pub surface_multiplier: f32,
+}
+
+impl Default for TreeParams {
+    fn default() -> Self {
+        Self {
+            max_per_leaf: 8,
+            max_depth: 8,
+            dead_space: 6.0,
+            strength: 2.0,
+            surface_multiplier: 10.0,
+        }
+    }
+}
+
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum TreeError {
+    #[error("max_per_leaf (N) must be at least 1, not {0}")]
+    MaxPerLeaf(u32),
+    #[error("max_depth must be from 1 to {MAX_DEPTH}, not {0}")]
+    MaxDepth(u8),
+    #[error("{field} must be a number from 0 to {limit}, not {value}")]
+    OutOfRange {
+        field: &'static str,
+        value: f32,
+        limit: f32,
+    },
+    #[error("the tree would have more than {MAX_NODES} nodes; raise N or lower max_depth")]
+    TooManyNodes,
+    #[error("there is nothing to build a tree around")]
+    NoPieces,
+}
+
+impl TreeError {
+    /// The `TreeParams` field at fault, for errors about parameters.
+    pub fn field(&self) -> Option<&'static str> {
+        match self {
+            TreeError::MaxPerLeaf(_) => Some("max_per_leaf"),
+            TreeError::MaxDepth(_) => Some("max_depth"),
+            TreeError::OutOfRange { field, .. } => Some(field),
+            TreeError::TooManyNodes | TreeError::NoPieces => None,
+        }
+    }
+}
+
+impl TreeParams {
+    /// Dead space is in the object's units, so its bound only keeps arithmetic finite;
+    /// the strength bound keeps `strength * depth * surface_multiplier` far from overflow.
+    pub fn validate(&self) -> Result<(), TreeError> {
+        if self.max_per_leaf == 0 {
+            return Err(TreeError::MaxPerLeaf(self.max_per_leaf));
+        }
+        if !(1..=MAX_DEPTH).contains(&self.max_depth) {
+            return Err(TreeError::MaxDepth(self.max_depth));
+        }
+        for (field, value, limit) in [
+            ("dead_space", self.dead_space, 1e5),
+            ("strength", self.strength, 1e4),
+            ("surface_multiplier", self.surface_multiplier, 1e3),
+        ] {
+            if !(value.is_finite() && (0.0..=limit).contains(&value)) {
+                return Err(TreeError::OutOfRange {
+                    field,
+                    value,
+                    limit,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The cube around an object in which its field acts: the object's bounds, centred, grown on
+/// every side by the dead space so that an approaching object "will enter the area of influence
+/// of the object's repulsive force before a collision occurs" (section 3). Outside it there is
+/// no force.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurroundingVolume<V> {
+    pub min: V,
+    /// The length of every side.
+    pub size: f32,
+}
+
+impl<V: Vector> SurroundingVolume<V> {
+    pub fn around(bounds: Aabb<V>, dead_space: f32) -> Self {
+        let extent = (0..V::DIM)
+            .map(|a| bounds.size().axis(a))
+            .fold(0.0, f32::max);
+        let size = extent + 2.0 * dead_space;
+        Self {
+            min: bounds.center() - V::splat(size * 0.5),
+            size,
+        }
+    }
+
+    pub fn bounds(&self) -> Aabb<V> {
+        Aabb::new(self.min, self.min + V::splat(self.size))
+    }
+}
+
+/// A cell of the tree: its depth (root = 1) and integer coordinates among the `2^(depth-1)`
+/// cells per axis at that depth. Unused axes (z in 2D) are 0.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Cell {
+    pub depth: u8,
+    pub coords: [u32; 3],
+}
+
+impl Cell {
+    pub const ROOT: Cell = Cell {
+        depth: 1,
+        coords: [0; 3],
+    };
+
+    pub fn child(&self, number: usize) -> Cell {
+        let mut coords = self.coords;
+        for (a, c) in coords.iter_mut().enumerate() {
+            *c = *c << 1 | ((number >> a) & 1) as u32;
+        }
+        Cell {
+            depth: self.depth + 1,
+            coords,
+        }
+    }
+
+    /// The cell one level up; the root has none.
+    pub fn parent(&self) -> Option<Cell> {
+        (self.depth > 1).then(|| Cell {
+            depth: self.depth - 1,
+            coords: self.coords.map(|c| c >> 1),
+        })
+    }
+}
+
+/// An N-objects tree over primitives `P`, with the repulsion of every leaf (paper section 3).
+/// Only leaves are kept: "once all the octree forces have been calculated the values for
+/// interior nodes are discarded".
+#[derive(Clone, Debug)]
+pub struct Tree<P: Primitive> {
+    volume: SurroundingVolume<P::V>,
+    params: TreeParams,
+    /// The root's slot (see `layout`): a leaf, or the group of its children.
+    root: u32,
+    /// Cells per axis at `max_depth`, and how many of them fit in one unit of length.
+    finest: u32,
+    cells_per_unit: f32,
+    /// Groups of `CHILDREN` slots, see `layout`.
+    slots: Vec<u32>,
+    /// Leaf directions. Surface leaves have one each; the empty children of one parent share
+    /// their parent's.
+    directions: Vec<P::V>,
+    /// How many pieces each direction was averaged from (the leaf's own count for a surface
+    /// leaf, the parent's for a shared one).
+    counts: Vec<u32>,
+    leaf_count: usize,
+    deepest: u8,
+    primitive_count: usize,
+    _primitive: PhantomData<P>,
+}
+
+/// The octree around a triangle mesh.
+pub type Octree = Tree<Triangle>;
+/// The quadtree around a polyline: the paper's 2D teaching analogue.
+pub type Quadtree = Tree<Segment>;
+
+impl Octree {
+    pub fn build(mesh: &Mesh, params: &TreeParams) -> Result<Self, TreeError> {
+        Self::build_with_progress(mesh, params, &mut |_| {})
+    }
+
+    /// As `build`, calling `progress` with the fraction of the volume done (0 to 1), about a
+    /// hundred times over the build, so a caller can show it.
+    pub fn build_with_progress(
+        mesh: &Mesh,
+        params: &TreeParams,
+        progress: &mut dyn FnMut(f32),
+    ) -> Result<Self, TreeError> {
+        let triangles: Vec<Triangle> = mesh.triangles().collect();
+        Self::from_primitives(&triangles, params, progress)
+    }
+}
+
+impl Quadtree {
+    pub fn build(polyline: &Polyline, params: &TreeParams) -> Result<Self, TreeError> {
+        Self::from_primitives(polyline.segments(), params, &mut |_| {})
+    }
+}
+
+impl<P: Primitive> Tree<P> {
+    pub fn volume(&self) -> &SurroundingVolume<P::V> {
+        &self.volume
+    }
+
+    pub fn params(&self) -> &TreeParams {
+        &self.params
+    }
+
+    pub fn leaf_count(&self) -> usize {
+        self.leaf_count
+    }
+
+    /// All nodes, internal ones included.
+    pub fn node_count(&self) -> usize {
+        self.slots.len() + 1
+    }
+
+    /// The depth of the deepest leaf.
+    pub fn depth(&self) -> u8 {
+        self.deepest
+    }
+
+    pub fn primitive_count(&self) -> usize {
+        self.primitive_count
+    }
+
+    /// Bytes the tree keeps for queries.
+    pub fn memory_bytes(&self) -> usize {
+        std::mem::size_of_val(self.slots.as_slice())
+            + std::mem::size_of_val(self.directions.as_slice())
+            + std::mem::size_of_val(self.counts.as_slice())
+    }
+
+    /// Bytes a dense grid of `(direction, magnitude)` cells at the deepest leaf's size would take.
+    pub fn dense_grid_bytes(&self) -> u128 {
+        let per_axis = 1u128 << (self.deepest - 1);
+        per_axis.pow(P::V::DIM as u32) * std::mem::size_of::<(P::V, f32)>() as u128
+    }
+
+    pub fn cell_bounds(&self, cell: Cell) -> Aabb<P::V> {
+        let side = self.volume.size / (1u32 << (cell.depth - 1)) as f32;
+        let mut min = self.volume.min;
+        for a in 0..P::V::DIM {
+            min = min.with_axis(a, min.axis(a) + cell.coords[a] as f32 * side);
+        }
+        Aabb::new(min, min + P::V::splat(side))
+    }
+
+    /// The pieces that overlap a cell, by brute force over `primitives` (the ones the tree was
+    /// built from). For the teaching view, which shows which segments gave a cell its direction.
+    pub fn pieces_in(&self, cell: Cell, primitives: &[P]) -> Vec<usize> {
+        let b = self.cell_bounds(cell);
+        let (center, half) = (b.center(), b.size() * 0.5);
+        (0..primitives.len())
+            .filter(|&i| primitives[i].overlaps_box(center, half))
+            .collect()
+    }
+}

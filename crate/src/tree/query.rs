@@ -1,0 +1,188 @@
+//! Finding the leaf at a point, and the paper's octree hit test (section 3).
+
+use super::forces::magnitude;
+use super::layout::{direction_index, group_index, is_leaf, is_surface};
+use super::{Cell, Tree};
+use crate::geometry::{Aabb, Primitive, Vector};
+
+/// The leaf a point falls in, with its force.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Leaf<V> {
+    pub depth: u8,
+    /// Whether the leaf holds pieces of the object (and so has the surface multiplier).
+    pub surface: bool,
+    /// Unit repulsion direction.
+    pub direction: V,
+    pub magnitude: f32,
+}
+
+impl<V: Vector> Leaf<V> {
+    pub fn force(&self) -> V {
+        self.direction * self.magnitude
+    }
+}
+
+/// The resultant of a hit test.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit<V> {
+    /// The normalised average of the hit leaves' directions; zero when nothing was hit or the
+    /// hits cancel exactly (an object squeezed evenly from opposite sides).
+    pub direction: V,
+    /// The magnitude of the deepest hit leaf (a surface leaf if any at that depth held surface).
+    pub magnitude: f32,
+    /// How many points fell inside the surrounding volume.
+    pub hits: u32,
+    /// The greatest depth among the hit leaves; 0 when nothing was hit.
+    pub depth: u8,
+    pub surface: bool,
+}
+
+impl<V: Vector> Hit<V> {
+    pub const NONE: Self = Hit {
+        direction: V::ZERO,
+        magnitude: 0.0,
+        hits: 0,
+        depth: 0,
+        surface: false,
+    };
+
+    pub fn force(&self) -> V {
+        self.direction * self.magnitude
+    }
+}
+
+/// A leaf as the overlay and the teaching view draw it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LeafInfo<V> {
+    pub cell: Cell,
+    pub bounds: Aabb<V>,
+    /// Pieces inside the leaf; 0 for an empty leaf.
+    pub count: u32,
+    /// Pieces its direction was averaged over: `count`, or its parent's count if it is empty.
+    pub averaged_from: u32,
+    pub direction: V,
+    pub magnitude: f32,
+}
+
+impl<V: Vector> LeafInfo<V> {
+    pub fn surface(&self) -> bool {
+        self.count > 0
+    }
+}
+
+impl<P: Primitive> Tree<P> {
+    /// The cell coordinates at `max_depth` of a point in the tree's own frame, or `None` outside
+    /// the surrounding volume (or for a NaN point).
+    #[inline(always)]
+    fn finest_coords(&self, point: P::V) -> Option<[u32; 3]> {
+        let mut c = [0u32; 3];
+        let limit = self.finest as f32;
+        for (a, c) in c.iter_mut().enumerate().take(P::V::DIM) {
+            let t = (point.axis(a) - self.volume.min.axis(a)) * self.cells_per_unit;
+            if !(t >= 0.0 && t <= limit) {
+                return None;
+            }
+            // A point on the far face belongs to the last cell.
+            *c = (t as u32).min(self.finest - 1);
+        }
+        Some(c)
+    }
+
+    /// Descends from the root along the bits of the point's integer cell coordinates, one level
+    /// per step, with no floating-point compare chain: the leaf's slot and depth.
+    #[inline(always)]
+    fn locate(&self, point: P::V) -> Option<(u32, u8)> {
+        let c = self.finest_coords(point)?;
+        let mut slot = self.root;
+        let mut depth = 1u8;
+        let mut shift = self.params.max_depth as u32 - 1;
+        while !is_leaf(slot) {
+            shift -= 1;
+            let mut child = 0;
+            for (a, c) in c.iter().enumerate().take(P::V::DIM) {
+                child |= ((c >> shift) & 1) << a;
+            }
+            slot = self.slots[group_index(slot) * P::V::CHILDREN + child as usize];
+            depth += 1;
+        }
+        Some((slot, depth))
+    }
+
+    fn leaf_from_slot(&self, slot: u32, depth: u8) -> Leaf<P::V> {
+        let surface = is_surface(slot);
+        Leaf {
+            depth,
+            surface,
+            direction: self.directions[direction_index(slot)],
+            magnitude: magnitude(&self.params, depth, surface),
+        }
+    }
+
+    /// The leaf holding a point given in the tree's own frame; `None` outside the surrounding
+    /// volume, where the object exerts no force. O(depth).
+    #[inline]
+    pub fn leaf_at(&self, point: P::V) -> Option<Leaf<P::V>> {
+        self.locate(point)
+            .map(|(slot, depth)| self.leaf_from_slot(slot, depth))
+    }
+
+    /// The paper's octree hit test: each point (an approaching object's triangle centroids, in
+    /// this tree's frame) is located; points outside the volume are discarded. "The direction of
+    /// this final force is computed by taking the average direction of the forces from all
+    /// octants that had successful intersection tests. The magnitude of the force is computed as
+    /// a function of the greatest leaf octant depth": here the magnitude of a leaf at that depth,
+    /// with the surface multiplier if any hit leaf at that depth holds surface.
+    pub fn hit_test(&self, points: impl IntoIterator<Item = P::V>) -> Hit<P::V> {
+        let mut sum = P::V::default();
+        let (mut hits, mut depth, mut surface) = (0u32, 0u8, false);
+        for p in points {
+            let Some((slot, d)) = self.locate(p) else {
+                continue;
+            };
+            sum += self.directions[direction_index(slot)];
+            hits += 1;
+            if d > depth {
+                (depth, surface) = (d, is_surface(slot));
+            } else if d == depth {
+                surface |= is_surface(slot);
+            }
+        }
+        if hits == 0 {
+            return Hit::NONE;
+        }
+        Hit {
+            direction: (sum * (1.0 / hits as f32)).normalize_or_zero(),
+            magnitude: magnitude(&self.params, depth, surface),
+            hits,
+            depth,
+            surface,
+        }
+    }
+
+    /// Every leaf, depth first in child order.
+    pub fn leaves(&self) -> impl Iterator<Item = LeafInfo<P::V>> + '_ {
+        let mut stack = vec![(self.root, Cell::ROOT)];
+        std::iter::from_fn(move || {
+            while let Some((slot, cell)) = stack.pop() {
+                if is_leaf(slot) {
+                    let index = direction_index(slot);
+                    let surface = is_surface(slot);
+                    let averaged_from = self.counts[index];
+                    return Some(LeafInfo {
+                        cell,
+                        bounds: self.cell_bounds(cell),
+                        count: if surface { averaged_from } else { 0 },
+                        averaged_from,
+                        direction: self.directions[index],
+                        magnitude: magnitude(&self.params, cell.depth, surface),
+                    });
+                }
+                let group = group_index(slot) * P::V::CHILDREN;
+                for c in (0..P::V::CHILDREN).rev() {
+                    stack.push((self.slots[group + c], cell.child(c)));
+                }
+            }
+            None
+        })
+    }
+}

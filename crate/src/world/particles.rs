@@ -1,0 +1,151 @@
+use crate::geometry::Aabb;
+use crate::rng::Rng;
+use crate::scene::Emitter;
+use glam::Vec3;
+
+/// Particles as structure-of-arrays: one flat buffer per attribute, so positions can be handed
+/// to the GPU (and to JavaScript) as they lie in memory, `x y z x y z ...`.
+#[derive(Clone, Debug, Default)]
+pub struct Particles {
+    pub(crate) positions: Vec<Vec3>,
+    pub(crate) velocities: Vec<Vec3>,
+    /// Reused by `sort_along_morton` so that stepping never allocates.
+    keys: Vec<u64>,
+    spare: Vec<Vec3>,
+}
+
+impl Particles {
+    /// A cloud uniform in the emitter's ball, at rest; the same seed gives the same cloud.
+    pub fn emit(emitter: &Emitter) -> Self {
+        let mut rng = Rng::new(emitter.seed as u64);
+        let n = emitter.count as usize;
+        let mut positions = Vec::with_capacity(n);
+        while positions.len() < n {
+            let p = Vec3::new(
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+            );
+            if p.length_squared() <= 1.0 {
+                positions.push(emitter.center + p * emitter.radius);
+            }
+        }
+        Self {
+            velocities: vec![Vec3::ZERO; n],
+            keys: Vec::with_capacity(n),
+            spare: Vec::with_capacity(n),
+            positions,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.positions.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.positions.is_empty()
+    }
+
+    pub fn positions(&self) -> &[Vec3] {
+        &self.positions
+    }
+
+    pub fn velocities(&self) -> &[Vec3] {
+        &self.velocities
+    }
+
+    /// Reorders the particles along a Morton (Z-order) curve over `bounds`, so that particles
+    /// that are near in space are near in memory and the tree lookups of one step walk the same
+    /// few nodes in turn. Deterministic: ties keep their current order.
+    pub fn sort_along_morton(&mut self, bounds: &Aabb<Vec3>) {
+        let scale = Vec3::splat(1023.0) / bounds.size().max(Vec3::splat(f32::MIN_POSITIVE));
+        self.keys.clear();
+        self.keys
+            .extend(self.positions.iter().enumerate().map(|(i, p)| {
+                let q = ((*p - bounds.min) * scale).clamp(Vec3::ZERO, Vec3::splat(1023.0));
+                let code = spread(q.x as u32) | spread(q.y as u32) << 1 | spread(q.z as u32) << 2;
+                (code as u64) << 32 | i as u64
+            }));
+        self.keys.sort_unstable();
+        for buffer in [&mut self.positions, &mut self.velocities] {
+            self.spare.clear();
+            self.spare.extend(
+                self.keys
+                    .iter()
+                    .map(|k| buffer[(*k & 0xFFFF_FFFF) as usize]),
+            );
+            std::mem::swap(buffer, &mut self.spare);
+        }
+    }
+}
+
+/// Spreads the low 10 bits of `v` to every third bit.
+fn spread(v: u32) -> u32 {
+    let mut x = v & 0x3FF;
+    x = (x | x << 16) & 0x0300_00FF;
+    x = (x | x << 8) & 0x0300_F00F;
+    x = (x | x << 4) & 0x030C_30C3;
+    (x | x << 2) & 0x0924_9249
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spread_interleaves() {
+        assert_eq!(spread(0b11), 0b1001);
+        assert_eq!(spread(0x3FF), 0x0924_9249);
+    }
+
+    #[test]
+    fn emission_is_seeded_and_inside_the_ball() {
+        let e = Emitter {
+            count: 500,
+            center: Vec3::new(1.0, 2.0, 3.0),
+            radius: 2.0,
+            seed: 9,
+        };
+        let a = Particles::emit(&e);
+        assert_eq!(a.positions(), Particles::emit(&e).positions());
+        assert!(
+            a.positions()
+                .iter()
+                .all(|p| p.distance(e.center) <= 2.0 + 1e-5)
+        );
+        let other = Particles::emit(&Emitter { seed: 10, ..e });
+        assert_ne!(a.positions(), other.positions());
+    }
+
+    #[test]
+    fn morton_sort_keeps_the_same_particles_in_curve_order() {
+        let mut p = Particles::emit(&Emitter {
+            count: 64,
+            center: Vec3::ZERO,
+            radius: 1.0,
+            seed: 3,
+        });
+        p.velocities = p.positions.iter().map(|x| *x * 2.0).collect();
+        let bounds = Aabb::new(Vec3::splat(-1.0), Vec3::ONE);
+        let mut before: Vec<[f32; 3]> = p.positions().iter().map(|v| v.to_array()).collect();
+        p.sort_along_morton(&bounds);
+        let mut after: Vec<[f32; 3]> = p.positions().iter().map(|v| v.to_array()).collect();
+        // Velocities moved with their particles.
+        assert!(
+            p.positions
+                .iter()
+                .zip(&p.velocities)
+                .all(|(x, v)| *v == *x * 2.0)
+        );
+        // Along a Z-order curve each octant of the bounds is one run: seven changes at most.
+        let octant = |v: &Vec3| (v.x > 0.0, v.y > 0.0, v.z > 0.0);
+        let changes = p
+            .positions
+            .windows(2)
+            .filter(|w| octant(&w[0]) != octant(&w[1]));
+        assert!(changes.count() <= 7);
+        before.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        after.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        assert_eq!(before, after);
+    }
+}
