@@ -9,11 +9,11 @@ use std::f32::consts::TAU;
 /// Figure 1, "Quadtree around a 2-dimensional object": a closed blob "defined as many smaller
 /// line segments", in "a 6-object quadtree with a depth of 4".
 pub fn figure1() -> (Polyline, TreeParams) {
-    let blob = blob(48);
+    let blob = blob(64);
     let params = TreeParams {
         max_per_leaf: 6,
         max_depth: 8,
-        dead_space: 0.5,
+        dead_space: 1.0,
         ..TreeParams::default()
     };
     (blob, params)

@@ -79,12 +79,12 @@ impl Mesh {
 
     /// From the flat arrays that glTF and JavaScript use: `xyz xyz ...` and `i j k i j k ...`.
     pub fn from_flat(positions: &[f32], indices: &[u32]) -> Result<Self, GeometryError> {
-        if positions.len() % 3 != 0 {
+        if !positions.len().is_multiple_of(3) {
             return Err(GeometryError::NotPoints {
                 len: positions.len(),
             });
         }
-        if indices.len() % 3 != 0 {
+        if !indices.len().is_multiple_of(3) {
             return Err(GeometryError::NotTriples { len: indices.len() });
         }
         Self::new(

@@ -101,7 +101,7 @@ impl Default for Scene {
                 },
                 UniformField {
                     kind: FieldKind::Wind,
-                    acceleration: Vec3::new(-4.0, 0.0, 0.0),
+                    acceleration: Vec3::new(-8.0, 0.0, 0.0),
                     region: None,
                 },
             ],

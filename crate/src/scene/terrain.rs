@@ -45,7 +45,7 @@ impl TerrainSpec {
                     let (u, w) = (x / size, z / size);
                     let along = plateau(u, 0.0, 0.3, 0.08);
                     let walls = smoothstep(0.06, 0.24, w.abs());
-                    let ridge = 0.75 * (-((u + 0.2) / 0.06).powi(2)).exp();
+                    let ridge = 0.6 * (-((u + 0.2) / 0.12).powi(2)).exp();
                     a * (along * walls + ridge + 0.08 * noise.at(u, w))
                 })
             }

@@ -35,6 +35,8 @@ pub enum WorldError {
     Geometry(#[from] GeometryError),
     #[error("terrain field: {0}")]
     Tree(#[from] TreeError),
+    #[error("the emitter's ball is (almost) all underground: move it up")]
+    EmitterBuried,
 }
 
 /// What the stats panel shows, after the last step.
@@ -75,7 +77,10 @@ impl World {
         let terrain = scene.terrain.heightfield();
         let terrain_mesh = terrain.mesh()?;
         let tree = Octree::build_with_progress(&terrain_mesh, &scene.tree, progress)?;
-        let particles = Particles::emit(&scene.emitter);
+        // A cloud is never born inside the ground.
+        let above_ground = |p: Vec3| terrain.height_at(p.x, p.z).is_none_or(|h| p.y > h);
+        let particles =
+            Particles::emit(&scene.emitter, above_ground).ok_or(WorldError::EmitterBuried)?;
         let clearance = Clearance::measure(&terrain, particles.positions());
         Ok(Self {
             scene: scene.clone(),
@@ -134,7 +139,7 @@ impl World {
             }
         }
         self.steps += 1;
-        if self.steps % MORTON_EVERY == 0 {
+        if self.steps.is_multiple_of(MORTON_EVERY) {
             let bounds: Aabb<Vec3> = self.objects[0].tree().volume().bounds();
             particles.sort_along_morton(&bounds);
         }

@@ -15,27 +15,32 @@ pub struct Particles {
 }
 
 impl Particles {
-    /// A cloud uniform in the emitter's ball, at rest; the same seed gives the same cloud.
-    pub fn emit(emitter: &Emitter) -> Self {
+    /// A cloud uniform in the part of the emitter's ball where `allowed` holds (above the
+    /// ground), at rest; the same seed gives the same cloud. `None` when that part is so small
+    /// that a hundred tries per particle do not fill it.
+    pub fn emit(emitter: &Emitter, allowed: impl Fn(Vec3) -> bool) -> Option<Self> {
         let mut rng = Rng::new(emitter.seed as u64);
         let n = emitter.count as usize;
         let mut positions = Vec::with_capacity(n);
+        let mut tries = 100 * n as u64 + 1000;
         while positions.len() < n {
+            tries = tries.checked_sub(1)?;
             let p = Vec3::new(
                 rng.range(-1.0, 1.0),
                 rng.range(-1.0, 1.0),
                 rng.range(-1.0, 1.0),
             );
-            if p.length_squared() <= 1.0 {
-                positions.push(emitter.center + p * emitter.radius);
+            let p_in_world = emitter.center + p * emitter.radius;
+            if p.length_squared() <= 1.0 && allowed(p_in_world) {
+                positions.push(p_in_world);
             }
         }
-        Self {
+        Some(Self {
             velocities: vec![Vec3::ZERO; n],
             keys: Vec::with_capacity(n),
             spare: Vec::with_capacity(n),
             positions,
-        }
+        })
     }
 
     pub fn len(&self) -> usize {
@@ -106,25 +111,35 @@ mod tests {
             radius: 2.0,
             seed: 9,
         };
-        let a = Particles::emit(&e);
-        assert_eq!(a.positions(), Particles::emit(&e).positions());
+        let anywhere = |_| true;
+        let a = Particles::emit(&e, anywhere).unwrap();
+        assert_eq!(
+            a.positions(),
+            Particles::emit(&e, anywhere).unwrap().positions()
+        );
         assert!(
             a.positions()
                 .iter()
                 .all(|p| p.distance(e.center) <= 2.0 + 1e-5)
         );
-        let other = Particles::emit(&Emitter { seed: 10, ..e });
+        let other = Particles::emit(&Emitter { seed: 10, ..e }, anywhere).unwrap();
         assert_ne!(a.positions(), other.positions());
+        // Only the part of the ball above y = 2 (its centre) is allowed: half of it.
+        let upper = Particles::emit(&e, |p| p.y > 2.0).unwrap();
+        assert!(upper.positions().iter().all(|p| p.y > 2.0));
+        // Nothing of the ball lies above y = 4.
+        assert!(Particles::emit(&e, |p| p.y > 4.0).is_none());
     }
 
     #[test]
     fn morton_sort_keeps_the_same_particles_in_curve_order() {
-        let mut p = Particles::emit(&Emitter {
+        let e = Emitter {
             count: 64,
             center: Vec3::ZERO,
             radius: 1.0,
             seed: 3,
-        });
+        };
+        let mut p = Particles::emit(&e, |_| true).unwrap();
         p.velocities = p.positions.iter().map(|x| *x * 2.0).collect();
         let bounds = Aabb::new(Vec3::splat(-1.0), Vec3::ONE);
         let mut before: Vec<[f32; 3]> = p.positions().iter().map(|v| v.to_array()).collect();
