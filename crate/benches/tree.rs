@@ -1,1 +1,49 @@
-fn main() {}
+//! The octree's build and point location on the benchmark scene (`Scene::benchmark`).
+//! Run with `cargo bench --bench tree`; it also prints the tree's memory beside a dense grid's.
+
+use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use octofield::{Octree, Scene, World};
+use std::hint::black_box;
+
+fn tree(c: &mut Criterion) {
+    let scene = Scene::benchmark();
+    let world = World::from_scene(&scene).expect("the benchmark scene builds");
+    let mesh = world.terrain_mesh();
+    let tree = world.terrain_tree();
+    println!(
+        "benchmark tree: {} triangles, {} nodes, {} leaves, depth {}, {:.2} MiB (a dense grid at the finest leaf size: {:.0} MiB)",
+        mesh.triangle_count(),
+        tree.node_count(),
+        tree.leaf_count(),
+        tree.depth(),
+        tree.memory_bytes() as f64 / (1 << 20) as f64,
+        tree.dense_grid_bytes() as f64 / (1 << 20) as f64,
+    );
+
+    let mut group = c.benchmark_group("octree");
+    group.sample_size(20);
+    group.bench_function("build 130k triangles", |b| {
+        b.iter(|| Octree::build(black_box(mesh), &scene.tree).unwrap())
+    });
+    let points = world.particles().positions();
+    group.throughput(Throughput::Elements(points.len() as u64));
+    group.bench_function("leaf_at 100k random points", |b| {
+        b.iter_batched(
+            || (),
+            |_| {
+                let mut sum = 0.0f32;
+                for p in points {
+                    if let Some(leaf) = tree.leaf_at(*p) {
+                        sum += leaf.magnitude;
+                    }
+                }
+                black_box(sum)
+            },
+            BatchSize::SmallInput,
+        )
+    });
+    group.finish();
+}
+
+criterion_group!(benches, tree);
+criterion_main!(benches);

@@ -1,6 +1,7 @@
 //! Scenes round-trip through JSON, and every way to get one wrong is named.
 
-use octofield::scene::SCENE_VERSION;
+use glam::Vec3;
+use octofield::scene::{EmitterShape, SCENE_VERSION};
 use octofield::{Scene, SceneError, World, WorldError};
 use serde_json::{Value, json};
 
@@ -113,8 +114,10 @@ fn versions_and_syntax() {
 #[test]
 fn a_buried_emitter_is_refused() {
     let mut scene = Scene::default();
-    scene.emitter.center.y = -40.0;
-    scene.emitter.radius = 1.0;
+    scene.emitter.shape = EmitterShape::Ball {
+        center: Vec3::new(0.0, -40.0, 0.0),
+        radius: 1.0,
+    };
     assert!(matches!(
         World::from_scene(&scene),
         Err(WorldError::EmitterBuried)

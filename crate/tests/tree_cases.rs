@@ -21,9 +21,10 @@ fn mesh(triangles: &[[[f32; 3]; 3]]) -> Mesh {
     Mesh::from_flat(&positions, &indices).unwrap()
 }
 
-/// Equal to within float rounding of the rotations (relative 1e-6).
+/// Equal to within the precision of a leaf's stored direction (2e-4 rad, see
+/// `Vector::encode_unit`), relative to the length of `b`.
 fn close(a: Vec3, b: Vec3) -> bool {
-    (a - b).length() <= 1e-6 * b.length().max(1.0)
+    (a - b).length() <= 2e-4 * b.length().max(1.0)
 }
 
 /// Normal +z, in the cube [0, 1]^3.

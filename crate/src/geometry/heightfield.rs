@@ -41,6 +41,11 @@ impl Heightfield {
         }
     }
 
+    /// The (x, z) of the grid's first corner and the length of its side.
+    pub fn extent(&self) -> (Vec2, f32) {
+        (self.origin, self.spacing * (self.resolution - 1) as f32)
+    }
+
     pub fn resolution(&self) -> usize {
         self.resolution
     }

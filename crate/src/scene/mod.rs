@@ -39,14 +39,22 @@ pub struct Scene {
     pub step: StepSettings,
 }
 
-/// A cloud of particles, uniform in a ball, at rest.
+/// Particles at rest, placed uniformly at random (from `seed`) in a shape, never underground.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Emitter {
     pub count: u32,
-    pub center: Vec3,
-    pub radius: f32,
     pub seed: u32,
+    pub shape: EmitterShape,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum EmitterShape {
+    /// A cloud: the part of a ball that is above the ground.
+    Ball { center: Vec3, radius: f32 },
+    /// A layer over the whole terrain, from the surface up to `thickness` above it.
+    Blanket { thickness: f32 },
 }
 
 /// The fixed time step: each `World::step` advances `dt` seconds in `substeps` equal parts.
@@ -107,9 +115,11 @@ impl Default for Scene {
             ],
             emitter: Emitter {
                 count: 2000,
-                center: Vec3::new(38.0, 8.0, 0.0),
-                radius: 7.0,
                 seed: 7,
+                shape: EmitterShape::Ball {
+                    center: Vec3::new(38.0, 8.0, 0.0),
+                    radius: 7.0,
+                },
             },
             tree: TreeParams::default(),
             step: StepSettings {
@@ -122,6 +132,34 @@ impl Default for Scene {
 }
 
 impl Scene {
+    /// The benchmark scene of the project's performance targets, the same natively and in the
+    /// browser: the `Sines` terrain of 256 x 256 vertices over 100 x 100 units (130,050
+    /// triangles), N = 8, max depth 10, dead space 6, and 100,000 particles spread uniformly
+    /// within 6 units above the surface, in random order.
+    pub fn benchmark() -> Self {
+        let mut scene = Self::default();
+        scene.terrain = TerrainSpec {
+            preset: TerrainPreset::Sines,
+            seed: 0,
+            size: 100.0,
+            resolution: 256,
+            amplitude: 1.0,
+        };
+        scene.tree = TreeParams {
+            max_per_leaf: 8,
+            max_depth: 10,
+            dead_space: 6.0,
+            ..TreeParams::default()
+        };
+        scene.emitter = Emitter {
+            count: 100_000,
+            seed: 1,
+            shape: EmitterShape::Blanket { thickness: 6.0 },
+        };
+        scene.step.substeps = 1;
+        scene
+    }
+
     /// Parses and validates a scene. Errors name the field that is wrong, as a dotted path.
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
         let value: serde_json::Value =
@@ -185,8 +223,15 @@ impl Scene {
                 format!("at most {MAX_PARTICLES} particles, not {}", e.count),
             ));
         }
-        vector("emitter.center", e.center, MAX_EXTENT)?;
-        within("emitter.radius", e.radius, 0.0, MAX_EXTENT)?;
+        match e.shape {
+            EmitterShape::Ball { center, radius } => {
+                vector("emitter.shape.center", center, MAX_EXTENT)?;
+                within("emitter.shape.radius", radius, 0.0, MAX_EXTENT)?;
+            }
+            EmitterShape::Blanket { thickness } => {
+                within("emitter.shape.thickness", thickness, 0.0, MAX_EXTENT)?;
+            }
+        }
         self.tree.validate().map_err(|e| {
             let path = format!("tree.{}", e.field().unwrap_or_default());
             SceneError::field(path, e.to_string())

@@ -7,7 +7,7 @@
 //! scratch list of piece indices: a node's children get their lists appended behind it, and the
 //! list shrinks back when the node is done, so nothing is allocated per node.
 
-use super::forces::NormalSum;
+use super::forces::direction;
 use super::layout::{internal_slot, leaf_slot};
 use super::{Cell, MAX_NODES, SurroundingVolume, Tree, TreeError, TreeParams};
 use crate::geometry::{Aabb, Primitive, Vector};
@@ -23,39 +23,34 @@ impl<P: Primitive> Tree<P> {
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
         params.validate()?;
-        let corners = primitives.iter().flat_map(|p| {
-            let b = p.bounds();
-            [b.min, b.max]
-        });
-        let bounds = Aabb::of_points(corners).ok_or(TreeError::NoPieces)?;
-        let volume = SurroundingVolume::around(bounds, params.dead_space);
+        let bounds: Vec<Aabb<P::V>> = primitives.iter().map(|p| p.bounds()).collect();
+        let all = bounds.iter().copied().reduce(Aabb::union).ok_or(TreeError::NoPieces)?;
+        let volume = SurroundingVolume::around(all, params.dead_space);
         let mut builder = Builder {
             primitives,
-            bounds: primitives.iter().map(|p| p.bounds()).collect(),
+            normals: primitives.iter().map(|p| p.normal()).collect(),
+            bounds,
             params: *params,
             volume,
             scratch: (0..primitives.len() as u32).collect(),
             masks: Vec::new(),
-            slots: Vec::new(),
-            directions: Vec::new(),
-            counts: Vec::new(),
+            slots: vec![0],
+            counts: vec![primitives.len() as u32],
             leaf_count: 0,
             deepest: 1,
             done: 0.0,
             next_report: 0.01,
             progress,
         };
-        let root = builder.node(0..primitives.len(), Cell::ROOT)?;
+        builder.slots[0] = builder.node(0..primitives.len(), Cell::ROOT)?;
         (builder.progress)(1.0);
         let finest = 1u32 << (params.max_depth - 1);
         Ok(Tree {
             volume,
             params: *params,
-            root,
-            cells_per_unit: finest as f32 / volume.size,
             finest,
+            cells_per_unit: finest as f32 / volume.size,
             slots: builder.slots,
-            directions: builder.directions,
             counts: builder.counts,
             leaf_count: builder.leaf_count,
             deepest: builder.deepest,
@@ -67,6 +62,7 @@ impl<P: Primitive> Tree<P> {
 
 struct Builder<'a, P: Primitive> {
     primitives: &'a [P],
+    normals: Vec<P::V>,
     bounds: Vec<Aabb<P::V>>,
     params: TreeParams,
     volume: SurroundingVolume<P::V>,
@@ -75,7 +71,6 @@ struct Builder<'a, P: Primitive> {
     /// Per piece of the node being split, the children it overlaps (bit `c` = child `c`).
     masks: Vec<u8>,
     slots: Vec<u32>,
-    directions: Vec<P::V>,
     counts: Vec<u32>,
     leaf_count: usize,
     deepest: u8,
@@ -100,44 +95,52 @@ impl<P: Primitive> Builder<'_, P> {
     fn node(&mut self, items: Range<usize>, cell: Cell) -> Result<u32, TreeError> {
         let (center, half) = self.cell_box(cell);
         if items.len() <= self.params.max_per_leaf as usize || cell.depth >= self.params.max_depth {
-            let direction = self
-                .sum(items.clone())
-                .direction(center, half.axis(0) * 2.0);
-            let index = self.push_direction(direction, items.len());
             self.finish_leaf(cell);
-            return Ok(leaf_slot(index, true));
+            return Ok(leaf_slot(self.direction(items, center, half).encode_unit(), true));
         }
         let children = P::V::CHILDREN;
-        if self.slots.len() + children + 1 > MAX_NODES {
+        if self.slots.len() + children > MAX_NODES {
             return Err(TreeError::TooManyNodes);
         }
-        let group = self.slots.len() / children;
-        self.slots.resize(self.slots.len() + children, 0);
+        let group = (self.slots.len() - 1) / children;
+        let first = self.slots.len();
+        self.slots.resize(first + children, 0);
+        self.counts.resize(first + children, 0);
         let lists_start = self.scratch.len();
         let lists = self.partition(items.clone(), center, half * 0.5);
         // The empty children share one direction: the average over this node's pieces.
         let mut shared = None;
         for (c, list) in lists.into_iter().enumerate().take(children) {
             let child = cell.child(c);
-            let slot = if list.is_empty() {
-                let index = match shared {
-                    Some(index) => index,
-                    None => {
-                        let d = self
-                            .sum(items.clone())
-                            .direction(center, half.axis(0) * 2.0);
-                        *shared.insert(self.push_direction(d, items.len()))
-                    }
-                };
+            self.counts[first + c] = list.len() as u32;
+            self.slots[first + c] = if list.is_empty() {
+                let bits = *shared.get_or_insert_with(|| {
+                    self.direction(items.clone(), center, half).encode_unit()
+                });
                 self.finish_leaf(child);
-                leaf_slot(index, false)
+                leaf_slot(bits, false)
             } else {
                 self.node(list, child)?
             };
-            self.slots[group * children + c] = slot;
         }
         self.scratch.truncate(lists_start);
-        Ok(internal_slot(group as u32))
+        Ok(internal_slot(group))
+    }
+
+    fn direction(&self, items: Range<usize>, center: P::V, half: P::V) -> P::V {
+        let pieces = &self.scratch[items];
+        let mut normal_sum = P::V::default();
+        for &i in pieces {
+            normal_sum += self.normals[i as usize];
+        }
+        let centroid = || {
+            let mut sum = P::V::default();
+            for &i in pieces {
+                sum += self.primitives[i as usize].centroid();
+            }
+            sum * (1.0 / pieces.len() as f32)
+        };
+        direction(normal_sum, pieces.len(), centroid, center, half.axis(0) * 2.0)
     }
 
     /// Appends to `scratch`, for each child of the cell centred at `mid`, the pieces of `items`
@@ -198,21 +201,6 @@ impl<P: Primitive> Builder<'_, P> {
             }
         }
         lists
-    }
-
-    fn sum(&self, items: Range<usize>) -> NormalSum<P::V> {
-        let mut sum = NormalSum::default();
-        for &i in &self.scratch[items] {
-            let p = &self.primitives[i as usize];
-            sum.add(p.normal(), p.centroid());
-        }
-        sum
-    }
-
-    fn push_direction(&mut self, direction: P::V, averaged_from: usize) -> u32 {
-        self.directions.push(direction);
-        self.counts.push(averaged_from as u32);
-        (self.directions.len() - 1) as u32
     }
 
     fn finish_leaf(&mut self, cell: Cell) {

@@ -22,36 +22,26 @@ use crate::geometry::Vector;
 /// anywhere.
 const CANCELLED: f32 = 1e-3;
 
-/// What a cell's pieces add up to; enough to give the cell its direction.
-#[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct NormalSum<V> {
-    pub normals: V,
-    pub centroids: V,
-    pub count: u32,
-}
-
-impl<V: Vector> NormalSum<V> {
-    pub fn add(&mut self, normal: V, centroid: V) {
-        self.normals += normal;
-        self.centroids += centroid;
-        self.count += 1;
+/// The repulsion direction of a cell with `count` pieces whose unit normals add up to
+/// `normal_sum`, centred at `cell_center` with side `cell_size`. `centroid` (the mean of the
+/// pieces' centroids) is only asked for when the normals cancel. Never NaN, always unit length.
+pub(crate) fn direction<V: Vector>(
+    normal_sum: V,
+    count: usize,
+    centroid: impl FnOnce() -> V,
+    cell_center: V,
+    cell_size: f32,
+) -> V {
+    debug_assert!(count > 0);
+    let average = normal_sum * (1.0 / count as f32);
+    if average.length() > CANCELLED {
+        return average.normalize_or_zero();
     }
-
-    /// The repulsion direction of a cell with these pieces, centred at `cell_center` with side
-    /// `cell_size`. Never NaN, always unit length.
-    pub fn direction(&self, cell_center: V, cell_size: f32) -> V {
-        debug_assert!(self.count > 0);
-        let inv = 1.0 / self.count as f32;
-        let average = self.normals * inv;
-        if average.length() > CANCELLED {
-            return average.normalize_or_zero();
-        }
-        let away = cell_center - self.centroids * inv;
-        if away.length() > CANCELLED * cell_size {
-            away.normalize_or_zero()
-        } else {
-            V::UP
-        }
+    let away = cell_center - centroid();
+    if away.length() > CANCELLED * cell_size {
+        away.normalize_or_zero()
+    } else {
+        V::UP
     }
 }
 

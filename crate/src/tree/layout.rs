@@ -1,25 +1,29 @@
 //! The flat node layout, written down once.
 //!
-//! Every node of the tree is one `u32` slot. The children of an internal node are `CHILDREN`
-//! consecutive slots (a *group*) in `Tree::slots`; the internal node's own slot holds the index of
-//! that group. A leaf's slot holds the index of its repulsion direction in `Tree::directions`,
-//! and a flag for whether it holds surface. Nothing else is stored per leaf: its depth is known
-//! on the way down and its magnitude follows from depth and surface (`forces::magnitude`).
+//! Every node of the tree is one `u32` slot in `Tree::slots`: the root at position 0, then the
+//! children of each internal node as `CHILDREN` consecutive slots (a *group*); an internal
+//! node's slot holds the number of its children's group. A leaf's slot holds everything a query
+//! needs: a flag for whether it holds surface, and its repulsion direction, encoded in 30 bits
+//! (`Vector::encode_unit`). Its depth is known on the way down and its magnitude follows from
+//! depth and surface (`forces::magnitude`), so a query touches one slot per level and nothing
+//! else. `Tree::counts` runs parallel to `slots` with each node's piece count, which only the
+//! enumeration of leaves reads.
 //!
 //! ```text
 //! bit 31      30         29..0
-//!     LEAF=1  SURFACE    direction index
-//!     LEAF=0  (group index, 31 bits)
+//!     LEAF=1  SURFACE    direction
+//!     LEAF=0  (group number, 31 bits)
 //! ```
 //! Child order inside a group: bit `a` of the child number is the upper half along axis `a`
 //! (x = bit 0, y = bit 1, z = bit 2), so the child of a cell is `coords << 1 | bit` per axis.
 
 pub(crate) const LEAF: u32 = 1 << 31;
-pub(crate) const SURFACE: u32 = 1 << 30;
-const INDEX: u32 = SURFACE - 1;
+const SURFACE: u32 = 1 << 30;
+pub(crate) const DIRECTION_BITS: u32 = 30;
+const DIRECTION: u32 = (1 << DIRECTION_BITS) - 1;
 
-// A tree has fewer direction entries than nodes, so every index fits beside the flags.
-const _: () = assert!(super::MAX_NODES as u32 <= INDEX);
+// Group numbers must stay clear of the leaf flag.
+const _: () = assert!(super::MAX_NODES < LEAF as usize);
 
 #[inline(always)]
 pub(crate) fn is_leaf(slot: u32) -> bool {
@@ -32,21 +36,22 @@ pub(crate) fn is_surface(slot: u32) -> bool {
 }
 
 #[inline(always)]
-pub(crate) fn direction_index(slot: u32) -> usize {
-    (slot & INDEX) as usize
+pub(crate) fn direction_bits(slot: u32) -> u32 {
+    slot & DIRECTION
 }
 
+/// Where child `child` of the internal node with slot `slot` lies in `slots`.
 #[inline(always)]
-pub(crate) fn group_index(slot: u32) -> usize {
-    slot as usize
+pub(crate) fn child_position(slot: u32, children: usize, child: usize) -> usize {
+    1 + slot as usize * children + child
 }
 
-pub(crate) fn leaf_slot(direction: u32, surface: bool) -> u32 {
-    debug_assert!(direction <= INDEX);
-    LEAF | if surface { SURFACE } else { 0 } | direction
+pub(crate) fn leaf_slot(direction_bits: u32, surface: bool) -> u32 {
+    debug_assert!(direction_bits <= DIRECTION);
+    LEAF | if surface { SURFACE } else { 0 } | direction_bits
 }
 
-pub(crate) fn internal_slot(group: u32) -> u32 {
-    debug_assert!(group < LEAF);
-    group
+pub(crate) fn internal_slot(group: usize) -> u32 {
+    debug_assert!(group < LEAF as usize);
+    group as u32
 }

@@ -179,18 +179,12 @@ impl Cell {
 pub struct Tree<P: Primitive> {
     volume: SurroundingVolume<P::V>,
     params: TreeParams,
-    /// The root's slot (see `layout`): a leaf, or the group of its children.
-    root: u32,
     /// Cells per axis at `max_depth`, and how many of them fit in one unit of length.
     finest: u32,
     cells_per_unit: f32,
-    /// Groups of `CHILDREN` slots, see `layout`.
+    /// The root's slot, then groups of `CHILDREN` slots (see `layout`).
     slots: Vec<u32>,
-    /// Leaf directions. Surface leaves have one each; the empty children of one parent share
-    /// their parent's.
-    directions: Vec<P::V>,
-    /// How many pieces each direction was averaged from (the leaf's own count for a surface
-    /// leaf, the parent's for a shared one).
+    /// Pieces per node, parallel to `slots`.
     counts: Vec<u32>,
     leaf_count: usize,
     deepest: u8,
@@ -241,7 +235,7 @@ impl<P: Primitive> Tree<P> {
 
     /// All nodes, internal ones included.
     pub fn node_count(&self) -> usize {
-        self.slots.len() + 1
+        self.slots.len()
     }
 
     /// The depth of the deepest leaf.
@@ -253,11 +247,9 @@ impl<P: Primitive> Tree<P> {
         self.primitive_count
     }
 
-    /// Bytes the tree keeps for queries.
+    /// Bytes the tree keeps: its slots, and the piece counts beside them.
     pub fn memory_bytes(&self) -> usize {
-        std::mem::size_of_val(self.slots.as_slice())
-            + std::mem::size_of_val(self.directions.as_slice())
-            + std::mem::size_of_val(self.counts.as_slice())
+        std::mem::size_of_val(self.slots.as_slice()) + std::mem::size_of_val(self.counts.as_slice())
     }
 
     /// Bytes a dense grid of `(direction, magnitude)` cells at the deepest leaf's size would take.

@@ -1,7 +1,7 @@
 //! Finding the leaf at a point, and the paper's octree hit test (section 3).
 
 use super::forces::magnitude;
-use super::layout::{direction_index, group_index, is_leaf, is_surface};
+use super::layout::{child_position, direction_bits, is_leaf, is_surface};
 use super::{Cell, Tree};
 use crate::geometry::{Aabb, Primitive, Vector};
 
@@ -93,7 +93,7 @@ impl<P: Primitive> Tree<P> {
     #[inline(always)]
     fn locate(&self, point: P::V) -> Option<(u32, u8)> {
         let c = self.finest_coords(point)?;
-        let mut slot = self.root;
+        let mut slot = self.slots[0];
         let mut depth = 1u8;
         let mut shift = self.params.max_depth as u32 - 1;
         while !is_leaf(slot) {
@@ -102,7 +102,7 @@ impl<P: Primitive> Tree<P> {
             for (a, c) in c.iter().enumerate().take(P::V::DIM) {
                 child |= ((c >> shift) & 1) << a;
             }
-            slot = self.slots[group_index(slot) * P::V::CHILDREN + child as usize];
+            slot = self.slots[child_position(slot, P::V::CHILDREN, child as usize)];
             depth += 1;
         }
         Some((slot, depth))
@@ -113,7 +113,7 @@ impl<P: Primitive> Tree<P> {
         Leaf {
             depth,
             surface,
-            direction: self.directions[direction_index(slot)],
+            direction: P::V::decode_unit(direction_bits(slot)),
             magnitude: magnitude(&self.params, depth, surface),
         }
     }
@@ -139,7 +139,7 @@ impl<P: Primitive> Tree<P> {
             let Some((slot, d)) = self.locate(p) else {
                 continue;
             };
-            sum += self.directions[direction_index(slot)];
+            sum += P::V::decode_unit(direction_bits(slot));
             hits += 1;
             if d > depth {
                 (depth, surface) = (d, is_surface(slot));
@@ -161,25 +161,25 @@ impl<P: Primitive> Tree<P> {
 
     /// Every leaf, depth first in child order.
     pub fn leaves(&self) -> impl Iterator<Item = LeafInfo<P::V>> + '_ {
-        let mut stack = vec![(self.root, Cell::ROOT)];
+        // (position in `slots`, cell, the parent's piece count)
+        let mut stack = vec![(0usize, Cell::ROOT, self.counts[0])];
         std::iter::from_fn(move || {
-            while let Some((slot, cell)) = stack.pop() {
+            while let Some((at, cell, parent_count)) = stack.pop() {
+                let slot = self.slots[at];
                 if is_leaf(slot) {
-                    let index = direction_index(slot);
-                    let surface = is_surface(slot);
-                    let averaged_from = self.counts[index];
+                    let count = self.counts[at];
                     return Some(LeafInfo {
                         cell,
                         bounds: self.cell_bounds(cell),
-                        count: if surface { averaged_from } else { 0 },
-                        averaged_from,
-                        direction: self.directions[index],
-                        magnitude: magnitude(&self.params, cell.depth, surface),
+                        count,
+                        averaged_from: if count > 0 { count } else { parent_count },
+                        direction: P::V::decode_unit(direction_bits(slot)),
+                        magnitude: magnitude(&self.params, cell.depth, is_surface(slot)),
                     });
                 }
-                let group = group_index(slot) * P::V::CHILDREN;
                 for c in (0..P::V::CHILDREN).rev() {
-                    stack.push((self.slots[group + c], cell.child(c)));
+                    let child = child_position(slot, P::V::CHILDREN, c);
+                    stack.push((child, cell.child(c), self.counts[at]));
                 }
             }
             None

@@ -77,10 +77,8 @@ impl World {
         let terrain = scene.terrain.heightfield();
         let terrain_mesh = terrain.mesh()?;
         let tree = Octree::build_with_progress(&terrain_mesh, &scene.tree, progress)?;
-        // A cloud is never born inside the ground.
-        let above_ground = |p: Vec3| terrain.height_at(p.x, p.z).is_none_or(|h| p.y > h);
         let particles =
-            Particles::emit(&scene.emitter, above_ground).ok_or(WorldError::EmitterBuried)?;
+            Particles::emit(&scene.emitter, &terrain).ok_or(WorldError::EmitterBuried)?;
         let clearance = Clearance::measure(&terrain, particles.positions());
         Ok(Self {
             scene: scene.clone(),

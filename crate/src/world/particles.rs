@@ -1,6 +1,7 @@
 use crate::geometry::Aabb;
+use crate::geometry::Heightfield;
 use crate::rng::Rng;
-use crate::scene::Emitter;
+use crate::scene::{Emitter, EmitterShape};
 use glam::Vec3;
 
 /// Particles as structure-of-arrays: one flat buffer per attribute, so positions can be handed
@@ -15,24 +16,37 @@ pub struct Particles {
 }
 
 impl Particles {
-    /// A cloud uniform in the part of the emitter's ball where `allowed` holds (above the
-    /// ground), at rest; the same seed gives the same cloud. `None` when that part is so small
-    /// that a hundred tries per particle do not fill it.
-    pub fn emit(emitter: &Emitter, allowed: impl Fn(Vec3) -> bool) -> Option<Self> {
+    /// Places the emitter's particles, at rest; the same seed gives the same particles. `None`
+    /// when a ball is so far underground that a hundred tries per particle do not fill it.
+    pub fn emit(emitter: &Emitter, terrain: &Heightfield) -> Option<Self> {
         let mut rng = Rng::new(emitter.seed as u64);
         let n = emitter.count as usize;
         let mut positions = Vec::with_capacity(n);
-        let mut tries = 100 * n as u64 + 1000;
-        while positions.len() < n {
-            tries = tries.checked_sub(1)?;
-            let p = Vec3::new(
-                rng.range(-1.0, 1.0),
-                rng.range(-1.0, 1.0),
-                rng.range(-1.0, 1.0),
-            );
-            let p_in_world = emitter.center + p * emitter.radius;
-            if p.length_squared() <= 1.0 && allowed(p_in_world) {
-                positions.push(p_in_world);
+        match emitter.shape {
+            EmitterShape::Ball { center, radius } => {
+                let above_ground = |p: Vec3| terrain.height_at(p.x, p.z).is_none_or(|h| p.y > h);
+                let mut tries = 100 * n as u64 + 1000;
+                while positions.len() < n {
+                    tries = tries.checked_sub(1)?;
+                    let p = Vec3::new(
+                        rng.range(-1.0, 1.0),
+                        rng.range(-1.0, 1.0),
+                        rng.range(-1.0, 1.0),
+                    );
+                    let p_in_world = center + p * radius;
+                    if p.length_squared() <= 1.0 && above_ground(p_in_world) {
+                        positions.push(p_in_world);
+                    }
+                }
+            }
+            EmitterShape::Blanket { thickness } => {
+                let (origin, size) = terrain.extent();
+                for _ in 0..n {
+                    let x = origin.x + rng.range(0.0, size);
+                    let z = origin.y + rng.range(0.0, size);
+                    let h = terrain.height_at(x, z).unwrap_or(0.0);
+                    positions.push(Vec3::new(x, h + thickness * (1.0 - rng.next_f32()), z));
+                }
             }
         }
         Some(Self {
@@ -96,6 +110,7 @@ fn spread(v: u32) -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::Vec2;
 
     #[test]
     fn spread_interleaves() {
@@ -103,45 +118,78 @@ mod tests {
         assert_eq!(spread(0x3FF), 0x0924_9249);
     }
 
-    #[test]
-    fn emission_is_seeded_and_inside_the_ball() {
-        let e = Emitter {
+    /// A flat ground at y = 0 over [-10, 10]^2.
+    fn flat() -> Heightfield {
+        Heightfield::from_fn(Vec2::splat(-10.0), 20.0, 3, |_, _| 0.0)
+    }
+
+    fn ball(center: Vec3, radius: f32, seed: u32) -> Emitter {
+        Emitter {
             count: 500,
-            center: Vec3::new(1.0, 2.0, 3.0),
-            radius: 2.0,
-            seed: 9,
-        };
-        let anywhere = |_| true;
-        let a = Particles::emit(&e, anywhere).unwrap();
+            seed,
+            shape: EmitterShape::Ball { center, radius },
+        }
+    }
+
+    #[test]
+    fn a_ball_is_seeded_and_above_the_ground() {
+        let e = ball(Vec3::new(1.0, 2.0, 3.0), 2.0, 9);
+        let a = Particles::emit(&e, &flat()).unwrap();
+        assert_eq!(a.len(), 500);
         assert_eq!(
             a.positions(),
-            Particles::emit(&e, anywhere).unwrap().positions()
+            Particles::emit(&e, &flat()).unwrap().positions()
         );
         assert!(
             a.positions()
                 .iter()
-                .all(|p| p.distance(e.center) <= 2.0 + 1e-5)
+                .all(|p| p.distance(Vec3::new(1.0, 2.0, 3.0)) <= 2.0 + 1e-5)
         );
-        let other = Particles::emit(&Emitter { seed: 10, ..e }, anywhere).unwrap();
+        let other = Particles::emit(&ball(Vec3::new(1.0, 2.0, 3.0), 2.0, 10), &flat()).unwrap();
         assert_ne!(a.positions(), other.positions());
-        // Only the part of the ball above y = 2 (its centre) is allowed: half of it.
-        let upper = Particles::emit(&e, |p| p.y > 2.0).unwrap();
-        assert!(upper.positions().iter().all(|p| p.y > 2.0));
-        // Nothing of the ball lies above y = 4.
-        assert!(Particles::emit(&e, |p| p.y > 4.0).is_none());
+        // Centred on the ground: only its upper half is used.
+        let half = Particles::emit(&ball(Vec3::ZERO, 2.0, 9), &flat()).unwrap();
+        assert!(half.positions().iter().all(|p| p.y > 0.0));
+        // Entirely underground (and over the grid): refused.
+        assert!(Particles::emit(&ball(Vec3::new(0.0, -3.0, 0.0), 2.0, 9), &flat()).is_none());
+    }
+
+    #[test]
+    fn a_blanket_covers_the_terrain_within_its_thickness() {
+        let e = Emitter {
+            count: 2000,
+            seed: 1,
+            shape: EmitterShape::Blanket { thickness: 6.0 },
+        };
+        let p = Particles::emit(&e, &flat()).unwrap();
+        assert!(p.positions().iter().all(|p| p.y > 0.0 && p.y <= 6.0));
+        assert!(
+            p.positions()
+                .iter()
+                .all(|p| p.x.abs() <= 10.0 && p.z.abs() <= 10.0)
+        );
+        // Every quarter of the terrain gets about a quarter of the particles.
+        let north_east = p
+            .positions()
+            .iter()
+            .filter(|p| p.x > 0.0 && p.z > 0.0)
+            .count();
+        assert!((400..600).contains(&north_east), "{north_east}");
     }
 
     #[test]
     fn morton_sort_keeps_the_same_particles_in_curve_order() {
         let e = Emitter {
             count: 64,
-            center: Vec3::ZERO,
-            radius: 1.0,
             seed: 3,
+            shape: EmitterShape::Ball {
+                center: Vec3::new(0.0, 5.0, 0.0),
+                radius: 1.0,
+            },
         };
-        let mut p = Particles::emit(&e, |_| true).unwrap();
+        let mut p = Particles::emit(&e, &flat()).unwrap();
         p.velocities = p.positions.iter().map(|x| *x * 2.0).collect();
-        let bounds = Aabb::new(Vec3::splat(-1.0), Vec3::ONE);
+        let bounds = Aabb::new(Vec3::new(-1.0, 4.0, -1.0), Vec3::new(1.0, 6.0, 1.0));
         let mut before: Vec<[f32; 3]> = p.positions().iter().map(|v| v.to_array()).collect();
         p.sort_along_morton(&bounds);
         let mut after: Vec<[f32; 3]> = p.positions().iter().map(|v| v.to_array()).collect();
@@ -153,7 +201,7 @@ mod tests {
                 .all(|(x, v)| *v == *x * 2.0)
         );
         // Along a Z-order curve each octant of the bounds is one run: seven changes at most.
-        let octant = |v: &Vec3| (v.x > 0.0, v.y > 0.0, v.z > 0.0);
+        let octant = |v: &Vec3| (v.x > 0.0, v.y > 5.0, v.z > 0.0);
         let changes = p
             .positions
             .windows(2)
