@@ -1,7 +1,7 @@
 //! The octree's build and point location on the benchmark scene (`Scene::benchmark`).
 //! Run with `cargo bench --bench tree`; it also prints the tree's memory beside a dense grid's.
 
-use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use octofield::{Octree, Scene, World};
 use std::hint::black_box;
 
@@ -28,19 +28,11 @@ fn tree(c: &mut Criterion) {
     let points = world.particles().positions();
     group.throughput(Throughput::Elements(points.len() as u64));
     group.bench_function("leaf_at 100k random points", |b| {
-        b.iter_batched(
-            || (),
-            |_| {
-                let mut sum = 0.0f32;
-                for p in points {
-                    if let Some(leaf) = tree.leaf_at(*p) {
-                        sum += leaf.magnitude;
-                    }
-                }
-                black_box(sum)
-            },
-            BatchSize::SmallInput,
-        )
+        b.iter(|| {
+            for p in points {
+                black_box(tree.leaf_at(*p));
+            }
+        })
     });
     group.finish();
 }

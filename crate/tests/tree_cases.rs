@@ -21,10 +21,10 @@ fn mesh(triangles: &[[[f32; 3]; 3]]) -> Mesh {
     Mesh::from_flat(&positions, &indices).unwrap()
 }
 
-/// Equal to within the precision of a leaf's stored direction (2e-4 rad, see
-/// `Vector::encode_unit`), relative to the length of `b`.
+/// Equal to within the precision of a leaf's stored direction (each component within 1/1022,
+/// see `Vector::encode_unit`), relative to the length of `b`.
 fn close(a: Vec3, b: Vec3) -> bool {
-    (a - b).length() <= 2e-4 * b.length().max(1.0)
+    (a - b).length() <= 2e-3 * b.length().max(1.0)
 }
 
 /// Normal +z, in the cube [0, 1]^3.
@@ -212,10 +212,12 @@ fn a_double_sided_plate_has_a_direction_and_no_nan() {
     // (1/3, 0, 1/3), so the fallback points from there to the centre: along +x+z.
     let leaf = tree.leaf_at(Vec3::new(0.5, 0.5, 0.5)).unwrap();
     assert!(close(leaf.direction, Vec3::new(1.0, 0.0, 1.0).normalize()));
-    // Split once (N = 1): every child's pieces cancel, and their centroid can sit exactly at a
-    // cell centre; whatever the rule picks, it is a unit vector.
+    // With N = 1 the two always share a cell, so the tree splits down to its depth limit and
+    // the normals cancel in every cell; whichever step of the rule decides, the direction is a
+    // unit vector (to the stored precision), never NaN.
     let tree = Octree::build(&mesh(&[up, down]), &params(1, 0.0)).unwrap();
+    assert_eq!(tree.depth(), 8);
     for leaf in tree.leaves() {
-        assert!((leaf.direction.length() - 1.0).abs() < 1e-6, "{leaf:?}");
+        assert!((leaf.direction.length() - 1.0).abs() < 2e-3, "{leaf:?}");
     }
 }

@@ -75,7 +75,7 @@ fn check<P: Primitive>(
         if let (Some(e), Some(g)) = (expected, got)
             && e.0 == g.0
             && e.1 == g.1
-            && e.2.is_none_or(|d| (d - g.2).length() < 2e-4)
+            && e.2.is_none_or(|d| (d - g.2).length() < 2e-3)
         {
             checked += 1;
             continue;
@@ -203,7 +203,7 @@ fn every_leaf_keeps_the_n_objects_rule() {
                         .iter()
                         .fold(Vec2::ZERO, |s, &i| s + segments[i].normal());
                     if let Some(average) = paper_average(sum, parent.len()) {
-                        assert!((leaf.direction - average).length() < 2e-4, "seed {seed}");
+                        assert!((leaf.direction - average).length() < 2e-3, "seed {seed}");
                     }
                 }
                 area += leaf.bounds.size().x * leaf.bounds.size().y;

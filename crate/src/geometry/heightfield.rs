@@ -10,6 +10,8 @@ pub struct Heightfield {
     /// The (x, z) of vertex (0, 0).
     origin: Vec2,
     spacing: f32,
+    /// `1 / spacing`: `height_at` runs for every particle every step.
+    per_unit: f32,
     resolution: usize,
     heights: Vec<f32>,
 }
@@ -36,6 +38,7 @@ impl Heightfield {
         Self {
             origin,
             spacing,
+            per_unit: 1.0 / spacing,
             resolution,
             heights,
         }
@@ -55,22 +58,29 @@ impl Heightfield {
     }
 
     /// The surface height under (x, z), or `None` off the grid.
+    #[inline(always)]
     pub fn height_at(&self, x: f32, z: f32) -> Option<f32> {
-        let fx = (x - self.origin.x) / self.spacing;
-        let fz = (z - self.origin.y) / self.spacing;
-        let last = (self.resolution - 1) as f32;
-        if !(fx >= 0.0 && fx <= last && fz >= 0.0 && fz <= last) {
+        let fx = (x - self.origin.x) * self.per_unit;
+        let fz = (z - self.origin.y) * self.per_unit;
+        let cells = (self.resolution - 1) as u32;
+        if !(fx >= 0.0 && fx <= cells as f32 && fz >= 0.0 && fz <= cells as f32) {
             return None;
         }
-        let i = (fx as usize).min(self.resolution - 2);
-        let j = (fz as usize).min(self.resolution - 2);
+        let i = (fx as u32).min(cells - 1) as usize;
+        let j = (fz as u32).min(cells - 1) as usize;
         let (u, w) = (fx - i as f32, fz - j as f32);
-        let (h00, h10) = (self.h(i, j), self.h(i + 1, j));
-        let (h01, h11) = (self.h(i, j + 1), self.h(i + 1, j + 1));
+        let row = j * self.resolution + i;
+        let (h00, h10) = (self.heights[row], self.heights[row + 1]);
+        let next = row + self.resolution;
+        let (h01, h11) = (self.heights[next], self.heights[next + 1]);
+        // Both triangles' planes, then a select: which triangle a particle is over is a coin
+        // toss, and a mispredicted branch here costs more than the second plane.
+        let above_diagonal = h00 + (h11 - h01) * u + (h01 - h00) * w;
+        let below_diagonal = h00 + (h10 - h00) * u + (h11 - h10) * w;
         Some(if w >= u {
-            h00 + (h11 - h01) * u + (h01 - h00) * w
+            above_diagonal
         } else {
-            h00 + (h10 - h00) * u + (h11 - h10) * w
+            below_diagonal
         })
     }
 

@@ -14,6 +14,8 @@ pub trait Primitive: Copy + Send + Sync {
     /// The unit normal, or zero if the piece has no area (validated meshes have none such).
     fn normal(&self) -> Self::V;
     fn centroid(&self) -> Self::V;
+    /// The corners: a triangle's three vertices, a segment's two ends.
+    fn corners(&self) -> &[Self::V];
     fn bounds(&self) -> Aabb<Self::V>;
     /// Exact overlap with a closed box given by its centre and half extent; touching counts.
     fn overlaps_box(&self, center: Self::V, half: Self::V) -> bool;
@@ -61,6 +63,10 @@ impl Triangle {
 
 impl Primitive for Triangle {
     type V = Vec3;
+
+    fn corners(&self) -> &[Vec3] {
+        &self.0
+    }
 
     fn normal(&self) -> Vec3 {
         self.cross().normalize_or_zero()
@@ -120,6 +126,10 @@ impl Segment {
 
 impl Primitive for Segment {
     type V = Vec2;
+
+    fn corners(&self) -> &[Vec2] {
+        &self.0
+    }
 
     /// The right-hand normal: outward for a closed counter-clockwise outline.
     fn normal(&self) -> Vec2 {

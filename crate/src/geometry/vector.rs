@@ -34,10 +34,34 @@ pub trait Vector:
     fn length(self) -> f32;
     fn is_finite(self) -> bool;
     fn normalize_or_zero(self) -> Self;
-    /// A unit vector in 30 bits, so a tree leaf can hold its direction inline. Axis directions
-    /// come back exactly; others within 2e-4 radians (3D) or 1e-6 (2D).
-    fn encode_unit(self) -> u32;
-    fn decode_unit(bits: u32) -> Self;
+    /// A unit vector in 30 bits, so a tree leaf can hold its direction inline: each component
+    /// in fixed point, `30 / DIM` bits (10 in 3D, 15 in 2D). Decoding is a multiply per
+    /// component, with no square root, which matters as every particle decodes a direction
+    /// every step. Components 0 and ±1 come back exactly; the others within 1/1022 (3D) or
+    /// 1/32766 (2D), so the decoded length is 1 within 0.2% (3D).
+    fn encode_unit(self) -> u32 {
+        let steps = component_steps(Self::DIM);
+        let bits = 30 / Self::DIM;
+        (0..Self::DIM).fold(0, |code, a| {
+            code | quantize(self.axis(a), steps) << (a * bits)
+        })
+    }
+
+    #[inline(always)]
+    fn decode_unit(code: u32) -> Self {
+        let steps = component_steps(Self::DIM);
+        let bits = 30 / Self::DIM;
+        let mut v = Self::ZERO;
+        for a in 0..Self::DIM {
+            v = v.with_axis(a, dequantize(code >> (a * bits) & ((1 << bits) - 1), steps));
+        }
+        v
+    }
+}
+
+/// The fixed-point scale of a component: `2^(bits - 1) - 1`, so that 0 and ±1 are exact.
+const fn component_steps(dim: usize) -> u32 {
+    (1 << (30 / dim - 1)) - 1
 }
 
 /// Quantises `v` in [-1, 1] to `0..=2 * steps`, with 0, -1 and 1 exact.
@@ -48,15 +72,7 @@ fn quantize(v: f32, steps: u32) -> u32 {
 
 #[inline(always)]
 fn dequantize(q: u32, steps: u32) -> f32 {
-    (q as i32 - steps as i32) as f32 / steps as f32
-}
-
-const STEPS_2D: u32 = (1 << 23) - 1;
-const STEPS_3D: u32 = (1 << 14) - 1;
-
-#[inline(always)]
-fn sign_not_zero(v: f32) -> f32 {
-    if v < 0.0 { -1.0 } else { 1.0 }
+    (q as i32 - steps as i32) as f32 * (1.0 / steps as f32)
 }
 
 impl Vector for Vec2 {
@@ -87,17 +103,6 @@ impl Vector for Vec2 {
     }
     fn normalize_or_zero(self) -> Self {
         Vec2::normalize_or_zero(self)
-    }
-    /// The point of the unit diamond |x| + |y| = 1 along the vector: its x in 29 bits, the sign
-    /// of y in bit 29.
-    fn encode_unit(self) -> u32 {
-        let t = self.x / (self.x.abs() + self.y.abs());
-        quantize(t, STEPS_2D) | ((self.y < 0.0) as u32) << 29
-    }
-    fn decode_unit(bits: u32) -> Self {
-        let x = dequantize(bits & ((1 << 29) - 1), STEPS_2D);
-        let y = (1.0 - x.abs()) * if bits >> 29 & 1 == 1 { -1.0 } else { 1.0 };
-        Vec2::new(x, y).normalize()
     }
 }
 
@@ -130,28 +135,6 @@ impl Vector for Vec3 {
     fn normalize_or_zero(self) -> Self {
         Vec3::normalize_or_zero(self)
     }
-    /// Octahedral encoding (Cigolle et al., "A Survey of Efficient Representations for
-    /// Independent Unit Vectors", 2014), 15 bits per coordinate.
-    fn encode_unit(self) -> u32 {
-        let p = self / (self.x.abs() + self.y.abs() + self.z.abs());
-        let (x, y) = if p.z >= 0.0 {
-            (p.x, p.y)
-        } else {
-            ((1.0 - p.y.abs()) * sign_not_zero(p.x), (1.0 - p.x.abs()) * sign_not_zero(p.y))
-        };
-        quantize(x, STEPS_3D) | quantize(y, STEPS_3D) << 15
-    }
-    fn decode_unit(bits: u32) -> Self {
-        let x = dequantize(bits & 0x7FFF, STEPS_3D);
-        let y = dequantize(bits >> 15 & 0x7FFF, STEPS_3D);
-        let z = 1.0 - x.abs() - y.abs();
-        let (x, y) = if z >= 0.0 {
-            (x, y)
-        } else {
-            ((1.0 - y.abs()) * sign_not_zero(x), (1.0 - x.abs()) * sign_not_zero(y))
-        };
-        Vec3::new(x, y, z).normalize()
-    }
 }
 
 #[cfg(test)]
@@ -174,7 +157,11 @@ mod tests {
         let mut rng = Rng::new(5);
         let mut worst = 0.0f32;
         for _ in 0..100_000 {
-            let v = Vec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+            let v = Vec3::new(
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+            );
             let v = v.normalize_or_zero();
             if v == Vec3::ZERO {
                 continue;
@@ -183,9 +170,11 @@ mod tests {
             assert!(bits < 1 << 30);
             worst = worst.max((Vec3::decode_unit(bits) - v).length());
             let w = v.truncate().normalize();
-            // For unit vectors this close, the chord is the angle.
-            assert!((Vec2::decode_unit(w.encode_unit()) - w).length() < 1e-6, "{w}");
+            assert!(
+                (Vec2::decode_unit(w.encode_unit()) - w).length() < 1e-4,
+                "{w}"
+            );
         }
-        assert!(worst < 2e-4, "worst angle {worst}");
+        assert!(worst < 2e-3, "worst error {worst}");
     }
 }

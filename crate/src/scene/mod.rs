@@ -137,27 +137,32 @@ impl Scene {
     /// triangles), N = 8, max depth 10, dead space 6, and 100,000 particles spread uniformly
     /// within 6 units above the surface, in random order.
     pub fn benchmark() -> Self {
-        let mut scene = Self::default();
-        scene.terrain = TerrainSpec {
-            preset: TerrainPreset::Sines,
-            seed: 0,
-            size: 100.0,
-            resolution: 256,
-            amplitude: 1.0,
-        };
-        scene.tree = TreeParams {
-            max_per_leaf: 8,
-            max_depth: 10,
-            dead_space: 6.0,
-            ..TreeParams::default()
-        };
-        scene.emitter = Emitter {
-            count: 100_000,
-            seed: 1,
-            shape: EmitterShape::Blanket { thickness: 6.0 },
-        };
-        scene.step.substeps = 1;
-        scene
+        let default = Self::default();
+        Self {
+            terrain: TerrainSpec {
+                preset: TerrainPreset::Sines,
+                seed: 0,
+                size: 100.0,
+                resolution: 256,
+                amplitude: 1.0,
+            },
+            tree: TreeParams {
+                max_per_leaf: 8,
+                max_depth: 10,
+                dead_space: 6.0,
+                ..TreeParams::default()
+            },
+            emitter: Emitter {
+                count: 100_000,
+                seed: 1,
+                shape: EmitterShape::Blanket { thickness: 6.0 },
+            },
+            step: StepSettings {
+                substeps: 1,
+                ..default.step
+            },
+            ..default
+        }
     }
 
     /// Parses and validates a scene. Errors name the field that is wrong, as a dotted path.

@@ -8,6 +8,7 @@
 //! list shrinks back when the node is done, so nothing is allocated per node.
 
 use super::forces::direction;
+use super::jump::JumpTable;
 use super::layout::{internal_slot, leaf_slot};
 use super::{Cell, MAX_NODES, SurroundingVolume, Tree, TreeError, TreeParams};
 use crate::geometry::{Aabb, Primitive, Vector};
@@ -24,7 +25,11 @@ impl<P: Primitive> Tree<P> {
     ) -> Result<Self, TreeError> {
         params.validate()?;
         let bounds: Vec<Aabb<P::V>> = primitives.iter().map(|p| p.bounds()).collect();
-        let all = bounds.iter().copied().reduce(Aabb::union).ok_or(TreeError::NoPieces)?;
+        let all = bounds
+            .iter()
+            .copied()
+            .reduce(Aabb::union)
+            .ok_or(TreeError::NoPieces)?;
         let volume = SurroundingVolume::around(all, params.dead_space);
         let mut builder = Builder {
             primitives,
@@ -50,6 +55,7 @@ impl<P: Primitive> Tree<P> {
             params: *params,
             finest,
             cells_per_unit: finest as f32 / volume.size,
+            jump: JumpTable::build(&builder.slots, P::V::DIM, builder.deepest),
             slots: builder.slots,
             counts: builder.counts,
             leaf_count: builder.leaf_count,
@@ -96,7 +102,10 @@ impl<P: Primitive> Builder<'_, P> {
         let (center, half) = self.cell_box(cell);
         if items.len() <= self.params.max_per_leaf as usize || cell.depth >= self.params.max_depth {
             self.finish_leaf(cell);
-            return Ok(leaf_slot(self.direction(items, center, half).encode_unit(), true));
+            return Ok(leaf_slot(
+                self.direction(items, center, half).encode_unit(),
+                true,
+            ));
         }
         let children = P::V::CHILDREN;
         if self.slots.len() + children > MAX_NODES {
@@ -107,7 +116,7 @@ impl<P: Primitive> Builder<'_, P> {
         self.slots.resize(first + children, 0);
         self.counts.resize(first + children, 0);
         let lists_start = self.scratch.len();
-        let lists = self.partition(items.clone(), center, half * 0.5);
+        let lists = self.partition(items.clone(), center, half);
         // The empty children share one direction: the average over this node's pieces.
         let mut shared = None;
         for (c, list) in lists.into_iter().enumerate().take(children) {
@@ -140,13 +149,20 @@ impl<P: Primitive> Builder<'_, P> {
             }
             sum * (1.0 / pieces.len() as f32)
         };
-        direction(normal_sum, pieces.len(), centroid, center, half.axis(0) * 2.0)
+        direction(
+            normal_sum,
+            pieces.len(),
+            centroid,
+            center,
+            half.axis(0) * 2.0,
+        )
     }
 
-    /// Appends to `scratch`, for each child of the cell centred at `mid`, the pieces of `items`
-    /// that overlap it, and returns where each child's list lies.
-    fn partition(&mut self, items: Range<usize>, mid: P::V, child_half: P::V) -> [Range<usize>; 8] {
+    /// Appends to `scratch`, for each child of the cell centred at `mid` with half extent
+    /// `half`, the pieces of `items` that overlap it, and returns where each child's list lies.
+    fn partition(&mut self, items: Range<usize>, mid: P::V, half: P::V) -> [Range<usize>; 8] {
         let children = P::V::CHILDREN;
+        let child_half = half * 0.5;
         let all = (1u32 << children) - 1;
         self.masks.clear();
         for k in items.clone() {
@@ -154,18 +170,18 @@ impl<P: Primitive> Builder<'_, P> {
             let b = &self.bounds[i];
             // Which children the piece's bounds reach, from where they lie against the mid planes.
             let mut mask = all;
-            for (a, lower) in LOWER_HALF.iter().enumerate().take(P::V::DIM) {
-                if b.max.axis(a) < mid.axis(a) {
-                    mask &= lower;
-                } else if b.min.axis(a) > mid.axis(a) {
-                    mask &= !lower;
-                }
+            // Branch-free: float compares on terrain data mispredict.
+            for (a, &lower) in LOWER_HALF.iter().enumerate().take(P::V::DIM) {
+                let below = ((b.max.axis(a) < mid.axis(a)) as u32).wrapping_neg();
+                let above = ((b.min.axis(a) > mid.axis(a)) as u32).wrapping_neg();
+                mask &= !((below & !lower) | (above & lower));
             }
             // A piece whose bounds reach one child overlaps it: it overlaps this cell, and its part
-            // inside the cell lies in that child. Only pieces that straddle need the exact test.
+            // inside the cell lies in that child. Only pieces that straddle need a closer look:
+            // a child holding one of the piece's corners overlaps it; the rest get the exact test.
             if !mask.is_power_of_two() {
                 let p = &self.primitives[i];
-                let mut m = mask;
+                let mut m = mask & !corner_children(p.corners(), mid, half);
                 while m != 0 {
                     let c = m.trailing_zeros() as usize;
                     m &= m - 1;
@@ -212,6 +228,23 @@ impl<P: Primitive> Builder<'_, P> {
             self.next_report = self.done + 0.01;
         }
     }
+}
+
+/// The children that hold at least one of `corners`, as a mask; corners outside the cell
+/// centred at `mid` with half extent `half` count for none.
+fn corner_children<V: Vector>(corners: &[V], mid: V, half: V) -> u32 {
+    let mut mask = 0;
+    for &p in corners {
+        let mut child = 0;
+        let mut inside = true;
+        for a in 0..V::DIM {
+            let d = p.axis(a) - mid.axis(a);
+            inside &= d >= -half.axis(a) && d <= half.axis(a);
+            child |= ((d >= 0.0) as u32) << a;
+        }
+        mask |= (inside as u32) << child;
+    }
+    mask
 }
 
 /// Per axis, the children whose bit for that axis is 0 (the lower half along it), as a mask of

@@ -7,6 +7,7 @@
 
 mod build;
 mod forces;
+mod jump;
 mod layout;
 mod query;
 
@@ -186,6 +187,7 @@ pub struct Tree<P: Primitive> {
     slots: Vec<u32>,
     /// Pieces per node, parallel to `slots`.
     counts: Vec<u32>,
+    jump: jump::JumpTable,
     leaf_count: usize,
     deepest: u8,
     primitive_count: usize,
@@ -247,9 +249,11 @@ impl<P: Primitive> Tree<P> {
         self.primitive_count
     }
 
-    /// Bytes the tree keeps: its slots, and the piece counts beside them.
+    /// Bytes the tree keeps: its slots, the piece counts beside them, and the jump table.
     pub fn memory_bytes(&self) -> usize {
-        std::mem::size_of_val(self.slots.as_slice()) + std::mem::size_of_val(self.counts.as_slice())
+        std::mem::size_of_val(self.slots.as_slice())
+            + std::mem::size_of_val(self.counts.as_slice())
+            + self.jump.memory_bytes()
     }
 
     /// Bytes a dense grid of `(direction, magnitude)` cells at the deepest leaf's size would take.

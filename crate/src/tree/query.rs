@@ -88,14 +88,15 @@ impl<P: Primitive> Tree<P> {
         Some(c)
     }
 
-    /// Descends from the root along the bits of the point's integer cell coordinates, one level
-    /// per step, with no floating-point compare chain: the leaf's slot and depth.
+    /// Descends along the bits of the point's integer cell coordinates, one level per step with
+    /// no floating-point compare chain, starting from the jump table's level: the leaf's slot
+    /// and depth.
     #[inline(always)]
     fn locate(&self, point: P::V) -> Option<(u32, u8)> {
         let c = self.finest_coords(point)?;
-        let mut slot = self.slots[0];
-        let mut depth = 1u8;
-        let mut shift = self.params.max_depth as u32 - 1;
+        let max_depth = self.params.max_depth;
+        let (mut slot, mut depth) = self.jump.start(&c, P::V::DIM, max_depth);
+        let mut shift = (max_depth - depth) as u32;
         while !is_leaf(slot) {
             shift -= 1;
             let mut child = 0;

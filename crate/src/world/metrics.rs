@@ -1,5 +1,6 @@
-//! What the stats panel shows of each step: the collision checks that do not rely on the field
-//! itself, measured against the terrain's exact surface.
+//! What the stats panel shows after a step: the collision check that does not rely on the field
+//! itself, particles measured against the terrain's exact surface. It costs about as much as a
+//! step, so it runs when asked for (`World::stats`), not inside every step.
 
 use crate::geometry::Heightfield;
 use glam::Vec3;

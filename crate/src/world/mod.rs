@@ -51,6 +51,7 @@ pub struct Stats {
     pub clearance: Clearance,
 }
 
+#[derive(Clone)]
 pub struct World {
     scene: Scene,
     terrain: Heightfield,
@@ -59,7 +60,6 @@ pub struct World {
     objects: Vec<FieldObject>,
     fields: FieldSet,
     particles: Particles,
-    clearance: Clearance,
     steps: u64,
 }
 
@@ -79,7 +79,6 @@ impl World {
         let tree = Octree::build_with_progress(&terrain_mesh, &scene.tree, progress)?;
         let particles =
             Particles::emit(&scene.emitter, &terrain).ok_or(WorldError::EmitterBuried)?;
-        let clearance = Clearance::measure(&terrain, particles.positions());
         Ok(Self {
             scene: scene.clone(),
             terrain,
@@ -87,7 +86,6 @@ impl World {
             objects: vec![FieldObject::new(tree, Pose::IDENTITY)],
             fields: FieldSet::new(&scene.fields),
             particles,
-            clearance,
             steps: 0,
         })
     }
@@ -141,9 +139,11 @@ impl World {
             let bounds: Aabb<Vec3> = self.objects[0].tree().volume().bounds();
             particles.sort_along_morton(&bounds);
         }
-        self.clearance = Clearance::measure(&self.terrain, particles.positions());
     }
 
+    /// The numbers of the stats panel, measuring the particles against the terrain now: an
+    /// O(particles) pass, so call it when the numbers are wanted (a few times a second in the
+    /// app, every step in the tests).
     pub fn stats(&self) -> Stats {
         let tree = self.terrain_tree();
         Stats {
@@ -152,7 +152,7 @@ impl World {
             leaves: tree.leaf_count() as u32,
             tree_depth: tree.depth(),
             tree_bytes: tree.memory_bytes() as u64,
-            clearance: self.clearance,
+            clearance: Clearance::measure(&self.terrain, self.particles.positions()),
         }
     }
 }
