@@ -1,13 +1,26 @@
 #!/usr/bin/env bash
-# `npm test`: the same gates for a newcomer and for CI, cheapest first.
+# `npm test`: the same gates for a newcomer and for CI, cheapest first: Rust formatting, lints
+# (native and wasm32) and tests, the generated TypeScript schema, TypeScript checks, then the
+# production build in a real Chromium.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 cd "$(root_dir)"
-ensure_rust
+ensure_wasm_toolchain
+manifest=crate/Cargo.toml
 
 log "cargo fmt --check"
-cargo fmt --manifest-path crate/Cargo.toml -- --check
-log "cargo clippy"
-cargo clippy --manifest-path crate/Cargo.toml --all-targets --quiet -- -D warnings
+cargo fmt --manifest-path $manifest -- --check
+log "cargo clippy (native, with the schema feature, and wasm32)"
+cargo clippy --manifest-path $manifest --all-targets --features schema --quiet -- -D warnings
+cargo clippy --manifest-path $manifest --target wasm32-unknown-unknown --lib --quiet -- -D warnings
 log "cargo test"
-cargo test --manifest-path crate/Cargo.toml --quiet
+cargo test --manifest-path $manifest --quiet
+log "the TypeScript schema is generated from the Rust types and current"
+cargo test --manifest-path $manifest --features schema --test schema --quiet
+
+bash scripts/build-web.sh
+log "tsc --noEmit"
+npx tsc --noEmit -p .
+ensure_chromium
+log "playwright"
+npx playwright test

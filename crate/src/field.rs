@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 /// What a uniform field stands for. The kind changes only how it is named and drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub enum FieldKind {
     Gravity,
     Wind,
@@ -18,9 +19,11 @@ pub enum FieldKind {
 /// A constant acceleration inside a box, or everywhere when `region` is `None`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub struct UniformField {
     pub kind: FieldKind,
     /// Acceleration, in units per second squared; particles have unit mass.
+    #[cfg_attr(feature = "schema", ts(type = "[number, number, number]"))]
     pub acceleration: Vec3,
     #[serde(default)]
     pub region: Option<Region>,
@@ -29,8 +32,11 @@ pub struct UniformField {
 /// A field's box in world space, as the scene stores it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub struct Region {
+    #[cfg_attr(feature = "schema", ts(type = "[number, number, number]"))]
     pub min: Vec3,
+    #[cfg_attr(feature = "schema", ts(type = "[number, number, number]"))]
     pub max: Vec3,
 }
 

@@ -13,6 +13,8 @@ pub mod geometry;
 pub mod rng;
 pub mod scene;
 pub mod tree;
+#[cfg(target_arch = "wasm32")]
+mod wasm;
 pub mod world;
 
 pub use field::{FieldKind, UniformField};

@@ -18,8 +18,8 @@ fn spread(positions: &[Vec3], axis: usize) -> f32 {
 
 #[test]
 fn the_cloud_flows_over_the_terrain_without_entering_it() {
-    let scene = Scene::default();
-    assert_eq!(scene.emitter.count, 2000);
+    let mut scene = Scene::default();
+    scene.emitter.count = 2000;
     assert!(
         scene.fields.iter().any(|f| f.acceleration.x < 0.0),
         "wind blows towards -x"
@@ -58,6 +58,7 @@ fn the_cloud_flows_over_the_terrain_without_entering_it() {
 #[test]
 fn the_cloud_is_squeezed_in_the_valley_and_spreads_past_the_ridge() {
     let mut world = World::from_scene(&Scene::default()).unwrap();
+    assert_eq!(world.stats().particles, 10_000);
     let across_at_start = spread(world.particles().positions(), 2);
     // Figures 4e-4g: "the cloud being compressed as it flows through a valley".
     while world.stats().clearance.center.x > 10.0 {

@@ -28,6 +28,7 @@ pub mod limits {
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub struct Scene {
     pub version: u32,
     pub terrain: TerrainSpec,
@@ -42,6 +43,7 @@ pub struct Scene {
 /// Particles at rest, placed uniformly at random (from `seed`) in a shape, never underground.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub struct Emitter {
     pub count: u32,
     pub seed: u32,
@@ -49,10 +51,17 @@ pub struct Emitter {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+// ts-rs cannot read this attribute on an enum and warns; it changes nothing in the types.
+#[cfg_attr(not(feature = "schema"), serde(deny_unknown_fields))]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub enum EmitterShape {
     /// A cloud: the part of a ball that is above the ground.
-    Ball { center: Vec3, radius: f32 },
+    Ball {
+        #[cfg_attr(feature = "schema", ts(type = "[number, number, number]"))]
+        center: Vec3,
+        radius: f32,
+    },
     /// A layer over the whole terrain, from the surface up to `thickness` above it.
     Blanket { thickness: f32 },
 }
@@ -60,6 +69,7 @@ pub enum EmitterShape {
 /// The fixed time step: each `World::step` advances `dt` seconds in `substeps` equal parts.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub struct StepSettings {
     pub dt: f32,
     pub substeps: u32,
@@ -114,7 +124,7 @@ impl Default for Scene {
                 },
             ],
             emitter: Emitter {
-                count: 2000,
+                count: 10_000,
                 seed: 7,
                 shape: EmitterShape::Ball {
                     center: Vec3::new(38.0, 8.0, 0.0),
@@ -135,10 +145,18 @@ impl Scene {
     /// The benchmark scene of the project's performance targets, the same natively and in the
     /// browser: the `Sines` terrain of 256 x 256 vertices over 100 x 100 units (130,050
     /// triangles), N = 8, max depth 10, dead space 6, and 100,000 particles spread uniformly
-    /// within 6 units above the surface, in random order.
+    /// within 6 units above the surface, in random order. Gravity is its only uniform field, so
+    /// the particles settle over the terrain and every step costs about the same: a wind would
+    /// blow them off it during a long benchmark.
     pub fn benchmark() -> Self {
         let default = Self::default();
         Self {
+            fields: default
+                .fields
+                .iter()
+                .filter(|f| f.kind == FieldKind::Gravity)
+                .copied()
+                .collect(),
             terrain: TerrainSpec {
                 preset: TerrainPreset::Sines,
                 seed: 0,

@@ -9,6 +9,7 @@ use std::f32::consts::TAU;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub enum TerrainPreset {
     /// For the paper's cloud demo (Figure 4): wind from +x meets a valley between two ranges,
     /// which squeezes the cloud, then a ridge across its path, past which it spreads again.
@@ -23,6 +24,7 @@ pub enum TerrainPreset {
 /// A terrain as a scene stores it: a square of side `size` centred on the origin.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub struct TerrainSpec {
     pub preset: TerrainPreset,
     pub seed: u32,

@@ -29,6 +29,7 @@ pub const MAX_NODES: usize = 1 << 24;
 /// How the tree is split and how strong its field is (paper section 3).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub struct TreeParams {
     /// N of the N-objects tree: a cell with more pieces than this is split.
     pub max_per_leaf: u32,

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 /// Measurements of the particles against the terrain after a step.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub struct Clearance {
     /// Particles above (or below) the terrain's grid, the ones measured.
     pub over_terrain: u32,
@@ -18,6 +19,7 @@ pub struct Clearance {
     /// The mean height of particles above the surface.
     pub mean_clearance: Option<f32>,
     /// The mean position of all particles.
+    #[cfg_attr(feature = "schema", ts(type = "[number, number, number]"))]
     pub center: Vec3,
 }
 

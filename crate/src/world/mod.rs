@@ -41,6 +41,7 @@ pub enum WorldError {
 
 /// What the stats panel shows, after the last step.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub struct Stats {
     pub particles: u32,
     pub steps: u64,
@@ -49,6 +50,16 @@ pub struct Stats {
     pub tree_bytes: u64,
     #[serde(flatten)]
     pub clearance: Clearance,
+}
+
+/// What `World::update` rebuilt.
+#[cfg_attr(feature = "schema", derive(ts_rs::TS))]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Rebuilt {
+    pub terrain: bool,
+    /// The terrain's octree field.
+    pub field: bool,
+    pub particles: bool,
 }
 
 #[derive(Clone)]
@@ -88,6 +99,50 @@ impl World {
             particles,
             steps: 0,
         })
+    }
+
+    /// Moves the world to `scene`, rebuilding only what changed: a new terrain rebuilds
+    /// everything; new tree parameters rebuild the terrain's field and leave the particles
+    /// where they are; a new emitter starts the particles (and the step count) afresh; fields
+    /// and step settings apply at once. On error the world is as it was.
+    pub fn update(
+        &mut self,
+        scene: &Scene,
+        progress: &mut dyn FnMut(f32),
+    ) -> Result<Rebuilt, WorldError> {
+        scene.validate()?;
+        if scene.terrain != self.scene.terrain {
+            *self = Self::from_scene_with_progress(scene, progress)?;
+            return Ok(Rebuilt {
+                terrain: true,
+                field: true,
+                particles: true,
+            });
+        }
+        // Everything that can fail first; nothing changes until all of it has succeeded.
+        let tree = (scene.tree != self.scene.tree)
+            .then(|| Octree::build_with_progress(&self.terrain_mesh, &scene.tree, progress))
+            .transpose()?;
+        let particles = (scene.emitter != self.scene.emitter)
+            .then(|| {
+                Particles::emit(&scene.emitter, &self.terrain).ok_or(WorldError::EmitterBuried)
+            })
+            .transpose()?;
+        let rebuilt = Rebuilt {
+            terrain: false,
+            field: tree.is_some(),
+            particles: particles.is_some(),
+        };
+        if let Some(tree) = tree {
+            self.objects[0] = FieldObject::new(tree, Pose::IDENTITY);
+        }
+        if let Some(particles) = particles {
+            self.particles = particles;
+            self.steps = 0;
+        }
+        self.fields = FieldSet::new(&scene.fields);
+        self.scene = scene.clone();
+        Ok(rebuilt)
     }
 
     pub fn scene(&self) -> &Scene {

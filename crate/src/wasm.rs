@@ -1,0 +1,198 @@
+//! The adapter to JavaScript, and the only module that knows wasm-bindgen (like rapier.js over
+//! rapier). Errors become `JsError`s with the core's message; bulk data (particle positions,
+//! the octree's leaves, the terrain mesh) is read by JavaScript through typed-array views into
+//! this module's memory, at the pointers and lengths below. A view is valid until the next call
+//! that can allocate or move the data: `step` (particles are re-sorted in place of a spare
+//! buffer every few steps) for positions, and nothing for the leaves and the terrain, which are
+//! built once per `Engine`. Memory growth detaches every view, so JavaScript checks
+//! `memory.buffer` before each read (web/src/engine/views.ts).
+
+use crate::geometry::Vector;
+use crate::{Mesh, Octree, Scene, World};
+use glam::Vec3;
+use wasm_bindgen::prelude::*;
+
+/// Floats per leaf in `Engine::leaves_ptr`: `min.xyz, size, depth, count, direction.xyz,
+/// magnitude`. Keep in sync with `LEAF_STRIDE` in web/src/engine/views.ts, which checks it
+/// against `leafStride()` at start-up.
+const LEAF_STRIDE: usize = 10;
+
+#[wasm_bindgen(js_name = leafStride)]
+pub fn leaf_stride() -> usize {
+    LEAF_STRIDE
+}
+
+/// The default scene (the paper's cloud demo) as JSON.
+#[wasm_bindgen(js_name = defaultScene)]
+pub fn default_scene() -> String {
+    Scene::default().to_json()
+}
+
+/// The benchmark scene of the performance targets as JSON.
+#[wasm_bindgen(js_name = benchmarkScene)]
+pub fn benchmark_scene() -> String {
+    Scene::benchmark().to_json()
+}
+
+/// Parses and validates a scene without building it; the error names the field at fault.
+#[wasm_bindgen(js_name = checkScene)]
+pub fn check_scene(scene_json: &str) -> Result<(), JsError> {
+    Scene::from_json(scene_json)?;
+    Ok(())
+}
+
+/// A running world and the buffers JavaScript reads from it.
+#[wasm_bindgen]
+pub struct Engine {
+    world: World,
+    leaves: Vec<f32>,
+}
+
+#[wasm_bindgen]
+impl Engine {
+    /// Validates and builds a scene, calling `progress(fraction)` while the terrain's octree is
+    /// built. Nothing of a bad scene reaches the core.
+    #[wasm_bindgen(constructor)]
+    pub fn new(scene_json: &str, progress: &js_sys::Function) -> Result<Engine, JsError> {
+        let scene = Scene::from_json(scene_json)?;
+        let world = World::from_scene_with_progress(&scene, &mut reporter(progress))?;
+        let leaves = flatten_leaves(world.terrain_tree());
+        Ok(Engine { world, leaves })
+    }
+
+    /// Moves to a changed scene, rebuilding only what the change needs (`World::update`), and
+    /// returns what was rebuilt as JSON (`Rebuilt`). On error the engine is as it was.
+    pub fn update(
+        &mut self,
+        scene_json: &str,
+        progress: &js_sys::Function,
+    ) -> Result<String, JsError> {
+        let scene = Scene::from_json(scene_json)?;
+        let rebuilt = self.world.update(&scene, &mut reporter(progress))?;
+        if rebuilt.field {
+            self.leaves = flatten_leaves(self.world.terrain_tree());
+        }
+        Ok(serde_json::to_string(&rebuilt).expect("Rebuilt always serialises"))
+    }
+
+    /// Advances `steps` fixed steps.
+    pub fn step(&mut self, steps: u32) {
+        for _ in 0..steps {
+            self.world.step();
+        }
+    }
+
+    #[wasm_bindgen(js_name = sceneJson)]
+    pub fn scene_json(&self) -> String {
+        self.world.scene().to_json()
+    }
+
+    /// The stats panel's numbers (`Stats`) as JSON; measures every particle, so a few times a
+    /// second, not every frame.
+    #[wasm_bindgen(js_name = statsJson)]
+    pub fn stats_json(&self) -> String {
+        serde_json::to_string(&self.world.stats()).expect("stats always serialise")
+    }
+
+    #[wasm_bindgen(js_name = particleCount)]
+    pub fn particle_count(&self) -> usize {
+        self.world.particles().len()
+    }
+
+    /// `3 * particleCount()` floats, `x y z` per particle; valid until the next `step`.
+    #[wasm_bindgen(js_name = positionsPtr)]
+    pub fn positions_ptr(&self) -> *const f32 {
+        self.world.particles().positions().as_ptr().cast()
+    }
+
+    #[wasm_bindgen(js_name = leafCount)]
+    pub fn leaf_count(&self) -> usize {
+        self.leaves.len() / LEAF_STRIDE
+    }
+
+    /// `leafStride() * leafCount()` floats, see `LEAF_STRIDE`.
+    #[wasm_bindgen(js_name = leavesPtr)]
+    pub fn leaves_ptr(&self) -> *const f32 {
+        self.leaves.as_ptr()
+    }
+
+    #[wasm_bindgen(js_name = terrainVertexCount)]
+    pub fn terrain_vertex_count(&self) -> usize {
+        self.world.terrain_mesh().positions().len()
+    }
+
+    /// `3 * terrainVertexCount()` floats.
+    #[wasm_bindgen(js_name = terrainPositionsPtr)]
+    pub fn terrain_positions_ptr(&self) -> *const f32 {
+        self.world.terrain_mesh().positions().as_ptr().cast()
+    }
+
+    #[wasm_bindgen(js_name = terrainIndexCount)]
+    pub fn terrain_index_count(&self) -> usize {
+        3 * self.world.terrain_mesh().triangle_count()
+    }
+
+    /// `terrainIndexCount()` vertex indices, three per triangle.
+    #[wasm_bindgen(js_name = terrainIndicesPtr)]
+    pub fn terrain_indices_ptr(&self) -> *const u32 {
+        self.world.terrain_mesh().indices().as_ptr().cast()
+    }
+}
+
+/// A progress callback for the core from a JavaScript function. A throwing callback only loses
+/// progress reports, never the build.
+fn reporter(progress: &js_sys::Function) -> impl FnMut(f32) + '_ {
+    |fraction| {
+        let _ = progress.call1(&JsValue::NULL, &JsValue::from_f64(fraction as f64));
+    }
+}
+
+fn flatten_leaves(tree: &Octree) -> Vec<f32> {
+    let mut out = Vec::with_capacity(tree.leaf_count() * LEAF_STRIDE);
+    for leaf in tree.leaves() {
+        let Vec3 { x, y, z } = leaf.bounds.min;
+        let d = leaf.direction;
+        out.extend([
+            x,
+            y,
+            z,
+            leaf.bounds.size().axis(0),
+            leaf.cell.depth as f32,
+            leaf.count as f32,
+            d.x,
+            d.y,
+            d.z,
+            leaf.magnitude,
+        ]);
+    }
+    out
+}
+
+/// For the in-browser benchmark (web/bench.html): the benchmark scene's terrain mesh, so the
+/// octree build can be timed apart from making the mesh.
+#[wasm_bindgen]
+pub struct BenchTerrain {
+    mesh: Mesh,
+    scene: Scene,
+}
+
+#[wasm_bindgen]
+impl BenchTerrain {
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Result<BenchTerrain, JsError> {
+        let scene = Scene::benchmark();
+        let mesh = scene.terrain.heightfield().mesh()?;
+        Ok(BenchTerrain { mesh, scene })
+    }
+
+    #[wasm_bindgen(js_name = triangleCount)]
+    pub fn triangle_count(&self) -> usize {
+        self.mesh.triangle_count()
+    }
+
+    /// Builds the octree and returns its leaf count.
+    #[wasm_bindgen(js_name = buildTree)]
+    pub fn build_tree(&self) -> Result<usize, JsError> {
+        Ok(Octree::build(&self.mesh, &self.scene.tree)?.leaf_count())
+    }
+}

@@ -1,0 +1,97 @@
+//! Changing a running scene rebuilds only what the change needs, and a bad change changes nothing.
+
+use glam::Vec3;
+use octofield::world::Rebuilt;
+use octofield::{Scene, World};
+
+fn small() -> Scene {
+    let mut scene = Scene::default();
+    scene.emitter.count = 300;
+    scene
+}
+
+#[test]
+fn new_tree_parameters_rebuild_the_field_and_keep_the_particles() {
+    let mut world = World::from_scene(&small()).unwrap();
+    for _ in 0..10 {
+        world.step();
+    }
+    let before: Vec<Vec3> = world.particles().positions().to_vec();
+    let leaves = world.terrain_tree().leaf_count();
+    let mut scene = small();
+    scene.tree.max_per_leaf = 2;
+    let rebuilt = world.update(&scene, &mut |_| {}).unwrap();
+    assert_eq!(
+        rebuilt,
+        Rebuilt {
+            terrain: false,
+            field: true,
+            particles: false
+        }
+    );
+    assert_eq!(world.particles().positions(), &before[..]);
+    assert_eq!(world.stats().steps, 10);
+    // The N-objects rule: a smaller N splits more.
+    assert!(world.terrain_tree().leaf_count() > leaves);
+}
+
+#[test]
+fn new_wind_applies_without_rebuilding() {
+    let mut world = World::from_scene(&small()).unwrap();
+    let mut scene = small();
+    scene.fields[1].acceleration = Vec3::new(0.0, 0.0, 6.0);
+    assert_eq!(
+        world.update(&scene, &mut |_| {}).unwrap(),
+        Rebuilt::default()
+    );
+    let z0 = world.stats().clearance.center.z;
+    for _ in 0..60 {
+        world.step();
+    }
+    assert!(
+        world.stats().clearance.center.z > z0 + 1.0,
+        "the cloud now drifts towards +z"
+    );
+}
+
+#[test]
+fn a_new_emitter_or_terrain_starts_afresh() {
+    let mut world = World::from_scene(&small()).unwrap();
+    world.step();
+    let mut scene = small();
+    scene.emitter.count = 500;
+    let rebuilt = world.update(&scene, &mut |_| {}).unwrap();
+    assert_eq!(
+        rebuilt,
+        Rebuilt {
+            terrain: false,
+            field: false,
+            particles: true
+        }
+    );
+    assert_eq!((world.stats().particles, world.stats().steps), (500, 0));
+    scene.terrain.seed = 9;
+    let rebuilt = world.update(&scene, &mut |_| {}).unwrap();
+    assert_eq!(
+        rebuilt,
+        Rebuilt {
+            terrain: true,
+            field: true,
+            particles: true
+        }
+    );
+}
+
+#[test]
+fn a_bad_update_changes_nothing() {
+    let mut world = World::from_scene(&small()).unwrap();
+    world.step();
+    let before = world.particles().positions().to_vec();
+    let mut bad = small();
+    bad.tree.max_per_leaf = 0;
+    bad.fields[1].acceleration.x = f32::NAN;
+    assert!(world.update(&bad, &mut |_| {}).is_err());
+    assert_eq!(world.scene(), &small());
+    assert_eq!(world.particles().positions(), &before[..]);
+    assert_eq!(world.stats().steps, 1);
+}

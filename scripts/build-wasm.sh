@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds the core for the browser, one step after another: cargo for wasm32, then wasm-bindgen
+# (--target web) into web/pkg/, then wasm-opt only if it is installed. web/pkg/ is generated,
+# not committed. The wasm-bindgen CLI is pinned to the crate's version in Cargo.lock
+# (ensure_wasm_toolchain in lib.sh), since the two must match exactly.
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+cd "$(root_dir)"
+ensure_wasm_toolchain
+
+log "cargo build --target wasm32-unknown-unknown --release"
+cargo build --manifest-path crate/Cargo.toml --target wasm32-unknown-unknown --release --lib --quiet
+log "wasm-bindgen --target web"
+wasm-bindgen --target web --out-dir web/pkg --out-name octofield \
+  crate/target/wasm32-unknown-unknown/release/octofield.wasm
+if command -v wasm-opt >/dev/null 2>&1; then
+  log "wasm-opt -O3"
+  wasm-opt -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
+    --enable-sign-ext --enable-mutable-globals \
+    web/pkg/octofield_bg.wasm -o web/pkg/octofield_bg.wasm ||
+    log "wasm-opt failed (an old version?); keeping the unoptimised module"
+fi

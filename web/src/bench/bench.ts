@@ -1,0 +1,65 @@
+// The in-browser benchmark: the same scene and the same measurements as the native criterion
+// benches (crate/benches), timed with performance.now(). `npm run bench` runs this page in
+// headless Chromium and prints its figures beside the native ones.
+import init, { BenchTerrain, Engine, benchmarkScene } from '../../pkg/octofield.js';
+
+export interface BenchResult {
+  name: string;
+  /** Mean milliseconds per iteration. */
+  meanMs: number;
+  medianMs: number;
+  iterations: number;
+}
+
+function measure(name: string, warmup: number, iterations: number, f: () => void): BenchResult {
+  for (let i = 0; i < warmup; i++) f();
+  const times: number[] = [];
+  for (let i = 0; i < iterations; i++) {
+    const t = performance.now();
+    f();
+    times.push(performance.now() - t);
+  }
+  const sorted = [...times].sort((a, b) => a - b);
+  return {
+    name,
+    meanMs: times.reduce((a, b) => a + b, 0) / times.length,
+    medianMs: sorted[Math.floor(sorted.length / 2)],
+    iterations,
+  };
+}
+
+async function run(): Promise<BenchResult[]> {
+  await init();
+  const terrain = new BenchTerrain();
+  const build = measure('octree/build 130k triangles', 2, 12, () => terrain.buildTree());
+  const engine = new Engine(benchmarkScene(), () => undefined);
+  // As natively: the particles have been re-sorted along the Morton curve once (16 steps).
+  engine.step(16);
+  const step = measure('world/step 100k particles', 0, 30, () => engine.step(1));
+  engine.free();
+  terrain.free();
+  return [build, step];
+}
+
+declare global {
+  interface Window {
+    benchResults: Promise<BenchResult[]>;
+  }
+}
+
+window.benchResults = run();
+window.benchResults.then(
+  (results) => {
+    const table = document.querySelector('#results')!;
+    table.innerHTML = '<tr><th>benchmark</th><th>mean</th><th>median</th><th>iterations</th></tr>';
+    for (const r of results) {
+      const row = document.createElement('tr');
+      row.innerHTML = `<td>${r.name}</td><td>${r.meanMs.toFixed(2)} ms</td><td>${r.medianMs.toFixed(2)} ms</td><td>${r.iterations}</td>`;
+      table.appendChild(row);
+    }
+    document.querySelector('#status')!.textContent = 'Done.';
+  },
+  (error: unknown) => {
+    document.querySelector('#status')!.textContent = `Failed: ${String(error)}`;
+  },
+);

@@ -1,0 +1,98 @@
+// The page's handle on the engine worker: requests become promises, and a worker whose module
+// trapped is replaced and given back the last scene that loaded.
+import type { Request, Response } from './protocol';
+import type { Stats } from './schema';
+
+type Loaded = Extract<Response, { kind: 'loaded' }>;
+type Stepped = Extract<Response, { kind: 'stepped' }>;
+type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'default-scene' }>;
+
+interface Pending {
+  resolve: (reply: Reply) => void;
+  reject: (error: Error) => void;
+  progress?: (fraction: number) => void;
+}
+
+/** An error the engine reported for a request: the scene or a parameter is at fault. */
+export class EngineError extends Error {}
+
+type RequestBody = Request extends infer R ? (R extends Request ? Omit<R, 'id'> : never) : never;
+
+export class EngineClient {
+  private worker!: Worker;
+  private nextId = 1;
+  private pending = new Map<number, Pending>();
+  private lastGood: string | null = null;
+
+  /** `onRestart` receives the fresh load after a crash, so the views can be rebuilt. */
+  constructor(private readonly onRestart: (loaded: Loaded, reason: string) => void) {
+    this.spawn();
+  }
+
+  private spawn(): void {
+    this.worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+    this.worker.onmessage = (event: MessageEvent<Response>) => this.receive(event.data);
+    this.worker.onerror = (event) => this.restart(event.message || 'the engine worker failed');
+  }
+
+  private receive(message: Response): void {
+    const pending = this.pending.get(message.id);
+    if (!pending) return;
+    if (message.kind === 'progress') {
+      pending.progress?.(message.fraction);
+      return;
+    }
+    this.pending.delete(message.id);
+    if (message.kind === 'failed') {
+      pending.reject(new EngineError(message.message));
+      if (message.fatal) this.restart(message.message);
+      return;
+    }
+    if (message.kind === 'loaded') this.lastGood = message.scene;
+    pending.resolve(message);
+  }
+
+  private restart(reason: string): void {
+    this.worker.terminate();
+    for (const p of this.pending.values()) p.reject(new EngineError(`the engine stopped: ${reason}`));
+    this.pending.clear();
+    this.spawn();
+    if (this.lastGood !== null) {
+      this.load(this.lastGood, true)
+        .then((loaded) => this.onRestart(loaded, reason))
+        .catch(() => undefined);
+    }
+  }
+
+  private send(body: RequestBody, transfer: Transferable[] = [], progress?: (f: number) => void): Promise<Reply> {
+    const id = this.nextId++;
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject, progress });
+      this.worker.postMessage({ ...body, id } as Request, transfer);
+    });
+  }
+
+  /** Builds a scene (JSON). `fresh` starts over; otherwise only what changed is rebuilt. */
+  load(scene: string, fresh: boolean, progress?: (fraction: number) => void): Promise<Loaded> {
+    return this.send({ kind: 'load', scene, fresh }, [], progress) as Promise<Loaded>;
+  }
+
+  /** Steps, returning the positions in `recycled` when it is the right size. */
+  step(steps: number, recycled: Float32Array | null, stats: boolean): Promise<Stepped> {
+    const buffer = recycled ? (recycled.buffer as ArrayBuffer) : null;
+    return this.send({ kind: 'step', steps, buffer, stats }, buffer ? [buffer] : []) as Promise<Stepped>;
+  }
+
+  /** The core's default scene, as JSON. */
+  async defaultScene(): Promise<string> {
+    const reply = await this.send({ kind: 'default-scene' });
+    return (reply as Extract<Response, { kind: 'default-scene' }>).scene;
+  }
+
+  async stats(): Promise<Stats> {
+    const reply = await this.send({ kind: 'stats' });
+    return (reply as Extract<Response, { kind: 'stats' }>).stats;
+  }
+}
+
+export type { Loaded, Stepped };

@@ -1,0 +1,116 @@
+// Generated from the Rust definitions in crate/ by crate/tests/schema.rs. Do not edit:
+// change the Rust types, then run `UPDATE_SCHEMA=1 cargo test --features schema --test schema`.
+
+export type Scene = { version: number, terrain: TerrainSpec, 
+/**
+ * Uniform fields: gravity, wind, driving forces.
+ */
+fields: Array<UniformField>, emitter: Emitter, 
+/**
+ * The terrain's octree field.
+ */
+tree: TreeParams, step: StepSettings, };
+
+export type TerrainSpec = { preset: TerrainPreset, seed: number, size: number, 
+/**
+ * Vertices per side.
+ */
+resolution: number, 
+/**
+ * Height scale.
+ */
+amplitude: number, };
+
+export type TerrainPreset = "valley_ridge" | "rolling" | "sines";
+
+export type UniformField = { kind: FieldKind, 
+/**
+ * Acceleration, in units per second squared; particles have unit mass.
+ */
+acceleration: [number, number, number], region: Region | null, };
+
+export type FieldKind = "gravity" | "wind" | "drive";
+
+export type Region = { min: [number, number, number], max: [number, number, number], };
+
+export type Emitter = { count: number, seed: number, shape: EmitterShape, };
+
+export type EmitterShape = { "kind": "ball", center: [number, number, number], radius: number, } | { "kind": "blanket", thickness: number, };
+
+export type StepSettings = { dt: number, substeps: number, 
+/**
+ * Linear drag: an acceleration of `-drag * velocity`.
+ */
+drag: number, };
+
+export type TreeParams = { 
+/**
+ * N of the N-objects tree: a cell with more pieces than this is split.
+ */
+max_per_leaf: number, 
+/**
+ * The deepest level; the root is depth 1. Cells at this depth are leaves whatever they hold.
+ */
+max_depth: number, 
+/**
+ * The user-set "dead space" between the object's bounds and the faces of the surrounding cube.
+ */
+dead_space: number, 
+/**
+ * Magnitude per level of depth: a leaf at depth `d` has magnitude `strength * d`.
+ */
+strength: number, 
+/**
+ * Extra factor in leaves that hold surface; the paper uses an order of magnitude.
+ */
+surface_multiplier: number, };
+
+export type Stats = { particles: number, steps: number, leaves: number, tree_depth: number, tree_bytes: number, 
+/**
+ * Particles above (or below) the terrain's grid, the ones measured.
+ */
+over_terrain: number, 
+/**
+ * Particles below the terrain surface.
+ */
+penetrations: number, 
+/**
+ * The least height of a particle above the surface; `None` with nothing over the terrain.
+ */
+min_clearance: number | null, 
+/**
+ * The mean height of particles above the surface.
+ */
+mean_clearance: number | null, 
+/**
+ * The mean position of all particles.
+ */
+center: [number, number, number], };
+
+export type Clearance = { 
+/**
+ * Particles above (or below) the terrain's grid, the ones measured.
+ */
+over_terrain: number, 
+/**
+ * Particles below the terrain surface.
+ */
+penetrations: number, 
+/**
+ * The least height of a particle above the surface; `None` with nothing over the terrain.
+ */
+min_clearance: number | null, 
+/**
+ * The mean height of particles above the surface.
+ */
+mean_clearance: number | null, 
+/**
+ * The mean position of all particles.
+ */
+center: [number, number, number], };
+
+export type Rebuilt = { terrain: boolean, 
+/**
+ * The terrain's octree field.
+ */
+field: boolean, particles: boolean, };

@@ -1,0 +1,99 @@
+// The one owner of the WASM module: it runs in this worker, so building a large field never
+// blocks the page, and everything else talks to it through messages (protocol.ts).
+import init, { Engine, defaultScene, leafStride } from '../../pkg/octofield.js';
+import type { Request, Response, TerrainData } from './protocol';
+import type { Rebuilt, Stats } from './schema';
+import { LEAF_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
+
+interface WorkerScope {
+  postMessage(message: Response, transfer?: Transferable[]): void;
+  onmessage: ((event: MessageEvent<Request>) => void) | null;
+}
+const scope = self as unknown as WorkerScope;
+
+let memory: WebAssembly.Memory;
+let engine: Engine | null = null;
+
+const ready = init().then((exports) => {
+  memory = exports.memory;
+  if (leafStride() !== LEAF_STRIDE) {
+    throw new Error(`leaf layout mismatch: WASM says ${leafStride()}, views.ts says ${LEAF_STRIDE}`);
+  }
+});
+
+function positions(e: Engine, target?: Float32Array): Float32Array {
+  const length = 3 * e.particleCount();
+  const out = target && target.length === length ? target : new Float32Array(length);
+  readFloatsInto(memory, e.positionsPtr(), length, out);
+  return out;
+}
+
+function stats(e: Engine): Stats {
+  return JSON.parse(e.statsJson()) as Stats;
+}
+
+function load(id: number, scene: string, fresh: boolean): void {
+  const progress = (fraction: number) => scope.postMessage({ kind: 'progress', id, fraction });
+  const start = performance.now();
+  let rebuilt: Rebuilt;
+  if (engine === null || fresh) {
+    const built = new Engine(scene, progress);
+    engine?.free();
+    engine = built;
+    rebuilt = { terrain: true, field: true, particles: true };
+  } else {
+    rebuilt = JSON.parse(engine.update(scene, progress)) as Rebuilt;
+  }
+  const buildMs = performance.now() - start;
+  const e = engine;
+  const terrain: TerrainData | null = rebuilt.terrain
+    ? {
+        positions: copyFloats(memory, e.terrainPositionsPtr(), 3 * e.terrainVertexCount()),
+        indices: copyUints(memory, e.terrainIndicesPtr(), e.terrainIndexCount()),
+      }
+    : null;
+  const leaves = rebuilt.field ? copyFloats(memory, e.leavesPtr(), LEAF_STRIDE * e.leafCount()) : null;
+  const pos = positions(e);
+  const transfer: Transferable[] = [pos.buffer];
+  if (terrain) transfer.push(terrain.positions.buffer, terrain.indices.buffer);
+  if (leaves) transfer.push(leaves.buffer);
+  scope.postMessage(
+    { kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, leaves, positions: pos, stats: stats(e), buildMs },
+    transfer,
+  );
+}
+
+function handle(request: Request): void {
+  if (request.kind === 'load') {
+    load(request.id, request.scene, request.fresh);
+    return;
+  }
+  if (request.kind === 'default-scene') {
+    scope.postMessage({ kind: 'default-scene', id: request.id, scene: defaultScene() });
+    return;
+  }
+  if (engine === null) throw new Error('no scene is loaded');
+  if (request.kind === 'step') {
+    const start = performance.now();
+    engine.step(request.steps);
+    const stepMs = (performance.now() - start) / Math.max(1, request.steps);
+    const target = request.buffer ? new Float32Array(request.buffer) : undefined;
+    const pos = positions(engine, target);
+    const s = request.stats ? stats(engine) : null;
+    scope.postMessage({ kind: 'stepped', id: request.id, positions: pos, stepMs, stats: s }, [pos.buffer]);
+  } else {
+    scope.postMessage({ kind: 'stats', id: request.id, stats: stats(engine) });
+  }
+}
+
+scope.onmessage = (event) => {
+  const request = event.data;
+  ready
+    .then(() => handle(request))
+    .catch((error: unknown) => {
+      // A trap (a Rust panic) leaves the module unusable: the page replaces this worker.
+      const fatal = error instanceof WebAssembly.RuntimeError;
+      const message = error instanceof Error ? error.message : String(error);
+      scope.postMessage({ kind: 'failed', id: request.id, message, fatal });
+    });
+};

@@ -1,0 +1,143 @@
+// The control panel (lil-gui). Scene controls edit a copy of the current scene and hand it to
+// `onScene`; the core validates it, and on refusal the app calls `show` with the scene that is
+// still running, so the panel never disagrees with what runs. View controls change only how
+// things are drawn.
+import GUI, { type Controller } from 'lil-gui';
+import type { Scene, TerrainPreset, UniformField } from '../engine/schema';
+
+export interface ViewSettings {
+  boxes: boolean;
+  arrows: boolean;
+  minDepth: number;
+  maxDepth: number;
+  slice: 'none' | 'x' | 'y' | 'z';
+  /** Where the slice cuts, from 0 (the volume's low side) to 1. */
+  slicePosition: number;
+  fields: boolean;
+}
+
+interface SceneControls {
+  preset: TerrainPreset;
+  seed: number;
+  resolution: number;
+  n: number;
+  maxDepth: number;
+  deadSpace: number;
+  strength: number;
+  surfaceMultiplier: number;
+  windX: number;
+  windZ: number;
+  gravity: number;
+  particles: number;
+}
+
+function fieldOf(scene: Scene, kind: UniformField['kind']): UniformField | undefined {
+  return scene.fields.find((f) => f.kind === kind);
+}
+
+function controlsOf(scene: Scene): SceneControls {
+  const wind = fieldOf(scene, 'wind')?.acceleration ?? [0, 0, 0];
+  const gravity = fieldOf(scene, 'gravity')?.acceleration ?? [0, 0, 0];
+  return {
+    preset: scene.terrain.preset,
+    seed: scene.terrain.seed,
+    resolution: scene.terrain.resolution,
+    n: scene.tree.max_per_leaf,
+    maxDepth: scene.tree.max_depth,
+    deadSpace: scene.tree.dead_space,
+    strength: scene.tree.strength,
+    surfaceMultiplier: scene.tree.surface_multiplier,
+    windX: wind[0],
+    windZ: wind[2],
+    gravity: -gravity[1],
+    particles: scene.emitter.count,
+  };
+}
+
+function withField(fields: UniformField[], kind: UniformField['kind'], acceleration: [number, number, number]): UniformField[] {
+  const i = fields.findIndex((f) => f.kind === kind);
+  if (i < 0) return [...fields, { kind, acceleration, region: null }];
+  return fields.map((f, j) => (j === i ? { ...f, acceleration } : f));
+}
+
+function sceneOf(base: Scene, c: SceneControls): Scene {
+  let fields = withField(base.fields, 'wind', [c.windX, 0, c.windZ]);
+  fields = withField(fields, 'gravity', [0, -c.gravity, 0]);
+  return {
+    ...base,
+    terrain: { ...base.terrain, preset: c.preset, seed: c.seed, resolution: c.resolution },
+    tree: {
+      ...base.tree,
+      max_per_leaf: c.n,
+      max_depth: c.maxDepth,
+      dead_space: c.deadSpace,
+      strength: c.strength,
+      surface_multiplier: c.surfaceMultiplier,
+    },
+    fields,
+    emitter: { ...base.emitter, count: c.particles },
+  };
+}
+
+export class Panel {
+  readonly gui: GUI;
+  private base: Scene | null = null;
+  private readonly controls: SceneControls;
+  private readonly controllers: Controller[] = [];
+
+  constructor(
+    container: HTMLElement,
+    view: ViewSettings,
+    onScene: (scene: Scene) => void,
+    onView: (view: ViewSettings) => void,
+  ) {
+    this.gui = new GUI({ container, title: 'octofield' });
+    // Placeholders until `show` puts the running scene's values in.
+    this.controls = {
+      preset: 'valley_ridge', seed: 0, resolution: 2, n: 0, maxDepth: 0, deadSpace: 0,
+      strength: 0, surfaceMultiplier: 0, windX: 0, windZ: 0, gravity: 0, particles: 0,
+    };
+    const changed = () => {
+      if (this.base) onScene(sceneOf(this.base, this.controls));
+    };
+    const add = (folder: GUI, key: keyof SceneControls, ...args: unknown[]) => {
+      const c = (folder.add as (o: object, k: string, ...a: unknown[]) => Controller)(this.controls, key, ...args);
+      c.onFinishChange(changed);
+      this.controllers.push(c);
+      return c;
+    };
+    const terrain = this.gui.addFolder('Terrain');
+    add(terrain, 'preset', { 'Valley and ridge': 'valley_ridge', 'Rolling hills': 'rolling', 'Sines (benchmark)': 'sines' }).name('Preset');
+    add(terrain, 'seed', 0, 9999, 1).name('Seed');
+    add(terrain, 'resolution', 2, 513, 1).name('Resolution');
+    // The minimums let a bad value reach the core, whose message says what is wrong with it.
+    const field = this.gui.addFolder('Octree field (section 3)');
+    add(field, 'n', 0, 64, 1).name('N (max per leaf)');
+    add(field, 'maxDepth', 0, 14, 1).name('Max depth');
+    add(field, 'deadSpace', 0, 40, 0.5).name('Dead space');
+    add(field, 'strength', 0, 10, 0.1).name('Strength');
+    add(field, 'surfaceMultiplier', 0, 50, 0.5).name('Surface ×');
+    const forces = this.gui.addFolder('Uniform fields');
+    add(forces, 'windX', -30, 30, 0.5).name('Wind x');
+    add(forces, 'windZ', -30, 30, 0.5).name('Wind z');
+    add(forces, 'gravity', -5, 30, 0.1).name('Gravity');
+    const cloud = this.gui.addFolder('Cloud');
+    add(cloud, 'particles', 0, 1_000_000, 1).name('Particles');
+    const look = this.gui.addFolder('Overlay');
+    const viewChanged = () => onView(view);
+    look.add(view, 'boxes').name('Octree leaves').onChange(viewChanged);
+    look.add(view, 'arrows').name('Force arrows').onChange(viewChanged);
+    look.add(view, 'minDepth', 1, 20, 1).name('Min depth').onChange(viewChanged);
+    look.add(view, 'maxDepth', 1, 20, 1).name('Max depth').onChange(viewChanged);
+    look.add(view, 'slice', ['none', 'x', 'y', 'z']).name('Slice axis').onChange(viewChanged);
+    look.add(view, 'slicePosition', 0, 1, 0.01).name('Slice at').onChange(viewChanged);
+    look.add(view, 'fields').name('Field boxes').onChange(viewChanged);
+  }
+
+  /** Shows the scene that runs now. */
+  show(scene: Scene): void {
+    this.base = scene;
+    Object.assign(this.controls, controlsOf(scene));
+    for (const c of this.controllers) c.updateDisplay();
+  }
+}

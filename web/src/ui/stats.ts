@@ -1,0 +1,44 @@
+// The stats panel: what the engine measured, and the page's own timings.
+import type { Stats } from '../engine/schema';
+
+export interface ShownStats extends Stats {
+  /** Milliseconds per simulation step, measured in the engine worker. */
+  step_ms: number;
+  /** Frames drawn per second. */
+  fps: number;
+}
+
+const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
+  ['particles', 'Particles', (s) => s.particles.toLocaleString('en')],
+  ['step_ms', 'Step', (s) => `${s.step_ms.toFixed(2)} ms`],
+  ['fps', 'Frame rate', (s) => `${s.fps.toFixed(0)} fps`],
+  ['leaves', 'Octree leaves', (s) => `${s.leaves.toLocaleString('en')} (depth ${s.tree_depth})`],
+  ['min_clearance', 'Min clearance', (s) => (s.min_clearance === null ? '–' : s.min_clearance.toFixed(2))],
+  ['penetrations', 'Penetrations', (s) => String(s.penetrations)],
+];
+
+export class StatsPanel {
+  private readonly cells = new Map<keyof ShownStats, HTMLElement>();
+
+  constructor(parent: HTMLElement) {
+    const table = document.createElement('table');
+    table.className = 'stats';
+    table.setAttribute('aria-label', 'Simulation statistics');
+    for (const [key, label] of ROWS) {
+      const row = table.insertRow();
+      const th = document.createElement('th');
+      th.scope = 'row';
+      th.textContent = label;
+      row.appendChild(th);
+      const td = row.insertCell();
+      td.dataset.stat = key;
+      this.cells.set(key, td);
+    }
+    parent.appendChild(table);
+  }
+
+  show(stats: ShownStats): void {
+    for (const [key, , format] of ROWS) this.cells.get(key)!.textContent = format(stats);
+    this.cells.get('penetrations')!.classList.toggle('bad', stats.penetrations > 0);
+  }
+}

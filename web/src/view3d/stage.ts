@@ -1,0 +1,66 @@
+// The three.js stage: renderer, camera, orbit controls and light. Views add their objects to
+// `stage.scene` and hold no simulation state.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+export class Stage {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly scene = new THREE.Scene();
+  readonly camera = new THREE.PerspectiveCamera(45, 1, 0.5, 2000);
+  readonly controls: OrbitControls;
+
+  constructor(readonly container: HTMLElement) {
+    this.renderer = new THREE.WebGLRenderer({ antialias: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.outputColorSpace = THREE.SRGBColorSpace;
+    container.appendChild(this.renderer.domElement);
+    this.scene.background = new THREE.Color(0xdfe9f2);
+    this.scene.fog = new THREE.Fog(0xdfe9f2, 250, 600);
+    // Looking along -z, so the paper's wind (towards -x) blows from right to left.
+    this.camera.position.set(35, 62, 100);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.set(0, 0, 0);
+    this.controls.enableDamping = true;
+    this.controls.maxPolarAngle = Math.PI * 0.495;
+    this.scene.add(new THREE.HemisphereLight(0xf4f8ff, 0x4a3f33, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+    sun.position.set(60, 120, 40);
+    this.scene.add(sun);
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  /** Frames an object's bounds from the current viewing direction. */
+  frame(box: THREE.Box3): void {
+    const center = box.getCenter(new THREE.Vector3());
+    const radius = box.getSize(new THREE.Vector3()).length() * 0.5;
+    const direction = this.camera.position.clone().sub(this.controls.target).normalize();
+    // Far enough that the bounding sphere fits the vertical field of view; aimed a little right
+    // of centre, since the panel covers the right of the page.
+    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov) / 2);
+    center.x += radius * 0.12;
+    this.controls.target.copy(center);
+    this.camera.position.copy(center).addScaledVector(direction, distance);
+    this.camera.far = radius * 12;
+    this.camera.updateProjectionMatrix();
+  }
+
+  private resize(): void {
+    const { clientWidth: w, clientHeight: h } = this.container;
+    if (w === 0 || h === 0) return;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+  }
+
+  /** Pixels per world unit at distance 1, for sizing point sprites. */
+  pixelsPerUnit(): number {
+    const h = this.renderer.domElement.height;
+    return h / (2 * Math.tan(THREE.MathUtils.degToRad(this.camera.fov) / 2));
+  }
+
+  render(): void {
+    this.controls.update();
+    this.renderer.render(this.scene, this.camera);
+  }
+}
