@@ -31,9 +31,10 @@ export default defineConfig({
       ],
     },
   },
-  // The production build, served as the static files it is.
+  // The production build, served as the static files it is. Vite 8 refuses a second preview of
+  // one project (say, `npm run bench` at the same time) unless told its own port is enough.
   webServer: {
-    command: 'npx vite preview',
+    command: 'npx vite preview --bypass-lock',
     url: 'http://localhost:4173/',
     reuseExistingServer: false,
     timeout: 60_000,

@@ -16,7 +16,11 @@ function native(group, name) {
   return (estimates.slope ?? estimates.mean).point_estimate / 1e6;
 }
 
-const server = spawn('npx', ['vite', 'preview', '--port', String(PORT), '--strictPort'], { stdio: 'ignore' });
+// Its own process group, so that stopping it stops Vite too and leaves no server behind.
+const server = spawn('node_modules/.bin/vite', ['preview', '--port', String(PORT), '--strictPort', '--bypass-lock'], {
+  stdio: 'ignore',
+  detached: true,
+});
 try {
   await new Promise((r) => setTimeout(r, 2500));
   const browser = await chromium.launch({
@@ -39,5 +43,5 @@ try {
     console.log(`${name.padEnd(30)} ${n.padStart(11)} ${wasm.meanMs.toFixed(2).padStart(11)} ${ratio.padStart(15)}   ${target}; WASM within 1.6x`);
   }
 } finally {
-  server.kill();
+  process.kill(-server.pid);
 }

@@ -1,7 +1,7 @@
 # Shared by the scripts in this folder: logging and the idempotent installers.
 # Every installer checks first and does nothing when the tool is already there.
 
-log() { printf '\033[1m[octofield]\033[0m %s\n' "$*" >&2; }
+log() { printf '\033[1m[octofield %4ss]\033[0m %s\n' "$SECONDS" "$*" >&2; }
 
 root_dir() { cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd; }
 

@@ -13,10 +13,10 @@ cargo fmt --manifest-path $manifest -- --check
 log "cargo clippy (native, with the schema feature, and wasm32)"
 cargo clippy --manifest-path $manifest --all-targets --features schema --quiet -- -D warnings
 cargo clippy --manifest-path $manifest --target wasm32-unknown-unknown --lib --quiet -- -D warnings
+# One build for every test, the schema check (tests/schema.rs: the TypeScript types are
+# generated from the Rust ones and current) among them.
 log "cargo test"
-cargo test --manifest-path $manifest --quiet
-log "the TypeScript schema is generated from the Rust types and current"
-cargo test --manifest-path $manifest --features schema --test schema --quiet
+cargo test --manifest-path $manifest --features schema --quiet
 
 bash scripts/build-web.sh
 log "tsc --noEmit"

@@ -222,7 +222,9 @@ impl<P: Primitive> Builder<'_, P> {
     fn finish_leaf(&mut self, cell: Cell) {
         self.leaf_count += 1;
         self.deepest = self.deepest.max(cell.depth);
-        self.done += 0.5f64.powi((P::V::DIM * (cell.depth as usize - 1)) as i32);
+        // The leaf's share of the volume, 2^-(DIM (depth - 1)), exactly and without `powi`
+        // (a library call in WebAssembly).
+        self.done += 1.0 / (1u64 << (P::V::DIM * (cell.depth as usize - 1))) as f64;
         if self.done >= self.next_report {
             (self.progress)(self.done as f32);
             self.next_report = self.done + 0.01;

@@ -11,7 +11,7 @@ mod jump;
 mod layout;
 mod query;
 
-pub use query::{Hit, Leaf, LeafInfo};
+pub use query::{Hit, Leaf, LeafInfo, NodeInfo};
 
 use crate::geometry::{Aabb, Mesh, Polyline, Primitive, Segment, Triangle, Vector};
 use serde::{Deserialize, Serialize};

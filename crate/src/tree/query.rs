@@ -64,6 +64,15 @@ pub struct LeafInfo<V> {
     pub magnitude: f32,
 }
 
+/// Any node of the tree, internal or leaf, as the construction step-through shows it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NodeInfo {
+    pub cell: Cell,
+    /// Pieces that overlap the node's cell.
+    pub count: u32,
+    pub leaf: bool,
+}
+
 impl<V: Vector> LeafInfo<V> {
     pub fn surface(&self) -> bool {
         self.count > 0
@@ -158,6 +167,27 @@ impl<P: Primitive> Tree<P> {
             depth,
             surface,
         }
+    }
+
+    /// Every node, internal ones included, level by level in child order: the order in which
+    /// the build could be narrated, one level of splits at a time.
+    pub fn nodes(&self) -> Vec<NodeInfo> {
+        let mut out = Vec::new();
+        let mut queue = std::collections::VecDeque::from([(0usize, Cell::ROOT)]);
+        while let Some((at, cell)) = queue.pop_front() {
+            let slot = self.slots[at];
+            out.push(NodeInfo {
+                cell,
+                count: self.counts[at],
+                leaf: is_leaf(slot),
+            });
+            if !is_leaf(slot) {
+                for c in 0..P::V::CHILDREN {
+                    queue.push_back((child_position(slot, P::V::CHILDREN, c), cell.child(c)));
+                }
+            }
+        }
+        out
     }
 
     /// Every leaf, depth first in child order.

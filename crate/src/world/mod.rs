@@ -3,14 +3,14 @@
 //! Each step every particle is located in every field object's octree; its acceleration is the
 //! sum of the uniform fields at its position and the repulsion of each object (paper section 3:
 //! objects "move according to the combined forces of all vector fields present at their current
-//! location"). Integration is semi-implicit Euler: velocity first, from the forces at the
-//! current position, then position from the new velocity; the linear drag is taken implicitly,
-//! `v' = (v + a h) / (1 + drag h)`, so no drag setting can make it unstable.
+//! location"), integrated as `integrate` says.
 
+mod integrate;
 mod metrics;
 mod object;
 mod particles;
 
+pub use integrate::trace;
 pub use metrics::Clearance;
 pub use object::FieldObject;
 pub use particles::Particles;
@@ -173,7 +173,7 @@ impl World {
     pub fn step(&mut self) {
         let settings = self.scene.step;
         let h = settings.dt / settings.substeps as f32;
-        let damping = 1.0 / (1.0 + settings.drag * h);
+        let damping = integrate::damping(settings.drag, h);
         let particles = &mut self.particles;
         for _ in 0..settings.substeps {
             for (p, v) in particles
@@ -185,8 +185,7 @@ impl World {
                 for object in &self.objects {
                     a += object.force_at(*p);
                 }
-                *v = (*v + a * h) * damping;
-                *p += *v * h;
+                integrate::advance(p, v, a, h, damping);
             }
         }
         self.steps += 1;

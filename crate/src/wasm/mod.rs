@@ -1,5 +1,6 @@
 //! The adapter to JavaScript, and the only module that knows wasm-bindgen (like rapier.js over
-//! rapier). Errors become `JsError`s with the core's message; bulk data (particle positions,
+//! rapier): the running world here, the teaching view's quadtree in `figure`, the benchmark's
+//! terrain in `bench`. Errors become `JsError`s with the core's message; bulk data (particle positions,
 //! the octree's leaves, the terrain mesh) is read by JavaScript through typed-array views into
 //! this module's memory, at the pointers and lengths below. A view is valid until the next call
 //! that can allocate or move the data: `step` (particles are re-sorted in place of a spare
@@ -7,8 +8,11 @@
 //! built once per `Engine`. Memory growth detaches every view, so JavaScript checks
 //! `memory.buffer` before each read (web/src/engine/views.ts).
 
+mod bench;
+mod figure;
+
 use crate::geometry::Vector;
-use crate::{Mesh, Octree, Scene, World};
+use crate::{Octree, Scene, World};
 use glam::Vec3;
 use wasm_bindgen::prelude::*;
 
@@ -166,33 +170,4 @@ fn flatten_leaves(tree: &Octree) -> Vec<f32> {
         ]);
     }
     out
-}
-
-/// For the in-browser benchmark (web/bench.html): the benchmark scene's terrain mesh, so the
-/// octree build can be timed apart from making the mesh.
-#[wasm_bindgen]
-pub struct BenchTerrain {
-    mesh: Mesh,
-    scene: Scene,
-}
-
-#[wasm_bindgen]
-impl BenchTerrain {
-    #[wasm_bindgen(constructor)]
-    pub fn new() -> Result<BenchTerrain, JsError> {
-        let scene = Scene::benchmark();
-        let mesh = scene.terrain.heightfield().mesh()?;
-        Ok(BenchTerrain { mesh, scene })
-    }
-
-    #[wasm_bindgen(js_name = triangleCount)]
-    pub fn triangle_count(&self) -> usize {
-        self.mesh.triangle_count()
-    }
-
-    /// Builds the octree and returns its leaf count.
-    #[wasm_bindgen(js_name = buildTree)]
-    pub fn build_tree(&self) -> Result<usize, JsError> {
-        Ok(Octree::build(&self.mesh, &self.scene.tree)?.leaf_count())
-    }
 }
