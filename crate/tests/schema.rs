@@ -4,7 +4,10 @@
 #![cfg(feature = "schema")]
 
 use octofield::field::{FieldKind, Region, UniformField};
-use octofield::scene::{Emitter, EmitterShape, Scene, StepSettings, TerrainPreset, TerrainSpec};
+use octofield::scene::{
+    Emitter, EmitterShape, MeshSource, Model, ObjectSpec, Scene, StepSettings, TerrainPreset,
+    TerrainSpec,
+};
 use octofield::tree::TreeParams;
 use octofield::world::{Clearance, Rebuilt, Stats};
 use ts_rs::{Config, TS};
@@ -22,6 +25,9 @@ fn declarations() -> String {
         Emitter::decl(&cfg),
         EmitterShape::decl(&cfg),
         StepSettings::decl(&cfg),
+        ObjectSpec::decl(&cfg),
+        MeshSource::decl(&cfg),
+        Model::decl(&cfg),
         TreeParams::decl(&cfg),
         Stats::decl(&cfg),
         Clearance::decl(&cfg),

@@ -26,7 +26,8 @@ fn new_tree_parameters_rebuild_the_field_and_keep_the_particles() {
         Rebuilt {
             terrain: false,
             field: true,
-            particles: false
+            particles: false,
+            objects: false,
         }
     );
     assert_eq!(world.particles().positions(), &before[..]);
@@ -66,7 +67,8 @@ fn a_new_emitter_or_terrain_starts_afresh() {
         Rebuilt {
             terrain: false,
             field: false,
-            particles: true
+            particles: true,
+            objects: false,
         }
     );
     assert_eq!((world.stats().particles, world.stats().steps), (500, 0));
@@ -77,7 +79,8 @@ fn a_new_emitter_or_terrain_starts_afresh() {
         Rebuilt {
             terrain: true,
             field: true,
-            particles: true
+            particles: true,
+            objects: true,
         }
     );
 }

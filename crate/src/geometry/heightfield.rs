@@ -1,4 +1,4 @@
-use super::{GeometryError, Mesh};
+use super::{GeometryError, Mesh, Primitive, Triangle, triangles_intersect};
 use glam::{Vec2, Vec3};
 
 /// A terrain: heights on a square grid of `resolution x resolution` vertices in the xz plane,
@@ -84,6 +84,50 @@ impl Heightfield {
         })
     }
 
+    /// Whether any of these triangles (in world space) reaches the terrain: crosses or touches
+    /// its surface, or has a vertex below it. Only the grid cells under each triangle are
+    /// tested, so an object against a large terrain costs little.
+    pub fn touches(&self, triangles: &[Triangle]) -> bool {
+        let below = |p: glam::Vec3| self.height_at(p.x, p.z).is_some_and(|h| p.y < h);
+        let cells = (self.resolution - 1) as f32;
+        triangles.iter().any(|t| {
+            if t.0.iter().any(|p| below(*p)) {
+                return true;
+            }
+            let b = t.bounds();
+            let cell = |v: f32, o: f32| ((v - o) * self.per_unit).clamp(0.0, cells - 1.0) as usize;
+            let (i0, i1) = (cell(b.min.x, self.origin.x), cell(b.max.x, self.origin.x));
+            let (j0, j1) = (cell(b.min.z, self.origin.y), cell(b.max.z, self.origin.y));
+            (j0..=j1).any(|j| {
+                (i0..=i1).any(|i| {
+                    let corners = [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)];
+                    let top = corners
+                        .iter()
+                        .map(|&(a, c)| self.h(a, c))
+                        .fold(f32::MIN, f32::max);
+                    b.min.y <= top
+                        && self
+                            .cell_triangles(i, j)
+                            .iter()
+                            .any(|c| triangles_intersect(t, c))
+                })
+            })
+        })
+    }
+
+    /// The two triangles of grid cell (i, j), as `mesh` makes them.
+    fn cell_triangles(&self, i: usize, j: usize) -> [Triangle; 2] {
+        let p = |a: usize, c: usize| {
+            glam::Vec3::new(
+                self.origin.x + a as f32 * self.spacing,
+                self.h(a, c),
+                self.origin.y + c as f32 * self.spacing,
+            )
+        };
+        let (p00, p10, p01, p11) = (p(i, j), p(i + 1, j), p(i, j + 1), p(i + 1, j + 1));
+        [Triangle([p00, p01, p11]), Triangle([p00, p11, p10])]
+    }
+
     pub fn mesh(&self) -> Result<Mesh, GeometryError> {
         let n = self.resolution;
         let mut positions = Vec::with_capacity(n * n);
@@ -135,5 +179,17 @@ mod tests {
         let mesh = hf.mesh().unwrap();
         assert_eq!(mesh.triangle_count(), 2);
         assert!(mesh.triangles().all(|t| t.normal().y > 0.0));
+        let v = |x: f32, y: f32, z: f32| Vec3::new(x, y, z);
+        // Upright over (1.5, 0.5), where the surface is at 1.5: from 1.2 to 2 it pierces it...
+        let piercing = Triangle([v(1.4, 1.2, 0.5), v(1.6, 1.2, 0.5), v(1.5, 2.0, 0.5)]);
+        assert!(hf.touches(&[piercing]));
+        // ...from 1.6 up it clears it, and a triangle off the grid touches nothing.
+        let above = Triangle([v(1.4, 1.6, 0.5), v(1.6, 1.6, 0.5), v(1.5, 2.0, 0.5)]);
+        assert!(!hf.touches(&[above]));
+        let away = Triangle([v(5.0, -1.0, 5.0), v(6.0, -1.0, 5.0), v(5.5, 0.0, 5.0)]);
+        assert!(!hf.touches(&[away]));
+        // Wholly under the surface counts: a vertex is below it.
+        let buried = Triangle([v(1.4, 0.5, 0.5), v(1.6, 0.5, 0.5), v(1.5, 0.8, 0.5)]);
+        assert!(hf.touches(&[buried]));
     }
 }

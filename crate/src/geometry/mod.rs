@@ -3,6 +3,7 @@
 
 mod aabb;
 mod heightfield;
+mod intersect;
 mod mesh;
 mod polyline;
 mod pose;
@@ -11,6 +12,7 @@ mod vector;
 
 pub use aabb::Aabb;
 pub use heightfield::Heightfield;
+pub use intersect::{mesh_contains, meshes_intersect, triangles_intersect};
 pub use mesh::{GeometryError, Mesh};
 pub use polyline::Polyline;
 pub use pose::Pose;

@@ -1,5 +1,6 @@
 use glam::{Quat, Vec3};
 use serde::{Deserialize, Serialize};
+use std::ops::Mul;
 
 /// A rigid transform, `world_from_local`: rotate, then translate. A field object's octree is
 /// built once in its local frame; the pose moves it (paper section 3: objects move, their
@@ -43,6 +44,17 @@ impl Pose {
         Pose {
             rotation,
             translation: -(rotation * self.translation),
+        }
+    }
+}
+
+/// `a_from_b * b_from_c = a_from_c`: composition reads right to left, as in the maths.
+impl Mul for Pose {
+    type Output = Pose;
+    fn mul(self, rhs: Pose) -> Pose {
+        Pose {
+            rotation: self.rotation * rhs.rotation,
+            translation: self.transform_point(rhs.translation),
         }
     }
 }

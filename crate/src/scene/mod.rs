@@ -1,18 +1,22 @@
 //! The scene: everything needed to reproduce a run, as versioned JSON. Runs are seeded and
 //! deterministic, so the same scene gives the same particle positions after the same steps.
 
+mod models;
+mod objects;
 mod terrain;
 
+pub use models::Model;
+pub use objects::{MeshSource, ObjectSpec};
 pub use terrain::{TerrainPreset, TerrainSpec};
 
-use crate::field::{FieldKind, UniformField};
+use crate::field::{FieldKind, Region, UniformField};
 use crate::tree::TreeParams;
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-/// The schema version this build writes and reads.
-pub const SCENE_VERSION: u32 = 1;
+/// The schema version this build writes. It reads this one and every older one (`migrate`).
+pub const SCENE_VERSION: u32 = 2;
 
 /// Bounds that keep a scene within what a browser tab can run.
 pub mod limits {
@@ -24,6 +28,11 @@ pub mod limits {
     pub const MAX_EXTENT: f32 = 100_000.0;
     /// Accelerations and strengths stay below this.
     pub const MAX_ACCELERATION: f32 = 10_000.0;
+    pub const MAX_OBJECTS: usize = 64;
+    pub const MAX_NAME: usize = 80;
+    pub const MAX_URL: usize = 2048;
+    /// Triangles of one object after tessellation.
+    pub const MAX_TRIANGLES: u64 = 4_000_000;
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -38,6 +47,8 @@ pub struct Scene {
     /// The terrain's octree field.
     pub tree: TreeParams,
     pub step: StepSettings,
+    /// Objects with fields of their own: airplanes, obstacles, imported models.
+    pub objects: Vec<ObjectSpec>,
 }
 
 /// Particles at rest, placed uniformly at random (from `seed`) in a shape, never underground.
@@ -137,6 +148,7 @@ impl Default for Scene {
                 substeps: 2,
                 drag: 1.0,
             },
+            objects: Vec::new(),
         }
     }
 }
@@ -185,19 +197,116 @@ impl Scene {
 
     /// Parses and validates a scene. Errors name the field that is wrong, as a dotted path.
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
-        let value: serde_json::Value =
+        let mut value: serde_json::Value =
             serde_json::from_str(text).map_err(|e| SceneError::Syntax(e.to_string()))?;
-        match value.get("version").and_then(|v| v.as_u64()) {
-            None => return Err(SceneError::NoVersion),
+        let version = match value.get("version").and_then(|v| v.as_u64()) {
             Some(found) if found > SCENE_VERSION as u64 => {
                 return Err(SceneError::FutureVersion { found });
             }
-            Some(_) => {}
-        }
+            Some(found) if found >= 1 => found,
+            _ => return Err(SceneError::NoVersion),
+        };
+        migrate(&mut value, version);
         let scene: Scene = serde_path_to_error::deserialize(value)
             .map_err(|e| SceneError::field(e.path().to_string(), e.inner().to_string()))?;
         scene.validate()?;
         Ok(scene)
+    }
+
+    /// The paper's second demo (section 4, Figure 5): an airplane at the mouth of a winding
+    /// canyon, with gravity over the whole scene and a driving force that pushes along the
+    /// canyon: a chain of uniform boxes down its course, each pushing along the course where it
+    /// is, so the airplane is steered by the walls' fields only where it strays.
+    pub fn canyon(seed: u32) -> Self {
+        let terrain = TerrainSpec {
+            preset: TerrainPreset::Canyon,
+            seed,
+            size: 200.0,
+            resolution: 129,
+            amplitude: 40.0,
+        };
+        let start = terrain.size * -0.5 + 12.0;
+        let airplane = ObjectSpec::airplane(
+            "Airplane",
+            terrain.above_canyon_floor(start, 6.0),
+            terrain.along_canyon(start) * 6.0,
+        );
+        let mut scene = Self::flight(terrain, vec![airplane]);
+        scene.fields.truncate(1);
+        scene.fields.extend(canyon_drive(&terrain, 14, 8.0));
+        scene
+    }
+
+    /// Several airplanes in the canyon, one behind another.
+    pub fn squadron(seed: u32) -> Self {
+        let mut scene = Self::canyon(seed);
+        let terrain = scene.terrain;
+        scene.objects = (0..3)
+            .map(|i| {
+                let x = terrain.size * -0.5 + 12.0 - 9.0 * i as f32;
+                let at = terrain
+                    .above_canyon_floor(x.max(terrain.size * -0.5 + 2.0), 6.0 + 3.0 * i as f32);
+                ObjectSpec::airplane(&format!("Airplane {}", i + 1), at, Vec3::new(8.0, 0.0, 0.0))
+            })
+            .collect();
+        scene
+    }
+
+    /// Two airplanes on a head-on course, 3 units apart across it so that their wings (4.4 units
+    /// across) overlap by 1.4, high over the
+    /// terrain (out of its field) with no gravity: each flies on its own thrust, and only their
+    /// fields keep them apart as they meet.
+    pub fn head_on() -> Self {
+        let terrain = TerrainSpec {
+            preset: TerrainPreset::Rolling,
+            seed: 3,
+            size: 120.0,
+            resolution: 65,
+            amplitude: 2.0,
+        };
+        let flying = |name: &str, x: f32, z: f32, vx: f32| ObjectSpec {
+            thrust: 9.0,
+            ..ObjectSpec::airplane(name, Vec3::new(x, 80.0, z), Vec3::new(vx, 0.0, 0.0))
+        };
+        let objects = vec![
+            flying("West", -40.0, 1.5, 6.0),
+            flying("East", 40.0, -1.5, -6.0),
+        ];
+        let mut scene = Self::flight(terrain, objects);
+        scene.fields.clear();
+        scene
+    }
+
+    /// A flight scene: gravity, a driving force along +x, no cloud. The terrain's field is
+    /// weaker than the cloud's, so that strength x depth balances gravity at depth 7, a few
+    /// units over the ground, and the heavier hits of a whole airplane stay gentle.
+    fn flight(terrain: TerrainSpec, objects: Vec<ObjectSpec>) -> Self {
+        let default = Self::default();
+        Self {
+            tree: TreeParams {
+                strength: 1.4,
+                ..default.tree
+            },
+            terrain,
+            fields: vec![
+                default.fields[0],
+                UniformField {
+                    kind: FieldKind::Drive,
+                    acceleration: Vec3::new(5.0, 0.0, 0.0),
+                    region: None,
+                },
+            ],
+            emitter: Emitter {
+                count: 0,
+                ..default.emitter
+            },
+            step: StepSettings {
+                drag: 1.5,
+                ..default.step
+            },
+            objects,
+            ..default
+        }
     }
 
     pub fn to_json(&self) -> String {
@@ -255,10 +364,38 @@ impl Scene {
                 within("emitter.shape.thickness", thickness, 0.0, MAX_EXTENT)?;
             }
         }
-        self.tree.validate().map_err(|e| {
-            let path = format!("tree.{}", e.field().unwrap_or_default());
-            SceneError::field(path, e.to_string())
-        })?;
+        tree_params("tree", &self.tree)?;
+        if self.objects.len() > MAX_OBJECTS {
+            return Err(SceneError::field(
+                "objects",
+                format!("at most {MAX_OBJECTS} objects, not {}", self.objects.len()),
+            ));
+        }
+        for (i, o) in self.objects.iter().enumerate() {
+            let at = |field: &str| format!("objects[{i}].{field}");
+            name(&at("name"), &o.name, MAX_NAME)?;
+            if let MeshSource::Imported { name: mesh, url } = &o.mesh {
+                name(&at("mesh.name"), mesh, MAX_NAME)?;
+                if let Some(url) = url {
+                    name(&at("mesh.url"), url, MAX_URL)?;
+                }
+            }
+            vector(&at("position"), o.position, MAX_EXTENT)?;
+            vector(&at("velocity"), o.velocity, MAX_ACCELERATION)?;
+            within(&at("thrust"), o.thrust, -MAX_ACCELERATION, MAX_ACCELERATION)?;
+            let q = o.rotation;
+            if !(q.is_finite() && q.length() > 1e-3 && q.length() < 1e3) {
+                return Err(SceneError::field(
+                    at("rotation"),
+                    "must be a quaternion [x, y, z, w] of nonzero length",
+                ));
+            }
+            positive(&at("scale"), o.scale, MAX_EXTENT)?;
+            tree_params(&format!("objects[{i}].tree"), &o.tree)?;
+            if let Some(edge) = o.tessellate {
+                positive(&at("tessellate"), edge, MAX_EXTENT)?;
+            }
+        }
         let s = &self.step;
         within("step.dt", s.dt, 1e-5, 0.1)?;
         if !(1..=MAX_SUBSTEPS).contains(&s.substeps) {
@@ -270,6 +407,61 @@ impl Scene {
         within("step.drag", s.drag, 0.0, 100.0)?;
         Ok(())
     }
+}
+
+/// `boxes` driving-force boxes along the canyon of `terrain`, each pushing with `strength`
+/// along the canyon's course at its middle, covering the canyon's width and height.
+fn canyon_drive(terrain: &TerrainSpec, boxes: usize, strength: f32) -> Vec<UniformField> {
+    let half = terrain.size * 0.5;
+    let length = terrain.size / boxes as f32;
+    let center = |x: f32| terrain.canyon_center(x).unwrap_or(0.0);
+    (0..boxes)
+        .map(|i| {
+            let (x0, x1) = (-half + i as f32 * length, -half + (i + 1) as f32 * length);
+            let zs = (0..=8).map(|k| center(x0 + (x1 - x0) * k as f32 / 8.0));
+            let (z0, z1) = zs.fold((f32::MAX, f32::MIN), |(lo, hi), z| (lo.min(z), hi.max(z)));
+            let course = terrain.along_canyon(0.5 * (x0 + x1));
+            UniformField {
+                kind: FieldKind::Drive,
+                acceleration: course * strength,
+                region: Some(Region {
+                    min: Vec3::new(x0, -20.0, z0 - 0.15 * terrain.size),
+                    max: Vec3::new(x1, terrain.amplitude * 2.0, z1 + 0.15 * terrain.size),
+                }),
+            }
+        })
+        .collect()
+}
+
+/// Brings an older scene's JSON up to this version, one version at a time.
+fn migrate(value: &mut serde_json::Value, from: u64) {
+    if from < 2
+        && let Some(scene) = value.as_object_mut()
+    {
+        // Version 2 added objects; a version 1 scene had none.
+        scene.insert("objects".into(), serde_json::Value::Array(Vec::new()));
+    }
+    if let Some(scene) = value.as_object_mut() {
+        scene.insert("version".into(), SCENE_VERSION.into());
+    }
+}
+
+fn tree_params(path: &str, params: &TreeParams) -> Result<(), SceneError> {
+    params.validate().map_err(|e| {
+        let field = format!("{path}.{}", e.field().unwrap_or_default());
+        SceneError::field(field, e.to_string())
+    })
+}
+
+/// A name or URL: not empty, not too long, no control characters.
+fn name(path: &str, text: &str, limit: usize) -> Result<(), SceneError> {
+    if text.is_empty() || text.chars().count() > limit || text.chars().any(char::is_control) {
+        return Err(SceneError::field(
+            path,
+            format!("must be 1 to {limit} characters with no control characters"),
+        ));
+    }
+    Ok(())
 }
 
 fn within(path: &str, v: f32, lo: f32, hi: f32) -> Result<(), SceneError> {

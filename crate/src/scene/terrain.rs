@@ -16,6 +16,9 @@ pub enum TerrainPreset {
     ValleyRidge,
     /// Seeded rolling hills.
     Rolling,
+    /// For the paper's airplane demo (Figure 5): mountains cut by a river canyon that winds
+    /// through several turns from x = -size/2 to x = +size/2 (`canyon_center` says where).
+    Canyon,
     /// The benchmark surface `8 sin(0.08x) cos(0.06z) + 4 sin(0.23x + 1) sin(0.19z)` over
     /// `[0, size]^2`, shifted to be centred; amplitude scales it (1 = as written), seed unused.
     Sines,
@@ -51,6 +54,16 @@ impl TerrainSpec {
                     a * (along * walls + ridge + 0.08 * noise.at(u, w))
                 })
             }
+            TerrainPreset::Canyon => {
+                let noise = Roughness::new(self.seed, 4);
+                let path = CanyonPath::new(self.seed);
+                Heightfield::from_fn(origin, size, n, |x, z| {
+                    let (u, w) = (x / size, z / size);
+                    let across = (w - path.at(u)).abs() * path.steepness(u);
+                    let walls = smoothstep(CANYON_FLOOR, CANYON_FLOOR + CANYON_SLOPE, across);
+                    a * (walls * (0.8 + 0.2 * noise.at(u, w)) + 0.015 * noise.at(4.0 * u, 4.0 * w))
+                })
+            }
             TerrainPreset::Rolling => {
                 let noise = Roughness::new(self.seed, 5);
                 Heightfield::from_fn(origin, size, n, |x, z| a * noise.at(x / size, z / size))
@@ -61,6 +74,69 @@ impl TerrainSpec {
                     + 4.0 * (0.23 * x + 1.0).sin() * (0.19 * z).sin())
             }),
         }
+    }
+}
+
+/// Half the width of the canyon's floor, and the width of its walls, as fractions of the size,
+/// measured square to the canyon's course.
+const CANYON_FLOOR: f32 = 0.07;
+const CANYON_SLOPE: f32 = 0.025;
+
+impl TerrainSpec {
+    /// A point `height` above the canyon's floor at `x` (above the middle of the terrain for
+    /// other presets): where the canyon presets start their airplanes.
+    pub fn above_canyon_floor(&self, x: f32, height: f32) -> glam::Vec3 {
+        let z = self.canyon_center(x).unwrap_or(0.0);
+        let floor = self.heightfield().height_at(x, z).unwrap_or(0.0);
+        glam::Vec3::new(x, floor + height, z)
+    }
+
+    /// The unit horizontal direction down the canyon at `x` (+x for other presets).
+    pub fn along_canyon(&self, x: f32) -> glam::Vec3 {
+        let z = |x: f32| self.canyon_center(x).unwrap_or(0.0);
+        glam::Vec3::new(1.0, 0.0, z(x + 0.5) - z(x - 0.5)).normalize()
+    }
+
+    /// The z of the canyon's floor at x, for the canyon preset; `None` for other presets.
+    pub fn canyon_center(&self, x: f32) -> Option<f32> {
+        (self.preset == TerrainPreset::Canyon)
+            .then(|| CanyonPath::new(self.seed).at(x / self.size) * self.size)
+    }
+}
+
+/// The canyon's course: z as a function of x in unit coordinates, two seeded waves that make
+/// three or four turns across the terrain.
+struct CanyonPath {
+    waves: [(f32, f32, f32); 2],
+}
+
+impl CanyonPath {
+    fn new(seed: u32) -> Self {
+        let mut rng = Rng::new(seed as u64 ^ 0xC0FFEE);
+        Self {
+            waves: [
+                (0.11, 1.25 * TAU * rng.range(0.9, 1.1), rng.range(0.0, TAU)),
+                (0.025, 2.7 * TAU * rng.range(0.9, 1.1), rng.range(0.0, TAU)),
+            ],
+        }
+    }
+
+    fn at(&self, u: f32) -> f32 {
+        self.waves
+            .iter()
+            .map(|(a, k, phase)| a * (k * u + phase).sin())
+            .sum()
+    }
+
+    /// `cos` of the course's angle to the x axis: turns an across-z distance into one square
+    /// to the course, so the canyon is as wide in its bends as on its straights.
+    fn steepness(&self, u: f32) -> f32 {
+        let slope: f32 = self
+            .waves
+            .iter()
+            .map(|(a, k, phase)| a * k * (k * u + phase).cos())
+            .sum();
+        1.0 / (1.0 + slope * slope).sqrt()
     }
 }
 

@@ -5,18 +5,24 @@
 //! objects "move according to the combined forces of all vector fields present at their current
 //! location"), integrated as `integrate` says.
 
+mod body;
 mod integrate;
+mod library;
 mod metrics;
 mod object;
 mod particles;
 
+pub use body::{Body, BodyError};
 pub use integrate::trace;
+pub use library::MeshLibrary;
 pub use metrics::Clearance;
 pub use object::FieldObject;
 pub use particles::Particles;
 
 use crate::field::FieldSet;
-use crate::geometry::{Aabb, GeometryError, Heightfield, Mesh, Pose};
+use crate::geometry::{
+    Aabb, GeometryError, Heightfield, Mesh, Pose, mesh_contains, meshes_intersect,
+};
 use crate::scene::{Scene, SceneError};
 use crate::tree::{Octree, TreeError};
 use glam::Vec3;
@@ -37,7 +43,13 @@ pub enum WorldError {
     Tree(#[from] TreeError),
     #[error("the emitter's ball is (almost) all underground: move it up")]
     EmitterBuried,
+    #[error(transparent)]
+    Body(#[from] BodyError),
 }
+
+/// Objects with more triangles than this are not checked for particles inside them by `stats`
+/// (a ray-parity test per particle); the field still keeps particles out of them.
+const INSIDE_CHECK_TRIANGLES: usize = 20_000;
 
 /// What the stats panel shows, after the last step.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -50,6 +62,11 @@ pub struct Stats {
     pub tree_bytes: u64,
     #[serde(flatten)]
     pub clearance: Clearance,
+    /// Particles inside an object's closed mesh (counted in `penetrations` too).
+    pub inside_objects: u32,
+    /// Objects touching the terrain or each other now, by exact triangle tests.
+    pub intersections: u32,
+    pub objects: u32,
 }
 
 /// What `World::update` rebuilt.
@@ -60,6 +77,7 @@ pub struct Rebuilt {
     /// The terrain's octree field.
     pub field: bool,
     pub particles: bool,
+    pub objects: bool,
 }
 
 #[derive(Clone)]
@@ -67,16 +85,29 @@ pub struct World {
     scene: Scene,
     terrain: Heightfield,
     terrain_mesh: Mesh,
-    /// Every object with a field; the first is the terrain.
+    /// Every object with a field; the first is the terrain, then one per body.
     objects: Vec<FieldObject>,
+    /// The scene's objects that could be built, in order; body `i` has field object `i + 1`.
+    bodies: Vec<Body>,
+    /// Objects of the scene left out because their imported mesh is not in the library.
+    left_out: Vec<String>,
+    library: MeshLibrary,
     fields: FieldSet,
     particles: Particles,
     steps: u64,
+    /// Reused by `step` so that stepping never allocates.
+    scratch: Scratch,
+}
+
+#[derive(Clone, Debug, Default)]
+struct Scratch {
+    samples: Vec<Vec3>,
+    accelerations: Vec<Vec3>,
 }
 
 impl World {
     pub fn from_scene(scene: &Scene) -> Result<Self, WorldError> {
-        Self::from_scene_with_progress(scene, &mut |_| {})
+        Self::from_scene_with(scene, MeshLibrary::default(), &mut |_| {})
     }
 
     /// As `from_scene`, calling `progress` with the fraction of the terrain's field built.
@@ -84,27 +115,78 @@ impl World {
         scene: &Scene,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, WorldError> {
+        Self::from_scene_with(scene, MeshLibrary::default(), progress)
+    }
+
+    /// Builds a scene whose imported objects take their meshes from `library`; objects whose
+    /// mesh is not there are left out (`left_out`). `progress` gets the fraction of all the
+    /// fields built, weighed by triangles.
+    pub fn from_scene_with(
+        scene: &Scene,
+        library: MeshLibrary,
+        progress: &mut dyn FnMut(f32),
+    ) -> Result<Self, WorldError> {
         scene.validate()?;
         let terrain = scene.terrain.heightfield();
         let terrain_mesh = terrain.mesh()?;
-        let tree = Octree::build_with_progress(&terrain_mesh, &scene.tree, progress)?;
+        let meshes = resolve(scene, &library);
+        let mut progress = Weighted::new(
+            std::iter::once(terrain_mesh.triangle_count())
+                .chain(meshes.iter().flatten().map(|(_, m)| m.triangle_count())),
+            progress,
+        );
+        let tree = Octree::build_with_progress(&terrain_mesh, &scene.tree, &mut progress.next())?;
         let particles =
             Particles::emit(&scene.emitter, &terrain).ok_or(WorldError::EmitterBuried)?;
-        Ok(Self {
+        let mut world = Self {
             scene: scene.clone(),
             terrain,
             terrain_mesh,
             objects: vec![FieldObject::new(tree, Pose::IDENTITY)],
+            bodies: Vec::new(),
+            left_out: Vec::new(),
+            library,
             fields: FieldSet::new(&scene.fields),
             particles,
             steps: 0,
-        })
+            scratch: Scratch::default(),
+        };
+        world.build_bodies(meshes, &mut progress)?;
+        Ok(world)
+    }
+
+    /// Replaces the bodies with those of `meshes` (`resolve`'s answer for the scene).
+    fn build_bodies(
+        &mut self,
+        meshes: Vec<Option<(usize, Mesh)>>,
+        progress: &mut Weighted,
+    ) -> Result<(), WorldError> {
+        let mut bodies = Vec::new();
+        let mut fields = Vec::new();
+        let mut left_out = Vec::new();
+        for (spec, mesh) in self.scene.objects.iter().zip(meshes) {
+            match mesh {
+                Some((_, mesh)) => {
+                    let (body, field) = Body::build(spec, &mesh, &mut progress.next())?;
+                    bodies.push(body);
+                    fields.push(field);
+                }
+                None => left_out.push(spec.name.clone()),
+            }
+        }
+        self.objects.truncate(1);
+        self.objects.extend(fields);
+        self.scratch.accelerations = vec![Vec3::ZERO; bodies.len()];
+        self.bodies = bodies;
+        self.left_out = left_out;
+        Ok(())
     }
 
     /// Moves the world to `scene`, rebuilding only what changed: a new terrain rebuilds
     /// everything; new tree parameters rebuild the terrain's field and leave the particles
-    /// where they are; a new emitter starts the particles (and the step count) afresh; fields
-    /// and step settings apply at once. On error the world is as it was.
+    /// where they are; a new emitter starts the particles (and the step count) afresh; changed
+    /// objects are built again from their specs; fields and step settings apply at once. On
+    /// error the world is as it was.
     pub fn update(
         &mut self,
         scene: &Scene,
@@ -112,37 +194,96 @@ impl World {
     ) -> Result<Rebuilt, WorldError> {
         scene.validate()?;
         if scene.terrain != self.scene.terrain {
-            *self = Self::from_scene_with_progress(scene, progress)?;
+            *self = Self::from_scene_with(scene, std::mem::take(&mut self.library), progress)?;
             return Ok(Rebuilt {
                 terrain: true,
                 field: true,
                 particles: true,
+                objects: true,
             });
         }
-        // Everything that can fail first; nothing changes until all of it has succeeded.
-        let tree = (scene.tree != self.scene.tree)
-            .then(|| Octree::build_with_progress(&self.terrain_mesh, &scene.tree, progress))
+        // Everything that can fail first, on a copy; nothing changes until all of it has
+        // succeeded.
+        let objects_changed = scene.objects != self.scene.objects;
+        let meshes = if objects_changed {
+            resolve(scene, &self.library)
+        } else {
+            Vec::new()
+        };
+        let tree_changed = scene.tree != self.scene.tree;
+        let weights = std::iter::once(if tree_changed {
+            self.terrain_mesh.triangle_count()
+        } else {
+            0
+        })
+        .chain(meshes.iter().flatten().map(|(_, m)| m.triangle_count()));
+        let mut progress = Weighted::new(weights, progress);
+        let tree = tree_changed
+            .then(|| {
+                Octree::build_with_progress(&self.terrain_mesh, &scene.tree, &mut progress.next())
+            })
             .transpose()?;
         let particles = (scene.emitter != self.scene.emitter)
             .then(|| {
                 Particles::emit(&scene.emitter, &self.terrain).ok_or(WorldError::EmitterBuried)
             })
             .transpose()?;
+        let mut next = self.clone_without_particles();
+        next.scene = scene.clone();
+        if objects_changed {
+            next.build_bodies(meshes, &mut progress)?;
+        }
         let rebuilt = Rebuilt {
             terrain: false,
             field: tree.is_some(),
             particles: particles.is_some(),
+            objects: objects_changed,
         };
         if let Some(tree) = tree {
-            self.objects[0] = FieldObject::new(tree, Pose::IDENTITY);
+            next.objects[0] = FieldObject::new(tree, Pose::IDENTITY);
         }
-        if let Some(particles) = particles {
-            self.particles = particles;
-            self.steps = 0;
+        next.particles = particles.unwrap_or_else(|| std::mem::take(&mut self.particles));
+        if rebuilt.particles {
+            next.steps = 0;
         }
-        self.fields = FieldSet::new(&scene.fields);
-        self.scene = scene.clone();
+        next.fields = FieldSet::new(&scene.fields);
+        *self = next;
         Ok(rebuilt)
+    }
+
+    /// A copy of everything but the particles (which `update` moves over instead of copying).
+    fn clone_without_particles(&self) -> Self {
+        Self {
+            scene: self.scene.clone(),
+            terrain: self.terrain.clone(),
+            terrain_mesh: self.terrain_mesh.clone(),
+            objects: self.objects.clone(),
+            bodies: self.bodies.clone(),
+            left_out: self.left_out.clone(),
+            library: self.library.clone(),
+            fields: self.fields.clone(),
+            particles: Particles::default(),
+            steps: self.steps,
+            scratch: self.scratch.clone(),
+        }
+    }
+
+    /// Holds an imported mesh under `name`, for objects that name it (`MeshSource::Imported`).
+    pub fn add_mesh(&mut self, name: impl Into<String>, mesh: Mesh) {
+        self.library.insert(name, mesh);
+    }
+
+    pub fn library(&self) -> &MeshLibrary {
+        &self.library
+    }
+
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+
+    /// Names of the scene's objects left out because their mesh is not in the library.
+    pub fn left_out(&self) -> &[String] {
+        &self.left_out
     }
 
     pub fn scene(&self) -> &Scene {
@@ -174,8 +315,8 @@ impl World {
         let settings = self.scene.step;
         let h = settings.dt / settings.substeps as f32;
         let damping = integrate::damping(settings.drag, h);
-        let particles = &mut self.particles;
         for _ in 0..settings.substeps {
+            let particles = &mut self.particles;
             for (p, v) in particles
                 .positions
                 .iter_mut()
@@ -187,11 +328,46 @@ impl World {
                 }
                 integrate::advance(p, v, a, h, damping);
             }
+            self.step_bodies(h, damping);
         }
         self.steps += 1;
         if self.steps.is_multiple_of(MORTON_EVERY) {
             let bounds: Aabb<Vec3> = self.objects[0].tree().volume().bounds();
-            particles.sort_along_morton(&bounds);
+            self.particles.sort_along_morton(&bounds);
+        }
+    }
+
+    /// Moves the moving bodies one substep: each one's acceleration is the uniform fields at
+    /// its position plus the paper's hit test of its samples against every other object's
+    /// octree, all from the poses at the start of the substep.
+    fn step_bodies(&mut self, h: f32, damping: f32) {
+        let Self {
+            bodies,
+            objects,
+            fields,
+            scratch,
+            ..
+        } = self;
+        for (i, body) in bodies.iter().enumerate() {
+            if !body.moving {
+                continue;
+            }
+            body.samples_in_world(&mut scratch.samples);
+            let mut a = fields.acceleration_at(body.position) + body.thrust();
+            for (j, object) in objects.iter().enumerate() {
+                if j != i + 1 {
+                    a += object.hit_test(scratch.samples.iter().copied()).force();
+                }
+            }
+            scratch.accelerations[i] = a;
+        }
+        for (i, body) in bodies.iter_mut().enumerate() {
+            if body.moving {
+                let a = scratch.accelerations[i];
+                integrate::advance(&mut body.position, &mut body.velocity, a, h, damping);
+                body.orient(a, h);
+                objects[i + 1].set_pose(body.pose());
+            }
         }
     }
 
@@ -200,13 +376,89 @@ impl World {
     /// app, every step in the tests).
     pub fn stats(&self) -> Stats {
         let tree = self.terrain_tree();
+        let mut clearance = Clearance::measure(&self.terrain, self.particles.positions());
+        let inside_objects = self.particles_inside_objects();
+        clearance.penetrations += inside_objects;
         Stats {
             particles: self.particles.len() as u32,
             steps: self.steps,
             leaves: tree.leaf_count() as u32,
             tree_depth: tree.depth(),
             tree_bytes: tree.memory_bytes() as u64,
-            clearance: Clearance::measure(&self.terrain, self.particles.positions()),
+            clearance,
+            inside_objects,
+            intersections: self.intersections(),
+            objects: self.bodies.len() as u32,
         }
+    }
+
+    /// Particles inside the closed mesh of any object (of at most `INSIDE_CHECK_TRIANGLES`).
+    fn particles_inside_objects(&self) -> u32 {
+        let mut inside = 0;
+        for body in self
+            .bodies
+            .iter()
+            .filter(|b| b.mesh().triangle_count() <= INSIDE_CHECK_TRIANGLES)
+        {
+            let local_from_world = body.pose().inverse();
+            let bounds = body.mesh().bounds();
+            for p in self.particles.positions() {
+                inside += mesh_contains(body.mesh(), &bounds, local_from_world.transform_point(*p))
+                    as u32;
+            }
+        }
+        inside
+    }
+
+    /// Bodies touching the terrain, and pairs of bodies touching each other, now.
+    fn intersections(&self) -> u32 {
+        let mut count = 0;
+        for (i, a) in self.bodies.iter().enumerate() {
+            count += self.terrain.touches(&a.triangles_in_world()) as u32;
+            for b in &self.bodies[i + 1..] {
+                count += meshes_intersect(a.mesh(), &a.pose(), b.mesh(), &b.pose()) as u32;
+            }
+        }
+        count
+    }
+}
+
+/// Each object's mesh from the library, with its index in the scene, or `None` when missing.
+fn resolve(scene: &Scene, library: &MeshLibrary) -> Vec<Option<(usize, Mesh)>> {
+    scene
+        .objects
+        .iter()
+        .enumerate()
+        .map(|(i, spec)| library.resolve(spec).map(|m| (i, m)))
+        .collect()
+}
+
+/// Progress over several builds, each weighed by its triangle count.
+struct Weighted<'a> {
+    weights: Vec<f32>,
+    done: f32,
+    next: usize,
+    report: &'a mut dyn FnMut(f32),
+}
+
+impl<'a> Weighted<'a> {
+    fn new(weights: impl Iterator<Item = usize>, report: &'a mut dyn FnMut(f32)) -> Self {
+        let weights: Vec<f32> = weights.map(|w| w as f32).collect();
+        let total = weights.iter().sum::<f32>().max(1.0);
+        Self {
+            weights: weights.iter().map(|w| w / total).collect(),
+            done: 0.0,
+            next: 0,
+            report,
+        }
+    }
+
+    /// The progress callback for the next build.
+    fn next(&mut self) -> impl FnMut(f32) + '_ {
+        let weight = self.weights.get(self.next).copied().unwrap_or(0.0);
+        let start = self.done;
+        self.done += weight;
+        self.next += 1;
+        move |f: f32| (self.report)(start + weight * f)
     }
 }

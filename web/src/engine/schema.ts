@@ -9,7 +9,11 @@ fields: Array<UniformField>, emitter: Emitter,
 /**
  * The terrain's octree field.
  */
-tree: TreeParams, step: StepSettings, };
+tree: TreeParams, step: StepSettings, 
+/**
+ * Objects with fields of their own: airplanes, obstacles, imported models.
+ */
+objects: Array<ObjectSpec>, };
 
 export type TerrainSpec = { preset: TerrainPreset, seed: number, size: number, 
 /**
@@ -21,7 +25,7 @@ resolution: number,
  */
 amplitude: number, };
 
-export type TerrainPreset = "valley_ridge" | "rolling" | "sines";
+export type TerrainPreset = "valley_ridge" | "rolling" | "canyon" | "sines";
 
 export type UniformField = { kind: FieldKind, 
 /**
@@ -42,6 +46,46 @@ export type StepSettings = { dt: number, substeps: number,
  * Linear drag: an acceleration of `-drag * velocity`.
  */
 drag: number, };
+
+export type ObjectSpec = { 
+/**
+ * Shown in the interface.
+ */
+name: string, mesh: MeshSource, 
+/**
+ * A moving object is pushed by the uniform fields and, through the hit test, by every other
+ * object's field; a static one only pushes.
+ */
+moving: boolean, position: [number, number, number], 
+/**
+ * A unit quaternion, `[x, y, z, w]`. A moving object's orientation follows its velocity.
+ */
+rotation: [number, number, number, number], 
+/**
+ * Uniform scale of the mesh.
+ */
+scale: number, 
+/**
+ * The starting velocity of a moving object.
+ */
+velocity: [number, number, number], 
+/**
+ * A moving object's own engine: an acceleration along its velocity. The paper's airplane
+ * has none and is pushed by a driving field; objects on crossing courses need their own.
+ */
+thrust: number, 
+/**
+ * The object's own octree field, built once in its own frame.
+ */
+tree: TreeParams, 
+/**
+ * The paper's optional tessellation before the tree is built: the longest edge wanted.
+ */
+tessellate: number | null, };
+
+export type MeshSource = { "kind": "builtin", model: Model, } | { "kind": "imported", name: string, url: string | null, };
+
+export type Model = "airplane" | "box";
 
 export type TreeParams = { 
 /**
@@ -66,6 +110,14 @@ strength: number,
 surface_multiplier: number, };
 
 export type Stats = { particles: number, steps: number, leaves: number, tree_depth: number, tree_bytes: number, 
+/**
+ * Particles inside an object's closed mesh (counted in `penetrations` too).
+ */
+inside_objects: number, 
+/**
+ * Objects touching the terrain or each other now, by exact triangle tests.
+ */
+intersections: number, objects: number, 
 /**
  * Particles above (or below) the terrain's grid, the ones measured.
  */
@@ -113,4 +165,4 @@ export type Rebuilt = { terrain: boolean,
 /**
  * The terrain's octree field.
  */
-field: boolean, particles: boolean, };
+field: boolean, particles: boolean, objects: boolean, };

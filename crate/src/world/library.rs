@@ -1,0 +1,28 @@
+use crate::geometry::Mesh;
+use crate::scene::{MeshSource, ObjectSpec};
+use std::collections::BTreeMap;
+
+/// The meshes a scene's imported objects name (`MeshSource::Imported`): a scene is data that can
+/// travel in a link, the triangles stay where they were loaded.
+#[derive(Clone, Debug, Default)]
+pub struct MeshLibrary {
+    meshes: BTreeMap<String, Mesh>,
+}
+
+impl MeshLibrary {
+    pub fn insert(&mut self, name: impl Into<String>, mesh: Mesh) {
+        self.meshes.insert(name.into(), mesh);
+    }
+
+    pub fn contains(&self, name: &str) -> bool {
+        self.meshes.contains_key(name)
+    }
+
+    /// The mesh of an object: built in, or imported and held here.
+    pub fn resolve(&self, spec: &ObjectSpec) -> Option<Mesh> {
+        match &spec.mesh {
+            MeshSource::Builtin { model } => Some(model.mesh()),
+            MeshSource::Imported { name, .. } => self.meshes.get(name).cloned(),
+        }
+    }
+}

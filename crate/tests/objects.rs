@@ -1,0 +1,199 @@
+//! The paper's second demo and its main goal (section 4): objects with fields of their own,
+//! moving among each other and over the terrain, checked by exact triangle tests that do not
+//! rely on the fields.
+
+use glam::{Quat, Vec3};
+use octofield::scene::{EmitterShape, MeshSource, Model, ObjectSpec};
+use octofield::{Scene, TreeParams, World};
+
+/// Flies a scene until every moving body is past `end_x` (or `limit` steps), asserting at every
+/// step that nothing touches the terrain or another body. Returns the steps taken.
+fn fly(world: &mut World, end_x: f32, limit: usize, what: &str) -> usize {
+    for step in 1..=limit {
+        world.step();
+        let stats = world.stats();
+        assert_eq!(
+            stats.intersections,
+            0,
+            "{what}: an intersection at step {step}: {:?}",
+            world
+                .bodies()
+                .iter()
+                .map(|b| b.position)
+                .collect::<Vec<_>>()
+        );
+        if world.bodies().iter().all(|b| b.position.x > end_x) {
+            return step;
+        }
+    }
+    panic!(
+        "{what}: not through after {limit} steps: {:?}",
+        world
+            .bodies()
+            .iter()
+            .map(|b| b.position)
+            .collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn the_airplane_flies_the_whole_canyon_without_touching_it() {
+    for seed in 1..=6 {
+        let scene = Scene::canyon(seed);
+        let mut world = World::from_scene(&scene).unwrap();
+        let end = scene.terrain.size * 0.5 - 10.0;
+        let steps = fly(&mut world, end, 4000, &format!("canyon seed {seed}"));
+        // Through the canyon, not over the mountains: its walls are 40 high.
+        let body = &world.bodies()[0];
+        let floor = scene.terrain.above_canyon_floor(body.position.x, 0.0);
+        assert!(
+            body.position.y - floor.y < 30.0,
+            "seed {seed}: flew out of the canyon"
+        );
+        assert!(steps < 4000);
+    }
+}
+
+#[test]
+fn the_airplane_faces_its_velocity() {
+    let mut world = World::from_scene(&Scene::canyon(1)).unwrap();
+    for _ in 0..300 {
+        world.step();
+    }
+    let body = &world.bodies()[0];
+    let nose = body.orientation * Vec3::X;
+    assert!(
+        nose.dot(body.velocity.normalize()) > 0.99,
+        "{nose} vs {}",
+        body.velocity
+    );
+}
+
+#[test]
+fn several_airplanes_fly_the_canyon_together() {
+    let scene = Scene::squadron(1);
+    assert_eq!(scene.objects.len(), 3);
+    let mut world = World::from_scene(&scene).unwrap();
+    fly(
+        &mut world,
+        scene.terrain.size * 0.5 - 10.0,
+        5000,
+        "squadron",
+    );
+}
+
+#[test]
+fn two_airplanes_on_a_head_on_course_pass_without_touching() {
+    let scene = Scene::head_on();
+    let mut world = World::from_scene(&scene).unwrap();
+    let (west, east) = (world.bodies()[0].position, world.bodies()[1].position);
+    // Their wings overlap across the course: without the fields they would collide.
+    assert!((west.z - east.z).abs() < 4.4);
+    let mut closest = f32::MAX;
+    for step in 1..=1500 {
+        world.step();
+        assert_eq!(world.stats().intersections, 0, "touched at step {step}");
+        let b = world.bodies();
+        closest = closest.min(b[0].position.distance(b[1].position));
+    }
+    let b = world.bodies();
+    assert!(
+        b[0].position.x > east.x - 20.0 && b[1].position.x < west.x + 20.0,
+        "each got past the other: {:?}",
+        (b[0].position, b[1].position)
+    );
+    assert!(closest > 2.0, "they kept apart, at {closest} at closest");
+}
+
+#[test]
+fn the_cloud_flows_around_a_static_obstacle() {
+    let mut scene = Scene::default();
+    scene.emitter.count = 1500;
+    // A 10-unit box in the cloud's path, on the valley floor just downwind of the cloud.
+    let box_at = Vec3::new(22.0, 6.0, 0.0);
+    scene.objects.push(ObjectSpec {
+        name: "Boulder".into(),
+        mesh: MeshSource::Builtin { model: Model::Box },
+        moving: false,
+        position: box_at,
+        rotation: Quat::IDENTITY,
+        scale: 10.0,
+        velocity: Vec3::ZERO,
+        thrust: 0.0,
+        // Strong enough to stop the wind's 8 units/s within the dead space: the empty leaves
+        // in front of a face push with up to 4 x 6 = 24 against the wind's 8.
+        tree: TreeParams {
+            max_per_leaf: 2,
+            max_depth: 6,
+            dead_space: 6.0,
+            strength: 4.0,
+            ..TreeParams::default()
+        },
+        tessellate: Some(2.0),
+    });
+    let mut world = World::from_scene(&scene).unwrap();
+    let start = world.stats().clearance.center;
+    let mut inside = 0;
+    for _ in 0..900 {
+        world.step();
+        inside += world.stats().inside_objects;
+    }
+    assert_eq!(inside, 0, "particles got inside the box");
+    let past = world
+        .particles()
+        .positions()
+        .iter()
+        .filter(|p| p.x < box_at.x - 5.0)
+        .count();
+    let end = world.stats().clearance.center;
+    // Most of it: a few particles stay in the stagnation pocket in front of the upwind face,
+    // where the face's push balances the wind exactly.
+    assert!(
+        past > 1200,
+        "the cloud got past it, over and around: {past} of 1500, {start} -> {end}"
+    );
+}
+
+#[test]
+fn version_1_scenes_are_migrated() {
+    let mut v1: serde_json::Value = serde_json::to_value(Scene::default()).unwrap();
+    v1["version"] = 1.into();
+    v1.as_object_mut().unwrap().remove("objects");
+    let scene = Scene::from_json(&v1.to_string()).unwrap();
+    assert_eq!(scene, Scene::default());
+}
+
+#[test]
+fn bad_objects_name_the_field() {
+    let bad = |f: &dyn Fn(&mut ObjectSpec)| {
+        let mut scene = Scene::canyon(1);
+        f(&mut scene.objects[0]);
+        match Scene::from_json(&scene.to_json()) {
+            Err(octofield::SceneError::Field { path, .. }) => path,
+            other => panic!("{other:?}"),
+        }
+    };
+    assert_eq!(bad(&|o| o.name = "<script>\u{7}".into()), "objects[0].name");
+    assert_eq!(
+        bad(&|o| o.rotation = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0)),
+        "objects[0].rotation"
+    );
+    assert_eq!(bad(&|o| o.scale = -1.0), "objects[0].scale");
+    assert_eq!(
+        bad(&|o| o.tree.max_per_leaf = 0),
+        "objects[0].tree.max_per_leaf"
+    );
+    let mut scene = Scene::default();
+    scene.emitter.shape = EmitterShape::Blanket { thickness: 2.0 };
+    scene
+        .objects
+        .push(ObjectSpec::airplane("Lost", Vec3::ZERO, Vec3::ZERO));
+    scene.objects[0].mesh = MeshSource::Imported {
+        name: "mine.glb".into(),
+        url: None,
+    };
+    // A mesh that is not in the library leaves its object out, and says so.
+    let world = World::from_scene(&scene).unwrap();
+    assert_eq!(world.left_out(), ["Lost"]);
+    assert!(world.bodies().is_empty());
+}
