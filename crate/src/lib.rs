@@ -5,11 +5,13 @@
 //! N-objects octree whose leaves carry repulsive forces (`tree`). Uniform box fields such as
 //! gravity and wind (`field`) and the repulsion of every field object move the particles of a
 //! `world`, which a `scene` describes completely. The 2D quadtree over a polyline is the same
-//! tree, for the paper's teaching figures (`figures`).
+//! tree, for the paper's teaching figures (`figures`). A model from a file becomes a mesh
+//! through `import` (glTF).
 
 pub mod field;
 pub mod figures;
 pub mod geometry;
+pub mod import;
 pub mod rng;
 pub mod scene;
 pub mod tree;

@@ -1,0 +1,86 @@
+//! Bringing an existing model in. The paper allows "inputting an existing external object" which
+//! "is converted into a triangular mesh" (section 3); this module does that conversion for glTF
+//! 2.0, the format browsers and modelling tools exchange, and nothing else about the model
+//! (materials, textures, animation) matters to a field.
+//!
+//! The bytes come from a user's file in the browser, so they are hostile until checked: every
+//! count and offset is checked against the data it points into before anything is read, and
+//! every size is bounded (`limits`) before anything big is allocated. A panic or a failed
+//! allocation inside WebAssembly kills the module, so neither may depend on the file.
+
+mod gltf;
+
+pub use self::gltf::load;
+
+use crate::geometry::{GeometryError, Mesh};
+use thiserror::Error;
+
+/// Bounds that keep an import within what a browser tab can hold. Each is checked before the
+/// memory it guards is allocated.
+pub mod limits {
+    /// The whole file, `.glb` or `.gltf`.
+    pub const MAX_INPUT_BYTES: usize = 200 * 1024 * 1024;
+    /// Triangles in the merged mesh, every use of a mesh by a node counted.
+    pub const MAX_TRIANGLES: u64 = 4_000_000;
+    /// Vertices in the merged mesh: three a triangle, enough for unindexed data.
+    pub const MAX_VERTICES: u64 = 3 * MAX_TRIANGLES;
+    /// Mesh primitives read, every use counted, so that a few bytes of JSON that reuse one mesh
+    /// from many nodes cannot make the loop itself endless.
+    pub const MAX_PRIMITIVE_USES: u64 = 1_000_000;
+    /// JSON objects and arrays. Parsed, each can become a record of a few hundred bytes, many
+    /// times its size in the file (`{},` is three bytes), so they are counted first.
+    pub const MAX_JSON_CONTAINERS: u64 = 500_000;
+    /// JSON numbers, strings, booleans and nulls; some (`min`, `max`) parse to 32 bytes each.
+    pub const MAX_JSON_SCALARS: u64 = 4_000_000;
+    /// Messages kept in `Import::skipped`; past this one more says how many were left out.
+    pub const MAX_SKIPPED_MESSAGES: usize = 100;
+}
+
+/// A model turned into one world-space mesh.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Import {
+    pub mesh: Mesh,
+    /// Triangle primitives merged into `mesh`, each use by a node counted.
+    pub primitives: usize,
+    /// What was left out and why, one line each, for the user to read.
+    pub skipped: Vec<String>,
+}
+
+/// Why a model could not be imported. The messages are shown to the user as they are.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ImportError {
+    #[error("the file is empty")]
+    Empty,
+    #[error("this is not a glTF file: expected a binary .glb or a .gltf (JSON) file")]
+    NotGltf,
+    #[error(
+        "the model uses {extension} mesh compression, which is not supported: export it again \
+         without compression"
+    )]
+    Compressed { extension: String },
+    #[error(
+        "buffer {buffer} is stored in a separate file, '{uri}': buffers must be embedded \
+         (export a .glb, or a .gltf with embedded buffers)"
+    )]
+    ExternalBuffer { buffer: usize, uri: String },
+    #[error("the glTF file is malformed: {0}")]
+    Malformed(String),
+    #[error("the model has no triangles to import{}", skipped_note(*.skipped))]
+    NoTriangles { skipped: usize },
+    #[error("the model is too large: {count} {what}, more than the limit of {limit}")]
+    TooLarge {
+        what: &'static str,
+        count: u64,
+        limit: u64,
+    },
+    #[error("the imported mesh was refused: {0}")]
+    Geometry(#[from] GeometryError),
+}
+
+fn skipped_note(skipped: usize) -> String {
+    match skipped {
+        0 => String::new(),
+        1 => " (its one primitive of another kind was skipped)".into(),
+        n => format!(" ({n} primitives of other kinds were skipped)"),
+    }
+}
