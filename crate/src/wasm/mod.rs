@@ -12,8 +12,10 @@ mod bench;
 mod figure;
 
 use crate::geometry::Vector;
+use crate::import;
 use crate::{Octree, Scene, World};
 use glam::Vec3;
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// Floats per leaf in `Engine::leaves_ptr`: `min.xyz, size, depth, count, direction.xyz,
@@ -38,6 +40,37 @@ pub fn benchmark_scene() -> String {
     Scene::benchmark().to_json()
 }
 
+/// The named scenes of the app's preset menu, as JSON `[[name, scene], ...]`.
+#[wasm_bindgen(js_name = scenePresets)]
+pub fn scene_presets() -> String {
+    let presets = [
+        ("cloud", Scene::default()),
+        ("canyon", Scene::canyon(1)),
+        ("squadron", Scene::squadron(1)),
+        ("head_on", Scene::head_on()),
+    ];
+    serde_json::to_string(&presets).expect("scenes always serialise")
+}
+
+/// Floats per object in `Engine::poses_ptr`: `position.xyz, rotation.xyzw`.
+const POSE_STRIDE: usize = 7;
+
+#[wasm_bindgen(js_name = poseStride)]
+pub fn pose_stride() -> usize {
+    POSE_STRIDE
+}
+
+/// What an import brought in, for the page to place and name the object.
+#[derive(Serialize)]
+struct Imported {
+    name: String,
+    triangles: usize,
+    primitives: usize,
+    skipped: Vec<String>,
+    min: [f32; 3],
+    max: [f32; 3],
+}
+
 /// Parses and validates a scene without building it; the error names the field at fault.
 #[wasm_bindgen(js_name = checkScene)]
 pub fn check_scene(scene_json: &str) -> Result<(), JsError> {
@@ -50,6 +83,8 @@ pub fn check_scene(scene_json: &str) -> Result<(), JsError> {
 pub struct Engine {
     world: World,
     leaves: Vec<f32>,
+    /// `POSE_STRIDE` floats per body, refreshed by `step` (in place: no allocation).
+    poses: Vec<f32>,
 }
 
 #[wasm_bindgen]
@@ -61,7 +96,103 @@ impl Engine {
         let scene = Scene::from_json(scene_json)?;
         let world = World::from_scene_with_progress(&scene, &mut reporter(progress))?;
         let leaves = flatten_leaves(world.terrain_tree());
-        Ok(Engine { world, leaves })
+        let mut engine = Engine {
+            world,
+            leaves,
+            poses: Vec::new(),
+        };
+        engine.refresh_poses();
+        Ok(engine)
+    }
+
+    /// Starts `scene` afresh (a reset), keeping the imported meshes.
+    pub fn reset(&mut self, scene_json: &str, progress: &js_sys::Function) -> Result<(), JsError> {
+        let scene = Scene::from_json(scene_json)?;
+        let library = self.world.library().clone();
+        self.world = World::from_scene_with(&scene, library, &mut reporter(progress))?;
+        self.leaves = flatten_leaves(self.world.terrain_tree());
+        self.refresh_poses();
+        Ok(())
+    }
+
+    /// Imports a glTF (`.glb`, or `.gltf` with embedded buffers) and holds its mesh under `name`
+    /// for objects that name it; returns what came in as JSON (`name, triangles, primitives,
+    /// skipped, min, max`). Nothing changes on error.
+    #[wasm_bindgen(js_name = importModel)]
+    pub fn import_model(&mut self, name: &str, bytes: &[u8]) -> Result<String, JsError> {
+        let import::Import {
+            mesh,
+            primitives,
+            skipped,
+        } = import::load(bytes)?;
+        let bounds = mesh.bounds();
+        let imported = Imported {
+            name: name.to_string(),
+            triangles: mesh.triangle_count(),
+            primitives,
+            skipped,
+            min: bounds.min.to_array(),
+            max: bounds.max.to_array(),
+        };
+        self.world.add_mesh(name, mesh);
+        Ok(serde_json::to_string(&imported).expect("an import summary always serialises"))
+    }
+
+    fn refresh_poses(&mut self) {
+        self.poses.clear();
+        for body in self.world.bodies() {
+            let pose = body.pose();
+            self.poses.extend(pose.translation.to_array());
+            self.poses.extend(pose.rotation.to_array());
+        }
+    }
+
+    #[wasm_bindgen(js_name = objectCount)]
+    pub fn object_count(&self) -> usize {
+        self.world.bodies().len()
+    }
+
+    /// The names of the objects, in order, as a JSON array.
+    #[wasm_bindgen(js_name = objectNames)]
+    pub fn object_names(&self) -> String {
+        let names: Vec<&str> = self
+            .world
+            .bodies()
+            .iter()
+            .map(|b| b.name.as_str())
+            .collect();
+        serde_json::to_string(&names).expect("names always serialise")
+    }
+
+    /// The scene's objects left out because their imported mesh is not here, as a JSON array.
+    #[wasm_bindgen(js_name = leftOut)]
+    pub fn left_out(&self) -> String {
+        serde_json::to_string(self.world.left_out()).expect("names always serialise")
+    }
+
+    /// Object `i`'s mesh in its own frame, `x y z` per vertex (a copy: built once per load).
+    #[wasm_bindgen(js_name = objectPositions)]
+    pub fn object_positions(&self, i: usize) -> Vec<f32> {
+        self.world.bodies().get(i).map_or_else(Vec::new, |b| {
+            b.mesh()
+                .positions()
+                .iter()
+                .flat_map(|p| p.to_array())
+                .collect()
+        })
+    }
+
+    #[wasm_bindgen(js_name = objectIndices)]
+    pub fn object_indices(&self, i: usize) -> Vec<u32> {
+        self.world.bodies().get(i).map_or_else(Vec::new, |b| {
+            b.mesh().indices().iter().flatten().copied().collect()
+        })
+    }
+
+    /// `poseStride() * objectCount()` floats; valid until the next `step`.
+    #[wasm_bindgen(js_name = posesPtr)]
+    pub fn poses_ptr(&self) -> *const f32 {
+        self.poses.as_ptr()
     }
 
     /// Moves to a changed scene, rebuilding only what the change needs (`World::update`), and
@@ -76,6 +207,7 @@ impl Engine {
         if rebuilt.field {
             self.leaves = flatten_leaves(self.world.terrain_tree());
         }
+        self.refresh_poses();
         Ok(serde_json::to_string(&rebuilt).expect("Rebuilt always serialises"))
     }
 
@@ -84,6 +216,7 @@ impl Engine {
         for _ in 0..steps {
             self.world.step();
         }
+        self.refresh_poses();
     }
 
     #[wasm_bindgen(js_name = sceneJson)]

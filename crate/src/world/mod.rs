@@ -27,6 +27,7 @@ use crate::scene::{Scene, SceneError};
 use crate::tree::{Octree, TreeError};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 use thiserror::Error;
 
 /// Particles are re-sorted along a Morton curve this often (in steps), which keeps the tree
@@ -91,7 +92,9 @@ pub struct World {
     bodies: Vec<Body>,
     /// Objects of the scene left out because their imported mesh is not in the library.
     left_out: Vec<String>,
-    library: MeshLibrary,
+    /// Shared, so that rebuilding a world (a reset, a new terrain) keeps the imported meshes
+    /// without copying them.
+    library: Arc<MeshLibrary>,
     fields: FieldSet,
     particles: Particles,
     steps: u64,
@@ -107,7 +110,7 @@ struct Scratch {
 
 impl World {
     pub fn from_scene(scene: &Scene) -> Result<Self, WorldError> {
-        Self::from_scene_with(scene, MeshLibrary::default(), &mut |_| {})
+        Self::from_scene_with(scene, Arc::default(), &mut |_| {})
     }
 
     /// As `from_scene`, calling `progress` with the fraction of the terrain's field built.
@@ -115,7 +118,7 @@ impl World {
         scene: &Scene,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, WorldError> {
-        Self::from_scene_with(scene, MeshLibrary::default(), progress)
+        Self::from_scene_with(scene, Arc::default(), progress)
     }
 
     /// Builds a scene whose imported objects take their meshes from `library`; objects whose
@@ -123,7 +126,7 @@ impl World {
     /// fields built, weighed by triangles.
     pub fn from_scene_with(
         scene: &Scene,
-        library: MeshLibrary,
+        library: Arc<MeshLibrary>,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, WorldError> {
         scene.validate()?;
@@ -194,7 +197,7 @@ impl World {
     ) -> Result<Rebuilt, WorldError> {
         scene.validate()?;
         if scene.terrain != self.scene.terrain {
-            *self = Self::from_scene_with(scene, std::mem::take(&mut self.library), progress)?;
+            *self = Self::from_scene_with(scene, self.library.clone(), progress)?;
             return Ok(Rebuilt {
                 terrain: true,
                 field: true,
@@ -270,10 +273,10 @@ impl World {
 
     /// Holds an imported mesh under `name`, for objects that name it (`MeshSource::Imported`).
     pub fn add_mesh(&mut self, name: impl Into<String>, mesh: Mesh) {
-        self.library.insert(name, mesh);
+        Arc::make_mut(&mut self.library).insert(name, mesh);
     }
 
-    pub fn library(&self) -> &MeshLibrary {
+    pub fn library(&self) -> &Arc<MeshLibrary> {
         &self.library
     }
 

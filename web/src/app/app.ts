@@ -3,7 +3,9 @@
 import * as THREE from 'three';
 import { EngineClient, type Loaded, type Stepped } from '../engine/client';
 import type { Scene, Stats } from '../engine/schema';
+import { MAX_FILE_BYTES, objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
 import { FieldView } from '../view3d/fields';
+import { ObjectsView } from '../view3d/objects';
 import { OverlayView } from '../view3d/overlay';
 import { ParticleView } from '../view3d/particles';
 import { Stage } from '../view3d/stage';
@@ -23,14 +25,17 @@ export class App {
   readonly particles: ParticleView;
   readonly overlay: OverlayView;
   readonly fields: FieldView;
+  readonly objects: ObjectsView;
   readonly messages: Messages;
   private readonly progress: Progress;
   private readonly statsPanel: StatsPanel;
   private readonly panel: Panel;
   private readonly engine: EngineClient;
   private readonly view: ViewSettings = {
-    boxes: false, arrows: false, minDepth: 1, maxDepth: 20, slice: 'none', slicePosition: 1, fields: true,
+    boxes: false, arrows: false, minDepth: 1, maxDepth: 20, slice: 'none', slicePosition: 1, fields: true, follow: false,
   };
+  readonly modelOptions: ModelOptions = { moving: false, tessellate: true, edgeFraction: 0.1 };
+  private presets: [string, Scene][] = [];
 
   private current: Scene | null = null;
   private volume = new THREE.Box3();
@@ -51,20 +56,27 @@ export class App {
     this.particles = new ParticleView(this.stage.scene);
     this.overlay = new OverlayView(this.stage.scene);
     this.fields = new FieldView(this.stage.scene);
+    this.objects = new ObjectsView(this.stage.scene);
     this.messages = new Messages(root);
     this.progress = new Progress(root);
     this.statsPanel = new StatsPanel(root.querySelector<HTMLElement>('.stats-box')!);
     this.panel = new Panel(
       root.querySelector<HTMLElement>('.panel')!,
       this.view,
-      (scene) => void this.load(scene).catch(() => undefined),
-      () => this.applyView(),
+      this.modelOptions,
+      {
+        scene: (scene) => void this.load(scene).catch(() => undefined),
+        view: () => this.applyView(),
+        preset: (name) => void this.loadPreset(name).catch(() => undefined),
+        addModel: () => root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
+      },
     );
     this.engine = new EngineClient((loaded, reason) => {
       this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`);
       this.accept(loaded);
     });
     this.wireButtons(root);
+    this.wireModels(root);
     requestAnimationFrame((t) => this.frame(t));
   }
 
@@ -73,7 +85,7 @@ export class App {
     const started = performance.now();
     try {
       const loaded = await this.engine.load(JSON.stringify(scene), fresh, (f) => {
-        if (performance.now() - started > 100) this.progress.update('Building the octree field', f);
+        if (performance.now() - started > 100) this.progress.update('Building the octree fields', f);
       });
       this.accept(loaded);
     } catch (error) {
@@ -92,6 +104,13 @@ export class App {
     this.current = scene;
     if (loaded.terrain) this.terrain.update(loaded.terrain);
     if (loaded.leaves) this.overlay.update(loaded.leaves);
+    if (loaded.objects) this.objects.update(loaded.objects);
+    this.objects.setPoses(loaded.poses);
+    if (loaded.leftOut.length > 0) {
+      this.messages.info(
+        `Left out: ${loaded.leftOut.join(', ')}. An imported model cannot travel in a scene's link; add the file again.`,
+      );
+    }
     this.volume = this.fieldVolume(scene);
     this.fields.update(scene.fields, this.volume);
     this.recycled = this.particles.setPositions(loaded.positions);
@@ -127,6 +146,7 @@ export class App {
   private accepted(stepped: Stepped): void {
     this.stepMs = stepped.stepMs;
     this.recycled = this.particles.setPositions(stepped.positions);
+    this.objects.setPoses(stepped.poses);
     if (stepped.stats) this.setStats(stepped.stats);
   }
 
@@ -165,6 +185,11 @@ export class App {
       this.owed = Math.min(this.owed, MAX_STEPS_PER_FRAME);
     }
     this.particles.setPixelsPerUnit(this.stage.pixelsPerUnit());
+    const followed = this.view.follow ? this.followedObject() : null;
+    if (followed !== null) {
+      const pose = this.objects.pose(followed);
+      if (pose) this.stage.follow(pose.position, pose.forward, dt / 1000);
+    }
     this.stage.render();
     requestAnimationFrame((t) => this.frame(t));
   }
@@ -182,9 +207,77 @@ export class App {
     });
   }
 
-  /** Loads the core's default scene: the paper's cloud demo. */
+  /** Loads the preset menu's first scene: the paper's cloud demo. */
   async loadDefault(): Promise<void> {
-    await this.load(JSON.parse(await this.engine.defaultScene()) as Scene);
+    this.presets = await this.engine.presets();
+    await this.load(this.presets[0][1]);
+  }
+
+  async loadPreset(name: string): Promise<void> {
+    const preset = this.presets.find(([n]) => n === name);
+    if (!preset) throw new Error(`no scene preset "${name}"`);
+    await this.load(preset[1], true);
+    this.stage.frame(this.terrain.bounds());
+    // A flight is best seen from behind the airplane.
+    this.view.follow = preset[1].objects.some((o) => o.moving);
+    this.panel.refresh();
+  }
+
+  /** The first moving object, which the follow camera follows. */
+  private followedObject(): number | null {
+    const i = this.current?.objects.findIndex((o) => o.moving) ?? -1;
+    return i >= 0 && i < this.objects.count ? i : null;
+  }
+
+  /** Adds a .glb or .gltf file to the scene as an object; on any failure the scene is kept. */
+  async addModel(file: File): Promise<void> {
+    if (!this.current) return;
+    if (file.size > MAX_FILE_BYTES) {
+      this.messages.error(`${objectName(file.name)} is too large: ${(file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of 200 MiB.`);
+      return;
+    }
+    const display = objectName(file.name);
+    const meshName = uniqueMeshName(this.current, display);
+    try {
+      this.progress.update(`Reading ${display}`, 0);
+      const summary = await this.engine.import(meshName, await file.arrayBuffer());
+      const spec = placeModel(summary, this.groundUnderTarget(), this.modelOptions, display);
+      await this.load({ ...this.current, objects: [...this.current.objects, spec] });
+      const skipped = summary.skipped.length > 0 ? ` Skipped: ${summary.skipped.join('; ')}` : '';
+      this.messages.info(`Added ${display}: ${summary.triangles.toLocaleString('en')} triangles, as ${this.modelOptions.moving ? 'a moving object' : 'an obstacle'}.${skipped}`);
+    } catch (error) {
+      this.messages.error(`${display} could not be added: ${error instanceof Error ? error.message : String(error)}`);
+    } finally {
+      this.progress.done();
+    }
+  }
+
+  /** The terrain's surface under the point the camera orbits. */
+  private groundUnderTarget(): [number, number, number] {
+    const t = this.stage.controls.target;
+    const ray = new THREE.Raycaster(new THREE.Vector3(t.x, 1e4, t.z), new THREE.Vector3(0, -1, 0));
+    const hit = ray.intersectObject(this.terrain.mesh)[0];
+    return [t.x, hit ? hit.point.y : t.y, t.z];
+  }
+
+  private wireModels(root: HTMLElement): void {
+    const picker = root.querySelector<HTMLInputElement>('input[type=file]')!;
+    picker.addEventListener('change', () => {
+      const file = picker.files?.[0];
+      picker.value = '';
+      if (file) void this.addModel(file);
+    });
+    root.addEventListener('dragover', (e) => {
+      e.preventDefault();
+      root.classList.add('dropping');
+    });
+    root.addEventListener('dragleave', () => root.classList.remove('dropping'));
+    root.addEventListener('drop', (e) => {
+      e.preventDefault();
+      root.classList.remove('dropping');
+      const file = e.dataTransfer?.files[0];
+      if (file) void this.addModel(file);
+    });
   }
 
   stats(): ShownStats | null {

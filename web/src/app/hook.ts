@@ -19,8 +19,13 @@ export interface OctofieldHook {
   step(n: number): Promise<void>;
   play(): void;
   pause(): void;
-  /** What the 3D view draws, for tests: the overlay's leaf boxes and the particles. */
-  view(): { overlayBoxes: number; overlayVisible: boolean; particles: number };
+  /** What the 3D view draws, for tests: the overlay's leaf boxes, the particles, the objects. */
+  view(): {
+    overlayBoxes: number;
+    overlayVisible: boolean;
+    particles: number;
+    objects: { name: string; position: [number, number, number] }[];
+  };
 }
 
 declare global {
@@ -43,6 +48,7 @@ export function installHook(app: App, ready: Promise<void>): void {
       overlayBoxes: app.overlay.boxCount,
       overlayVisible: app.overlay.boxes.visible,
       particles: app.particles.count,
+      objects: app.objects.group.children.map((o) => ({ name: o.name, position: o.position.toArray() })),
     }),
   };
 }

@@ -1,11 +1,11 @@
 // The page's handle on the engine worker: requests become promises, and a worker whose module
 // trapped is replaced and given back the last scene that loaded.
-import type { Request, Response } from './protocol';
-import type { Stats } from './schema';
+import type { ImportSummary, Request, Response } from './protocol';
+import type { Scene, Stats } from './schema';
 
 type Loaded = Extract<Response, { kind: 'loaded' }>;
 type Stepped = Extract<Response, { kind: 'stepped' }>;
-type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'default-scene' }>;
+type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'presets' | 'imported' }>;
 
 interface Pending {
   resolve: (reply: Reply) => void;
@@ -83,10 +83,16 @@ export class EngineClient {
     return this.send({ kind: 'step', steps, buffer, stats }, buffer ? [buffer] : []) as Promise<Stepped>;
   }
 
-  /** The core's default scene, as JSON. */
-  async defaultScene(): Promise<string> {
-    const reply = await this.send({ kind: 'default-scene' });
-    return (reply as Extract<Response, { kind: 'default-scene' }>).scene;
+  /** The named scenes of the preset menu, the default first. */
+  async presets(): Promise<[string, Scene][]> {
+    const reply = await this.send({ kind: 'presets' });
+    return (reply as Extract<Response, { kind: 'presets' }>).presets;
+  }
+
+  /** Imports a glTF's bytes under `name`; rejects with the importer's message. */
+  async import(name: string, bytes: ArrayBuffer): Promise<ImportSummary> {
+    const reply = await this.send({ kind: 'import', name, bytes }, [bytes]);
+    return (reply as Extract<Response, { kind: 'imported' }>).summary;
   }
 
   async stats(): Promise<Stats> {

@@ -1,6 +1,6 @@
 // The messages between the page and the engine worker. Bulk data travels as transferred
 // typed arrays, never as JSON; scenes travel as the JSON the core parses.
-import type { Rebuilt, Stats } from './schema';
+import type { Rebuilt, Scene, Stats } from './schema';
 
 export type Request =
   /** Build `scene` (JSON), reusing what it can of the running world unless `fresh`. */
@@ -8,12 +8,31 @@ export type Request =
   /** Advance `steps` steps; fill `buffer` (returned from an earlier frame) with the positions. */
   | { kind: 'step'; id: number; steps: number; buffer: ArrayBuffer | null; stats: boolean }
   | { kind: 'stats'; id: number }
-  /** The core's default scene (the paper's cloud demo), as JSON. */
-  | { kind: 'default-scene'; id: number };
+  /** The named scenes of the preset menu, the first being the default (the cloud demo). */
+  | { kind: 'presets'; id: number }
+  /** Import a glTF's bytes and hold the mesh under `name` for objects that name it. */
+  | { kind: 'import'; id: number; name: string; bytes: ArrayBuffer };
 
 export interface TerrainData {
   positions: Float32Array;
   indices: Uint32Array;
+}
+
+/** An object's mesh in its own frame; `poses` place it. */
+export interface ObjectData {
+  name: string;
+  positions: Float32Array;
+  indices: Uint32Array;
+}
+
+/** What an import brought in. */
+export interface ImportSummary {
+  name: string;
+  triangles: number;
+  primitives: number;
+  skipped: string[];
+  min: [number, number, number];
+  max: [number, number, number];
 }
 
 export type Response =
@@ -27,12 +46,19 @@ export type Response =
       terrain: TerrainData | null;
       /** Present when the field was rebuilt; LEAF_STRIDE floats per leaf. */
       leaves: Float32Array | null;
+      /** Present when the objects were rebuilt. */
+      objects: ObjectData[] | null;
+      /** Objects of the scene left out because their imported mesh is not here. */
+      leftOut: string[];
       positions: Float32Array;
+      /** POSE_STRIDE floats per object: position.xyz, rotation.xyzw. */
+      poses: Float32Array;
       stats: Stats;
       buildMs: number;
     }
-  | { kind: 'stepped'; id: number; positions: Float32Array; stepMs: number; stats: Stats | null }
+  | { kind: 'stepped'; id: number; positions: Float32Array; poses: Float32Array; stepMs: number; stats: Stats | null }
   | { kind: 'stats'; id: number; stats: Stats }
-  | { kind: 'default-scene'; id: number; scene: string }
+  | { kind: 'presets'; id: number; presets: [string, Scene][] }
+  | { kind: 'imported'; id: number; summary: ImportSummary }
   /** `fatal`: the module trapped and the worker must be replaced. */
   | { kind: 'failed'; id: number; message: string; fatal: boolean };

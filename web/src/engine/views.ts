@@ -7,6 +7,10 @@
  * Keep in sync with LEAF_STRIDE in crate/src/wasm.rs; the worker checks it at start-up. */
 export const LEAF_STRIDE = 10;
 
+/** Floats per object pose: position.xyz, rotation.xyzw. Keep in sync with POSE_STRIDE in
+ * crate/src/wasm/mod.rs; the worker checks it at start-up. */
+export const POSE_STRIDE = 7;
+
 export const Leaf = {
   MIN_X: 0,
   SIZE: 3,

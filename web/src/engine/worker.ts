@@ -1,9 +1,9 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
 // blocks the page, and everything else talks to it through messages (protocol.ts).
-import init, { Engine, defaultScene, leafStride } from '../../pkg/octofield.js';
-import type { Request, Response, TerrainData } from './protocol';
-import type { Rebuilt, Stats } from './schema';
-import { LEAF_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
+import init, { Engine, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
+import type { ImportSummary, ObjectData, Request, Response, TerrainData } from './protocol';
+import type { Rebuilt, Scene, Stats } from './schema';
+import { LEAF_STRIDE, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
 
 interface WorkerScope {
   postMessage(message: Response, transfer?: Transferable[]): void;
@@ -16,8 +16,8 @@ let engine: Engine | null = null;
 
 const ready = init().then((exports) => {
   memory = exports.memory;
-  if (leafStride() !== LEAF_STRIDE) {
-    throw new Error(`leaf layout mismatch: WASM says ${leafStride()}, views.ts says ${LEAF_STRIDE}`);
+  if (leafStride() !== LEAF_STRIDE || poseStride() !== POSE_STRIDE) {
+    throw new Error(`layout mismatch: WASM says ${leafStride()}/${poseStride()}, views.ts says ${LEAF_STRIDE}/${POSE_STRIDE}`);
   }
 });
 
@@ -28,6 +28,10 @@ function positions(e: Engine, target?: Float32Array): Float32Array {
   return out;
 }
 
+function poses(e: Engine): Float32Array {
+  return copyFloats(memory, e.posesPtr(), POSE_STRIDE * e.objectCount());
+}
+
 function stats(e: Engine): Stats {
   return JSON.parse(e.statsJson()) as Stats;
 }
@@ -36,11 +40,12 @@ function load(id: number, scene: string, fresh: boolean): void {
   const progress = (fraction: number) => scope.postMessage({ kind: 'progress', id, fraction });
   const start = performance.now();
   let rebuilt: Rebuilt;
-  if (engine === null || fresh) {
-    const built = new Engine(scene, progress);
-    engine?.free();
-    engine = built;
-    rebuilt = { terrain: true, field: true, particles: true };
+  if (engine === null) {
+    engine = new Engine(scene, progress);
+    rebuilt = { terrain: true, field: true, particles: true, objects: true };
+  } else if (fresh) {
+    engine.reset(scene, progress);
+    rebuilt = { terrain: true, field: true, particles: true, objects: true };
   } else {
     rebuilt = JSON.parse(engine.update(scene, progress)) as Rebuilt;
   }
@@ -53,12 +58,20 @@ function load(id: number, scene: string, fresh: boolean): void {
       }
     : null;
   const leaves = rebuilt.field ? copyFloats(memory, e.leavesPtr(), LEAF_STRIDE * e.leafCount()) : null;
+  const names = JSON.parse(e.objectNames()) as string[];
+  const objects: ObjectData[] | null = rebuilt.objects
+    ? names.map((name, i) => ({ name, positions: e.objectPositions(i), indices: e.objectIndices(i) }))
+    : null;
   const pos = positions(e);
   const transfer: Transferable[] = [pos.buffer];
   if (terrain) transfer.push(terrain.positions.buffer, terrain.indices.buffer);
   if (leaves) transfer.push(leaves.buffer);
+  for (const o of objects ?? []) transfer.push(o.positions.buffer, o.indices.buffer);
   scope.postMessage(
-    { kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, leaves, positions: pos, stats: stats(e), buildMs },
+    {
+      kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, leaves, objects,
+      leftOut: JSON.parse(e.leftOut()) as string[], positions: pos, poses: poses(e), stats: stats(e), buildMs,
+    },
     transfer,
   );
 }
@@ -68,11 +81,16 @@ function handle(request: Request): void {
     load(request.id, request.scene, request.fresh);
     return;
   }
-  if (request.kind === 'default-scene') {
-    scope.postMessage({ kind: 'default-scene', id: request.id, scene: defaultScene() });
+  if (request.kind === 'presets') {
+    scope.postMessage({ kind: 'presets', id: request.id, presets: JSON.parse(scenePresets()) as [string, Scene][] });
     return;
   }
   if (engine === null) throw new Error('no scene is loaded');
+  if (request.kind === 'import') {
+    const summary = JSON.parse(engine.importModel(request.name, new Uint8Array(request.bytes))) as ImportSummary;
+    scope.postMessage({ kind: 'imported', id: request.id, summary });
+    return;
+  }
   if (request.kind === 'step') {
     const start = performance.now();
     engine.step(request.steps);
@@ -80,7 +98,8 @@ function handle(request: Request): void {
     const target = request.buffer ? new Float32Array(request.buffer) : undefined;
     const pos = positions(engine, target);
     const s = request.stats ? stats(engine) : null;
-    scope.postMessage({ kind: 'stepped', id: request.id, positions: pos, stepMs, stats: s }, [pos.buffer]);
+    const p = poses(engine);
+    scope.postMessage({ kind: 'stepped', id: request.id, positions: pos, poses: p, stepMs, stats: s }, [pos.buffer, p.buffer]);
   } else {
     scope.postMessage({ kind: 'stats', id: request.id, stats: stats(engine) });
   }

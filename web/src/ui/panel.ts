@@ -4,6 +4,7 @@
 // things are drawn.
 import GUI, { type Controller } from 'lil-gui';
 import type { Scene, TerrainPreset, UniformField } from '../engine/schema';
+import type { ModelOptions } from '../app/models';
 
 export interface ViewSettings {
   boxes: boolean;
@@ -14,7 +15,25 @@ export interface ViewSettings {
   /** Where the slice cuts, from 0 (the volume's low side) to 1. */
   slicePosition: number;
   fields: boolean;
+  /** The camera follows the first moving object. */
+  follow: boolean;
 }
+
+export interface PanelHandlers {
+  /** A changed copy of the running scene, for the engine to validate and build. */
+  scene: (scene: Scene) => void;
+  view: (view: ViewSettings) => void;
+  /** A scene from the preset menu, by name. */
+  preset: (name: string) => void;
+  addModel: () => void;
+}
+
+const PRESETS: Record<string, string> = {
+  'Cloud over terrain (Figure 4)': 'cloud',
+  'Airplane through a canyon (Figure 5)': 'canyon',
+  'Three airplanes in the canyon': 'squadron',
+  'Two airplanes head-on': 'head_on',
+};
 
 interface SceneControls {
   preset: TerrainPreset;
@@ -85,13 +104,12 @@ export class Panel {
   private readonly controls: SceneControls;
   private readonly controllers: Controller[] = [];
 
-  constructor(
-    container: HTMLElement,
-    view: ViewSettings,
-    onScene: (scene: Scene) => void,
-    onView: (view: ViewSettings) => void,
-  ) {
+  constructor(container: HTMLElement, view: ViewSettings, models: ModelOptions, on: PanelHandlers) {
     this.gui = new GUI({ container, title: 'octofield' });
+    const menu = { scene: 'cloud' };
+    this.gui.add(menu, 'scene', PRESETS).name('Scene').onChange((name: string) => on.preset(name));
+    const onScene = on.scene;
+    const onView = on.view;
     // Placeholders until `show` puts the running scene's values in.
     this.controls = {
       preset: 'valley_ridge', seed: 0, resolution: 2, n: 0, maxDepth: 0, deadSpace: 0,
@@ -107,7 +125,9 @@ export class Panel {
       return c;
     };
     const terrain = this.gui.addFolder('Terrain');
-    add(terrain, 'preset', { 'Valley and ridge': 'valley_ridge', 'Rolling hills': 'rolling', 'Sines (benchmark)': 'sines' }).name('Preset');
+    add(terrain, 'preset', {
+      'Valley and ridge': 'valley_ridge', Canyon: 'canyon', 'Rolling hills': 'rolling', 'Sines (benchmark)': 'sines',
+    }).name('Preset');
     add(terrain, 'seed', 0, 9999, 1).name('Seed');
     add(terrain, 'resolution', 2, 513, 1).name('Resolution');
     // The minimums let a bad value reach the core, whose message says what is wrong with it.
@@ -132,6 +152,17 @@ export class Panel {
     look.add(view, 'slice', ['none', 'x', 'y', 'z']).name('Slice axis').onChange(viewChanged);
     look.add(view, 'slicePosition', 0, 1, 0.01).name('Slice at').onChange(viewChanged);
     look.add(view, 'fields').name('Field boxes').onChange(viewChanged);
+    look.add(view, 'follow').name('Follow the airplane').onChange(viewChanged);
+    const mine = this.gui.addFolder('Your model (.glb, .gltf)');
+    mine.add({ add: on.addModel }, 'add').name('Add a model… (or drop a file)');
+    mine.add(models, 'moving', { 'As an obstacle': false, 'As a moving object': true }).name('Add it');
+    mine.add(models, 'tessellate').name('Tessellate (section 3)');
+    mine.add(models, 'edgeFraction', 0.02, 0.5, 0.01).name('Edge / model size');
+  }
+
+  /** Shows view settings changed elsewhere. */
+  refresh(): void {
+    for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }
 
   /** Shows the scene that runs now. */

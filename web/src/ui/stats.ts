@@ -15,6 +15,8 @@ const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
   ['leaves', 'Octree leaves', (s) => `${s.leaves.toLocaleString('en')} (depth ${s.tree_depth})`],
   ['min_clearance', 'Min clearance', (s) => (s.min_clearance === null ? '–' : s.min_clearance.toFixed(2))],
   ['penetrations', 'Penetrations', (s) => String(s.penetrations)],
+  ['objects', 'Objects', (s) => String(s.objects)],
+  ['intersections', 'Intersections', (s) => String(s.intersections)],
 ];
 
 export class StatsPanel {
@@ -40,5 +42,6 @@ export class StatsPanel {
   show(stats: ShownStats): void {
     for (const [key, , format] of ROWS) this.cells.get(key)!.textContent = format(stats);
     this.cells.get('penetrations')!.classList.toggle('bad', stats.penetrations > 0);
+    this.cells.get('intersections')!.classList.toggle('bad', stats.intersections > 0);
   }
 }

@@ -45,6 +45,15 @@ export class Stage {
     this.camera.updateProjectionMatrix();
   }
 
+  /** Eases the camera behind and above a moving object, looking where it goes. */
+  follow(position: THREE.Vector3, forward: THREE.Vector3, dt: number): void {
+    const flat = new THREE.Vector3(forward.x, 0, forward.z).normalize();
+    const wanted = position.clone().addScaledVector(flat, -16).add(new THREE.Vector3(0, 7, 0));
+    const k = 1 - Math.exp(-dt / 0.4);
+    this.camera.position.lerp(wanted, k);
+    this.controls.target.lerp(position.clone().addScaledVector(flat, 6), k);
+  }
+
   private resize(): void {
     const { clientWidth: w, clientHeight: h } = this.container;
     if (w === 0 || h === 0) return;

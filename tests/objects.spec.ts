@@ -1,0 +1,70 @@
+// The airplane through the canyon, and models the user brings, in a real Chromium.
+import { expect, test, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { expectMessage, open } from './helpers';
+
+/** Drops a file onto the page as a user dragging it from their desktop does. */
+async function drop(page: Page, fixture: string, name: string): Promise<void> {
+  const bytes = [...readFileSync(`tests/fixtures/${fixture}`)];
+  const transfer = await page.evaluateHandle(
+    ({ bytes, name }) => {
+      const t = new DataTransfer();
+      t.items.add(new File([new Uint8Array(bytes)], name, { type: 'model/gltf-binary' }));
+      return t;
+    },
+    { bytes, name },
+  );
+  await page.dispatchEvent('#app', 'drop', { dataTransfer: transfer });
+}
+
+test('the canyon preset loads and the airplane flies down the canyon', async ({ page }) => {
+  await open(page);
+  await page.getByLabel('Scene').selectOption({ label: 'Airplane through a canyon (Figure 5)' });
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()?.terrain.preset)).toBe('canyon');
+  await expect(page.getByLabel('Follow the airplane')).toBeChecked();
+  const start = (await page.evaluate(() => window.octofield.view().objects))[0];
+  expect(start.name).toBe('Airplane');
+  await page.evaluate(() => window.octofield.step(600));
+  const after = (await page.evaluate(() => window.octofield.view().objects))[0];
+  // Ten seconds on, it is well down the canyon, and has touched nothing.
+  expect(after.position[0] - start.position[0]).toBeGreaterThan(30);
+  const stats = (await page.evaluate(() => window.octofield.stats()))!;
+  expect(stats.objects).toBe(1);
+  expect(stats.intersections).toBe(0);
+});
+
+test('a dropped .glb becomes an obstacle the cloud flows around', async ({ page }) => {
+  await open(page);
+  await drop(page, 'box.glb', 'box.glb');
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects.length)).toBe(1);
+  await expectMessage(page, /Added box\.glb: 12 triangles, as an obstacle/);
+  const box = (await page.evaluate(() => window.octofield.view().objects))[0];
+  expect(box.name).toBe('box.glb');
+  // The cloud starts 30 units upwind of the box; step it past, watching that none goes inside.
+  for (let i = 0; i < 10; i++) {
+    await page.evaluate(() => window.octofield.step(100));
+    const stats = (await page.evaluate(() => window.octofield.stats()))!;
+    expect(stats.inside_objects).toBe(0);
+    expect(stats.penetrations).toBe(0);
+  }
+  const past = await page.evaluate((x) => {
+    const p = window.octofield.positions();
+    let n = 0;
+    for (let i = 0; i < p.length; i += 3) if (p[i] < x - 6) n++;
+    return n / (p.length / 3);
+  }, box.position[0]);
+  expect(past).toBeGreaterThan(0.8);
+});
+
+test('a broken file shows the message and keeps the scene', async ({ page }) => {
+  await open(page);
+  const scene = await page.evaluate(() => window.octofield.scene());
+  await drop(page, 'broken.glb', 'broken.glb');
+  await expectMessage(page, /broken\.glb could not be added: .*cut short/);
+  await page.locator('input[type=file]').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('hello') });
+  await expectMessage(page, /notes\.txt could not be added: this is not a glTF file/);
+  expect(await page.evaluate(() => window.octofield.scene())).toEqual(scene);
+  const steps = (await page.evaluate(() => window.octofield.stats()))!.steps;
+  await page.evaluate(() => window.octofield.step(5));
+  expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(steps + 5);
+});

@@ -1,0 +1,64 @@
+// Bringing your own model: a .glb or .gltf file becomes an object of the scene, placed where the
+// camera looks, scaled to a sensible size, with a field of its own. Its triangles stay in the
+// engine (an imported mesh cannot ride in a scene's JSON); the scene names it.
+import type { ImportSummary } from '../engine/protocol';
+import type { ObjectSpec, Scene } from '../engine/schema';
+
+/** Files larger than the importer's limit are refused before they are read. */
+export const MAX_FILE_BYTES = 200 * 1024 * 1024;
+
+export interface ModelOptions {
+  /** A moving object is pushed by the fields and the other objects; an obstacle only pushes. */
+  moving: boolean;
+  /** The paper's optional tessellation, with the longest edge a fraction of the model's size. */
+  tessellate: boolean;
+  edgeFraction: number;
+}
+
+/** The longest side an imported model is scaled to, in scene units. */
+const MODEL_SIZE = 12;
+
+/** A name for the scene (no control characters, at most 80 characters) from a file name. */
+export function objectName(fileName: string): string {
+  // eslint-disable-next-line no-control-regex
+  const clean = fileName.replace(/[\u0000-\u001f\u007f]/g, '').trim().slice(0, 60);
+  return clean === '' ? 'model' : clean;
+}
+
+/** A name no other imported mesh of the scene has. */
+export function uniqueMeshName(scene: Scene, base: string): string {
+  const taken = new Set(scene.objects.map((o) => (o.mesh.kind === 'imported' ? o.mesh.name : '')));
+  let name = base;
+  for (let i = 2; taken.has(name); i++) name = `${base} (${i})`;
+  return name;
+}
+
+/** The object for an imported mesh, its base on the ground at `ground` (x, y, z). */
+export function placeModel(
+  summary: ImportSummary,
+  ground: [number, number, number],
+  options: ModelOptions,
+  displayName: string,
+): ObjectSpec {
+  const [min, max] = [summary.min, summary.max];
+  const extent = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2], 1e-6);
+  const scale = MODEL_SIZE / extent;
+  const center = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2];
+  const lift = options.moving ? 6 : 0;
+  return {
+    name: displayName,
+    mesh: { kind: 'imported', name: summary.name, url: null },
+    moving: options.moving,
+    position: [ground[0] - scale * center[0], ground[1] - scale * min[1] + lift, ground[2] - scale * center[2]],
+    rotation: [0, 0, 0, 1],
+    scale,
+    velocity: [0, 0, 0],
+    thrust: 0,
+    // Strong enough to stop a wind of 8 within the dead space, and a dead space wide enough
+    // (most of the model's size) that the field lifts a cloud over the model before it piles
+    // up against the upwind face: measured, a 12-unit box in the cloud demo's valley lets all
+    // of the cloud past with this, 40% with half the dead space.
+    tree: { max_per_leaf: 4, max_depth: 7, dead_space: MODEL_SIZE * 0.85, strength: 4, surface_multiplier: 10 },
+    tessellate: options.tessellate ? MODEL_SIZE * options.edgeFraction : null,
+  };
+}
