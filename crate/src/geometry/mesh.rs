@@ -160,10 +160,15 @@ impl Mesh {
         if would_be > limit {
             return Err(GeometryError::TooManyTriangles { would_be, limit });
         }
-        let mut positions = Vec::new();
+        // Triangles short enough already keep their vertices; only split ones get new ones.
+        let mut positions = self.positions.clone();
         let mut triangles = Vec::with_capacity(would_be as usize);
-        for t in self.triangles() {
+        for (t, corners) in self.triangles().zip(&self.triangles) {
             let k = splits(&t) as u32;
+            if k == 1 {
+                triangles.push(*corners);
+                continue;
+            }
             let [a, b, c] = t.0;
             let base = positions.len() as u32;
             // Grid vertex (i, j) is a + (b - a) i/k + (c - a) j/k, for i + j <= k, row by row.
@@ -285,7 +290,8 @@ mod tests {
                 assert!(e.length() <= 0.5 + 1e-5);
             }
         }
-        assert_eq!(m.tessellate(2.0, 1000).unwrap().triangle_count(), 1);
+        // Short enough already: the same mesh.
+        assert_eq!(m.tessellate(2.0, 1000).unwrap(), m);
     }
 
     #[test]

@@ -61,11 +61,14 @@ impl Body {
                 }
             })?;
         let pose = Pose::new(spec.rotation, spec.position);
+        // Every centroid, as the paper samples an object, up to a cap: a million-triangle model
+        // is sampled at evenly spaced triangles instead, so that moving it stays cheap.
+        let stride = field_mesh.triangle_count().div_ceil(MAX_SAMPLES);
         let body = Body {
             name: spec.name.clone(),
             moving: spec.moving,
             thrust: spec.thrust,
-            samples: field_mesh.centroids().collect(),
+            samples: field_mesh.centroids().step_by(stride).collect(),
             mesh,
             position: spec.position,
             velocity: if spec.moving {
@@ -130,6 +133,9 @@ impl Body {
             * Quat::from_rotation_x(self.bank);
     }
 }
+
+/// The most hit-test samples a body takes.
+const MAX_SAMPLES: usize = 4096;
 
 /// Seconds over which the bank follows the turn.
 const BANK_EASING: f32 = 0.5;

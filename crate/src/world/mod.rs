@@ -413,12 +413,16 @@ impl World {
         inside
     }
 
-    /// Bodies touching the terrain, and pairs of bodies touching each other, now.
+    /// Moving bodies touching the terrain, and pairs of bodies (one of them moving) touching
+    /// each other, now. Obstacles stay where the scene put them, so they are not checked
+    /// against the terrain or each other.
     fn intersections(&self) -> u32 {
         let mut count = 0;
         for (i, a) in self.bodies.iter().enumerate() {
-            count += self.terrain.touches(&a.triangles_in_world()) as u32;
-            for b in &self.bodies[i + 1..] {
+            if a.moving {
+                count += self.terrain.touches(&a.triangles_in_world()) as u32;
+            }
+            for b in self.bodies[i + 1..].iter().filter(|b| a.moving || b.moving) {
                 count += meshes_intersect(a.mesh(), &a.pose(), b.mesh(), &b.pose()) as u32;
             }
         }

@@ -36,6 +36,8 @@ export class App {
   };
   readonly modelOptions: ModelOptions = { moving: false, tessellate: true, edgeFraction: 0.1 };
   private presets: [string, Scene][] = [];
+  /** How long the last model took to come in: read and import, then build its field. */
+  lastModel: { importMs: number; fieldMs: number; doneAt: number } | null = null;
 
   private current: Scene | null = null;
   private volume = new THREE.Box3();
@@ -240,9 +242,13 @@ export class App {
     const meshName = uniqueMeshName(this.current, display);
     try {
       this.progress.update(`Reading ${display}`, 0);
-      const summary = await this.engine.import(meshName, await file.arrayBuffer());
+      const start = performance.now();
+      const summary = await this.engine.import(meshName, file);
+      const imported = performance.now();
       const spec = placeModel(summary, this.groundUnderTarget(), this.modelOptions, display);
       await this.load({ ...this.current, objects: [...this.current.objects, spec] });
+      const doneAt = performance.now();
+      this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, doneAt };
       const skipped = summary.skipped.length > 0 ? ` Skipped: ${summary.skipped.join('; ')}` : '';
       this.messages.info(`Added ${display}: ${summary.triangles.toLocaleString('en')} triangles, as ${this.modelOptions.moving ? 'a moving object' : 'an obstacle'}.${skipped}`);
     } catch (error) {

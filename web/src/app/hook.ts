@@ -20,6 +20,9 @@ export interface OctofieldHook {
   play(): void;
   pause(): void;
   /** What the 3D view draws, for tests: the overlay's leaf boxes, the particles, the objects. */
+  /** How long the last model added took: its import, then building its field (milliseconds),
+   * and when it was done (`performance.now()`). */
+  lastModel(): { importMs: number; fieldMs: number; doneAt: number } | null;
   view(): {
     overlayBoxes: number;
     overlayVisible: boolean;
@@ -44,6 +47,7 @@ export function installHook(app: App, ready: Promise<void>): void {
     step: (n) => app.step(Math.max(0, Math.floor(n))),
     play: () => app.setPlaying(true),
     pause: () => app.setPlaying(false),
+    lastModel: () => app.lastModel,
     view: () => ({
       overlayBoxes: app.overlay.boxCount,
       overlayVisible: app.overlay.boxes.visible,

@@ -89,9 +89,9 @@ export class EngineClient {
     return (reply as Extract<Response, { kind: 'presets' }>).presets;
   }
 
-  /** Imports a glTF's bytes under `name`; rejects with the importer's message. */
-  async import(name: string, bytes: ArrayBuffer): Promise<ImportSummary> {
-    const reply = await this.send({ kind: 'import', name, bytes }, [bytes]);
+  /** Imports a glTF file under `name`; rejects with the importer's message. */
+  async import(name: string, file: Blob): Promise<ImportSummary> {
+    const reply = await this.send({ kind: 'import', name, file });
     return (reply as Extract<Response, { kind: 'imported' }>).summary;
   }
 

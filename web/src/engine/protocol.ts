@@ -10,8 +10,9 @@ export type Request =
   | { kind: 'stats'; id: number }
   /** The named scenes of the preset menu, the first being the default (the cloud demo). */
   | { kind: 'presets'; id: number }
-  /** Import a glTF's bytes and hold the mesh under `name` for objects that name it. */
-  | { kind: 'import'; id: number; name: string; bytes: ArrayBuffer };
+  /** Import a glTF file and hold the mesh under `name` for objects that name it. The file is
+   * read here, off the page's thread. */
+  | { kind: 'import'; id: number; name: string; file: Blob };
 
 export interface TerrainData {
   positions: Float32Array;

@@ -76,7 +76,7 @@ function load(id: number, scene: string, fresh: boolean): void {
   );
 }
 
-function handle(request: Request): void {
+async function handle(request: Request): Promise<void> {
   if (request.kind === 'load') {
     load(request.id, request.scene, request.fresh);
     return;
@@ -87,7 +87,8 @@ function handle(request: Request): void {
   }
   if (engine === null) throw new Error('no scene is loaded');
   if (request.kind === 'import') {
-    const summary = JSON.parse(engine.importModel(request.name, new Uint8Array(request.bytes))) as ImportSummary;
+    const bytes = new Uint8Array(await request.file.arrayBuffer());
+    const summary = JSON.parse(engine.importModel(request.name, bytes)) as ImportSummary;
     scope.postMessage({ kind: 'imported', id: request.id, summary });
     return;
   }
@@ -105,9 +106,13 @@ function handle(request: Request): void {
   }
 }
 
+// One request at a time, in the order they came: an import reads its file asynchronously, and
+// nothing may run on the engine meanwhile.
+let queue: Promise<unknown> = ready;
+
 scope.onmessage = (event) => {
   const request = event.data;
-  ready
+  queue = queue
     .then(() => handle(request))
     .catch((error: unknown) => {
       // A trap (a Rust panic) leaves the module unusable: the page replaces this worker.

@@ -28,7 +28,8 @@ export class ObjectsView {
       const geometry = new THREE.BufferGeometry();
       geometry.setAttribute('position', new THREE.BufferAttribute(o.positions, 3));
       geometry.setIndex(new THREE.BufferAttribute(o.indices, 1));
-      geometry.computeVertexNormals();
+      // Flat shading takes its normals from the screen-space derivatives: no per-vertex pass
+      // over a large model on the page's thread.
       const material = new THREE.MeshStandardMaterial({ color: COLORS[i % COLORS.length], flatShading: true, roughness: 0.55, metalness: 0.1 });
       const mesh = new THREE.Mesh(geometry, material);
       mesh.name = o.name;
