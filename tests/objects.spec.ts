@@ -1,6 +1,6 @@
 // The airplane through the canyon, and models the user brings, in a real Chromium.
 import { expect, test, type Page } from '@playwright/test';
-import { readFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { expectMessage, open } from './helpers';
 
 /** Drops a file onto the page as a user dragging it from their desktop does. */
@@ -31,6 +31,12 @@ test('the canyon preset loads and the airplane flies down the canyon', async ({ 
   const stats = (await page.evaluate(() => window.octofield.stats()))!;
   expect(stats.objects).toBe(1);
   expect(stats.intersections).toBe(0);
+  // The follow camera has caught up with it: a picture for the README.
+  await page.waitForTimeout(2500);
+  const png = await page.screenshot();
+  mkdirSync('test-results/screenshots', { recursive: true });
+  writeFileSync('test-results/screenshots/canyon.png', png);
+  if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/canyon.png', png);
 });
 
 test('a dropped .glb becomes an obstacle the cloud flows around', async ({ page }) => {
