@@ -15,7 +15,7 @@ export default defineConfig({
     // three.js alone is about 600 kB minified.
     chunkSizeWarningLimit: 1000,
     rollupOptions: {
-      input: { index: page('index'), quadtree: page('quadtree'), bench: page('bench') },
+      input: { index: page('index'), quadtree: page('quadtree'), embed: page('embed'), bench: page('bench') },
     },
   },
   worker: { format: 'es' },

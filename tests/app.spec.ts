@@ -63,8 +63,8 @@ test('a broken parameter shows a message and the previous scene keeps running', 
   await expectMessage(page, /max_per_leaf/);
   await expect(page.getByRole('textbox', { name: 'N (max per leaf)' })).toHaveValue('8');
 
-  await setNumber(page, 'Particles', '1000000');
-  await expectMessage(page, /emitter\.count.*200000/);
+  await setNumber(page, 'Particles (first emitter)', '1000000');
+  await expectMessage(page, /emitters\[0\]\.count.*200000/);
 
   // NaN cannot be typed into the panel; a script or a link can send it, and JSON makes it null.
   const refused = await page.evaluate(async (s) => {

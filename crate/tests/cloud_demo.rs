@@ -19,7 +19,7 @@ fn spread(positions: &[Vec3], axis: usize) -> f32 {
 #[test]
 fn the_cloud_flows_over_the_terrain_without_entering_it() {
     let mut scene = Scene::default();
-    scene.emitter.count = 2000;
+    scene.emitters[0].count = 2000;
     assert!(
         scene.fields.iter().any(|f| f.acceleration.x < 0.0),
         "wind blows towards -x"

@@ -108,7 +108,7 @@ fn two_airplanes_on_a_head_on_course_pass_without_touching() {
 #[test]
 fn the_cloud_flows_around_a_static_obstacle() {
     let mut scene = Scene::default();
-    scene.emitter.count = 1500;
+    scene.emitters[0].count = 1500;
     // A 10-unit box in the cloud's path, on the valley floor just downwind of the cloud.
     let box_at = Vec3::new(22.0, 6.0, 0.0);
     scene.objects.push(ObjectSpec {
@@ -155,12 +155,18 @@ fn the_cloud_flows_around_a_static_obstacle() {
 }
 
 #[test]
-fn version_1_scenes_are_migrated() {
-    let mut v1: serde_json::Value = serde_json::to_value(Scene::default()).unwrap();
+fn older_scenes_are_migrated() {
+    // Version 1 had no objects, version 2 one emitter instead of a list.
+    let mut v2: serde_json::Value = serde_json::to_value(Scene::default()).unwrap();
+    let emitter = v2["emitters"][0].clone();
+    v2.as_object_mut().unwrap().remove("emitters");
+    v2["emitter"] = emitter;
+    v2["version"] = 2.into();
+    assert_eq!(Scene::from_json(&v2.to_string()).unwrap(), Scene::default());
+    let mut v1 = v2.clone();
     v1["version"] = 1.into();
     v1.as_object_mut().unwrap().remove("objects");
-    let scene = Scene::from_json(&v1.to_string()).unwrap();
-    assert_eq!(scene, Scene::default());
+    assert_eq!(Scene::from_json(&v1.to_string()).unwrap(), Scene::default());
 }
 
 #[test]
@@ -184,7 +190,7 @@ fn bad_objects_name_the_field() {
         "objects[0].tree.max_per_leaf"
     );
     let mut scene = Scene::default();
-    scene.emitter.shape = EmitterShape::Blanket { thickness: 2.0 };
+    scene.emitters[0].shape = EmitterShape::Blanket { thickness: 2.0 };
     scene
         .objects
         .push(ObjectSpec::airplane("Lost", Vec3::ZERO, Vec3::ZERO));

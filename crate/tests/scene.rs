@@ -43,8 +43,8 @@ fn parse_errors_name_the_wrong_field() {
         "fields[1].acceleration[0]"
     );
     assert_eq!(
-        field_error(&with(&["emitter", "count"], json!(-5))),
-        "emitter.count"
+        field_error(&with(&["emitters", "0", "count"], json!(-5))),
+        "emitters[0].count"
     );
     assert_eq!(
         field_error(&with(&["terrain", "preset"], json!("moon"))),
@@ -71,8 +71,8 @@ fn absurd_values_name_the_wrong_field() {
         "tree.dead_space"
     );
     assert_eq!(
-        field_error(&with(&["emitter", "count"], json!(1_000_000))),
-        "emitter.count"
+        field_error(&with(&["emitters", "0", "count"], json!(1_000_000))),
+        "emitters[0].count"
     );
     assert_eq!(
         field_error(&with(&["terrain", "resolution"], json!(1))),
@@ -114,12 +114,12 @@ fn versions_and_syntax() {
 #[test]
 fn a_buried_emitter_is_refused() {
     let mut scene = Scene::default();
-    scene.emitter.shape = EmitterShape::Ball {
+    scene.emitters[0].shape = EmitterShape::Ball {
         center: Vec3::new(0.0, -40.0, 0.0),
         radius: 1.0,
     };
     assert!(matches!(
         World::from_scene(&scene),
-        Err(WorldError::EmitterBuried)
+        Err(WorldError::EmitterBuried(0))
     ));
 }

@@ -6,7 +6,7 @@ use octofield::{Scene, World};
 
 fn small() -> Scene {
     let mut scene = Scene::default();
-    scene.emitter.count = 300;
+    scene.emitters[0].count = 300;
     scene
 }
 
@@ -60,7 +60,7 @@ fn a_new_emitter_or_terrain_starts_afresh() {
     let mut world = World::from_scene(&small()).unwrap();
     world.step();
     let mut scene = small();
-    scene.emitter.count = 500;
+    scene.emitters[0].count = 500;
     let rebuilt = world.update(&scene, &mut |_| {}).unwrap();
     assert_eq!(
         rebuilt,

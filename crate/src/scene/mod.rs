@@ -16,11 +16,13 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 /// The schema version this build writes. It reads this one and every older one (`migrate`).
-pub const SCENE_VERSION: u32 = 2;
+pub const SCENE_VERSION: u32 = 3;
 
 /// Bounds that keep a scene within what a browser tab can run.
 pub mod limits {
+    /// Particles, all emitters together.
     pub const MAX_PARTICLES: u32 = 200_000;
+    pub const MAX_EMITTERS: usize = 16;
     pub const MAX_RESOLUTION: u32 = 1025;
     pub const MAX_FIELDS: usize = 64;
     pub const MAX_SUBSTEPS: u32 = 16;
@@ -43,7 +45,8 @@ pub struct Scene {
     pub terrain: TerrainSpec,
     /// Uniform fields: gravity, wind, driving forces.
     pub fields: Vec<UniformField>,
-    pub emitter: Emitter,
+    /// Clouds of particles.
+    pub emitters: Vec<Emitter>,
     /// The terrain's octree field.
     pub tree: TreeParams,
     pub step: StepSettings,
@@ -134,14 +137,14 @@ impl Default for Scene {
                     region: None,
                 },
             ],
-            emitter: Emitter {
+            emitters: vec![Emitter {
                 count: 10_000,
                 seed: 7,
                 shape: EmitterShape::Ball {
                     center: Vec3::new(38.0, 8.0, 0.0),
                     radius: 7.0,
                 },
-            },
+            }],
             tree: TreeParams::default(),
             step: StepSettings {
                 dt: 1.0 / 60.0,
@@ -182,11 +185,11 @@ impl Scene {
                 dead_space: 6.0,
                 ..TreeParams::default()
             },
-            emitter: Emitter {
+            emitters: vec![Emitter {
                 count: 100_000,
                 seed: 1,
                 shape: EmitterShape::Blanket { thickness: 6.0 },
-            },
+            }],
             step: StepSettings {
                 substeps: 1,
                 ..default.step
@@ -296,10 +299,7 @@ impl Scene {
                     region: None,
                 },
             ],
-            emitter: Emitter {
-                count: 0,
-                ..default.emitter
-            },
+            emitters: Vec::new(),
             step: StepSettings {
                 drag: 1.5,
                 ..default.step
@@ -348,20 +348,30 @@ impl Scene {
                 }
             }
         }
-        let e = &self.emitter;
-        if e.count > MAX_PARTICLES {
+        if self.emitters.len() > MAX_EMITTERS {
             return Err(SceneError::field(
-                "emitter.count",
-                format!("at most {MAX_PARTICLES} particles, not {}", e.count),
+                "emitters",
+                format!("at most {MAX_EMITTERS} emitters, not {}", self.emitters.len()),
             ));
         }
-        match e.shape {
-            EmitterShape::Ball { center, radius } => {
-                vector("emitter.shape.center", center, MAX_EXTENT)?;
-                within("emitter.shape.radius", radius, 0.0, MAX_EXTENT)?;
-            }
-            EmitterShape::Blanket { thickness } => {
-                within("emitter.shape.thickness", thickness, 0.0, MAX_EXTENT)?;
+        let total: u64 = self.emitters.iter().map(|e| e.count as u64).sum();
+        if total > MAX_PARTICLES as u64 {
+            let path = if self.emitters.len() == 1 { "emitters[0].count" } else { "emitters" };
+            return Err(SceneError::field(
+                path,
+                format!("at most {MAX_PARTICLES} particles in all, not {total}"),
+            ));
+        }
+        for (i, e) in self.emitters.iter().enumerate() {
+            let at = |field: &str| format!("emitters[{i}].shape.{field}");
+            match e.shape {
+                EmitterShape::Ball { center, radius } => {
+                    vector(&at("center"), center, MAX_EXTENT)?;
+                    within(&at("radius"), radius, 0.0, MAX_EXTENT)?;
+                }
+                EmitterShape::Blanket { thickness } => {
+                    within(&at("thickness"), thickness, 0.0, MAX_EXTENT)?;
+                }
             }
         }
         tree_params("tree", &self.tree)?;
@@ -440,6 +450,13 @@ fn migrate(value: &mut serde_json::Value, from: u64) {
     {
         // Version 2 added objects; a version 1 scene had none.
         scene.insert("objects".into(), serde_json::Value::Array(Vec::new()));
+    }
+    if from < 3
+        && let Some(scene) = value.as_object_mut()
+        && let Some(emitter) = scene.remove("emitter")
+    {
+        // Version 3 has any number of emitters; a version 2 scene had one.
+        scene.insert("emitters".into(), serde_json::Value::Array(vec![emitter]));
     }
     if let Some(scene) = value.as_object_mut() {
         scene.insert("version".into(), SCENE_VERSION.into());

@@ -42,8 +42,8 @@ pub enum WorldError {
     Geometry(#[from] GeometryError),
     #[error("terrain field: {0}")]
     Tree(#[from] TreeError),
-    #[error("the emitter's ball is (almost) all underground: move it up")]
-    EmitterBuried,
+    #[error("emitter {0}'s ball is (almost) all underground: move it up")]
+    EmitterBuried(usize),
     #[error(transparent)]
     Body(#[from] BodyError),
 }
@@ -140,7 +140,7 @@ impl World {
         );
         let tree = Octree::build_with_progress(&terrain_mesh, &scene.tree, &mut progress.next())?;
         let particles =
-            Particles::emit(&scene.emitter, &terrain).ok_or(WorldError::EmitterBuried)?;
+            Particles::emit_all(&scene.emitters, &terrain).map_err(WorldError::EmitterBuried)?;
         let mut world = Self {
             scene: scene.clone(),
             terrain,
@@ -187,7 +187,7 @@ impl World {
 
     /// Moves the world to `scene`, rebuilding only what changed: a new terrain rebuilds
     /// everything; new tree parameters rebuild the terrain's field and leave the particles
-    /// where they are; a new emitter starts the particles (and the step count) afresh; changed
+    /// where they are; new emitters start the particles (and the step count) afresh; changed
     /// objects are built again from their specs; fields and step settings apply at once. On
     /// error the world is as it was.
     pub fn update(
@@ -226,9 +226,10 @@ impl World {
                 Octree::build_with_progress(&self.terrain_mesh, &scene.tree, &mut progress.next())
             })
             .transpose()?;
-        let particles = (scene.emitter != self.scene.emitter)
+        let particles = (scene.emitters != self.scene.emitters)
             .then(|| {
-                Particles::emit(&scene.emitter, &self.terrain).ok_or(WorldError::EmitterBuried)
+                Particles::emit_all(&scene.emitters, &self.terrain)
+                    .map_err(WorldError::EmitterBuried)
             })
             .transpose()?;
         let mut next = self.clone_without_particles();

@@ -16,6 +16,21 @@ pub struct Particles {
 }
 
 impl Particles {
+    /// Every emitter's particles, in emitter order; `Err(i)` when emitter `i`'s ball is so far
+    /// underground that a hundred tries per particle do not fill it.
+    pub fn emit_all(emitters: &[Emitter], terrain: &Heightfield) -> Result<Self, usize> {
+        let mut all = Self::default();
+        for (i, e) in emitters.iter().enumerate() {
+            let one = Self::emit(e, terrain).ok_or(i)?;
+            all.positions.extend(one.positions);
+        }
+        let n = all.positions.len();
+        all.velocities = vec![Vec3::ZERO; n];
+        all.keys = Vec::with_capacity(n);
+        all.spare = Vec::with_capacity(n);
+        Ok(all)
+    }
+
     /// Places the emitter's particles, at rest; the same seed gives the same particles. `None`
     /// when a ball is so far underground that a hundred tries per particle do not fill it.
     pub fn emit(emitter: &Emitter, terrain: &Heightfield) -> Option<Self> {

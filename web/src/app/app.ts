@@ -1,252 +1,320 @@
-// The main page: the engine worker, the three.js views, the panel and the loop that ties them.
-// State flows one way: a changed Scene goes to the engine; what the engine sends back is drawn.
+// The full app: a Runtime with its chrome (panel, stats, messages, toolbar), editing with undo
+// and redo, the scene kept in localStorage and shared by link, and models the user brings.
 import * as THREE from 'three';
-import { EngineClient, type Loaded, type Stepped } from '../engine/client';
-import type { Scene, Stats } from '../engine/schema';
-import { MAX_FILE_BYTES, objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
-import { FieldView } from '../view3d/fields';
-import { ObjectsView } from '../view3d/objects';
-import { OverlayView } from '../view3d/overlay';
-import { ParticleView } from '../view3d/particles';
-import { Stage } from '../view3d/stage';
-import { TerrainView } from '../view3d/terrain';
+import type { Scene } from '../engine/schema';
+import { Gizmo, type GizmoMode } from '../edit/gizmo';
+import { History } from '../edit/history';
+import { remove, type Selection } from '../edit/operations';
+import { Runtime, type ShownStats } from '../runtime/runtime';
+import { decodeFragment, encodeScene, LinkError } from '../share/link';
+import { forgetScene, savedScene, saveScene } from '../share/storage';
 import { Messages, Progress } from '../ui/messages';
-import { Panel, type ViewSettings } from '../ui/panel';
-import { StatsPanel, type ShownStats } from '../ui/stats';
-
-/** How often the stats panel asks the engine to measure the particles. */
-const STATS_EVERY_MS = 250;
-/** At most this many steps per frame when the page falls behind real time. */
-const MAX_STEPS_PER_FRAME = 3;
+import { Panel } from '../ui/panel';
+import { StatsPanel } from '../ui/stats';
+import { EmitterView } from '../view3d/emitters';
+import { MAX_FILE_BYTES, objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
 
 export class App {
-  readonly stage: Stage;
-  readonly terrain: TerrainView;
-  readonly particles: ParticleView;
-  readonly overlay: OverlayView;
-  readonly fields: FieldView;
-  readonly objects: ObjectsView;
+  readonly runtime: Runtime;
   readonly messages: Messages;
+  readonly emitters: EmitterView;
   private readonly progress: Progress;
   private readonly statsPanel: StatsPanel;
   private readonly panel: Panel;
-  private readonly engine: EngineClient;
-  private readonly view: ViewSettings = {
-    boxes: false, arrows: false, minDepth: 1, maxDepth: 20, slice: 'none', slicePosition: 1, fields: true, follow: false,
-  };
-  readonly modelOptions: ModelOptions = { moving: false, tessellate: true, edgeFraction: 0.1 };
+  private readonly gizmo: Gizmo;
+  private readonly history = new History();
+  private gizmoMode: GizmoMode = 'translate';
   private presets: [string, Scene][] = [];
+  private busy = false;
+  readonly modelOptions: ModelOptions = { moving: false, tessellate: true, edgeFraction: 0.1 };
   /** How long the last model took to come in: read and import, then build its field. */
   lastModel: { importMs: number; fieldMs: number; doneAt: number } | null = null;
 
-  private current: Scene | null = null;
-  private volume = new THREE.Box3();
-  private latest: ShownStats | null = null;
-  private recycled: Float32Array | null = null;
-  private playing = true;
-  private inFlight: Promise<unknown> | null = null;
-  private lastStats = 0;
-  private lastFrame = performance.now();
-  private owed = 0;
-  private fps = 60;
-  private stepMs = 0;
-
-  constructor(root: HTMLElement) {
-    const viewport = root.querySelector<HTMLElement>('.viewport')!;
-    this.stage = new Stage(viewport);
-    this.terrain = new TerrainView(this.stage.scene);
-    this.particles = new ParticleView(this.stage.scene);
-    this.overlay = new OverlayView(this.stage.scene);
-    this.fields = new FieldView(this.stage.scene);
-    this.objects = new ObjectsView(this.stage.scene);
+  constructor(private readonly root: HTMLElement) {
     this.messages = new Messages(root);
     this.progress = new Progress(root);
     this.statsPanel = new StatsPanel(root.querySelector<HTMLElement>('.stats-box')!);
-    this.panel = new Panel(
-      root.querySelector<HTMLElement>('.panel')!,
-      this.view,
-      this.modelOptions,
-      {
-        scene: (scene) => void this.load(scene).catch(() => undefined),
-        view: () => this.applyView(),
-        preset: (name) => void this.loadPreset(name).catch(() => undefined),
-        addModel: () => root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
+    this.runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
+      loaded: (scene, loaded) => {
+        this.panel.show(scene);
+        this.emitters.update(scene.emitters);
+        saveScene(JSON.stringify(scene));
+        if (loaded.leftOut.length > 0) {
+          this.messages.info(
+            `Left out: ${loaded.leftOut.join(', ')}. A model added from a file cannot travel in a link or survive a reload; add it again.`,
+          );
+        }
       },
-    );
-    this.engine = new EngineClient((loaded, reason) => {
-      this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`);
-      this.accept(loaded);
+      stats: (stats: ShownStats) => this.statsPanel.show(stats),
+      progress: (f) => (f === null ? this.progress.done() : this.progress.update('Building the octree fields', f)),
+      restarted: (reason) => this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`),
     });
-    this.wireButtons(root);
-    this.wireModels(root);
-    requestAnimationFrame((t) => this.frame(t));
+    this.emitters = new EmitterView(this.runtime.stage.scene);
+    this.gizmo = new Gizmo(this.runtime.stage, (scene) => void this.commit(scene));
+    this.panel = new Panel(root.querySelector<HTMLElement>('.panel')!, this.runtime.view, this.modelOptions, {
+      scene: (scene) => void this.commit(scene),
+      view: () => this.runtime.applyView(),
+      preset: (name) => void this.loadPreset(name),
+      addModel: () => root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
+      addModelUrl: () => {
+        const url = window.prompt('The address of a .glb (same site, or one that allows it):');
+        if (url) void this.addModelFromUrl(url.trim());
+      },
+      commit: (scene) => void this.commit(scene),
+      select: (selection) => this.showGizmo(selection),
+      mode: (mode) => {
+        this.gizmoMode = mode;
+        this.showGizmo(this.panel.edit.selected);
+      },
+      target: () => this.runtime.groundUnderTarget(),
+      sceneBox: () => {
+        const box = this.runtime.terrain.bounds().expandByVector(new THREE.Vector3(0, 20, 0));
+        return { min: box.min.toArray(), max: box.max.toArray() };
+      },
+    });
+    this.wireToolbar();
+    this.wireKeys();
+    this.wirePicking();
+    this.wireModels();
   }
 
-  /** Loads a scene; on refusal shows why and keeps the running one. */
-  async load(scene: Scene, fresh = false): Promise<void> {
-    const started = performance.now();
-    try {
-      const loaded = await this.engine.load(JSON.stringify(scene), fresh, (f) => {
-        if (performance.now() - started > 100) this.progress.update('Building the octree fields', f);
-      });
-      this.accept(loaded);
-    } catch (error) {
-      const message = error instanceof Error ? error.message : String(error);
-      this.messages.error(`Not applied: ${message}`);
-      if (this.current) this.panel.show(this.current);
-      throw error;
-    } finally {
-      this.progress.done();
-    }
-  }
-
-  private accept(loaded: Loaded): void {
-    const scene = JSON.parse(loaded.scene) as Scene;
-    const first = this.current === null;
-    this.current = scene;
-    if (loaded.terrain) this.terrain.update(loaded.terrain);
-    if (loaded.leaves) this.overlay.update(loaded.leaves);
-    if (loaded.objects) this.objects.update(loaded.objects);
-    this.objects.setPoses(loaded.poses);
-    if (loaded.leftOut.length > 0) {
-      this.messages.info(
-        `Left out: ${loaded.leftOut.join(', ')}. An imported model cannot travel in a scene's link; add the file again.`,
-      );
-    }
-    this.volume = this.fieldVolume(scene);
-    this.fields.update(scene.fields, this.volume);
-    this.recycled = this.particles.setPositions(loaded.positions);
-    this.setStats(loaded.stats);
-    this.panel.show(scene);
-    this.applyView();
-    if (first) this.stage.frame(this.terrain.bounds());
-  }
-
-  /** The terrain's surrounding volume, from its bounds and the dead space (paper section 3). */
-  private fieldVolume(scene: Scene): THREE.Box3 {
-    const box = this.terrain.bounds();
-    const size = box.getSize(new THREE.Vector3());
-    const side = Math.max(size.x, size.y, size.z) + 2 * scene.tree.dead_space;
-    return new THREE.Box3().setFromCenterAndSize(box.getCenter(new THREE.Vector3()), new THREE.Vector3(side, side, side));
-  }
-
-  private applyView(): void {
-    const v = this.view;
-    this.overlay.show(v.boxes, v.arrows);
-    const axis = { none: -1, x: 0, y: 1, z: 2 }[v.slice];
-    const lo = axis >= 0 ? this.volume.min.getComponent(axis) : 0;
-    const hi = axis >= 0 ? this.volume.max.getComponent(axis) : 0;
-    this.overlay.filter({ minDepth: v.minDepth, maxDepth: v.maxDepth, sliceAxis: axis, slice: lo + (hi - lo) * v.slicePosition });
-    this.fields.group.visible = v.fields;
-  }
-
-  private setStats(stats: Stats): void {
-    this.latest = { ...stats, step_ms: this.stepMs, fps: this.fps };
-    this.statsPanel.show(this.latest);
-  }
-
-  private accepted(stepped: Stepped): void {
-    this.stepMs = stepped.stepMs;
-    this.recycled = this.particles.setPositions(stepped.positions);
-    this.objects.setPoses(stepped.poses);
-    if (stepped.stats) this.setStats(stepped.stats);
-  }
-
-  /** Runs `steps` steps now (after any under way); resolves once positions and stats are back. */
-  async step(steps: number, stats = true): Promise<void> {
-    while (this.inFlight) await this.inFlight;
-    const request = this.engine.step(steps, this.recycled, stats).then((s) => this.accepted(s));
-    this.recycled = null;
-    this.inFlight = request;
-    try {
-      await request;
-    } finally {
-      this.inFlight = null;
-    }
-  }
-
-  setPlaying(playing: boolean): void {
-    this.playing = playing;
-    document.querySelector<HTMLButtonElement>('[data-action=play]')!.textContent = playing ? 'Pause' : 'Play';
-    this.owed = 0;
-  }
-
-  private frame(now: number): void {
-    const dt = Math.min(now - this.lastFrame, 250);
-    this.lastFrame = now;
-    if (dt > 0) this.fps += (1000 / dt - this.fps) * 0.1;
-    if (this.playing && this.current && !this.inFlight) {
-      this.owed += dt / (1000 * this.current.step.dt);
-      const steps = Math.min(MAX_STEPS_PER_FRAME, Math.floor(this.owed));
-      if (steps > 0) {
-        this.owed -= steps;
-        const wantStats = now - this.lastStats > STATS_EVERY_MS;
-        if (wantStats) this.lastStats = now;
-        this.step(steps, wantStats).catch((e: unknown) => this.messages.error(String(e)));
+  /** Starts with the scene of the link, else the one kept from last time, else the cloud demo. */
+  async start(): Promise<void> {
+    this.presets = await this.runtime.presets();
+    const fallback = async () => {
+      const kept = savedScene();
+      if (kept !== null) {
+        try {
+          await this.runtime.load(JSON.parse(kept) as Scene);
+          return;
+        } catch {
+          forgetScene();
+        }
       }
-      this.owed = Math.min(this.owed, MAX_STEPS_PER_FRAME);
+      await this.runtime.load(this.presets[0][1]);
+    };
+    let linked: string | null = null;
+    try {
+      linked = decodeFragment(location.hash);
+    } catch (error) {
+      this.messages.error(`This link could not be opened: ${error instanceof LinkError ? error.message : String(error)}. Here is your last scene instead.`);
     }
-    this.particles.setPixelsPerUnit(this.stage.pixelsPerUnit());
-    const followed = this.view.follow ? this.followedObject() : null;
-    if (followed !== null) {
-      const pose = this.objects.pose(followed);
-      if (pose) this.stage.follow(pose.position, pose.forward, dt / 1000);
+    if (linked === null) {
+      await fallback();
+      return;
     }
-    this.stage.render();
-    requestAnimationFrame((t) => this.frame(t));
+    try {
+      await this.loadLinked(linked);
+      // From here on the scene is the user's, kept in storage: later reloads show their edits.
+      history.replaceState(null, '', location.pathname + location.search);
+    } catch (error) {
+      this.messages.error(`This link could not be opened: ${error instanceof Error ? error.message : String(error)}. Here is your last scene instead.`);
+      await fallback();
+    }
   }
 
-  private wireButtons(root: HTMLElement): void {
-    const on = (action: string, f: () => void) =>
-      root.querySelector<HTMLButtonElement>(`[data-action=${action}]`)!.addEventListener('click', f);
-    on('play', () => this.setPlaying(!this.playing));
-    on('step', () => {
-      this.setPlaying(false);
-      void this.step(1);
-    });
-    on('reset', () => {
-      if (this.current) void this.load(this.current, true).catch(() => undefined);
-    });
+  /** A linked scene's JSON: its imported models are fetched from where they came from first. */
+  private async loadLinked(json: string): Promise<void> {
+    let scene: Scene;
+    try {
+      scene = JSON.parse(json) as Scene;
+    } catch {
+      throw new LinkError('the link holds no valid scene');
+    }
+    for (const o of Array.isArray(scene.objects) ? scene.objects : []) {
+      if (o?.mesh?.kind === 'imported' && typeof o.mesh.url === 'string') {
+        try {
+          const response = await fetch(o.mesh.url);
+          if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
+          await this.runtime.import(o.mesh.name, await response.blob());
+        } catch (error) {
+          this.messages.error(`${o.name}'s model could not be fetched from ${o.mesh.url} (${String(error)}); it is left out.`);
+        }
+      }
+    }
+    // The engine validates the text itself: nothing of a hostile link is trusted here.
+    await this.runtime.load(scene, true);
   }
 
-  /** Loads the preset menu's first scene: the paper's cloud demo. */
-  async loadDefault(): Promise<void> {
-    this.presets = await this.engine.presets();
-    await this.load(this.presets[0][1]);
+  /** An edit: applied if the engine accepts it, and then undoable. */
+  async commit(scene: Scene): Promise<void> {
+    const before = this.runtime.scene();
+    try {
+      await this.runtime.load(scene);
+      if (before) this.history.push(before);
+      this.updateUndo();
+    } catch (error) {
+      this.refused(error);
+    }
+  }
+
+  private refused(error: unknown): void {
+    this.messages.error(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
+    const current = this.runtime.scene();
+    if (current) this.panel.show(current);
+  }
+
+  async undo(): Promise<void> {
+    const current = this.runtime.scene();
+    const previous = current && this.history.undo(current);
+    if (!previous) return;
+    try {
+      await this.runtime.load(previous);
+    } catch (error) {
+      this.history.revertUndo(current);
+      this.refused(error);
+    }
+    this.updateUndo();
+  }
+
+  async redo(): Promise<void> {
+    const current = this.runtime.scene();
+    const next = current && this.history.redo(current);
+    if (!next) return;
+    try {
+      await this.runtime.load(next);
+    } catch (error) {
+      this.history.revertRedo(current);
+      this.refused(error);
+    }
+    this.updateUndo();
+  }
+
+  private updateUndo(): void {
+    this.button('undo').disabled = !this.history.canUndo;
+    this.button('redo').disabled = !this.history.canRedo;
   }
 
   async loadPreset(name: string): Promise<void> {
     const preset = this.presets.find(([n]) => n === name);
-    if (!preset) throw new Error(`no scene preset "${name}"`);
-    await this.load(preset[1], true);
-    this.stage.frame(this.terrain.bounds());
+    if (!preset) return;
+    await this.commit(preset[1]);
+    this.runtime.stage.frame(this.runtime.terrain.bounds());
     // A flight is best seen from behind the airplane.
-    this.view.follow = preset[1].objects.some((o) => o.moving);
+    this.runtime.view.follow = preset[1].objects.some((o) => o.moving);
     this.panel.refresh();
   }
 
-  /** The first moving object, which the follow camera follows. */
-  private followedObject(): number | null {
-    const i = this.current?.objects.findIndex((o) => o.moving) ?? -1;
-    return i >= 0 && i < this.objects.count ? i : null;
+  /** The link that opens this scene as it is now. */
+  link(): string {
+    const scene = this.runtime.scene();
+    return `${location.origin}${location.pathname}${scene ? encodeScene(scene) : ''}`;
+  }
+
+  /** HTML that embeds this scene in another page. */
+  embedCode(): string {
+    const scene = this.runtime.scene();
+    const page = new URL('embed.html', location.href);
+    return `<iframe src="${page.href}${scene ? encodeScene(scene) : ''}" width="640" height="400" style="border:0" loading="lazy" title="octofield scene"></iframe>`;
+  }
+
+  private button(action: string): HTMLButtonElement {
+    return this.root.querySelector<HTMLButtonElement>(`[data-action=${action}]`)!;
+  }
+
+  setPlaying(playing: boolean): void {
+    this.runtime.setPlaying(playing);
+    this.button('play').textContent = playing ? 'Pause' : 'Play';
+  }
+
+  private wireToolbar(): void {
+    const on = (action: string, f: () => void) => this.button(action).addEventListener('click', f);
+    on('play', () => this.setPlaying(!this.runtime.isPlaying));
+    on('step', () => {
+      this.setPlaying(false);
+      void this.runtime.step(1);
+    });
+    on('reset', () => {
+      const scene = this.runtime.scene();
+      if (scene) void this.runtime.load(scene, true).catch((e: unknown) => this.refused(e));
+    });
+    on('undo', () => void this.undo());
+    on('redo', () => void this.redo());
+    const copy = (text: string, what: string) =>
+      navigator.clipboard.writeText(text).then(
+        () => this.messages.info(`${what} copied.`),
+        () => this.messages.info(`Copy this ${what.toLowerCase()}: ${text}`),
+      );
+    on('link', () => void copy(this.link(), 'Link'));
+    on('embed', () => void copy(this.embedCode(), 'Embed code'));
+    this.updateUndo();
+  }
+
+  private wireKeys(): void {
+    window.addEventListener('keydown', (e) => {
+      const target = e.target as HTMLElement;
+      if (target.closest('input, textarea, select')) return;
+      const key = e.key.toLowerCase();
+      if ((e.ctrlKey || e.metaKey) && key === 'z') {
+        e.preventDefault();
+        void (e.shiftKey ? this.redo() : this.undo());
+      } else if ((e.ctrlKey || e.metaKey) && key === 'y') {
+        e.preventDefault();
+        void this.redo();
+      } else if (key === 'delete' && this.panel.edit.selected) {
+        e.preventDefault();
+        const scene = this.runtime.scene();
+        if (scene) {
+          const selected = this.panel.edit.selected;
+          this.panel.edit.setSelection(null);
+          void this.commit(remove(scene, selected));
+        }
+      }
+    });
+  }
+
+  private showGizmo(selection: Selection | null): void {
+    const scene = this.runtime.scene();
+    if (scene) this.gizmo.show(scene, selection, this.gizmoMode);
+  }
+
+  /** A click on a field box, an emitter ball or an object selects it. */
+  private wirePicking(): void {
+    const canvas = this.runtime.stage.renderer.domElement;
+    let down: { x: number; y: number } | null = null;
+    canvas.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
+    canvas.addEventListener('pointerup', (e) => {
+      if (!down || this.gizmo.dragging || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4) return;
+      const rect = canvas.getBoundingClientRect();
+      const pointer = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
+      const ray = new THREE.Raycaster();
+      ray.setFromCamera(pointer, this.runtime.stage.camera);
+      const pickable = [this.runtime.objects.group, this.emitters.group, ...(this.runtime.view.fields ? [this.runtime.fields.group] : [])];
+      for (const hit of ray.intersectObjects(pickable, true)) {
+        const d = hit.object.userData;
+        const selection: Selection | null =
+          d.object !== undefined ? { kind: 'object', index: d.object }
+          : d.emitter !== undefined ? { kind: 'emitter', index: d.emitter }
+          : d.field !== undefined && this.runtime.scene()?.fields[d.field]?.region ? { kind: 'field', index: d.field }
+          : null;
+        if (selection) {
+          this.panel.edit.setSelection(selection);
+          return;
+        }
+      }
+    });
   }
 
   /** Adds a .glb or .gltf file to the scene as an object; on any failure the scene is kept. */
-  async addModel(file: File): Promise<void> {
-    if (!this.current) return;
+  async addModel(file: Blob, fileName: string, url: string | null = null): Promise<void> {
+    const current = this.runtime.scene();
+    if (!current || this.busy) return;
+    const display = objectName(fileName);
     if (file.size > MAX_FILE_BYTES) {
-      this.messages.error(`${objectName(file.name)} is too large: ${(file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of 200 MiB.`);
+      this.messages.error(`${display} is too large: ${(file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of 200 MiB.`);
       return;
     }
-    const display = objectName(file.name);
-    const meshName = uniqueMeshName(this.current, display);
+    this.busy = true;
+    const meshName = uniqueMeshName(current, display);
     try {
       this.progress.update(`Reading ${display}`, 0);
       const start = performance.now();
-      const summary = await this.engine.import(meshName, file);
+      const summary = await this.runtime.import(meshName, file);
       const imported = performance.now();
-      const spec = placeModel(summary, this.groundUnderTarget(), this.modelOptions, display);
-      await this.load({ ...this.current, objects: [...this.current.objects, spec] });
+      const spec = placeModel(summary, this.runtime.groundUnderTarget(), this.modelOptions, display, url);
+      await this.runtime.load({ ...current, objects: [...current.objects, spec] });
+      this.history.push(current);
+      this.updateUndo();
       const doneAt = performance.now();
       this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, doneAt };
       const skipped = summary.skipped.length > 0 ? ` Skipped: ${summary.skipped.join('; ')}` : '';
@@ -254,48 +322,42 @@ export class App {
     } catch (error) {
       this.messages.error(`${display} could not be added: ${error instanceof Error ? error.message : String(error)}`);
     } finally {
+      this.busy = false;
       this.progress.done();
     }
   }
 
-  /** The terrain's surface under the point the camera orbits. */
-  private groundUnderTarget(): [number, number, number] {
-    const t = this.stage.controls.target;
-    const ray = new THREE.Raycaster(new THREE.Vector3(t.x, 1e4, t.z), new THREE.Vector3(0, -1, 0));
-    const hit = ray.intersectObject(this.terrain.mesh)[0];
-    return [t.x, hit ? hit.point.y : t.y, t.z];
+  /** A model from an address (this site, or one that allows it): a link can fetch it again. */
+  async addModelFromUrl(url: string): Promise<void> {
+    let response: Response;
+    try {
+      response = await fetch(url);
+      if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
+    } catch (error) {
+      this.messages.error(`${objectName(url)} could not be fetched: ${String(error)}`);
+      return;
+    }
+    const name = decodeURIComponent(new URL(url, location.href).pathname.split('/').pop() || 'model');
+    await this.addModel(await response.blob(), name, url);
   }
 
-  private wireModels(root: HTMLElement): void {
-    const picker = root.querySelector<HTMLInputElement>('input[type=file]')!;
+  private wireModels(): void {
+    const picker = this.root.querySelector<HTMLInputElement>('input[type=file]')!;
     picker.addEventListener('change', () => {
       const file = picker.files?.[0];
       picker.value = '';
-      if (file) void this.addModel(file);
+      if (file) void this.addModel(file, file.name);
     });
-    root.addEventListener('dragover', (e) => {
+    this.root.addEventListener('dragover', (e) => {
       e.preventDefault();
-      root.classList.add('dropping');
+      this.root.classList.add('dropping');
     });
-    root.addEventListener('dragleave', () => root.classList.remove('dropping'));
-    root.addEventListener('drop', (e) => {
+    this.root.addEventListener('dragleave', () => this.root.classList.remove('dropping'));
+    this.root.addEventListener('drop', (e) => {
       e.preventDefault();
-      root.classList.remove('dropping');
+      this.root.classList.remove('dropping');
       const file = e.dataTransfer?.files[0];
-      if (file) void this.addModel(file);
+      if (file) void this.addModel(file, file.name);
     });
-  }
-
-  stats(): ShownStats | null {
-    return this.latest;
-  }
-
-  scene(): Scene | null {
-    return this.current;
-  }
-
-  positions(): Float32Array {
-    const attribute = this.particles.points.geometry.getAttribute('position');
-    return attribute ? new Float32Array(attribute.array as Float32Array) : new Float32Array();
   }
 }

@@ -1,8 +1,7 @@
 // `window.octofield`: the supported way for tests and host pages to drive the page (see the
 // README). Everything goes through the App, as a user's clicks do.
 import type { Scene } from '../engine/schema';
-import type { ShownStats } from '../ui/stats';
-import type { App } from './app';
+import type { Runtime, ShownStats } from '../runtime/runtime';
 
 export interface OctofieldHook {
   /** Resolves when the first scene is running. */
@@ -23,6 +22,8 @@ export interface OctofieldHook {
   /** How long the last model added took: its import, then building its field (milliseconds),
    * and when it was done (`performance.now()`). */
   lastModel(): { importMs: number; fieldMs: number; doneAt: number } | null;
+  /** The link that opens the running scene (the app only; the embed has none). */
+  link(): string;
   view(): {
     overlayBoxes: number;
     overlayVisible: boolean;
@@ -37,22 +38,34 @@ declare global {
   }
 }
 
-export function installHook(app: App, ready: Promise<void>): void {
+/** What the hook drives: a Runtime, and what the page around it adds. */
+export interface Hosted {
+  runtime: Runtime;
+  /** Loads a scene as the page's own controls would (the app: undoable, with messages). */
+  load(scene: Scene): Promise<void>;
+  setPlaying(playing: boolean): void;
+  lastModel?: { importMs: number; fieldMs: number; doneAt: number } | null;
+  link?(): string;
+}
+
+export function installHook(page: Hosted, ready: Promise<void>): void {
+  const r = page.runtime;
   window.octofield = {
     ready,
-    stats: () => app.stats(),
-    scene: () => app.scene(),
-    positions: () => app.positions(),
-    load: (scene) => app.load(scene, true),
-    step: (n) => app.step(Math.max(0, Math.floor(n))),
-    play: () => app.setPlaying(true),
-    pause: () => app.setPlaying(false),
-    lastModel: () => app.lastModel,
+    stats: () => r.stats(),
+    scene: () => r.scene(),
+    positions: () => r.positions(),
+    load: (scene) => page.load(scene),
+    step: (n) => r.step(Math.max(0, Math.floor(n))),
+    play: () => page.setPlaying(true),
+    pause: () => page.setPlaying(false),
+    lastModel: () => page.lastModel ?? null,
+    link: () => page.link?.() ?? '',
     view: () => ({
-      overlayBoxes: app.overlay.boxCount,
-      overlayVisible: app.overlay.boxes.visible,
-      particles: app.particles.count,
-      objects: app.objects.group.children.map((o) => ({ name: o.name, position: o.position.toArray() })),
+      overlayBoxes: r.overlay.boxCount,
+      overlayVisible: r.overlay.boxes.visible,
+      particles: r.particles.count,
+      objects: r.objects.group.children.map((o) => ({ name: o.name, position: o.position.toArray() })),
     }),
   };
 }

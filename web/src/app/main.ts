@@ -6,6 +6,25 @@ const root = document.querySelector<HTMLElement>('#app')!;
 const app = new App(root);
 if (new URLSearchParams(location.search).has('paused')) app.setPlaying(false);
 
-const ready = app.loadDefault();
-installHook(app, ready);
+const ready = app.start();
+// The hook's `load` is a user's load: refused scenes reject, with the reason shown.
+installHook(
+  {
+    runtime: app.runtime,
+    load: async (scene) => {
+      try {
+        await app.runtime.load(scene, true);
+      } catch (error) {
+        app.messages.error(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
+        throw error;
+      }
+    },
+    setPlaying: (playing) => app.setPlaying(playing),
+    get lastModel() {
+      return app.lastModel;
+    },
+    link: () => app.link(),
+  },
+  ready,
+);
 ready.catch((e: unknown) => app.messages.error(`The demo could not start: ${String(e)}`));

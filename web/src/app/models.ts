@@ -1,6 +1,7 @@
 // Bringing your own model: a .glb or .gltf file becomes an object of the scene, placed where the
 // camera looks, scaled to a sensible size, with a field of its own. Its triangles stay in the
-// engine (an imported mesh cannot ride in a scene's JSON); the scene names it.
+// engine (an imported mesh cannot ride in a scene's JSON); the scene names it, with the address
+// it came from when it came from one, so that a link can fetch it again.
 import type { ImportSummary } from '../engine/protocol';
 import type { ObjectSpec, Scene } from '../engine/schema';
 
@@ -39,6 +40,7 @@ export function placeModel(
   ground: [number, number, number],
   options: ModelOptions,
   displayName: string,
+  url: string | null,
 ): ObjectSpec {
   const [min, max] = [summary.min, summary.max];
   const extent = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2], 1e-6);
@@ -47,7 +49,7 @@ export function placeModel(
   const lift = options.moving ? 6 : 0;
   return {
     name: displayName,
-    mesh: { kind: 'imported', name: summary.name, url: null },
+    mesh: { kind: 'imported', name: summary.name, url },
     moving: options.moving,
     position: [ground[0] - scale * center[0], ground[1] - scale * min[1] + lift, ground[2] - scale * center[2]],
     rotation: [0, 0, 0, 1],

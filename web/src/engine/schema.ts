@@ -5,7 +5,11 @@ export type Scene = { version: number, terrain: TerrainSpec,
 /**
  * Uniform fields: gravity, wind, driving forces.
  */
-fields: Array<UniformField>, emitter: Emitter, 
+fields: Array<UniformField>, 
+/**
+ * Clouds of particles.
+ */
+emitters: Array<Emitter>, 
 /**
  * The terrain's octree field.
  */

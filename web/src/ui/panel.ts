@@ -6,26 +6,17 @@ import GUI, { type Controller } from 'lil-gui';
 import type { Scene, TerrainPreset, UniformField } from '../engine/schema';
 import type { ModelOptions } from '../app/models';
 
-export interface ViewSettings {
-  boxes: boolean;
-  arrows: boolean;
-  minDepth: number;
-  maxDepth: number;
-  slice: 'none' | 'x' | 'y' | 'z';
-  /** Where the slice cuts, from 0 (the volume's low side) to 1. */
-  slicePosition: number;
-  fields: boolean;
-  /** The camera follows the first moving object. */
-  follow: boolean;
-}
+import type { ViewSettings } from '../runtime/runtime';
+import { EditPanel, type EditHandlers } from './editpanel';
 
-export interface PanelHandlers {
+export interface PanelHandlers extends EditHandlers {
   /** A changed copy of the running scene, for the engine to validate and build. */
   scene: (scene: Scene) => void;
   view: (view: ViewSettings) => void;
   /** A scene from the preset menu, by name. */
   preset: (name: string) => void;
   addModel: () => void;
+  addModelUrl: () => void;
 }
 
 const PRESETS: Record<string, string> = {
@@ -38,6 +29,7 @@ const PRESETS: Record<string, string> = {
 interface SceneControls {
   preset: TerrainPreset;
   seed: number;
+  size: number;
   resolution: number;
   n: number;
   maxDepth: number;
@@ -60,6 +52,7 @@ function controlsOf(scene: Scene): SceneControls {
   return {
     preset: scene.terrain.preset,
     seed: scene.terrain.seed,
+    size: scene.terrain.size,
     resolution: scene.terrain.resolution,
     n: scene.tree.max_per_leaf,
     maxDepth: scene.tree.max_depth,
@@ -69,7 +62,7 @@ function controlsOf(scene: Scene): SceneControls {
     windX: wind[0],
     windZ: wind[2],
     gravity: -gravity[1],
-    particles: scene.emitter.count,
+    particles: scene.emitters[0]?.count ?? 0,
   };
 }
 
@@ -84,7 +77,7 @@ function sceneOf(base: Scene, c: SceneControls): Scene {
   fields = withField(fields, 'gravity', [0, -c.gravity, 0]);
   return {
     ...base,
-    terrain: { ...base.terrain, preset: c.preset, seed: c.seed, resolution: c.resolution },
+    terrain: { ...base.terrain, preset: c.preset, seed: c.seed, size: c.size, resolution: c.resolution },
     tree: {
       ...base.tree,
       max_per_leaf: c.n,
@@ -94,12 +87,13 @@ function sceneOf(base: Scene, c: SceneControls): Scene {
       surface_multiplier: c.surfaceMultiplier,
     },
     fields,
-    emitter: { ...base.emitter, count: c.particles },
+    emitters: base.emitters.map((e, i) => (i === 0 ? { ...e, count: c.particles } : e)),
   };
 }
 
 export class Panel {
   readonly gui: GUI;
+  readonly edit: EditPanel;
   private base: Scene | null = null;
   private readonly controls: SceneControls;
   private readonly controllers: Controller[] = [];
@@ -112,7 +106,7 @@ export class Panel {
     const onView = on.view;
     // Placeholders until `show` puts the running scene's values in.
     this.controls = {
-      preset: 'valley_ridge', seed: 0, resolution: 2, n: 0, maxDepth: 0, deadSpace: 0,
+      preset: 'valley_ridge', seed: 0, size: 1, resolution: 2, n: 0, maxDepth: 0, deadSpace: 0,
       strength: 0, surfaceMultiplier: 0, windX: 0, windZ: 0, gravity: 0, particles: 0,
     };
     const changed = () => {
@@ -129,6 +123,7 @@ export class Panel {
       'Valley and ridge': 'valley_ridge', Canyon: 'canyon', 'Rolling hills': 'rolling', 'Sines (benchmark)': 'sines',
     }).name('Preset');
     add(terrain, 'seed', 0, 9999, 1).name('Seed');
+    add(terrain, 'size', 10, 1000, 1).name('Size');
     add(terrain, 'resolution', 2, 513, 1).name('Resolution');
     // The minimums let a bad value reach the core, whose message says what is wrong with it.
     const field = this.gui.addFolder('Octree field (section 3)');
@@ -142,7 +137,7 @@ export class Panel {
     add(forces, 'windZ', -30, 30, 0.5).name('Wind z');
     add(forces, 'gravity', -5, 30, 0.1).name('Gravity');
     const cloud = this.gui.addFolder('Cloud');
-    add(cloud, 'particles', 0, 1_000_000, 1).name('Particles');
+    add(cloud, 'particles', 0, 1_000_000, 1).name('Particles (first emitter)');
     const look = this.gui.addFolder('Overlay');
     const viewChanged = () => onView(view);
     look.add(view, 'boxes').name('Octree leaves').onChange(viewChanged);
@@ -153,8 +148,10 @@ export class Panel {
     look.add(view, 'slicePosition', 0, 1, 0.01).name('Slice at').onChange(viewChanged);
     look.add(view, 'fields').name('Field boxes').onChange(viewChanged);
     look.add(view, 'follow').name('Follow the airplane').onChange(viewChanged);
+    this.edit = new EditPanel(this.gui.addFolder('Edit the scene'), on);
     const mine = this.gui.addFolder('Your model (.glb, .gltf)');
     mine.add({ add: on.addModel }, 'add').name('Add a model… (or drop a file)');
+    mine.add({ add: on.addModelUrl }, 'add').name('Add a model from a link…');
     mine.add(models, 'moving', { 'As an obstacle': false, 'As a moving object': true }).name('Add it');
     mine.add(models, 'tessellate').name('Tessellate (section 3)');
     mine.add(models, 'edgeFraction', 0.02, 0.5, 0.01).name('Edge / model size');
@@ -170,5 +167,6 @@ export class Panel {
     this.base = scene;
     Object.assign(this.controls, controlsOf(scene));
     for (const c of this.controllers) c.updateDisplay();
+    this.edit.show(scene);
   }
 }

@@ -1,12 +1,5 @@
 // The stats panel: what the engine measured, and the page's own timings.
-import type { Stats } from '../engine/schema';
-
-export interface ShownStats extends Stats {
-  /** Milliseconds per simulation step, measured in the engine worker. */
-  step_ms: number;
-  /** Frames drawn per second. */
-  fps: number;
-}
+import type { ShownStats } from '../runtime/runtime';
 
 const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
   ['particles', 'Particles', (s) => s.particles.toLocaleString('en')],

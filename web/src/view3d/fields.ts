@@ -27,12 +27,14 @@ export class FieldView {
     }
     // Fields acting everywhere share the scene's box; nest each a little inside the last.
     let everywhere = 0;
-    for (const field of fields) {
+    fields.forEach((field, i) => {
       const box = field.region
         ? new THREE.Box3(new THREE.Vector3(...field.region.min), new THREE.Vector3(...field.region.max))
         : sceneBox.clone().expandByScalar(-0.6 * everywhere++);
-      this.group.add(fieldBox(field, box));
-    }
+      const drawn = fieldBox(field, box);
+      drawn.traverse((o) => (o.userData.field = i));
+      this.group.add(drawn);
+    });
   }
 }
 

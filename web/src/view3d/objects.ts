@@ -33,6 +33,7 @@ export class ObjectsView {
       const material = new THREE.MeshStandardMaterial({ color: COLORS[i % COLORS.length], flatShading: true, roughness: 0.55, metalness: 0.1 });
       const mesh = new THREE.Mesh(geometry, material);
       mesh.name = o.name;
+      mesh.userData.object = i;
       this.group.add(mesh);
       return mesh;
     });

@@ -1,0 +1,89 @@
+// The transform gizmo (three.js TransformControls) on the selected field box, emitter ball or
+// object. It moves a stand-in; when a drag ends, the stand-in's transform becomes a scene edit.
+import * as THREE from 'three';
+import { TransformControls } from 'three/addons/controls/TransformControls.js';
+import type { Scene } from '../engine/schema';
+import type { Stage } from '../view3d/stage';
+import { setBall, setPose, setRegion, type Selection } from './operations';
+
+export type GizmoMode = 'translate' | 'rotate' | 'scale';
+
+export class Gizmo {
+  private readonly controls: TransformControls;
+  private readonly proxy = new THREE.Object3D();
+  private selection: Selection | null = null;
+  private scene: Scene | null = null;
+
+  constructor(stage: Stage, private readonly commit: (scene: Scene) => void) {
+    this.controls = new TransformControls(stage.camera, stage.renderer.domElement);
+    stage.scene.add(this.proxy, this.controls.getHelper());
+    this.controls.addEventListener('dragging-changed', (e) => {
+      stage.controls.enabled = !e.value;
+      if (!e.value) this.finish();
+    });
+  }
+
+  /** Whether a gizmo handle is being dragged (so a click is not a pick). */
+  get dragging(): boolean {
+    return this.controls.dragging;
+  }
+
+  show(scene: Scene, selection: Selection | null, mode: GizmoMode): void {
+    this.scene = scene;
+    this.selection = selection;
+    const p = this.proxy;
+    p.position.set(0, 0, 0);
+    p.quaternion.identity();
+    p.scale.set(1, 1, 1);
+    let movable = selection !== null;
+    if (selection?.kind === 'field') {
+      const region = scene.fields[selection.index].region;
+      if (region) {
+        const [min, max] = [new THREE.Vector3(...region.min), new THREE.Vector3(...region.max)];
+        p.position.copy(min).add(max).multiplyScalar(0.5);
+        p.scale.copy(max).sub(min);
+      } else {
+        movable = false;
+      }
+    } else if (selection?.kind === 'emitter') {
+      const shape = scene.emitters[selection.index].shape;
+      if (shape.kind === 'ball') {
+        p.position.set(...shape.center);
+        p.scale.setScalar(shape.radius);
+      } else {
+        movable = false;
+      }
+    } else if (selection?.kind === 'object') {
+      const o = scene.objects[selection.index];
+      p.position.set(...o.position);
+      p.quaternion.set(...o.rotation);
+      p.scale.setScalar(o.scale);
+    }
+    // A box is not turned, and a ball has one radius: rotating them means nothing.
+    const fits = mode !== 'rotate' || selection?.kind === 'object';
+    if (movable && fits) {
+      this.controls.setMode(mode);
+      this.controls.attach(p);
+    } else {
+      this.controls.detach();
+    }
+  }
+
+  private finish(): void {
+    const { scene, selection } = this;
+    if (!scene || !selection) return;
+    const p = this.proxy;
+    const v = (x: THREE.Vector3): [number, number, number] => [x.x, x.y, x.z];
+    if (selection.kind === 'field') {
+      const half = p.scale.clone().set(Math.abs(p.scale.x), Math.abs(p.scale.y), Math.abs(p.scale.z)).multiplyScalar(0.5);
+      this.commit(setRegion(scene, selection.index, v(p.position.clone().sub(half)), v(p.position.clone().add(half))));
+    } else if (selection.kind === 'emitter') {
+      const radius = Math.max(Math.abs(p.scale.x), Math.abs(p.scale.y), Math.abs(p.scale.z));
+      this.commit(setBall(scene, selection.index, v(p.position), radius));
+    } else {
+      const q = p.quaternion;
+      const scale = Math.max(Math.abs(p.scale.x), Math.abs(p.scale.y), Math.abs(p.scale.z));
+      this.commit(setPose(scene, selection.index, v(p.position), [q.x, q.y, q.z, q.w], scale));
+    }
+  }
+}

@@ -1,0 +1,92 @@
+// Edits as pure functions: a scene and an edit in, a new scene out. The core validates the
+// result when it is loaded; nothing here checks limits twice.
+import type { Emitter, FieldKind, Scene, UniformField } from '../engine/schema';
+
+export type Selection = { kind: 'field' | 'emitter' | 'object'; index: number };
+
+type V3 = [number, number, number];
+
+const DEFAULT_ACCELERATION: Record<FieldKind, V3> = {
+  gravity: [0, -9.8, 0],
+  wind: [-6, 0, 0],
+  drive: [6, 0, 0],
+};
+
+/** A new field of `kind`: a box of `size` centred at `at`. */
+export function addField(scene: Scene, kind: FieldKind, at: V3, size: number): Scene {
+  const h = size / 2;
+  const field: UniformField = {
+    kind,
+    acceleration: DEFAULT_ACCELERATION[kind],
+    region: { min: [at[0] - h, at[1] - h, at[2] - h], max: [at[0] + h, at[1] + h, at[2] + h] },
+  };
+  return { ...scene, fields: [...scene.fields, field] };
+}
+
+/** A new cloud of particles in a ball at `at`. */
+export function addEmitter(scene: Scene, at: V3): Scene {
+  const emitter: Emitter = {
+    count: 2000,
+    seed: 1 + scene.emitters.length,
+    shape: { kind: 'ball', center: at, radius: 5 },
+  };
+  return { ...scene, emitters: [...scene.emitters, emitter] };
+}
+
+export function remove(scene: Scene, s: Selection): Scene {
+  const without = <T>(list: T[]) => list.filter((_, i) => i !== s.index);
+  if (s.kind === 'field') return { ...scene, fields: without(scene.fields) };
+  if (s.kind === 'emitter') return { ...scene, emitters: without(scene.emitters) };
+  return { ...scene, objects: without(scene.objects) };
+}
+
+/** Puts a field's box at `min`..`max` (a field that acted everywhere now acts there). */
+export function setRegion(scene: Scene, index: number, min: V3, max: V3): Scene {
+  const fields = scene.fields.map((f, i) => (i === index ? { ...f, region: { min, max } } : f));
+  return { ...scene, fields };
+}
+
+export function setAcceleration(scene: Scene, index: number, acceleration: V3): Scene {
+  const fields = scene.fields.map((f, i) => (i === index ? { ...f, acceleration } : f));
+  return { ...scene, fields };
+}
+
+/** Makes a field act everywhere (`region` null) or in `region`. */
+export function setEverywhere(scene: Scene, index: number, everywhere: boolean, box: { min: V3; max: V3 }): Scene {
+  const fields = scene.fields.map((f, i) => (i === index ? { ...f, region: everywhere ? null : box } : f));
+  return { ...scene, fields };
+}
+
+export function setBall(scene: Scene, index: number, center: V3, radius: number): Scene {
+  const emitters = scene.emitters.map((e, i) => (i === index ? { ...e, shape: { kind: 'ball' as const, center, radius } } : e));
+  return { ...scene, emitters };
+}
+
+export function setCount(scene: Scene, index: number, count: number): Scene {
+  const emitters = scene.emitters.map((e, i) => (i === index ? { ...e, count } : e));
+  return { ...scene, emitters };
+}
+
+export function setPose(scene: Scene, index: number, position: V3, rotation: [number, number, number, number], scale: number): Scene {
+  const objects = scene.objects.map((o, i) => (i === index ? { ...o, position, rotation, scale } : o));
+  return { ...scene, objects };
+}
+
+/** A short, human label for an item, for the selection menu. */
+export function label(scene: Scene, s: Selection): string {
+  if (s.kind === 'field') {
+    const f = scene.fields[s.index];
+    return `${f.kind[0].toUpperCase()}${f.kind.slice(1)} field ${s.index + 1}${f.region ? '' : ' (everywhere)'}`;
+  }
+  if (s.kind === 'emitter') return `Emitter ${s.index + 1} (${scene.emitters[s.index].count} particles)`;
+  return `${scene.objects[s.index].name} (object ${s.index + 1})`;
+}
+
+/** Every item of a scene, for the selection menu. */
+export function items(scene: Scene): Selection[] {
+  return [
+    ...scene.fields.map((_, index) => ({ kind: 'field' as const, index })),
+    ...scene.emitters.map((_, index) => ({ kind: 'emitter' as const, index })),
+    ...scene.objects.map((_, index) => ({ kind: 'object' as const, index })),
+  ];
+}

@@ -1,0 +1,97 @@
+// <octofield-scene>: a running scene for any page, built as a library (vite.lib.config.ts).
+//
+//   <script type="module" src=".../lib/octofield-scene.js"></script>
+//   <octofield-scene scene="https://.../#s=..." autoplay overlay height="360px"></octofield-scene>
+//
+// Attributes: `scene` (a scene link or its `#s=...` fragment; the cloud demo without one),
+// `autoplay` (present: runs, unless the reader prefers reduced motion), `overlay` (present: the
+// octree is drawn), `height` (any CSS length; 360px by default). Events: `ready` once the scene
+// runs (detail: the scene), `step` after each batch of steps (detail: steps, stats). Methods:
+// `play()`, `pause()`, `step(n)`, and the `scene` and `stats` properties. The clock holds while
+// the element is out of view or its tab is hidden.
+import type { Scene } from '../engine/schema';
+import { Runtime, type ShownStats } from '../runtime/runtime';
+import { loadLinked } from './scene-source';
+
+const STYLE = `
+  :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }
+  .viewport { position: absolute; inset: 0; }
+  .viewport canvas { display: block; width: 100%; height: 100%; }
+  .message { position: absolute; inset: 8px 8px auto 8px; margin: 0; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; }
+  [hidden] { display: none !important; }
+`;
+
+export class OctofieldScene extends HTMLElement {
+  static observedAttributes = ['scene', 'autoplay', 'overlay', 'height'];
+  private runtime: Runtime | null = null;
+  private message: HTMLElement | null = null;
+  private ready: Promise<void> | null = null;
+
+  connectedCallback(): void {
+    if (this.runtime) return;
+    const shadow = this.attachShadow({ mode: 'open' });
+    shadow.innerHTML = `<style>${STYLE}</style><div class="viewport"></div><p class="message" role="alert" hidden></p>`;
+    this.message = shadow.querySelector('.message');
+    let announced = false;
+    this.runtime = new Runtime(shadow.querySelector<HTMLElement>('.viewport')!, {
+      loaded: (scene) => {
+        if (!announced) this.dispatchEvent(new CustomEvent<Scene>('ready', { detail: scene }));
+        announced = true;
+      },
+      stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
+    });
+    this.runtime.view.fields = false;
+    this.runtime.holdWhenUnseen(this);
+    this.applyAttributes();
+    this.ready = this.loadScene();
+  }
+
+  attributeChangedCallback(name: string): void {
+    if (!this.runtime) return;
+    if (name === 'scene') this.ready = this.loadScene();
+    else this.applyAttributes();
+  }
+
+  private applyAttributes(): void {
+    const r = this.runtime!;
+    this.style.setProperty('--octofield-height', this.getAttribute('height') || '360px');
+    const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
+    r.setPlaying(this.hasAttribute('autoplay') && !reduced);
+    r.view.boxes = this.hasAttribute('overlay');
+    r.applyView();
+  }
+
+  private loadScene(): Promise<void> {
+    return loadLinked(this.runtime!, this.getAttribute('scene'), (text) => {
+      this.message!.textContent = text;
+      this.message!.hidden = false;
+    });
+  }
+
+  /** Resolves once the scene runs. */
+  whenReady(): Promise<void> {
+    return this.ready ?? Promise.resolve();
+  }
+
+  play(): void {
+    this.runtime?.setPlaying(true);
+  }
+
+  pause(): void {
+    this.runtime?.setPlaying(false);
+  }
+
+  step(n: number): Promise<void> {
+    return this.runtime ? this.runtime.step(Math.max(0, Math.floor(n))) : Promise.resolve();
+  }
+
+  get scene(): Scene | null {
+    return this.runtime?.scene() ?? null;
+  }
+
+  get stats(): ShownStats | null {
+    return this.runtime?.stats() ?? null;
+  }
+}
+
+if (!customElements.get('octofield-scene')) customElements.define('octofield-scene', OctofieldScene);

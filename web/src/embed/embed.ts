@@ -1,0 +1,35 @@
+// embed.html: a scene in an iframe with minimal chrome. `?autoplay=0` starts paused, and so
+// does a reader who prefers reduced motion; `?overlay=1` shows the octree. The clock holds
+// while the frame is scrolled out of view or its tab is hidden.
+import './embed.css';
+import { installHook } from '../app/hook';
+import { Runtime } from '../runtime/runtime';
+import { loadLinked } from './scene-source';
+
+const params = new URLSearchParams(location.search);
+const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
+const root = document.querySelector<HTMLElement>('#embed')!;
+const play = root.querySelector<HTMLButtonElement>('[data-action=play]')!;
+const message = root.querySelector<HTMLElement>('.embed-message')!;
+
+const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!);
+runtime.view.boxes = params.get('overlay') === '1';
+runtime.view.fields = false;
+runtime.holdWhenUnseen(root);
+
+function setPlaying(playing: boolean): void {
+  runtime.setPlaying(playing);
+  play.textContent = playing ? 'Pause' : 'Play';
+  play.setAttribute('aria-label', playing ? 'Pause' : 'Play');
+}
+setPlaying(params.get('autoplay') !== '0' && !reducedMotion);
+play.addEventListener('click', () => setPlaying(!runtime.isPlaying));
+
+const open = root.querySelector<HTMLAnchorElement>('[data-action=open]')!;
+open.href = new URL(`./${location.hash}`, location.href).href;
+
+const ready = loadLinked(runtime, location.hash, (text) => {
+  message.textContent = text;
+  message.hidden = false;
+});
+installHook({ runtime, load: (scene) => runtime.load(scene, true), setPlaying }, ready);

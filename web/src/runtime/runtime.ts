@@ -1,0 +1,262 @@
+// A running scene on a page: the engine worker, the three.js views and the loop that ties
+// them, with no chrome. The full app, the embed page and the <octofield-scene> element each
+// wrap one. State flows one way: a Scene goes to the engine; what comes back is drawn.
+import * as THREE from 'three';
+import { EngineClient, type Loaded, type Stepped } from '../engine/client';
+import type { ImportSummary } from '../engine/protocol';
+import type { Scene, Stats } from '../engine/schema';
+import { FieldView } from '../view3d/fields';
+import { ObjectsView } from '../view3d/objects';
+import { OverlayView } from '../view3d/overlay';
+import { ParticleView } from '../view3d/particles';
+import { Stage } from '../view3d/stage';
+import { TerrainView } from '../view3d/terrain';
+
+/** How often the running scene's stats are measured. */
+const STATS_EVERY_MS = 250;
+/** At most this many steps per frame when the page falls behind real time. */
+const MAX_STEPS_PER_FRAME = 3;
+
+export interface ViewSettings {
+  boxes: boolean;
+  arrows: boolean;
+  minDepth: number;
+  maxDepth: number;
+  slice: 'none' | 'x' | 'y' | 'z';
+  /** Where the slice cuts, from 0 (the volume's low side) to 1. */
+  slicePosition: number;
+  fields: boolean;
+  /** The camera follows the first moving object. */
+  follow: boolean;
+}
+
+export const DEFAULT_VIEW: ViewSettings = {
+  boxes: false, arrows: false, minDepth: 1, maxDepth: 20, slice: 'none', slicePosition: 1, fields: true, follow: false,
+};
+
+/** The stats panel's numbers: the engine's measurements and the page's own timings. */
+export interface ShownStats extends Stats {
+  /** Milliseconds per simulation step, measured in the engine worker. */
+  step_ms: number;
+  /** Frames drawn per second. */
+  fps: number;
+}
+
+export interface RuntimeEvents {
+  /** A scene is running (first load, change, reset, or a restart after a crash). */
+  loaded?(scene: Scene, loaded: Loaded): void;
+  stats?(stats: ShownStats): void;
+  /** A step went by (after its positions were drawn). */
+  stepped?(steps: number): void;
+  /** A long build is under way (`fraction`), or over (`null`). */
+  progress?(fraction: number | null): void;
+  /** The engine stopped and was restarted with the last scene that loaded. */
+  restarted?(reason: string): void;
+}
+
+export class Runtime {
+  readonly stage: Stage;
+  readonly terrain: TerrainView;
+  readonly particles: ParticleView;
+  readonly overlay: OverlayView;
+  readonly fields: FieldView;
+  readonly objects: ObjectsView;
+  readonly engine: EngineClient;
+  readonly view: ViewSettings = { ...DEFAULT_VIEW };
+
+  private current: Scene | null = null;
+  private volume = new THREE.Box3();
+  private latest: ShownStats | null = null;
+  private recycled: Float32Array | null = null;
+  private playing = true;
+  /** Reasons the clock is held (hidden tab, out of view) apart from the user's pause. */
+  private holds = new Set<string>();
+  private inFlight: Promise<unknown> | null = null;
+  private lastStats = 0;
+  private lastFrame = performance.now();
+  private owed = 0;
+  private fps = 60;
+  private stepMs = 0;
+
+  constructor(viewport: HTMLElement, private readonly events: RuntimeEvents = {}) {
+    this.stage = new Stage(viewport);
+    this.terrain = new TerrainView(this.stage.scene);
+    this.particles = new ParticleView(this.stage.scene);
+    this.overlay = new OverlayView(this.stage.scene);
+    this.fields = new FieldView(this.stage.scene);
+    this.objects = new ObjectsView(this.stage.scene);
+    this.engine = new EngineClient((loaded, reason) => {
+      this.accept(loaded);
+      this.events.restarted?.(reason);
+    });
+    requestAnimationFrame((t) => this.frame(t));
+  }
+
+  /** Builds a scene; rejects with the engine's reason and keeps the running one. */
+  async load(scene: Scene, fresh = false): Promise<void> {
+    const started = performance.now();
+    try {
+      const loaded = await this.engine.load(JSON.stringify(scene), fresh, (f) => {
+        if (performance.now() - started > 100) this.events.progress?.(f);
+      });
+      this.accept(loaded);
+    } finally {
+      this.events.progress?.(null);
+    }
+  }
+
+  private accept(loaded: Loaded): void {
+    const scene = JSON.parse(loaded.scene) as Scene;
+    const first = this.current === null;
+    this.current = scene;
+    if (loaded.terrain) this.terrain.update(loaded.terrain);
+    if (loaded.leaves) this.overlay.update(loaded.leaves);
+    if (loaded.objects) this.objects.update(loaded.objects);
+    this.objects.setPoses(loaded.poses);
+    this.volume = this.fieldVolume(scene);
+    this.fields.update(scene.fields, this.volume);
+    this.recycled = this.particles.setPositions(loaded.positions);
+    this.setStats(loaded.stats);
+    this.applyView();
+    if (first) this.stage.frame(this.terrain.bounds());
+    this.events.loaded?.(scene, loaded);
+  }
+
+  /** The terrain's surrounding volume, from its bounds and the dead space (paper section 3). */
+  private fieldVolume(scene: Scene): THREE.Box3 {
+    const box = this.terrain.bounds();
+    const size = box.getSize(new THREE.Vector3());
+    const side = Math.max(size.x, size.y, size.z) + 2 * scene.tree.dead_space;
+    return new THREE.Box3().setFromCenterAndSize(box.getCenter(new THREE.Vector3()), new THREE.Vector3(side, side, side));
+  }
+
+  /** Applies `view` (changed by the caller) to the drawing. */
+  applyView(): void {
+    const v = this.view;
+    this.overlay.show(v.boxes, v.arrows);
+    const axis = { none: -1, x: 0, y: 1, z: 2 }[v.slice];
+    const lo = axis >= 0 ? this.volume.min.getComponent(axis) : 0;
+    const hi = axis >= 0 ? this.volume.max.getComponent(axis) : 0;
+    this.overlay.filter({ minDepth: v.minDepth, maxDepth: v.maxDepth, sliceAxis: axis, slice: lo + (hi - lo) * v.slicePosition });
+    this.fields.group.visible = v.fields;
+  }
+
+  private setStats(stats: Stats): void {
+    this.latest = { ...stats, step_ms: this.stepMs, fps: this.fps };
+    this.events.stats?.(this.latest);
+  }
+
+  private accepted(stepped: Stepped, steps: number): void {
+    this.stepMs = stepped.stepMs;
+    this.recycled = this.particles.setPositions(stepped.positions);
+    this.objects.setPoses(stepped.poses);
+    if (stepped.stats) this.setStats(stepped.stats);
+    this.events.stepped?.(steps);
+  }
+
+  /** Runs `steps` steps now (after any under way); resolves once positions and stats are back. */
+  async step(steps: number, stats = true): Promise<void> {
+    while (this.inFlight) await this.inFlight;
+    const request = this.engine.step(steps, this.recycled, stats).then((s) => this.accepted(s, steps));
+    this.recycled = null;
+    this.inFlight = request;
+    try {
+      await request;
+    } finally {
+      this.inFlight = null;
+    }
+  }
+
+  get isPlaying(): boolean {
+    return this.playing;
+  }
+
+  /** Whether the clock runs: playing, and not held. */
+  get running(): boolean {
+    return this.playing && this.holds.size === 0;
+  }
+
+  setPlaying(playing: boolean): void {
+    this.playing = playing;
+    this.owed = 0;
+  }
+
+  /** Holds the clock for a reason (or lets it go), whatever the user's play/pause says. */
+  hold(reason: string, held: boolean): void {
+    if (held) this.holds.add(reason);
+    else this.holds.delete(reason);
+    this.owed = 0;
+  }
+
+  /** Holds the clock while the tab is hidden and while `element` is scrolled out of view. */
+  holdWhenUnseen(element: Element): void {
+    const tab = () => this.hold('hidden tab', document.visibilityState === 'hidden');
+    document.addEventListener('visibilitychange', tab);
+    tab();
+    new IntersectionObserver((entries) => {
+      for (const e of entries) this.hold('out of view', !e.isIntersecting);
+    }).observe(element);
+  }
+
+  private frame(now: number): void {
+    requestAnimationFrame((t) => this.frame(t));
+    const dt = Math.min(now - this.lastFrame, 250);
+    this.lastFrame = now;
+    if (dt > 0) this.fps += (1000 / dt - this.fps) * 0.1;
+    if (this.running && this.current && !this.inFlight) {
+      this.owed += dt / (1000 * this.current.step.dt);
+      const steps = Math.min(MAX_STEPS_PER_FRAME, Math.floor(this.owed));
+      if (steps > 0) {
+        this.owed -= steps;
+        const wantStats = now - this.lastStats > STATS_EVERY_MS;
+        if (wantStats) this.lastStats = now;
+        this.step(steps, wantStats).catch(() => undefined);
+      }
+      this.owed = Math.min(this.owed, MAX_STEPS_PER_FRAME);
+    }
+    this.particles.setPixelsPerUnit(this.stage.pixelsPerUnit());
+    const followed = this.view.follow ? this.followedObject() : null;
+    if (followed !== null) {
+      const pose = this.objects.pose(followed);
+      if (pose) this.stage.follow(pose.position, pose.forward, dt / 1000);
+    }
+    this.stage.render();
+  }
+
+  /** The first moving object, which the follow camera follows. */
+  private followedObject(): number | null {
+    const i = this.current?.objects.findIndex((o) => o.moving) ?? -1;
+    return i >= 0 && i < this.objects.count ? i : null;
+  }
+
+  /** The named scenes of the preset menu, the cloud demo first. */
+  presets(): Promise<[string, Scene][]> {
+    return this.engine.presets();
+  }
+
+  /** Imports a glTF file under `name`, for an object of a scene to name. */
+  import(name: string, file: Blob): Promise<ImportSummary> {
+    return this.engine.import(name, file);
+  }
+
+  /** The terrain's surface under the point the camera orbits. */
+  groundUnderTarget(): [number, number, number] {
+    const t = this.stage.controls.target;
+    const ray = new THREE.Raycaster(new THREE.Vector3(t.x, 1e4, t.z), new THREE.Vector3(0, -1, 0));
+    const hit = ray.intersectObject(this.terrain.mesh)[0];
+    return [t.x, hit ? hit.point.y : t.y, t.z];
+  }
+
+  stats(): ShownStats | null {
+    return this.latest;
+  }
+
+  scene(): Scene | null {
+    return this.current;
+  }
+
+  positions(): Float32Array {
+    const attribute = this.particles.points.geometry.getAttribute('position');
+    return attribute ? new Float32Array(attribute.array as Float32Array) : new Float32Array();
+  }
+}

@@ -1,0 +1,133 @@
+// The panel's Edit folder: pick an item (field, emitter, object), add or delete items, choose
+// the gizmo's mode, and edit the picked item's numbers. Every change is a new scene handed to
+// `commit`; the folder shows whatever scene runs.
+import type GUI from 'lil-gui';
+import type { FieldKind, Scene } from '../engine/schema';
+import type { GizmoMode } from '../edit/gizmo';
+import * as edit from '../edit/operations';
+import type { Selection } from '../edit/operations';
+
+export interface EditHandlers {
+  commit: (scene: Scene) => void;
+  select: (selection: Selection | null) => void;
+  mode: (mode: GizmoMode) => void;
+  /** Where a new item goes: the point the camera looks at, on the ground. */
+  target: () => [number, number, number];
+  /** The box of a field that stops acting everywhere: the scene's box. */
+  sceneBox: () => { min: [number, number, number]; max: [number, number, number] };
+}
+
+const NONE = '(nothing selected)';
+
+export class EditPanel {
+  private scene: Scene | null = null;
+  private selection: Selection | null = null;
+  private readonly state = { picked: NONE, mode: 'translate' as GizmoMode };
+  private picker: ReturnType<GUI['add']>;
+  private details: GUI;
+
+  constructor(private readonly folder: GUI, private readonly on: EditHandlers) {
+    this.picker = folder.add(this.state, 'picked', [NONE]).name('Selected');
+    folder
+      .add(this.state, 'mode', { Move: 'translate', Rotate: 'rotate', Resize: 'scale' })
+      .name('Gizmo')
+      .onChange((m: GizmoMode) => on.mode(m));
+    const adds: Record<string, () => void> = {};
+    for (const kind of ['gravity', 'wind', 'drive'] as FieldKind[]) {
+      adds[kind] = () => this.scene && this.addAndSelect(edit.addField(this.scene, kind, this.lifted(8), 16), 'field');
+    }
+    adds.emitter = () => this.scene && this.addAndSelect(edit.addEmitter(this.scene, this.lifted(8)), 'emitter');
+    adds.remove = () => {
+      if (!this.scene || !this.selection) return;
+      const scene = edit.remove(this.scene, this.selection);
+      this.setSelection(null);
+      on.commit(scene);
+    };
+    folder.add(adds, 'gravity').name('Add a gravity field');
+    folder.add(adds, 'wind').name('Add a wind field');
+    folder.add(adds, 'drive').name('Add a driving field');
+    folder.add(adds, 'emitter').name('Add an emitter');
+    folder.add(adds, 'remove').name('Delete the selected item');
+    this.details = folder.addFolder('Selected item');
+  }
+
+  private lifted(height: number): [number, number, number] {
+    const [x, y, z] = this.on.target();
+    return [x, y + height, z];
+  }
+
+  private addAndSelect(scene: Scene, kind: Selection['kind']): void {
+    const count = kind === 'field' ? scene.fields.length : kind === 'emitter' ? scene.emitters.length : scene.objects.length;
+    this.selection = { kind, index: count - 1 };
+    this.on.commit(scene);
+  }
+
+  get selected(): Selection | null {
+    return this.selection;
+  }
+
+  setSelection(selection: Selection | null): void {
+    this.selection = selection;
+    this.render();
+    this.on.select(selection);
+  }
+
+  /** Shows the scene that runs now, keeping the selection when it still exists. */
+  show(scene: Scene): void {
+    this.scene = scene;
+    const s = this.selection;
+    const exists = s && (s.kind === 'field' ? scene.fields : s.kind === 'emitter' ? scene.emitters : scene.objects)[s.index];
+    if (!exists) this.selection = null;
+    this.render();
+    this.on.select(this.selection);
+  }
+
+  private render(): void {
+    const scene = this.scene;
+    if (!scene) return;
+    const all = edit.items(scene);
+    const labels = all.map((s) => edit.label(scene, s));
+    const options = [NONE, ...labels];
+    this.state.picked = this.selection ? edit.label(scene, this.selection) : NONE;
+    this.picker.options(options).onChange((picked: string) => {
+      const i = labels.indexOf(picked);
+      this.setSelection(i >= 0 ? all[i] : null);
+    });
+    this.picker.name('Selected');
+    this.details.destroy();
+    this.details = this.folder.addFolder('Selected item');
+    const s = this.selection;
+    if (!s) {
+      this.details.hide();
+      return;
+    }
+    const commit = this.on.commit;
+    if (s.kind === 'field') {
+      const f = scene.fields[s.index];
+      const a = { x: f.acceleration[0], y: f.acceleration[1], z: f.acceleration[2], everywhere: f.region === null };
+      const set = () => commit(edit.setAcceleration(scene, s.index, [a.x, a.y, a.z]));
+      this.details.add(a, 'x').name('Acceleration x').onFinishChange(set);
+      this.details.add(a, 'y').name('Acceleration y').onFinishChange(set);
+      this.details.add(a, 'z').name('Acceleration z').onFinishChange(set);
+      this.details
+        .add(a, 'everywhere')
+        .name('Acts everywhere')
+        .onChange((v: boolean) => commit(edit.setEverywhere(scene, s.index, v, this.on.sceneBox())));
+    } else if (s.kind === 'emitter') {
+      const e = scene.emitters[s.index];
+      const n = { count: e.count, radius: e.shape.kind === 'ball' ? e.shape.radius : 0 };
+      this.details.add(n, 'count', 0, 1_000_000, 1).name('Particles').onFinishChange((v: number) => commit(edit.setCount(scene, s.index, v)));
+      if (e.shape.kind === 'ball') {
+        const center = e.shape.center;
+        this.details.add(n, 'radius', 0, 100, 0.1).name('Radius').onFinishChange((v: number) => commit(edit.setBall(scene, s.index, center, v)));
+      }
+    } else {
+      const o = scene.objects[s.index];
+      const n = { moving: o.moving, scale: o.scale };
+      this.details.add(n, 'moving').name('Moving').onChange((v: boolean) => {
+        commit({ ...scene, objects: scene.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) });
+      });
+      this.details.add(n, 'scale', 0.01, 100, 0.01).name('Scale').onFinishChange((v: number) => commit(edit.setPose(scene, s.index, o.position, o.rotation, v)));
+    }
+  }
+}
