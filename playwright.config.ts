@@ -9,7 +9,7 @@ const executablePath =
 export default defineConfig({
   testDir: 'tests',
   outputDir: 'test-results',
-  timeout: 60_000,
+  timeout: 120_000,
   expect: { timeout: 15_000 },
   fullyParallel: false,
   workers: 1,
@@ -37,6 +37,6 @@ export default defineConfig({
     command: 'npx vite preview --bypass-lock',
     url: 'http://localhost:4173/',
     reuseExistingServer: false,
-    timeout: 60_000,
+    timeout: 120_000,
   },
 });

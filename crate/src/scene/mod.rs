@@ -351,12 +351,19 @@ impl Scene {
         if self.emitters.len() > MAX_EMITTERS {
             return Err(SceneError::field(
                 "emitters",
-                format!("at most {MAX_EMITTERS} emitters, not {}", self.emitters.len()),
+                format!(
+                    "at most {MAX_EMITTERS} emitters, not {}",
+                    self.emitters.len()
+                ),
             ));
         }
         let total: u64 = self.emitters.iter().map(|e| e.count as u64).sum();
         if total > MAX_PARTICLES as u64 {
-            let path = if self.emitters.len() == 1 { "emitters[0].count" } else { "emitters" };
+            let path = if self.emitters.len() == 1 {
+                "emitters[0].count"
+            } else {
+                "emitters"
+            };
             return Err(SceneError::field(
                 path,
                 format!("at most {MAX_PARTICLES} particles in all, not {total}"),

@@ -13,9 +13,11 @@ mod figure;
 
 use crate::geometry::Vector;
 use crate::import;
+use crate::world::MeshLibrary;
 use crate::{Octree, Scene, World};
 use glam::Vec3;
 use serde::Serialize;
+use std::sync::Arc;
 use wasm_bindgen::prelude::*;
 
 /// Floats per leaf in `Engine::leaves_ptr`: `min.xyz, size, depth, count, direction.xyz,
@@ -78,46 +80,25 @@ pub fn check_scene(scene_json: &str) -> Result<(), JsError> {
     Ok(())
 }
 
-/// A running world and the buffers JavaScript reads from it.
+/// The imported meshes, by name, for scenes whose objects name them. It outlives engines, so
+/// a model can be imported before the scene that uses it is built (a shared link's models are
+/// fetched first).
 #[wasm_bindgen]
-pub struct Engine {
-    world: World,
-    leaves: Vec<f32>,
-    /// `POSE_STRIDE` floats per body, refreshed by `step` (in place: no allocation).
-    poses: Vec<f32>,
+#[derive(Default)]
+pub struct Library {
+    meshes: Arc<MeshLibrary>,
 }
 
 #[wasm_bindgen]
-impl Engine {
-    /// Validates and builds a scene, calling `progress(fraction)` while the terrain's octree is
-    /// built. Nothing of a bad scene reaches the core.
+impl Library {
     #[wasm_bindgen(constructor)]
-    pub fn new(scene_json: &str, progress: &js_sys::Function) -> Result<Engine, JsError> {
-        let scene = Scene::from_json(scene_json)?;
-        let world = World::from_scene_with_progress(&scene, &mut reporter(progress))?;
-        let leaves = flatten_leaves(world.terrain_tree());
-        let mut engine = Engine {
-            world,
-            leaves,
-            poses: Vec::new(),
-        };
-        engine.refresh_poses();
-        Ok(engine)
+    pub fn new() -> Library {
+        Library::default()
     }
 
-    /// Starts `scene` afresh (a reset), keeping the imported meshes.
-    pub fn reset(&mut self, scene_json: &str, progress: &js_sys::Function) -> Result<(), JsError> {
-        let scene = Scene::from_json(scene_json)?;
-        let library = self.world.library().clone();
-        self.world = World::from_scene_with(&scene, library, &mut reporter(progress))?;
-        self.leaves = flatten_leaves(self.world.terrain_tree());
-        self.refresh_poses();
-        Ok(())
-    }
-
-    /// Imports a glTF (`.glb`, or `.gltf` with embedded buffers) and holds its mesh under `name`
-    /// for objects that name it; returns what came in as JSON (`name, triangles, primitives,
-    /// skipped, min, max`). Nothing changes on error.
+    /// Imports a glTF (`.glb`, or `.gltf` with embedded buffers) and holds its mesh under `name`;
+    /// returns what came in as JSON (`name, triangles, primitives, skipped, min, max`). Nothing
+    /// changes on error.
     #[wasm_bindgen(js_name = importModel)]
     pub fn import_model(&mut self, name: &str, bytes: &[u8]) -> Result<String, JsError> {
         let import::Import {
@@ -134,8 +115,56 @@ impl Engine {
             min: bounds.min.to_array(),
             max: bounds.max.to_array(),
         };
-        self.world.add_mesh(name, mesh);
+        Arc::make_mut(&mut self.meshes).insert(name, mesh);
         Ok(serde_json::to_string(&imported).expect("an import summary always serialises"))
+    }
+}
+
+/// A running world and the buffers JavaScript reads from it.
+#[wasm_bindgen]
+pub struct Engine {
+    world: World,
+    leaves: Vec<f32>,
+    /// `POSE_STRIDE` floats per body, refreshed by `step` (in place: no allocation).
+    poses: Vec<f32>,
+}
+
+#[wasm_bindgen]
+impl Engine {
+    /// Validates and builds a scene, calling `progress(fraction)` while the terrain's octree is
+    /// built. Nothing of a bad scene reaches the core.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        scene_json: &str,
+        progress: &js_sys::Function,
+        library: &Library,
+    ) -> Result<Engine, JsError> {
+        let scene = Scene::from_json(scene_json)?;
+        let world =
+            World::from_scene_with(&scene, library.meshes.clone(), &mut reporter(progress))?;
+        let leaves = flatten_leaves(world.terrain_tree());
+        let mut engine = Engine {
+            world,
+            leaves,
+            poses: Vec::new(),
+        };
+        engine.refresh_poses();
+        Ok(engine)
+    }
+
+    /// Starts `scene` afresh (a reset).
+    pub fn reset(
+        &mut self,
+        scene_json: &str,
+        progress: &js_sys::Function,
+        library: &Library,
+    ) -> Result<(), JsError> {
+        let scene = Scene::from_json(scene_json)?;
+        self.world =
+            World::from_scene_with(&scene, library.meshes.clone(), &mut reporter(progress))?;
+        self.leaves = flatten_leaves(self.world.terrain_tree());
+        self.refresh_poses();
+        Ok(())
     }
 
     fn refresh_poses(&mut self) {
@@ -201,8 +230,10 @@ impl Engine {
         &mut self,
         scene_json: &str,
         progress: &js_sys::Function,
+        library: &Library,
     ) -> Result<String, JsError> {
         let scene = Scene::from_json(scene_json)?;
+        self.world.set_library(library.meshes.clone());
         let rebuilt = self.world.update(&scene, &mut reporter(progress))?;
         if rebuilt.field {
             self.leaves = flatten_leaves(self.world.terrain_tree());

@@ -281,6 +281,11 @@ impl World {
         &self.library
     }
 
+    /// Takes its imported meshes from `library` from now on (the next `update` uses them).
+    pub fn set_library(&mut self, library: Arc<MeshLibrary>) {
+        self.library = library;
+    }
+
     pub fn bodies(&self) -> &[Body] {
         &self.bodies
     }

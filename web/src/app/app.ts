@@ -78,8 +78,10 @@ export class App {
     this.wireModels();
   }
 
-  /** Starts with the scene of the link, else the one kept from last time, else the cloud demo. */
+  /** Starts with the scene of the link, else the one kept from last time, else the cloud demo;
+   * a link pasted into the address bar of the open page later is opened too. */
   async start(): Promise<void> {
+    window.addEventListener('hashchange', () => void this.openLink());
     this.presets = await this.runtime.presets();
     const fallback = async () => {
       const kept = savedScene();
@@ -93,23 +95,28 @@ export class App {
       }
       await this.runtime.load(this.presets[0][1]);
     };
+    if (!(await this.openLink())) await fallback();
+  }
+
+  /** Opens the scene in the URL's fragment, if there is one; false if none could be. */
+  private async openLink(): Promise<boolean> {
+    const kept = 'Here is your last scene instead.';
     let linked: string | null = null;
     try {
       linked = decodeFragment(location.hash);
     } catch (error) {
-      this.messages.error(`This link could not be opened: ${error instanceof LinkError ? error.message : String(error)}. Here is your last scene instead.`);
+      this.messages.error(`This link could not be opened: ${error instanceof LinkError ? error.message : String(error)}. ${kept}`);
+      return false;
     }
-    if (linked === null) {
-      await fallback();
-      return;
-    }
+    if (linked === null) return false;
     try {
       await this.loadLinked(linked);
       // From here on the scene is the user's, kept in storage: later reloads show their edits.
       history.replaceState(null, '', location.pathname + location.search);
+      return true;
     } catch (error) {
-      this.messages.error(`This link could not be opened: ${error instanceof Error ? error.message : String(error)}. Here is your last scene instead.`);
-      await fallback();
+      this.messages.error(`This link could not be opened: ${error instanceof Error ? error.message : String(error)}. ${kept}`);
+      return false;
     }
   }
 

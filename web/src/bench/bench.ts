@@ -1,7 +1,7 @@
 // The in-browser benchmark: the same scene and the same measurements as the native criterion
 // benches (crate/benches), timed with performance.now(). `npm run bench` runs this page in
 // headless Chromium and prints its figures beside the native ones.
-import init, { BenchTerrain, Engine, benchmarkScene } from '../../pkg/octofield.js';
+import init, { BenchTerrain, Engine, Library, benchmarkScene } from '../../pkg/octofield.js';
 
 export interface BenchResult {
   name: string;
@@ -32,7 +32,7 @@ async function run(): Promise<BenchResult[]> {
   await init();
   const terrain = new BenchTerrain();
   const build = measure('octree/build 130k triangles', 2, 12, () => terrain.buildTree());
-  const engine = new Engine(benchmarkScene(), () => undefined);
+  const engine = new Engine(benchmarkScene(), () => undefined, new Library());
   // As natively: the particles have been re-sorted along the Morton curve once (16 steps).
   engine.step(16);
   const step = measure('world/step 100k particles', 0, 30, () => engine.step(1));

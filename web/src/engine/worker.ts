@@ -1,6 +1,6 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
 // blocks the page, and everything else talks to it through messages (protocol.ts).
-import init, { Engine, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
+import init, { Engine, Library, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
 import type { ImportSummary, ObjectData, Request, Response, TerrainData } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
 import { LEAF_STRIDE, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
@@ -13,9 +13,12 @@ const scope = self as unknown as WorkerScope;
 
 let memory: WebAssembly.Memory;
 let engine: Engine | null = null;
+/** Imported meshes, kept across engines: a link's models come in before its scene is built. */
+let library: Library;
 
 const ready = init().then((exports) => {
   memory = exports.memory;
+  library = new Library();
   if (leafStride() !== LEAF_STRIDE || poseStride() !== POSE_STRIDE) {
     throw new Error(`layout mismatch: WASM says ${leafStride()}/${poseStride()}, views.ts says ${LEAF_STRIDE}/${POSE_STRIDE}`);
   }
@@ -41,13 +44,13 @@ function load(id: number, scene: string, fresh: boolean): void {
   const start = performance.now();
   let rebuilt: Rebuilt;
   if (engine === null) {
-    engine = new Engine(scene, progress);
+    engine = new Engine(scene, progress, library);
     rebuilt = { terrain: true, field: true, particles: true, objects: true };
   } else if (fresh) {
-    engine.reset(scene, progress);
+    engine.reset(scene, progress, library);
     rebuilt = { terrain: true, field: true, particles: true, objects: true };
   } else {
-    rebuilt = JSON.parse(engine.update(scene, progress)) as Rebuilt;
+    rebuilt = JSON.parse(engine.update(scene, progress, library)) as Rebuilt;
   }
   const buildMs = performance.now() - start;
   const e = engine;
@@ -85,13 +88,13 @@ async function handle(request: Request): Promise<void> {
     scope.postMessage({ kind: 'presets', id: request.id, presets: JSON.parse(scenePresets()) as [string, Scene][] });
     return;
   }
-  if (engine === null) throw new Error('no scene is loaded');
   if (request.kind === 'import') {
     const bytes = new Uint8Array(await request.file.arrayBuffer());
-    const summary = JSON.parse(engine.importModel(request.name, bytes)) as ImportSummary;
+    const summary = JSON.parse(library.importModel(request.name, bytes)) as ImportSummary;
     scope.postMessage({ kind: 'imported', id: request.id, summary });
     return;
   }
+  if (engine === null) throw new Error('no scene is loaded');
   if (request.kind === 'step') {
     const start = performance.now();
     engine.step(request.steps);

@@ -1,0 +1,91 @@
+// Embedding a scene in another page: an iframe of embed.html, and the <octofield-scene> element.
+import { expect, test, type Frame, type Page } from '@playwright/test';
+import { distinctColors } from './helpers';
+
+async function frameOf(page: Page): Promise<Frame> {
+  const handle = await page.locator('iframe#scene').elementHandle();
+  const frame = (await handle!.contentFrame())!;
+  await frame.waitForFunction(() => window.octofield !== undefined);
+  await frame.evaluate(() => window.octofield.ready);
+  return frame;
+}
+
+const frameSteps = (frame: Frame) => frame.evaluate(() => window.octofield.stats()?.steps ?? 0);
+const elementSteps = (page: Page) =>
+  page.evaluate(() => (document.querySelector('octofield-scene') as unknown as { stats: { steps: number } | null }).stats?.steps ?? 0);
+
+test('a page with an iframe shows a running scene, which holds still out of view', async ({ page }) => {
+  await page.goto('examples/iframe.html');
+  const frame = await frameOf(page);
+  await expect.poll(() => frameSteps(frame)).toBeGreaterThan(20);
+  expect(distinctColors(await page.locator('iframe#scene').screenshot())).toBeGreaterThan(40);
+  // Minimal chrome: a play button and a way out to the app, nothing else.
+  await expect(frame.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await expect(frame.locator('.lil-gui')).toHaveCount(0);
+
+  await page.locator('#end').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(500);
+  const held = await frameSteps(frame);
+  await page.waitForTimeout(1500);
+  expect(await frameSteps(frame)).toBe(held);
+  await page.locator('iframe#scene').scrollIntoViewIfNeeded();
+  await expect.poll(() => frameSteps(frame)).toBeGreaterThan(held);
+});
+
+test('the embed does not start by itself for a reader who prefers reduced motion', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await page.goto('examples/iframe.html');
+  const frame = await frameOf(page);
+  await page.waitForTimeout(1500);
+  expect(await frameSteps(frame)).toBe(0);
+  await frame.getByRole('button', { name: 'Play' }).click();
+  await expect.poll(() => frameSteps(frame)).toBeGreaterThan(0);
+});
+
+test('a page with <octofield-scene> shows a running scene and hears its events', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  await expect.poll(() => elementSteps(page)).toBeGreaterThan(20);
+  await expect.poll(() => page.locator('#log').getAttribute('data-steps').then(Number)).toBeGreaterThan(0);
+  expect(distinctColors(await page.locator('octofield-scene').screenshot())).toBeGreaterThan(40);
+  const height = await page.locator('octofield-scene').evaluate((e) => e.getBoundingClientRect().height);
+  expect(height).toBe(360);
+
+  // A hidden tab holds the clock.
+  await page.evaluate(() => {
+    Object.defineProperty(document, 'visibilityState', { value: 'hidden', configurable: true });
+    document.dispatchEvent(new Event('visibilitychange'));
+  });
+  await page.waitForTimeout(500);
+  const held = await elementSteps(page);
+  await page.waitForTimeout(1500);
+  expect(await elementSteps(page)).toBe(held);
+  await page.evaluate(() => {
+    Object.defineProperty(document, 'visibilityState', { value: 'visible', configurable: true });
+    document.dispatchEvent(new Event('visibilitychange'));
+  });
+  await expect.poll(() => elementSteps(page)).toBeGreaterThan(held);
+  expect(errors).toEqual([]);
+});
+
+test('the element takes a scene link, and a bad one gives the demo and a message', async ({ page }) => {
+  // A scene of the app's, edited so it differs from the demo: N = 5.
+  await page.goto('?paused');
+  await page.evaluate(() => window.octofield.ready);
+  const edited = await page.evaluate(async () => {
+    const s = window.octofield.scene()!;
+    await window.octofield.load({ ...s, tree: { ...s.tree, max_per_leaf: 5 } });
+    return window.octofield.scene();
+  });
+  const link = await page.evaluate(() => window.octofield.link());
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  const sceneOf = () => page.evaluate(() => (document.querySelector('octofield-scene') as unknown as { scene: unknown }).scene);
+  await page.evaluate((l) => document.querySelector('octofield-scene')!.setAttribute('scene', l), link);
+  await expect.poll(sceneOf).toEqual(edited);
+  await page.evaluate(() => document.querySelector('octofield-scene')!.setAttribute('scene', '#s=garbage!!'));
+  await expect(page.locator('octofield-scene').locator('.message')).toContainText('could not be read');
+  await expect.poll(async () => ((await sceneOf()) as { tree: { max_per_leaf: number } }).tree.max_per_leaf).toBe(8);
+});

@@ -1,0 +1,153 @@
+// Sharing a scene by link, keeping it across reloads, and refusing hostile links.
+import { expect, test, type Page } from '@playwright/test';
+import { deflateSync, strToU8 } from 'fflate';
+import { expectMessage, open, setNumber } from './helpers';
+
+/** The app's own encoding of a scene in a link (share/link.ts), for links made by hand. */
+function fragment(text: string): string {
+  const bytes = deflateSync(strToU8(text), { level: 9 });
+  return '#s=' + Buffer.from(bytes).toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+const sceneOf = (page: Page) => page.evaluate(() => window.octofield.scene());
+const positionsAfter = (page: Page, steps: number) =>
+  page.evaluate(async (n) => {
+    await window.octofield.step(n);
+    return Array.from(window.octofield.positions());
+  }, steps);
+
+test('an edited scene opens from its link as the same scene, with the same motion', async ({ page, browser, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await open(page);
+  await setNumber(page, 'N (max per leaf)', '6');
+  await page.getByRole('button', { name: 'Add a wind field' }).click();
+  await expect.poll(async () => (await sceneOf(page))!.fields.length).toBe(3);
+  await setNumber(page, 'Particles (first emitter)', '3000');
+  await expect.poll(async () => (await sceneOf(page))!.emitters[0].count).toBe(3000);
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  const copied = await page.evaluate(() => navigator.clipboard.readText());
+  expect(copied).toBe(await page.evaluate(() => window.octofield.link()));
+  // Start the edited scene from its first step here too.
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.stats()))!.steps).toBe(0);
+
+  const fresh = await (await browser.newContext()).newPage();
+  await open(fresh, copied.replace(/^https?:\/\/[^/]+\/[^#]*/, './?paused'));
+  expect(await sceneOf(fresh)).toEqual(await sceneOf(page));
+  const [here, there] = [await positionsAfter(page, 200), await positionsAfter(fresh, 200)];
+  expect(there.length).toBe(9000);
+  expect(there).toEqual(here);
+});
+
+test('the default scene has a link of under 2,000 characters', async ({ page }) => {
+  await open(page);
+  const link = await page.evaluate(() => window.octofield.link());
+  expect(link.length).toBeLessThan(2000);
+});
+
+test('a reload brings back the edited scene, and undo and redo walk the edits', async ({ page }) => {
+  await open(page);
+  const original = (await sceneOf(page))!;
+  await setNumber(page, 'N (max per leaf)', '5');
+  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(5);
+  await setNumber(page, 'Wind x', '-3');
+  await expect.poll(async () => (await sceneOf(page))!.fields[1].acceleration[0]).toBe(-3);
+  await page.getByRole('button', { name: 'Add an emitter' }).click();
+  await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(2);
+  const edited = await sceneOf(page);
+
+  await page.reload();
+  await page.waitForFunction(() => window.octofield !== undefined);
+  await page.evaluate(() => window.octofield.ready);
+  expect(await sceneOf(page)).toEqual(edited);
+
+  // The history is the page's own: after the reload, it starts again from the kept scene.
+  await setNumber(page, 'N (max per leaf)', '12');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(5);
+  await page.getByRole('button', { name: 'Redo' }).click();
+  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(12);
+  await page.keyboard.press('Control+z');
+  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(5);
+  await expect(page.getByRole('button', { name: 'Undo' })).toBeDisabled();
+  expect((await sceneOf(page))!.emitters.length).toBe(2);
+  expect(original.emitters.length).toBe(1);
+});
+
+test('every kind of bad link says why and keeps the last good scene', async ({ page }) => {
+  await open(page);
+  await setNumber(page, 'N (max per leaf)', '5');
+  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(5);
+  const good = (await sceneOf(page))!;
+  const json = JSON.stringify(good);
+  const link = fragment(json);
+  const nested = '{"version":3,"terrain":' + '['.repeat(5000) + ']'.repeat(5000) + '}';
+  const bad: [string, string, RegExp][] = [
+    ['truncated', link.slice(0, link.length - 20), /cut short or garbled/],
+    ['garbled', '#s=!!not*base64$$', /garbled/],
+    ['from a future version', fragment(json.replace('"version":3', '"version":99')), /version 99, newer than this build/],
+    ['with a million particles', fragment(json.replace(/"count":\d+/, '"count":1000000')), /emitters\[0\]\.count/],
+    ['with NaN (null in JSON)', fragment(json.replace('"strength":2', '"strength":null')), /tree\.strength/],
+    ['nested ten thousand deep', fragment(nested), /not valid JSON|recursion/],
+    ['with a __proto__ key', fragment(json.replace('"version":3', '"__proto__":{"polluted":1},"version":3')), /unknown field `__proto__`/],
+    ['that unpacks to a gigabyte', fragment(' '.repeat(5_000_000)), /more than a scene can be/],
+    ['that is not a scene', fragment('[1, 2, 3]'), /no valid `version`/],
+  ];
+  for (const [what, hash, reason] of bad) {
+    await page.goto(`./${hash}`);
+    await page.waitForFunction(() => window.octofield !== undefined);
+    await page.evaluate(() => window.octofield.ready);
+    await expectMessage(page, reason);
+    expect(await sceneOf(page), `a link ${what} replaced the scene`).toEqual(good);
+    expect(await page.evaluate(() => (Object.prototype as Record<string, unknown>).polluted)).toBeUndefined();
+  }
+});
+
+test('markup in a name stays text', async ({ page }) => {
+  await open(page);
+  const scene = (await sceneOf(page))!;
+  const name = '<img src=x onerror="window.hacked=1">';
+  const hostile = {
+    ...scene,
+    objects: [{
+      name, mesh: { kind: 'builtin', model: 'box' }, moving: false, position: [20, 6, 0], rotation: [0, 0, 0, 1],
+      scale: 4, velocity: [0, 0, 0], thrust: 0, tessellate: null,
+      tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
+    }],
+  };
+  await page.goto(`./${fragment(JSON.stringify(hostile))}`);
+  await page.evaluate(() => window.octofield.ready);
+  expect((await sceneOf(page))!.objects[0].name).toBe(name);
+  await page.getByLabel('Selected').selectOption({ label: `${name} (object 1)` });
+  expect(await page.evaluate(() => (window as unknown as { hacked?: number }).hacked)).toBeUndefined();
+  expect(await page.locator('img').count()).toBe(0);
+});
+
+test('an older scene in a link is brought up to date', async ({ page }) => {
+  await open(page);
+  const scene = (await sceneOf(page))!;
+  const v2: Record<string, unknown> = { ...scene, version: 2, emitter: scene.emitters[0] };
+  delete v2.emitters;
+  await page.goto(`./${fragment(JSON.stringify(v2))}`);
+  await page.evaluate(() => window.octofield.ready);
+  expect(await sceneOf(page)).toEqual(scene);
+});
+
+test('a model added from a link rides along in the scene link', async ({ page, browser }) => {
+  await open(page);
+  await page.evaluate(() => {
+    window.prompt = () => 'models/box.glb';
+  });
+  await page.getByRole('button', { name: 'Add a model from a link…' }).click();
+  await expect.poll(async () => (await sceneOf(page))!.objects.length).toBe(1);
+  const link = await page.evaluate(() => window.octofield.link());
+  const fresh = await (await browser.newContext()).newPage();
+  await open(fresh, link.replace(/^https?:\/\/[^/]+\/[^#]*/, './?paused'));
+  await expect.poll(() => fresh.evaluate(() => window.octofield.view().objects.length)).toBe(1);
+  expect((await sceneOf(fresh))!.objects[0].mesh).toEqual({ kind: 'imported', name: 'box.glb', url: 'models/box.glb' });
+  // A model from a file has no address: a link to it says plainly that it is left out.
+  const dropped = { ...(await sceneOf(page))!, objects: [{ ...(await sceneOf(page))!.objects[0], mesh: { kind: 'imported', name: 'mine.glb', url: null } }] };
+  await fresh.goto(`./${fragment(JSON.stringify(dropped))}`);
+  await fresh.evaluate(() => window.octofield.ready);
+  await expectMessage(fresh, /Left out: box\.glb/);
+});
