@@ -151,3 +151,23 @@ test('a model added from a link rides along in the scene link', async ({ page, b
   await fresh.evaluate(() => window.octofield.ready);
   await expectMessage(fresh, /Left out: box\.glb/);
 });
+
+test('an emitter is picked in the view and moved with the gizmo', async ({ page }) => {
+  await open(page);
+  const before = (await sceneOf(page))!.emitters[0].shape as { center: [number, number, number] };
+  const at = (await page.evaluate((c) => window.octofield.project(c), before.center))!;
+  await page.mouse.click(at[0], at[1]);
+  await expect(page.getByLabel('Selected')).toHaveValue(/Emitter 1/);
+  // The gizmo's middle handle moves the ball in the plane of the screen.
+  await page.mouse.move(at[0], at[1]);
+  await page.mouse.down();
+  await page.mouse.move(at[0] - 120, at[1] + 40, { steps: 10 });
+  await page.mouse.up();
+  await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center[0]).not.toBe(before.center[0]);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center).toEqual(before.center);
+  // Delete it, with the key.
+  await page.mouse.click(at[0], at[1]);
+  await page.keyboard.press('Delete');
+  await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(0);
+});

@@ -1,5 +1,6 @@
 // `window.octofield`: the supported way for tests and host pages to drive the page (see the
 // README). Everything goes through the App, as a user's clicks do.
+import * as THREE from 'three';
 import type { Scene } from '../engine/schema';
 import type { Runtime, ShownStats } from '../runtime/runtime';
 
@@ -24,6 +25,9 @@ export interface OctofieldHook {
   lastModel(): { importMs: number; fieldMs: number; doneAt: number } | null;
   /** The link that opens the running scene (the app only; the embed has none). */
   link(): string;
+  /** Where a world point appears in the page, in CSS pixels from its top left, or null when
+   * it is behind the camera: for tests, and for host pages that put labels over the scene. */
+  project(point: [number, number, number]): [number, number] | null;
   view(): {
     overlayBoxes: number;
     overlayVisible: boolean;
@@ -61,6 +65,13 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
     pause: () => page.setPlaying(false),
     lastModel: () => page.lastModel ?? null,
     link: () => page.link?.() ?? '',
+    project: ([x, y, z]) => {
+      const camera = r.stage.camera;
+      const p = new THREE.Vector3(x, y, z).project(camera);
+      if (p.z > 1) return null;
+      const rect = r.stage.renderer.domElement.getBoundingClientRect();
+      return [rect.left + ((p.x + 1) / 2) * rect.width, rect.top + ((1 - p.y) / 2) * rect.height];
+    },
     view: () => ({
       overlayBoxes: r.overlay.boxCount,
       overlayVisible: r.overlay.boxes.visible,
