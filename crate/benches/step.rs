@@ -18,7 +18,7 @@ fn step(c: &mut Criterion) {
     }
     let mut group = c.benchmark_group("world");
     group.sample_size(30);
-    group.throughput(Throughput::Elements(scene.emitter.count as u64));
+    group.throughput(Throughput::Elements(scene.emitters[0].count as u64));
     group.bench_function("stats (measure 100k particles)", |b| {
         b.iter(|| black_box(world.stats()))
     });

@@ -138,23 +138,11 @@ mod tests {
         assert!(!triangles_intersect(&a, &apart));
     }
 
+    /// The cube [0, 1]^3: the built-in box moved by half its side.
     fn unit_cube() -> Mesh {
-        let p: Vec<Vec3> = (0..8)
-            .map(|i| Vec3::new((i & 1) as f32, (i >> 1 & 1) as f32, (i >> 2 & 1) as f32))
-            .collect();
-        let quads = [
-            [0, 2, 3, 1],
-            [4, 5, 7, 6],
-            [0, 1, 5, 4],
-            [2, 6, 7, 3],
-            [0, 4, 6, 2],
-            [1, 3, 7, 5],
-        ];
-        let tris = quads
-            .iter()
-            .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
-            .collect();
-        Mesh::new(p, tris).unwrap()
+        let cube = crate::scene::Model::Box.mesh();
+        let moved = cube.positions().iter().map(|p| *p + 0.5).collect();
+        Mesh::new(moved, cube.indices().to_vec()).unwrap()
     }
 
     #[test]

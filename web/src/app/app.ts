@@ -40,7 +40,8 @@ export class App {
         this.emitters.update(scene.emitters);
         saveScene(JSON.stringify(scene));
         if (loaded.leftOut.length > 0) {
-          this.messages.info(
+          // Said as loudly as an error: part of the scene is missing.
+          this.messages.error(
             `Left out: ${loaded.leftOut.join(', ')}. A model added from a file cannot travel in a link or survive a reload; add it again.`,
           );
         }
@@ -161,27 +162,24 @@ export class App {
     if (current) this.panel.show(current);
   }
 
-  async undo(): Promise<void> {
-    const current = this.runtime.scene();
-    const previous = current && this.history.undo(current);
-    if (!previous) return;
-    try {
-      await this.runtime.load(previous);
-    } catch (error) {
-      this.history.revertUndo(current);
-      this.refused(error);
-    }
-    this.updateUndo();
+  undo(): Promise<void> {
+    return this.travel('undo');
   }
 
-  async redo(): Promise<void> {
+  redo(): Promise<void> {
+    return this.travel('redo');
+  }
+
+  /** One step back or forward in the history, put back if the engine refuses it. */
+  private async travel(way: 'undo' | 'redo'): Promise<void> {
     const current = this.runtime.scene();
-    const next = current && this.history.redo(current);
-    if (!next) return;
+    const target = current && (way === 'undo' ? this.history.undo(current) : this.history.redo(current));
+    if (!current || !target) return;
     try {
-      await this.runtime.load(next);
+      await this.runtime.load(target);
     } catch (error) {
-      this.history.revertRedo(current);
+      if (way === 'undo') this.history.revertUndo(current);
+      else this.history.revertRedo(current);
       this.refused(error);
     }
     this.updateUndo();

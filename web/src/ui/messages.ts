@@ -25,7 +25,7 @@ export class Messages {
     this.box.dataset.kind = kind;
     this.box.hidden = false;
     window.clearTimeout(this.timer);
-    this.timer = window.setTimeout(() => this.clear(), kind === 'error' ? 12_000 : 4_000);
+    this.timer = window.setTimeout(() => this.clear(), kind === 'error' ? 12_000 : 6_000);
   }
 
   clear(): void {
