@@ -146,10 +146,13 @@ test('a model added from a link rides along in the scene link', async ({ page, b
   await expect.poll(() => fresh.evaluate(() => window.octofield.view().objects.length)).toBe(1);
   expect((await sceneOf(fresh))!.objects[0].mesh).toEqual({ kind: 'imported', name: 'box.glb', url: 'models/box.glb' });
   // A model from a file has no address: a link to it says plainly that it is left out.
-  const dropped = { ...(await sceneOf(page))!, objects: [{ ...(await sceneOf(page))!.objects[0], mesh: { kind: 'imported', name: 'mine.glb', url: null } }] };
+  const linked = (await sceneOf(page))!.objects[0];
+  const dropped = { ...(await sceneOf(page))!, objects: [{ ...linked, mesh: { kind: 'imported', name: 'mine.glb', url: null } }, linked] };
   await fresh.goto(`./${fragment(JSON.stringify(dropped))}`);
   await fresh.evaluate(() => window.octofield.ready);
   await expectMessage(fresh, /Left out: box\.glb/);
+  // The one still there keeps its place in the scene, which picking and editing go by.
+  await expect.poll(() => fresh.evaluate(() => window.octofield.view().objects.map((o) => o.index))).toEqual([1]);
 });
 
 test('an emitter is picked in the view and moved with the gizmo', async ({ page }) => {

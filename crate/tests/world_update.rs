@@ -98,3 +98,23 @@ fn a_bad_update_changes_nothing() {
     assert_eq!(world.particles().positions(), &before[..]);
     assert_eq!(world.stats().steps, 1);
 }
+
+#[test]
+fn changing_one_object_keeps_the_others_flying() {
+    let mut world = World::from_scene(&Scene::squadron(1)).unwrap();
+    let start: Vec<Vec3> = world.bodies().iter().map(|b| b.position).collect();
+    for _ in 0..120 {
+        world.step();
+    }
+    let flown: Vec<Vec3> = world.bodies().iter().map(|b| b.position).collect();
+    let mut scene = world.scene().clone();
+    scene.objects[2].scale = 1.2;
+    let rebuilt = world.update(&scene, &mut |_| {}).unwrap();
+    assert!(rebuilt.objects);
+    let now: Vec<Vec3> = world.bodies().iter().map(|b| b.position).collect();
+    // The two unchanged airplanes are where they had flown to; the changed one starts over.
+    assert_eq!(&now[..2], &flown[..2]);
+    assert_eq!(now[2], start[2]);
+    assert!(flown[0].distance(start[0]) > 5.0);
+    assert_eq!(world.bodies()[2].index, 2);
+}

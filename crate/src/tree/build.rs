@@ -10,17 +10,19 @@
 use super::forces::direction;
 use super::jump::JumpTable;
 use super::layout::{internal_slot, leaf_slot};
-use super::{Cell, MAX_NODES, SurroundingVolume, Tree, TreeError, TreeParams};
+use super::{Cell, SurroundingVolume, Tree, TreeError, TreeParams};
 use crate::geometry::{Aabb, Primitive, Vector};
 use std::marker::PhantomData;
 use std::ops::Range;
 
 impl<P: Primitive> Tree<P> {
     /// Builds the tree around pieces that `Mesh` or `Polyline` validated (finite, nonzero size),
-    /// calling `progress` with the fraction of the volume done, at most about a hundred times.
+    /// with at most `max_nodes` nodes, calling `progress` with the fraction of the volume done,
+    /// at most about a hundred times.
     pub(crate) fn from_primitives(
         primitives: &[P],
         params: &TreeParams,
+        max_nodes: usize,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
         params.validate()?;
@@ -36,6 +38,7 @@ impl<P: Primitive> Tree<P> {
             normals: primitives.iter().map(|p| p.normal()).collect(),
             bounds,
             params: *params,
+            max_nodes,
             volume,
             scratch: (0..primitives.len() as u32).collect(),
             masks: Vec::new(),
@@ -71,6 +74,7 @@ struct Builder<'a, P: Primitive> {
     normals: Vec<P::V>,
     bounds: Vec<Aabb<P::V>>,
     params: TreeParams,
+    max_nodes: usize,
     volume: SurroundingVolume<P::V>,
     /// Piece indices: the root's list, then each open node's children's lists behind it.
     scratch: Vec<u32>,
@@ -108,8 +112,10 @@ impl<P: Primitive> Builder<'_, P> {
             ));
         }
         let children = P::V::CHILDREN;
-        if self.slots.len() + children > MAX_NODES {
-            return Err(TreeError::TooManyNodes);
+        if self.slots.len() + children > self.max_nodes {
+            return Err(TreeError::TooManyNodes {
+                limit: self.max_nodes,
+            });
         }
         let group = (self.slots.len() - 1) / children;
         let first = self.slots.len();

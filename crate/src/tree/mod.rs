@@ -67,8 +67,8 @@ pub enum TreeError {
         value: f32,
         limit: f32,
     },
-    #[error("the tree would have more than {MAX_NODES} nodes; raise N or lower max_depth")]
-    TooManyNodes,
+    #[error("the fields would have more than {limit} nodes; raise N or lower max_depth")]
+    TooManyNodes { limit: usize },
     #[error("there is nothing to build a tree around")]
     NoPieces,
 }
@@ -80,7 +80,7 @@ impl TreeError {
             TreeError::MaxPerLeaf(_) => Some("max_per_leaf"),
             TreeError::MaxDepth(_) => Some("max_depth"),
             TreeError::OutOfRange { field, .. } => Some(field),
-            TreeError::TooManyNodes | TreeError::NoPieces => None,
+            TreeError::TooManyNodes { .. } | TreeError::NoPieces => None,
         }
     }
 }
@@ -212,14 +212,25 @@ impl Octree {
         params: &TreeParams,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
+        Self::build_within(mesh, params, MAX_NODES, progress)
+    }
+
+    /// As `build_with_progress`, refusing to make more than `max_nodes` nodes (at most
+    /// `MAX_NODES`): a scene's trees share one allowance, so that no scene can exhaust memory.
+    pub fn build_within(
+        mesh: &Mesh,
+        params: &TreeParams,
+        max_nodes: usize,
+        progress: &mut dyn FnMut(f32),
+    ) -> Result<Self, TreeError> {
         let triangles: Vec<Triangle> = mesh.triangles().collect();
-        Self::from_primitives(&triangles, params, progress)
+        Self::from_primitives(&triangles, params, max_nodes.min(MAX_NODES), progress)
     }
 }
 
 impl Quadtree {
     pub fn build(polyline: &Polyline, params: &TreeParams) -> Result<Self, TreeError> {
-        Self::from_primitives(polyline.segments(), params, &mut |_| {})
+        Self::from_primitives(polyline.segments(), params, MAX_NODES, &mut |_| {})
     }
 }
 

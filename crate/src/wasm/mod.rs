@@ -14,7 +14,7 @@ mod figure;
 use crate::geometry::Vector;
 use crate::import;
 use crate::world::MeshLibrary;
-use crate::{Octree, Scene, World};
+use crate::{Mesh, Octree, Scene, World};
 use glam::Vec3;
 use serde::Serialize;
 use std::sync::Arc;
@@ -98,7 +98,8 @@ impl Library {
 
     /// Imports a glTF (`.glb`, or `.gltf` with embedded buffers) and holds its mesh under `name`;
     /// returns what came in as JSON (`name, triangles, primitives, skipped, min, max`). Nothing
-    /// changes on error.
+    /// changes on error. The mesh is centred on its bounds, so that a model far from its own
+    /// origin (a georeferenced one, say) can still be placed anywhere.
     #[wasm_bindgen(js_name = importModel)]
     pub fn import_model(&mut self, name: &str, bytes: &[u8]) -> Result<String, JsError> {
         let import::Import {
@@ -106,6 +107,9 @@ impl Library {
             primitives,
             skipped,
         } = import::load(bytes)?;
+        let center = mesh.bounds().center();
+        let centred = mesh.positions().iter().map(|p| *p - center).collect();
+        let mesh = Mesh::new(centred, mesh.indices().to_vec())?;
         let bounds = mesh.bounds();
         let imported = Imported {
             name: name.to_string(),
@@ -181,14 +185,15 @@ impl Engine {
         self.world.bodies().len()
     }
 
-    /// The names of the objects, in order, as a JSON array.
+    /// The objects in flight, in order, as a JSON array of `[name, index]`, where `index` is the
+    /// object's place in the scene: objects left out leave gaps, and picking goes by scene index.
     #[wasm_bindgen(js_name = objectNames)]
     pub fn object_names(&self) -> String {
-        let names: Vec<&str> = self
+        let names: Vec<(&str, usize)> = self
             .world
             .bodies()
             .iter()
-            .map(|b| b.name.as_str())
+            .map(|b| (b.name.as_str(), b.index))
             .collect();
         serde_json::to_string(&names).expect("names always serialise")
     }

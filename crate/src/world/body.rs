@@ -7,8 +7,9 @@ use super::FieldObject;
 use crate::geometry::{GeometryError, Mesh, Pose, Triangle};
 use crate::scene::ObjectSpec;
 use crate::scene::limits::MAX_TRIANGLES;
-use crate::tree::{Octree, TreeError};
+use crate::tree::{MAX_NODES, Octree, TreeError};
 use glam::{Quat, Vec3};
+use std::sync::Arc;
 use thiserror::Error;
 
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -19,13 +20,32 @@ pub enum BodyError {
     Tree { name: String, source: TreeError },
 }
 
+/// What all of a scene's fields may use together (triangles after tessellation, tree nodes),
+/// so that no scene, however small its JSON, can build more than a browser tab holds.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Budget {
+    pub triangles: u64,
+    pub nodes: usize,
+}
+
+impl Default for Budget {
+    fn default() -> Self {
+        Self {
+            triangles: MAX_TRIANGLES,
+            nodes: MAX_NODES,
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Body {
     pub name: String,
+    /// Which of the scene's objects this is (objects left out have no body).
+    pub index: usize,
     pub moving: bool,
     thrust: f32,
-    /// The mesh in the body's own frame, scaled.
-    mesh: Mesh,
+    /// The mesh in the body's own frame, scaled; shared with the library when unscaled.
+    mesh: Arc<Mesh>,
     /// Where the hit test samples the body: its triangle centroids, in its own frame (after the
     /// paper's optional tessellation, when the scene asks for it, so they cover it evenly).
     samples: Vec<Vec3>,
@@ -37,39 +57,56 @@ pub struct Body {
 }
 
 impl Body {
-    /// The body and its field object, from a spec and its (unscaled) mesh.
-    pub fn build(
+    /// Scene object `index` and its field object, from its spec and (unscaled) mesh, taking
+    /// what its field uses from `budget`.
+    pub(crate) fn build(
+        index: usize,
         spec: &ObjectSpec,
-        mesh: &Mesh,
+        mesh: &Arc<Mesh>,
+        budget: &mut Budget,
         progress: &mut dyn FnMut(f32),
     ) -> Result<(Body, FieldObject), BodyError> {
         let geometry = |source| BodyError::Geometry {
             name: spec.name.clone(),
             source,
         };
-        let scaled: Vec<Vec3> = mesh.positions().iter().map(|p| *p * spec.scale).collect();
-        let mesh = Mesh::new(scaled, mesh.indices().to_vec()).map_err(geometry)?;
-        let field_mesh = match spec.tessellate {
-            Some(edge) => mesh.tessellate(edge, MAX_TRIANGLES).map_err(geometry)?,
-            None => mesh.clone(),
+        let mesh = if spec.scale == 1.0 {
+            mesh.clone()
+        } else {
+            let scaled: Vec<Vec3> = mesh.positions().iter().map(|p| *p * spec.scale).collect();
+            Arc::new(Mesh::new(scaled, mesh.indices().to_vec()).map_err(geometry)?)
         };
-        let tree =
-            Octree::build_with_progress(&field_mesh, &spec.tree, progress).map_err(|source| {
-                BodyError::Tree {
-                    name: spec.name.clone(),
-                    source,
-                }
-            })?;
+        let tessellated = match spec.tessellate {
+            Some(edge) => Some(mesh.tessellate(edge, budget.triangles).map_err(geometry)?),
+            None => None,
+        };
+        let field_mesh = tessellated.as_ref().unwrap_or(&mesh);
+        let triangles = field_mesh.triangle_count() as u64;
+        if triangles > budget.triangles {
+            return Err(geometry(GeometryError::TooManyTriangles {
+                would_be: triangles,
+                limit: budget.triangles,
+            }));
+        }
+        budget.triangles -= triangles;
+        let tree = Octree::build_within(field_mesh, &spec.tree, budget.nodes, progress).map_err(
+            |source| BodyError::Tree {
+                name: spec.name.clone(),
+                source,
+            },
+        )?;
+        budget.nodes = budget.nodes.saturating_sub(tree.node_count());
         let pose = Pose::new(spec.rotation, spec.position);
         // Every centroid, as the paper samples an object, up to a cap: a million-triangle model
         // is sampled at evenly spaced triangles instead, so that moving it stays cheap.
         let stride = field_mesh.triangle_count().div_ceil(MAX_SAMPLES);
         let body = Body {
             name: spec.name.clone(),
+            index,
             moving: spec.moving,
             thrust: spec.thrust,
             samples: field_mesh.centroids().step_by(stride).collect(),
-            mesh,
+            mesh: mesh.clone(),
             position: spec.position,
             velocity: if spec.moving {
                 spec.velocity
@@ -139,3 +176,54 @@ const MAX_SAMPLES: usize = 4096;
 
 /// Seconds over which the bank follows the turn.
 const BANK_EASING: f32 = 0.5;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{MeshSource, Model};
+
+    fn boxed(tessellate: Option<f32>) -> ObjectSpec {
+        ObjectSpec {
+            mesh: MeshSource::Builtin { model: Model::Box },
+            moving: false,
+            tessellate,
+            ..ObjectSpec::airplane("box", Vec3::ZERO, Vec3::ZERO)
+        }
+    }
+
+    #[test]
+    fn objects_share_one_budget() {
+        let mesh = Arc::new(Model::Box.mesh());
+        // Tessellated with edges of 0.5, each face's two triangles (longest edge 1.41) become
+        // 2 x 3^2: 108 triangles for the box.
+        let mut budget = Budget {
+            triangles: 200,
+            nodes: MAX_NODES,
+        };
+        Body::build(0, &boxed(Some(0.5)), &mesh, &mut budget, &mut |_| {}).unwrap();
+        assert_eq!(budget.triangles, 92);
+        let second = Body::build(1, &boxed(Some(0.5)), &mesh, &mut budget, &mut |_| {});
+        assert!(matches!(
+            second,
+            Err(BodyError::Geometry {
+                source: GeometryError::TooManyTriangles {
+                    would_be: 108,
+                    limit: 92
+                },
+                ..
+            })
+        ));
+        let mut few_nodes = Budget {
+            triangles: 1000,
+            nodes: 8,
+        };
+        let tree = Body::build(0, &boxed(Some(0.5)), &mesh, &mut few_nodes, &mut |_| {});
+        assert!(matches!(
+            tree,
+            Err(BodyError::Tree {
+                source: TreeError::TooManyNodes { limit: 8 },
+                ..
+            })
+        ));
+    }
+}

@@ -12,6 +12,7 @@ mod metrics;
 mod object;
 mod particles;
 
+use body::Budget;
 pub use body::{Body, BodyError};
 pub use integrate::trace;
 pub use library::MeshLibrary;
@@ -23,7 +24,7 @@ use crate::field::FieldSet;
 use crate::geometry::{
     Aabb, GeometryError, Heightfield, Mesh, Pose, mesh_contains, meshes_intersect,
 };
-use crate::scene::{Scene, SceneError};
+use crate::scene::{ObjectSpec, Scene, SceneError};
 use crate::tree::{Octree, TreeError};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
@@ -48,9 +49,10 @@ pub enum WorldError {
     Body(#[from] BodyError),
 }
 
-/// Objects with more triangles than this are not checked for particles inside them by `stats`
-/// (a ray-parity test per particle); the field still keeps particles out of them.
-const INSIDE_CHECK_TRIANGLES: usize = 20_000;
+/// Objects with more triangles than this are left out of the exact checks of `stats`
+/// (particles inside them by ray parity, their triangles against the terrain and each other),
+/// which have no spatial index and would cost seconds; their fields still act.
+const EXACT_CHECK_TRIANGLES: usize = 20_000;
 
 /// What the stats panel shows, after the last step.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -123,7 +125,7 @@ impl World {
 
     /// Builds a scene whose imported objects take their meshes from `library`; objects whose
     /// mesh is not there are left out (`left_out`). `progress` gets the fraction of all the
-    /// fields built, weighed by triangles.
+    /// fields built, weighed by triangles. All of the scene's fields share one `Budget`.
     pub fn from_scene_with(
         scene: &Scene,
         library: Arc<MeshLibrary>,
@@ -132,64 +134,52 @@ impl World {
         scene.validate()?;
         let terrain = scene.terrain.heightfield();
         let terrain_mesh = terrain.mesh()?;
-        let meshes = resolve(scene, &library);
-        let mut progress = Weighted::new(
-            std::iter::once(terrain_mesh.triangle_count())
-                .chain(meshes.iter().flatten().map(|(_, m)| m.triangle_count())),
-            progress,
-        );
-        let tree = Octree::build_with_progress(&terrain_mesh, &scene.tree, &mut progress.next())?;
+        let meshes = resolve(&scene.objects, &library);
+        let weights = std::iter::once(terrain_mesh.triangle_count())
+            .chain(meshes.iter().flatten().map(|m| m.triangle_count()));
+        let mut progress = Weighted::new(weights, progress);
+        let mut budget = Budget::default();
+        let tree = Octree::build_within(
+            &terrain_mesh,
+            &scene.tree,
+            budget.nodes,
+            &mut progress.next(),
+        )?;
+        budget.nodes -= tree.node_count();
         let particles =
             Particles::emit_all(&scene.emitters, &terrain).map_err(WorldError::EmitterBuried)?;
-        let mut world = Self {
+        let built = build_objects(
+            &scene.objects,
+            meshes,
+            Vec::new(),
+            &mut budget,
+            &mut progress,
+        )?;
+        Ok(Self {
             scene: scene.clone(),
             terrain,
             terrain_mesh,
-            objects: vec![FieldObject::new(tree, Pose::IDENTITY)],
-            bodies: Vec::new(),
-            left_out: Vec::new(),
+            objects: std::iter::once(FieldObject::new(tree, Pose::IDENTITY))
+                .chain(built.fields)
+                .collect(),
+            scratch: Scratch {
+                samples: Vec::new(),
+                accelerations: vec![Vec3::ZERO; built.bodies.len()],
+            },
+            bodies: built.bodies,
+            left_out: built.left_out,
             library,
             fields: FieldSet::new(&scene.fields),
             particles,
             steps: 0,
-            scratch: Scratch::default(),
-        };
-        world.build_bodies(meshes, &mut progress)?;
-        Ok(world)
-    }
-
-    /// Replaces the bodies with those of `meshes` (`resolve`'s answer for the scene).
-    fn build_bodies(
-        &mut self,
-        meshes: Vec<Option<(usize, Mesh)>>,
-        progress: &mut Weighted,
-    ) -> Result<(), WorldError> {
-        let mut bodies = Vec::new();
-        let mut fields = Vec::new();
-        let mut left_out = Vec::new();
-        for (spec, mesh) in self.scene.objects.iter().zip(meshes) {
-            match mesh {
-                Some((_, mesh)) => {
-                    let (body, field) = Body::build(spec, &mesh, &mut progress.next())?;
-                    bodies.push(body);
-                    fields.push(field);
-                }
-                None => left_out.push(spec.name.clone()),
-            }
-        }
-        self.objects.truncate(1);
-        self.objects.extend(fields);
-        self.scratch.accelerations = vec![Vec3::ZERO; bodies.len()];
-        self.bodies = bodies;
-        self.left_out = left_out;
-        Ok(())
+        })
     }
 
     /// Moves the world to `scene`, rebuilding only what changed: a new terrain rebuilds
     /// everything; new tree parameters rebuild the terrain's field and leave the particles
-    /// where they are; new emitters start the particles (and the step count) afresh; changed
-    /// objects are built again from their specs; fields and step settings apply at once. On
-    /// error the world is as it was.
+    /// where they are; new emitters start the particles (and the step count) afresh; objects
+    /// whose spec changed are built again, and the others keep their fields and their motion;
+    /// fields and step settings apply at once. On error the world is as it was.
     pub fn update(
         &mut self,
         scene: &Scene,
@@ -205,38 +195,66 @@ impl World {
                 objects: true,
             });
         }
-        // Everything that can fail first, on a copy; nothing changes until all of it has
-        // succeeded.
+        // Everything that can fail first, into locals; nothing changes until all of it has
+        // succeeded. Kept objects are shared, not copied.
         let objects_changed = scene.objects != self.scene.objects;
-        let meshes = if objects_changed {
-            resolve(scene, &self.library)
+        let tree_changed = scene.tree != self.scene.tree;
+        let kept: Vec<Kept> = if objects_changed {
+            let specs = self
+                .bodies
+                .iter()
+                .map(|b| self.scene.objects[b.index].clone());
+            specs
+                .zip(&self.bodies)
+                .zip(&self.objects[1..])
+                .map(|((s, b), f)| (s, b.clone(), f.clone()))
+                .collect()
         } else {
             Vec::new()
         };
-        let tree_changed = scene.tree != self.scene.tree;
+        let meshes = if objects_changed {
+            resolve(&scene.objects, &self.library)
+        } else {
+            Vec::new()
+        };
         let weights = std::iter::once(if tree_changed {
             self.terrain_mesh.triangle_count()
         } else {
             0
         })
-        .chain(meshes.iter().flatten().map(|(_, m)| m.triangle_count()));
+        .chain(meshes.iter().flatten().map(|m| m.triangle_count()));
         let mut progress = Weighted::new(weights, progress);
-        let tree = tree_changed
-            .then(|| {
-                Octree::build_with_progress(&self.terrain_mesh, &scene.tree, &mut progress.next())
-            })
-            .transpose()?;
+        let mut budget = Budget::default();
+        let tree = if tree_changed {
+            let tree = Octree::build_within(
+                &self.terrain_mesh,
+                &scene.tree,
+                budget.nodes,
+                &mut progress.next(),
+            )?;
+            budget.nodes -= tree.node_count();
+            Some(tree)
+        } else {
+            budget.nodes -= self.terrain_tree().node_count();
+            None
+        };
+        let built = if objects_changed {
+            Some(build_objects(
+                &scene.objects,
+                meshes,
+                kept,
+                &mut budget,
+                &mut progress,
+            )?)
+        } else {
+            None
+        };
         let particles = (scene.emitters != self.scene.emitters)
             .then(|| {
                 Particles::emit_all(&scene.emitters, &self.terrain)
                     .map_err(WorldError::EmitterBuried)
             })
             .transpose()?;
-        let mut next = self.clone_without_particles();
-        next.scene = scene.clone();
-        if objects_changed {
-            next.build_bodies(meshes, &mut progress)?;
-        }
         let rebuilt = Rebuilt {
             terrain: false,
             field: tree.is_some(),
@@ -244,32 +262,22 @@ impl World {
             objects: objects_changed,
         };
         if let Some(tree) = tree {
-            next.objects[0] = FieldObject::new(tree, Pose::IDENTITY);
+            self.objects[0] = FieldObject::new(tree, Pose::IDENTITY);
         }
-        next.particles = particles.unwrap_or_else(|| std::mem::take(&mut self.particles));
-        if rebuilt.particles {
-            next.steps = 0;
+        if let Some(built) = built {
+            self.objects.truncate(1);
+            self.objects.extend(built.fields);
+            self.scratch.accelerations = vec![Vec3::ZERO; built.bodies.len()];
+            self.bodies = built.bodies;
+            self.left_out = built.left_out;
         }
-        next.fields = FieldSet::new(&scene.fields);
-        *self = next;
+        if let Some(particles) = particles {
+            self.particles = particles;
+            self.steps = 0;
+        }
+        self.fields = FieldSet::new(&scene.fields);
+        self.scene = scene.clone();
         Ok(rebuilt)
-    }
-
-    /// A copy of everything but the particles (which `update` moves over instead of copying).
-    fn clone_without_particles(&self) -> Self {
-        Self {
-            scene: self.scene.clone(),
-            terrain: self.terrain.clone(),
-            terrain_mesh: self.terrain_mesh.clone(),
-            objects: self.objects.clone(),
-            bodies: self.bodies.clone(),
-            left_out: self.left_out.clone(),
-            library: self.library.clone(),
-            fields: self.fields.clone(),
-            particles: Particles::default(),
-            steps: self.steps,
-            scratch: self.scratch.clone(),
-        }
     }
 
     /// Holds an imported mesh under `name`, for objects that name it (`MeshSource::Imported`).
@@ -401,14 +409,17 @@ impl World {
         }
     }
 
-    /// Particles inside the closed mesh of any object (of at most `INSIDE_CHECK_TRIANGLES`).
+    /// The bodies small enough for the exact checks.
+    fn checked_bodies(&self) -> impl Iterator<Item = &Body> {
+        self.bodies
+            .iter()
+            .filter(|b| b.mesh().triangle_count() <= EXACT_CHECK_TRIANGLES)
+    }
+
+    /// Particles inside the closed mesh of any object (of at most `EXACT_CHECK_TRIANGLES`).
     fn particles_inside_objects(&self) -> u32 {
         let mut inside = 0;
-        for body in self
-            .bodies
-            .iter()
-            .filter(|b| b.mesh().triangle_count() <= INSIDE_CHECK_TRIANGLES)
-        {
+        for body in self.checked_bodies() {
             let local_from_world = body.pose().inverse();
             let bounds = body.mesh().bounds();
             for p in self.particles.positions() {
@@ -424,11 +435,12 @@ impl World {
     /// against the terrain or each other.
     fn intersections(&self) -> u32 {
         let mut count = 0;
-        for (i, a) in self.bodies.iter().enumerate() {
+        let checked: Vec<&Body> = self.checked_bodies().collect();
+        for (i, a) in checked.iter().enumerate() {
             if a.moving {
                 count += self.terrain.touches(&a.triangles_in_world()) as u32;
             }
-            for b in self.bodies[i + 1..].iter().filter(|b| a.moving || b.moving) {
+            for b in checked[i + 1..].iter().filter(|b| a.moving || b.moving) {
                 count += meshes_intersect(a.mesh(), &a.pose(), b.mesh(), &b.pose()) as u32;
             }
         }
@@ -436,14 +448,55 @@ impl World {
     }
 }
 
-/// Each object's mesh from the library, with its index in the scene, or `None` when missing.
-fn resolve(scene: &Scene, library: &MeshLibrary) -> Vec<Option<(usize, Mesh)>> {
-    scene
-        .objects
-        .iter()
-        .enumerate()
-        .map(|(i, spec)| library.resolve(spec).map(|m| (i, m)))
-        .collect()
+/// Each object's mesh from the library, or `None` when it is not there.
+fn resolve(specs: &[ObjectSpec], library: &MeshLibrary) -> Vec<Option<Arc<Mesh>>> {
+    specs.iter().map(|spec| library.resolve(spec)).collect()
+}
+
+/// An object of the running world that may be kept: its spec, body and field.
+type Kept = (ObjectSpec, Body, FieldObject);
+
+/// A scene's objects, built or, when an object of the same spec is in `kept`, kept as they are.
+struct Built {
+    bodies: Vec<Body>,
+    fields: Vec<FieldObject>,
+    left_out: Vec<String>,
+}
+
+fn build_objects(
+    specs: &[ObjectSpec],
+    meshes: Vec<Option<Arc<Mesh>>>,
+    kept: Vec<Kept>,
+    budget: &mut Budget,
+    progress: &mut Weighted,
+) -> Result<Built, WorldError> {
+    let mut kept: Vec<Option<Kept>> = kept.into_iter().map(Some).collect();
+    let mut built = Built {
+        bodies: Vec::new(),
+        fields: Vec::new(),
+        left_out: Vec::new(),
+    };
+    for (index, (spec, mesh)) in specs.iter().zip(meshes).enumerate() {
+        let mut report = progress.next();
+        let same = kept
+            .iter_mut()
+            .find(|k| k.as_ref().is_some_and(|(s, _, _)| s == spec));
+        let (body, field) = match (same.and_then(Option::take), mesh) {
+            (Some((_, mut body, field)), _) => {
+                budget.nodes = budget.nodes.saturating_sub(field.tree().node_count());
+                body.index = index;
+                (body, field)
+            }
+            (None, Some(mesh)) => Body::build(index, spec, &mesh, budget, &mut report)?,
+            (None, None) => {
+                built.left_out.push(spec.name.clone());
+                continue;
+            }
+        };
+        built.bodies.push(body);
+        built.fields.push(field);
+    }
+    Ok(built)
 }
 
 /// Progress over several builds, each weighed by its triangle count.

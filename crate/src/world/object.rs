@@ -1,13 +1,15 @@
 use crate::geometry::Pose;
 use crate::tree::{Hit, Octree};
 use glam::{Affine3A, Mat3A, Vec3};
+use std::sync::Arc;
 
 /// An object that carries an octree vector field: the tree is built once in the object's local
 /// frame and moves with the object's pose. Queries take world-space points, move them into the
 /// local frame, and turn the local repulsion back into world space.
 #[derive(Clone, Debug)]
 pub struct FieldObject {
-    tree: Octree,
+    /// Shared, so that a world can be rebuilt around objects that did not change.
+    tree: Arc<Octree>,
     world_from_local: Pose,
     /// The pose as matrices, for the per-particle path: a SIMD multiply-add each way instead of
     /// two quaternion products.
@@ -20,7 +22,7 @@ pub struct FieldObject {
 impl FieldObject {
     pub fn new(tree: Octree, world_from_local: Pose) -> Self {
         let mut object = Self {
-            tree,
+            tree: Arc::new(tree),
             world_from_local,
             local_from_world: Affine3A::IDENTITY,
             rotation: Mat3A::IDENTITY,

@@ -4,7 +4,8 @@ import * as THREE from 'three';
 import type { Scene } from '../engine/schema';
 import { Gizmo, type GizmoMode } from '../edit/gizmo';
 import { History } from '../edit/history';
-import { remove, type Selection } from '../edit/operations';
+import { remove, type Edit, type Selection } from '../edit/operations';
+import { loadSceneText } from '../embed/scene-source';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { forgetScene, savedScene, saveScene } from '../share/storage';
@@ -26,6 +27,8 @@ export class App {
   private gizmoMode: GizmoMode = 'translate';
   private presets: [string, Scene][] = [];
   private busy = false;
+  /** Edits are applied one after another, each to the scene the one before it made. */
+  private queue: Promise<unknown> = Promise.resolve();
   readonly modelOptions: ModelOptions = { moving: false, tessellate: true, edgeFraction: 0.1 };
   /** How long the last model took to come in: read and import, then build its field. */
   lastModel: { importMs: number; fieldMs: number; doneAt: number } | null = null;
@@ -51,17 +54,22 @@ export class App {
       restarted: (reason) => this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`),
     });
     this.emitters = new EmitterView(this.runtime.stage.scene);
-    this.gizmo = new Gizmo(this.runtime.stage, (scene) => void this.commit(scene));
+    this.gizmo = new Gizmo(this.runtime.stage, (edit) => void this.commit(edit));
     this.panel = new Panel(root.querySelector<HTMLElement>('.panel')!, this.runtime.view, this.modelOptions, {
-      scene: (scene) => void this.commit(scene),
-      view: () => this.runtime.applyView(),
+      view: () => {
+        this.runtime.applyView();
+        const v = this.runtime.view;
+        if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
+          this.messages.info('This octree has too many leaves to draw (more than 300,000): raise N or lower the depth to see it.');
+        }
+      },
       preset: (name) => void this.loadPreset(name),
       addModel: () => root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
       addModelUrl: () => {
         const url = window.prompt('The address of a .glb (same site, or one that allows it):');
         if (url) void this.addModelFromUrl(url.trim());
       },
-      commit: (scene) => void this.commit(scene),
+      commit: (edit) => void this.commit(edit),
       select: (selection) => this.showGizmo(selection),
       mode: (mode) => {
         this.gizmoMode = mode;
@@ -84,24 +92,24 @@ export class App {
   async start(): Promise<void> {
     window.addEventListener('hashchange', () => void this.openLink());
     this.presets = await this.runtime.presets();
-    const fallback = async () => {
-      const kept = savedScene();
-      if (kept !== null) {
-        try {
-          await this.runtime.load(JSON.parse(kept) as Scene);
-          return;
-        } catch {
-          forgetScene();
-        }
+    if (await this.openLink()) return;
+    const kept = savedScene();
+    if (kept !== null) {
+      try {
+        await loadSceneText(this.runtime, kept, (m) => this.messages.error(m));
+        return;
+      } catch {
+        forgetScene();
       }
-      await this.runtime.load(this.presets[0][1]);
-    };
-    if (!(await this.openLink())) await fallback();
+    }
+    await this.runtime.load(this.presets[0][1]);
   }
 
-  /** Opens the scene in the URL's fragment, if there is one; false if none could be. */
+  /** Opens the scene in the URL's fragment, if there is one, as an undoable step; false if
+   * none could be opened (the scene that ran before stays). */
   private async openLink(): Promise<boolean> {
     const kept = 'Here is your last scene instead.';
+    const report = (m: string) => this.messages.error(m);
     let linked: string | null = null;
     try {
       linked = decodeFragment(location.hash);
@@ -110,8 +118,11 @@ export class App {
       return false;
     }
     if (linked === null) return false;
+    const before = this.runtime.scene();
     try {
-      await this.loadLinked(linked);
+      await loadSceneText(this.runtime, linked, report);
+      if (before) this.history.push(before);
+      this.updateUndo();
       // From here on the scene is the user's, kept in storage: later reloads show their edits.
       history.replaceState(null, '', location.pathname + location.search);
       return true;
@@ -121,39 +132,22 @@ export class App {
     }
   }
 
-  /** A linked scene's JSON: its imported models are fetched from where they came from first. */
-  private async loadLinked(json: string): Promise<void> {
-    let scene: Scene;
-    try {
-      scene = JSON.parse(json) as Scene;
-    } catch {
-      throw new LinkError('the link holds no valid scene');
-    }
-    for (const o of Array.isArray(scene.objects) ? scene.objects : []) {
-      if (o?.mesh?.kind === 'imported' && typeof o.mesh.url === 'string') {
-        try {
-          const response = await fetch(o.mesh.url);
-          if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
-          await this.runtime.import(o.mesh.name, await response.blob());
-        } catch (error) {
-          this.messages.error(`${o.name}'s model could not be fetched from ${o.mesh.url} (${String(error)}); it is left out.`);
-        }
+  /** An edit (a scene, or a change to make to the current one): applied if the engine accepts
+   * it, and then undoable. Edits wait for the ones before them. */
+  commit(edit: Scene | Edit): Promise<void> {
+    const next = this.queue.then(async () => {
+      const before = this.runtime.scene();
+      if (!before) return;
+      try {
+        await this.runtime.load(typeof edit === 'function' ? edit(before) : edit);
+        this.history.push(before);
+        this.updateUndo();
+      } catch (error) {
+        this.refused(error);
       }
-    }
-    // The engine validates the text itself: nothing of a hostile link is trusted here.
-    await this.runtime.load(scene, true);
-  }
-
-  /** An edit: applied if the engine accepts it, and then undoable. */
-  async commit(scene: Scene): Promise<void> {
-    const before = this.runtime.scene();
-    try {
-      await this.runtime.load(scene);
-      if (before) this.history.push(before);
-      this.updateUndo();
-    } catch (error) {
-      this.refused(error);
-    }
+    });
+    this.queue = next;
+    return next;
   }
 
   private refused(error: unknown): void {
@@ -171,18 +165,24 @@ export class App {
   }
 
   /** One step back or forward in the history, put back if the engine refuses it. */
-  private async travel(way: 'undo' | 'redo'): Promise<void> {
-    const current = this.runtime.scene();
-    const target = current && (way === 'undo' ? this.history.undo(current) : this.history.redo(current));
-    if (!current || !target) return;
-    try {
-      await this.runtime.load(target);
-    } catch (error) {
-      if (way === 'undo') this.history.revertUndo(current);
-      else this.history.revertRedo(current);
-      this.refused(error);
-    }
-    this.updateUndo();
+  private travel(way: 'undo' | 'redo'): Promise<void> {
+    const next = this.queue.then(async () => {
+      const current = this.runtime.scene();
+      const target = current && (way === 'undo' ? this.history.undo(current) : this.history.redo(current));
+      if (!current || !target) return;
+      // Items are picked by index, which another scene may give to something else.
+      this.panel.edit.setSelection(null);
+      try {
+        await this.runtime.load(target);
+      } catch (error) {
+        if (way === 'undo') this.history.revertUndo(target);
+        else this.history.revertRedo(target);
+        this.refused(error);
+      }
+      this.updateUndo();
+    });
+    this.queue = next;
+    return next;
   }
 
   private updateUndo(): void {
@@ -310,16 +310,17 @@ export class App {
       return;
     }
     this.busy = true;
-    const meshName = uniqueMeshName(current, display);
+    const meshName = uniqueMeshName(current, display, (name) => this.runtime.engine.hasImported(name));
     try {
       this.progress.update(`Reading ${display}`, 0);
       const start = performance.now();
       const summary = await this.runtime.import(meshName, file);
       const imported = performance.now();
       const spec = placeModel(summary, this.runtime.groundUnderTarget(), this.modelOptions, display, url);
-      await this.runtime.load({ ...current, objects: [...current.objects, spec] });
-      this.history.push(current);
-      this.updateUndo();
+      await this.commit((latest) => ({ ...latest, objects: [...latest.objects, spec] }));
+      if (!this.runtime.scene()?.objects.some((o) => o.mesh.kind === 'imported' && o.mesh.name === meshName)) {
+        return;
+      }
       const doneAt = performance.now();
       this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, doneAt };
       const skipped = summary.skipped.length > 0 ? ` Skipped: ${summary.skipped.join('; ')}` : '';
@@ -336,7 +337,9 @@ export class App {
   async addModelFromUrl(url: string): Promise<void> {
     let response: Response;
     try {
-      response = await fetch(url);
+      const address = new URL(url, location.href);
+      if (address.protocol !== 'https:' && address.protocol !== 'http:') throw new Error('only http(s) addresses');
+      response = await fetch(address, { credentials: 'omit' });
       if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
     } catch (error) {
       this.messages.error(`${objectName(url)} could not be fetched: ${String(error)}`);

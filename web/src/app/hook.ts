@@ -32,7 +32,8 @@ export interface OctofieldHook {
     overlayBoxes: number;
     overlayVisible: boolean;
     particles: number;
-    objects: { name: string; position: [number, number, number] }[];
+    /** The objects drawn, with each one's index in the scene (objects left out leave gaps). */
+    objects: { name: string; index: number; position: [number, number, number] }[];
   };
 }
 
@@ -45,7 +46,7 @@ declare global {
 /** What the hook drives: a Runtime, and what the page around it adds. */
 export interface Hosted {
   runtime: Runtime;
-  /** Loads a scene as the page's own controls would (the app: undoable, with messages). */
+  /** Loads a scene afresh; a refusal rejects (the app also shows it). */
   load(scene: Scene): Promise<void>;
   setPlaying(playing: boolean): void;
   lastModel?: { importMs: number; fieldMs: number; doneAt: number } | null;
@@ -76,7 +77,11 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
       overlayBoxes: r.overlay.boxCount,
       overlayVisible: r.overlay.boxes.visible,
       particles: r.particles.count,
-      objects: r.objects.group.children.map((o) => ({ name: o.name, position: o.position.toArray() })),
+      objects: r.objects.group.children.map((o) => ({
+        name: o.name,
+        index: o.userData.object as number,
+        position: o.position.toArray(),
+      })),
     }),
   };
 }

@@ -26,11 +26,12 @@ export function objectName(fileName: string): string {
   return clean === '' ? 'model' : clean;
 }
 
-/** A name no other imported mesh of the scene has. */
-export function uniqueMeshName(scene: Scene, base: string): string {
+/** A name no other imported mesh has, in the scene or imported before in this session (the
+ * history may bring back an object that names an earlier one). */
+export function uniqueMeshName(scene: Scene, base: string, imported: (name: string) => boolean): string {
   const taken = new Set(scene.objects.map((o) => (o.mesh.kind === 'imported' ? o.mesh.name : '')));
   let name = base;
-  for (let i = 2; taken.has(name); i++) name = `${base} (${i})`;
+  for (let i = 2; taken.has(name) || imported(name); i++) name = `${base} (${i})`;
   return name;
 }
 

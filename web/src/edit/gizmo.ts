@@ -4,7 +4,7 @@ import * as THREE from 'three';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { Scene } from '../engine/schema';
 import type { Stage } from '../view3d/stage';
-import { setBall, setPose, setRegion, type Selection } from './operations';
+import { setBall, setPose, setRegion, type Edit, type Selection } from './operations';
 
 export type GizmoMode = 'translate' | 'rotate' | 'scale';
 
@@ -14,7 +14,7 @@ export class Gizmo {
   private selection: Selection | null = null;
   private scene: Scene | null = null;
 
-  constructor(stage: Stage, private readonly commit: (scene: Scene) => void) {
+  constructor(stage: Stage, private readonly commit: (edit: Edit) => void) {
     this.controls = new TransformControls(stage.camera, stage.renderer.domElement);
     stage.scene.add(this.proxy, this.controls.getHelper());
     this.controls.addEventListener('dragging-changed', (e) => {
@@ -70,20 +70,23 @@ export class Gizmo {
   }
 
   private finish(): void {
-    const { scene, selection } = this;
-    if (!scene || !selection) return;
+    const { selection } = this;
+    if (!this.scene || !selection) return;
     const p = this.proxy;
     const v = (x: THREE.Vector3): [number, number, number] => [x.x, x.y, x.z];
     if (selection.kind === 'field') {
       const half = p.scale.clone().set(Math.abs(p.scale.x), Math.abs(p.scale.y), Math.abs(p.scale.z)).multiplyScalar(0.5);
-      this.commit(setRegion(scene, selection.index, v(p.position.clone().sub(half)), v(p.position.clone().add(half))));
+      const [min, max] = [v(p.position.clone().sub(half)), v(p.position.clone().add(half))];
+      this.commit((latest) => setRegion(latest, selection.index, min, max));
     } else if (selection.kind === 'emitter') {
       const radius = Math.max(Math.abs(p.scale.x), Math.abs(p.scale.y), Math.abs(p.scale.z));
-      this.commit(setBall(scene, selection.index, v(p.position), radius));
+      const center = v(p.position);
+      this.commit((latest) => setBall(latest, selection.index, center, radius));
     } else {
       const q = p.quaternion;
       const scale = Math.max(Math.abs(p.scale.x), Math.abs(p.scale.y), Math.abs(p.scale.z));
-      this.commit(setPose(scene, selection.index, v(p.position), [q.x, q.y, q.z, q.w], scale));
+      const [position, rotation]: [[number, number, number], [number, number, number, number]] = [v(p.position), [q.x, q.y, q.z, q.w]];
+      this.commit((latest) => setPose(latest, selection.index, position, rotation, scale));
     }
   }
 }

@@ -4,6 +4,10 @@ import type { Emitter, FieldKind, Scene, UniformField } from '../engine/schema';
 
 export type Selection = { kind: 'field' | 'emitter' | 'object'; index: number };
 
+/** An edit: made from whatever scene is current when it is applied, so that edits made while
+ * another is still being built do not undo each other. */
+export type Edit = (latest: Scene) => Scene;
+
 type V3 = [number, number, number];
 
 const DEFAULT_ACCELERATION: Record<FieldKind, V3> = {

@@ -34,7 +34,8 @@ export class OctofieldScene extends HTMLElement {
     this.message = shadow.querySelector('.message');
     let announced = false;
     this.runtime = new Runtime(shadow.querySelector<HTMLElement>('.viewport')!, {
-      loaded: (scene) => {
+      loaded: (scene, loaded) => {
+        if (loaded.leftOut.length > 0) this.say(`Left out: ${loaded.leftOut.join(', ')} (its model could not be had).`);
         if (!announced) this.dispatchEvent(new CustomEvent<Scene>('ready', { detail: scene }));
         announced = true;
       },
@@ -42,30 +43,44 @@ export class OctofieldScene extends HTMLElement {
     });
     this.runtime.view.fields = false;
     this.runtime.holdWhenUnseen(this);
-    this.applyAttributes();
+    for (const name of OctofieldScene.observedAttributes) this.apply(name);
     this.ready = this.loadScene();
+  }
+
+  /** Removed from the page: its engine, drawing and clock stop for good. */
+  disconnectedCallback(): void {
+    this.runtime?.dispose();
+    this.runtime = null;
+    this.shadowRoot?.replaceChildren();
   }
 
   attributeChangedCallback(name: string): void {
     if (!this.runtime) return;
     if (name === 'scene') this.ready = this.loadScene();
-    else this.applyAttributes();
+    else this.apply(name);
   }
 
-  private applyAttributes(): void {
+  /** Applies one attribute, leaving what the others set (a `play()` survives a new height). */
+  private apply(name: string): void {
     const r = this.runtime!;
-    this.style.setProperty('--octofield-height', this.getAttribute('height') || '360px');
-    const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
-    r.setPlaying(this.hasAttribute('autoplay') && !reduced);
-    r.view.boxes = this.hasAttribute('overlay');
-    r.applyView();
+    if (name === 'height') this.style.setProperty('--octofield-height', this.getAttribute('height') || '360px');
+    if (name === 'autoplay') {
+      const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
+      r.setPlaying(this.hasAttribute('autoplay') && !reduced);
+    }
+    if (name === 'overlay') {
+      r.view.boxes = this.hasAttribute('overlay');
+      r.applyView();
+    }
+  }
+
+  private say(text: string): void {
+    this.message!.textContent = text;
+    this.message!.hidden = false;
   }
 
   private loadScene(): Promise<void> {
-    return loadLinked(this.runtime!, this.getAttribute('scene'), (text) => {
-      this.message!.textContent = text;
-      this.message!.hidden = false;
-    });
+    return loadLinked(this.runtime!, this.getAttribute('scene'), (text) => this.say(text));
   }
 
   /** Resolves once the scene runs. */

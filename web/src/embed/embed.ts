@@ -12,7 +12,16 @@ const root = document.querySelector<HTMLElement>('#embed')!;
 const play = root.querySelector<HTMLButtonElement>('[data-action=play]')!;
 const message = root.querySelector<HTMLElement>('.embed-message')!;
 
-const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!);
+function say(text: string): void {
+  message.textContent = text;
+  message.hidden = false;
+}
+
+const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
+  loaded: (_, loaded) => {
+    if (loaded.leftOut.length > 0) say(`Left out: ${loaded.leftOut.join(', ')} (its model could not be had).`);
+  },
+});
 runtime.view.boxes = params.get('overlay') === '1';
 runtime.view.fields = false;
 runtime.holdWhenUnseen(root);
@@ -28,8 +37,5 @@ play.addEventListener('click', () => setPlaying(!runtime.isPlaying));
 const open = root.querySelector<HTMLAnchorElement>('[data-action=open]')!;
 open.href = new URL(`./${location.hash}`, location.href).href;
 
-const ready = loadLinked(runtime, location.hash, (text) => {
-  message.textContent = text;
-  message.hidden = false;
-});
+const ready = loadLinked(runtime, location.hash, say);
 installHook({ runtime, load: (scene) => runtime.load(scene, true), setPlaying }, ready);

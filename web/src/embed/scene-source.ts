@@ -1,7 +1,66 @@
-// Where an embedded scene comes from: a link's fragment (or a whole link), else the cloud demo.
+// Where a shared scene comes from: a link's fragment (or a whole link), its models fetched
+// from where they came from; else the cloud demo. The app, embed.html and <octofield-scene>
+// all open links this way.
 import type { Scene } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
-import { decodeFragment } from '../share/link';
+import { decodeFragment, LinkError } from '../share/link';
+
+/** A scene may fetch this many models, each at most the importer's limit. */
+const MAX_FETCHED_MODELS = 16;
+const MAX_MODEL_BYTES = 200 * 1024 * 1024;
+
+/** The address a scene names for a model, if it may be fetched: http(s) only (relative
+ * addresses resolve against this page), never `data:`, `javascript:` or `file:`. */
+function modelAddress(url: unknown): URL | null {
+  if (typeof url !== 'string' || url.length > 2048) return null;
+  try {
+    const address = new URL(url, location.href);
+    return address.protocol === 'https:' || address.protocol === 'http:' ? address : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Imports the models a scene names by address, before the scene is built (objects whose
+ * model cannot be had are left out by the engine, which says so). The text is not trusted:
+ * only the fields read here are looked at, and the engine validates the rest. */
+export async function fetchModels(runtime: Runtime, scene: Scene, report: (message: string) => void): Promise<void> {
+  const objects = Array.isArray(scene.objects) ? scene.objects : [];
+  let fetched = 0;
+  for (const o of objects) {
+    const mesh = o?.mesh;
+    if (mesh?.kind !== 'imported' || typeof mesh.name !== 'string' || mesh.url === null) continue;
+    if (runtime.engine.hasImported(mesh.name)) continue;
+    const address = modelAddress(mesh.url);
+    if (address === null || fetched >= MAX_FETCHED_MODELS) {
+      report(`The model of "${String(o.name).slice(0, 80)}" is not fetched (${address === null ? 'its address is not http(s)' : `at most ${MAX_FETCHED_MODELS} models a scene`}); it is left out.`);
+      continue;
+    }
+    fetched++;
+    try {
+      const response = await fetch(address, { credentials: 'omit' });
+      if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
+      if (Number(response.headers.get('content-length') ?? 0) > MAX_MODEL_BYTES) throw new Error('larger than 200 MiB');
+      const blob = await response.blob();
+      await runtime.import(mesh.name, blob);
+    } catch (error) {
+      report(`The model of "${String(o.name).slice(0, 80)}" could not be had from ${address.href.slice(0, 200)} (${error instanceof Error ? error.message : String(error)}); it is left out.`);
+    }
+  }
+}
+
+/** Loads a scene's JSON text, its models fetched first; rejects if the engine refuses it. */
+export async function loadSceneText(runtime: Runtime, json: string, report: (message: string) => void): Promise<Scene> {
+  let scene: Scene;
+  try {
+    scene = JSON.parse(json) as Scene;
+  } catch {
+    throw new LinkError('the link holds no valid scene');
+  }
+  await fetchModels(runtime, scene, report);
+  await runtime.load(scene, true);
+  return runtime.scene()!;
+}
 
 /** The fragment of a scene link, `#s=...`, given a link, a fragment, or nothing. */
 export function fragmentOf(link: string | null): string {
@@ -21,7 +80,7 @@ export async function loadLinked(runtime: Runtime, link: string | null, report: 
   }
   if (json === null) return demo();
   try {
-    await runtime.load(JSON.parse(json) as Scene, true);
+    await loadSceneText(runtime, json, report);
   } catch (error) {
     report(`The scene's link could not be opened (${String(error instanceof Error ? error.message : error)}); showing the demo.`);
     await demo();

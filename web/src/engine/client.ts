@@ -23,6 +23,8 @@ export class EngineClient {
   private nextId = 1;
   private pending = new Map<number, Pending>();
   private lastGood: string | null = null;
+  /** Every model imported, so that a replaced worker can be given them again. */
+  private imported = new Map<string, Blob>();
 
   /** `onRestart` receives the fresh load after a crash, so the views can be rebuilt. */
   constructor(private readonly onRestart: (loaded: Loaded, reason: string) => void) {
@@ -58,7 +60,9 @@ export class EngineClient {
     this.pending.clear();
     this.spawn();
     if (this.lastGood !== null) {
-      this.load(this.lastGood, true)
+      const scene = this.lastGood;
+      Promise.all([...this.imported].map(([name, file]) => this.send({ kind: 'import', name, file })))
+        .then(() => this.load(scene, true))
         .then((loaded) => this.onRestart(loaded, reason))
         .catch(() => undefined);
     }
@@ -77,10 +81,12 @@ export class EngineClient {
     return this.send({ kind: 'load', scene, fresh }, [], progress) as Promise<Loaded>;
   }
 
-  /** Steps, returning the positions in `recycled` when it is the right size. */
-  step(steps: number, recycled: Float32Array | null, stats: boolean): Promise<Stepped> {
+  /** Steps, returning the positions and poses in the recycled arrays when they fit. */
+  step(steps: number, recycled: Float32Array | null, recycledPoses: Float32Array | null, stats: boolean): Promise<Stepped> {
     const buffer = recycled ? (recycled.buffer as ArrayBuffer) : null;
-    return this.send({ kind: 'step', steps, buffer, stats }, buffer ? [buffer] : []) as Promise<Stepped>;
+    const poseBuffer = recycledPoses ? (recycledPoses.buffer as ArrayBuffer) : null;
+    const transfer = [buffer, poseBuffer].filter((b): b is ArrayBuffer => b !== null);
+    return this.send({ kind: 'step', steps, buffer, poseBuffer, stats }, transfer) as Promise<Stepped>;
   }
 
   /** The named scenes of the preset menu, the default first. */
@@ -92,7 +98,20 @@ export class EngineClient {
   /** Imports a glTF file under `name`; rejects with the importer's message. */
   async import(name: string, file: Blob): Promise<ImportSummary> {
     const reply = await this.send({ kind: 'import', name, file });
+    this.imported.set(name, file);
     return (reply as Extract<Response, { kind: 'imported' }>).summary;
+  }
+
+  /** Whether a model was imported under `name` in this session (names must stay unique). */
+  hasImported(name: string): boolean {
+    return this.imported.has(name);
+  }
+
+  /** Stops the worker for good (the page or element is going away). */
+  terminate(): void {
+    this.worker.terminate();
+    for (const p of this.pending.values()) p.reject(new EngineError('the engine was stopped'));
+    this.pending.clear();
   }
 
   async stats(): Promise<Stats> {

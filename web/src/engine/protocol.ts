@@ -5,8 +5,9 @@ import type { Rebuilt, Scene, Stats } from './schema';
 export type Request =
   /** Build `scene` (JSON), reusing what it can of the running world unless `fresh`. */
   | { kind: 'load'; id: number; scene: string; fresh: boolean }
-  /** Advance `steps` steps; fill `buffer` (returned from an earlier frame) with the positions. */
-  | { kind: 'step'; id: number; steps: number; buffer: ArrayBuffer | null; stats: boolean }
+  /** Advance `steps` steps; fill `buffer` and `poseBuffer` (returned from an earlier frame)
+   * with the positions and the objects' poses. */
+  | { kind: 'step'; id: number; steps: number; buffer: ArrayBuffer | null; poseBuffer: ArrayBuffer | null; stats: boolean }
   | { kind: 'stats'; id: number }
   /** The named scenes of the preset menu, the first being the default (the cloud demo). */
   | { kind: 'presets'; id: number }
@@ -22,6 +23,8 @@ export interface TerrainData {
 /** An object's mesh in its own frame; `poses` place it. */
 export interface ObjectData {
   name: string;
+  /** Its index among the scene's objects (objects left out are not sent). */
+  index: number;
   positions: Float32Array;
   indices: Uint32Array;
 }
@@ -45,8 +48,11 @@ export type Response =
       rebuilt: Rebuilt;
       /** Present when the terrain was rebuilt. */
       terrain: TerrainData | null;
-      /** Present when the field was rebuilt; LEAF_STRIDE floats per leaf. */
+      /** Present when the field was rebuilt and has at most MAX_OVERLAY_LEAVES leaves;
+       * LEAF_STRIDE floats per leaf. */
       leaves: Float32Array | null;
+      /** The terrain tree's leaves, sent or not. */
+      leafCount: number;
       /** Present when the objects were rebuilt. */
       objects: ObjectData[] | null;
       /** Objects of the scene left out because their imported mesh is not here. */

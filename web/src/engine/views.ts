@@ -11,6 +11,10 @@ export const LEAF_STRIDE = 10;
  * crate/src/wasm/mod.rs; the worker checks it at start-up. */
 export const POSE_STRIDE = 7;
 
+/** The most leaves the overlay draws: past this a tree is too large to draw as boxes (about
+ * 1 KiB of vertices a leaf), and its leaves are not sent to the page at all. */
+export const MAX_OVERLAY_LEAVES = 300_000;
+
 export const Leaf = {
   MIN_X: 0,
   SIZE: 3,

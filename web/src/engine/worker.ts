@@ -3,7 +3,10 @@
 import init, { Engine, Library, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
 import type { ImportSummary, ObjectData, Request, Response, TerrainData } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
-import { LEAF_STRIDE, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
+import { LEAF_STRIDE, MAX_OVERLAY_LEAVES, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
+
+/** The importer's limit on a file's size (crate/src/import: 200 MiB). */
+const MAX_IMPORT_BYTES = 200 * 1024 * 1024;
 
 interface WorkerScope {
   postMessage(message: Response, transfer?: Transferable[]): void;
@@ -31,8 +34,11 @@ function positions(e: Engine, target?: Float32Array): Float32Array {
   return out;
 }
 
-function poses(e: Engine): Float32Array {
-  return copyFloats(memory, e.posesPtr(), POSE_STRIDE * e.objectCount());
+function poses(e: Engine, target?: Float32Array): Float32Array {
+  const length = POSE_STRIDE * e.objectCount();
+  const out = target && target.length === length ? target : new Float32Array(length);
+  readFloatsInto(memory, e.posesPtr(), length, out);
+  return out;
 }
 
 function stats(e: Engine): Stats {
@@ -60,10 +66,11 @@ function load(id: number, scene: string, fresh: boolean): void {
         indices: copyUints(memory, e.terrainIndicesPtr(), e.terrainIndexCount()),
       }
     : null;
-  const leaves = rebuilt.field ? copyFloats(memory, e.leavesPtr(), LEAF_STRIDE * e.leafCount()) : null;
-  const names = JSON.parse(e.objectNames()) as string[];
+  const leafCount = e.leafCount();
+  const leaves = rebuilt.field && leafCount <= MAX_OVERLAY_LEAVES ? copyFloats(memory, e.leavesPtr(), LEAF_STRIDE * leafCount) : null;
+  const names = JSON.parse(e.objectNames()) as [string, number][];
   const objects: ObjectData[] | null = rebuilt.objects
-    ? names.map((name, i) => ({ name, positions: e.objectPositions(i), indices: e.objectIndices(i) }))
+    ? names.map(([name, index], i) => ({ name, index, positions: e.objectPositions(i), indices: e.objectIndices(i) }))
     : null;
   const pos = positions(e);
   const transfer: Transferable[] = [pos.buffer];
@@ -72,7 +79,7 @@ function load(id: number, scene: string, fresh: boolean): void {
   for (const o of objects ?? []) transfer.push(o.positions.buffer, o.indices.buffer);
   scope.postMessage(
     {
-      kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, leaves, objects,
+      kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, leaves, leafCount, objects,
       leftOut: JSON.parse(e.leftOut()) as string[], positions: pos, poses: poses(e), stats: stats(e), buildMs,
     },
     transfer,
@@ -89,6 +96,10 @@ async function handle(request: Request): Promise<void> {
     return;
   }
   if (request.kind === 'import') {
+    // The importer refuses more, but only after the bytes are in WASM memory: refuse first.
+    if (request.file.size > MAX_IMPORT_BYTES) {
+      throw new Error(`the model is too large: ${(request.file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of 200 MiB`);
+    }
     const bytes = new Uint8Array(await request.file.arrayBuffer());
     const summary = JSON.parse(library.importModel(request.name, bytes)) as ImportSummary;
     scope.postMessage({ kind: 'imported', id: request.id, summary });
@@ -102,7 +113,7 @@ async function handle(request: Request): Promise<void> {
     const target = request.buffer ? new Float32Array(request.buffer) : undefined;
     const pos = positions(engine, target);
     const s = request.stats ? stats(engine) : null;
-    const p = poses(engine);
+    const p = poses(engine, request.poseBuffer ? new Float32Array(request.poseBuffer) : undefined);
     scope.postMessage({ kind: 'stepped', id: request.id, positions: pos, poses: p, stepMs, stats: s }, [pos.buffer, p.buffer]);
   } else {
     scope.postMessage({ kind: 'stats', id: request.id, stats: stats(engine) });

@@ -68,6 +68,8 @@ export class Runtime {
   private volume = new THREE.Box3();
   private latest: ShownStats | null = null;
   private recycled: Float32Array | null = null;
+  private recycledPoses: Float32Array | null = null;
+  private stopped = false;
   private playing = true;
   /** Reasons the clock is held (hidden tab, out of view) apart from the user's pause. */
   private holds = new Set<string>();
@@ -108,11 +110,11 @@ export class Runtime {
   private accept(loaded: Loaded): void {
     const scene = JSON.parse(loaded.scene) as Scene;
     const first = this.current === null;
-    this.current = scene;
     if (loaded.terrain) this.terrain.update(loaded.terrain);
-    if (loaded.leaves) this.overlay.update(loaded.leaves);
+    if (loaded.rebuilt.field) this.overlay.update(loaded.leaves);
     if (loaded.objects) this.objects.update(loaded.objects);
     this.objects.setPoses(loaded.poses);
+    this.current = scene;
     this.volume = this.fieldVolume(scene);
     this.fields.update(scene.fields, this.volume);
     this.recycled = this.particles.setPositions(loaded.positions);
@@ -120,6 +122,11 @@ export class Runtime {
     this.applyView();
     if (first) this.stage.frame(this.terrain.bounds());
     this.events.loaded?.(scene, loaded);
+  }
+
+  /** Whether the terrain's tree is too large for the overlay to draw. */
+  get overlayTooLarge(): boolean {
+    return (this.latest?.leaves ?? 0) > this.overlay.boxCount;
   }
 
   /** The terrain's surrounding volume, from its bounds and the dead space (paper section 3). */
@@ -150,6 +157,7 @@ export class Runtime {
     this.stepMs = stepped.stepMs;
     this.recycled = this.particles.setPositions(stepped.positions);
     this.objects.setPoses(stepped.poses);
+    this.recycledPoses = stepped.poses;
     if (stepped.stats) this.setStats(stepped.stats);
     this.events.stepped?.(steps);
   }
@@ -157,8 +165,11 @@ export class Runtime {
   /** Runs `steps` steps now (after any under way); resolves once positions and stats are back. */
   async step(steps: number, stats = true): Promise<void> {
     while (this.inFlight) await this.inFlight;
-    const request = this.engine.step(steps, this.recycled, stats).then((s) => this.accepted(s, steps));
+    const request = this.engine
+      .step(steps, this.recycled, this.recycledPoses, stats)
+      .then((s) => this.accepted(s, steps));
     this.recycled = null;
+    this.recycledPoses = null;
     this.inFlight = request;
     try {
       await request;
@@ -198,7 +209,15 @@ export class Runtime {
     }).observe(element);
   }
 
+  /** Stops the clock, the drawing and the engine for good. */
+  dispose(): void {
+    this.stopped = true;
+    this.engine.terminate();
+    this.stage.renderer.dispose();
+  }
+
   private frame(now: number): void {
+    if (this.stopped) return;
     requestAnimationFrame((t) => this.frame(t));
     const dt = Math.min(now - this.lastFrame, 250);
     this.lastFrame = now;
@@ -223,10 +242,11 @@ export class Runtime {
     this.stage.render();
   }
 
-  /** The first moving object, which the follow camera follows. */
+  /** The scene index of the first moving object that was built, which the camera follows. */
   private followedObject(): number | null {
-    const i = this.current?.objects.findIndex((o) => o.moving) ?? -1;
-    return i >= 0 && i < this.objects.count ? i : null;
+    const objects = this.current?.objects ?? [];
+    const i = objects.findIndex((o, index) => o.moving && this.objects.pose(index) !== null);
+    return i >= 0 ? i : null;
   }
 
   /** The named scenes of the preset menu, the cloud demo first. */

@@ -5,10 +5,10 @@ import type GUI from 'lil-gui';
 import type { FieldKind, Scene } from '../engine/schema';
 import type { GizmoMode } from '../edit/gizmo';
 import * as edit from '../edit/operations';
-import type { Selection } from '../edit/operations';
+import type { Edit, Selection } from '../edit/operations';
 
 export interface EditHandlers {
-  commit: (scene: Scene) => void;
+  commit: (edit: Edit) => void;
   select: (selection: Selection | null) => void;
   mode: (mode: GizmoMode) => void;
   /** Where a new item goes: the point the camera looks at, on the ground. */
@@ -34,14 +34,20 @@ export class EditPanel {
       .onChange((m: GizmoMode) => on.mode(m));
     const adds: Record<string, () => void> = {};
     for (const kind of ['gravity', 'wind', 'drive'] as FieldKind[]) {
-      adds[kind] = () => this.scene && this.addAndSelect(edit.addField(this.scene, kind, this.lifted(8), 16), 'field');
+      adds[kind] = () => {
+        const at = this.lifted(8);
+        this.addAndSelect((latest) => edit.addField(latest, kind, at, 16), 'field');
+      };
     }
-    adds.emitter = () => this.scene && this.addAndSelect(edit.addEmitter(this.scene, this.lifted(8)), 'emitter');
+    adds.emitter = () => {
+      const at = this.lifted(8);
+      this.addAndSelect((latest) => edit.addEmitter(latest, at), 'emitter');
+    };
     adds.remove = () => {
-      if (!this.scene || !this.selection) return;
-      const scene = edit.remove(this.scene, this.selection);
+      const selected = this.selection;
+      if (!selected) return;
       this.setSelection(null);
-      on.commit(scene);
+      on.commit((latest) => edit.remove(latest, selected));
     };
     folder.add(adds, 'gravity').name('Add a gravity field');
     folder.add(adds, 'wind').name('Add a wind field');
@@ -56,10 +62,14 @@ export class EditPanel {
     return [x, y + height, z];
   }
 
-  private addAndSelect(scene: Scene, kind: Selection['kind']): void {
-    const count = kind === 'field' ? scene.fields.length : kind === 'emitter' ? scene.emitters.length : scene.objects.length;
-    this.selection = { kind, index: count - 1 };
-    this.on.commit(scene);
+  /** Adds an item and selects it: the last of its kind in the scene the edit makes. */
+  private addAndSelect(add: Edit, kind: Selection['kind']): void {
+    this.on.commit((latest) => {
+      const scene = add(latest);
+      const count = kind === 'field' ? scene.fields.length : kind === 'emitter' ? scene.emitters.length : scene.objects.length;
+      this.selection = { kind, index: count - 1 };
+      return scene;
+    });
   }
 
   get selected(): Selection | null {
@@ -105,29 +115,32 @@ export class EditPanel {
     if (s.kind === 'field') {
       const f = scene.fields[s.index];
       const a = { x: f.acceleration[0], y: f.acceleration[1], z: f.acceleration[2], everywhere: f.region === null };
-      const set = () => commit(edit.setAcceleration(scene, s.index, [a.x, a.y, a.z]));
+      const set = () => commit((latest) => edit.setAcceleration(latest, s.index, [a.x, a.y, a.z]));
       this.details.add(a, 'x').name('Acceleration x').onFinishChange(set);
       this.details.add(a, 'y').name('Acceleration y').onFinishChange(set);
       this.details.add(a, 'z').name('Acceleration z').onFinishChange(set);
       this.details
         .add(a, 'everywhere')
         .name('Acts everywhere')
-        .onChange((v: boolean) => commit(edit.setEverywhere(scene, s.index, v, this.on.sceneBox())));
+        .onChange((v: boolean) => {
+          const box = this.on.sceneBox();
+          commit((latest) => edit.setEverywhere(latest, s.index, v, box));
+        });
     } else if (s.kind === 'emitter') {
       const e = scene.emitters[s.index];
       const n = { count: e.count, radius: e.shape.kind === 'ball' ? e.shape.radius : 0 };
-      this.details.add(n, 'count', 0, 1_000_000, 1).name('Particles').onFinishChange((v: number) => commit(edit.setCount(scene, s.index, v)));
+      this.details.add(n, 'count', 0, 1_000_000, 1).name('Particles').onFinishChange((v: number) => commit((latest) => edit.setCount(latest, s.index, v)));
       if (e.shape.kind === 'ball') {
         const center = e.shape.center;
-        this.details.add(n, 'radius', 0, 100, 0.1).name('Radius').onFinishChange((v: number) => commit(edit.setBall(scene, s.index, center, v)));
+        this.details.add(n, 'radius', 0, 100, 0.1).name('Radius').onFinishChange((v: number) => commit((latest) => edit.setBall(latest, s.index, center, v)));
       }
     } else {
       const o = scene.objects[s.index];
       const n = { moving: o.moving, scale: o.scale };
       this.details.add(n, 'moving').name('Moving').onChange((v: boolean) => {
-        commit({ ...scene, objects: scene.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) });
+        commit((latest) => ({ ...latest, objects: latest.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) }));
       });
-      this.details.add(n, 'scale', 0.01, 100, 0.01).name('Scale').onFinishChange((v: number) => commit(edit.setPose(scene, s.index, o.position, o.rotation, v)));
+      this.details.add(n, 'scale', 0.01, 100, 0.01).name('Scale').onFinishChange((v: number) => commit((latest) => edit.setPose(latest, s.index, o.position, o.rotation, v)));
     }
   }
 }

@@ -1,7 +1,7 @@
-// The control panel (lil-gui). Scene controls edit a copy of the current scene and hand it to
-// `onScene`; the core validates it, and on refusal the app calls `show` with the scene that is
-// still running, so the panel never disagrees with what runs. View controls change only how
-// things are drawn.
+// The control panel (lil-gui). Scene controls make an edit of whatever scene is current and
+// hand it to `commit`; the core validates the result, and on refusal the app calls `show` with
+// the scene that is still running, so the panel never disagrees with what runs. View controls
+// change only how things are drawn.
 import GUI, { type Controller } from 'lil-gui';
 import type { Scene, TerrainPreset, UniformField } from '../engine/schema';
 import type { ModelOptions } from '../app/models';
@@ -10,8 +10,6 @@ import type { ViewSettings } from '../runtime/runtime';
 import { EditPanel, type EditHandlers } from './editpanel';
 
 export interface PanelHandlers extends EditHandlers {
-  /** A changed copy of the running scene, for the engine to validate and build. */
-  scene: (scene: Scene) => void;
   view: (view: ViewSettings) => void;
   /** A scene from the preset menu, by name. */
   preset: (name: string) => void;
@@ -94,7 +92,6 @@ function sceneOf(base: Scene, c: SceneControls): Scene {
 export class Panel {
   readonly gui: GUI;
   readonly edit: EditPanel;
-  private base: Scene | null = null;
   private readonly controls: SceneControls;
   private readonly controllers: Controller[] = [];
 
@@ -102,7 +99,6 @@ export class Panel {
     this.gui = new GUI({ container, title: 'octofield' });
     const menu = { scene: 'cloud' };
     this.gui.add(menu, 'scene', PRESETS).name('Scene').onChange((name: string) => on.preset(name));
-    const onScene = on.scene;
     const onView = on.view;
     // Placeholders until `show` puts the running scene's values in.
     this.controls = {
@@ -110,7 +106,8 @@ export class Panel {
       strength: 0, surfaceMultiplier: 0, windX: 0, windZ: 0, gravity: 0, particles: 0,
     };
     const changed = () => {
-      if (this.base) onScene(sceneOf(this.base, this.controls));
+      const controls = { ...this.controls };
+      on.commit((latest) => sceneOf(latest, controls));
     };
     const add = (folder: GUI, key: keyof SceneControls, ...args: unknown[]) => {
       const c = (folder.add as (o: object, k: string, ...a: unknown[]) => Controller)(this.controls, key, ...args);
@@ -164,7 +161,6 @@ export class Panel {
 
   /** Shows the scene that runs now. */
   show(scene: Scene): void {
-    this.base = scene;
     Object.assign(this.controls, controlsOf(scene));
     for (const c of this.controllers) c.updateDisplay();
     this.edit.show(scene);

@@ -33,7 +33,8 @@ export class ObjectsView {
       const material = new THREE.MeshStandardMaterial({ color: COLORS[i % COLORS.length], flatShading: true, roughness: 0.55, metalness: 0.1 });
       const mesh = new THREE.Mesh(geometry, material);
       mesh.name = o.name;
-      mesh.userData.object = i;
+      // The scene's index for this object, which picking selects by.
+      mesh.userData.object = o.index;
       this.group.add(mesh);
       return mesh;
     });
@@ -47,9 +48,10 @@ export class ObjectsView {
     });
   }
 
-  /** Where object `i` is and which way it faces, for the follow camera. */
-  pose(i: number): { position: THREE.Vector3; forward: THREE.Vector3 } | null {
-    const m = this.meshes[i];
+  /** Where the scene's object `index` is and which way it faces, for the follow camera; null
+   * for an object that was left out. */
+  pose(index: number): { position: THREE.Vector3; forward: THREE.Vector3 } | null {
+    const m = this.meshes.find((mesh) => mesh.userData.object === index);
     if (!m) return null;
     return { position: m.position.clone(), forward: new THREE.Vector3(1, 0, 0).applyQuaternion(m.quaternion) };
   }

@@ -72,6 +72,8 @@ export class OverlayView {
   readonly arrows = new THREE.LineSegments(new THREE.BufferGeometry(), material(true));
   private leafCount = 0;
   private deepest = 1;
+  /** Leaves not yet turned into geometry: that waits until the overlay is first shown. */
+  private pending: Float32Array | null = null;
 
   constructor(parent: THREE.Object3D) {
     for (const lines of [this.boxes, this.arrows]) {
@@ -90,7 +92,17 @@ export class OverlayView {
     return this.deepest;
   }
 
-  update(leaves: Float32Array): void {
+  /** New leaves (null: too many to draw); drawn when the overlay is shown. */
+  update(leaves: Float32Array | null): void {
+    this.pending = leaves ?? new Float32Array();
+    this.leafCount = leaves ? leaves.length / LEAF_STRIDE : 0;
+    if (this.boxes.visible || this.arrows.visible) this.build();
+  }
+
+  private build(): void {
+    const leaves = this.pending;
+    this.pending = null;
+    if (!leaves) return;
     const n = leaves.length / LEAF_STRIDE;
     const boxPositions = new Float32Array(n * 24 * 3);
     const boxDepth = new Float32Array(n * 24);
@@ -138,7 +150,6 @@ export class OverlayView {
     }
     this.replace(this.boxes, boxPositions, boxDepth, boxCenter, boxSurface);
     this.replace(this.arrows, arrowPositions, arrowDepth, arrowCenter, arrowSurface);
-    this.leafCount = n;
     this.deepest = deepest;
     for (const lines of [this.boxes, this.arrows]) lines.material.uniforms.uDeepest.value = deepest;
   }
@@ -162,6 +173,7 @@ export class OverlayView {
   show(boxes: boolean, arrows: boolean): void {
     this.boxes.visible = boxes;
     this.arrows.visible = arrows;
+    if (boxes || arrows) this.build();
   }
 
   filter(f: OverlayFilter): void {
