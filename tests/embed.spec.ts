@@ -67,6 +67,14 @@ test('a page with <octofield-scene> shows a running scene and hears its events',
     document.dispatchEvent(new Event('visibilitychange'));
   });
   await expect.poll(() => elementSteps(page)).toBeGreaterThan(held);
+
+  // Moved elsewhere in the page, it stops and starts again, a fresh scene in the same place.
+  await page.evaluate(() => {
+    const element = document.querySelector('octofield-scene')!;
+    document.body.append(element);
+  });
+  await expect.poll(() => elementSteps(page)).toBeGreaterThan(0);
+  await expect(page.locator('octofield-scene').locator('canvas')).toHaveCount(1);
   expect(errors).toEqual([]);
 });
 

@@ -1,6 +1,7 @@
 //! Changing a running scene rebuilds only what the change needs, and a bad change changes nothing.
 
 use glam::Vec3;
+use octofield::scene::{MeshSource, Model, ObjectSpec};
 use octofield::world::Rebuilt;
 use octofield::{Scene, World};
 
@@ -117,4 +118,31 @@ fn changing_one_object_keeps_the_others_flying() {
     assert_eq!(now[2], start[2]);
     assert!(flown[0].distance(start[0]) > 5.0);
     assert_eq!(world.bodies()[2].index, 2);
+}
+
+/// A unit box cut into triangles of edge `1.414 / 440`: 12 x 440^2 = 2,323,200 of them, more
+/// than half of the 4 million a scene's fields may hold together.
+fn big_box(name: &str, x: f32) -> ObjectSpec {
+    ObjectSpec {
+        mesh: MeshSource::Builtin { model: Model::Box },
+        moving: false,
+        tessellate: Some(std::f32::consts::SQRT_2 / 439.5),
+        ..ObjectSpec::airplane(name, Vec3::new(x, 20.0, 0.0), Vec3::ZERO)
+    }
+}
+
+#[test]
+fn a_scene_built_edit_by_edit_is_held_to_the_same_budget_as_one_built_at_once() {
+    let mut scene = small();
+    scene.objects = vec![big_box("one", -10.0)];
+    let mut world = World::from_scene(&scene).unwrap();
+    assert_eq!(world.objects()[1].tree().primitive_count(), 2_323_200);
+    // The first box is kept as it is, but still counts: a second one is refused, as it would
+    // be if the two came at once (a reload, a shared link), and the world stays as it was.
+    scene.objects.push(big_box("two", 10.0));
+    let refused = world.update(&scene, &mut |_| {}).unwrap_err();
+    assert!(refused.to_string().contains("object `two`"), "{refused}");
+    assert!(World::from_scene(&scene).is_err());
+    assert_eq!(world.bodies().len(), 1);
+    assert_eq!(world.scene().objects.len(), 1);
 }

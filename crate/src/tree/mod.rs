@@ -69,6 +69,10 @@ pub enum TreeError {
     },
     #[error("the fields would have more than {limit} nodes; raise N or lower max_depth")]
     TooManyNodes { limit: usize },
+    #[error(
+        "the fields would hold more than {limit} triangles in all; use fewer or smaller objects"
+    )]
+    TooManyTriangles { limit: u64 },
     #[error("there is nothing to build a tree around")]
     NoPieces,
 }
@@ -80,7 +84,9 @@ impl TreeError {
             TreeError::MaxPerLeaf(_) => Some("max_per_leaf"),
             TreeError::MaxDepth(_) => Some("max_depth"),
             TreeError::OutOfRange { field, .. } => Some(field),
-            TreeError::TooManyNodes { .. } | TreeError::NoPieces => None,
+            TreeError::TooManyNodes { .. }
+            | TreeError::TooManyTriangles { .. }
+            | TreeError::NoPieces => None,
         }
     }
 }

@@ -37,6 +37,26 @@ impl Default for Budget {
     }
 }
 
+impl Budget {
+    /// Takes what `tree` holds, built now or kept from the scene before: a kept tree counts as
+    /// much as a new one, so a scene built up edit by edit is held to the same total as one
+    /// built at once (and can be built again at once, on a reload).
+    pub(crate) fn charge(&mut self, tree: &Octree) -> Result<(), TreeError> {
+        let triangles = tree.primitive_count() as u64;
+        if triangles > self.triangles {
+            return Err(TreeError::TooManyTriangles {
+                limit: MAX_TRIANGLES,
+            });
+        }
+        if tree.node_count() > self.nodes {
+            return Err(TreeError::TooManyNodes { limit: MAX_NODES });
+        }
+        self.triangles -= triangles;
+        self.nodes -= tree.node_count();
+        Ok(())
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Body {
     pub name: String,
@@ -88,14 +108,13 @@ impl Body {
                 limit: budget.triangles,
             }));
         }
-        budget.triangles -= triangles;
-        let tree = Octree::build_within(field_mesh, &spec.tree, budget.nodes, progress).map_err(
-            |source| BodyError::Tree {
-                name: spec.name.clone(),
-                source,
-            },
-        )?;
-        budget.nodes = budget.nodes.saturating_sub(tree.node_count());
+        let tree_error = |source| BodyError::Tree {
+            name: spec.name.clone(),
+            source,
+        };
+        let tree = Octree::build_within(field_mesh, &spec.tree, budget.nodes, progress)
+            .map_err(tree_error)?;
+        budget.charge(&tree).map_err(tree_error)?;
         let pose = Pose::new(spec.rotation, spec.position);
         // Every centroid, as the paper samples an object, up to a cap: a million-triangle model
         // is sampled at evenly spaced triangles instead, so that moving it stays cheap.

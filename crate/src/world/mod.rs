@@ -145,7 +145,7 @@ impl World {
             budget.nodes,
             &mut progress.next(),
         )?;
-        budget.nodes -= tree.node_count();
+        budget.charge(&tree)?;
         let particles =
             Particles::emit_all(&scene.emitters, &terrain).map_err(WorldError::EmitterBuried)?;
         let built = build_objects(
@@ -232,10 +232,10 @@ impl World {
                 budget.nodes,
                 &mut progress.next(),
             )?;
-            budget.nodes -= tree.node_count();
+            budget.charge(&tree)?;
             Some(tree)
         } else {
-            budget.nodes -= self.terrain_tree().node_count();
+            budget.charge(self.terrain_tree())?;
             None
         };
         let built = if objects_changed {
@@ -247,6 +247,9 @@ impl World {
                 &mut progress,
             )?)
         } else {
+            for field in &self.objects[1..] {
+                budget.charge(field.tree())?;
+            }
             None
         };
         let particles = (scene.emitters != self.scene.emitters)
@@ -483,7 +486,12 @@ fn build_objects(
             .find(|k| k.as_ref().is_some_and(|(s, _, _)| s == spec));
         let (body, field) = match (same.and_then(Option::take), mesh) {
             (Some((_, mut body, field)), _) => {
-                budget.nodes = budget.nodes.saturating_sub(field.tree().node_count());
+                budget
+                    .charge(field.tree())
+                    .map_err(|source| BodyError::Tree {
+                        name: spec.name.clone(),
+                        source,
+                    })?;
                 body.index = index;
                 (body, field)
             }

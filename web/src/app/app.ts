@@ -5,10 +5,10 @@ import type { Scene } from '../engine/schema';
 import { Gizmo, type GizmoMode } from '../edit/gizmo';
 import { History } from '../edit/history';
 import { remove, type Edit, type Selection } from '../edit/operations';
-import { loadSceneText } from '../embed/scene-source';
+import { fetchModel, loadSceneText } from '../embed/scene-source';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { decodeFragment, encodeScene, LinkError } from '../share/link';
-import { forgetScene, savedScene, saveScene } from '../share/storage';
+import { setSceneAside, REFUSED_KEY, savedScene, saveScene } from '../share/storage';
 import { Messages, Progress } from '../ui/messages';
 import { Panel } from '../ui/panel';
 import { StatsPanel } from '../ui/stats';
@@ -98,8 +98,10 @@ export class App {
       try {
         await loadSceneText(this.runtime, kept, (m) => this.messages.error(m));
         return;
-      } catch {
-        forgetScene();
+      } catch (error) {
+        setSceneAside();
+        const why = error instanceof Error ? error.message : String(error);
+        this.messages.error(`Your last scene could not be opened (${why}), so the demo runs; it is kept in this browser's storage as "${REFUSED_KEY}".`);
       }
     }
     await this.runtime.load(this.presets[0][1]);
@@ -118,24 +120,35 @@ export class App {
       return false;
     }
     if (linked === null) return false;
-    const before = this.runtime.scene();
-    try {
-      await loadSceneText(this.runtime, linked, report);
-      if (before) this.history.push(before);
-      this.updateUndo();
-      // From here on the scene is the user's, kept in storage: later reloads show their edits.
-      history.replaceState(null, '', location.pathname + location.search);
-      return true;
-    } catch (error) {
-      this.messages.error(`This link could not be opened: ${error instanceof Error ? error.message : String(error)}. ${kept}`);
-      return false;
-    }
+    const text = linked;
+    return this.serialized(async () => {
+      const before = this.runtime.scene();
+      try {
+        await loadSceneText(this.runtime, text, report);
+        if (before) this.history.push(before);
+        this.updateUndo();
+        // From here on the scene is the user's, kept in storage: later reloads show their edits.
+        history.replaceState(null, '', location.pathname + location.search);
+        return true;
+      } catch (error) {
+        this.messages.error(`This link could not be opened: ${error instanceof Error ? error.message : String(error)}. ${kept}`);
+        return false;
+      }
+    });
+  }
+
+  /** Runs `task` after every change of scene asked for before it has finished: edits, undo and
+   * redo, reset and opened links each start from the scene the one before them left. */
+  private serialized<T>(task: () => Promise<T>): Promise<T> {
+    const next = this.queue.then(task);
+    this.queue = next.catch(() => undefined);
+    return next;
   }
 
   /** An edit (a scene, or a change to make to the current one): applied if the engine accepts
-   * it, and then undoable. Edits wait for the ones before them. */
+   * it, and then undoable. */
   commit(edit: Scene | Edit): Promise<void> {
-    const next = this.queue.then(async () => {
+    return this.serialized(async () => {
       const before = this.runtime.scene();
       if (!before) return;
       try {
@@ -146,8 +159,6 @@ export class App {
         this.refused(error);
       }
     });
-    this.queue = next;
-    return next;
   }
 
   private refused(error: unknown): void {
@@ -166,7 +177,7 @@ export class App {
 
   /** One step back or forward in the history, put back if the engine refuses it. */
   private travel(way: 'undo' | 'redo'): Promise<void> {
-    const next = this.queue.then(async () => {
+    return this.serialized(async () => {
       const current = this.runtime.scene();
       const target = current && (way === 'undo' ? this.history.undo(current) : this.history.redo(current));
       if (!current || !target) return;
@@ -181,8 +192,6 @@ export class App {
       }
       this.updateUndo();
     });
-    this.queue = next;
-    return next;
   }
 
   private updateUndo(): void {
@@ -229,10 +238,12 @@ export class App {
       this.setPlaying(false);
       void this.runtime.step(1);
     });
-    on('reset', () => {
-      const scene = this.runtime.scene();
-      if (scene) void this.runtime.load(scene, true).catch((e: unknown) => this.refused(e));
-    });
+    on('reset', () =>
+      void this.serialized(async () => {
+        const scene = this.runtime.scene();
+        if (scene) await this.runtime.load(scene, true).catch((e: unknown) => this.refused(e));
+      }),
+    );
     on('undo', () => void this.undo());
     on('redo', () => void this.redo());
     const copy = (text: string, what: string) =>
@@ -258,12 +269,9 @@ export class App {
         void this.redo();
       } else if (key === 'delete' && this.panel.edit.selected) {
         e.preventDefault();
-        const scene = this.runtime.scene();
-        if (scene) {
-          const selected = this.panel.edit.selected;
-          this.panel.edit.setSelection(null);
-          void this.commit(remove(scene, selected));
-        }
+        const selected = this.panel.edit.selected;
+        this.panel.edit.setSelection(null);
+        void this.commit((latest) => remove(latest, selected));
       }
     });
   }
@@ -335,18 +343,15 @@ export class App {
 
   /** A model from an address (this site, or one that allows it): a link can fetch it again. */
   async addModelFromUrl(url: string): Promise<void> {
-    let response: Response;
+    let model: Blob;
     try {
-      const address = new URL(url, location.href);
-      if (address.protocol !== 'https:' && address.protocol !== 'http:') throw new Error('only http(s) addresses');
-      response = await fetch(address, { credentials: 'omit' });
-      if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
+      model = await fetchModel(url);
     } catch (error) {
-      this.messages.error(`${objectName(url)} could not be fetched: ${String(error)}`);
+      this.messages.error(`${objectName(url)} could not be fetched: ${error instanceof Error ? error.message : String(error)}`);
       return;
     }
     const name = decodeURIComponent(new URL(url, location.href).pathname.split('/').pop() || 'model');
-    await this.addModel(await response.blob(), name, url);
+    await this.addModel(model, name, url);
   }
 
   private wireModels(): void {

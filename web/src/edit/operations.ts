@@ -66,6 +66,12 @@ export function setBall(scene: Scene, index: number, center: V3, radius: number)
   return { ...scene, emitters };
 }
 
+/** Only the ball's radius: its centre stays wherever the latest scene has it. */
+export function setRadius(scene: Scene, index: number, radius: number): Scene {
+  const emitters = scene.emitters.map((e, i) => (i === index && e.shape.kind === 'ball' ? { ...e, shape: { ...e.shape, radius } } : e));
+  return { ...scene, emitters };
+}
+
 export function setCount(scene: Scene, index: number, count: number): Scene {
   const emitters = scene.emitters.map((e, i) => (i === index ? { ...e, count } : e));
   return { ...scene, emitters };
@@ -73,6 +79,12 @@ export function setCount(scene: Scene, index: number, count: number): Scene {
 
 export function setPose(scene: Scene, index: number, position: V3, rotation: [number, number, number, number], scale: number): Scene {
   const objects = scene.objects.map((o, i) => (i === index ? { ...o, position, rotation, scale } : o));
+  return { ...scene, objects };
+}
+
+/** Only the object's scale: its position and rotation stay wherever the latest scene has them. */
+export function setScale(scene: Scene, index: number, scale: number): Scene {
+  const objects = scene.objects.map((o, i) => (i === index ? { ...o, scale } : o));
   return { ...scene, objects };
 }
 

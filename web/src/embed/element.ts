@@ -29,7 +29,8 @@ export class OctofieldScene extends HTMLElement {
 
   connectedCallback(): void {
     if (this.runtime) return;
-    const shadow = this.attachShadow({ mode: 'open' });
+    // Moved in the page, it comes back: its shadow root stays, emptied when it left.
+    const shadow = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
     shadow.innerHTML = `<style>${STYLE}</style><div class="viewport"></div><p class="message" role="alert" hidden></p>`;
     this.message = shadow.querySelector('.message');
     let announced = false;

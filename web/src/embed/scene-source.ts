@@ -4,10 +4,10 @@
 import type { Scene } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
 import { decodeFragment, LinkError } from '../share/link';
+import { MAX_FILE_BYTES } from '../app/models';
 
 /** A scene may fetch this many models, each at most the importer's limit. */
 const MAX_FETCHED_MODELS = 16;
-const MAX_MODEL_BYTES = 200 * 1024 * 1024;
 
 /** The address a scene names for a model, if it may be fetched: http(s) only (relative
  * addresses resolve against this page), never `data:`, `javascript:` or `file:`. */
@@ -21,6 +21,31 @@ function modelAddress(url: unknown): URL | null {
   }
 }
 
+/** The bytes of the model at `url` (http(s) only), without credentials; refused past the
+ * importer's limit as they arrive, so that a server which gives no length cannot fill the page. */
+export async function fetchModel(url: string): Promise<Blob> {
+  const address = modelAddress(url);
+  if (address === null) throw new Error('its address is not http(s)');
+  const response = await fetch(address, { credentials: 'omit' });
+  if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
+  const tooLarge = () => new Error(`larger than ${MAX_FILE_BYTES / 1024 / 1024} MiB`);
+  if (Number(response.headers.get('content-length') ?? 0) > MAX_FILE_BYTES) throw tooLarge();
+  if (response.body === null) return response.blob();
+  const reader = response.body.getReader();
+  const parts: Uint8Array<ArrayBuffer>[] = [];
+  let size = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) return new Blob(parts);
+    size += value.byteLength;
+    if (size > MAX_FILE_BYTES) {
+      void reader.cancel();
+      throw tooLarge();
+    }
+    parts.push(value);
+  }
+}
+
 /** Imports the models a scene names by address, before the scene is built (objects whose
  * model cannot be had are left out by the engine, which says so). The text is not trusted:
  * only the fields read here are looked at, and the engine validates the rest. */
@@ -31,20 +56,15 @@ export async function fetchModels(runtime: Runtime, scene: Scene, report: (messa
     const mesh = o?.mesh;
     if (mesh?.kind !== 'imported' || typeof mesh.name !== 'string' || mesh.url === null) continue;
     if (runtime.engine.hasImported(mesh.name)) continue;
-    const address = modelAddress(mesh.url);
-    if (address === null || fetched >= MAX_FETCHED_MODELS) {
-      report(`The model of "${String(o.name).slice(0, 80)}" is not fetched (${address === null ? 'its address is not http(s)' : `at most ${MAX_FETCHED_MODELS} models a scene`}); it is left out.`);
+    if (fetched >= MAX_FETCHED_MODELS) {
+      report(`The model of "${String(o.name).slice(0, 80)}" is not fetched (at most ${MAX_FETCHED_MODELS} models a scene); it is left out.`);
       continue;
     }
     fetched++;
     try {
-      const response = await fetch(address, { credentials: 'omit' });
-      if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
-      if (Number(response.headers.get('content-length') ?? 0) > MAX_MODEL_BYTES) throw new Error('larger than 200 MiB');
-      const blob = await response.blob();
-      await runtime.import(mesh.name, blob);
+      await runtime.import(mesh.name, await fetchModel(String(mesh.url)));
     } catch (error) {
-      report(`The model of "${String(o.name).slice(0, 80)}" could not be had from ${address.href.slice(0, 200)} (${error instanceof Error ? error.message : String(error)}); it is left out.`);
+      report(`The model of "${String(o.name).slice(0, 80)}" could not be had from ${String(mesh.url).slice(0, 200)} (${error instanceof Error ? error.message : String(error)}); it is left out.`);
     }
   }
 }

@@ -23,6 +23,7 @@ export class EngineClient {
   private nextId = 1;
   private pending = new Map<number, Pending>();
   private lastGood: string | null = null;
+  private stopped = false;
   /** Every model imported, so that a replaced worker can be given them again. */
   private imported = new Map<string, Blob>();
 
@@ -61,7 +62,8 @@ export class EngineClient {
     this.spawn();
     if (this.lastGood !== null) {
       const scene = this.lastGood;
-      Promise.all([...this.imported].map(([name, file]) => this.send({ kind: 'import', name, file })))
+      // A model the fresh worker refuses now is left out of the scene, which still comes back.
+      Promise.allSettled([...this.imported].map(([name, file]) => this.send({ kind: 'import', name, file })))
         .then(() => this.load(scene, true))
         .then((loaded) => this.onRestart(loaded, reason))
         .catch(() => undefined);
@@ -69,6 +71,7 @@ export class EngineClient {
   }
 
   private send(body: RequestBody, transfer: Transferable[] = [], progress?: (f: number) => void): Promise<Reply> {
+    if (this.stopped) return Promise.reject(new EngineError('the engine was stopped'));
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
       this.pending.set(id, { resolve, reject, progress });
@@ -109,6 +112,8 @@ export class EngineClient {
 
   /** Stops the worker for good (the page or element is going away). */
   terminate(): void {
+    this.stopped = true;
+    this.imported.clear();
     this.worker.terminate();
     for (const p of this.pending.values()) p.reject(new EngineError('the engine was stopped'));
     this.pending.clear();

@@ -51,8 +51,6 @@ export type Response =
       /** Present when the field was rebuilt and has at most MAX_OVERLAY_LEAVES leaves;
        * LEAF_STRIDE floats per leaf. */
       leaves: Float32Array | null;
-      /** The terrain tree's leaves, sent or not. */
-      leafCount: number;
       /** Present when the objects were rebuilt. */
       objects: ObjectData[] | null;
       /** Objects of the scene left out because their imported mesh is not here. */

@@ -79,7 +79,7 @@ function load(id: number, scene: string, fresh: boolean): void {
   for (const o of objects ?? []) transfer.push(o.positions.buffer, o.indices.buffer);
   scope.postMessage(
     {
-      kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, leaves, leafCount, objects,
+      kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, leaves, objects,
       leftOut: JSON.parse(e.leftOut()) as string[], positions: pos, poses: poses(e), stats: stats(e), buildMs,
     },
     transfer,

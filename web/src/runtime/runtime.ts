@@ -70,6 +70,10 @@ export class Runtime {
   private recycled: Float32Array | null = null;
   private recycledPoses: Float32Array | null = null;
   private stopped = false;
+  /** The object the follow camera follows: the first moving object built. */
+  private followed: THREE.Object3D | null = null;
+  /** What `dispose` undoes besides the engine and the stage: listeners and observers. */
+  private readonly disposers: (() => void)[] = [];
   private playing = true;
   /** Reasons the clock is held (hidden tab, out of view) apart from the user's pause. */
   private holds = new Set<string>();
@@ -114,6 +118,8 @@ export class Runtime {
     if (loaded.rebuilt.field) this.overlay.update(loaded.leaves);
     if (loaded.objects) this.objects.update(loaded.objects);
     this.objects.setPoses(loaded.poses);
+    const moving = scene.objects.findIndex((o, index) => o.moving && this.objects.mesh(index) !== null);
+    this.followed = moving >= 0 ? this.objects.mesh(moving) : null;
     this.current = scene;
     this.volume = this.fieldVolume(scene);
     this.fields.update(scene.fields, this.volume);
@@ -204,16 +210,19 @@ export class Runtime {
     const tab = () => this.hold('hidden tab', document.visibilityState === 'hidden');
     document.addEventListener('visibilitychange', tab);
     tab();
-    new IntersectionObserver((entries) => {
+    const seen = new IntersectionObserver((entries) => {
       for (const e of entries) this.hold('out of view', !e.isIntersecting);
-    }).observe(element);
+    });
+    seen.observe(element);
+    this.disposers.push(() => document.removeEventListener('visibilitychange', tab), () => seen.disconnect());
   }
 
-  /** Stops the clock, the drawing and the engine for good. */
+  /** Stops the clock, the drawing and the engine for good; requests after this reject. */
   dispose(): void {
     this.stopped = true;
+    for (const undo of this.disposers.splice(0)) undo();
     this.engine.terminate();
-    this.stage.renderer.dispose();
+    this.stage.dispose();
   }
 
   private frame(now: number): void {
@@ -234,19 +243,8 @@ export class Runtime {
       this.owed = Math.min(this.owed, MAX_STEPS_PER_FRAME);
     }
     this.particles.setPixelsPerUnit(this.stage.pixelsPerUnit());
-    const followed = this.view.follow ? this.followedObject() : null;
-    if (followed !== null) {
-      const pose = this.objects.pose(followed);
-      if (pose) this.stage.follow(pose.position, pose.forward, dt / 1000);
-    }
+    if (this.view.follow && this.followed) this.stage.follow(this.followed, dt / 1000);
     this.stage.render();
-  }
-
-  /** The scene index of the first moving object that was built, which the camera follows. */
-  private followedObject(): number | null {
-    const objects = this.current?.objects ?? [];
-    const i = objects.findIndex((o, index) => o.moving && this.objects.pose(index) !== null);
-    return i >= 0 ? i : null;
   }
 
   /** The named scenes of the preset menu, the cloud demo first. */

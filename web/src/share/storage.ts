@@ -18,10 +18,16 @@ export function savedScene(): string | null {
   }
 }
 
-export function forgetScene(): void {
+/** Where a kept scene that no longer opens is set aside, rather than lost, when the demo takes
+ * its place (a later version may refuse what an earlier one built). */
+export const REFUSED_KEY = 'octofield.scene.refused';
+
+export function setSceneAside(): void {
   try {
+    const kept = localStorage.getItem(KEY);
+    if (kept !== null) localStorage.setItem(REFUSED_KEY, kept);
     localStorage.removeItem(KEY);
   } catch {
-    // Nothing to forget.
+    // Nothing to set aside.
   }
 }

@@ -131,8 +131,7 @@ export class EditPanel {
       const n = { count: e.count, radius: e.shape.kind === 'ball' ? e.shape.radius : 0 };
       this.details.add(n, 'count', 0, 1_000_000, 1).name('Particles').onFinishChange((v: number) => commit((latest) => edit.setCount(latest, s.index, v)));
       if (e.shape.kind === 'ball') {
-        const center = e.shape.center;
-        this.details.add(n, 'radius', 0, 100, 0.1).name('Radius').onFinishChange((v: number) => commit((latest) => edit.setBall(latest, s.index, center, v)));
+        this.details.add(n, 'radius', 0, 100, 0.1).name('Radius').onFinishChange((v: number) => commit((latest) => edit.setRadius(latest, s.index, v)));
       }
     } else {
       const o = scene.objects[s.index];
@@ -140,7 +139,7 @@ export class EditPanel {
       this.details.add(n, 'moving').name('Moving').onChange((v: boolean) => {
         commit((latest) => ({ ...latest, objects: latest.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) }));
       });
-      this.details.add(n, 'scale', 0.01, 100, 0.01).name('Scale').onFinishChange((v: number) => commit((latest) => edit.setPose(latest, s.index, o.position, o.rotation, v)));
+      this.details.add(n, 'scale', 0.01, 100, 0.01).name('Scale').onFinishChange((v: number) => commit((latest) => edit.setScale(latest, s.index, v)));
     }
   }
 }

@@ -64,30 +64,38 @@ function controlsOf(scene: Scene): SceneControls {
   };
 }
 
-function withField(fields: UniformField[], kind: UniformField['kind'], acceleration: [number, number, number]): UniformField[] {
-  const i = fields.findIndex((f) => f.kind === kind);
-  if (i < 0) return [...fields, { kind, acceleration, region: null }];
-  return fields.map((f, j) => (j === i ? { ...f, acceleration } : f));
+/** `scene` with the first field of `kind` given a new acceleration (added, acting everywhere,
+ * if there is none). */
+function withAcceleration(
+  scene: Scene,
+  kind: UniformField['kind'],
+  change: (a: [number, number, number]) => [number, number, number],
+): Scene {
+  const i = scene.fields.findIndex((f) => f.kind === kind);
+  const fields =
+    i < 0
+      ? [...scene.fields, { kind, acceleration: change([0, 0, 0]), region: null }]
+      : scene.fields.map((f, j) => (j === i ? { ...f, acceleration: change(f.acceleration) } : f));
+  return { ...scene, fields };
 }
 
-function sceneOf(base: Scene, c: SceneControls): Scene {
-  let fields = withField(base.fields, 'wind', [c.windX, 0, c.windZ]);
-  fields = withField(fields, 'gravity', [0, -c.gravity, 0]);
-  return {
-    ...base,
-    terrain: { ...base.terrain, preset: c.preset, seed: c.seed, size: c.size, resolution: c.resolution },
-    tree: {
-      ...base.tree,
-      max_per_leaf: c.n,
-      max_depth: c.maxDepth,
-      dead_space: c.deadSpace,
-      strength: c.strength,
-      surface_multiplier: c.surfaceMultiplier,
-    },
-    fields,
-    emitters: base.emitters.map((e, i) => (i === 0 ? { ...e, count: c.particles } : e)),
-  };
-}
+/** Each control writes its own value into a scene and nothing else, so that an edit still
+ * waiting to be applied before it keeps what it did. */
+const SETTERS: { [K in keyof SceneControls]: (s: Scene, value: SceneControls[K]) => Scene } = {
+  preset: (s, preset) => ({ ...s, terrain: { ...s.terrain, preset } }),
+  seed: (s, seed) => ({ ...s, terrain: { ...s.terrain, seed } }),
+  size: (s, size) => ({ ...s, terrain: { ...s.terrain, size } }),
+  resolution: (s, resolution) => ({ ...s, terrain: { ...s.terrain, resolution } }),
+  n: (s, max_per_leaf) => ({ ...s, tree: { ...s.tree, max_per_leaf } }),
+  maxDepth: (s, max_depth) => ({ ...s, tree: { ...s.tree, max_depth } }),
+  deadSpace: (s, dead_space) => ({ ...s, tree: { ...s.tree, dead_space } }),
+  strength: (s, strength) => ({ ...s, tree: { ...s.tree, strength } }),
+  surfaceMultiplier: (s, surface_multiplier) => ({ ...s, tree: { ...s.tree, surface_multiplier } }),
+  windX: (s, x) => withAcceleration(s, 'wind', (a) => [x, a[1], a[2]]),
+  windZ: (s, z) => withAcceleration(s, 'wind', (a) => [a[0], a[1], z]),
+  gravity: (s, g) => withAcceleration(s, 'gravity', (a) => [a[0], -g, a[2]]),
+  particles: (s, count) => ({ ...s, emitters: s.emitters.map((e, i) => (i === 0 ? { ...e, count } : e)) }),
+};
 
 export class Panel {
   readonly gui: GUI;
@@ -105,13 +113,9 @@ export class Panel {
       preset: 'valley_ridge', seed: 0, size: 1, resolution: 2, n: 0, maxDepth: 0, deadSpace: 0,
       strength: 0, surfaceMultiplier: 0, windX: 0, windZ: 0, gravity: 0, particles: 0,
     };
-    const changed = () => {
-      const controls = { ...this.controls };
-      on.commit((latest) => sceneOf(latest, controls));
-    };
-    const add = (folder: GUI, key: keyof SceneControls, ...args: unknown[]) => {
+    const add = <K extends keyof SceneControls>(folder: GUI, key: K, ...args: unknown[]) => {
       const c = (folder.add as (o: object, k: string, ...a: unknown[]) => Controller)(this.controls, key, ...args);
-      c.onFinishChange(changed);
+      c.onFinishChange((value: SceneControls[K]) => on.commit((latest) => SETTERS[key](latest, value)));
       this.controllers.push(c);
       return c;
     };

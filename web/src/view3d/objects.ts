@@ -48,11 +48,9 @@ export class ObjectsView {
     });
   }
 
-  /** Where the scene's object `index` is and which way it faces, for the follow camera; null
-   * for an object that was left out. */
-  pose(index: number): { position: THREE.Vector3; forward: THREE.Vector3 } | null {
-    const m = this.meshes.find((mesh) => mesh.userData.object === index);
-    if (!m) return null;
-    return { position: m.position.clone(), forward: new THREE.Vector3(1, 0, 0).applyQuaternion(m.quaternion) };
+  /** The mesh of the scene's object `index`, placed at its pose; null for an object that was
+   * left out. */
+  mesh(index: number): THREE.Object3D | null {
+    return this.meshes.find((mesh) => mesh.userData.object === index) ?? null;
   }
 }

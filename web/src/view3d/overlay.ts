@@ -71,7 +71,6 @@ export class OverlayView {
   readonly boxes = new THREE.LineSegments(new THREE.BufferGeometry(), material(false));
   readonly arrows = new THREE.LineSegments(new THREE.BufferGeometry(), material(true));
   private leafCount = 0;
-  private deepest = 1;
   /** Leaves not yet turned into geometry: that waits until the overlay is first shown. */
   private pending: Float32Array | null = null;
 
@@ -86,10 +85,6 @@ export class OverlayView {
   /** How many leaf boxes the geometry draws (before the depth filter and slice). */
   get boxCount(): number {
     return this.leafCount;
-  }
-
-  get depth(): number {
-    return this.deepest;
   }
 
   /** New leaves (null: too many to draw); drawn when the overlay is shown. */
@@ -150,7 +145,6 @@ export class OverlayView {
     }
     this.replace(this.boxes, boxPositions, boxDepth, boxCenter, boxSurface);
     this.replace(this.arrows, arrowPositions, arrowDepth, arrowCenter, arrowSurface);
-    this.deepest = deepest;
     for (const lines of [this.boxes, this.arrows]) lines.material.uniforms.uDeepest.value = deepest;
   }
 

@@ -8,6 +8,8 @@ export class Stage {
   readonly scene = new THREE.Scene();
   readonly camera = new THREE.PerspectiveCamera(45, 1, 0.5, 2000);
   readonly controls: OrbitControls;
+  private readonly resizes = new ResizeObserver(() => this.resize());
+  private readonly scratch = [new THREE.Vector3(), new THREE.Vector3()];
 
   constructor(readonly container: HTMLElement) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
@@ -26,8 +28,16 @@ export class Stage {
     const sun = new THREE.DirectionalLight(0xffffff, 2.2);
     sun.position.set(60, 120, 40);
     this.scene.add(sun);
-    new ResizeObserver(() => this.resize()).observe(container);
+    this.resizes.observe(container);
     this.resize();
+  }
+
+  /** Lets go of the GPU context (browsers allow a page only a few) and the observers. */
+  dispose(): void {
+    this.resizes.disconnect();
+    this.controls.dispose();
+    this.renderer.dispose();
+    this.renderer.forceContextLoss();
   }
 
   /** Frames an object's bounds from the current viewing direction. */
@@ -45,13 +55,16 @@ export class Stage {
     this.camera.updateProjectionMatrix();
   }
 
-  /** Eases the camera behind and above a moving object, looking where it goes. */
-  follow(position: THREE.Vector3, forward: THREE.Vector3, dt: number): void {
-    const flat = new THREE.Vector3(forward.x, 0, forward.z).normalize();
-    const wanted = position.clone().addScaledVector(flat, -16).add(new THREE.Vector3(0, 7, 0));
+  /** Eases the camera behind and above a moving object (its nose along +x), looking where it
+   * goes. Called every frame, so it works in scratch vectors. */
+  follow(object: THREE.Object3D, dt: number): void {
+    const [flat, wanted] = this.scratch;
+    flat.set(1, 0, 0).applyQuaternion(object.quaternion).setY(0).normalize();
+    wanted.copy(object.position).addScaledVector(flat, -16).setY(wanted.y + 7);
     const k = 1 - Math.exp(-dt / 0.4);
     this.camera.position.lerp(wanted, k);
-    this.controls.target.lerp(position.clone().addScaledVector(flat, 6), k);
+    wanted.copy(object.position).addScaledVector(flat, 6);
+    this.controls.target.lerp(wanted, k);
   }
 
   private resize(): void {
