@@ -1,7 +1,7 @@
 // The airplane through the canyon, and models the user brings, in a real Chromium.
 import { expect, test, type Page } from '@playwright/test';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { expectMessage, open } from './helpers';
+import { expectMessage, open, setNumber } from './helpers';
 
 /** Drops a file onto the page as a user dragging it from their desktop does. */
 async function drop(page: Page, fixture: string, name: string): Promise<void> {
@@ -73,4 +73,20 @@ test('a broken file shows the message and keeps the scene', async ({ page }) => 
   const steps = (await page.evaluate(() => window.octofield.stats()))!.steps;
   await page.evaluate(() => window.octofield.step(5));
   expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(steps + 5);
+});
+
+test('editing one airplane of the squadron leaves the others flying and their meshes drawn as they were', async ({ page }) => {
+  await open(page);
+  await page.getByLabel('Scene').selectOption({ label: 'Three airplanes in the canyon' });
+  await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(3);
+  await page.evaluate(() => window.octofield.step(120));
+  const flown = await page.evaluate(() => window.octofield.view().objects);
+  await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Airplane 3 (object 3)' });
+  await setNumber(page, 'Scale', '1.2');
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects[2].scale)).toBeCloseTo(1.2);
+  const now = await page.evaluate(() => window.octofield.view().objects);
+  expect(now.map((o) => o.index)).toEqual([0, 1, 2]);
+  // The two not edited are where they had flown to, with the same geometry; the third is new.
+  expect(now.slice(0, 2)).toEqual(flown.slice(0, 2));
+  expect(now[2].geometry).not.toBe(flown[2].geometry);
 });

@@ -108,6 +108,7 @@ fn changing_one_object_keeps_the_others_flying() {
         world.step();
     }
     let flown: Vec<Vec3> = world.bodies().iter().map(|b| b.position).collect();
+    let flown_ids: Vec<u64> = world.bodies().iter().map(|b| b.id).collect();
     let mut scene = world.scene().clone();
     scene.objects[2].scale = 1.2;
     let rebuilt = world.update(&scene, &mut |_| {}).unwrap();
@@ -118,6 +119,10 @@ fn changing_one_object_keeps_the_others_flying() {
     assert_eq!(now[2], start[2]);
     assert!(flown[0].distance(start[0]) > 5.0);
     assert_eq!(world.bodies()[2].index, 2);
+    // Kept bodies are the same build (the page keeps their meshes); the changed one is new.
+    let ids: Vec<u64> = world.bodies().iter().map(|b| b.id).collect();
+    assert_eq!(&ids[..2], &flown_ids[..2]);
+    assert_ne!(ids[2], flown_ids[2]);
 }
 
 /// A unit box cut into triangles of edge `1.414 / 440`: 12 x 440^2 = 2,323,200 of them, more

@@ -185,15 +185,16 @@ impl Engine {
         self.world.bodies().len()
     }
 
-    /// The objects in flight, in order, as a JSON array of `[name, index]`, where `index` is the
-    /// object's place in the scene: objects left out leave gaps, and picking goes by scene index.
+    /// The objects in flight, in order, as a JSON array of `[name, index, id]`: `index` is the
+    /// object's place in the scene (objects left out leave gaps; picking goes by it), `id` the
+    /// body's build (`Body::id`), which says whether the page already has its mesh.
     #[wasm_bindgen(js_name = objectNames)]
     pub fn object_names(&self) -> String {
-        let names: Vec<(&str, usize)> = self
+        let names: Vec<(&str, usize, u64)> = self
             .world
             .bodies()
             .iter()
-            .map(|b| (b.name.as_str(), b.index))
+            .map(|b| (b.name.as_str(), b.index, b.id))
             .collect();
         serde_json::to_string(&names).expect("names always serialise")
     }

@@ -10,6 +10,7 @@ use crate::scene::limits::MAX_TRIANGLES;
 use crate::tree::{MAX_NODES, Octree, TreeError};
 use glam::{Quat, Vec3};
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 use thiserror::Error;
 
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -57,8 +58,14 @@ impl Budget {
     }
 }
 
+/// Where body ids come from: one sequence for the process, so no two builds share an id.
+static NEXT_ID: AtomicU64 = AtomicU64::new(0);
+
 #[derive(Clone, Debug)]
 pub struct Body {
+    /// This build of the body, unique in the process: a body kept through `World::update` keeps
+    /// it and a rebuilt one gets a new one, so a viewer sends and draws again only what is new.
+    pub id: u64,
     pub name: String,
     /// Which of the scene's objects this is (objects left out have no body).
     pub index: usize,
@@ -120,6 +127,7 @@ impl Body {
         // is sampled at evenly spaced triangles instead, so that moving it stays cheap.
         let stride = field_mesh.triangle_count().div_ceil(MAX_SAMPLES);
         let body = Body {
+            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
             name: spec.name.clone(),
             index,
             moving: spec.moving,

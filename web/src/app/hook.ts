@@ -32,8 +32,9 @@ export interface OctofieldHook {
     overlayBoxes: number;
     overlayVisible: boolean;
     particles: number;
-    /** The objects drawn, with each one's index in the scene (objects left out leave gaps). */
-    objects: { name: string; index: number; position: [number, number, number] }[];
+    /** The objects drawn, with each one's index in the scene (objects left out leave gaps)
+     * and its geometry's id, which changes only when its mesh is sent again. */
+    objects: { name: string; index: number; geometry: string; position: [number, number, number] }[];
   };
 }
 
@@ -77,9 +78,10 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
       overlayBoxes: r.overlay.boxCount,
       overlayVisible: r.overlay.boxes.visible,
       particles: r.particles.count,
-      objects: r.objects.group.children.map((o) => ({
+      objects: (r.objects.group.children as THREE.Mesh[]).map((o) => ({
         name: o.name,
         index: o.userData.object as number,
+        geometry: o.geometry.uuid,
         position: o.position.toArray(),
       })),
     }),

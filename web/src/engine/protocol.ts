@@ -25,8 +25,11 @@ export interface ObjectData {
   name: string;
   /** Its index among the scene's objects (objects left out are not sent). */
   index: number;
-  positions: Float32Array;
-  indices: Uint32Array;
+  /** The body's build: kept through an edit of another object, new when it was built again. */
+  id: number;
+  /** The mesh, in the body's frame; null when this build's mesh was sent before. */
+  positions: Float32Array | null;
+  indices: Uint32Array | null;
 }
 
 /** What an import brought in. */

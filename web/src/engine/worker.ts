@@ -18,6 +18,8 @@ let memory: WebAssembly.Memory;
 let engine: Engine | null = null;
 /** Imported meshes, kept across engines: a link's models come in before its scene is built. */
 let library: Library;
+/** The bodies (by `Body::id`) whose meshes the page has: the last load's. */
+let meshesSent = new Set<number>();
 
 const ready = init().then((exports) => {
   memory = exports.memory;
@@ -68,15 +70,21 @@ function load(id: number, scene: string, fresh: boolean): void {
     : null;
   const leafCount = e.leafCount();
   const leaves = rebuilt.field && leafCount <= MAX_OVERLAY_LEAVES ? copyFloats(memory, e.leavesPtr(), LEAF_STRIDE * leafCount) : null;
-  const names = JSON.parse(e.objectNames()) as [string, number][];
+  const names = JSON.parse(e.objectNames()) as [string, number, number][];
+  // Only bodies built since the last load bring their meshes: the page keeps the others.
   const objects: ObjectData[] | null = rebuilt.objects
-    ? names.map(([name, index], i) => ({ name, index, positions: e.objectPositions(i), indices: e.objectIndices(i) }))
+    ? names.map(([name, index, id], i) =>
+        meshesSent.has(id)
+          ? { name, index, id, positions: null, indices: null }
+          : { name, index, id, positions: e.objectPositions(i), indices: e.objectIndices(i) },
+      )
     : null;
+  if (objects) meshesSent = new Set(objects.map((o) => o.id));
   const pos = positions(e);
   const transfer: Transferable[] = [pos.buffer];
   if (terrain) transfer.push(terrain.positions.buffer, terrain.indices.buffer);
   if (leaves) transfer.push(leaves.buffer);
-  for (const o of objects ?? []) transfer.push(o.positions.buffer, o.indices.buffer);
+  for (const o of objects ?? []) if (o.positions && o.indices) transfer.push(o.positions.buffer, o.indices.buffer);
   scope.postMessage(
     {
       kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, leaves, objects,

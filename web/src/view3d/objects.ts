@@ -18,26 +18,40 @@ export class ObjectsView {
     return this.meshes.length;
   }
 
+  /** The objects of a new build, in the engine's order. One whose mesh is not sent again is
+   * the same build as before (another object was edited): its geometry stays. */
   update(objects: ObjectData[]): void {
-    for (const m of this.meshes) {
-      m.geometry.dispose();
-      m.material.dispose();
-      this.group.remove(m);
-    }
+    const before = new Map(this.meshes.map((m) => [m.userData.id as number, m]));
     this.meshes = objects.map((o, i) => {
-      const geometry = new THREE.BufferGeometry();
-      geometry.setAttribute('position', new THREE.BufferAttribute(o.positions, 3));
-      geometry.setIndex(new THREE.BufferAttribute(o.indices, 1));
-      // Flat shading takes its normals from the screen-space derivatives: no per-vertex pass
-      // over a large model on the page's thread.
-      const material = new THREE.MeshStandardMaterial({ color: COLORS[i % COLORS.length], flatShading: true, roughness: 0.55, metalness: 0.1 });
-      const mesh = new THREE.Mesh(geometry, material);
+      const kept = o.positions === null ? before.get(o.id) : undefined;
+      if (kept) before.delete(o.id);
+      const mesh = kept ?? this.build(o);
       mesh.name = o.name;
       // The scene's index for this object, which picking selects by.
       mesh.userData.object = o.index;
-      this.group.add(mesh);
+      mesh.material.color.setHex(COLORS[i % COLORS.length]);
       return mesh;
     });
+    for (const m of before.values()) {
+      m.geometry.dispose();
+      m.material.dispose();
+    }
+    this.group.clear();
+    if (this.meshes.length > 0) this.group.add(...this.meshes);
+  }
+
+  private build(o: ObjectData): THREE.Mesh<THREE.BufferGeometry, THREE.MeshStandardMaterial> {
+    const geometry = new THREE.BufferGeometry();
+    if (o.positions && o.indices) {
+      geometry.setAttribute('position', new THREE.BufferAttribute(o.positions, 3));
+      geometry.setIndex(new THREE.BufferAttribute(o.indices, 1));
+    }
+    // Flat shading takes its normals from the screen-space derivatives: no per-vertex pass
+    // over a large model on the page's thread.
+    const material = new THREE.MeshStandardMaterial({ flatShading: true, roughness: 0.55, metalness: 0.1 });
+    const mesh = new THREE.Mesh(geometry, material);
+    mesh.userData.id = o.id;
+    return mesh;
   }
 
   setPoses(poses: Float32Array): void {
