@@ -39,6 +39,42 @@ test('an edited scene opens from its link as the same scene, with the same motio
   expect(there).toEqual(here);
 });
 
+test('edits made while another is being built each keep what the others did', async ({ page }) => {
+  await open(page);
+  await page.getByRole('button', { name: 'Add an emitter' }).click();
+  await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(2);
+  await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Emitter 2 (2000 particles)' });
+  // N rebuilds the field; Delete comes while that is still under way (in the same moment, as
+  // a quick user's would on a slow machine), and must not undo it.
+  await page.getByRole('textbox', { name: 'N (max per leaf)' }).evaluate((input: HTMLInputElement) => {
+    input.focus();
+    input.value = '5';
+    input.dispatchEvent(new Event('input'));
+    input.blur();
+    document.body.dispatchEvent(new KeyboardEvent('keydown', { key: 'Delete', bubbles: true }));
+  });
+  await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(1);
+  expect((await sceneOf(page))!.tree.max_per_leaf).toBe(5);
+  // Two steps of history, undone in turn.
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(2);
+  expect((await sceneOf(page))!.tree.max_per_leaf).toBe(5);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(8);
+});
+
+test('a kept scene that no longer opens is set aside, not lost, and the demo runs', async ({ page }) => {
+  await open(page);
+  const refused = JSON.stringify({ ...(await sceneOf(page))!, tree: { ...(await sceneOf(page))!.tree, max_per_leaf: 0 } });
+  await page.evaluate((text) => localStorage.setItem('octofield.scene', text), refused);
+  await page.reload();
+  await page.waitForFunction(() => window.octofield !== undefined);
+  await page.evaluate(() => window.octofield.ready);
+  await expectMessage(page, /Your last scene could not be opened \(.*max_per_leaf.*\), so the demo runs; it is kept .* "octofield\.scene\.refused"/);
+  expect(await page.evaluate(() => localStorage.getItem('octofield.scene.refused'))).toBe(refused);
+  expect((await sceneOf(page))!.tree.max_per_leaf).toBe(8);
+});
+
 test('the default scene has a link of under 2,000 characters', async ({ page }) => {
   await open(page);
   const link = await page.evaluate(() => window.octofield.link());
