@@ -191,6 +191,29 @@ test('a model added from a link rides along in the scene link', async ({ page, b
   await expect.poll(() => fresh.evaluate(() => window.octofield.view().objects.map((o) => o.index))).toEqual([1]);
 });
 
+test("a link's model never takes the place of another model of the same name", async ({ page }) => {
+  await open(page);
+  await page.locator('input[type=file]').setInputFiles('tests/fixtures/box.glb');
+  await expectMessage(page, /Added box\.glb/);
+  const mine = (await sceneOf(page))!;
+  expect(mine.objects[0].mesh).toEqual({ kind: 'imported', name: 'box.glb', url: null });
+  // Someone else's link names its model box.glb too, but from an address: it is fetched and
+  // comes in under a name of its own, and opening the link again fetches nothing more.
+  const linked = { ...mine, objects: [{ ...mine.objects[0], mesh: { kind: 'imported', name: 'box.glb', url: 'models/box.glb' } }] };
+  const fetched: string[] = [];
+  page.on('request', (r) => { if (r.url().endsWith('.glb')) fetched.push(r.url()); });
+  for (const round of [1, 2]) {
+    await page.evaluate((hash) => (location.hash = hash), fragment(JSON.stringify(linked)));
+    await expect.poll(async () => (await sceneOf(page))!.objects[0].mesh).toEqual({ kind: 'imported', name: 'box.glb (2)', url: 'models/box.glb' });
+    expect(fetched.length).toBe(1);
+    expect(await page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
+    if (round === 1) {
+      await page.getByRole('button', { name: 'Undo' }).click();
+      await expect.poll(async () => (await sceneOf(page))!.objects[0].mesh).toEqual(mine.objects[0].mesh);
+    }
+  }
+});
+
 test('an emitter is picked in the view and moved with the gizmo', async ({ page }) => {
   await open(page);
   const before = (await sceneOf(page))!.emitters[0].shape as { center: [number, number, number] };

@@ -318,11 +318,11 @@ export class App {
       return;
     }
     this.busy = true;
-    const meshName = uniqueMeshName(current, display, (name) => this.runtime.engine.hasImported(name));
+    const meshName = uniqueMeshName(current, display, (name) => this.runtime.engine.importedFrom(name) !== undefined);
     try {
       this.progress.update(`Reading ${display}`, 0);
       const start = performance.now();
-      const summary = await this.runtime.import(meshName, file);
+      const summary = await this.runtime.import(meshName, file, url);
       const imported = performance.now();
       const spec = placeModel(summary, this.runtime.groundUnderTarget(), this.modelOptions, display, url);
       await this.commit((latest) => ({ ...latest, objects: [...latest.objects, spec] }));

@@ -4,7 +4,7 @@
 import type { Scene } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
 import { decodeFragment, LinkError } from '../share/link';
-import { MAX_FILE_BYTES } from '../app/models';
+import { MAX_FILE_BYTES, uniqueMeshName } from '../app/models';
 
 /** A scene may fetch this many models, each at most the importer's limit. */
 const MAX_FETCHED_MODELS = 16;
@@ -47,26 +47,46 @@ export async function fetchModel(url: string): Promise<Blob> {
 }
 
 /** Imports the models a scene names by address, before the scene is built (objects whose
- * model cannot be had are left out by the engine, which says so). The text is not trusted:
- * only the fields read here are looked at, and the engine validates the rest. */
-export async function fetchModels(runtime: Runtime, scene: Scene, report: (message: string) => void): Promise<void> {
+ * model cannot be had are left out by the engine, which says so). A model already imported
+ * from the same address is used again, under whatever name it has; when its name is taken by another model of this session
+ * (a file dropped here, another address), it comes in under a name of its own, and the scene
+ * returned names that. The text is not trusted: only the fields read here are looked at, and
+ * the engine validates the rest. */
+export async function fetchModels(runtime: Runtime, scene: Scene, report: (message: string) => void): Promise<Scene> {
   const objects = Array.isArray(scene.objects) ? scene.objects : [];
+  const engine = runtime.engine;
+  /** The name each model of this scene (by its name in the scene) has in the engine. */
+  const names = new Map<string, string>();
   let fetched = 0;
   for (const o of objects) {
     const mesh = o?.mesh;
-    if (mesh?.kind !== 'imported' || typeof mesh.name !== 'string' || mesh.url === null) continue;
-    if (runtime.engine.hasImported(mesh.name)) continue;
-    if (fetched >= MAX_FETCHED_MODELS) {
+    if (mesh?.kind !== 'imported' || typeof mesh.name !== 'string' || mesh.url === null || names.has(mesh.name)) continue;
+    const url = String(mesh.url);
+    const here = engine.importedFrom(mesh.name);
+    const known = here === url ? mesh.name : engine.importedAs(url);
+    if (known !== undefined) {
+      names.set(mesh.name, known);
+      continue;
+    }
+    if (fetched++ >= MAX_FETCHED_MODELS) {
       report(`The model of "${String(o.name).slice(0, 80)}" is not fetched (at most ${MAX_FETCHED_MODELS} models a scene); it is left out.`);
       continue;
     }
-    fetched++;
+    const name = here === undefined ? mesh.name : uniqueMeshName({ ...scene, objects: objects.filter((x) => x?.mesh) }, mesh.name, (n) => engine.importedFrom(n) !== undefined);
+    names.set(mesh.name, name);
     try {
-      await runtime.import(mesh.name, await fetchModel(String(mesh.url)));
+      await runtime.import(name, await fetchModel(url), url);
     } catch (error) {
-      report(`The model of "${String(o.name).slice(0, 80)}" could not be had from ${String(mesh.url).slice(0, 200)} (${error instanceof Error ? error.message : String(error)}); it is left out.`);
+      report(`The model of "${String(o.name).slice(0, 80)}" could not be had from ${url.slice(0, 200)} (${error instanceof Error ? error.message : String(error)}); it is left out.`);
     }
   }
+  const renamed = (o: Scene['objects'][number]) => {
+    const mesh = o?.mesh;
+    if (mesh?.kind !== 'imported' || mesh.url === null) return o;
+    const name = names.get(mesh.name);
+    return name === undefined || name === mesh.name ? o : { ...o, mesh: { ...mesh, name } };
+  };
+  return Array.isArray(scene.objects) ? { ...scene, objects: scene.objects.map(renamed) } : scene;
 }
 
 /** Loads a scene's JSON text, its models fetched first; rejects if the engine refuses it. */
@@ -77,8 +97,7 @@ export async function loadSceneText(runtime: Runtime, json: string, report: (mes
   } catch {
     throw new LinkError('the link holds no valid scene');
   }
-  await fetchModels(runtime, scene, report);
-  await runtime.load(scene, true);
+  await runtime.load(await fetchModels(runtime, scene, report), true);
   return runtime.scene()!;
 }
 

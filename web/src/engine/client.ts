@@ -24,8 +24,9 @@ export class EngineClient {
   private pending = new Map<number, Pending>();
   private lastGood: string | null = null;
   private stopped = false;
-  /** Every model imported, so that a replaced worker can be given them again. */
-  private imported = new Map<string, Blob>();
+  /** Every model imported, with the address it came from (null: a file), so that a replaced
+   * worker can be given them again and a link's model is not fetched twice. */
+  private imported = new Map<string, { file: Blob; url: string | null }>();
 
   /** `onRestart` receives the fresh load after a crash, so the views can be rebuilt. */
   constructor(private readonly onRestart: (loaded: Loaded, reason: string) => void) {
@@ -63,7 +64,7 @@ export class EngineClient {
     if (this.lastGood !== null) {
       const scene = this.lastGood;
       // A model the fresh worker refuses now is left out of the scene, which still comes back.
-      Promise.allSettled([...this.imported].map(([name, file]) => this.send({ kind: 'import', name, file })))
+      Promise.allSettled([...this.imported].map(([name, { file }]) => this.send({ kind: 'import', name, file })))
         .then(() => this.load(scene, true))
         .then((loaded) => this.onRestart(loaded, reason))
         .catch(() => undefined);
@@ -99,15 +100,22 @@ export class EngineClient {
   }
 
   /** Imports a glTF file under `name`; rejects with the importer's message. */
-  async import(name: string, file: Blob): Promise<ImportSummary> {
+  async import(name: string, file: Blob, url: string | null): Promise<ImportSummary> {
     const reply = await this.send({ kind: 'import', name, file });
-    this.imported.set(name, file);
+    this.imported.set(name, { file, url });
     return (reply as Extract<Response, { kind: 'imported' }>).summary;
   }
 
-  /** Whether a model was imported under `name` in this session (names must stay unique). */
-  hasImported(name: string): boolean {
-    return this.imported.has(name);
+  /** Where the model imported under `name` in this session came from: its address, null for a
+   * file, undefined if there is none (names must stay unique). */
+  importedFrom(name: string): string | null | undefined {
+    return this.imported.get(name)?.url;
+  }
+
+  /** The name a model fetched from `url` was imported under in this session, if it was. */
+  importedAs(url: string): string | undefined {
+    for (const [name, model] of this.imported) if (model.url === url) return name;
+    return undefined;
   }
 
   /** Stops the worker for good (the page or element is going away). */

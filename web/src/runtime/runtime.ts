@@ -252,9 +252,10 @@ export class Runtime {
     return this.engine.presets();
   }
 
-  /** Imports a glTF file under `name`, for an object of a scene to name. */
-  import(name: string, file: Blob): Promise<ImportSummary> {
-    return this.engine.import(name, file);
+  /** Imports a glTF file under `name`, for an object of a scene to name; `url` is where it
+   * came from (null: a file). */
+  import(name: string, file: Blob, url: string | null): Promise<ImportSummary> {
+    return this.engine.import(name, file, url);
   }
 
   /** The terrain's surface under the point the camera orbits. */
