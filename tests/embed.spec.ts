@@ -1,6 +1,6 @@
 // Embedding a scene in another page: an iframe of embed.html, and the <octofield-scene> element.
 import { expect, test, type Frame, type Page } from '@playwright/test';
-import { distinctColors } from './helpers';
+import { distinctColors, fragment } from './helpers';
 
 async function frameOf(page: Page): Promise<Frame> {
   const handle = await page.locator('iframe#scene').elementHandle();
@@ -96,4 +96,17 @@ test('the element takes a scene link, and a bad one gives the demo and a message
   await page.evaluate(() => document.querySelector('octofield-scene')!.setAttribute('scene', '#s=garbage!!'));
   await expect(page.locator('octofield-scene').locator('.message')).toContainText('could not be read');
   await expect.poll(async () => ((await sceneOf()) as { tree: { max_per_leaf: number } }).tree.max_per_leaf).toBe(8);
+});
+
+test('an embed asked for an overlay too large to draw says so', async ({ page }) => {
+  await page.goto('./?paused');
+  await page.evaluate(() => window.octofield.ready);
+  const scene = (await page.evaluate(() => window.octofield.scene()))!;
+  // N = 1 over a 513 x 513 terrain: every one of its half a million triangles gets leaves of its own.
+  const dense = { ...scene, terrain: { ...scene.terrain, resolution: 513 }, tree: { ...scene.tree, max_per_leaf: 1, max_depth: 10 } };
+  await page.goto(`embed.html?overlay=1&autoplay=0${fragment(JSON.stringify(dense))}`);
+  await page.evaluate(() => window.octofield.ready);
+  expect((await page.evaluate(() => window.octofield.stats()))!.leaves).toBeGreaterThan(300_000);
+  await expect(page.getByRole('alert')).toContainText('too many leaves to draw');
+  expect(await page.evaluate(() => window.octofield.view().overlayBoxes)).toBe(0);
 });

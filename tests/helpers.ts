@@ -1,5 +1,6 @@
 // Shared by the browser tests: open a page through its automation hook and watch its console.
 import { expect, type Page } from '@playwright/test';
+import { deflateSync, strToU8 } from 'fflate';
 import { PNG } from 'pngjs';
 
 /** Console errors and uncaught exceptions of the page, collected from before it loads. */
@@ -41,4 +42,10 @@ export async function setNumber(page: Page, label: string, value: string): Promi
   const input = page.getByRole('textbox', { name: label });
   await input.fill(value);
   await input.press('Enter');
+}
+
+/** The app's own encoding of a scene in a link (share/link.ts), for links made by hand. */
+export function fragment(text: string): string {
+  const bytes = deflateSync(strToU8(text), { level: 9 });
+  return '#s=' + Buffer.from(bytes).toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }

@@ -1,13 +1,6 @@
 // Sharing a scene by link, keeping it across reloads, and refusing hostile links.
 import { expect, test, type Page } from '@playwright/test';
-import { deflateSync, strToU8 } from 'fflate';
-import { expectMessage, open, setNumber } from './helpers';
-
-/** The app's own encoding of a scene in a link (share/link.ts), for links made by hand. */
-function fragment(text: string): string {
-  const bytes = deflateSync(strToU8(text), { level: 9 });
-  return '#s=' + Buffer.from(bytes).toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
-}
+import { expectMessage, fragment, open, setNumber } from './helpers';
 
 const sceneOf = (page: Page) => page.evaluate(() => window.octofield.scene());
 const positionsAfter = (page: Page, steps: number) =>

@@ -11,7 +11,7 @@
 // the element is out of view or its tab is hidden.
 import type { Scene } from '../engine/schema';
 import { Runtime, type ShownStats } from '../runtime/runtime';
-import { loadLinked } from './scene-source';
+import { loadLinked, noticesOf } from './scene-source';
 
 const STYLE = `
   :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }
@@ -36,7 +36,8 @@ export class OctofieldScene extends HTMLElement {
     let announced = false;
     this.runtime = new Runtime(shadow.querySelector<HTMLElement>('.viewport')!, {
       loaded: (scene, loaded) => {
-        if (loaded.leftOut.length > 0) this.say(`Left out: ${loaded.leftOut.join(', ')} (its model could not be had).`);
+        const notices = noticesOf(this.runtime!, loaded);
+        if (notices.length > 0) this.say(notices.join(' '));
         if (!announced) this.dispatchEvent(new CustomEvent<Scene>('ready', { detail: scene }));
         announced = true;
       },

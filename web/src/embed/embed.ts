@@ -4,7 +4,7 @@
 import './embed.css';
 import { installHook } from '../app/hook';
 import { Runtime } from '../runtime/runtime';
-import { loadLinked } from './scene-source';
+import { loadLinked, noticesOf } from './scene-source';
 
 const params = new URLSearchParams(location.search);
 const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
@@ -19,7 +19,8 @@ function say(text: string): void {
 
 const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
   loaded: (_, loaded) => {
-    if (loaded.leftOut.length > 0) say(`Left out: ${loaded.leftOut.join(', ')} (its model could not be had).`);
+    const notices = noticesOf(runtime, loaded);
+    if (notices.length > 0) say(notices.join(' '));
   },
 });
 runtime.view.boxes = params.get('overlay') === '1';

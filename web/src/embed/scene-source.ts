@@ -1,6 +1,7 @@
 // Where a shared scene comes from: a link's fragment (or a whole link), its models fetched
 // from where they came from; else the cloud demo. The app, embed.html and <octofield-scene>
 // all open links this way.
+import type { Loaded } from '../engine/client';
 import type { Scene } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
 import { decodeFragment, LinkError } from '../share/link';
@@ -99,6 +100,17 @@ export async function loadSceneText(runtime: Runtime, json: string, report: (mes
   }
   await runtime.load(await fetchModels(runtime, scene, report), true);
   return runtime.scene()!;
+}
+
+/** What the reader of an embedded scene is told once it is built: objects left out, and an
+ * overlay asked for that is too large to draw. */
+export function noticesOf(runtime: Runtime, loaded: Loaded): string[] {
+  const notices: string[] = [];
+  if (loaded.leftOut.length > 0) notices.push(`Left out: ${loaded.leftOut.join(', ')} (its model could not be had).`);
+  if ((runtime.view.boxes || runtime.view.arrows) && runtime.overlayTooLarge) {
+    notices.push('The octree has too many leaves to draw (more than 300,000), so the overlay is off.');
+  }
+  return notices;
 }
 
 /** The fragment of a scene link, `#s=...`, given a link, a fragment, or nothing. */
