@@ -14,9 +14,11 @@ export class Gizmo {
   private selection: Selection | null = null;
   private scene: Scene | null = null;
 
-  constructor(stage: Stage, private readonly commit: (edit: Edit) => void) {
+  constructor(private readonly stage: Stage, private readonly commit: (edit: Edit) => void) {
     this.controls = new TransformControls(stage.camera, stage.renderer.domElement);
     stage.scene.add(this.proxy, this.controls.getHelper());
+    // Its handles light up under the pointer and follow a drag: each is a change to draw.
+    this.controls.addEventListener('change', () => stage.invalidate());
     this.controls.addEventListener('dragging-changed', (e) => {
       stage.controls.enabled = !e.value;
       if (!e.value) this.finish();
@@ -67,6 +69,7 @@ export class Gizmo {
     } else {
       this.controls.detach();
     }
+    this.stage.invalidate();
   }
 
   private finish(): void {

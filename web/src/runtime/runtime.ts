@@ -127,6 +127,7 @@ export class Runtime {
     this.setStats(loaded.stats);
     this.applyView();
     if (first) this.stage.frame(this.terrain.bounds());
+    this.stage.invalidate();
     this.events.loaded?.(scene, loaded);
   }
 
@@ -152,6 +153,7 @@ export class Runtime {
     const hi = axis >= 0 ? this.volume.max.getComponent(axis) : 0;
     this.overlay.filter({ minDepth: v.minDepth, maxDepth: v.maxDepth, sliceAxis: axis, slice: lo + (hi - lo) * v.slicePosition });
     this.fields.group.visible = v.fields;
+    this.stage.invalidate();
   }
 
   private setStats(stats: Stats): void {
@@ -164,6 +166,7 @@ export class Runtime {
     this.recycled = this.particles.setPositions(stepped.positions);
     this.objects.setPoses(stepped.poses);
     this.recycledPoses = stepped.poses;
+    this.stage.invalidate();
     if (stepped.stats) this.setStats(stepped.stats);
     this.events.stepped?.(steps);
   }

@@ -10,6 +10,9 @@ export class Stage {
   readonly controls: OrbitControls;
   private readonly resizes = new ResizeObserver(() => this.resize());
   private readonly scratch = [new THREE.Vector3(), new THREE.Vector3()];
+  /** Whether the picture is out of date: a paused or held scene whose camera stays still is
+   * not drawn again, so an idle page (or a docs page of embeds) costs next to nothing. */
+  private changed = true;
 
   constructor(readonly container: HTMLElement) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
@@ -65,6 +68,7 @@ export class Stage {
     this.camera.position.lerp(wanted, k);
     wanted.copy(object.position).addScaledVector(flat, 6);
     this.controls.target.lerp(wanted, k);
+    this.changed = true;
   }
 
   private resize(): void {
@@ -73,6 +77,7 @@ export class Stage {
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.changed = true;
   }
 
   /** Pixels per world unit at distance 1, for sizing point sprites. */
@@ -81,8 +86,17 @@ export class Stage {
     return h / (2 * Math.tan(THREE.MathUtils.degToRad(this.camera.fov) / 2));
   }
 
+  /** Something drawn has changed: draw it on the next frame. */
+  invalidate(): void {
+    this.changed = true;
+  }
+
+  /** Draws the frame if anything changed since the last one (the orbit controls, easing to a
+   * stop, say so themselves). */
   render(): void {
-    this.controls.update();
+    if (this.controls.update()) this.changed = true;
+    if (!this.changed) return;
+    this.changed = false;
     this.renderer.render(this.scene, this.camera);
   }
 }
