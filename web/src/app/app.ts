@@ -291,6 +291,7 @@ export class App {
       const rect = canvas.getBoundingClientRect();
       const pointer = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
       const ray = new THREE.Raycaster();
+      this.runtime.stage.updateMatrices();
       ray.setFromCamera(pointer, this.runtime.stage.camera);
       const pickable = [this.runtime.objects.group, this.emitters.group, ...(this.runtime.view.fields ? [this.runtime.fields.group] : [])];
       for (const hit of ray.intersectObjects(pickable, true)) {

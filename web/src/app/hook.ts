@@ -69,6 +69,7 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
     link: () => page.link?.() ?? '',
     project: ([x, y, z]) => {
       const camera = r.stage.camera;
+      r.stage.updateMatrices();
       const p = new THREE.Vector3(x, y, z).project(camera);
       if (p.z > 1) return null;
       const rect = r.stage.renderer.domElement.getBoundingClientRect();

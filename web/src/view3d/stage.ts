@@ -86,6 +86,13 @@ export class Stage {
     return h / (2 * Math.tan(THREE.MathUtils.degToRad(this.camera.fov) / 2));
   }
 
+  /** Brings the world matrices up to what was last set, as drawing a frame would: for
+   * projecting and picking between frames (a scene just loaded is drawn on the next one). */
+  updateMatrices(): void {
+    this.scene.updateMatrixWorld();
+    this.camera.updateMatrixWorld();
+  }
+
   /** Something drawn has changed: draw it on the next frame. */
   invalidate(): void {
     this.changed = true;
