@@ -49,10 +49,10 @@ export async function fetchModel(url: string): Promise<Blob> {
 
 /** Imports the models a scene names by address, before the scene is built (objects whose
  * model cannot be had are left out by the engine, which says so). A model already imported
- * from the same address is used again, under whatever name it has; when its name is taken by another model of this session
- * (a file dropped here, another address), it comes in under a name of its own, and the scene
- * returned names that. The text is not trusted: only the fields read here are looked at, and
- * the engine validates the rest. */
+ * from the same address is used again, under whatever name it has; one whose name another
+ * model of this session has (a file dropped here, another address) comes in under a name of
+ * its own, which the scene returned names. The text is not trusted: only the fields read here
+ * are looked at, and the engine validates the rest. */
 export async function fetchModels(runtime: Runtime, scene: Scene, report: (message: string) => void): Promise<Scene> {
   const objects = Array.isArray(scene.objects) ? scene.objects : [];
   const engine = runtime.engine;
