@@ -68,7 +68,6 @@ export class Stage {
     this.camera.position.lerp(wanted, k);
     wanted.copy(object.position).addScaledVector(flat, 6);
     this.controls.target.lerp(wanted, k);
-    this.changed = true;
   }
 
   private resize(): void {
@@ -98,8 +97,8 @@ export class Stage {
     this.changed = true;
   }
 
-  /** Draws the frame if anything changed since the last one (the orbit controls, easing to a
-   * stop, say so themselves). */
+  /** Draws the frame if anything changed since the last one (the orbit controls notice the
+   * camera moving, by the user, `frame` or `follow`, and easing to a stop). */
   render(): void {
     if (this.controls.update()) this.changed = true;
     if (!this.changed) return;
