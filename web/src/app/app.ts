@@ -2,6 +2,7 @@
 // and redo, the scene kept in localStorage and shared by link, and models the user brings.
 import * as THREE from 'three';
 import type { Scene } from '../engine/schema';
+import { MAX_OVERLAY_LEAVES } from '../engine/views';
 import { Gizmo, type GizmoMode } from '../edit/gizmo';
 import { History } from '../edit/history';
 import { remove, type Edit, type Selection } from '../edit/operations';
@@ -13,7 +14,7 @@ import { Messages, Progress } from '../ui/messages';
 import { Panel } from '../ui/panel';
 import { StatsPanel } from '../ui/stats';
 import { EmitterView } from '../view3d/emitters';
-import { MAX_FILE_BYTES, objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
+import { objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
 
 export class App {
   readonly runtime: Runtime;
@@ -60,7 +61,7 @@ export class App {
         this.runtime.applyView();
         const v = this.runtime.view;
         if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
-          this.messages.info('This octree has too many leaves to draw (more than 300,000): raise N or lower the depth to see it.');
+          this.messages.info(`This octree has too many leaves to draw (more than ${MAX_OVERLAY_LEAVES.toLocaleString('en')}): raise N or lower the depth to see it.`);
         }
       },
       preset: (name) => void this.loadPreset(name),
@@ -314,10 +315,6 @@ export class App {
     const current = this.runtime.scene();
     if (!current || this.busy) return;
     const display = objectName(fileName);
-    if (file.size > MAX_FILE_BYTES) {
-      this.messages.error(`${display} is too large: ${(file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of 200 MiB.`);
-      return;
-    }
     this.busy = true;
     const meshName = uniqueMeshName(current, display, (name) => this.runtime.engine.importedFrom(name) !== undefined);
     try {

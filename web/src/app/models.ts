@@ -5,9 +5,6 @@
 import type { ImportSummary } from '../engine/protocol';
 import type { ObjectSpec, Scene } from '../engine/schema';
 
-/** Files larger than the importer's limit are refused before they are read. */
-export const MAX_FILE_BYTES = 200 * 1024 * 1024;
-
 export interface ModelOptions {
   /** A moving object is pushed by the fields and the other objects; an obstacle only pushes. */
   moving: boolean;

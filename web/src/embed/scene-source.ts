@@ -5,7 +5,8 @@ import type { Loaded } from '../engine/client';
 import type { Scene } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
 import { decodeFragment, LinkError } from '../share/link';
-import { MAX_FILE_BYTES, uniqueMeshName } from '../app/models';
+import { uniqueMeshName } from '../app/models';
+import { MAX_IMPORT_BYTES, MAX_OVERLAY_LEAVES } from '../engine/views';
 
 /** A scene may fetch this many models, each at most the importer's limit. */
 const MAX_FETCHED_MODELS = 16;
@@ -29,8 +30,8 @@ export async function fetchModel(url: string): Promise<Blob> {
   if (address === null) throw new Error('its address is not http(s)');
   const response = await fetch(address, { credentials: 'omit' });
   if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
-  const tooLarge = () => new Error(`larger than ${MAX_FILE_BYTES / 1024 / 1024} MiB`);
-  if (Number(response.headers.get('content-length') ?? 0) > MAX_FILE_BYTES) throw tooLarge();
+  const tooLarge = () => new Error(`larger than ${MAX_IMPORT_BYTES / 2 ** 20} MiB`);
+  if (Number(response.headers.get('content-length') ?? 0) > MAX_IMPORT_BYTES) throw tooLarge();
   if (response.body === null) return response.blob();
   const reader = response.body.getReader();
   const parts: Uint8Array<ArrayBuffer>[] = [];
@@ -39,7 +40,7 @@ export async function fetchModel(url: string): Promise<Blob> {
     const { done, value } = await reader.read();
     if (done) return new Blob(parts);
     size += value.byteLength;
-    if (size > MAX_FILE_BYTES) {
+    if (size > MAX_IMPORT_BYTES) {
       void reader.cancel();
       throw tooLarge();
     }
@@ -108,7 +109,7 @@ export function noticesOf(runtime: Runtime, loaded: Loaded): string[] {
   const notices: string[] = [];
   if (loaded.leftOut.length > 0) notices.push(`Left out: ${loaded.leftOut.join(', ')} (its model could not be had).`);
   if ((runtime.view.boxes || runtime.view.arrows) && runtime.overlayTooLarge) {
-    notices.push('The octree has too many leaves to draw (more than 300,000), so the overlay is off.');
+    notices.push(`The octree has too many leaves to draw (more than ${MAX_OVERLAY_LEAVES.toLocaleString('en')}), so the overlay is off.`);
   }
   return notices;
 }

@@ -15,6 +15,10 @@ export const POSE_STRIDE = 7;
  * 1 KiB of vertices a leaf), and its leaves are not sent to the page at all. */
 export const MAX_OVERLAY_LEAVES = 300_000;
 
+/** The importer's limit on a file's size (crate/src/import: 200 MiB), checked before the bytes
+ * are read, by the worker for a file and as they arrive for a model fetched by address. */
+export const MAX_IMPORT_BYTES = 200 * 1024 * 1024;
+
 export const Leaf = {
   MIN_X: 0,
   SIZE: 3,

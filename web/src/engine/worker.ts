@@ -3,10 +3,7 @@
 import init, { Engine, Library, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
 import type { ImportSummary, ObjectData, Request, Response, TerrainData } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
-import { LEAF_STRIDE, MAX_OVERLAY_LEAVES, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
-
-/** The importer's limit on a file's size (crate/src/import: 200 MiB). */
-const MAX_IMPORT_BYTES = 200 * 1024 * 1024;
+import { LEAF_STRIDE, MAX_IMPORT_BYTES, MAX_OVERLAY_LEAVES, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
 
 interface WorkerScope {
   postMessage(message: Response, transfer?: Transferable[]): void;
@@ -106,7 +103,7 @@ async function handle(request: Request): Promise<void> {
   if (request.kind === 'import') {
     // The importer refuses more, but only after the bytes are in WASM memory: refuse first.
     if (request.file.size > MAX_IMPORT_BYTES) {
-      throw new Error(`the model is too large: ${(request.file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of 200 MiB`);
+      throw new Error(`the model is too large: ${(request.file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of ${MAX_IMPORT_BYTES / 2 ** 20} MiB`);
     }
     const bytes = new Uint8Array(await request.file.arrayBuffer());
     const summary = JSON.parse(library.importModel(request.name, bytes)) as ImportSummary;
