@@ -4,8 +4,11 @@
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 cd "$(root_dir)"
+ensure_node
 ensure_rust
+step "cargo bench (native, release)" "a benchmark failed to build or run: see above"
 cargo bench --manifest-path crate/Cargo.toml --bench tree --bench step
 bash scripts/build-web.sh
 ensure_chromium
+step "the benchmark page in headless Chromium" "see the browser's message above"
 node scripts/bench-browser.mjs

@@ -2,15 +2,15 @@
 # Builds the core for the browser, one step after another: cargo for wasm32, then wasm-bindgen
 # (--target web) into web/pkg/, then wasm-opt only if it is installed. web/pkg/ is generated,
 # not committed. The wasm-bindgen CLI is pinned to the crate's version in Cargo.lock
-# (ensure_wasm_toolchain in lib.sh), since the two must match exactly.
+# (ensure_wasm_bindgen in lib.sh), since the two must match exactly.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 cd "$(root_dir)"
 ensure_wasm_toolchain
 
-log "cargo build --target wasm32-unknown-unknown --release"
+step "cargo build --target wasm32-unknown-unknown --release" "the Rust core does not compile for wasm32: see the errors above"
 cargo build --manifest-path crate/Cargo.toml --target wasm32-unknown-unknown --release --lib --quiet
-log "wasm-bindgen --target web"
+step "wasm-bindgen --target web" "see wasm-bindgen's message above; 'cargo clean --manifest-path crate/Cargo.toml' and a rebuild may help"
 wasm-bindgen --target web --out-dir web/pkg --out-name octofield \
   crate/target/wasm32-unknown-unknown/release/octofield.wasm
 if command -v wasm-opt >/dev/null 2>&1; then

@@ -4,7 +4,9 @@
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 cd "$(root_dir)"
+ensure_node
 bash scripts/build-wasm.sh
-log "vite build (the site, then the <octofield-scene> library into dist/lib)"
+step "vite build (the site, then the <octofield-scene> library into dist/lib)" \
+  "see Vite's message above; 'npm install' first if a package is missing"
 npx vite build --logLevel warn
 npx vite build --config vite.lib.config.ts --logLevel warn

@@ -1,9 +1,59 @@
-# Shared by the scripts in this folder: logging and the idempotent installers.
-# Every installer checks first and does nothing when the tool is already there.
+# Shared by the scripts in this folder: logging, one-line failure messages, and the idempotent
+# installers. Every installer checks first and does nothing when the tool is already there; when
+# it installs, it says what and about how long, and afterwards how long it took.
+#
+# NOTE: the scripts run under `set -euo pipefail`. There, `x=$(tool …)` ends the script when the
+# tool is missing or fails, before any line that was meant to install it. So every probe of a tool
+# that may be absent goes through `probe`, which cannot fail, and the installers decide on what
+# it printed. tests/setup/fresh-machine.sh runs these functions with the tools taken away.
 
-log() { printf '\033[1m[octofield %4ss]\033[0m %s\n' "$SECONDS" "$*" >&2; }
+# Bold (red for a failure) on a terminal; plain in a log file or CI.
+if [ -t 2 ]; then bold=$'\033[1m' red=$'\033[1;31m' plain=$'\033[0m'; else bold="" red="" plain=""; fi
+# Seconds since the outermost script started, so nested scripts keep one clock.
+export OCTOFIELD_START=${OCTOFIELD_START:-$EPOCHSECONDS}
+log() { printf '%s[octofield %4ss]%s %s\n' "$bold" "$((EPOCHSECONDS - OCTOFIELD_START))" "$plain" "$*" >&2; }
+
+# One line that says what failed and what to do, then stop.
+fail() {
+  printf '%s[octofield] %s%s\n' "$red" "$*" "$plain" >&2
+  exit 1
+}
+
+# The step under way and what to do if it fails, for the line the ERR trap prints.
+OCTOFIELD_STEP="" OCTOFIELD_HINT=""
+step() {
+  OCTOFIELD_STEP=$1 OCTOFIELD_HINT=$2
+  log "$1"
+}
+
+# Any command that fails outside an installer: one line naming it and the step, never a bare exit
+# code. A nested script of ours has already said its line, so its caller stays quiet.
+on_error() {
+  local rc=$1 command=$2
+  case "$command" in bash\ *) exit "$rc" ;; esac
+  local what="'$command' failed (exit $rc)"
+  [ -n "$OCTOFIELD_STEP" ] && what="$OCTOFIELD_STEP: $what"
+  fail "$what. ${OCTOFIELD_HINT:-See the output above.}"
+}
+set -E
+trap 'on_error $? "$BASH_COMMAND"' ERR
 
 root_dir() { cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd; }
+
+# What a command prints, or nothing when it is missing or fails: safe in `x=$(probe …)`.
+probe() { command -v "$1" >/dev/null 2>&1 && "$@" 2>/dev/null || true; }
+
+# Is version $1 at least $2 (dotted numbers)?
+version_at_least() { [ "$(printf '%s\n%s\n' "$2" "$1" | sort -V | head -n 1)" = "$2" ]; }
+
+# Runs an install, timed, with a line before (what, why, about how long) and after.
+install_step() {
+  local what=$1 why=$2 estimate=$3 hint=$4 start=$EPOCHSECONDS
+  shift 4
+  log "installing $what, $why ($estimate, once)"
+  "$@" || fail "installing $what failed ('$*'): $hint"
+  log "installed $what in $((EPOCHSECONDS - start)) s"
+}
 
 # The wasm-bindgen CLI must be exactly the version of the wasm-bindgen crate in Cargo.lock:
 # the generated JS glue and the WASM module's custom section are checked against each other.
@@ -12,40 +62,85 @@ wasm_bindgen_version() {
     "$(root_dir)/crate/Cargo.lock"
 }
 
+# The oldest Rust the crate builds with: `rust-version` in crate/Cargo.toml, written once there.
+rust_version_required() {
+  awk -F'"' '/^rust-version *=/ { print $2; exit }' "$(root_dir)/crate/Cargo.toml"
+}
+
+ensure_node() {
+  local have want=20.19.0
+  have=$(probe node --version)
+  have=${have#v}
+  [ -n "$have" ] || fail "node is missing: install Node.js $want or later (https://nodejs.org), then run this again"
+  version_at_least "$have" "$want" ||
+    fail "Node.js $have is older than the $want that Vite needs: install a newer Node.js, then run this again"
+}
+
 ensure_rust() {
-  command -v cargo >/dev/null 2>&1 && return 0
-  log "cargo is missing: install Rust from https://rustup.rs and run this again"
-  exit 1
+  command -v cargo >/dev/null 2>&1 ||
+    fail "cargo is missing: install Rust from https://rustup.rs, then run this again"
+  local have want
+  want=$(rust_version_required)
+  have=$(probe rustc --version | awk '{ print $2 }')
+  [ -n "$have" ] || fail "rustc does not answer 'rustc --version': reinstall Rust from https://rustup.rs"
+  have=${have%%-*}
+  version_at_least "$have" "$want" ||
+    fail "Rust $have is older than the $want this crate needs (rust-version in crate/Cargo.toml): run 'rustup update stable', then run this again"
+}
+
+ensure_wasm_target() {
+  local installed
+  installed=$(probe rustup target list --installed)
+  grep -qx wasm32-unknown-unknown <<<"$installed" && return 0
+  command -v rustup >/dev/null 2>&1 ||
+    fail "the Rust target wasm32-unknown-unknown is needed and there is no rustup to add it: install Rust with rustup (https://rustup.rs)"
+  install_step "the Rust target wasm32-unknown-unknown" "which the browser build needs" "rustup downloads it: about 30 s" \
+    "check that static.rust-lang.org is reachable, then run this again" \
+    rustup target add wasm32-unknown-unknown
+}
+
+ensure_wasm_bindgen() {
+  local want have
+  want=$(wasm_bindgen_version)
+  [ -n "$want" ] || fail "crate/Cargo.lock names no wasm-bindgen: run 'cargo generate-lockfile --manifest-path crate/Cargo.toml'"
+  have=$(probe wasm-bindgen --version | awk '{ print $2 }')
+  [ "$have" = "$want" ] && return 0
+  install_step "wasm-bindgen-cli $want" "the version of the crate in Cargo.lock (found ${have:-none})" \
+    "cargo compiles it from source: about 3 to 6 minutes" \
+    "check that crates.io is reachable, then run this again" \
+    cargo install wasm-bindgen-cli --version "$want"
+  # cargo installs into its own bin folder, which a fresh shell may not have on PATH yet.
+  have=$(probe wasm-bindgen --version | awk '{ print $2 }')
+  if [ "$have" != "$want" ]; then
+    PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
+    have=$(probe wasm-bindgen --version | awk '{ print $2 }')
+  fi
+  [ "$have" = "$want" ] ||
+    fail "wasm-bindgen-cli $want was installed but 'wasm-bindgen --version' says '${have:-nothing}': put ${CARGO_HOME:-$HOME/.cargo}/bin first on PATH"
 }
 
 ensure_wasm_toolchain() {
   ensure_rust
-  if ! rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
-    log "adding the rustup target wasm32-unknown-unknown"
-    rustup target add wasm32-unknown-unknown
-  fi
-  local want have
-  want=$(wasm_bindgen_version)
-  have=$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')
-  if [ "$have" != "$want" ]; then
-    log "installing wasm-bindgen-cli $want (found '${have:-none}'); this takes a few minutes, once"
-    cargo install wasm-bindgen-cli --version "$want"
-  fi
+  ensure_wasm_target
+  ensure_wasm_bindgen
 }
 
 # The Chromium that Playwright drives: $CHROMIUM_PATH, else Debian's /usr/bin/chromium, which
 # this installs when it can (as root, or with sudo), since Playwright's own download may be
 # unreachable.
 ensure_chromium() {
-  if [ -n "${CHROMIUM_PATH:-}" ] || [ -x /usr/bin/chromium ]; then return 0; fi
-  if command -v apt-get >/dev/null 2>&1; then
-    local sudo=""
-    [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null 2>&1 && sudo="sudo"
-    if [ "$(id -u)" -eq 0 ] || [ -n "$sudo" ]; then
-      log "installing Debian's chromium for the browser tests"
-      $sudo apt-get update -qq && $sudo apt-get install -y -qq chromium >/dev/null
-      return 0
-    fi
+  if [ -n "${CHROMIUM_PATH:-}" ]; then
+    [ -x "$CHROMIUM_PATH" ] || fail "CHROMIUM_PATH=$CHROMIUM_PATH is not an executable: point it at a Chromium, or unset it"
+    return 0
   fi
-  log "no Chromium found: set CHROMIUM_PATH, or run 'npx playwright install chromium'"
+  [ -x /usr/bin/chromium ] && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null 2>&1 && sudo="sudo"
+  if command -v apt-get >/dev/null 2>&1 && { [ "$(id -u)" -eq 0 ] || [ -n "$sudo" ]; }; then
+    install_step "Debian's chromium" "for the browser tests" "apt-get: about 1 to 2 minutes" \
+      "install Chromium yourself and set CHROMIUM_PATH to it" \
+      bash -c "$sudo apt-get update -qq && $sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null"
+    return 0
+  fi
+  log "no Chromium at /usr/bin/chromium and no apt-get to install it: using Playwright's own browser (if missing, set CHROMIUM_PATH or run 'npx playwright install chromium')"
 }

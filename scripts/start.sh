@@ -3,6 +3,7 @@
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 cd "$(root_dir)"
+ensure_node
 bash scripts/build-wasm.sh
-log "serving on http://localhost:5173/"
+log "serving on http://localhost:5173/ (Ctrl+C stops it)"
 exec npx vite

@@ -1,26 +1,31 @@
 #!/usr/bin/env bash
-# `npm test`: the same gates for a newcomer and for CI, cheapest first: Rust formatting, lints
-# (native and wasm32) and tests, the generated TypeScript schema, TypeScript checks, then the
-# production build in a real Chromium.
+# `npm test`: the same gates for a newcomer and for CI, cheapest first: the setup scripts on a
+# machine without the tools, Rust formatting, lints (native and wasm32) and tests, the generated
+# TypeScript schema, TypeScript checks, then the production build in a real Chromium.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 cd "$(root_dir)"
-ensure_wasm_toolchain
 manifest=crate/Cargo.toml
 
-log "cargo fmt --check"
+step "the setup scripts on a machine without the tools (tests/setup/fresh-machine.sh)" \
+  "a fresh machine would not get set up: run 'bash tests/setup/fresh-machine.sh' and read its failures"
+bash tests/setup/fresh-machine.sh
+ensure_node
+ensure_wasm_toolchain
+
+step "cargo fmt --check" "run 'cargo fmt --manifest-path $manifest' to format the Rust code"
 cargo fmt --manifest-path $manifest -- --check
-log "cargo clippy (native, with the schema feature, and wasm32)"
+step "cargo clippy (native, with the schema feature, and wasm32)" "fix the lints printed above"
 cargo clippy --manifest-path $manifest --all-targets --features schema --quiet -- -D warnings
 cargo clippy --manifest-path $manifest --target wasm32-unknown-unknown --lib --quiet -- -D warnings
 # One build for every test, the schema check (tests/schema.rs: the TypeScript types are
 # generated from the Rust ones and current) among them.
-log "cargo test"
+step "cargo test" "a Rust test failed (named above); run it alone with 'cargo test --manifest-path $manifest --features schema NAME'"
 cargo test --manifest-path $manifest --features schema --quiet
 
 bash scripts/build-web.sh
-log "tsc --noEmit"
+step "tsc --noEmit" "fix the TypeScript errors printed above"
 npx tsc --noEmit -p .
 ensure_chromium
-log "playwright"
+step "playwright" "a browser test failed (named above; traces in test-results/); run it alone with 'npx playwright test tests/FILE.spec.ts'"
 npx playwright test
