@@ -5,6 +5,8 @@ import { existsSync } from 'node:fs';
 // Chromium when it is there, else Playwright's (for machines with internet).
 const executablePath =
   process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+// The preview server's port: OCTOFIELD_PORT lets two checkouts run their suites side by side.
+const port = Number(process.env.OCTOFIELD_PORT || 4173);
 
 export default defineConfig({
   testDir: 'tests',
@@ -15,7 +17,7 @@ export default defineConfig({
   workers: 1,
   reporter: [['list']],
   use: {
-    baseURL: 'http://localhost:4173/',
+    baseURL: `http://localhost:${port}/`,
     viewport: { width: 1280, height: 800 },
     launchOptions: {
       executablePath,
@@ -34,8 +36,8 @@ export default defineConfig({
   // The production build, served as the static files it is. Vite 8 refuses a second preview of
   // one project (say, `npm run bench` at the same time) unless told its own port is enough.
   webServer: {
-    command: 'npx vite preview --bypass-lock',
-    url: 'http://localhost:4173/',
+    command: `npx vite preview --bypass-lock --port ${port} --strictPort`,
+    url: `http://localhost:${port}/`,
     reuseExistingServer: false,
     timeout: 120_000,
   },
