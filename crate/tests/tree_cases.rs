@@ -173,10 +173,11 @@ fn hit_test_averages_directions_and_takes_the_deepest_magnitude() {
 
 #[test]
 fn a_moved_and_rotated_field_object_repels_as_at_rest() {
-    let tree = Octree::build(&mesh(&[A, A2, B]), &params(1, 0.0)).unwrap();
+    let triangles = mesh(&[A, A2, B]);
+    let tree = Octree::build(&triangles, &params(1, 0.0)).unwrap();
     // A quarter turn about +y takes local +z to world +x and local +x to world -z.
     let pose = Pose::new(Quat::from_rotation_y(FRAC_PI_2), Vec3::new(10.0, -2.0, 5.0));
-    let object = FieldObject::new(tree.clone(), pose);
+    let object = FieldObject::new(tree.clone(), std::sync::Arc::new(triangles), pose);
     for local in [
         Vec3::new(0.2, 0.2, 0.2),
         Vec3::new(1.5, 0.5, 0.5),

@@ -191,6 +191,16 @@ fn every_leaf_keeps_the_n_objects_rule() {
             for leaf in tree.leaves() {
                 let inside = tree.pieces_in(leaf.cell, segments);
                 assert_eq!(leaf.count as usize, inside.len(), "seed {seed} {params:?}");
+                let mut listed: Vec<usize> = tree
+                    .leaf_pieces(leaf.cell)
+                    .iter()
+                    .map(|&i| i as usize)
+                    .collect();
+                listed.sort_unstable();
+                assert_eq!(
+                    listed, inside,
+                    "seed {seed} {params:?}: the leaf's own pieces"
+                );
                 assert!(
                     leaf.count <= params.max_per_leaf || leaf.cell.depth == params.max_depth,
                     "seed {seed} {params:?} {leaf:?}"
@@ -216,4 +226,60 @@ fn every_leaf_keeps_the_n_objects_rule() {
             );
         }
     }
+}
+
+/// The leaves' piece lists (what the exact checks read instead of every triangle): for random
+/// boxes, every triangle that reaches into the box (found by sampling it, not by the tree's
+/// overlap test) is listed by some visited surface leaf.
+#[test]
+fn surface_leaves_in_a_box_list_every_piece_there() {
+    for seed in 30..=33u64 {
+        let mut rng = Rng::new(seed);
+        let positions: Vec<f32> = (0..600).map(|_| rng.range(0.0, 10.0)).collect();
+        let indices: Vec<u32> = (0..198).collect();
+        let mesh = Mesh::from_flat(&positions, &indices).unwrap();
+        let triangles: Vec<_> = mesh.triangles().collect();
+        for params in parameter_matrix() {
+            let tree = Octree::build(&mesh, &params).unwrap();
+            for _ in 0..40 {
+                let lo = Vec3::new(
+                    rng.range(-2.0, 11.0),
+                    rng.range(-2.0, 11.0),
+                    rng.range(-2.0, 11.0),
+                );
+                let size = Vec3::new(
+                    rng.range(0.0, 2.0),
+                    rng.range(0.0, 2.0),
+                    rng.range(0.0, 2.0),
+                );
+                let query = octofield::Aabb::new(lo, lo + size);
+                let mut seen = std::collections::BTreeSet::new();
+                let _ = tree.for_each_surface_leaf_in(&query, |pieces| {
+                    seen.extend(pieces.iter().copied());
+                    std::ops::ControlFlow::Continue(())
+                });
+                for (i, t) in triangles.iter().enumerate() {
+                    if triangle_touches_box(t, &query) {
+                        assert!(
+                            seen.contains(&(i as u32)),
+                            "seed {seed} {params:?}: triangle {i} overlaps {query:?} but no visited leaf lists it"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// A triangle against a box, written plainly for the test: sampled on a fine barycentric grid.
+/// (It may miss a sliver of overlap, never invent one, which is the direction the check needs.)
+fn triangle_touches_box(t: &octofield::Triangle, b: &octofield::Aabb<Vec3>) -> bool {
+    let steps = 24;
+    (0..=steps).any(|i| {
+        (0..=steps - i).any(|j| {
+            let (u, v) = (i as f32 / steps as f32, j as f32 / steps as f32);
+            let p = t.0[0] + (t.0[1] - t.0[0]) * u + (t.0[2] - t.0[0]) * v;
+            (0..3).all(|a| p[a] >= b.min[a] && p[a] <= b.max[a])
+        })
+    })
 }

@@ -85,34 +85,48 @@ impl Heightfield {
     }
 
     /// Whether any of these triangles (in world space) reaches the terrain: crosses or touches
-    /// its surface, or has a vertex below it. Only the grid cells under each triangle are
-    /// tested, so an object against a large terrain costs little.
+    /// its surface, or has a vertex below it.
     pub fn touches(&self, triangles: &[Triangle]) -> bool {
-        let below = |p: glam::Vec3| self.height_at(p.x, p.z).is_some_and(|h| p.y < h);
+        self.first_contact(triangles).is_some()
+    }
+
+    /// The upward unit normal of a terrain triangle that one of these triangles (in world
+    /// space) reaches, as `touches` sees it; `None` when none does. Only the grid cells under
+    /// each triangle are tested, so an object against a large terrain costs little.
+    pub fn first_contact(&self, triangles: &[Triangle]) -> Option<Vec3> {
         let cells = (self.resolution - 1) as f32;
-        triangles.iter().any(|t| {
-            if t.0.iter().any(|p| below(*p)) {
-                return true;
+        let cell = |v: f32, o: f32| ((v - o) * self.per_unit).clamp(0.0, cells - 1.0) as usize;
+        for t in triangles {
+            for p in t.0 {
+                if self.height_at(p.x, p.z).is_some_and(|h| p.y < h) {
+                    let (i, j) = (cell(p.x, self.origin.x), cell(p.z, self.origin.y));
+                    return Some(self.cell_triangles(i, j)[0].normal());
+                }
             }
             let b = t.bounds();
-            let cell = |v: f32, o: f32| ((v - o) * self.per_unit).clamp(0.0, cells - 1.0) as usize;
             let (i0, i1) = (cell(b.min.x, self.origin.x), cell(b.max.x, self.origin.x));
             let (j0, j1) = (cell(b.min.z, self.origin.y), cell(b.max.z, self.origin.y));
-            (j0..=j1).any(|j| {
-                (i0..=i1).any(|i| {
+            for j in j0..=j1 {
+                for i in i0..=i1 {
                     let corners = [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)];
                     let top = corners
                         .iter()
                         .map(|&(a, c)| self.h(a, c))
                         .fold(f32::MIN, f32::max);
-                    b.min.y <= top
-                        && self
-                            .cell_triangles(i, j)
-                            .iter()
-                            .any(|c| triangles_intersect(t, c))
-                })
-            })
-        })
+                    if b.min.y > top {
+                        continue;
+                    }
+                    if let Some(c) = self
+                        .cell_triangles(i, j)
+                        .iter()
+                        .find(|c| triangles_intersect(t, c))
+                    {
+                        return Some(c.normal());
+                    }
+                }
+            }
+        }
+        None
     }
 
     /// The two triangles of grid cell (i, j), as `mesh` makes them.

@@ -85,7 +85,7 @@ pub fn mesh_contains(mesh: &Mesh, bounds: &Aabb<Vec3>, point_in_local: Vec3) -> 
 }
 
 /// Möller–Trumbore: whether the ray `origin + s dir`, `s > 0`, crosses the triangle.
-fn ray_hits(origin: Vec3, dir: Vec3, t: &Triangle) -> bool {
+pub fn ray_hits(origin: Vec3, dir: Vec3, t: &Triangle) -> bool {
     let [a, b, c] = t.0;
     let (e1, e2) = (b - a, c - a);
     let p = dir.cross(e2);

@@ -113,6 +113,12 @@ impl Mesh {
         self.triangles.len()
     }
 
+    /// Triangle `index` (of `indices`), which must be below `triangle_count`.
+    #[inline]
+    pub fn triangle(&self, index: usize) -> Triangle {
+        Triangle(corners(&self.positions, &self.triangles[index]))
+    }
+
     pub fn triangles(&self) -> impl ExactSizeIterator<Item = Triangle> + '_ {
         self.triangles
             .iter()

@@ -8,13 +8,15 @@ mod mesh;
 mod polyline;
 mod pose;
 mod primitive;
+mod sweep;
 mod vector;
 
 pub use aabb::Aabb;
 pub use heightfield::Heightfield;
-pub use intersect::{mesh_contains, meshes_intersect, triangles_intersect};
+pub use intersect::{mesh_contains, meshes_intersect, ray_hits, triangles_intersect};
 pub use mesh::{GeometryError, Mesh};
 pub use polyline::Polyline;
 pub use pose::Pose;
 pub use primitive::{Primitive, Segment, Triangle};
+pub use sweep::{Entry, segment_enters};
 pub use vector::Vector;

@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 /// The schema version this build writes. It reads this one and every older one (`migrate`).
-pub const SCENE_VERSION: u32 = 3;
+pub const SCENE_VERSION: u32 = 4;
 
 /// Bounds that keep a scene within what a browser tab can run.
 pub mod limits {
@@ -89,6 +89,9 @@ pub struct StepSettings {
     pub substeps: u32,
     /// Linear drag: an acceleration of `-drag * velocity`.
     pub drag: f32,
+    /// Whether the exact guard stops what the field lets through (`world::guard`), so that no
+    /// particle or object ever crosses a surface. Off shows the paper's field alone.
+    pub guard: bool,
 }
 
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -150,6 +153,7 @@ impl Default for Scene {
                 dt: 1.0 / 60.0,
                 substeps: 2,
                 drag: 1.0,
+                guard: true,
             },
             objects: Vec::new(),
         }
@@ -464,6 +468,12 @@ fn migrate(value: &mut serde_json::Value, from: u64) {
     {
         // Version 3 has any number of emitters; a version 2 scene had one.
         scene.insert("emitters".into(), serde_json::Value::Array(vec![emitter]));
+    }
+    if from < 4
+        && let Some(step) = value.get_mut("step").and_then(|s| s.as_object_mut())
+    {
+        // Version 4 added the guard, on unless a scene turns it off.
+        step.insert("guard".into(), true.into());
     }
     if let Some(scene) = value.as_object_mut() {
         scene.insert("version".into(), SCENE_VERSION.into());

@@ -10,19 +10,19 @@
 use super::forces::direction;
 use super::jump::JumpTable;
 use super::layout::{internal_slot, leaf_slot};
-use super::{Cell, SurroundingVolume, Tree, TreeError, TreeParams};
+use super::{Allowance, Cell, SurroundingVolume, Tree, TreeError, TreeParams};
 use crate::geometry::{Aabb, Primitive, Vector};
 use std::marker::PhantomData;
 use std::ops::Range;
 
 impl<P: Primitive> Tree<P> {
     /// Builds the tree around pieces that `Mesh` or `Polyline` validated (finite, nonzero size),
-    /// with at most `max_nodes` nodes, calling `progress` with the fraction of the volume done,
-    /// at most about a hundred times.
+    /// within `allowance` (and `Allowance::MAX`), calling `progress` with the fraction of the
+    /// volume done, at most about a hundred times.
     pub(crate) fn from_primitives(
         primitives: &[P],
         params: &TreeParams,
-        max_nodes: usize,
+        allowance: Allowance,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
         params.validate()?;
@@ -38,21 +38,27 @@ impl<P: Primitive> Tree<P> {
             normals: primitives.iter().map(|p| p.normal()).collect(),
             bounds,
             params: *params,
-            max_nodes,
+            allowance: Allowance {
+                nodes: allowance.nodes.min(Allowance::MAX.nodes),
+                pieces: allowance.pieces.min(Allowance::MAX.pieces),
+            },
             volume,
             scratch: (0..primitives.len() as u32).collect(),
             masks: Vec::new(),
             slots: vec![0],
             counts: vec![primitives.len() as u32],
+            leaf_pieces: Vec::new(),
+            leaf_starts: vec![NOT_SURFACE],
             leaf_count: 0,
             deepest: 1,
             done: 0.0,
             next_report: 0.01,
             progress,
         };
-        builder.slots[0] = builder.node(0..primitives.len(), Cell::ROOT)?;
+        builder.node(0, 0..primitives.len(), Cell::ROOT)?;
         (builder.progress)(1.0);
         let finest = 1u32 << (params.max_depth - 1);
+        let (starts, pieces) = builder.pieces_in_slot_order();
         Ok(Tree {
             volume,
             params: *params,
@@ -61,6 +67,9 @@ impl<P: Primitive> Tree<P> {
             jump: JumpTable::build(&builder.slots, P::V::DIM, builder.deepest),
             slots: builder.slots,
             counts: builder.counts,
+            starts,
+            pieces,
+            piece_bounds: all,
             leaf_count: builder.leaf_count,
             deepest: builder.deepest,
             primitive_count: primitives.len(),
@@ -74,7 +83,7 @@ struct Builder<'a, P: Primitive> {
     normals: Vec<P::V>,
     bounds: Vec<Aabb<P::V>>,
     params: TreeParams,
-    max_nodes: usize,
+    allowance: Allowance,
     volume: SurroundingVolume<P::V>,
     /// Piece indices: the root's list, then each open node's children's lists behind it.
     scratch: Vec<u32>,
@@ -82,6 +91,10 @@ struct Builder<'a, P: Primitive> {
     masks: Vec<u8>,
     slots: Vec<u32>,
     counts: Vec<u32>,
+    /// The surface leaves' pieces in the order the leaves were finished (depth first), and,
+    /// parallel to `slots`, where each surface leaf's run begins (`NOT_SURFACE` for the others).
+    leaf_pieces: Vec<u32>,
+    leaf_starts: Vec<u32>,
     leaf_count: usize,
     deepest: u8,
     /// The fraction of the volume covered by finished leaves.
@@ -101,26 +114,34 @@ impl<P: Primitive> Builder<'_, P> {
         (min + half, half)
     }
 
-    /// A nonempty cell: a surface leaf, or an internal node whose children are built in turn.
-    fn node(&mut self, items: Range<usize>, cell: Cell) -> Result<u32, TreeError> {
+    /// A nonempty cell, at position `at` of `slots`: a surface leaf, or an internal node whose
+    /// children are built in turn.
+    fn node(&mut self, at: usize, items: Range<usize>, cell: Cell) -> Result<(), TreeError> {
         let (center, half) = self.cell_box(cell);
         if items.len() <= self.params.max_per_leaf as usize || cell.depth >= self.params.max_depth {
+            if self.leaf_pieces.len() + items.len() > self.allowance.pieces {
+                return Err(TreeError::TooManyPieces {
+                    limit: self.allowance.pieces,
+                });
+            }
             self.finish_leaf(cell);
-            return Ok(leaf_slot(
-                self.direction(items, center, half).encode_unit(),
-                true,
-            ));
+            self.leaf_starts[at] = self.leaf_pieces.len() as u32;
+            self.leaf_pieces
+                .extend_from_slice(&self.scratch[items.clone()]);
+            self.slots[at] = leaf_slot(self.direction(items, center, half).encode_unit(), true);
+            return Ok(());
         }
         let children = P::V::CHILDREN;
-        if self.slots.len() + children > self.max_nodes {
+        if self.slots.len() + children > self.allowance.nodes {
             return Err(TreeError::TooManyNodes {
-                limit: self.max_nodes,
+                limit: self.allowance.nodes,
             });
         }
         let group = (self.slots.len() - 1) / children;
         let first = self.slots.len();
         self.slots.resize(first + children, 0);
         self.counts.resize(first + children, 0);
+        self.leaf_starts.resize(first + children, NOT_SURFACE);
         let lists_start = self.scratch.len();
         let lists = self.partition(items.clone(), center, half);
         // The empty children share one direction: the average over this node's pieces.
@@ -128,18 +149,38 @@ impl<P: Primitive> Builder<'_, P> {
         for (c, list) in lists.into_iter().enumerate().take(children) {
             let child = cell.child(c);
             self.counts[first + c] = list.len() as u32;
-            self.slots[first + c] = if list.is_empty() {
+            if list.is_empty() {
                 let bits = *shared.get_or_insert_with(|| {
                     self.direction(items.clone(), center, half).encode_unit()
                 });
                 self.finish_leaf(child);
-                leaf_slot(bits, false)
+                self.slots[first + c] = leaf_slot(bits, false);
             } else {
-                self.node(list, child)?
-            };
+                self.node(first + c, list, child)?;
+            }
         }
         self.scratch.truncate(lists_start);
-        Ok(internal_slot(group))
+        self.slots[at] = internal_slot(group);
+        Ok(())
+    }
+
+    /// The surface leaves' pieces rearranged into slot order, with where each node's run
+    /// starts (`layout`): one pass, and the lists of the build let go.
+    fn pieces_in_slot_order(&mut self) -> (Vec<u32>, Vec<u32>) {
+        let mut starts = Vec::with_capacity(self.slots.len() + 1);
+        let mut pieces = Vec::with_capacity(self.leaf_pieces.len());
+        starts.push(0);
+        for (at, &start) in self.leaf_starts.iter().enumerate() {
+            if start != NOT_SURFACE {
+                let start = start as usize;
+                let count = self.counts[at] as usize;
+                pieces.extend_from_slice(&self.leaf_pieces[start..start + count]);
+            }
+            starts.push(pieces.len() as u32);
+        }
+        self.leaf_pieces = Vec::new();
+        self.leaf_starts = Vec::new();
+        (starts, pieces)
     }
 
     fn direction(&self, items: Range<usize>, center: P::V, half: P::V) -> P::V {
@@ -237,6 +278,9 @@ impl<P: Primitive> Builder<'_, P> {
         }
     }
 }
+
+/// Marks the nodes of `Builder::leaf_starts` that are not surface leaves.
+const NOT_SURFACE: u32 = u32::MAX;
 
 /// The children that hold at least one of `corners`, as a mask; corners outside the cell
 /// centred at `mid` with half extent `half` count for none.

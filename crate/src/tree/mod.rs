@@ -11,7 +11,7 @@ mod jump;
 mod layout;
 mod query;
 
-pub use query::{Hit, Leaf, LeafInfo, NodeInfo};
+pub use query::{Hit, Leaf, LeafInfo, Located, NodeInfo};
 
 use crate::geometry::{Aabb, Mesh, Polyline, Primitive, Segment, Triangle, Vector};
 use serde::{Deserialize, Serialize};
@@ -22,9 +22,28 @@ use thiserror::Error;
 /// `f32` position resolves no finer than about 2^-20 of the volume anyway.
 pub const MAX_DEPTH: u8 = 20;
 
-/// The most nodes a tree may have (64 MiB of slots): past it the build stops with an error
-/// rather than exhausting the memory of a browser tab.
+/// The most nodes a scene's trees may have together (with their counts and piece ranges,
+/// 192 MiB): past it the build stops with an error rather than exhausting a browser tab.
 pub const MAX_NODES: usize = 1 << 24;
+
+/// The most entries the surface leaves' piece lists (`layout`) of a scene's trees may have
+/// together (128 MiB). A piece is listed once per leaf it overlaps: about three times per
+/// triangle on the benchmark terrain.
+pub const MAX_PIECES: usize = 1 << 25;
+
+/// What one build may make at most: the part of the scene's allowance still free.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Allowance {
+    pub nodes: usize,
+    pub pieces: usize,
+}
+
+impl Allowance {
+    pub const MAX: Self = Self {
+        nodes: MAX_NODES,
+        pieces: MAX_PIECES,
+    };
+}
 
 /// How the tree is split and how strong its field is (paper section 3).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -70,6 +89,10 @@ pub enum TreeError {
     #[error("the fields would have more than {limit} nodes; raise N or lower max_depth")]
     TooManyNodes { limit: usize },
     #[error(
+        "the fields' leaves would list more than {limit} triangles in all; raise N or lower max_depth"
+    )]
+    TooManyPieces { limit: usize },
+    #[error(
         "the fields would hold more than {limit} triangles in all; use fewer or smaller objects"
     )]
     TooManyTriangles { limit: u64 },
@@ -85,6 +108,7 @@ impl TreeError {
             TreeError::MaxDepth(_) => Some("max_depth"),
             TreeError::OutOfRange { field, .. } => Some(field),
             TreeError::TooManyNodes { .. }
+            | TreeError::TooManyPieces { .. }
             | TreeError::TooManyTriangles { .. }
             | TreeError::NoPieces => None,
         }
@@ -194,6 +218,12 @@ pub struct Tree<P: Primitive> {
     slots: Vec<u32>,
     /// Pieces per node, parallel to `slots`.
     counts: Vec<u32>,
+    /// Each surface leaf's pieces: the run `pieces[starts[i]..starts[i + 1]]` for the node at
+    /// position `i` (see `layout`).
+    starts: Vec<u32>,
+    pieces: Vec<u32>,
+    /// The bounds of the pieces themselves: the volume less the dead space.
+    piece_bounds: Aabb<P::V>,
     jump: jump::JumpTable,
     leaf_count: usize,
     deepest: u8,
@@ -218,25 +248,26 @@ impl Octree {
         params: &TreeParams,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
-        Self::build_within(mesh, params, MAX_NODES, progress)
+        Self::build_within(mesh, params, Allowance::MAX, progress)
     }
 
-    /// As `build_with_progress`, refusing to make more than `max_nodes` nodes (at most
-    /// `MAX_NODES`): a scene's trees share one allowance, so that no scene can exhaust memory.
+    /// As `build_with_progress`, refusing to make more nodes or piece entries than `allowance`
+    /// (at most `Allowance::MAX`): a scene's trees share one allowance, so that no scene can
+    /// exhaust memory.
     pub fn build_within(
         mesh: &Mesh,
         params: &TreeParams,
-        max_nodes: usize,
+        allowance: Allowance,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
         let triangles: Vec<Triangle> = mesh.triangles().collect();
-        Self::from_primitives(&triangles, params, max_nodes.min(MAX_NODES), progress)
+        Self::from_primitives(&triangles, params, allowance, progress)
     }
 }
 
 impl Quadtree {
     pub fn build(polyline: &Polyline, params: &TreeParams) -> Result<Self, TreeError> {
-        Self::from_primitives(polyline.segments(), params, MAX_NODES, &mut |_| {})
+        Self::from_primitives(polyline.segments(), params, Allowance::MAX, &mut |_| {})
     }
 }
 
@@ -267,10 +298,23 @@ impl<P: Primitive> Tree<P> {
         self.primitive_count
     }
 
-    /// Bytes the tree keeps: its slots, the piece counts beside them, and the jump table.
+    /// How many entries the surface leaves' piece lists have (a piece once per leaf it is in).
+    pub fn piece_entries(&self) -> usize {
+        self.pieces.len()
+    }
+
+    /// The bounds of the pieces the tree was built around, in its own frame.
+    pub fn piece_bounds(&self) -> Aabb<P::V> {
+        self.piece_bounds
+    }
+
+    /// Bytes the tree keeps: its slots, the piece counts beside them, each surface leaf's
+    /// pieces, and the jump table.
     pub fn memory_bytes(&self) -> usize {
         std::mem::size_of_val(self.slots.as_slice())
             + std::mem::size_of_val(self.counts.as_slice())
+            + std::mem::size_of_val(self.starts.as_slice())
+            + std::mem::size_of_val(self.pieces.as_slice())
             + self.jump.memory_bytes()
     }
 

@@ -4,6 +4,7 @@ use super::forces::magnitude;
 use super::layout::{child_position, direction_bits, is_leaf, is_surface};
 use super::{Cell, Tree};
 use crate::geometry::{Aabb, Primitive, Vector};
+use std::ops::ControlFlow;
 
 /// The leaf a point falls in, with its force.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,6 +80,14 @@ impl<V: Vector> LeafInfo<V> {
     }
 }
 
+/// A point's leaf and its finest cell coordinates: enough to tell, without another descent,
+/// whether a second point lies in the same leaf (the guard's common case, `in_same_leaf`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Located<V> {
+    pub leaf: Leaf<V>,
+    coords: [u32; 3],
+}
+
 impl<P: Primitive> Tree<P> {
     /// The cell coordinates at `max_depth` of a point in the tree's own frame, or `None` outside
     /// the surrounding volume (or for a NaN point).
@@ -103,8 +112,13 @@ impl<P: Primitive> Tree<P> {
     #[inline(always)]
     fn locate(&self, point: P::V) -> Option<(u32, u8)> {
         let c = self.finest_coords(point)?;
+        Some(self.descend(&c))
+    }
+
+    #[inline(always)]
+    fn descend(&self, c: &[u32; 3]) -> (u32, u8) {
         let max_depth = self.params.max_depth;
-        let (mut slot, mut depth) = self.jump.start(&c, P::V::DIM, max_depth);
+        let (mut slot, mut depth) = self.jump.start(c, P::V::DIM, max_depth);
         let mut shift = (max_depth - depth) as u32;
         while !is_leaf(slot) {
             shift -= 1;
@@ -115,7 +129,7 @@ impl<P: Primitive> Tree<P> {
             slot = self.slots[child_position(slot, P::V::CHILDREN, child as usize)];
             depth += 1;
         }
-        Some((slot, depth))
+        (slot, depth)
     }
 
     fn leaf_from_slot(&self, slot: u32, depth: u8) -> Leaf<P::V> {
@@ -134,6 +148,101 @@ impl<P: Primitive> Tree<P> {
     pub fn leaf_at(&self, point: P::V) -> Option<Leaf<P::V>> {
         self.locate(point)
             .map(|(slot, depth)| self.leaf_from_slot(slot, depth))
+    }
+
+    /// As `leaf_at`, keeping where the point is for `in_same_leaf`.
+    #[inline]
+    pub fn locate_leaf(&self, point: P::V) -> Option<Located<P::V>> {
+        let coords = self.finest_coords(point)?;
+        let (slot, depth) = self.descend(&coords);
+        Some(Located {
+            leaf: self.leaf_from_slot(slot, depth),
+            coords,
+        })
+    }
+
+    /// Whether `point` lies in the leaf of `located` (a leaf of this tree): then a segment
+    /// between the two stays inside that one cell, which is convex.
+    #[inline(always)]
+    pub fn in_same_leaf(&self, located: &Located<P::V>, point: P::V) -> bool {
+        let Some(c) = self.finest_coords(point) else {
+            return false;
+        };
+        let shift = (self.params.max_depth - located.leaf.depth) as u32;
+        (0..P::V::DIM).all(|a| c[a] >> shift == located.coords[a] >> shift)
+    }
+
+    /// Calls `visit` with the pieces of every surface leaf whose closed cell overlaps `bounds`
+    /// (in the tree's frame), one leaf at a time, until it breaks; a piece in several leaves
+    /// comes once per leaf. The exact checks beside the field use it to test only the pieces
+    /// near a point, segment or triangle.
+    pub fn for_each_surface_leaf_in(
+        &self,
+        bounds: &Aabb<P::V>,
+        mut visit: impl FnMut(&[u32]) -> ControlFlow<()>,
+    ) -> ControlFlow<()> {
+        let (volume_min, limit) = (self.volume.min, self.finest as f32);
+        let mut lo = [0u32; 3];
+        let mut hi = [0u32; 3];
+        for a in 0..P::V::DIM {
+            let t0 = (bounds.min.axis(a) - volume_min.axis(a)) * self.cells_per_unit;
+            let t1 = (bounds.max.axis(a) - volume_min.axis(a)) * self.cells_per_unit;
+            // Outside the volume on this axis (or NaN): no leaf is there.
+            if !(t1 >= 0.0 && t0 <= limit) {
+                return ControlFlow::Continue(());
+            }
+            lo[a] = (t0.max(0.0) as u32).min(self.finest - 1);
+            hi[a] = (t1.min(limit) as u32).min(self.finest - 1);
+        }
+        self.surface_leaves_under(0, Cell::ROOT, &lo, &hi, &mut visit)
+    }
+
+    /// `for_each_surface_leaf_in` below the node at `at`, for finest coordinates `lo..=hi`.
+    /// Recursive, at most `MAX_DEPTH` deep, so the per-particle path allocates nothing.
+    fn surface_leaves_under(
+        &self,
+        at: usize,
+        cell: Cell,
+        lo: &[u32; 3],
+        hi: &[u32; 3],
+        visit: &mut impl FnMut(&[u32]) -> ControlFlow<()>,
+    ) -> ControlFlow<()> {
+        let shift = (self.params.max_depth - cell.depth) as u32;
+        let overlaps = (0..P::V::DIM)
+            .all(|a| cell.coords[a] >= lo[a] >> shift && cell.coords[a] <= hi[a] >> shift);
+        if !overlaps {
+            return ControlFlow::Continue(());
+        }
+        let slot = self.slots[at];
+        if is_leaf(slot) {
+            let run = self.starts[at] as usize..self.starts[at + 1] as usize;
+            return if run.is_empty() {
+                ControlFlow::Continue(())
+            } else {
+                visit(&self.pieces[run])
+            };
+        }
+        for c in 0..P::V::CHILDREN {
+            let child = child_position(slot, P::V::CHILDREN, c);
+            self.surface_leaves_under(child, cell.child(c), lo, hi, visit)?;
+        }
+        ControlFlow::Continue(())
+    }
+
+    /// The pieces a leaf holds, by its cell: empty for an empty leaf or a cell that is not a leaf.
+    pub fn leaf_pieces(&self, cell: Cell) -> &[u32] {
+        let mut at = 0;
+        let mut here = Cell::ROOT;
+        while !is_leaf(self.slots[at]) && here.depth < cell.depth {
+            let shift = (cell.depth - here.depth - 1) as u32;
+            let child = (0..P::V::DIM).fold(0, |n, a| n | ((cell.coords[a] >> shift) & 1) << a);
+            at = child_position(self.slots[at], P::V::CHILDREN, child as usize);
+            here = here.child(child as usize);
+        }
+        if here != cell || !is_leaf(self.slots[at]) {
+            return &[];
+        }
+        &self.pieces[self.starts[at] as usize..self.starts[at + 1] as usize]
     }
 
     /// The paper's octree hit test: each point (an approaching object's triangle centroids, in

@@ -7,7 +7,7 @@ use super::FieldObject;
 use crate::geometry::{GeometryError, Mesh, Pose, Triangle};
 use crate::scene::ObjectSpec;
 use crate::scene::limits::MAX_TRIANGLES;
-use crate::tree::{MAX_NODES, Octree, TreeError};
+use crate::tree::{Allowance, MAX_NODES, MAX_PIECES, Octree, TreeError};
 use glam::{Quat, Vec3};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -21,19 +21,20 @@ pub enum BodyError {
     Tree { name: String, source: TreeError },
 }
 
-/// What all of a scene's fields may use together (triangles after tessellation, tree nodes),
-/// so that no scene, however small its JSON, can build more than a browser tab holds.
+/// What all of a scene's fields may use together (triangles after tessellation, tree nodes and
+/// the leaves' piece lists), so that no scene, however small its JSON, can build more than a
+/// browser tab holds.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Budget {
     pub triangles: u64,
-    pub nodes: usize,
+    pub trees: Allowance,
 }
 
 impl Default for Budget {
     fn default() -> Self {
         Self {
             triangles: MAX_TRIANGLES,
-            nodes: MAX_NODES,
+            trees: Allowance::MAX,
         }
     }
 }
@@ -49,11 +50,15 @@ impl Budget {
                 limit: MAX_TRIANGLES,
             });
         }
-        if tree.node_count() > self.nodes {
+        if tree.node_count() > self.trees.nodes {
             return Err(TreeError::TooManyNodes { limit: MAX_NODES });
         }
+        if tree.piece_entries() > self.trees.pieces {
+            return Err(TreeError::TooManyPieces { limit: MAX_PIECES });
+        }
         self.triangles -= triangles;
-        self.nodes -= tree.node_count();
+        self.trees.nodes -= tree.node_count();
+        self.trees.pieces -= tree.piece_entries();
         Ok(())
     }
 }
@@ -107,7 +112,7 @@ impl Body {
             Some(edge) => Some(mesh.tessellate(edge, budget.triangles).map_err(geometry)?),
             None => None,
         };
-        let field_mesh = tessellated.as_ref().unwrap_or(&mesh);
+        let field_mesh = tessellated.map_or_else(|| mesh.clone(), Arc::new);
         let triangles = field_mesh.triangle_count() as u64;
         if triangles > budget.triangles {
             return Err(geometry(GeometryError::TooManyTriangles {
@@ -119,7 +124,7 @@ impl Body {
             name: spec.name.clone(),
             source,
         };
-        let tree = Octree::build_within(field_mesh, &spec.tree, budget.nodes, progress)
+        let tree = Octree::build_within(&field_mesh, &spec.tree, budget.trees, progress)
             .map_err(tree_error)?;
         budget.charge(&tree).map_err(tree_error)?;
         let pose = Pose::new(spec.rotation, spec.position);
@@ -143,7 +148,7 @@ impl Body {
             orientation: pose.rotation,
             bank: 0.0,
         };
-        Ok((body, FieldObject::new(tree, pose)))
+        Ok((body, FieldObject::new(tree, field_mesh, pose)))
     }
 
     pub fn pose(&self) -> Pose {
@@ -166,13 +171,15 @@ impl Body {
         out.extend(self.samples.iter().map(|p| pose.transform_point(*p)));
     }
 
-    /// The mesh's triangles in world space.
-    pub fn triangles_in_world(&self) -> Vec<Triangle> {
-        let pose = self.pose();
-        self.mesh
-            .triangles()
-            .map(|t| Triangle(t.0.map(|p| pose.transform_point(p))))
-            .collect()
+    /// The mesh's triangles in world space at `world_from_local` (the body's pose, or one it
+    /// is about to take), into `out`.
+    pub fn triangles_in_world(&self, world_from_local: Pose, out: &mut Vec<Triangle>) {
+        out.clear();
+        out.extend(
+            self.mesh
+                .triangles()
+                .map(|t| Triangle(t.0.map(|p| world_from_local.transform_point(p)))),
+        );
     }
 
     /// Turns the body to face its velocity, banked into turns. As the paper says of its
@@ -225,7 +232,7 @@ mod tests {
         // 2 x 3^2: 108 triangles for the box.
         let mut budget = Budget {
             triangles: 200,
-            nodes: MAX_NODES,
+            trees: Allowance::MAX,
         };
         Body::build(0, &boxed(Some(0.5)), &mesh, &mut budget, &mut |_| {}).unwrap();
         assert_eq!(budget.triangles, 92);
@@ -242,7 +249,10 @@ mod tests {
         ));
         let mut few_nodes = Budget {
             triangles: 1000,
-            nodes: 8,
+            trees: Allowance {
+                nodes: 8,
+                pieces: MAX_PIECES,
+            },
         };
         let tree = Body::build(0, &boxed(Some(0.5)), &mesh, &mut few_nodes, &mut |_| {});
         assert!(matches!(

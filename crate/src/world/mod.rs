@@ -6,6 +6,7 @@
 //! location"), integrated as `integrate` says.
 
 mod body;
+mod guard;
 mod integrate;
 mod library;
 mod metrics;
@@ -14,6 +15,7 @@ mod particles;
 
 use body::Budget;
 pub use body::{Body, BodyError};
+use guard::{Motion, Seen};
 pub use integrate::trace;
 pub use library::MeshLibrary;
 pub use metrics::Clearance;
@@ -21,11 +23,9 @@ pub use object::FieldObject;
 pub use particles::Particles;
 
 use crate::field::FieldSet;
-use crate::geometry::{
-    Aabb, GeometryError, Heightfield, Mesh, Pose, mesh_contains, meshes_intersect,
-};
+use crate::geometry::{Aabb, GeometryError, Heightfield, Mesh, Pose, Triangle};
 use crate::scene::{ObjectSpec, Scene, SceneError};
-use crate::tree::{Octree, TreeError};
+use crate::tree::{Located, Octree, TreeError};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -49,11 +49,6 @@ pub enum WorldError {
     Body(#[from] BodyError),
 }
 
-/// Objects with more triangles than this are left out of the exact checks of `stats`
-/// (particles inside them by ray parity, their triangles against the terrain and each other),
-/// which have no spatial index and would cost seconds; their fields still act.
-const EXACT_CHECK_TRIANGLES: usize = 20_000;
-
 /// What the stats panel shows, after the last step.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(ts_rs::TS))]
@@ -70,6 +65,20 @@ pub struct Stats {
     /// Objects touching the terrain or each other now, by exact triangle tests.
     pub intersections: u32,
     pub objects: u32,
+    /// Whether the guard corrects what the field lets through (`StepSettings::guard`).
+    pub guard: bool,
+    /// Particle substeps of the last step that entered a surface and were stopped by the guard,
+    /// and since the particles were emitted. Both stay 0 with the guard off.
+    pub crossings_prevented: u32,
+    pub crossings_prevented_total: u64,
+    /// With the guard off: particle substeps of the last step that entered a surface (the
+    /// field alone let them through), and since the particles were emitted.
+    pub crossings_let_through: u32,
+    pub crossings_let_through_total: u64,
+    /// Body substeps of the last step shortened because the new pose touched another object or
+    /// the terrain, and since the scene started (0 with the guard off).
+    pub contacts_prevented: u32,
+    pub contacts_prevented_total: u64,
 }
 
 /// What `World::update` rebuilt.
@@ -87,7 +96,7 @@ pub struct Rebuilt {
 pub struct World {
     scene: Scene,
     terrain: Heightfield,
-    terrain_mesh: Mesh,
+    terrain_mesh: Arc<Mesh>,
     /// Every object with a field; the first is the terrain, then one per body.
     objects: Vec<FieldObject>,
     /// The scene's objects that could be built, in order; body `i` has field object `i + 1`.
@@ -100,6 +109,9 @@ pub struct World {
     fields: FieldSet,
     particles: Particles,
     steps: u64,
+    /// What the guard saw in the last step, and in all since the particles were emitted.
+    seen: Seen,
+    seen_total: [u64; 2],
     /// Reused by `step` so that stepping never allocates.
     scratch: Scratch,
 }
@@ -108,6 +120,22 @@ pub struct World {
 struct Scratch {
     samples: Vec<Vec3>,
     accelerations: Vec<Vec3>,
+    /// Per field object: its motion over the substep, and where the particle being moved was.
+    motions: Vec<Motion>,
+    located: Vec<Option<Located<Vec3>>>,
+    /// A body's triangles in world space, and in another object's frame.
+    triangles: Vec<Triangle>,
+    local: Vec<Triangle>,
+}
+
+/// What `World::step_watched` calls after each substep.
+pub type Watch<'a> = &'a mut dyn FnMut(&World, &Substep);
+
+/// One substep as `World::step_watched` shows it: where the particles and the field objects
+/// were before it (the world is after it).
+pub struct Substep<'a> {
+    pub positions_before: &'a [Vec3],
+    pub poses_before: &'a [Pose],
 }
 
 impl World {
@@ -133,7 +161,7 @@ impl World {
     ) -> Result<Self, WorldError> {
         scene.validate()?;
         let terrain = scene.terrain.heightfield();
-        let terrain_mesh = terrain.mesh()?;
+        let terrain_mesh = Arc::new(terrain.mesh()?);
         let meshes = resolve(&scene.objects, &library);
         let weights = std::iter::once(terrain_mesh.triangle_count())
             .chain(meshes.iter().flatten().map(|m| m.triangle_count()));
@@ -142,7 +170,7 @@ impl World {
         let tree = Octree::build_within(
             &terrain_mesh,
             &scene.tree,
-            budget.nodes,
+            budget.trees,
             &mut progress.next(),
         )?;
         budget.charge(&tree)?;
@@ -158,13 +186,13 @@ impl World {
         Ok(Self {
             scene: scene.clone(),
             terrain,
-            terrain_mesh,
-            objects: std::iter::once(FieldObject::new(tree, Pose::IDENTITY))
+            terrain_mesh: terrain_mesh.clone(),
+            objects: std::iter::once(FieldObject::new(tree, terrain_mesh.clone(), Pose::IDENTITY))
                 .chain(built.fields)
                 .collect(),
             scratch: Scratch {
-                samples: Vec::new(),
                 accelerations: vec![Vec3::ZERO; built.bodies.len()],
+                ..Scratch::default()
             },
             bodies: built.bodies,
             left_out: built.left_out,
@@ -172,6 +200,8 @@ impl World {
             fields: FieldSet::new(&scene.fields),
             particles,
             steps: 0,
+            seen: Seen::default(),
+            seen_total: [0; 2],
         })
     }
 
@@ -229,7 +259,7 @@ impl World {
             let tree = Octree::build_within(
                 &self.terrain_mesh,
                 &scene.tree,
-                budget.nodes,
+                budget.trees,
                 &mut progress.next(),
             )?;
             budget.charge(&tree)?;
@@ -265,7 +295,7 @@ impl World {
             objects: objects_changed,
         };
         if let Some(tree) = tree {
-            self.objects[0] = FieldObject::new(tree, Pose::IDENTITY);
+            self.objects[0] = FieldObject::new(tree, self.terrain_mesh.clone(), Pose::IDENTITY);
         }
         if let Some(built) = built {
             self.objects.truncate(1);
@@ -277,6 +307,8 @@ impl World {
         if let Some(particles) = particles {
             self.particles = particles;
             self.steps = 0;
+            self.seen = Seen::default();
+            self.seen_total = [0; 2];
         }
         self.fields = FieldSet::new(&scene.fields);
         self.scene = scene.clone();
@@ -332,23 +364,38 @@ impl World {
 
     /// Advances one step of `scene.step.dt` seconds. Allocates nothing.
     pub fn step(&mut self) {
+        self.step_with(None);
+    }
+
+    /// As `step`, calling `watch` after every substep with the world as it is then and where
+    /// things were before the substep: for checks that look at each substep's motion (the
+    /// tests' crossing checker). Copies the positions each substep, so it is for tests.
+    pub fn step_watched(&mut self, watch: Watch) {
+        self.step_with(Some(watch));
+    }
+
+    fn step_with(&mut self, mut watch: Option<Watch>) {
         let settings = self.scene.step;
         let h = settings.dt / settings.substeps as f32;
         let damping = integrate::damping(settings.drag, h);
+        self.seen = Seen::default();
         for _ in 0..settings.substeps {
-            let particles = &mut self.particles;
-            for (p, v) in particles
-                .positions
-                .iter_mut()
-                .zip(&mut particles.velocities)
-            {
-                let mut a = self.fields.acceleration_at(*p);
-                for object in &self.objects {
-                    a += object.force_at(*p);
-                }
-                integrate::advance(p, v, a, h, damping);
+            let before = watch.as_ref().map(|_| {
+                let poses: Vec<Pose> = self.objects.iter().map(|o| o.pose()).collect();
+                (self.particles.positions.clone(), poses)
+            });
+            self.substep(h, damping, settings.guard);
+            if let (Some(watch), Some((positions, poses))) = (watch.as_mut(), before) {
+                let substep = Substep {
+                    positions_before: &positions,
+                    poses_before: &poses,
+                };
+                watch(self, &substep);
             }
-            self.step_bodies(h, damping);
+        }
+        let total = [self.seen.crossings, self.seen.contacts];
+        for (t, n) in self.seen_total.iter_mut().zip(total) {
+            *t += n as u64;
         }
         self.steps += 1;
         if self.steps.is_multiple_of(MORTON_EVERY) {
@@ -357,15 +404,67 @@ impl World {
         }
     }
 
+    /// One substep of `h` seconds: the bodies first (so that the particles are checked against
+    /// where the objects are now), then the particles, each moved by the field and then checked
+    /// by the guard (`guard`), which corrects only with `correct`.
+    fn substep(&mut self, h: f32, damping: f32, correct: bool) {
+        self.scratch.motions.clear();
+        self.scratch
+            .motions
+            .extend(self.objects.iter().map(|o| Motion {
+                before: o.local_from_world(),
+                moved: false,
+                velocity: Vec3::ZERO,
+            }));
+        self.step_bodies(h, damping, correct);
+        let Self {
+            particles,
+            objects,
+            fields,
+            scratch,
+            bodies,
+            seen,
+            ..
+        } = self;
+        for (i, body) in bodies.iter().enumerate() {
+            let motion = &mut scratch.motions[i + 1];
+            motion.moved = body.moving;
+            motion.velocity = body.velocity;
+        }
+        scratch.located.clear();
+        scratch.located.resize(objects.len(), None);
+        let (motions, located) = (&scratch.motions, &mut scratch.located);
+        for (p, v) in particles
+            .positions
+            .iter_mut()
+            .zip(&mut particles.velocities)
+        {
+            let from = *p;
+            let mut a = fields.acceleration_at(from);
+            for (object, at) in objects.iter().zip(located.iter_mut()) {
+                let (force, leaf) = object.located_force(from);
+                a += force;
+                *at = leaf;
+            }
+            integrate::advance(p, v, a, h, damping);
+            seen.crossings +=
+                guard::particle(objects, motions, located, from, p, v, correct) as u32;
+        }
+    }
+
     /// Moves the moving bodies one substep: each one's acceleration is the uniform fields at
     /// its position plus the paper's hit test of its samples against every other object's
-    /// octree, all from the poses at the start of the substep.
-    fn step_bodies(&mut self, h: f32, damping: f32) {
+    /// octree, all from the poses at the start of the substep. Then each takes its new pose,
+    /// checked by the guard: one that would touch the terrain or another object stops at the
+    /// last free pose, and with `correct` loses its velocity into the contact.
+    fn step_bodies(&mut self, h: f32, damping: f32, correct: bool) {
         let Self {
             bodies,
             objects,
             fields,
             scratch,
+            terrain,
+            seen,
             ..
         } = self;
         for (i, body) in bodies.iter().enumerate() {
@@ -382,23 +481,62 @@ impl World {
             scratch.accelerations[i] = a;
         }
         for (i, body) in bodies.iter_mut().enumerate() {
-            if body.moving {
-                let a = scratch.accelerations[i];
-                integrate::advance(&mut body.position, &mut body.velocity, a, h, damping);
-                body.orient(a, h);
-                objects[i + 1].set_pose(body.pose());
+            if !body.moving {
+                continue;
             }
+            let start = body.pose();
+            let a = scratch.accelerations[i];
+            integrate::advance(&mut body.position, &mut body.velocity, a, h, damping);
+            body.orient(a, h);
+            let own = i + 1;
+            let mut contact = |body: &Body, pose: Pose| {
+                body.triangles_in_world(pose, &mut scratch.triangles);
+                guard::body_contact(
+                    terrain,
+                    objects,
+                    own,
+                    &scratch.triangles,
+                    &mut scratch.local,
+                )
+            };
+            // With the guard off nothing is shortened, and the stats' `intersections` say
+            // what touches.
+            if correct && let Some(normal) = contact(body, body.pose()) {
+                seen.contacts += 1;
+                if contact(body, start).is_none() {
+                    let end = body.pose();
+                    let at = |s: f32| {
+                        Pose::new(
+                            start.rotation.slerp(end.rotation, s),
+                            start.translation.lerp(end.translation, s),
+                        )
+                    };
+                    let free = guard::last_free(|s| contact(body, at(s)).is_some());
+                    let pose = at(free);
+                    body.position = pose.translation;
+                    body.orientation = pose.rotation;
+                    guard::remove_approach(&mut body.velocity, normal, Vec3::ZERO);
+                }
+            }
+            objects[own].set_pose(body.pose());
         }
     }
 
-    /// The numbers of the stats panel, measuring the particles against the terrain now: an
-    /// O(particles) pass, so call it when the numbers are wanted (a few times a second in the
-    /// app, every step in the tests).
+    /// The numbers of the stats panel, measuring the particles against the terrain and the
+    /// objects now: an O(particles) pass, so call it when the numbers are wanted (a few times a
+    /// second in the app, every step in the tests).
     pub fn stats(&self) -> Stats {
         let tree = self.terrain_tree();
         let mut clearance = Clearance::measure(&self.terrain, self.particles.positions());
         let inside_objects = self.particles_inside_objects();
         clearance.penetrations += inside_objects;
+        let guard = self.scene.step.guard;
+        // What the guard saw was prevented with it on, and let through with it off.
+        let split = |n: u64| if guard { (n, 0) } else { (0, n) };
+        let (crossings_prevented, crossings_let_through) = split(self.seen.crossings as u64);
+        let (crossings_prevented_total, crossings_let_through_total) = split(self.seen_total[0]);
+        let (contacts_prevented, _) = split(self.seen.contacts as u64);
+        let (contacts_prevented_total, _) = split(self.seen_total[1]);
         Stats {
             particles: self.particles.len() as u32,
             steps: self.steps,
@@ -409,42 +547,55 @@ impl World {
             inside_objects,
             intersections: self.intersections(),
             objects: self.bodies.len() as u32,
+            guard,
+            crossings_prevented: crossings_prevented as u32,
+            crossings_prevented_total,
+            crossings_let_through: crossings_let_through as u32,
+            crossings_let_through_total,
+            contacts_prevented: contacts_prevented as u32,
+            contacts_prevented_total,
         }
     }
 
-    /// The bodies small enough for the exact checks.
-    fn checked_bodies(&self) -> impl Iterator<Item = &Body> {
-        self.bodies
-            .iter()
-            .filter(|b| b.mesh().triangle_count() <= EXACT_CHECK_TRIANGLES)
-    }
-
-    /// Particles inside the closed mesh of any object (of at most `EXACT_CHECK_TRIANGLES`).
+    /// Particles inside the closed mesh of any object, looking only at the triangles of the
+    /// leaves along each test ray.
     fn particles_inside_objects(&self) -> u32 {
         let mut inside = 0;
-        for body in self.checked_bodies() {
-            let local_from_world = body.pose().inverse();
-            let bounds = body.mesh().bounds();
+        let mut seen = Vec::new();
+        for field in &self.objects[1..] {
             for p in self.particles.positions() {
-                inside += mesh_contains(body.mesh(), &bounds, local_from_world.transform_point(*p))
-                    as u32;
+                inside += field.contains(field.to_local(*p), &mut seen) as u32;
             }
         }
         inside
     }
 
     /// Moving bodies touching the terrain, and pairs of bodies (one of them moving) touching
-    /// each other, now. Obstacles stay where the scene put them, so they are not checked
-    /// against the terrain or each other.
+    /// each other, now, by exact triangle tests (against the other's leaves' triangles).
+    /// Obstacles stay where the scene put them, so they are not checked against the terrain or
+    /// each other.
     fn intersections(&self) -> u32 {
         let mut count = 0;
-        let checked: Vec<&Body> = self.checked_bodies().collect();
-        for (i, a) in checked.iter().enumerate() {
+        let mut triangles = Vec::new();
+        let mut local = Vec::new();
+        for (i, a) in self.bodies.iter().enumerate() {
+            a.triangles_in_world(a.pose(), &mut triangles);
             if a.moving {
-                count += self.terrain.touches(&a.triangles_in_world()) as u32;
+                count += self.terrain.touches(&triangles) as u32;
             }
-            for b in checked[i + 1..].iter().filter(|b| a.moving || b.moving) {
-                count += meshes_intersect(a.mesh(), &a.pose(), b.mesh(), &b.pose()) as u32;
+            for (j, b) in self.bodies.iter().enumerate().skip(i + 1) {
+                if !(a.moving || b.moving) {
+                    continue;
+                }
+                let other = &self.objects[j + 1];
+                let to_local = other.local_from_world();
+                local.clear();
+                local.extend(
+                    triangles
+                        .iter()
+                        .map(|t| Triangle(t.0.map(|p| to_local.transform_point3(p)))),
+                );
+                count += other.first_contact(&local).is_some() as u32;
             }
         }
         count

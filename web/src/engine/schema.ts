@@ -49,7 +49,12 @@ export type StepSettings = { dt: number, substeps: number,
 /**
  * Linear drag: an acceleration of `-drag * velocity`.
  */
-drag: number, };
+drag: number, 
+/**
+ * Whether the exact guard stops what the field lets through (`world::guard`), so that no
+ * particle or object ever crosses a surface. Off shows the paper's field alone.
+ */
+guard: boolean, };
 
 export type ObjectSpec = { 
 /**
@@ -122,6 +127,25 @@ inside_objects: number,
  * Objects touching the terrain or each other now, by exact triangle tests.
  */
 intersections: number, objects: number, 
+/**
+ * Whether the guard corrects what the field lets through (`StepSettings::guard`).
+ */
+guard: boolean, 
+/**
+ * Particle substeps of the last step that entered a surface and were stopped by the guard,
+ * and since the particles were emitted. Both stay 0 with the guard off.
+ */
+crossings_prevented: number, crossings_prevented_total: number, 
+/**
+ * With the guard off: particle substeps of the last step that entered a surface (the
+ * field alone let them through), and since the particles were emitted.
+ */
+crossings_let_through: number, crossings_let_through_total: number, 
+/**
+ * Body substeps of the last step shortened because the new pose touched another object or
+ * the terrain, and since the scene started (0 with the guard off).
+ */
+contacts_prevented: number, contacts_prevented_total: number, 
 /**
  * Particles above (or below) the terrain's grid, the ones measured.
  */

@@ -1,0 +1,136 @@
+//! Where a moving point enters a surface: the exact test behind the guard (`world::guard`),
+//! which catches what the paper's field lets through ("collision avoidance is not absolutely
+//! guaranteed by this technique", section 3).
+
+use super::Triangle;
+use glam::Vec3;
+
+/// How far outside its edges a triangle still counts as hit, as a fraction of its size: a segment
+/// through an edge or vertex that two triangles share enters at least one of them, however the
+/// rounding falls.
+const EDGE_SLACK: f32 = 1e-5;
+
+/// How far behind its plane a start still counts as in front, relative to the coordinates'
+/// magnitude: a point the rounding of its last move left a hair behind the surface is still
+/// stopped rather than let in.
+const PLANE_SLACK: f32 = 1e-6;
+
+/// A segment entering a triangle through its front side (the side its normal points to).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Entry {
+    /// Where along the segment it meets the triangle's plane, from 0 (its start) to 1.
+    pub at: f32,
+    /// The signed distances of the segment's start and end from the plane: the start in front
+    /// (or on it), the end behind.
+    pub start_distance: f32,
+    pub end_distance: f32,
+    /// The triangle's unit normal.
+    pub normal: Vec3,
+}
+
+impl Entry {
+    /// The point of the segment `from -> to` that is `margin` in front of the plane, or its start
+    /// when that is already nearer than `margin`: never past the entry, so the part of the
+    /// segment up to it is on the side the point came from.
+    pub fn backed_off(&self, from: Vec3, to: Vec3, margin: f32) -> Vec3 {
+        let fraction = (self.start_distance - margin) / (self.start_distance - self.end_distance);
+        from + (to - from) * fraction.clamp(0.0, self.at)
+    }
+}
+
+/// Whether the segment `from -> to` passes from the front of the triangle to behind it, through
+/// the triangle. Crossings from behind (out of a closed object) are not entries.
+pub fn segment_enters(t: &Triangle, from: Vec3, to: Vec3) -> Option<Entry> {
+    let [a, b, c] = t.0;
+    let cross = (b - a).cross(c - a);
+    let area2 = cross.length();
+    if area2 == 0.0 {
+        return None;
+    }
+    let normal = cross / area2;
+    let (start_distance, end_distance) = ((from - a).dot(normal), (to - a).dot(normal));
+    let scale = from.abs().max_element().max(a.abs().max_element()).max(1.0);
+    if !(end_distance < 0.0 && start_distance >= -PLANE_SLACK * scale) {
+        return None;
+    }
+    let at = (start_distance / (start_distance - end_distance)).max(0.0);
+    let x = from + (to - from) * at;
+    // Edge functions: twice the areas of the sub-triangles x makes with each edge, signed; all
+    // at least zero inside. Measured against `area2`, the slack is relative to the triangle.
+    let slack = -EDGE_SLACK * area2;
+    let inside = (b - a).cross(x - a).dot(normal) >= slack
+        && (c - b).cross(x - b).dot(normal) >= slack
+        && (a - c).cross(x - c).dot(normal) >= slack;
+    inside.then_some(Entry {
+        at,
+        start_distance,
+        end_distance,
+        normal,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The floor z = 0 over [0, 2] x [0, 2], as two triangles facing +z.
+    fn floor() -> [Triangle; 2] {
+        let v = |x: f32, y: f32| Vec3::new(x, y, 0.0);
+        [
+            Triangle([v(0.0, 0.0), v(2.0, 0.0), v(2.0, 2.0)]),
+            Triangle([v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0)]),
+        ]
+    }
+
+    #[test]
+    fn a_fall_through_the_floor_enters_it_where_it_meets_it() {
+        let [t, _] = floor();
+        let entry =
+            segment_enters(&t, Vec3::new(1.5, 0.5, 1.0), Vec3::new(1.5, 0.5, -3.0)).unwrap();
+        assert_eq!(entry.at, 0.25);
+        assert_eq!(entry.normal, Vec3::Z);
+        // Backed off to 0.1 above the floor, along the fall.
+        let back = entry.backed_off(Vec3::new(1.5, 0.5, 1.0), Vec3::new(1.5, 0.5, -3.0), 0.1);
+        assert!((back - Vec3::new(1.5, 0.5, 0.1)).length() < 1e-6, "{back}");
+    }
+
+    #[test]
+    fn rising_out_of_the_floor_or_missing_it_is_no_entry() {
+        let [t, _] = floor();
+        assert_eq!(
+            segment_enters(&t, Vec3::new(1.5, 0.5, -1.0), Vec3::new(1.5, 0.5, 1.0)),
+            None
+        );
+        // Beside the triangle (its hypotenuse is x = y): (0.5, 1.5) is over the other one.
+        assert_eq!(
+            segment_enters(&t, Vec3::new(0.5, 1.5, 1.0), Vec3::new(0.5, 1.5, -1.0)),
+            None
+        );
+        assert_eq!(
+            segment_enters(&t, Vec3::new(1.5, 0.5, 2.0), Vec3::new(1.5, 0.5, 0.5)),
+            None
+        );
+    }
+
+    #[test]
+    fn a_fall_through_the_shared_edge_enters_a_triangle() {
+        let [t, u] = floor();
+        // Down through (1, 1, 0), on the diagonal both triangles share, and at a slant across it.
+        for (from, to) in [
+            (Vec3::new(1.0, 1.0, 1.0), Vec3::new(1.0, 1.0, -1.0)),
+            (Vec3::new(0.3, 1.7, 1.0), Vec3::new(1.7, 0.3, -1.0)),
+        ] {
+            assert!(
+                segment_enters(&t, from, to).is_some() || segment_enters(&u, from, to).is_some()
+            );
+        }
+    }
+
+    #[test]
+    fn a_start_already_nearer_than_the_margin_stays_where_it_was() {
+        let [t, _] = floor();
+        let (from, to) = (Vec3::new(1.5, 0.5, 0.01), Vec3::new(1.5, 0.5, -1.0));
+        let entry = segment_enters(&t, from, to).unwrap();
+        assert_eq!(entry.backed_off(from, to, 0.1), from);
+    }
+}

@@ -1,0 +1,177 @@
+//! The guard: what makes movement collision-free for certain. The paper concedes that its
+//! fields do not guarantee avoidance ("collision avoidance is not absolutely guaranteed by this
+//! technique", section 3): a particle met at speed by a steep slope or a thin object can pass
+//! through it within one step. The field stays the mechanism that avoids; after it has moved
+//! everything for a substep, the guard checks exactly what it let through and corrects only
+//! that, so the paper's behaviour is unchanged wherever the field suffices.
+//!
+//! - **Particles.** The segment from a particle's old to its new position is tested against the
+//!   triangles of the surface leaves it reaches, in each object's own frame (a moving object's
+//!   with its old pose at the start and its new pose at the end, so that the object's motion
+//!   counts too). A crossing that enters through a triangle's front side is stopped: the
+//!   particle is put back on the segment, `MARGIN` in front of the surface, and loses the part
+//!   of its velocity (relative to the object) that goes into it. Crossings out of a solid are
+//!   allowed, so a particle that starts inside a closed object is pushed out by the field and
+//!   never held in. Most particles never get that far: one whose segment stays inside the empty
+//!   leaf it started in cannot meet the surface, which the leaf lookup of the field already
+//!   tells (`Octree::in_same_leaf`).
+//! - **Moving objects.** A body's new pose is checked exactly against the terrain and every
+//!   other object's surface; on a contact the substep is shortened by bisection to the last
+//!   pose that is free, and the velocity into the contact removed.
+//!
+//! With the guard off (`StepSettings::guard`) the same checks still count what they find, and
+//! correct nothing: the paper's field alone.
+
+use super::FieldObject;
+use crate::geometry::{Heightfield, Triangle};
+use crate::tree::Located;
+use glam::{Affine3A, Vec3};
+
+/// How far in front of a surface a stopped particle is put, as a fraction of the size of that
+/// object's surrounding volume: well above the rounding of `f32` coordinates there.
+const MARGIN: f32 = 1e-5;
+
+/// How many times the particle's corrected end is checked again (a correction against one
+/// object can move it towards another); after that it goes back to where the substep started.
+const PASSES: usize = 3;
+
+/// Halvings of a body's substep when its new pose touches something.
+const BISECTIONS: usize = 12;
+
+/// What each field object did over the substep, for the particles' swept segments.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Motion {
+    /// The pose at the start of the substep, as `local_from_world`.
+    pub before: Affine3A,
+    /// Whether the object moved in this substep: then the leaf of the field lookup (made at the
+    /// new pose) says nothing of where the particle was relative to it at the start.
+    pub moved: bool,
+    pub velocity: Vec3,
+}
+
+/// What the guard saw in a step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Seen {
+    /// Particle substeps that entered a surface (stopped, with the guard on).
+    pub crossings: u32,
+    /// Body substeps whose new pose touched another object or the terrain (shortened).
+    pub contacts: u32,
+}
+
+/// Checks one particle's substep from `from` (in world space) to `*p`, after the field moved it,
+/// against every object; with `correct`, stops it in front of the first surface it enters.
+/// `located[k]` is where `from` fell in object `k`'s tree. Whether it entered a surface.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn particle(
+    objects: &[FieldObject],
+    motions: &[Motion],
+    located: &[Option<Located<Vec3>>],
+    from: Vec3,
+    p: &mut Vec3,
+    v: &mut Vec3,
+    correct: bool,
+) -> bool {
+    let mut entered = false;
+    for _ in 0..PASSES {
+        let mut corrected = false;
+        for (k, object) in objects.iter().enumerate() {
+            let motion = &motions[k];
+            let to_local = object.to_local(*p);
+            let may_enter = match &located[k] {
+                Some(at) if !motion.moved && !at.leaf.surface => {
+                    !object.tree().in_same_leaf(at, to_local)
+                }
+                _ => true,
+            };
+            if !may_enter {
+                continue;
+            }
+            let from_local = if motion.moved {
+                motion.before.transform_point3(from)
+            } else {
+                object.to_local(from)
+            };
+            let Some(entry) = object.first_entry(from_local, to_local) else {
+                continue;
+            };
+            entered = true;
+            if !correct {
+                continue;
+            }
+            let margin = MARGIN * object.tree().volume().size;
+            let stop = entry.backed_off(from_local, to_local, margin);
+            *p = object.pose().transform_point(stop);
+            remove_approach(v, object.to_world_vector(entry.normal), motion.velocity);
+            corrected = true;
+        }
+        if !corrected {
+            return entered;
+        }
+    }
+    // Still corrected on the last pass: squeezed between surfaces within one substep. Back to
+    // the start, which every static surface allows; beside a moving one, carried with it.
+    *p = objects
+        .iter()
+        .zip(motions)
+        .rev()
+        .find(|(_, m)| m.moved)
+        .map_or(from, |(o, m)| {
+            o.pose().transform_point(m.before.transform_point3(from))
+        });
+    entered
+}
+
+/// Takes out of `v` the part that moves into a surface with unit normal `normal` (pointing out
+/// of it) whose own velocity is `surface_velocity`.
+pub(crate) fn remove_approach(v: &mut Vec3, normal: Vec3, surface_velocity: Vec3) {
+    let into = (*v - surface_velocity).dot(normal);
+    if into < 0.0 {
+        *v -= normal * into;
+    }
+}
+
+/// The normal (world) of a surface that a body's triangles (world) touch: the terrain's, or any
+/// field object's but the body's own (`own`). `local` is scratch space.
+pub(crate) fn body_contact(
+    terrain: &Heightfield,
+    objects: &[FieldObject],
+    own: usize,
+    triangles_in_world: &[Triangle],
+    local: &mut Vec<Triangle>,
+) -> Option<Vec3> {
+    if let Some(normal) = terrain.first_contact(triangles_in_world) {
+        return Some(normal);
+    }
+    for (k, object) in objects.iter().enumerate().skip(1) {
+        if k == own {
+            continue;
+        }
+        let local_from_world = object.local_from_world();
+        local.clear();
+        local.extend(
+            triangles_in_world
+                .iter()
+                .map(|t| Triangle(t.0.map(|p| local_from_world.transform_point3(p)))),
+        );
+        if let Some(normal) = object.first_contact(local) {
+            return Some(object.to_world_vector(normal));
+        }
+    }
+    None
+}
+
+/// The largest fraction of a substep, found by halving, at which `touches` is false, given that
+/// it is false at 0 and true at 1.
+pub(crate) fn last_free(mut touches: impl FnMut(f32) -> bool) -> f32 {
+    let (mut free, mut touching) = (0.0, 1.0);
+    for _ in 0..BISECTIONS {
+        let mid = 0.5 * (free + touching);
+        if touches(mid) {
+            touching = mid;
+        } else {
+            free = mid;
+        }
+    }
+    free
+}
