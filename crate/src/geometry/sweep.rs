@@ -29,12 +29,16 @@ pub struct Entry {
 }
 
 impl Entry {
-    /// The point of the segment `from -> to` that is `margin` in front of the plane, or its start
-    /// when that is already nearer than `margin`: never past the entry, so the part of the
-    /// segment up to it is on the side the point came from.
-    pub fn backed_off(&self, from: Vec3, to: Vec3, margin: f32) -> Vec3 {
+    /// Where to stop a point moving `from -> to` so that it stays on the side it came from,
+    /// `margin` in front of the plane: the point of the segment at that distance, or, when the
+    /// start is already nearer than `margin`, the start moved out along the normal to it. Either
+    /// way the way from `from` to the stop does not enter the triangle.
+    pub fn stop(&self, from: Vec3, to: Vec3, margin: f32) -> Vec3 {
+        if self.start_distance < margin {
+            return from + self.normal * (margin - self.start_distance);
+        }
         let fraction = (self.start_distance - margin) / (self.start_distance - self.end_distance);
-        from + (to - from) * fraction.clamp(0.0, self.at)
+        from + (to - from) * fraction.min(self.at)
     }
 }
 
@@ -90,7 +94,7 @@ mod tests {
         assert_eq!(entry.at, 0.25);
         assert_eq!(entry.normal, Vec3::Z);
         // Backed off to 0.1 above the floor, along the fall.
-        let back = entry.backed_off(Vec3::new(1.5, 0.5, 1.0), Vec3::new(1.5, 0.5, -3.0), 0.1);
+        let back = entry.stop(Vec3::new(1.5, 0.5, 1.0), Vec3::new(1.5, 0.5, -3.0), 0.1);
         assert!((back - Vec3::new(1.5, 0.5, 0.1)).length() < 1e-6, "{back}");
     }
 
@@ -127,10 +131,14 @@ mod tests {
     }
 
     #[test]
-    fn a_start_already_nearer_than_the_margin_stays_where_it_was() {
+    fn a_start_nearer_than_the_margin_is_moved_out_to_it() {
         let [t, _] = floor();
-        let (from, to) = (Vec3::new(1.5, 0.5, 0.01), Vec3::new(1.5, 0.5, -1.0));
-        let entry = segment_enters(&t, from, to).unwrap();
-        assert_eq!(entry.backed_off(from, to, 0.1), from);
+        // 0.01 over the floor, or a hair under it (rounding), sliding down into it.
+        for z in [0.01, -1e-7] {
+            let (from, to) = (Vec3::new(1.5, 0.5, z), Vec3::new(1.7, 0.5, -1.0));
+            let entry = segment_enters(&t, from, to).unwrap();
+            let stop = entry.stop(from, to, 0.1);
+            assert!((stop - Vec3::new(1.5, 0.5, 0.1)).length() < 1e-6, "{stop}");
+        }
     }
 }

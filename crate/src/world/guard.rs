@@ -9,26 +9,30 @@
 //!   triangles of the surface leaves it reaches, in each object's own frame (a moving object's
 //!   with its old pose at the start and its new pose at the end, so that the object's motion
 //!   counts too). A crossing that enters through a triangle's front side is stopped: the
-//!   particle is put back on the segment, `MARGIN` in front of the surface, and loses the part
+//!   particle is put back `MARGIN` in front of the surface, on its way or out along the
+//!   normal if it was nearer than that already, and loses the part
 //!   of its velocity (relative to the object) that goes into it. Crossings out of a solid are
 //!   allowed, so a particle that starts inside a closed object is pushed out by the field and
 //!   never held in. Most particles never get that far: one whose segment stays inside the empty
 //!   leaf it started in cannot meet the surface, which the leaf lookup of the field already
 //!   tells (`Octree::in_same_leaf`).
 //! - **Moving objects.** A body's new pose is checked exactly against the terrain and every
-//!   other object's surface; on a contact the substep is shortened by bisection to the last
-//!   pose that is free, and the velocity into the contact removed.
+//!   other object's surface; on a contact the turn gives way first (attitude is outside the
+//!   collision scheme, as the paper says), then the move is shortened by bisection to the last
+//!   free position, `MARGIN` off the surface, and the velocity into the contact removed.
 //!
 //! With the guard off (`StepSettings::guard`) the same checks still count what they find, and
 //! correct nothing: the paper's field alone.
 
 use super::FieldObject;
-use crate::geometry::{Heightfield, Triangle};
+use crate::geometry::{Heightfield, Pose, Triangle};
 use crate::tree::Located;
 use glam::{Affine3A, Vec3};
 
-/// How far in front of a surface a stopped particle is put, as a fraction of the size of that
-/// object's surrounding volume: well above the rounding of `f32` coordinates there.
+/// How far in front of a surface a stopped particle is put, as a fraction of the larger of the
+/// object's surrounding volume and the particle's distance from the origin: forty times the
+/// rounding of an `f32` point carried from the world into an object's frame and back, so that
+/// the trip never puts it behind.
 const MARGIN: f32 = 1e-5;
 
 /// How many times the particle's corrected end is checked again (a correction against one
@@ -99,8 +103,8 @@ pub(crate) fn particle(
             if !correct {
                 continue;
             }
-            let margin = MARGIN * object.tree().volume().size;
-            let stop = entry.backed_off(from_local, to_local, margin);
+            let scale = object.tree().volume().size.max(from.abs().max_element());
+            let stop = entry.stop(from_local, to_local, MARGIN * scale);
             *p = object.pose().transform_point(stop);
             remove_approach(v, object.to_world_vector(entry.normal), motion.velocity);
             corrected = true;
@@ -161,17 +165,42 @@ pub(crate) fn body_contact(
     None
 }
 
-/// The largest fraction of a substep, found by halving, at which `touches` is false, given that
-/// it is false at 0 and true at 1.
-pub(crate) fn last_free(mut touches: impl FnMut(f32) -> bool) -> f32 {
+/// What the guard made of a body's substep from `start` to `end` (which touches something):
+/// the pose to take instead, and the normal of the surface whose approach to take out of the
+/// velocity (none when only the turn had to give way). `contact` is the exact test of a pose
+/// (`body_contact`); `scale` the size of the scene, for the margin. `None` when `start` itself
+/// touches: then nothing is held back, and the fields push the body out.
+pub(crate) fn body_substep(
+    start: Pose,
+    end: Pose,
+    scale: f32,
+    mut contact: impl FnMut(Pose) -> Option<Vec3>,
+) -> Option<(Pose, Option<Vec3>)> {
+    if contact(start).is_some() {
+        return None;
+    }
+    // The body's attitude is not the collision scheme's (the paper: it "is handled outside of
+    // that subsystem"), so a turn that would touch gives way first.
+    let unturned = Pose::new(start.rotation, end.translation);
+    let Some(normal) = contact(unturned) else {
+        return Some((unturned, None));
+    };
+    let at = |s: f32| Pose::new(start.rotation, start.translation.lerp(end.translation, s));
     let (mut free, mut touching) = (0.0, 1.0);
     for _ in 0..BISECTIONS {
         let mid = 0.5 * (free + touching);
-        if touches(mid) {
+        if contact(at(mid)).is_some() {
             touching = mid;
         } else {
             free = mid;
         }
     }
-    free
+    // A margin off the surface, so that the next substep starts clearly free.
+    let stopped = at(free);
+    let off = Pose::new(
+        stopped.rotation,
+        stopped.translation + normal * (MARGIN * scale),
+    );
+    let pose = if contact(off).is_none() { off } else { stopped };
+    Some((pose, Some(normal)))
 }

@@ -480,6 +480,7 @@ impl World {
             }
             scratch.accelerations[i] = a;
         }
+        let scale = objects[0].tree().volume().size;
         for (i, body) in bodies.iter_mut().enumerate() {
             if !body.moving {
                 continue;
@@ -489,33 +490,30 @@ impl World {
             integrate::advance(&mut body.position, &mut body.velocity, a, h, damping);
             body.orient(a, h);
             let own = i + 1;
-            let mut contact = |body: &Body, pose: Pose| {
-                body.triangles_in_world(pose, &mut scratch.triangles);
-                guard::body_contact(
-                    terrain,
-                    objects,
-                    own,
-                    &scratch.triangles,
-                    &mut scratch.local,
-                )
-            };
-            // With the guard off nothing is shortened, and the stats' `intersections` say
+            // With the guard off nothing is held back, and the stats' `intersections` say
             // what touches.
-            if correct && let Some(normal) = contact(body, body.pose()) {
-                seen.contacts += 1;
-                if contact(body, start).is_none() {
-                    let end = body.pose();
-                    let at = |s: f32| {
-                        Pose::new(
-                            start.rotation.slerp(end.rotation, s),
-                            start.translation.lerp(end.translation, s),
-                        )
-                    };
-                    let free = guard::last_free(|s| contact(body, at(s)).is_some());
-                    let pose = at(free);
-                    body.position = pose.translation;
-                    body.orientation = pose.rotation;
-                    guard::remove_approach(&mut body.velocity, normal, Vec3::ZERO);
+            if correct {
+                let end = body.pose();
+                let mut contact = |pose: Pose| {
+                    body.triangles_in_world(pose, &mut scratch.triangles);
+                    guard::body_contact(
+                        terrain,
+                        objects,
+                        own,
+                        &scratch.triangles,
+                        &mut scratch.local,
+                    )
+                };
+                if contact(end).is_some() {
+                    seen.contacts += 1;
+                    let scale = scale.max(end.translation.abs().max_element());
+                    if let Some((pose, normal)) = guard::body_substep(start, end, scale, contact) {
+                        body.position = pose.translation;
+                        body.orientation = pose.rotation;
+                        if let Some(normal) = normal {
+                            guard::remove_approach(&mut body.velocity, normal, Vec3::ZERO);
+                        }
+                    }
                 }
             }
             objects[own].set_pose(body.pose());

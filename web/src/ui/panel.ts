@@ -38,6 +38,7 @@ interface SceneControls {
   windZ: number;
   gravity: number;
   particles: number;
+  guard: boolean;
 }
 
 function fieldOf(scene: Scene, kind: UniformField['kind']): UniformField | undefined {
@@ -61,6 +62,7 @@ function controlsOf(scene: Scene): SceneControls {
     windZ: wind[2],
     gravity: -gravity[1],
     particles: scene.emitters[0]?.count ?? 0,
+    guard: scene.step.guard,
   };
 }
 
@@ -95,6 +97,7 @@ const SETTERS: { [K in keyof SceneControls]: (s: Scene, value: SceneControls[K])
   windZ: (s, z) => withAcceleration(s, 'wind', (a) => [a[0], a[1], z]),
   gravity: (s, g) => withAcceleration(s, 'gravity', (a) => [a[0], -g, a[2]]),
   particles: (s, count) => ({ ...s, emitters: s.emitters.map((e, i) => (i === 0 ? { ...e, count } : e)) }),
+  guard: (s, guard) => ({ ...s, step: { ...s.step, guard } }),
 };
 
 export class Panel {
@@ -111,7 +114,7 @@ export class Panel {
     // Placeholders until `show` puts the running scene's values in.
     this.controls = {
       preset: 'valley_ridge', seed: 0, size: 1, resolution: 2, n: 0, maxDepth: 0, deadSpace: 0,
-      strength: 0, surfaceMultiplier: 0, windX: 0, windZ: 0, gravity: 0, particles: 0,
+      strength: 0, surfaceMultiplier: 0, windX: 0, windZ: 0, gravity: 0, particles: 0, guard: true,
     };
     const add = <K extends keyof SceneControls>(folder: GUI, key: K, ...args: unknown[]) => {
       const c = (folder.add as (o: object, k: string, ...a: unknown[]) => Controller)(this.controls, key, ...args);
@@ -137,6 +140,9 @@ export class Panel {
     add(forces, 'windX', -30, 30, 0.5).name('Wind x');
     add(forces, 'windZ', -30, 30, 0.5).name('Wind z');
     add(forces, 'gravity', -5, 30, 0.1).name('Gravity');
+    // Beyond the paper, which concedes its fields do not guarantee avoidance (section 3).
+    const guard = this.gui.addFolder('Collision guard (beyond the paper)');
+    add(guard, 'guard').name('Stop what the field misses');
     const cloud = this.gui.addFolder('Cloud');
     add(cloud, 'particles', 0, 1_000_000, 1).name('Particles (first emitter)');
     const look = this.gui.addFolder('Overlay');

@@ -10,7 +10,16 @@ const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
   ['penetrations', 'Penetrations', (s) => String(s.penetrations)],
   ['objects', 'Objects', (s) => String(s.objects)],
   ['intersections', 'Intersections', (s) => String(s.intersections)],
+  ['guard', 'Guard', guardText],
 ];
+
+/** How often the exact guard had to stop what the field let through, or, off, what got past. */
+function guardText(s: ShownStats): string {
+  const n = (x: number) => x.toLocaleString('en');
+  if (!s.guard) return `off: ${n(s.crossings_let_through_total)} crossed`;
+  const contacts = s.contacts_prevented_total > 0 ? `, ${n(s.contacts_prevented_total)} contacts` : '';
+  return `stopped ${n(s.crossings_prevented_total)}${contacts}`;
+}
 
 export class StatsPanel {
   private readonly cells = new Map<keyof ShownStats, HTMLElement>();
@@ -36,5 +45,9 @@ export class StatsPanel {
     for (const [key, , format] of ROWS) this.cells.get(key)!.textContent = format(stats);
     this.cells.get('penetrations')!.classList.toggle('bad', stats.penetrations > 0);
     this.cells.get('intersections')!.classList.toggle('bad', stats.intersections > 0);
+    this.cells.get('guard')!.classList.toggle('bad', !stats.guard && stats.crossings_let_through_total > 0);
+    this.cells.get('guard')!.title = stats.guard
+      ? `The exact guard stopped ${stats.crossings_prevented} crossings in the last step (particles the field alone would have let into a surface) and shortened ${stats.contacts_prevented} moves of objects.`
+      : `The guard is off: ${stats.crossings_let_through} crossings in the last step went into a surface (the paper's field alone).`;
   }
 }
