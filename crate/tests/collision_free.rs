@@ -24,7 +24,6 @@ use std::sync::Arc;
 struct Run {
     found: Found,
     prevented: u64,
-    let_through: u64,
     contacts: u64,
     /// The stats' penetrations, summed over the steps' samples.
     penetrations: u64,
@@ -45,7 +44,6 @@ fn run(world: &mut World, steps: usize, done: impl Fn(&World) -> bool) -> Run {
     Run {
         found,
         prevented: stats.crossings_prevented_total,
-        let_through: stats.crossings_let_through_total,
         contacts: stats.contacts_prevented_total,
         penetrations,
     }
@@ -84,8 +82,8 @@ fn assert_clean(what: &str, r: &Run) {
 /// matrix proves nothing). Returns the table's lines.
 fn cloud_matrix(seeds: std::ops::RangeInclusive<u32>, count: u32, steps: usize) -> Vec<String> {
     let mut lines = vec![format!(
-        "{:>4} {:>5} {:>10} {:>10} {:>10} {:>12}",
-        "seed", "wind", "prevented", "field off", "checker", "below (off)"
+        "{:>4} {:>5} {:>10} {:>10} {:>12}",
+        "seed", "wind", "prevented", "field off", "below (off)"
     )];
     let mut let_through = 0;
     for seed in seeds {
@@ -102,16 +100,10 @@ fn cloud_matrix(seeds: std::ops::RangeInclusive<u32>, count: u32, steps: usize) 
                 steps,
                 cloud_gone,
             );
-            // Off, the guard still sees every crossing the checker finds (and, by its slack
-            // at shared edges, perhaps a graze more).
-            assert!(
-                off.let_through >= off.found.terrain as u64,
-                "seed {seed} wind {wind}: {off:?}"
-            );
-            let_through += off.let_through;
+            let_through += off.found.terrain;
             lines.push(format!(
-                "{seed:>4} {wind:>5} {:>10} {:>10} {:>10} {:>12}",
-                on.prevented, off.let_through, off.found.terrain, off.penetrations
+                "{seed:>4} {wind:>5} {:>10} {:>10} {:>12}",
+                on.prevented, off.found.terrain, off.penetrations
             ));
         }
     }

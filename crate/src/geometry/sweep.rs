@@ -47,10 +47,11 @@ impl Entry {
 pub fn segment_enters(t: &Triangle, from: Vec3, to: Vec3) -> Option<Entry> {
     let [a, b, c] = t.0;
     let cross = (b - a).cross(c - a);
-    let area2 = cross.length();
-    if area2 == 0.0 {
+    // Most triangles near a moving point are not entered: its end is in front of their plane.
+    if (to - a).dot(cross) >= 0.0 {
         return None;
     }
+    let area2 = cross.length();
     let normal = cross / area2;
     let (start_distance, end_distance) = ((from - a).dot(normal), (to - a).dot(normal));
     let scale = from.abs().max_element().max(a.abs().max_element()).max(1.0);

@@ -80,13 +80,45 @@ impl<V: Vector> LeafInfo<V> {
     }
 }
 
-/// A point's leaf and its finest cell coordinates: enough to tell, without another descent,
-/// whether a second point lies in the same leaf (the guard's common case, `in_same_leaf`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Located<V> {
-    pub leaf: Leaf<V>,
+/// Where a point fell in a tree: its finest cell coordinates, its leaf's depth (0 when the point
+/// is outside the surrounding volume), whether that leaf holds surface, and its place in
+/// `slots`. Enough to tell, without another descent, whether a second point lies in the same
+/// leaf (the guard's common case, `in_same_leaf`), and to list the leaf's pieces (`pieces_at`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Located {
     coords: [u32; 3],
+    /// The leaf's position in `slots`, or `UNPLACED` when the jump table gave the leaf itself.
+    at: u32,
+    depth: u8,
+    surface: bool,
 }
+
+impl Located {
+    /// A point outside the surrounding volume.
+    pub const OUTSIDE: Self = Self {
+        coords: [0; 3],
+        at: UNPLACED,
+        depth: 0,
+        surface: false,
+    };
+
+    pub fn is_inside(&self) -> bool {
+        self.depth > 0
+    }
+
+    /// Whether the leaf holds pieces of the object.
+    pub fn surface(&self) -> bool {
+        self.surface
+    }
+}
+
+impl Default for Located {
+    fn default() -> Self {
+        Self::OUTSIDE
+    }
+}
+
+const UNPLACED: u32 = u32::MAX;
 
 impl<P: Primitive> Tree<P> {
     /// The cell coordinates at `max_depth` of a point in the tree's own frame, or `None` outside
@@ -112,24 +144,28 @@ impl<P: Primitive> Tree<P> {
     #[inline(always)]
     fn locate(&self, point: P::V) -> Option<(u32, u8)> {
         let c = self.finest_coords(point)?;
-        Some(self.descend(&c))
+        let (slot, depth, _) = self.descend(&c);
+        Some((slot, depth))
     }
 
+    /// The leaf's slot, depth and position in `slots` (`UNPLACED` if the jump table gave it).
     #[inline(always)]
-    fn descend(&self, c: &[u32; 3]) -> (u32, u8) {
+    fn descend(&self, c: &[u32; 3]) -> (u32, u8, u32) {
         let max_depth = self.params.max_depth;
         let (mut slot, mut depth) = self.jump.start(c, P::V::DIM, max_depth);
         let mut shift = (max_depth - depth) as u32;
+        let mut at = UNPLACED;
         while !is_leaf(slot) {
             shift -= 1;
             let mut child = 0;
             for (a, c) in c.iter().enumerate().take(P::V::DIM) {
                 child |= ((c >> shift) & 1) << a;
             }
-            slot = self.slots[child_position(slot, P::V::CHILDREN, child as usize)];
+            at = child_position(slot, P::V::CHILDREN, child as usize) as u32;
+            slot = self.slots[at as usize];
             depth += 1;
         }
-        (slot, depth)
+        (slot, depth, at)
     }
 
     fn leaf_from_slot(&self, slot: u32, depth: u8) -> Leaf<P::V> {
@@ -150,26 +186,64 @@ impl<P: Primitive> Tree<P> {
             .map(|(slot, depth)| self.leaf_from_slot(slot, depth))
     }
 
-    /// As `leaf_at`, keeping where the point is for `in_same_leaf`.
-    #[inline]
-    pub fn locate_leaf(&self, point: P::V) -> Option<Located<P::V>> {
+    /// As `leaf_at`, and where the point is, for `in_same_leaf` and `pieces_at`.
+    #[inline(always)]
+    pub fn locate_leaf(&self, point: P::V) -> Option<(Leaf<P::V>, Located)> {
         let coords = self.finest_coords(point)?;
-        let (slot, depth) = self.descend(&coords);
-        Some(Located {
-            leaf: self.leaf_from_slot(slot, depth),
-            coords,
-        })
+        let (slot, depth, at) = self.descend(&coords);
+        let leaf = self.leaf_from_slot(slot, depth);
+        let surface = leaf.surface;
+        Some((
+            leaf,
+            Located {
+                coords,
+                at,
+                depth,
+                surface,
+            },
+        ))
     }
 
-    /// Whether `point` lies in the leaf of `located` (a leaf of this tree): then a segment
-    /// between the two stays inside that one cell, which is convex.
+    /// Whether `point` lies in the leaf of `located` (a place in this tree): then a segment
+    /// between the two stays inside that one cell, which is convex. False outside the volume.
     #[inline(always)]
-    pub fn in_same_leaf(&self, located: &Located<P::V>, point: P::V) -> bool {
-        let Some(c) = self.finest_coords(point) else {
+    pub fn in_same_leaf(&self, located: &Located, point: P::V) -> bool {
+        if !located.is_inside() {
             return false;
-        };
-        let shift = (self.params.max_depth - located.leaf.depth) as u32;
-        (0..P::V::DIM).all(|a| c[a] >> shift == located.coords[a] >> shift)
+        }
+        let shift = (self.params.max_depth - located.depth) as u32;
+        let mut differ = 0u32;
+        for a in 0..P::V::DIM {
+            let t = (point.axis(a) - self.volume.min.axis(a)) * self.cells_per_unit;
+            differ |= truncate(t) ^ located.coords[a];
+        }
+        differ >> shift == 0
+    }
+
+    /// The bounds of a located leaf's cell (which must be inside the volume).
+    pub fn leaf_bounds(&self, located: &Located) -> Aabb<P::V> {
+        self.cell_bounds(self.cell_of(located))
+    }
+
+    fn cell_of(&self, located: &Located) -> Cell {
+        let shift = (self.params.max_depth - located.depth) as u32;
+        Cell {
+            depth: located.depth,
+            coords: located.coords.map(|c| c >> shift),
+        }
+    }
+
+    /// The pieces of a located leaf: empty for an empty leaf or outside the volume.
+    #[inline]
+    pub fn pieces_at(&self, located: &Located) -> &[u32] {
+        if !located.surface {
+            return &[];
+        }
+        if located.at == UNPLACED {
+            return self.leaf_pieces(self.cell_of(located));
+        }
+        let at = located.at as usize;
+        &self.pieces[self.starts[at] as usize..self.starts[at + 1] as usize]
     }
 
     /// Calls `visit` with the pieces of every surface leaf whose closed cell overlaps `bounds`
@@ -194,7 +268,25 @@ impl<P: Primitive> Tree<P> {
             lo[a] = (t0.max(0.0) as u32).min(self.finest - 1);
             hi[a] = (t1.min(limit) as u32).min(self.finest - 1);
         }
-        self.surface_leaves_under(0, Cell::ROOT, &lo, &hi, &mut visit)
+        // Start from the smallest node whose cell holds the whole box, not from the root.
+        let differ = (0..P::V::DIM).fold(0, |d, a| d | (lo[a] ^ hi[a]));
+        let common = self.params.max_depth - (u32::BITS - differ.leading_zeros()) as u8;
+        let (at, cell) = self.node_towards(&lo, common);
+        self.surface_leaves_under(at, cell, &lo, &hi, &mut visit)
+    }
+
+    /// The node on the way to the finest cell `coords` at `depth`, or the leaf above it: its
+    /// position in `slots` and its cell.
+    fn node_towards(&self, coords: &[u32; 3], depth: u8) -> (usize, Cell) {
+        let mut at = 0;
+        let mut cell = Cell::ROOT;
+        while cell.depth < depth && !is_leaf(self.slots[at]) {
+            let shift = (self.params.max_depth - cell.depth - 1) as u32;
+            let child = (0..P::V::DIM).fold(0, |n, a| n | ((coords[a] >> shift) & 1) << a);
+            at = child_position(self.slots[at], P::V::CHILDREN, child as usize);
+            cell = cell.child(child as usize);
+        }
+        (at, cell)
     }
 
     /// `for_each_surface_leaf_in` below the node at `at`, for finest coordinates `lo..=hi`.
@@ -231,14 +323,8 @@ impl<P: Primitive> Tree<P> {
 
     /// The pieces a leaf holds, by its cell: empty for an empty leaf or a cell that is not a leaf.
     pub fn leaf_pieces(&self, cell: Cell) -> &[u32] {
-        let mut at = 0;
-        let mut here = Cell::ROOT;
-        while !is_leaf(self.slots[at]) && here.depth < cell.depth {
-            let shift = (cell.depth - here.depth - 1) as u32;
-            let child = (0..P::V::DIM).fold(0, |n, a| n | ((cell.coords[a] >> shift) & 1) << a);
-            at = child_position(self.slots[at], P::V::CHILDREN, child as usize);
-            here = here.child(child as usize);
-        }
+        let shift = (self.params.max_depth - cell.depth) as u32;
+        let (at, here) = self.node_towards(&cell.coords.map(|c| c << shift), cell.depth);
         if here != cell || !is_leaf(self.slots[at]) {
             return &[];
         }
@@ -324,5 +410,24 @@ impl<P: Primitive> Tree<P> {
             }
             None
         })
+    }
+}
+
+/// A cell coordinate from its real value, branch-free and without the fix-ups of a saturating
+/// `as`: a point outside the volume (or NaN) gives a number no cell of it has, so it cannot
+/// match. Truncation towards zero puts a point a fraction of a cell outside the low face in
+/// cell 0, which is harmless where it is used (an empty leaf has no piece there).
+#[inline(always)]
+fn truncate(t: f32) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_cvtsi128_si32, _mm_cvttps_epi32, _mm_set_ss};
+        // SAFETY: SSE and SSE2 are part of every x86_64 target. Out of range and NaN give
+        // i32::MIN.
+        unsafe { _mm_cvtsi128_si32(_mm_cvttps_epi32(_mm_set_ss(t))) as u32 }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        t as i32 as u32
     }
 }

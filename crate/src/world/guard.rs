@@ -21,12 +21,12 @@
 //!   collision scheme, as the paper says), then the move is shortened by bisection to the last
 //!   free position, `MARGIN` off the surface, and the velocity into the contact removed.
 //!
-//! With the guard off (`StepSettings::guard`) the same checks still count what they find, and
-//! correct nothing: the paper's field alone.
+//! With the guard off (`StepSettings::guard`) none of this runs: the paper's field alone, whose
+//! misses the stats' penetration count shows.
 
 use super::FieldObject;
 use crate::geometry::{Heightfield, Pose, Triangle};
-use crate::tree::Located;
+use crate::tree::{Located, Octree};
 use glam::{Affine3A, Vec3};
 
 /// How far in front of a surface a stopped particle is put, as a fraction of the larger of the
@@ -34,6 +34,10 @@ use glam::{Affine3A, Vec3};
 /// rounding of an `f32` point carried from the world into an object's frame and back, so that
 /// the trip never puts it behind.
 const MARGIN: f32 = 1e-5;
+
+/// A hair of slack around a segment's box, relative to the volume's size, so that a point the
+/// rounding put just outside the pieces' bounds is still checked (`FieldObject` uses the same).
+pub(crate) const BOX_SLACK: f32 = 1e-5;
 
 /// How many times the particle's corrected end is checked again (a correction against one
 /// object can move it towards another); after that it goes back to where the substep started.
@@ -62,47 +66,90 @@ pub(crate) struct Seen {
     pub contacts: u32,
 }
 
+/// Where `from` (world) was in `object`'s frame at the start of the substep.
+#[inline(always)]
+fn start_in_local(object: &FieldObject, motion: &Motion, from: Vec3) -> Vec3 {
+    if motion.moved {
+        motion.before.transform_point3(from)
+    } else {
+        object.to_local(from)
+    }
+}
+
+/// Whether a substep from `from` to `to` (in the frame of `tree`, which did not move) surely
+/// entered none of its pieces: it stayed inside the empty leaf it started in (`start`), or its
+/// box misses the pieces.
+#[inline(always)]
+pub(crate) fn stayed(tree: &Octree, start: &Located, from: Vec3, to: Vec3) -> bool {
+    (!start.surface() && tree.in_same_leaf(start, to)) || misses(tree, from, to)
+}
+
+/// Whether the box of a segment misses the tree's pieces (with a hair of slack).
+#[inline(always)]
+pub(crate) fn misses(tree: &Octree, from: Vec3, to: Vec3) -> bool {
+    let pieces = tree.piece_bounds();
+    let slack = BOX_SLACK * tree.volume().size;
+    let (lo, hi) = (from.min(to), from.max(to));
+    (lo - slack).cmpgt(pieces.max).any() || (hi + slack).cmplt(pieces.min).any()
+}
+
+/// Whether a particle's substep from `from` to `to` (world) surely entered no surface: in every
+/// object's tree it stayed inside the empty leaf it started in, or its box misses the object's
+/// pieces. That is nearly every particle, so this is decided inline, and `particle` only runs
+/// for the rest. `located[k]` is where `from` fell in object `k`'s tree.
+#[inline(always)]
+pub(crate) fn settled(
+    objects: &[FieldObject],
+    motions: &[Motion],
+    located: &[Located],
+    from: Vec3,
+    to: Vec3,
+) -> bool {
+    objects
+        .iter()
+        .zip(motions)
+        .zip(located)
+        .all(|((object, motion), start)| {
+            let from_local = start_in_local(object, motion, from);
+            let to_local = object.to_local(to);
+            if motion.moved {
+                misses(object.tree(), from_local, to_local)
+            } else {
+                stayed(object.tree(), start, from_local, to_local)
+            }
+        })
+}
+
 /// Checks one particle's substep from `from` (in world space) to `*p`, after the field moved it,
-/// against every object; with `correct`, stops it in front of the first surface it enters.
-/// `located[k]` is where `from` fell in object `k`'s tree. Whether it entered a surface.
-#[allow(clippy::too_many_arguments)]
-#[inline]
+/// against every object, and stops it in front of the first surface it enters. `located[k]` is
+/// where `from` fell in object `k`'s tree. Whether it entered a surface.
+#[cold]
+#[inline(never)]
 pub(crate) fn particle(
     objects: &[FieldObject],
     motions: &[Motion],
-    located: &[Option<Located<Vec3>>],
+    located: &[Located],
     from: Vec3,
     p: &mut Vec3,
     v: &mut Vec3,
-    correct: bool,
 ) -> bool {
     let mut entered = false;
     for _ in 0..PASSES {
         let mut corrected = false;
-        for (k, object) in objects.iter().enumerate() {
-            let motion = &motions[k];
+        for ((object, motion), start) in objects.iter().zip(motions).zip(located) {
+            let from_local = start_in_local(object, motion, from);
             let to_local = object.to_local(*p);
-            let may_enter = match &located[k] {
-                Some(at) if !motion.moved && !at.leaf.surface => {
-                    !object.tree().in_same_leaf(at, to_local)
-                }
-                _ => true,
-            };
-            if !may_enter {
-                continue;
-            }
-            let from_local = if motion.moved {
-                motion.before.transform_point3(from)
+            // The leaf of `from` was found at the object's pose now: of use only if it has not
+            // moved in this substep.
+            let entry = if !motion.moved && start.is_inside() {
+                object.first_entry_from(start, from_local, to_local)
             } else {
-                object.to_local(from)
+                object.first_entry(from_local, to_local)
             };
-            let Some(entry) = object.first_entry(from_local, to_local) else {
+            let Some(entry) = entry else {
                 continue;
             };
             entered = true;
-            if !correct {
-                continue;
-            }
             let scale = object.tree().volume().size.max(from.abs().max_element());
             let stop = entry.stop(from_local, to_local, MARGIN * scale);
             *p = object.pose().transform_point(stop);

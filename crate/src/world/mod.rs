@@ -68,13 +68,10 @@ pub struct Stats {
     /// Whether the guard corrects what the field lets through (`StepSettings::guard`).
     pub guard: bool,
     /// Particle substeps of the last step that entered a surface and were stopped by the guard,
-    /// and since the particles were emitted. Both stay 0 with the guard off.
+    /// and since the particles were emitted (0 with the guard off, which checks nothing: the
+    /// penetrations say what the field alone lets through).
     pub crossings_prevented: u32,
     pub crossings_prevented_total: u64,
-    /// With the guard off: particle substeps of the last step that entered a surface (the
-    /// field alone let them through), and since the particles were emitted.
-    pub crossings_let_through: u32,
-    pub crossings_let_through_total: u64,
     /// Body substeps of the last step shortened because the new pose touched another object or
     /// the terrain, and since the scene started (0 with the guard off).
     pub contacts_prevented: u32,
@@ -122,7 +119,9 @@ struct Scratch {
     accelerations: Vec<Vec3>,
     /// Per field object: its motion over the substep, and where the particle being moved was.
     motions: Vec<Motion>,
-    located: Vec<Option<Located<Vec3>>>,
+    located: Vec<Located>,
+    /// The particles of a substep that need the guard's exact check, and where they started.
+    pending: Vec<(u32, Vec3)>,
     /// A body's triangles in world space, and in another object's frame.
     triangles: Vec<Triangle>,
     local: Vec<Triangle>,
@@ -405,9 +404,9 @@ impl World {
     }
 
     /// One substep of `h` seconds: the bodies first (so that the particles are checked against
-    /// where the objects are now), then the particles, each moved by the field and then checked
-    /// by the guard (`guard`), which corrects only with `correct`.
-    fn substep(&mut self, h: f32, damping: f32, correct: bool) {
+    /// where the objects are now), then the particles, each moved by the field and then, with
+    /// `guard`, checked and corrected by the guard.
+    fn substep(&mut self, h: f32, damping: f32, guard: bool) {
         self.scratch.motions.clear();
         self.scratch
             .motions
@@ -416,7 +415,7 @@ impl World {
                 moved: false,
                 velocity: Vec3::ZERO,
             }));
-        self.step_bodies(h, damping, correct);
+        self.step_bodies(h, damping, guard);
         let Self {
             particles,
             objects,
@@ -432,23 +431,20 @@ impl World {
             motion.velocity = body.velocity;
         }
         scratch.located.clear();
-        scratch.located.resize(objects.len(), None);
-        let (motions, located) = (&scratch.motions, &mut scratch.located);
-        for (p, v) in particles
-            .positions
-            .iter_mut()
-            .zip(&mut particles.velocities)
-        {
-            let from = *p;
-            let mut a = fields.acceleration_at(from);
-            for (object, at) in objects.iter().zip(located.iter_mut()) {
-                let (force, leaf) = object.located_force(from);
-                a += force;
-                *at = leaf;
-            }
-            integrate::advance(p, v, a, h, damping);
-            seen.crossings +=
-                guard::particle(objects, motions, located, from, p, v, correct) as u32;
+        scratch.located.resize(objects.len(), Located::OUTSIDE);
+        let (motions, located, pending) =
+            (&scratch.motions, &mut scratch.located, &mut scratch.pending);
+        let mover = Mover {
+            objects,
+            fields,
+            motions,
+            h,
+            damping,
+        };
+        if guard {
+            seen.crossings += mover.run::<true>(particles, located, pending);
+        } else {
+            mover.run::<false>(particles, located, pending);
         }
     }
 
@@ -529,12 +525,6 @@ impl World {
         let inside_objects = self.particles_inside_objects();
         clearance.penetrations += inside_objects;
         let guard = self.scene.step.guard;
-        // What the guard saw was prevented with it on, and let through with it off.
-        let split = |n: u64| if guard { (n, 0) } else { (0, n) };
-        let (crossings_prevented, crossings_let_through) = split(self.seen.crossings as u64);
-        let (crossings_prevented_total, crossings_let_through_total) = split(self.seen_total[0]);
-        let (contacts_prevented, _) = split(self.seen.contacts as u64);
-        let (contacts_prevented_total, _) = split(self.seen_total[1]);
         Stats {
             particles: self.particles.len() as u32,
             steps: self.steps,
@@ -546,12 +536,10 @@ impl World {
             intersections: self.intersections(),
             objects: self.bodies.len() as u32,
             guard,
-            crossings_prevented: crossings_prevented as u32,
-            crossings_prevented_total,
-            crossings_let_through: crossings_let_through as u32,
-            crossings_let_through_total,
-            contacts_prevented: contacts_prevented as u32,
-            contacts_prevented_total,
+            crossings_prevented: self.seen.crossings,
+            crossings_prevented_total: self.seen_total[0],
+            contacts_prevented: self.seen.contacts,
+            contacts_prevented_total: self.seen_total[1],
         }
     }
 
@@ -597,6 +585,104 @@ impl World {
             }
         }
         count
+    }
+}
+
+/// What moves the particles through one substep.
+struct Mover<'a> {
+    objects: &'a [FieldObject],
+    fields: &'a FieldSet,
+    motions: &'a [Motion],
+    h: f32,
+    damping: f32,
+}
+
+impl Mover<'_> {
+    /// Moves every particle by the fields; with `GUARD`, then checks and corrects it
+    /// (`guard::particle`). Returns the crossings the guard stopped. Separate instances for
+    /// the guard on and off, and for scenes with and without objects beside the terrain, so
+    /// that the paper's field alone pays nothing for the guard and the common scene nothing for
+    /// objects it does not have.
+    fn run<const GUARD: bool>(
+        &self,
+        particles: &mut Particles,
+        located: &mut [Located],
+        pending: &mut Vec<(u32, Vec3)>,
+    ) -> u32 {
+        pending.clear();
+        if GUARD {
+            pending.reserve(particles.len());
+        }
+        if self.objects.len() == 1 {
+            self.field_pass::<GUARD, false>(particles, located, pending);
+        } else {
+            self.field_pass::<GUARD, true>(particles, located, pending);
+        }
+        let mut crossings = 0;
+        for &(i, from) in pending.iter() {
+            for (object, at) in self.objects.iter().zip(located.iter_mut()) {
+                *at = object.located_force(from).1;
+            }
+            let i = i as usize;
+            let (p, v) = (&mut particles.positions[i], &mut particles.velocities[i]);
+            crossings += guard::particle(self.objects, self.motions, located, from, p, v) as u32;
+        }
+        crossings
+    }
+
+    /// The field's pass over the particles: each one's acceleration, its move, and with
+    /// `GUARD` the inline test that nearly every particle passes (`guard::stayed`); the others
+    /// go into `pending`, with where they started, for the exact check after the pass.
+    #[inline(always)]
+    fn field_pass<const GUARD: bool, const OBJECTS: bool>(
+        &self,
+        particles: &mut Particles,
+        located: &mut [Located],
+        pending: &mut Vec<(u32, Vec3)>,
+    ) {
+        // The terrain (always first, never moved) gets the lookup of most scenes to itself,
+        // outside the loop over the other objects.
+        let (terrain, others) = self.objects.split_first().expect("a world has its terrain");
+        let (terrain, others_located) = (terrain.tree(), &mut located[1..]);
+        let (fields, h, damping) = (self.fields, self.h, self.damping);
+        let others_moved = &self.motions[1..];
+        for (i, (p, v)) in particles
+            .positions
+            .iter_mut()
+            .zip(&mut particles.velocities)
+            .enumerate()
+        {
+            let from = *p;
+            let mut a = fields.acceleration_at(from);
+            let mut start = Located::OUTSIDE;
+            if GUARD {
+                if let Some((leaf, at)) = terrain.locate_leaf(from) {
+                    a += leaf.force();
+                    start = at;
+                }
+            } else if let Some(leaf) = terrain.leaf_at(from) {
+                a += leaf.force();
+            }
+            if OBJECTS {
+                for (object, at) in others.iter().zip(others_located.iter_mut()) {
+                    if GUARD {
+                        let (force, leaf) = object.located_force(from);
+                        a += force;
+                        *at = leaf;
+                    } else {
+                        a += object.force_at(from);
+                    }
+                }
+            }
+            integrate::advance(p, v, a, h, damping);
+            if GUARD {
+                let settled = guard::stayed(terrain, &start, from, *p)
+                    && (!OBJECTS || guard::settled(others, others_moved, others_located, from, *p));
+                if !settled {
+                    pending.push((i as u32, from));
+                }
+            }
+        }
     }
 }
 

@@ -1,3 +1,4 @@
+use super::guard::BOX_SLACK;
 use crate::geometry::{
     Aabb, Entry, Mesh, Pose, Triangle, ray_hits, segment_enters, triangles_intersect,
 };
@@ -18,6 +19,9 @@ pub struct FieldObject {
     /// The mesh the tree was built from (tessellated, when the scene asks for it), in the local
     /// frame: the leaves' piece lists are indices of its triangles.
     mesh: Arc<Mesh>,
+    /// Each triangle's plane, `[normal, normal · corner]`: the guard's first test of a
+    /// triangle, that a segment ends in front of it, in one load instead of three.
+    planes: Arc<[[f32; 4]]>,
     world_from_local: Pose,
     /// The pose as matrices, for the per-particle path: a SIMD multiply-add each way instead of
     /// two quaternion products.
@@ -27,10 +31,6 @@ pub struct FieldObject {
     unmoved: bool,
 }
 
-/// A hair of slack around the boxes of the exact queries, relative to the volume's size, so that
-/// a point the rounding put on the wrong side of a cell face still finds the leaf beyond it.
-const BOX_SLACK: f32 = 1e-5;
-
 /// The ray of `contains`: nearly straight up, so the leaves it passes are a thin column, and
 /// skewed a little, so it does not run along the edges of axis-aligned models.
 const CONTAINS_RAY: Vec3 = Vec3::new(0.012_298_4, 0.999_658_6, 0.023_086_5);
@@ -38,9 +38,17 @@ const CONTAINS_RAY: Vec3 = Vec3::new(0.012_298_4, 0.999_658_6, 0.023_086_5);
 impl FieldObject {
     /// The field of `tree`, built from `mesh`, at `world_from_local`.
     pub fn new(tree: Octree, mesh: Arc<Mesh>, world_from_local: Pose) -> Self {
+        let planes = mesh
+            .triangles()
+            .map(|t| {
+                let n = t.cross().normalize_or_zero();
+                [n.x, n.y, n.z, n.dot(t.0[0])]
+            })
+            .collect();
         let mut object = Self {
             tree: Arc::new(tree),
             mesh,
+            planes,
             world_from_local,
             local_from_world: Affine3A::IDENTITY,
             rotation: Mat3A::IDENTITY,
@@ -98,16 +106,19 @@ impl FieldObject {
     /// The repulsion at a world point (an acceleration); zero outside the surrounding volume.
     #[inline]
     pub fn force_at(&self, point_in_world: Vec3) -> Vec3 {
-        self.located_force(point_in_world).0
+        match self.tree.leaf_at(self.to_local(point_in_world)) {
+            Some(leaf) => self.to_world_vector(leaf.force()),
+            None => Vec3::ZERO,
+        }
     }
 
     /// The repulsion at a world point and where in the tree the point is, for the guard's
-    /// shortcut (`Octree::in_same_leaf`): `None` outside the surrounding volume.
+    /// shortcut (`Octree::in_same_leaf`).
     #[inline(always)]
-    pub(crate) fn located_force(&self, point_in_world: Vec3) -> (Vec3, Option<Located<Vec3>>) {
+    pub(crate) fn located_force(&self, point_in_world: Vec3) -> (Vec3, Located) {
         match self.tree.locate_leaf(self.to_local(point_in_world)) {
-            Some(at) => (self.to_world_vector(at.leaf.force()), Some(at)),
-            None => (Vec3::ZERO, None),
+            Some((leaf, at)) => (self.to_world_vector(leaf.force()), at),
+            None => (Vec3::ZERO, Located::OUTSIDE),
         }
     }
 
@@ -141,16 +152,61 @@ impl FieldObject {
         let bounds = self.query_box(&[from_in_local, to_in_local])?;
         let mut first: Option<Entry> = None;
         let _ = self.tree.for_each_surface_leaf_in(&bounds, |pieces| {
-            for &i in pieces {
-                let t = self.mesh.triangle(i as usize);
-                if let Some(e) = segment_enters(&t, from_in_local, to_in_local)
-                    && first.is_none_or(|f| e.at < f.at)
-                {
-                    first = Some(e);
-                }
-            }
+            first = self.earliest(first, pieces, from_in_local, to_in_local);
             ControlFlow::Continue(())
         });
+        first
+    }
+
+    /// As `first_entry`, for a segment whose start is known to lie in the leaf `start`: when the
+    /// segment stays in that leaf, or passes straight from it into the leaf of its end, only
+    /// those leaves' triangles can be crossed (none, if they are empty), so most segments are
+    /// settled without a search of the tree.
+    #[inline]
+    pub(crate) fn first_entry_from(
+        &self,
+        start: &Located,
+        from_in_local: Vec3,
+        to_in_local: Vec3,
+    ) -> Option<Entry> {
+        let tree = &*self.tree;
+        if tree.in_same_leaf(start, to_in_local) {
+            return self.earliest(None, tree.pieces_at(start), from_in_local, to_in_local);
+        }
+        let Some((_, end)) = tree.locate_leaf(to_in_local) else {
+            return self.first_entry(from_in_local, to_in_local);
+        };
+        let exit = exit_point(&tree.leaf_bounds(start), from_in_local, to_in_local);
+        if !tree.leaf_bounds(&end).contains(exit) {
+            return self.first_entry(from_in_local, to_in_local);
+        }
+        let first = self.earliest(None, tree.pieces_at(start), from_in_local, to_in_local);
+        self.earliest(first, tree.pieces_at(&end), from_in_local, to_in_local)
+    }
+
+    /// The earlier of `first` and the first entry into one of `pieces`.
+    #[inline]
+    fn earliest(
+        &self,
+        mut first: Option<Entry>,
+        pieces: &[u32],
+        from: Vec3,
+        to: Vec3,
+    ) -> Option<Entry> {
+        for &i in pieces {
+            let [x, y, z, offset] = self.planes[i as usize];
+            let ahead = x * to.x + y * to.y + z * to.z;
+            // In front of the plane by more than its rounding: not entered. The exact test
+            // decides the rest.
+            if ahead - offset > 4.0 * f32::EPSILON * (offset.abs() + ahead.abs()) {
+                continue;
+            }
+            if let Some(e) = segment_enters(&self.mesh.triangle(i as usize), from, to)
+                && first.is_none_or(|f| e.at < f.at)
+            {
+                first = Some(e);
+            }
+        }
         first
     }
 
@@ -211,4 +267,22 @@ impl FieldObject {
             .count();
         crossings % 2 == 1
     }
+}
+
+/// Where the segment `from -> to`, which starts inside the box `cell`, leaves it (its end, if it
+/// does not): the slab method, one axis at a time.
+fn exit_point(cell: &Aabb<Vec3>, from: Vec3, to: Vec3) -> Vec3 {
+    let d = to - from;
+    let mut t = 1.0f32;
+    for a in 0..3 {
+        let wall = if d[a] > 0.0 {
+            cell.max[a]
+        } else if d[a] < 0.0 {
+            cell.min[a]
+        } else {
+            continue;
+        };
+        t = t.min(((wall - from[a]) / d[a]).max(0.0));
+    }
+    from + d * t
 }

@@ -133,14 +133,10 @@ intersections: number, objects: number,
 guard: boolean, 
 /**
  * Particle substeps of the last step that entered a surface and were stopped by the guard,
- * and since the particles were emitted. Both stay 0 with the guard off.
+ * and since the particles were emitted (0 with the guard off, which checks nothing: the
+ * penetrations say what the field alone lets through).
  */
 crossings_prevented: number, crossings_prevented_total: number, 
-/**
- * With the guard off: particle substeps of the last step that entered a surface (the
- * field alone let them through), and since the particles were emitted.
- */
-crossings_let_through: number, crossings_let_through_total: number, 
 /**
  * Body substeps of the last step shortened because the new pose touched another object or
  * the terrain, and since the scene started (0 with the guard off).

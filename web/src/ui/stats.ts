@@ -13,10 +13,10 @@ const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
   ['guard', 'Guard', guardText],
 ];
 
-/** How often the exact guard had to stop what the field let through, or, off, what got past. */
+/** How often the exact guard had to stop what the field let through. */
 function guardText(s: ShownStats): string {
+  if (!s.guard) return 'off (field alone)';
   const n = (x: number) => x.toLocaleString('en');
-  if (!s.guard) return `off: ${n(s.crossings_let_through_total)} crossed`;
   const contacts = s.contacts_prevented_total > 0 ? `, ${n(s.contacts_prevented_total)} contacts` : '';
   return `stopped ${n(s.crossings_prevented_total)}${contacts}`;
 }
@@ -45,9 +45,8 @@ export class StatsPanel {
     for (const [key, , format] of ROWS) this.cells.get(key)!.textContent = format(stats);
     this.cells.get('penetrations')!.classList.toggle('bad', stats.penetrations > 0);
     this.cells.get('intersections')!.classList.toggle('bad', stats.intersections > 0);
-    this.cells.get('guard')!.classList.toggle('bad', !stats.guard && stats.crossings_let_through_total > 0);
     this.cells.get('guard')!.title = stats.guard
-      ? `The exact guard stopped ${stats.crossings_prevented} crossings in the last step (particles the field alone would have let into a surface) and shortened ${stats.contacts_prevented} moves of objects.`
-      : `The guard is off: ${stats.crossings_let_through} crossings in the last step went into a surface (the paper's field alone).`;
+      ? `Since the start, the exact guard stopped ${stats.crossings_prevented_total} particle moves that the field alone would have let into a surface, and shortened ${stats.contacts_prevented_total} moves of objects that would have touched.`
+      : "The guard is off: only the paper's field avoids collisions, and Penetrations counts what it lets through.";
   }
 }
