@@ -123,6 +123,7 @@ try {
   const rows = [
     ['octree/build 130k triangles', native('octree', 'build 130k triangles'), 120, 'native target 120 ms'],
     ['world/step 100k particles', native('world', 'step 100k particles'), 3, 'native target 3 ms, browser 4 ms'],
+    ['world/step 100k particles, guard off', native('world', 'step 100k particles, guard off'), 3, "the paper's field alone"],
   ];
   console.log('\nbenchmark                      native (ms)   WASM (ms)   WASM / native   target');
   for (const [name, nativeMs, , target] of rows) {
@@ -131,6 +132,13 @@ try {
     const n = nativeMs ? nativeMs.toFixed(2) : '(not run)';
     console.log(`${name.padEnd(30)} ${n.padStart(11)} ${wasm.meanMs.toFixed(2).padStart(11)} ${ratio.padStart(15)}   ${target}; WASM within 1.6x`);
   }
+  const guardRatio = (on, off) => (on && off ? (on / off).toFixed(2) : '–');
+  const wasmStep = (name) => results.find((r) => r.name === name)?.medianMs;
+  console.log(
+    `\nthe guard's price, the step with it on over the step with it off (target at most 1.15): ` +
+      `native ${guardRatio(native('world', 'step 100k particles'), native('world', 'step 100k particles, guard off'))}, ` +
+      `WASM ${guardRatio(wasmStep('world/step 100k particles'), wasmStep('world/step 100k particles, guard off'))} (medians, measured in turns)`,
+  );
   console.log(
     `\nthe app, dropping a 1,000,000-triangle .glb: ${((drop.importMs + drop.fieldMs) / 1000).toFixed(2)} s from the drop to its field ` +
       `built and the object in the scene (reading and importing ${(drop.importMs / 1000).toFixed(2)} s, the field ` +

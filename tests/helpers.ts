@@ -44,6 +44,15 @@ export async function setNumber(page: Page, label: string, value: string): Promi
   await input.press('Enter');
 }
 
+/** Types a value into a lil-gui number field with the keyboard, as a person does: click it,
+ * select what is there, type, press Enter. */
+export async function typeNumber(page: Page, label: string, value: string): Promise<void> {
+  await page.getByRole('textbox', { name: label }).click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(value);
+  await page.keyboard.press('Enter');
+}
+
 /** The app's own encoding of a scene in a link (share/link.ts), for links made by hand. */
 export function fragment(text: string): string {
   const bytes = deflateSync(strToU8(text), { level: 9 });

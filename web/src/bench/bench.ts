@@ -19,12 +19,16 @@ function measure(name: string, warmup: number, iterations: number, f: () => void
     f();
     times.push(performance.now() - t);
   }
+  return summary(name, times);
+}
+
+function summary(name: string, times: number[]): BenchResult {
   const sorted = [...times].sort((a, b) => a - b);
   return {
     name,
     meanMs: times.reduce((a, b) => a + b, 0) / times.length,
     medianMs: sorted[Math.floor(sorted.length / 2)],
-    iterations,
+    iterations: times.length,
   };
 }
 
@@ -32,13 +36,30 @@ async function run(): Promise<BenchResult[]> {
   await init();
   const terrain = new BenchTerrain();
   const build = measure('octree/build 130k triangles', 2, 12, () => terrain.buildTree());
-  const engine = new Engine(benchmarkScene(), () => undefined, new Library());
-  // As natively: the particles have been re-sorted along the Morton curve once (16 steps).
-  engine.step(16);
-  const step = measure('world/step 100k particles', 0, 30, () => engine.step(1));
-  engine.free();
+  const unguarded = JSON.parse(benchmarkScene());
+  unguarded.step.guard = false;
+  const engines = [benchmarkScene(), JSON.stringify(unguarded)].map((scene) => {
+    const engine = new Engine(scene, () => undefined, new Library());
+    // As natively: the particles have been re-sorted along the Morton curve once (16 steps).
+    engine.step(16);
+    return engine;
+  });
+  // The guard's price: the step with it on and off, in turns, so that a machine whose speed
+  // drifts weighs on both alike.
+  const times: [number[], number[]] = [[], []];
+  for (let i = 0; i < 30; i++) {
+    engines.forEach((engine, k) => {
+      const t = performance.now();
+      engine.step(1);
+      times[k].push(performance.now() - t);
+    });
+  }
+  const [step, stepUnguarded] = (['world/step 100k particles', 'world/step 100k particles, guard off'] as const).map(
+    (name, k) => summary(name, times[k]),
+  );
+  for (const engine of engines) engine.free();
   terrain.free();
-  return [build, step];
+  return [build, step, stepUnguarded];
 }
 
 declare global {
