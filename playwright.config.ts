@@ -1,12 +1,11 @@
 import { defineConfig } from '@playwright/test';
 import { existsSync } from 'node:fs';
+import { SITE_PORT as port } from './tests/ports';
 
 // Playwright's own browser download may be unreachable: use $CHROMIUM_PATH, else Debian's
 // Chromium when it is there, else Playwright's (for machines with internet).
 const executablePath =
   process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
-// The preview server's port: OCTOFIELD_PORT lets two checkouts run their suites side by side.
-const port = Number(process.env.OCTOFIELD_PORT || 4173);
 
 export default defineConfig({
   testDir: 'tests',

@@ -1,13 +1,29 @@
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 import { fileURLToPath } from 'node:url';
 
 const page = (name: string) => fileURLToPath(new URL(`./web/${name}.html`, import.meta.url));
+
+/** Under `npm start` (Vite's dev server) there is no built library: the examples' script
+ * `lib/octofield-scene.js` is served from the element's source instead. */
+function libraryFromSource(): Plugin {
+  return {
+    name: 'octofield-library-from-source',
+    apply: 'serve',
+    configureServer(server) {
+      server.middlewares.use((request, _response, next) => {
+        if (request.url?.split('?')[0] === '/lib/octofield-scene.js') request.url = '/src/embed/element.ts';
+        next();
+      });
+    },
+  };
+}
 
 // A static site: relative base, so `dist/` works from any path with no server code.
 export default defineConfig({
   root: 'web',
   base: './',
   publicDir: '../public',
+  plugins: [libraryFromSource()],
   build: {
     outDir: '../dist',
     emptyOutDir: true,

@@ -2,7 +2,13 @@ import { defineConfig } from 'vite';
 import { fileURLToPath } from 'node:url';
 
 // The <octofield-scene> element as a library for other pages: dist/lib/octofield-scene.js, with
-// its worker and WASM module beside it. Run after the site's build (which empties dist/).
+// its worker and WASM module as files beside it in dist/lib/assets/ (found from the script's own
+// URL, so the folder works from any host and path). Run after the site's build, which empties
+// dist/.
+//
+// NOTE: built as an app with a script entry, not in Vite's library mode: library mode inlines
+// every asset, which put the 760 kB WASM module into the worker as base64 (1 MB), and leaves
+// the code unminified.
 export default defineConfig({
   root: 'web',
   base: './',
@@ -11,11 +17,12 @@ export default defineConfig({
     outDir: '../dist/lib',
     emptyOutDir: true,
     target: 'es2022',
+    minify: true,
+    // three.js alone is about 600 kB unminified.
     chunkSizeWarningLimit: 1000,
-    lib: {
-      entry: fileURLToPath(new URL('./web/src/embed/element.ts', import.meta.url)),
-      formats: ['es'],
-      fileName: () => 'octofield-scene.js',
+    rollupOptions: {
+      input: { 'octofield-scene': fileURLToPath(new URL('./web/src/embed/element.ts', import.meta.url)) },
+      output: { entryFileNames: '[name].js' },
     },
   },
   worker: { format: 'es' },

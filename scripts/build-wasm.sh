@@ -11,7 +11,10 @@ ensure_wasm_toolchain
 step "cargo build --target wasm32-unknown-unknown --release" "the Rust core does not compile for wasm32: see the errors above"
 cargo build --manifest-path crate/Cargo.toml --target wasm32-unknown-unknown --release --lib --quiet
 step "wasm-bindgen --target web" "see wasm-bindgen's message above; 'cargo clean --manifest-path crate/Cargo.toml' and a rebuild may help"
+# The function names (85 kB, 21 kB gzipped) serve only a debugger's stack traces, and every
+# reader of an embed downloads the module: they go.
 wasm-bindgen --target web --out-dir web/pkg --out-name octofield \
+  --remove-name-section --remove-producers-section \
   crate/target/wasm32-unknown-unknown/release/octofield.wasm
 if command -v wasm-opt >/dev/null 2>&1; then
   log "wasm-opt -O3"

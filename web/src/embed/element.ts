@@ -6,9 +6,11 @@
 // Attributes: `scene` (a scene link or its `#s=...` fragment; the cloud demo without one),
 // `autoplay` (present: runs, unless the reader prefers reduced motion), `overlay` (present: the
 // octree is drawn), `height` (any CSS length; 360px by default). Events: `ready` once the scene
-// runs (detail: the scene), `step` after each batch of steps (detail: steps, stats). Methods:
-// `play()`, `pause()`, `step(n)`, and the `scene` and `stats` properties. The clock holds while
-// the element is out of view or its tab is hidden.
+// runs (detail: the scene), `step` after each batch of steps (detail: steps, stats), `error`
+// when it cannot start or cannot show the scene asked for (detail: { message }, which its box
+// shows too). Methods: `play()`, `pause()`, `step(n)`, and the `scene` and `stats` properties.
+// The clock holds while the element is out of view or its tab is hidden. A new `scene` waits for
+// the load under way; of several set meanwhile, only the last is loaded.
 import type { Scene } from '../engine/schema';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { loadLinked, noticesOf } from './scene-source';
@@ -26,6 +28,10 @@ export class OctofieldScene extends HTMLElement {
   private runtime: Runtime | null = null;
   private message: HTMLElement | null = null;
   private ready: Promise<void> | null = null;
+  /** The load under way (or the last one), which the next waits for. */
+  private loading: Promise<unknown> = Promise.resolve();
+  /** Counts the loads asked for: one that is no longer the latest when its turn comes is skipped. */
+  private asked = 0;
 
   connectedCallback(): void {
     if (this.runtime) return;
@@ -34,15 +40,21 @@ export class OctofieldScene extends HTMLElement {
     shadow.innerHTML = `<style>${STYLE}</style><div class="viewport"></div><p class="message" role="alert" hidden></p>`;
     this.message = shadow.querySelector('.message');
     let announced = false;
-    this.runtime = new Runtime(shadow.querySelector<HTMLElement>('.viewport')!, {
-      loaded: (scene, loaded) => {
-        const notices = noticesOf(this.runtime!, loaded);
-        if (notices.length > 0) this.say(notices.join(' '));
-        if (!announced) this.dispatchEvent(new CustomEvent<Scene>('ready', { detail: scene }));
-        announced = true;
-      },
-      stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
-    });
+    try {
+      this.runtime = new Runtime(shadow.querySelector<HTMLElement>('.viewport')!, {
+        loaded: (scene, loaded) => {
+          const notices = noticesOf(this.runtime!, loaded);
+          if (notices.length > 0) this.say(notices.join(' '));
+          if (!announced) this.dispatchEvent(new CustomEvent<Scene>('ready', { detail: scene }));
+          announced = true;
+        },
+        stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
+      });
+    } catch (error) {
+      // No WebGL, most likely: a box that says so, not a blank one.
+      this.fail(`The scene could not start: ${error instanceof Error ? error.message : String(error)}`);
+      return;
+    }
     this.runtime.view.fields = false;
     this.runtime.holdWhenUnseen(this);
     for (const name of OctofieldScene.observedAttributes) this.apply(name);
@@ -81,11 +93,27 @@ export class OctofieldScene extends HTMLElement {
     this.message!.hidden = false;
   }
 
-  private loadScene(): Promise<void> {
-    return loadLinked(this.runtime!, this.getAttribute('scene'), (text) => this.say(text));
+  /** Something the reader asked for cannot be shown: the box says why, and the page hears it,
+   * from a task of its own: a bad link is known at once, before the page's own scripts after
+   * the library's (which add the listeners) have run. */
+  private fail(message: string): void {
+    this.say(message);
+    setTimeout(() => this.dispatchEvent(new CustomEvent('error', { detail: { message } })));
   }
 
-  /** Resolves once the scene runs. */
+  /** Loads the `scene` attribute after the load under way, unless another is asked for first. */
+  private loadScene(): Promise<void> {
+    const ticket = ++this.asked;
+    const load = this.loading.then(() => {
+      if (ticket !== this.asked || !this.runtime) return;
+      this.message!.hidden = true;
+      return loadLinked(this.runtime, this.getAttribute('scene'), (text) => this.fail(text));
+    });
+    this.loading = load.catch(() => undefined);
+    return load;
+  }
+
+  /** Resolves once the scene runs; rejects if it cannot start (as the `error` event says). */
   whenReady(): Promise<void> {
     return this.ready ?? Promise.resolve();
   }

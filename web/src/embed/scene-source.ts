@@ -121,20 +121,29 @@ export function fragmentOf(link: string | null): string {
   return hash >= 0 ? link.slice(hash) : link.startsWith('s=') ? `#${link}` : '';
 }
 
-/** Loads the scene a link names into `runtime`; on a bad link says why, and loads the demo. */
+const reason = (error: unknown) => String(error instanceof Error ? error.message : error);
+
+/** Loads the scene a link names into `runtime`; on a bad link says why, and loads the demo.
+ * Rejects, having said why, when no scene can run at all (the engine's files did not load). */
 export async function loadLinked(runtime: Runtime, link: string | null, report: (message: string) => void): Promise<void> {
   const demo = async () => runtime.load((await runtime.presets())[0][1], true);
-  let json: string | null = null;
   try {
-    json = decodeFragment(fragmentOf(link));
+    let json: string | null = null;
+    try {
+      json = decodeFragment(fragmentOf(link));
+    } catch (error) {
+      report(`The scene's link could not be read (${reason(error)}); showing the demo.`);
+    }
+    if (json === null) return await demo();
+    try {
+      await loadSceneText(runtime, json, report);
+    } catch (error) {
+      if (!runtime.engine.usable) throw error;
+      report(`The scene's link could not be opened (${reason(error)}); showing the demo.`);
+      await demo();
+    }
   } catch (error) {
-    report(`The scene's link could not be read (${String(error instanceof Error ? error.message : error)}); showing the demo.`);
-  }
-  if (json === null) return demo();
-  try {
-    await loadSceneText(runtime, json, report);
-  } catch (error) {
-    report(`The scene's link could not be opened (${String(error instanceof Error ? error.message : error)}); showing the demo.`);
-    await demo();
+    report(`The scene could not start: ${reason(error)}.`);
+    throw error;
   }
 }

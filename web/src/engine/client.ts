@@ -1,11 +1,40 @@
 // The page's handle on the engine worker: requests become promises, and a worker whose module
 // trapped is replaced and given back the last scene that loaded.
-import type { ImportSummary, Request, Response } from './protocol';
+import { NOT_FETCHED, type ImportSummary, type Request, type Response } from './protocol';
 import type { Scene, Stats } from './schema';
+import workerScript from './worker.ts?worker&url';
+
+/** Where the worker's script is: beside this module, wherever it was loaded from. */
+const WORKER_URL = new URL(workerScript, import.meta.url).href;
 
 type Loaded = Extract<Response, { kind: 'loaded' }>;
 type Stepped = Extract<Response, { kind: 'stepped' }>;
 type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'presets' | 'imported' }>;
+
+/** A worker running the engine's script from `WORKER_URL`, even when that is on another origin
+ * (the <octofield-scene> library on a CDN): a page may only start a worker from a script of its
+ * own origin, so the worker is a one-line `blob:` module of this page's that imports the real
+ * script. That import, and the WASM module the script fetches beside itself, are requests to
+ * the library's origin, which must allow them (CORS). */
+function startWorker(): Worker {
+  const source = `import ${JSON.stringify(WORKER_URL)};`;
+  const blob = URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
+  const worker = new Worker(blob, { type: 'module' });
+  URL.revokeObjectURL(blob);
+  return worker;
+}
+
+/** Why the worker's script did not load, as far as a page can tell: a worker's failed import
+ * says nothing, so the script is fetched again to see what answers. */
+async function whyNotLoaded(url: string): Promise<string> {
+  try {
+    const response = await fetch(url, { credentials: 'omit' });
+    return response.ok ? 'it did not run' : `${response.status} ${response.statusText}`.trim();
+  } catch {
+    return NOT_FETCHED;
+  }
+}
+
 
 interface Pending {
   resolve: (reply: Reply) => void;
@@ -24,6 +53,11 @@ export class EngineClient {
   private pending = new Map<number, Pending>();
   private lastGood: string | null = null;
   private stopped = false;
+  /** Whether the running worker has said it started (its script loaded, its module too). */
+  private started = false;
+  /** Why the engine cannot run here (its files could not be loaded), once that is known: every
+   * request then fails with it, and no worker is started again. */
+  private broken: string | null = null;
   /** Every model imported, with the address it came from (null: a file), so that a replaced
    * worker can be given them again and a link's model is not fetched twice. */
   private imported = new Map<string, { file: Blob; url: string | null }>();
@@ -34,12 +68,35 @@ export class EngineClient {
   }
 
   private spawn(): void {
-    this.worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+    this.started = false;
+    this.worker = startWorker();
     this.worker.onmessage = (event: MessageEvent<Response>) => this.receive(event.data);
-    this.worker.onerror = (event) => this.restart(event.message || 'the engine worker failed');
+    this.worker.onerror = (event) => {
+      if (this.started) this.restart(event.message || 'the engine worker failed');
+      else
+        void whyNotLoaded(WORKER_URL).then((why) => this.fail(`the engine's script could not be loaded from ${WORKER_URL} (${why})`));
+    };
+  }
+
+  /** Whether the engine can run here at all: false once its files are known not to load. */
+  get usable(): boolean {
+    return this.broken === null && !this.stopped;
+  }
+
+  /** The engine cannot run: pending and later requests fail with `reason`. */
+  private fail(reason: string): void {
+    this.broken = reason;
+    this.worker.terminate();
+    for (const p of this.pending.values()) p.reject(new EngineError(reason));
+    this.pending.clear();
   }
 
   private receive(message: Response): void {
+    if (message.kind === 'started') {
+      this.started = true;
+      if (message.error !== null) this.fail(message.error);
+      return;
+    }
     const pending = this.pending.get(message.id);
     if (!pending) return;
     if (message.kind === 'progress') {
@@ -73,6 +130,7 @@ export class EngineClient {
 
   private send(body: RequestBody, transfer: Transferable[] = [], progress?: (f: number) => void): Promise<Reply> {
     if (this.stopped) return Promise.reject(new EngineError('the engine was stopped'));
+    if (this.broken !== null) return Promise.reject(new EngineError(this.broken));
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
       this.pending.set(id, { resolve, reject, progress });

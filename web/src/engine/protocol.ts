@@ -2,6 +2,11 @@
 // typed arrays, never as JSON; scenes travel as the JSON the core parses.
 import type { Rebuilt, Scene, Stats } from './schema';
 
+/** Why a file of the engine's (its script, its WASM module) did not load when the request itself
+ * failed: a browser does not say whether the server is down or refused this page by its CORS
+ * headers. */
+export const NOT_FETCHED = 'its server did not answer, or does not allow this page to fetch it (CORS)';
+
 export type Request =
   /** Build `scene` (JSON), reusing what it can of the running world unless `fresh`. */
   | { kind: 'load'; id: number; scene: string; fresh: boolean }
@@ -43,6 +48,8 @@ export interface ImportSummary {
 }
 
 export type Response =
+  /** Once, when the worker's module has started (`error` null) or could not (why). */
+  | { kind: 'started'; id: 0; error: string | null }
   | { kind: 'progress'; id: number; fraction: number }
   | {
       kind: 'loaded';

@@ -1,7 +1,7 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
 // blocks the page, and everything else talks to it through messages (protocol.ts).
 import init, { Engine, Library, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
-import type { ImportSummary, ObjectData, Request, Response, TerrainData } from './protocol';
+import { NOT_FETCHED, type ImportSummary, type ObjectData, type Request, type Response, type TerrainData } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
 import { LEAF_STRIDE, MAX_IMPORT_BYTES, MAX_OVERLAY_LEAVES, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
 
@@ -18,13 +18,28 @@ let library: Library;
 /** The bodies (by `Body::id`) whose meshes the page has: the last load's. */
 let meshesSent = new Set<number>();
 
-const ready = init().then((exports) => {
-  memory = exports.memory;
-  library = new Library();
-  if (leafStride() !== LEAF_STRIDE || poseStride() !== POSE_STRIDE) {
-    throw new Error(`layout mismatch: WASM says ${leafStride()}/${poseStride()}, views.ts says ${LEAF_STRIDE}/${POSE_STRIDE}`);
-  }
-});
+/** The WASM module, beside this script wherever it was loaded from (fetched with CORS when
+ * that is another origin than the page's). */
+const WASM_URL = new URL('../../pkg/octofield_bg.wasm', import.meta.url);
+
+const ready = init({ module_or_path: WASM_URL })
+  .catch((error: unknown) => {
+    const why = error instanceof TypeError ? NOT_FETCHED : error instanceof Error ? error.message : String(error);
+    throw new Error(`the engine's WebAssembly module could not be loaded from ${WASM_URL.href} (${why})`);
+  })
+  .then((exports) => {
+    memory = exports.memory;
+    library = new Library();
+    if (leafStride() !== LEAF_STRIDE || poseStride() !== POSE_STRIDE) {
+      throw new Error(`layout mismatch: WASM says ${leafStride()}/${poseStride()}, views.ts says ${LEAF_STRIDE}/${POSE_STRIDE}`);
+    }
+  });
+// The page learns that this script ran, and whether the module could start: if not, it says
+// why rather than waiting for answers that never come.
+ready.then(
+  () => scope.postMessage({ kind: 'started', id: 0, error: null }),
+  (error: unknown) => scope.postMessage({ kind: 'started', id: 0, error: error instanceof Error ? error.message : String(error) }),
+);
 
 function positions(e: Engine, target?: Float32Array): Float32Array {
   const length = 3 * e.particleCount();

@@ -1,0 +1,8 @@
+// The ports the browser tests serve on, read once here for playwright.config.ts and the specs.
+// OCTOFIELD_PORT lets two checkouts run their suites side by side; the second origin (a docs
+// page of another site, tests/origins.spec.ts) is OCTOFIELD_HOST_PORT, by default the next port.
+
+/** The production build, served by `vite preview`. */
+export const SITE_PORT = Number(process.env.OCTOFIELD_PORT || 4173);
+/** Host pages of another origin, served by the test itself. */
+export const HOST_PORT = Number(process.env.OCTOFIELD_HOST_PORT || SITE_PORT + 1);
