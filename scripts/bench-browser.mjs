@@ -3,6 +3,7 @@
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { ELEMENT_PAGE_BUDGET, pageWeight } from './page-weight.mjs';
 
 const PORT = 4174;
 const executablePath =
@@ -119,6 +120,10 @@ try {
     };
     return { longest: gap(frames), longestTask: gap(tasks), sawProgress, ...done };
   });
+  // What a reader of a docs page with one element downloads.
+  const weight = await pageWeight(browser, `http://localhost:${PORT}/examples/element.html`, () =>
+    customElements.whenDefined('octofield-scene').then(() => document.querySelector('octofield-scene').whenReady()),
+  );
   await browser.close();
   const rows = [
     ['octree/build 130k triangles', native('octree', 'build 130k triangles'), 120, 'native target 120 ms'],
@@ -137,6 +142,11 @@ try {
       `${(drop.fieldMs / 1000).toFixed(2)} s; target under 2 s); meanwhile the page's thread was never busy for more ` +
       `than ${drop.longestTask.toFixed(0)} ms at a time, the longest gap between drawn frames (a software renderer ` +
       `sharing two cores with the build) was ${drop.longest.toFixed(0)} ms; progress shown: ${drop.sawProgress}`,
+  );
+  const kib = (bytes) => `${(bytes / 1024).toFixed(1)} KiB`;
+  console.log(
+    `\na page with one <octofield-scene> (examples/element.html): ${kib(weight.total)} gzipped (target at most ${kib(ELEMENT_PAGE_BUDGET)}), of which ` +
+      weight.files.filter(([, bytes]) => bytes > 1024).map(([url, bytes]) => `${url.split('/').pop()} ${kib(bytes)}`).join(', '),
   );
 } finally {
   process.kill(-server.pid);

@@ -1,5 +1,7 @@
 // Embedding a scene in another page: an iframe of embed.html, and the <octofield-scene> element.
 import { expect, test, type Frame, type Page } from '@playwright/test';
+import { ELEMENT_PAGE_BUDGET, pageWeight } from '../scripts/page-weight.mjs';
+import type { Scene } from '../web/src/engine/schema';
 import { distinctColors, fragment } from './helpers';
 
 async function frameOf(page: Page): Promise<Frame> {
@@ -109,4 +111,48 @@ test('an embed asked for an overlay too large to draw says so', async ({ page })
   expect((await page.evaluate(() => window.octofield.stats()))!.leaves).toBeGreaterThan(300_000);
   await expect(page.getByRole('alert')).toContainText('too many leaves to draw');
   expect(await page.evaluate(() => window.octofield.view().overlayBoxes)).toBe(0);
+});
+
+test('scene links set one after another on the element load in turn, and the last one stays', async ({ page, baseURL }) => {
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  const element = page.locator('octofield-scene');
+  const sceneOf = () => element.evaluate((e) => (e as unknown as { scene: Scene }).scene);
+  const demo = await sceneOf();
+  // The first link's model is slow to come; the second link has none and would be built first.
+  const withModel: Scene = {
+    ...demo,
+    objects: [{
+      name: 'Box', mesh: { kind: 'imported', name: 'box.glb', url: `${baseURL}models/box.glb` }, moving: false,
+      position: [20, 6, 0], rotation: [0, 0, 0, 1], scale: 4, velocity: [0, 0, 0], thrust: 0, tessellate: null,
+      tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
+    }],
+  };
+  const edited: Scene = { ...demo, tree: { ...demo.tree, max_per_leaf: 5 } };
+  await page.route('**/models/box.glb', async (route) => {
+    await new Promise((resolve) => setTimeout(resolve, 1500));
+    await route.continue();
+  });
+  const asked = page.waitForRequest('**/models/box.glb');
+  const fetched = page.waitForResponse('**/models/box.glb');
+  await element.evaluate((e, link) => e.setAttribute('scene', link), fragment(JSON.stringify(withModel)));
+  // The second while the first is under way.
+  await asked;
+  await element.evaluate((e, link) => e.setAttribute('scene', link), fragment(JSON.stringify(edited)));
+  await fetched;
+  await expect.poll(sceneOf).toEqual(edited);
+  // Still the last one asked for, once everything has settled.
+  await element.evaluate((e) => (e as unknown as { step(n: number): Promise<void> }).step(1));
+  expect(await sceneOf()).toEqual(edited);
+});
+
+test(`a page with one element costs at most ${ELEMENT_PAGE_BUDGET / 1024} KiB gzipped`, async ({ browser, baseURL }) => {
+  const { total, files } = await pageWeight(browser, `${baseURL}examples/element.html`, () =>
+    customElements.whenDefined('octofield-scene').then(() => (document.querySelector('octofield-scene') as unknown as { whenReady(): Promise<void> }).whenReady()),
+  );
+  // The library, its worker and the WASM module are separate files, all of them fetched.
+  expect(files.map(([url]) => url.replace(/-[\w-]{8}\./, '.'))).toEqual(expect.arrayContaining([
+    expect.stringMatching(/lib\/octofield-scene\.js$/), expect.stringMatching(/lib\/assets\/worker\.js$/), expect.stringMatching(/lib\/assets\/octofield_bg\.wasm$/),
+  ]));
+  expect(total).toBeLessThanOrEqual(ELEMENT_PAGE_BUDGET);
 });
