@@ -123,3 +123,133 @@ fn a_buried_emitter_is_refused() {
         Err(WorldError::EmitterBuried(0))
     ));
 }
+
+/// A version 3 scene's JSON (before scenes carried a camera) made from a scene of today.
+fn version_3(scene: &Scene) -> String {
+    let mut value = serde_json::to_value(scene).unwrap();
+    value.as_object_mut().unwrap().remove("camera");
+    value["version"] = 3.into();
+    value.to_string()
+}
+
+/// Where a world point lands in a 45-degree perspective view of aspect 1.6 (an embed of 640 x
+/// 400) from `eye` towards `target`, y up: `[-1, 1]` on both axes is in the picture.
+fn in_view(eye: Vec3, target: Vec3, point: Vec3) -> (f32, f32) {
+    let forward = (target - eye).normalize();
+    let right = forward.cross(Vec3::Y).normalize();
+    let up = right.cross(forward);
+    let d = point - eye;
+    let depth = d.dot(forward);
+    let half = 22.5f32.to_radians().tan();
+    (
+        d.dot(right) / (depth * half * 1.6),
+        d.dot(up) / (depth * half),
+    )
+}
+
+#[test]
+fn an_older_scene_gets_the_camera_the_app_gave_it() {
+    use octofield::scene::Camera;
+    // A flight is seen from behind its first moving object.
+    let canyon = Scene::from_json(&version_3(&Scene::canyon(1))).unwrap();
+    assert_eq!(canyon.camera, Camera::Follow { object: 0 });
+    let mut parked = Scene::canyon(1);
+    parked
+        .objects
+        .insert(0, Scene::canyon(1).objects[0].clone());
+    parked.objects[0].moving = false;
+    let parked = Scene::from_json(&version_3(&parked)).unwrap();
+    assert_eq!(parked.camera, Camera::Follow { object: 1 });
+
+    // The cloud: from above, on the +z side (so the wind towards -x blows right to left), the
+    // whole terrain in the picture and filling a fair part of it.
+    let cloud = Scene::from_json(&version_3(&Scene::default())).unwrap();
+    let Camera::Orbit { position, target } = cloud.camera else {
+        panic!("an orbit camera, not {:?}", cloud.camera);
+    };
+    assert!(
+        position.y > target.y + 10.0 && position.z > target.z + 10.0,
+        "{position} {target}"
+    );
+    let (half, top) = (cloud.terrain.size / 2.0, cloud.terrain.amplitude);
+    let mut widest = 0.0f32;
+    for corner in [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)] {
+        for y in [0.0, top] {
+            let (x, v) = in_view(
+                position,
+                target,
+                Vec3::new(corner.0 * half, y, corner.1 * half),
+            );
+            assert!(
+                x.abs() <= 1.0 && v.abs() <= 1.0,
+                "corner {corner:?} at y {y} is out of the picture: {x}, {v}"
+            );
+            widest = widest.max(x.abs()).max(v.abs());
+        }
+    }
+    assert!(
+        widest > 0.5,
+        "the terrain is a speck: it reaches {widest} of the picture"
+    );
+    assert_eq!(cloud, Scene::default());
+}
+
+#[test]
+fn a_camera_that_cannot_be_is_named() {
+    let follow = |object: u32| with(&["camera"], json!({ "kind": "follow", "object": object }));
+    // The cloud has no objects to follow.
+    let error = Scene::from_json(&follow(0)).unwrap_err().to_string();
+    assert!(
+        error.contains("camera.object") && error.contains("the scene has no objects"),
+        "{error}"
+    );
+    let mut canyon = serde_json::to_value(Scene::canyon(1)).unwrap();
+    canyon["camera"] = json!({ "kind": "follow", "object": 1 });
+    let error = Scene::from_json(&canyon.to_string())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("camera.object")
+            && error.contains("no object 1 to follow: the scene has one object, 0"),
+        "{error}"
+    );
+
+    let orbit = |position: Value, target: Value| {
+        with(
+            &["camera"],
+            json!({ "kind": "orbit", "position": position, "target": target }),
+        )
+    };
+    // Inside a tagged enum serde knows the field only as far as the enum.
+    let error = Scene::from_json(&orbit(json!([0, null, 0]), json!([0, 0, 0])))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("`camera`") && error.contains("null"),
+        "{error}"
+    );
+    assert_eq!(
+        field_error(&orbit(json!([0, 1e9, 0]), json!([0, 0, 0]))),
+        "camera.position"
+    );
+    assert_eq!(
+        field_error(&orbit(json!([1, 2, 3]), json!([1, 2, 3]))),
+        "camera.target"
+    );
+    assert_eq!(
+        field_error(&with(&["camera"], json!({ "kind": "dolly" }))),
+        "camera.kind"
+    );
+    // A fixed view that can be is taken as it is.
+    let fixed = with(
+        &["camera"],
+        json!({ "kind": "fixed", "position": [0, 50, 80], "target": [0, 0, 0] }),
+    );
+    assert_eq!(
+        Scene::from_json(&fixed).unwrap().camera,
+        octofield::scene::Camera::Fixed {
+            position: Vec3::new(0.0, 50.0, 80.0),
+            target: Vec3::ZERO
+        }
+    );
+}

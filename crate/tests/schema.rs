@@ -5,8 +5,8 @@
 
 use octofield::field::{FieldKind, Region, UniformField};
 use octofield::scene::{
-    Emitter, EmitterShape, MeshSource, Model, ObjectSpec, Scene, StepSettings, TerrainPreset,
-    TerrainSpec,
+    Camera, Emitter, EmitterShape, MeshSource, Model, ObjectSpec, Scene, StepSettings,
+    TerrainPreset, TerrainSpec,
 };
 use octofield::tree::TreeParams;
 use octofield::world::{Clearance, Rebuilt, Stats};
@@ -28,6 +28,7 @@ fn declarations() -> String {
         ObjectSpec::decl(&cfg),
         MeshSource::decl(&cfg),
         Model::decl(&cfg),
+        Camera::decl(&cfg),
         TreeParams::decl(&cfg),
         Stats::decl(&cfg),
         Clearance::decl(&cfg),

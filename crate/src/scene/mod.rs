@@ -1,10 +1,12 @@
 //! The scene: everything needed to reproduce a run, as versioned JSON. Runs are seeded and
 //! deterministic, so the same scene gives the same particle positions after the same steps.
 
+mod camera;
 mod models;
 mod objects;
 mod terrain;
 
+pub use camera::Camera;
 pub use models::Model;
 pub use objects::{MeshSource, ObjectSpec};
 pub use terrain::{TerrainPreset, TerrainSpec};
@@ -16,7 +18,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 /// The schema version this build writes. It reads this one and every older one (`migrate`).
-pub const SCENE_VERSION: u32 = 3;
+pub const SCENE_VERSION: u32 = 5;
 
 /// Bounds that keep a scene within what a browser tab can run.
 pub mod limits {
@@ -52,6 +54,9 @@ pub struct Scene {
     pub step: StepSettings,
     /// Objects with fields of their own: airplanes, obstacles, imported models.
     pub objects: Vec<ObjectSpec>,
+    /// Where the scene is seen from. The engine ignores it; the page that shows the scene
+    /// starts there.
+    pub camera: Camera,
 }
 
 /// Particles at rest, placed uniformly at random (from `seed`) in a shape, never underground.
@@ -116,15 +121,16 @@ impl Default for Scene {
     /// The paper's first demo (section 4, Figure 4): a cloud blown by wind over a valley and a
     /// ridge, with gravity over the whole scene.
     fn default() -> Self {
+        let terrain = TerrainSpec {
+            preset: TerrainPreset::ValleyRidge,
+            seed: 1,
+            size: 100.0,
+            resolution: 65,
+            amplitude: 14.0,
+        };
         Self {
             version: SCENE_VERSION,
-            terrain: TerrainSpec {
-                preset: TerrainPreset::ValleyRidge,
-                seed: 1,
-                size: 100.0,
-                resolution: 65,
-                amplitude: 14.0,
-            },
+            terrain,
             fields: vec![
                 UniformField {
                     kind: FieldKind::Gravity,
@@ -152,6 +158,7 @@ impl Default for Scene {
                 drag: 1.0,
             },
             objects: Vec::new(),
+            camera: Camera::overview(&terrain),
         }
     }
 }
@@ -165,6 +172,13 @@ impl Scene {
     /// blow them off it during a long benchmark.
     pub fn benchmark() -> Self {
         let default = Self::default();
+        let terrain = TerrainSpec {
+            preset: TerrainPreset::Sines,
+            seed: 0,
+            size: 100.0,
+            resolution: 256,
+            amplitude: 1.0,
+        };
         Self {
             fields: default
                 .fields
@@ -172,13 +186,8 @@ impl Scene {
                 .filter(|f| f.kind == FieldKind::Gravity)
                 .copied()
                 .collect(),
-            terrain: TerrainSpec {
-                preset: TerrainPreset::Sines,
-                seed: 0,
-                size: 100.0,
-                resolution: 256,
-                amplitude: 1.0,
-            },
+            terrain,
+            camera: Camera::overview(&terrain),
             tree: TreeParams {
                 max_per_leaf: 8,
                 max_depth: 10,
@@ -304,6 +313,7 @@ impl Scene {
                 drag: 1.5,
                 ..default.step
             },
+            camera: Camera::default_for(&terrain, &objects),
             objects,
             ..default
         }
@@ -413,6 +423,7 @@ impl Scene {
                 positive(&at("tessellate"), edge, MAX_EXTENT)?;
             }
         }
+        self.validate_camera()?;
         let s = &self.step;
         within("step.dt", s.dt, 1e-5, 0.1)?;
         if !(1..=MAX_SUBSTEPS).contains(&s.substeps) {
@@ -422,6 +433,39 @@ impl Scene {
             ));
         }
         within("step.drag", s.drag, 0.0, 100.0)?;
+        Ok(())
+    }
+}
+
+impl Scene {
+    /// A camera follows one of this scene's objects, or looks from somewhere at something else.
+    fn validate_camera(&self) -> Result<(), SceneError> {
+        match self.camera {
+            Camera::Follow { object } => {
+                let count = self.objects.len();
+                if object as usize >= count {
+                    let has = match count {
+                        0 => "no objects".to_string(),
+                        1 => "one object, 0".to_string(),
+                        n => format!("{n} objects, 0 to {}", n - 1),
+                    };
+                    return Err(SceneError::field(
+                        "camera.object",
+                        format!("there is no object {object} to follow: the scene has {has}"),
+                    ));
+                }
+            }
+            Camera::Orbit { position, target } | Camera::Fixed { position, target } => {
+                vector("camera.position", position, limits::MAX_EXTENT)?;
+                vector("camera.target", target, limits::MAX_EXTENT)?;
+                if position.distance(target) < 1e-3 {
+                    return Err(SceneError::field(
+                        "camera.target",
+                        "must be away from camera.position, which looks at it",
+                    ));
+                }
+            }
+        }
         Ok(())
     }
 }
@@ -465,9 +509,24 @@ fn migrate(value: &mut serde_json::Value, from: u64) {
         // Version 3 has any number of emitters; a version 2 scene had one.
         scene.insert("emitters".into(), serde_json::Value::Array(vec![emitter]));
     }
+    if from < 5
+        && let Some(scene) = value.as_object_mut()
+        && let Some(camera) = default_camera(scene)
+    {
+        // Version 5 carries its camera; an older scene gets the one the app gave it.
+        scene.insert("camera".into(), camera);
+    }
     if let Some(scene) = value.as_object_mut() {
         scene.insert("version".into(), SCENE_VERSION.into());
     }
+}
+
+/// `Camera::default_for` an older scene's JSON, as far as it can be read: nothing when its
+/// terrain or objects are not what a scene has, which the scene's own errors then say.
+fn default_camera(scene: &serde_json::Map<String, serde_json::Value>) -> Option<serde_json::Value> {
+    let terrain: TerrainSpec = serde_json::from_value(scene.get("terrain")?.clone()).ok()?;
+    let objects: Vec<ObjectSpec> = serde_json::from_value(scene.get("objects")?.clone()).ok()?;
+    serde_json::to_value(Camera::default_for(&terrain, &objects)).ok()
 }
 
 fn tree_params(path: &str, params: &TreeParams) -> Result<(), SceneError> {

@@ -17,7 +17,12 @@ tree: TreeParams, step: StepSettings,
 /**
  * Objects with fields of their own: airplanes, obstacles, imported models.
  */
-objects: Array<ObjectSpec>, };
+objects: Array<ObjectSpec>, 
+/**
+ * Where the scene is seen from. The engine ignores it; the page that shows the scene
+ * starts there.
+ */
+camera: Camera, };
 
 export type TerrainSpec = { preset: TerrainPreset, seed: number, size: number, 
 /**
@@ -90,6 +95,8 @@ tessellate: number | null, };
 export type MeshSource = { "kind": "builtin", model: Model, } | { "kind": "imported", name: string, url: string | null, };
 
 export type Model = "airplane" | "box";
+
+export type Camera = { "kind": "follow", object: number, } | { "kind": "orbit", position: [number, number, number], target: [number, number, number], } | { "kind": "fixed", position: [number, number, number], target: [number, number, number], };
 
 export type TreeParams = { 
 /**
