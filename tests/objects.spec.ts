@@ -21,7 +21,8 @@ test('the canyon preset loads and the airplane flies down the canyon', async ({ 
   await open(page);
   await page.getByLabel('Scene').selectOption({ label: 'Airplane through a canyon (Figure 5)' });
   await expect.poll(() => page.evaluate(() => window.octofield.scene()?.terrain.preset)).toBe('canyon');
-  await expect(page.getByLabel('Follow the airplane')).toBeChecked();
+  await expect(page.getByLabel('Camera').locator('option:checked')).toHaveText('Follow a moving object');
+  expect((await page.evaluate(() => window.octofield.scene()))!.camera).toEqual({ kind: 'follow', object: 0 });
   const start = (await page.evaluate(() => window.octofield.view().objects))[0];
   expect(start.name).toBe('Airplane');
   await page.evaluate(() => window.octofield.step(600));

@@ -1,6 +1,6 @@
 // A docs page on another origin, as docs are really hosted: the built site (the library, the
 // embed page) on one port, host pages on another, served here by a server of the test's own.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Frame, type Page } from '@playwright/test';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { distinctColors, watchErrors } from './helpers';
@@ -117,4 +117,53 @@ test('a docs page whose element cannot start, or has a bad link, says why in the
   }
   // The bad link's element still shows the demo.
   await expect.poll(() => events(page)).toContain('ready');
+});
+
+/** The airplane's box in the picture of `frame`'s page, from the corners of its drawn bounds. */
+async function airplaneInPicture(frame: Frame): Promise<{ left: number; top: number; right: number; bottom: number }> {
+  return frame.evaluate(() => {
+    const { min, max } = window.octofield.view().objects[0].bounds;
+    const corners = [0, 1, 2, 3, 4, 5, 6, 7].map((i) => window.octofield.project([
+      i & 1 ? max[0] : min[0], i & 2 ? max[1] : min[1], i & 4 ? max[2] : min[2],
+    ]));
+    const xs = corners.map((c) => c?.[0] ?? NaN);
+    const ys = corners.map((c) => c?.[1] ?? NaN);
+    return { left: Math.min(...xs), top: Math.min(...ys), right: Math.max(...xs), bottom: Math.max(...ys) };
+  });
+}
+
+test("the canyon's embed code, pasted into a docs page, follows the airplane, and opens the app as it was", async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: SITE });
+  await page.goto(`${SITE}/?paused`);
+  await page.evaluate(() => window.octofield.ready);
+  await page.getByLabel('Scene').selectOption({ label: 'Airplane through a canyon (Figure 5)' });
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()?.terrain.preset)).toBe('canyon');
+  await page.getByRole('button', { name: 'Copy embed code' }).click();
+  const code = await page.evaluate(() => navigator.clipboard.readText());
+  expect(code).toMatch(/^<iframe src="[^"]+\/embed\.html#s=[\w-]+" width="640" height="400"/);
+
+  await page.goto(hostPage('/canyon.html', `${SITE}/lib/octofield-scene.js`, `<p>The paper's Figure 5:</p>${code}`));
+  const embed = page.frames().find((f) => f.url().startsWith(`${SITE}/embed.html`))!;
+  await embed.waitForFunction(() => window.octofield !== undefined);
+  await embed.evaluate(() => window.octofield.ready);
+  await embed.evaluate(async () => {
+    window.octofield.pause();
+    await window.octofield.step(200);
+  });
+  // Once the camera has caught up: the airplane is in the picture, and more than a speck.
+  await expect.poll(async () => {
+    const box = await airplaneInPicture(embed);
+    const inside = box.left >= 0 && box.top >= 0 && box.right <= 640 && box.bottom <= 400;
+    return inside ? Math.round(Math.max(box.right - box.left, box.bottom - box.top)) : `outside: ${JSON.stringify(box)}`;
+  }, { timeout: 10_000 }).toBeGreaterThanOrEqual(40);
+  mkdirSync('test-results/screenshots', { recursive: true });
+  writeFileSync('test-results/screenshots/canyon-embed.png', await page.locator('iframe').screenshot());
+
+  // Its link out opens the app behind the airplane too.
+  const open = await embed.getByRole('link', { name: /octofield/ }).getAttribute('href');
+  const app = await context.newPage();
+  await app.goto(open!.replace('/#', '/?paused#'));
+  await app.evaluate(() => window.octofield.ready);
+  expect((await app.evaluate(() => window.octofield.scene()))!.camera).toEqual({ kind: 'follow', object: 0 });
+  await expect(app.getByLabel('Camera').locator('option:checked')).toHaveText('Follow a moving object');
 });

@@ -59,7 +59,9 @@ test('edits made while another is being built each keep what the others did', as
 test('a kept scene that no longer opens is set aside, not lost, and the demo runs', async ({ page }) => {
   await open(page);
   const refused = JSON.stringify({ ...(await sceneOf(page))!, tree: { ...(await sceneOf(page))!.tree, max_per_leaf: 0 } });
-  await page.evaluate((text) => localStorage.setItem('octofield.scene', text), refused);
+  // Kept by an older version: put in place as the next page starts, after this one (leaving)
+  // has kept its own scene.
+  await page.context().addInitScript((text) => localStorage.setItem('octofield.scene', text), refused);
   await page.reload();
   await page.waitForFunction(() => window.octofield !== undefined);
   await page.evaluate(() => window.octofield.ready);
@@ -110,15 +112,16 @@ test('every kind of bad link says why and keeps the last good scene', async ({ p
   const good = (await sceneOf(page))!;
   const json = JSON.stringify(good);
   const link = fragment(json);
-  const nested = '{"version":3,"terrain":' + '['.repeat(5000) + ']'.repeat(5000) + '}';
+  const version = `"version":${good.version}`;
+  const nested = `{${version},"terrain":` + '['.repeat(5000) + ']'.repeat(5000) + '}';
   const bad: [string, string, RegExp][] = [
     ['truncated', link.slice(0, link.length - 20), /cut short or garbled/],
     ['garbled', '#s=!!not*base64$$', /garbled/],
-    ['from a future version', fragment(json.replace('"version":3', '"version":99')), /version 99, newer than this build/],
+    ['from a future version', fragment(json.replace(version, '"version":99')), /version 99, newer than this build/],
     ['with a million particles', fragment(json.replace(/"count":\d+/, '"count":1000000')), /emitters\[0\]\.count/],
     ['with NaN (null in JSON)', fragment(json.replace('"strength":2', '"strength":null')), /tree\.strength/],
     ['nested ten thousand deep', fragment(nested), /not valid JSON|recursion/],
-    ['with a __proto__ key', fragment(json.replace('"version":3', '"__proto__":{"polluted":1},"version":3')), /unknown field `__proto__`/],
+    ['with a __proto__ key', fragment(json.replace(version, `"__proto__":{"polluted":1},${version}`)), /unknown field `__proto__`/],
     ['that unpacks to a gigabyte', fragment(' '.repeat(5_000_000)), /more than a scene can be/],
     ['that is not a scene', fragment('[1, 2, 3]'), /no valid `version`/],
   ];
@@ -225,4 +228,52 @@ test('an emitter is picked in the view and moved with the gizmo', async ({ page 
   await page.mouse.click(at[0], at[1]);
   await page.keyboard.press('Delete');
   await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(0);
+});
+
+/** Drags across the 3D view with the mouse, as a user turning the camera does, and waits for
+ * the orbit controls' easing to come to rest. */
+async function turnTheView(page: Page, from: [number, number], by: [number, number]): Promise<void> {
+  await page.mouse.move(...from);
+  await page.mouse.down();
+  await page.mouse.move(from[0] + by[0], from[1] + by[1], { steps: 8 });
+  await page.mouse.up();
+  let last = '';
+  await expect.poll(async () => {
+    const now = JSON.stringify((await sceneOf(page))!.camera);
+    const still = now === last;
+    last = now;
+    return still;
+  }, { intervals: [500] }).toBe(true);
+}
+
+test('a link and an embed keep the view the author turned to, and a fixed view stays put', async ({ page, browser, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await open(page);
+  const before = (await sceneOf(page))!.camera;
+  await turnTheView(page, [300, 500], [60, -30]);
+  const turned = (await sceneOf(page))!.camera;
+  expect(turned.kind).toBe('orbit');
+  expect(turned).not.toEqual(before);
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+
+  // The reader sees what the author saw: the same camera, the terrain's points in the same places.
+  const reader = await (await browser.newContext({ viewport: page.viewportSize() })).newPage();
+  await open(reader, link.replace(/^https?:\/\/[^/]+\/[^#]*/, './?paused'));
+  expect((await sceneOf(reader))!.camera).toEqual(turned);
+  for (const point of [[0, 0, 0], [40, 10, -30], [-45, 5, 40]] as [number, number, number][]) {
+    const [here, there] = await Promise.all([page, reader].map((p) => p.evaluate((at) => window.octofield.project(at), point)));
+    expect(Math.hypot(here![0] - there![0], here![1] - there![1]), `${point}`).toBeLessThan(1);
+  }
+
+  // A fixed view, embedded: the reader's drag does not move it.
+  await page.getByLabel('Camera').selectOption({ label: 'Fixed (as it is now)' });
+  await page.getByRole('button', { name: 'Copy embed code' }).click();
+  const src = /src="([^"]+)"/.exec(await page.evaluate(() => navigator.clipboard.readText()))![1];
+  await reader.goto(src.replace(/^https?:\/\/[^/]+\/[^#]*/, './embed.html?autoplay=0'));
+  await reader.evaluate(() => window.octofield.ready);
+  const fixed = (await sceneOf(reader))!.camera;
+  expect(fixed).toEqual({ ...turned, kind: 'fixed' });
+  await turnTheView(reader, [300, 400], [200, -80]);
+  expect((await sceneOf(reader))!.camera).toEqual(fixed);
 });

@@ -1,13 +1,13 @@
 // The full app: a Runtime with its chrome (panel, stats, messages, toolbar), editing with undo
 // and redo, the scene kept in localStorage and shared by link, and models the user brings.
 import * as THREE from 'three';
-import type { Scene } from '../engine/schema';
+import type { Camera, Scene } from '../engine/schema';
 import { MAX_OVERLAY_LEAVES } from '../engine/views';
 import { Gizmo, type GizmoMode } from '../edit/gizmo';
 import { History } from '../edit/history';
 import { remove, type Edit, type Selection } from '../edit/operations';
 import { fetchModel, loadSceneText } from '../embed/scene-source';
-import { Runtime, type ShownStats } from '../runtime/runtime';
+import { Runtime, type CameraOnLoad, type ShownStats } from '../runtime/runtime';
 import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { setSceneAside, REFUSED_KEY, savedScene, saveScene } from '../share/storage';
 import { Messages, Progress } from '../ui/messages';
@@ -41,8 +41,9 @@ export class App {
     this.runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
       loaded: (scene, loaded) => {
         this.panel.show(scene);
+        this.panel.showCamera(this.runtime.camera().kind);
         this.emitters.update(scene.emitters);
-        saveScene(JSON.stringify(scene));
+        this.keep();
         if (loaded.leftOut.length > 0) {
           // Said as loudly as an error: part of the scene is missing.
           this.messages.error(
@@ -77,15 +78,44 @@ export class App {
         this.showGizmo(this.panel.edit.selected);
       },
       target: () => this.runtime.groundUnderTarget(),
+      pose: () => this.runtime.pose(),
+      camera: (kind) => this.chooseCamera(kind),
       sceneBox: () => {
         const box = this.runtime.terrain.bounds().expandByVector(new THREE.Vector3(0, 20, 0));
         return { min: box.min.toArray(), max: box.max.toArray() };
       },
     });
+    // The camera as the user left it is kept with the scene, for the next visit.
+    window.addEventListener('pagehide', () => this.keep());
     this.wireToolbar();
     this.wireKeys();
     this.wirePicking();
     this.wireModels();
+  }
+
+  /** Keeps the scene, and the camera as it is now, in the browser's storage. */
+  private keep(): void {
+    const scene = this.runtime.scene();
+    if (scene) saveScene(JSON.stringify(scene));
+  }
+
+  /** The panel's camera menu: follow the selected object, else the first moving one; or stay
+   * where the camera is, turnable by the user or fixed. */
+  private chooseCamera(kind: Camera['kind']): void {
+    const scene = this.runtime.scene();
+    if (!scene) return;
+    if (kind !== 'follow') {
+      this.runtime.setCamera({ kind, ...this.runtime.pose() }, false);
+      return;
+    }
+    const selected = this.panel.edit.selected;
+    const object = selected?.kind === 'object' ? selected.index : scene.objects.findIndex((o) => o.moving);
+    if (object < 0 || !this.runtime.objects.mesh(object)) {
+      this.messages.info('There is no moving object to follow: select an object to follow it.');
+      this.panel.showCamera(this.runtime.camera().kind);
+      return;
+    }
+    this.runtime.setCamera({ kind: 'follow', object });
   }
 
   /** Starts with the scene of the link, else the one kept from last time, else the cloud demo;
@@ -105,7 +135,7 @@ export class App {
         this.messages.error(`Your last scene could not be opened (${why}), so the demo runs; it is kept in this browser's storage as "${REFUSED_KEY}".`);
       }
     }
-    await this.runtime.load(this.presets[0][1]);
+    await this.runtime.load(this.presets[0][1], false, 'move');
   }
 
   /** Opens the scene in the URL's fragment, if there is one, as an undoable step; false if
@@ -147,13 +177,14 @@ export class App {
   }
 
   /** An edit (a scene, or a change to make to the current one): applied if the engine accepts
-   * it, and then undoable. */
-  commit(edit: Scene | Edit): Promise<void> {
+   * it, and then undoable. The camera stays where it is unless `camera` says to `move` it
+   * where the new scene's is. */
+  commit(edit: Scene | Edit, camera: CameraOnLoad = 'adopt'): Promise<void> {
     return this.serialized(async () => {
       const before = this.runtime.scene();
       if (!before) return;
       try {
-        await this.runtime.load(typeof edit === 'function' ? edit(before) : edit);
+        await this.runtime.load(typeof edit === 'function' ? edit(before) : edit, false, camera);
         this.history.push(before);
         this.updateUndo();
       } catch (error) {
@@ -203,11 +234,7 @@ export class App {
   async loadPreset(name: string): Promise<void> {
     const preset = this.presets.find(([n]) => n === name);
     if (!preset) return;
-    await this.commit(preset[1]);
-    this.runtime.stage.frame(this.runtime.terrain.bounds());
-    // A flight is best seen from behind the airplane.
-    this.runtime.view.follow = preset[1].objects.some((o) => o.moving);
-    this.panel.refresh();
+    await this.commit(preset[1], 'move');
   }
 
   /** The link that opens this scene as it is now. */
@@ -272,7 +299,7 @@ export class App {
         e.preventDefault();
         const selected = this.panel.edit.selected;
         this.panel.edit.setSelection(null);
-        void this.commit((latest) => remove(latest, selected));
+        void this.commit((latest) => remove(latest, selected, this.runtime.pose()));
       }
     });
   }

@@ -13,7 +13,8 @@ export interface OctofieldHook {
   scene(): Scene | null;
   /** A copy of the particle positions, x y z per particle. */
   positions(): Float32Array;
-  /** Loads a scene; rejects with the reason if it is refused (the running scene stays). */
+  /** Loads a scene, seen from its camera; rejects with the reason if it is refused (the running
+   * scene stays). */
   load(scene: Scene): Promise<void>;
   /** Runs n steps; resolves with fresh positions and stats. */
   step(n: number): Promise<void>;
@@ -32,9 +33,16 @@ export interface OctofieldHook {
     overlayBoxes: number;
     overlayVisible: boolean;
     particles: number;
-    /** The objects drawn, with each one's index in the scene (objects left out leave gaps)
-     * and its geometry's id, which changes only when its mesh is sent again. */
-    objects: { name: string; index: number; geometry: string; position: [number, number, number] }[];
+    /** The objects drawn, with each one's index in the scene (objects left out leave gaps),
+     * its geometry's id, which changes only when its mesh is sent again, and its box in the
+     * world as drawn. */
+    objects: {
+      name: string;
+      index: number;
+      geometry: string;
+      position: [number, number, number];
+      bounds: { min: [number, number, number]; max: [number, number, number] };
+    }[];
   };
 }
 
@@ -47,7 +55,7 @@ declare global {
 /** What the hook drives: a Runtime, and what the page around it adds. */
 export interface Hosted {
   runtime: Runtime;
-  /** Loads a scene afresh; a refusal rejects (the app also shows it). */
+  /** Loads a scene afresh, seen from its camera; a refusal rejects (the app also shows it). */
   load(scene: Scene): Promise<void>;
   setPlaying(playing: boolean): void;
   lastModel?: { importMs: number; fieldMs: number; doneAt: number } | null;
@@ -79,12 +87,16 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
       overlayBoxes: r.overlay.boxCount,
       overlayVisible: r.overlay.boxes.visible,
       particles: r.particles.count,
-      objects: (r.objects.group.children as THREE.Mesh[]).map((o) => ({
-        name: o.name,
-        index: o.userData.object as number,
-        geometry: o.geometry.uuid,
-        position: o.position.toArray(),
-      })),
+      objects: (r.objects.group.children as THREE.Mesh[]).map((o) => {
+        const box = new THREE.Box3().setFromObject(o);
+        return {
+          name: o.name,
+          index: o.userData.object as number,
+          geometry: o.geometry.uuid,
+          position: o.position.toArray(),
+          bounds: { min: box.min.toArray(), max: box.max.toArray() },
+        };
+      }),
     }),
   };
 }

@@ -13,7 +13,7 @@ installHook(
     runtime: app.runtime,
     load: async (scene) => {
       try {
-        await app.runtime.load(scene, true);
+        await app.runtime.load(scene, true, 'move');
       } catch (error) {
         app.messages.error(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
         throw error;

@@ -1,6 +1,7 @@
 // Edits as pure functions: a scene and an edit in, a new scene out. The core validates the
 // result when it is loaded; nothing here checks limits twice.
-import type { Emitter, FieldKind, Scene, UniformField } from '../engine/schema';
+import type { Camera, Emitter, FieldKind, Scene, UniformField } from '../engine/schema';
+import type { Pose } from '../runtime/runtime';
 
 export type Selection = { kind: 'field' | 'emitter' | 'object'; index: number };
 
@@ -37,11 +38,18 @@ export function addEmitter(scene: Scene, at: V3): Scene {
   return { ...scene, emitters: [...scene.emitters, emitter] };
 }
 
-export function remove(scene: Scene, s: Selection): Scene {
+/** `scene` without an item. A camera that followed a deleted object stays at `pose`, where the
+ * camera is now; one that followed a later object follows it still, at its new index. */
+export function remove(scene: Scene, s: Selection, pose: Pose): Scene {
   const without = <T>(list: T[]) => list.filter((_, i) => i !== s.index);
   if (s.kind === 'field') return { ...scene, fields: without(scene.fields) };
   if (s.kind === 'emitter') return { ...scene, emitters: without(scene.emitters) };
-  return { ...scene, objects: without(scene.objects) };
+  const c = scene.camera;
+  const camera: Camera =
+    c.kind !== 'follow' || c.object < s.index ? c
+    : c.object === s.index ? { kind: 'orbit', ...pose }
+    : { kind: 'follow', object: c.object - 1 };
+  return { ...scene, objects: without(scene.objects), camera };
 }
 
 /** Puts a field's box at `min`..`max` (a field that acted everywhere now acts there). */

@@ -41,4 +41,4 @@ open.href = new URL(`./${location.hash}`, location.href).href;
 const ready = loadLinked(runtime, location.hash, say);
 // A scene that cannot start has said why in the frame; the hook's `ready` rejects with it.
 ready.catch(() => undefined);
-installHook({ runtime, load: (scene) => runtime.load(scene, true), setPlaying }, ready);
+installHook({ runtime, load: (scene) => runtime.load(scene, true, 'move'), setPlaying }, ready);

@@ -91,7 +91,8 @@ export async function fetchModels(runtime: Runtime, scene: Scene, report: (messa
   return Array.isArray(scene.objects) ? { ...scene, objects: scene.objects.map(renamed) } : scene;
 }
 
-/** Loads a scene's JSON text, its models fetched first; rejects if the engine refuses it. */
+/** Loads a scene's JSON text, its models fetched first, seen from its camera; rejects if the
+ * engine refuses it. */
 export async function loadSceneText(runtime: Runtime, json: string, report: (message: string) => void): Promise<Scene> {
   let scene: Scene;
   try {
@@ -99,7 +100,7 @@ export async function loadSceneText(runtime: Runtime, json: string, report: (mes
   } catch {
     throw new LinkError('the link holds no valid scene');
   }
-  await runtime.load(await fetchModels(runtime, scene, report), true);
+  await runtime.load(await fetchModels(runtime, scene, report), true, 'move');
   return runtime.scene()!;
 }
 
@@ -126,7 +127,7 @@ const reason = (error: unknown) => String(error instanceof Error ? error.message
 /** Loads the scene a link names into `runtime`; on a bad link says why, and loads the demo.
  * Rejects, having said why, when no scene can run at all (the engine's files did not load). */
 export async function loadLinked(runtime: Runtime, link: string | null, report: (message: string) => void): Promise<void> {
-  const demo = async () => runtime.load((await runtime.presets())[0][1], true);
+  const demo = async () => runtime.load((await runtime.presets())[0][1], true, 'move');
   try {
     let json: string | null = null;
     try {

@@ -4,7 +4,7 @@
 import * as THREE from 'three';
 import { EngineClient, type Loaded, type Stepped } from '../engine/client';
 import type { ImportSummary } from '../engine/protocol';
-import type { Scene, Stats } from '../engine/schema';
+import type { Camera, Scene, Stats } from '../engine/schema';
 import { FieldView } from '../view3d/fields';
 import { ObjectsView } from '../view3d/objects';
 import { OverlayView } from '../view3d/overlay';
@@ -26,13 +26,28 @@ export interface ViewSettings {
   /** Where the slice cuts, from 0 (the volume's low side) to 1. */
   slicePosition: number;
   fields: boolean;
-  /** The camera follows the first moving object. */
-  follow: boolean;
 }
 
 export const DEFAULT_VIEW: ViewSettings = {
-  boxes: false, arrows: false, minDepth: 1, maxDepth: 20, slice: 'none', slicePosition: 1, fields: true, follow: false,
+  boxes: false, arrows: false, minDepth: 1, maxDepth: 20, slice: 'none', slicePosition: 1, fields: true,
 };
+
+type V3 = [number, number, number];
+
+/** Where the camera is and what it looks at. */
+export interface Pose {
+  position: V3;
+  target: V3;
+}
+
+/** How a load treats the scene's camera: `move` there (a link, a preset, the first scene), or
+ * only `adopt` what it follows and whether the reader may turn it, from where the camera is (an
+ * edit, which must not jerk the view; it carries the camera as it was). */
+export type CameraOnLoad = 'move' | 'adopt';
+
+/** A camera pose as a scene keeps it: to a thousandth of a unit, so that a camera at rest reads
+ * the same however often the orbit controls have gone over it. */
+const kept = (v: THREE.Vector3): V3 => v.toArray().map((x) => Math.round(x * 1000) / 1000) as V3;
 
 /** The stats panel's numbers: the engine's measurements and the page's own timings. */
 export interface ShownStats extends Stats {
@@ -70,7 +85,9 @@ export class Runtime {
   private recycled: Float32Array | null = null;
   private recycledPoses: Float32Array | null = null;
   private stopped = false;
-  /** The object the follow camera follows: the first moving object built. */
+  /** What the camera does now: the scene's camera as the reader has moved it since. */
+  private viewpoint: { kind: Camera['kind']; object: number } = { kind: 'orbit', object: 0 };
+  /** The object the follow camera follows, when it is built (an object left out is not). */
   private followed: THREE.Object3D | null = null;
   /** What `dispose` undoes besides the engine and the stage: listeners and observers. */
   private readonly disposers: (() => void)[] = [];
@@ -98,37 +115,60 @@ export class Runtime {
     requestAnimationFrame((t) => this.frame(t));
   }
 
-  /** Builds a scene; rejects with the engine's reason and keeps the running one. */
-  async load(scene: Scene, fresh = false): Promise<void> {
+  /** Builds a scene (`fresh`: from its first step; otherwise only what changed), and puts the
+   * camera where the scene says or keeps it (`camera`); rejects with the engine's reason and
+   * keeps the running one. */
+  async load(scene: Scene, fresh = false, camera: CameraOnLoad = 'adopt'): Promise<void> {
     const started = performance.now();
     try {
       const loaded = await this.engine.load(JSON.stringify(scene), fresh, (f) => {
         if (performance.now() - started > 100) this.events.progress?.(f);
       });
-      this.accept(loaded);
+      this.accept(loaded, camera);
     } finally {
       this.events.progress?.(null);
     }
   }
 
-  private accept(loaded: Loaded): void {
+  private accept(loaded: Loaded, camera: CameraOnLoad = 'adopt'): void {
     const scene = JSON.parse(loaded.scene) as Scene;
     const first = this.current === null;
     if (loaded.terrain) this.terrain.update(loaded.terrain);
     if (loaded.rebuilt.field) this.overlay.update(loaded.leaves);
     if (loaded.objects) this.objects.update(loaded.objects);
     this.objects.setPoses(loaded.poses);
-    const moving = scene.objects.findIndex((o, index) => o.moving && this.objects.mesh(index) !== null);
-    this.followed = moving >= 0 ? this.objects.mesh(moving) : null;
+    if (loaded.terrain) this.stage.fitDepth(this.terrain.bounds());
     this.current = scene;
+    this.setCamera(scene.camera, first || camera === 'move');
     this.volume = this.fieldVolume(scene);
     this.fields.update(scene.fields, this.volume);
     this.recycled = this.particles.setPositions(loaded.positions);
     this.setStats(loaded.stats);
     this.applyView();
-    if (first) this.stage.frame(this.terrain.bounds());
     this.stage.invalidate();
     this.events.loaded?.(scene, loaded);
+  }
+
+  /** The camera as it is now, as a scene keeps it. */
+  camera(): Camera {
+    const { kind, object } = this.viewpoint;
+    return kind === 'follow' ? { kind, object } : { kind, ...this.pose() };
+  }
+
+  /** Where the camera is and what it looks at now. */
+  pose(): Pose {
+    return { position: kept(this.stage.camera.position), target: kept(this.stage.controls.target) };
+  }
+
+  /** Makes `camera` the camera: following an object of the running scene (at once behind it
+   * when `move`), or at its pose (`move`) and turnable by the reader or fixed there. */
+  setCamera(camera: Camera, move = true): void {
+    this.viewpoint = { kind: camera.kind, object: camera.kind === 'follow' ? camera.object : 0 };
+    this.followed = camera.kind === 'follow' ? this.objects.mesh(camera.object) : null;
+    if (camera.kind !== 'follow' && move) this.stage.look(camera.position, camera.target);
+    if (this.followed && move) this.stage.follow(this.followed, Infinity);
+    this.stage.controls.enabled = camera.kind !== 'fixed';
+    this.stage.invalidate();
   }
 
   /** Whether the terrain's tree is too large for the overlay to draw. */
@@ -246,8 +286,8 @@ export class Runtime {
       this.owed = Math.min(this.owed, MAX_STEPS_PER_FRAME);
     }
     this.particles.setPixelsPerUnit(this.stage.pixelsPerUnit());
-    if (this.view.follow && this.followed) this.stage.follow(this.followed, dt / 1000);
-    this.stage.render();
+    if (this.followed) this.stage.follow(this.followed, dt / 1000);
+    this.stage.render(dt);
   }
 
   /** The named scenes of the preset menu, the cloud demo first. */
@@ -273,8 +313,9 @@ export class Runtime {
     return this.latest;
   }
 
+  /** The running scene, with the camera as it is now (the reader may have moved it). */
   scene(): Scene | null {
-    return this.current;
+    return this.current && { ...this.current, camera: this.camera() };
   }
 
   positions(): Float32Array {

@@ -6,6 +6,7 @@ import type { FieldKind, Scene } from '../engine/schema';
 import type { GizmoMode } from '../edit/gizmo';
 import * as edit from '../edit/operations';
 import type { Edit, Selection } from '../edit/operations';
+import type { Pose } from '../runtime/runtime';
 
 export interface EditHandlers {
   commit: (edit: Edit) => void;
@@ -15,6 +16,8 @@ export interface EditHandlers {
   target: () => [number, number, number];
   /** The box of a field that stops acting everywhere: the scene's box. */
   sceneBox: () => { min: [number, number, number]; max: [number, number, number] };
+  /** Where the camera is now, for a camera whose object is deleted. */
+  pose: () => Pose;
 }
 
 const NONE = '(nothing selected)';
@@ -47,7 +50,7 @@ export class EditPanel {
       const selected = this.selection;
       if (!selected) return;
       this.setSelection(null);
-      on.commit((latest) => edit.remove(latest, selected));
+      on.commit((latest) => edit.remove(latest, selected, this.on.pose()));
     };
     folder.add(adds, 'gravity').name('Add a gravity field');
     folder.add(adds, 'wind').name('Add a wind field');

@@ -3,7 +3,7 @@
 // the scene that is still running, so the panel never disagrees with what runs. View controls
 // change only how things are drawn.
 import GUI, { type Controller } from 'lil-gui';
-import type { Scene, TerrainPreset, UniformField } from '../engine/schema';
+import type { Camera, Scene, TerrainPreset, UniformField } from '../engine/schema';
 import type { ModelOptions } from '../app/models';
 
 import type { ViewSettings } from '../runtime/runtime';
@@ -15,6 +15,8 @@ export interface PanelHandlers extends EditHandlers {
   preset: (name: string) => void;
   addModel: () => void;
   addModelUrl: () => void;
+  /** The camera menu: follow an object, or stay where the camera is, turnable or fixed. */
+  camera: (kind: Camera['kind']) => void;
 }
 
 const PRESETS: Record<string, string> = {
@@ -102,6 +104,8 @@ export class Panel {
   readonly edit: EditPanel;
   private readonly controls: SceneControls;
   private readonly controllers: Controller[] = [];
+  private readonly camera = { kind: 'orbit' as Camera['kind'] };
+  private readonly cameraControl: Controller;
 
   constructor(container: HTMLElement, view: ViewSettings, models: ModelOptions, on: PanelHandlers) {
     this.gui = new GUI({ container, title: 'octofield' });
@@ -148,7 +152,10 @@ export class Panel {
     look.add(view, 'slice', ['none', 'x', 'y', 'z']).name('Slice axis').onChange(viewChanged);
     look.add(view, 'slicePosition', 0, 1, 0.01).name('Slice at').onChange(viewChanged);
     look.add(view, 'fields').name('Field boxes').onChange(viewChanged);
-    look.add(view, 'follow').name('Follow the airplane').onChange(viewChanged);
+    this.cameraControl = look
+      .add(this.camera, 'kind', { 'Orbit (drag to turn)': 'orbit', 'Fixed (as it is now)': 'fixed', 'Follow a moving object': 'follow' })
+      .name('Camera')
+      .onChange((kind: Camera['kind']) => on.camera(kind));
     this.edit = new EditPanel(this.gui.addFolder('Edit the scene'), on);
     const mine = this.gui.addFolder('Your model (.glb, .gltf)');
     mine.add({ add: on.addModel }, 'add').name('Add a model… (or drop a file)');
@@ -161,6 +168,12 @@ export class Panel {
   /** Shows view settings changed elsewhere. */
   refresh(): void {
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
+  }
+
+  /** Shows what the camera does now. */
+  showCamera(kind: Camera['kind']): void {
+    this.camera.kind = kind;
+    this.cameraControl.updateDisplay();
   }
 
   /** Shows the scene that runs now. */

@@ -3,6 +3,10 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
+/** How much of its motion the orbit controls' easing takes in each frame at 60 frames a second
+ * (three.js's default). */
+const DAMPING_AT_60 = 0.05;
+
 export class Stage {
   readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
@@ -43,23 +47,24 @@ export class Stage {
     this.renderer.forceContextLoss();
   }
 
-  /** Frames an object's bounds from the current viewing direction. */
-  frame(box: THREE.Box3): void {
-    const center = box.getCenter(new THREE.Vector3());
-    const radius = box.getSize(new THREE.Vector3()).length() * 0.5;
-    const direction = this.camera.position.clone().sub(this.controls.target).normalize();
-    // Far enough that the bounding sphere fits the vertical field of view; aimed a little right
-    // of centre, since the panel covers the right of the page.
-    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov) / 2);
-    center.x += radius * 0.12;
-    this.controls.target.copy(center);
-    this.camera.position.copy(center).addScaledVector(direction, distance);
-    this.camera.far = radius * 12;
+  /** Puts the camera at `position`, looking at `target` (turned there now, not at the next
+   * frame's update of the controls, so that a point projected meanwhile lands where it is drawn). */
+  look(position: [number, number, number], target: [number, number, number]): void {
+    this.camera.position.set(...position);
+    this.controls.target.set(...target);
+    this.camera.lookAt(this.controls.target);
+    this.changed = true;
+  }
+
+  /** Sees as far as a scene of these bounds needs: across it several times over. */
+  fitDepth(box: THREE.Box3): void {
+    this.camera.far = Math.max(2000, box.getSize(new THREE.Vector3()).length() * 6);
     this.camera.updateProjectionMatrix();
   }
 
   /** Eases the camera behind and above a moving object (its nose along +x), looking where it
-   * goes. Called every frame, so it works in scratch vectors. */
+   * goes; `dt` Infinity puts it there at once. Called every frame, so it works in scratch
+   * vectors. */
   follow(object: THREE.Object3D, dt: number): void {
     const [flat, wanted] = this.scratch;
     flat.set(1, 0, 0).applyQuaternion(object.quaternion).setY(0).normalize();
@@ -68,6 +73,7 @@ export class Stage {
     this.camera.position.lerp(wanted, k);
     wanted.copy(object.position).addScaledVector(flat, 6);
     this.controls.target.lerp(wanted, k);
+    this.camera.lookAt(this.controls.target);
   }
 
   private resize(): void {
@@ -98,8 +104,11 @@ export class Stage {
   }
 
   /** Draws the frame if anything changed since the last one (the orbit controls notice the
-   * camera moving, by the user, `frame` or `follow`, and easing to a stop). */
-  render(): void {
+   * camera moving, by the user, `look` or `follow`, and easing to a stop). `dt` is the time
+   * since the last frame (ms): the controls ease by the same amount a second however many
+   * frames it has, as they would at 60 frames a second. */
+  render(dt: number): void {
+    this.controls.dampingFactor = 1 - Math.pow(1 - DAMPING_AT_60, (dt * 60) / 1000);
     if (this.controls.update()) this.changed = true;
     if (!this.changed) return;
     this.changed = false;
