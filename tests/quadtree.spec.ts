@@ -179,3 +179,173 @@ test('the probe reads the leaf under it and draws the path of a released particl
   const points = await page.locator('polyline.path').evaluate((p) => p.getAttribute('points')!.split(' ').length);
   expect(points).toBeGreaterThan(10);
 });
+
+type Box = { x: number; y: number; size: number };
+
+/** Whether the segment from (x1, y1) to (x2, y2) meets the closed square `b` (Liang-Barsky
+ * clipping, written out here apart from the core's own test). */
+function meets(b: Box, [x1, y1, x2, y2]: number[]): boolean {
+  const [dx, dy] = [x2 - x1, y2 - y1];
+  let [t0, t1] = [0, 1];
+  for (const [p, q] of [[-dx, x1 - b.x], [dx, b.x + b.size - x1], [-dy, y1 - b.y], [dy, b.y + b.size - y1]]) {
+    if (p === 0) {
+      if (q < -1e-9) return false;
+    } else if (p < 0) t0 = Math.max(t0, q / p);
+    else t1 = Math.min(t1, q / p);
+  }
+  return t0 <= t1 + 1e-9;
+}
+
+/** The drawn lines of `selector`, each as `[x1, y1, x2, y2]`. */
+const linesOf = (page: Page, selector: string) =>
+  page.locator(selector).evaluateAll((lines) => lines.map((l) => ['x1', 'y1', 'x2', 'y2'].map((a) => Number(l.getAttribute(a)))));
+
+test('in Figure 3, pointing at an empty leaf shows its own parent and exactly its segments, whatever layers are on', async ({ page }) => {
+  const errors = watchErrors(page);
+  await openFigure(page);
+  await page.getByRole('button', { name: 'Figure 3' }).click();
+  // The leaves tile the surrounding square, in SVG coordinates (y down).
+  const leaves = await page.locator('rect.leaf').evaluateAll((rects) =>
+    rects.map((r) => ({ x: Number(r.getAttribute('x')), y: Number(r.getAttribute('y')), size: Number(r.getAttribute('width')), empty: r.classList.contains('empty') })),
+  );
+  const root = { x: Math.min(...leaves.map((l) => l.x)), y: Math.min(...leaves.map((l) => l.y)) };
+  const segments = await linesOf(page, 'g.segments line');
+  // Three empty leaves, each with a parent of its own.
+  const picked: typeof leaves = [];
+  // A leaf's parent: the square twice its size on the grid of that size (the drawing rounds
+  // to three decimals, so a leaf's place on its own grid is rounded to a whole number first).
+  const parentOf = (l: Box): Box => {
+    const side = 2 * l.size;
+    const at = (v: number, from: number) => from + Math.floor(Math.round((v - from) / l.size) / 2) * side;
+    return { x: at(l.x, root.x), y: at(l.y, root.y), size: side };
+  };
+  for (const l of leaves.filter((l) => l.empty)) {
+    if (!picked.some((p) => JSON.stringify(parentOf(p)) === JSON.stringify(parentOf(l)))) picked.push(l);
+  }
+  expect(picked.length).toBeGreaterThanOrEqual(3);
+
+  const layers = ['Cells by depth (Figure 1)', 'Force of each leaf (Figure 2)'];
+  for (const on of [[false, false], [true, false], [false, true], [true, true]]) {
+    for (const [i, layer] of layers.entries()) await page.getByLabel(layer).setChecked(on[i]);
+    for (const leaf of picked.slice(0, 3)) {
+      const rect = page.locator(`rect.leaf[x="${leaf.x}"][y="${leaf.y}"]`);
+      const box = (await rect.boundingBox())!;
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      const want = parentOf(leaf);
+      const outline = () => page.locator('rect.parent-outline').evaluate((r) => ['x', 'y', 'width'].map((a) => Number(r.getAttribute(a))));
+      // The drawing keeps three decimals.
+      await expect.poll(async () => Math.max(...(await outline()).map((v, k) => Math.abs(v - [want.x, want.y, want.size][k]))), `layers ${on}`)
+        .toBeLessThan(0.002);
+      // Exactly the segments that meet the parent, up to the drawing's rounding at its edges.
+      const grown = { x: want.x - 0.002, y: want.y - 0.002, size: want.size + 0.004 };
+      const shrunk = { x: want.x + 0.002, y: want.y + 0.002, size: want.size - 0.004 };
+      const shown = (await linesOf(page, 'g.highlight line.segment.source')).map(String);
+      const surely = segments.filter((s) => meets(shrunk, s)).map(String);
+      const maybe = new Set(segments.filter((s) => meets(grown, s)).map(String));
+      expect(shown.filter((s) => !maybe.has(s)), `layers ${on}: shown but outside`).toEqual([]);
+      expect(surely.filter((s) => !shown.includes(s)), `layers ${on}: inside but not shown`).toEqual([]);
+      expect(await rect.getAttribute('data-averaged')).toBe(String(shown.length));
+    }
+  }
+  expect(errors).toEqual([]);
+});
+
+test('tabbing through Figure 3 moves through every part of the figure once, each Tab answered within 100 ms', async ({ page }) => {
+  const errors = watchErrors(page);
+  await openFigure(page);
+  await page.getByRole('button', { name: 'Figure 3' }).click();
+  const stops = await page.locator('#figure [tabindex="0"]').count();
+  // Into the figure: past the skip link and the link back to the app.
+  await page.locator('header a').focus();
+  await page.evaluate(() => {
+    const times: number[] = [];
+    (window as unknown as { tabs: number[] }).tabs = times;
+    window.addEventListener('keydown', (e) => {
+      if (e.key !== 'Tab') return;
+      const start = performance.now();
+      requestAnimationFrame(() => times.push(performance.now() - start));
+    }, true);
+  });
+  const seen: string[] = [];
+  for (let i = 0; i < stops; i++) {
+    await page.keyboard.press('Tab');
+    const [where, outline, focused] = await page.evaluate(() => {
+      const e = document.activeElement as SVGElement;
+      const box = (r: Element | null) => r && ['x', 'y', 'width'].map((a) => r.getAttribute(a)).join(',');
+      return [e.dataset.leaf !== undefined ? `leaf ${e.dataset.leaf}` : `vertex ${e.dataset.vertex}`, box(document.querySelector('rect.focus-outline')), box(e)];
+    });
+    seen.push(where);
+    // A focused empty leaf is the one the highlight is about.
+    if (where.startsWith('leaf')) expect(outline).toBe(focused);
+  }
+  expect(new Set(seen).size).toBe(stops);
+  await page.keyboard.press('Tab');
+  await expect(page.getByRole('button', { name: 'Figure 1' })).toBeFocused();
+  const times = await page.evaluate(() => (window as unknown as { tabs: number[] }).tabs);
+  expect(times.length).toBe(stops + 1);
+  expect(Math.max(...times)).toBeLessThan(100);
+  expect(errors).toEqual([]);
+});
+
+test('the skip link takes the keyboard past the figure to its controls', async ({ page }) => {
+  await openFigure(page);
+  await page.keyboard.press('Tab');
+  const skip = page.getByRole('link', { name: 'Skip the figure, to its controls' });
+  await expect(skip).toBeFocused();
+  await expect(skip).toBeInViewport();
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('Tab');
+  await expect(page.getByRole('button', { name: 'Figure 1' })).toBeFocused();
+});
+
+test('a dragged vertex stays under the pointer, and the square is fitted to the shape when it is let go', async ({ page }) => {
+  await openFigure(page);
+  const viewBox = () => page.locator('#figure svg').getAttribute('viewBox');
+  const before = await viewBox();
+  const vertex = page.locator('[data-vertex="16"]');
+  const box = (await vertex.boundingBox())!;
+  const start = [box.x + box.width / 2, box.y + box.height / 2];
+  const end = [start[0] - 60, start[1] - 80];
+  await page.mouse.move(start[0], start[1]);
+  await page.mouse.down();
+  await page.mouse.move(end[0], end[1], { steps: 10 });
+  const held = (await vertex.boundingBox())!;
+  expect(Math.hypot(held.x + held.width / 2 - end[0], held.y + held.height / 2 - end[1])).toBeLessThan(2);
+  expect(await viewBox()).toBe(before);
+  await page.mouse.up();
+  // Up out of the old square's top: the square grows to hold the shape again.
+  await expect.poll(viewBox).not.toBe(before);
+  const [, , width] = (await viewBox())!.split(' ').map(Number);
+  expect(width).toBeGreaterThan(Number(before!.split(' ')[2]));
+});
+
+test('the figure stays in view while stepping through the build', async ({ page }) => {
+  await openFigure(page);
+  const next = page.getByRole('button', { name: 'Level ▶' });
+  for (let level = 1; level <= 4; level++) {
+    await next.click();
+    await expect(page.locator('#level-text')).toContainText(`Level ${level} of 4`);
+    const figure = (await page.locator('#figure').boundingBox())!;
+    expect(figure.y, `at level ${level}`).toBeGreaterThanOrEqual(0);
+    expect(figure.y + figure.height, `at level ${level}`).toBeLessThanOrEqual(800);
+  }
+});
+
+test('a link pasted into the open page opens its figure', async ({ page }) => {
+  await openFigure(page);
+  await page.evaluate(() => ((window as unknown as { samePage: boolean }).samePage = true));
+  const fourLink = await page.evaluate(() => location.href.replace(/#.*/, '') + '#' + location.hash.slice(1).replace(/^n=\d+/, 'n=4').replace(/&l=[^&]*/, '&l=arrows'));
+  const atSix = await leaves(page);
+  await page.goto(fourLink);
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().params.max_per_leaf)).toBe(4);
+  expect(await leaves(page)).toBeGreaterThan(atSix);
+  await expect(page.getByLabel('N (most segments per leaf)')).toHaveValue('4');
+  await expect(page.getByLabel('Force of each leaf (Figure 2)')).toBeChecked();
+  await expect(page.getByLabel('Cells by depth (Figure 1)')).not.toBeChecked();
+  expect(await page.evaluate(() => (window as unknown as { samePage?: boolean }).samePage)).toBe(true);
+  // One that cannot be read says so, and the figure stays.
+  await page.goto(fourLink.replace(/#.*/, '#n=oops'));
+  await expect(page.getByRole('alert')).toContainText('could not be read');
+  await expect(page.getByRole('alert')).toContainText('the figure as it was');
+  expect(await page.evaluate(() => window.octofieldFigure.state().params.max_per_leaf)).toBe(4);
+});

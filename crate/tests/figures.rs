@@ -54,3 +54,36 @@ fn figures_2_and_3_directions_come_from_the_leaf_or_its_parent() {
     // Figure 3 needs an empty quadrant to point at: this tree has 14.
     assert_eq!(empty_corners, 14);
 }
+
+/// The teaching view holds the square still while a vertex is dragged: the tree is built in the
+/// square given, and a segment dragged out of it is left out rather than moving the square.
+#[test]
+fn a_quadtree_in_a_given_square_keeps_it_and_leaves_out_what_is_outside() {
+    use glam::Vec2;
+    use octofield::geometry::Polyline;
+    use octofield::tree::{SurroundingVolume, TreeError};
+    let (blob, params) = figure1();
+    let fitted = Quadtree::build(&blob, &params).unwrap();
+    let square = *fitted.volume();
+    let same = Quadtree::build_in(&blob, &params, square).unwrap();
+    assert_eq!(same.volume(), &square);
+    assert_eq!(same.leaf_count(), fitted.leaf_count());
+
+    // One vertex far out to the right: the fitted square grows, the given one stays, and the
+    // two segments to that vertex are counted only where they cross the square.
+    let mut points = blob.vertices().to_vec();
+    points[0] = Vec2::new(square.min.x + 3.0 * square.size, points[0].y);
+    let stretched = Polyline::new(points, true).unwrap();
+    let grown = Quadtree::build(&stretched, &params).unwrap();
+    assert!(grown.volume().size > 2.0 * square.size);
+    let held = Quadtree::build_in(&stretched, &params, square).unwrap();
+    assert_eq!(held.volume(), &square);
+    let outside = SurroundingVolume {
+        min: square.min + Vec2::splat(10.0 * square.size),
+        size: 1.0,
+    };
+    assert_eq!(
+        Quadtree::build_in(&blob, &params, outside).unwrap_err(),
+        TreeError::NoPieces
+    );
+}

@@ -25,6 +25,18 @@ impl<P: Primitive> Tree<P> {
         max_nodes: usize,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
+        Self::from_primitives_in(primitives, params, None, max_nodes, progress)
+    }
+
+    /// As `from_primitives`, in `volume` if given (pieces outside it are left out), else in the
+    /// surrounding volume of the pieces' bounds and the dead space.
+    pub(crate) fn from_primitives_in(
+        primitives: &[P],
+        params: &TreeParams,
+        volume: Option<SurroundingVolume<P::V>>,
+        max_nodes: usize,
+        progress: &mut dyn FnMut(f32),
+    ) -> Result<Self, TreeError> {
         params.validate()?;
         let bounds: Vec<Aabb<P::V>> = primitives.iter().map(|p| p.bounds()).collect();
         let all = bounds
@@ -32,7 +44,25 @@ impl<P: Primitive> Tree<P> {
             .copied()
             .reduce(Aabb::union)
             .ok_or(TreeError::NoPieces)?;
-        let volume = SurroundingVolume::around(all, params.dead_space);
+        let everything = 0..primitives.len() as u32;
+        // The pieces' own volume holds them all; a given one may leave some out.
+        let (volume, inside): (_, Vec<u32>) = match volume {
+            None => (
+                SurroundingVolume::around(all, params.dead_space),
+                everything.collect(),
+            ),
+            Some(v) => {
+                let half = P::V::splat(v.size * 0.5);
+                let center = v.min + half;
+                let inside = everything
+                    .filter(|&i| primitives[i as usize].overlaps_box(center, half))
+                    .collect();
+                (v, inside)
+            }
+        };
+        if inside.is_empty() {
+            return Err(TreeError::NoPieces);
+        }
         let mut builder = Builder {
             primitives,
             normals: primitives.iter().map(|p| p.normal()).collect(),
@@ -40,17 +70,17 @@ impl<P: Primitive> Tree<P> {
             params: *params,
             max_nodes,
             volume,
-            scratch: (0..primitives.len() as u32).collect(),
+            counts: vec![inside.len() as u32],
+            scratch: inside,
             masks: Vec::new(),
             slots: vec![0],
-            counts: vec![primitives.len() as u32],
             leaf_count: 0,
             deepest: 1,
             done: 0.0,
             next_report: 0.01,
             progress,
         };
-        builder.slots[0] = builder.node(0..primitives.len(), Cell::ROOT)?;
+        builder.slots[0] = builder.node(0..builder.counts[0] as usize, Cell::ROOT)?;
         (builder.progress)(1.0);
         let finest = 1u32 << (params.max_depth - 1);
         Ok(Tree {

@@ -14,6 +14,7 @@ mod query;
 pub use query::{Hit, Leaf, LeafInfo, NodeInfo};
 
 use crate::geometry::{Aabb, Mesh, Polyline, Primitive, Segment, Triangle, Vector};
+use glam::Vec2;
 use serde::{Deserialize, Serialize};
 use std::marker::PhantomData;
 use thiserror::Error;
@@ -237,6 +238,23 @@ impl Octree {
 impl Quadtree {
     pub fn build(polyline: &Polyline, params: &TreeParams) -> Result<Self, TreeError> {
         Self::from_primitives(polyline.segments(), params, MAX_NODES, &mut |_| {})
+    }
+
+    /// The tree in a given square rather than the one around the polyline: the teaching view
+    /// keeps the square still while a vertex is dragged, so the figure does not move under the
+    /// pointer. Segments outside it are left out; none inside is an error.
+    pub fn build_in(
+        polyline: &Polyline,
+        params: &TreeParams,
+        volume: SurroundingVolume<Vec2>,
+    ) -> Result<Self, TreeError> {
+        Self::from_primitives_in(
+            polyline.segments(),
+            params,
+            Some(volume),
+            MAX_NODES,
+            &mut |_| {},
+        )
     }
 }
 

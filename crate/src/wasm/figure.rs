@@ -4,7 +4,7 @@
 
 use crate::figures::figure1;
 use crate::geometry::{Polyline, Vector};
-use crate::tree::{Cell, MAX_DEPTH};
+use crate::tree::{Cell, MAX_DEPTH, SurroundingVolume};
 use crate::world::trace;
 use crate::{Quadtree, TreeParams};
 use glam::Vec2;
@@ -47,6 +47,20 @@ pub fn figure_preset() -> String {
     serde_json::to_string(&preset).expect("a preset always serialises")
 }
 
+/// The polyline through `vertices` (`x y x y ...`) and the tree parameters (`TreeParams` JSON).
+fn shape(
+    vertices: &[f32],
+    closed: bool,
+    params_json: &str,
+) -> Result<(Polyline, TreeParams), JsError> {
+    if !vertices.len().is_multiple_of(2) {
+        return Err(JsError::new("vertices must come in x, y pairs"));
+    }
+    let params: TreeParams = serde_json::from_str(params_json)?;
+    let points = vertices.chunks_exact(2).map(Vec2::from_slice).collect();
+    Ok((Polyline::new(points, closed)?, params))
+}
+
 #[wasm_bindgen]
 pub struct Figure {
     polyline: Polyline,
@@ -59,13 +73,34 @@ impl Figure {
     /// as `TreeParams` JSON. Every bad input is an error naming what is wrong.
     #[wasm_bindgen(constructor)]
     pub fn new(vertices: &[f32], closed: bool, params_json: &str) -> Result<Figure, JsError> {
-        if !vertices.len().is_multiple_of(2) {
-            return Err(JsError::new("vertices must come in x, y pairs"));
-        }
-        let params: TreeParams = serde_json::from_str(params_json)?;
-        let points = vertices.chunks_exact(2).map(Vec2::from_slice).collect();
-        let polyline = Polyline::new(points, closed)?;
+        let (polyline, params) = shape(vertices, closed, params_json)?;
         let tree = Quadtree::build(&polyline, &params)?;
+        Ok(Figure { polyline, tree })
+    }
+
+    /// As `new`, in the square from `(x, y)` of side `size` rather than the one around the
+    /// shape (the view holds it still while a vertex is dragged); segments outside it are left
+    /// out of the tree.
+    #[wasm_bindgen(js_name = inSquare)]
+    pub fn in_square(
+        vertices: &[f32],
+        closed: bool,
+        params_json: &str,
+        x: f32,
+        y: f32,
+        size: f32,
+    ) -> Result<Figure, JsError> {
+        let (polyline, params) = shape(vertices, closed, params_json)?;
+        if !(x.is_finite() && y.is_finite() && size.is_finite() && size > 0.0) {
+            return Err(JsError::new(
+                "the square must have a finite corner and a size above 0",
+            ));
+        }
+        let volume = SurroundingVolume {
+            min: Vec2::new(x, y),
+            size,
+        };
+        let tree = Quadtree::build_in(&polyline, &params, volume)?;
         Ok(Figure { polyline, tree })
     }
 

@@ -69,9 +69,11 @@ export async function loadModule(): Promise<Preset> {
   return JSON.parse(figurePreset()) as Preset;
 }
 
-/** Builds the quadtree; throws the core's message for a shape or parameters it refuses. */
-export function compute(vertices: number[], closed: boolean, params: TreeParams): FigureModel {
-  const next = new Figure(new Float32Array(vertices), closed, JSON.stringify(params));
+/** Builds the quadtree, in `square` if given, else in the surrounding square of the shape and
+ * the dead space; throws the core's message for a shape or parameters it refuses. */
+export function compute(vertices: number[], closed: boolean, params: TreeParams, square?: Cell): FigureModel {
+  const [points, json] = [new Float32Array(vertices), JSON.stringify(params)];
+  const next = square ? Figure.inSquare(points, closed, json, square.x, square.y, square.size) : new Figure(points, closed, json);
   figure?.free();
   figure = next;
   const f = next;

@@ -2,8 +2,8 @@
 // goes through `update`, which rebuilds the model, redraws, and writes the state into the URL.
 import './teach.css';
 import type { TreeParams } from '../engine/schema';
-import { compute, loadModule, type FigureModel, type Preset } from './figure';
-import { defaultFocus, depthColor, render, type ViewState } from './render';
+import { compute, loadModule, type Cell, type FigureModel, type Preset } from './figure';
+import { defaultFocus, depthColor, render, renderHighlight, type ViewState } from './render';
 import { decode, encode, LAYERS, LinkError, presetState, type FigureState, type Layer, type PresetName } from './state';
 
 const EXPLAIN: Record<PresetName, string> = {
@@ -39,10 +39,11 @@ function message(text: string): void {
   messageBox.dataset.timer = String(window.setTimeout(() => (messageBox.hidden = true), 10_000));
 }
 
-/** Applies a new state if the core accepts it; otherwise says why and keeps the old one. */
-function update(next: FigureState, keepView = false): boolean {
+/** Applies a new state if the core accepts it; otherwise says why and keeps the old one. The
+ * tree is built in `square` when given (held still during a drag), else around the shape. */
+function update(next: FigureState, keepView = false, square?: Cell): boolean {
   try {
-    model = compute(next.vertices, next.closed, next.params);
+    model = compute(next.vertices, next.closed, next.params, square);
   } catch (error) {
     message(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
     showControls();
@@ -85,6 +86,13 @@ function draw(): void {
     ? 'Showing the finished tree.'
     : `Level ${level} of ${model.depth}: ${model.nodes.filter((n) => n.depth === level && !n.leaf).length} cells split, each held more than N = ${state.params.max_per_leaf} segments.`;
   showProbe();
+}
+
+/** Redraws Figure 3's highlight alone, for the leaf now under the pointer or focused. */
+function showHighlight(focus: number | null): void {
+  view.focus = focus;
+  const layer = figureBox.querySelector('g.highlight');
+  if (layer) layer.innerHTML = renderHighlight(model, state, view);
 }
 
 function showControls(): void {
@@ -130,11 +138,11 @@ function toFigure(event: { clientX: number; clientY: number }): { x: number; y: 
   return { x: point.x, y: -point.y };
 }
 
-function moveVertex(i: number, x: number, y: number): void {
+function moveVertex(i: number, x: number, y: number, square?: Cell): void {
   const vertices = [...state.vertices];
   vertices[2 * i] = x;
   vertices[2 * i + 1] = y;
-  update({ ...state, vertices }, true);
+  update({ ...state, vertices }, true, square);
 }
 
 function removeVertex(i: number): void {
@@ -166,12 +174,14 @@ function nearestEdge(p: { x: number; y: number }, tolerance: number): number | n
 }
 
 function wirePointer(): void {
-  let dragging: { kind: 'vertex'; index: number } | { kind: 'probe' } | { kind: 'draw'; points: number[] } | null = null;
+  // A dragged vertex keeps the square it started in, so the drawing does not rescale under the
+  // pointer; the square is fitted to the shape again when it is let go.
+  let dragging: { kind: 'vertex'; index: number; square: Cell } | { kind: 'probe' } | { kind: 'draw'; points: number[] } | null = null;
   figureBox.addEventListener('pointerdown', (e) => {
     const target = e.target as SVGElement;
     const p = toFigure(e);
     if (target.dataset.vertex !== undefined && mode === 'edit') {
-      dragging = { kind: 'vertex', index: Number(target.dataset.vertex) };
+      dragging = { kind: 'vertex', index: Number(target.dataset.vertex), square: model.volume };
     } else if (target.classList.contains('probe')) {
       dragging = { kind: 'probe' };
     } else if (mode === 'draw') {
@@ -179,10 +189,11 @@ function wirePointer(): void {
     } else if (mode === 'edit') {
       const edge = nearestEdge(p, model.volume.size * 0.015);
       if (edge !== null) {
+        const square = model.volume;
         const vertices = [...state.vertices];
         vertices.splice(2 * (edge + 1), 0, p.x, p.y);
-        update({ ...state, vertices });
-        dragging = { kind: 'vertex', index: edge + 1 };
+        update({ ...state, vertices }, false, square);
+        dragging = { kind: 'vertex', index: edge + 1, square };
       }
     }
     if (dragging) {
@@ -192,7 +203,7 @@ function wirePointer(): void {
   });
   figureBox.addEventListener('pointermove', (e) => {
     const p = toFigure(e);
-    if (dragging?.kind === 'vertex') moveVertex(dragging.index, p.x, p.y);
+    if (dragging?.kind === 'vertex') moveVertex(dragging.index, p.x, p.y, dragging.square);
     else if (dragging?.kind === 'probe') {
       view.probe = p;
       draw();
@@ -203,10 +214,7 @@ function wirePointer(): void {
     } else {
       const leaf = (e.target as SVGElement).dataset?.leaf;
       const focus = leaf === undefined ? null : Number(leaf);
-      if (focus !== view.focus && state.layers.parent) {
-        view.focus = focus;
-        draw();
-      }
+      if (focus !== view.focus && state.layers.parent) showHighlight(focus);
     }
   });
   const end = () => {
@@ -214,6 +222,7 @@ function wirePointer(): void {
       if (dragging.points.length >= 6) update({ ...state, vertices: dragging.points });
       else message('Draw a longer stroke: a shape needs a few points.');
     }
+    if (dragging?.kind === 'vertex') update(state, true);
     dragging = null;
   };
   figureBox.addEventListener('pointerup', end);
@@ -244,12 +253,11 @@ function wireKeyboard(): void {
       e.preventDefault();
     }
   });
+  // Focus only redraws the highlight: redrawing the figure would replace the focused leaf and
+  // focus its copy, which would come back here.
   figureBox.addEventListener('focusin', (e) => {
     const leaf = (e.target as SVGElement).dataset?.leaf;
-    if (leaf !== undefined && state.layers.parent) {
-      view.focus = Number(leaf);
-      draw();
-    }
+    if (leaf !== undefined && state.layers.parent) showHighlight(Number(leaf));
   });
 }
 
@@ -349,21 +357,34 @@ declare global {
   }
 }
 
+/** The figure a link's fragment holds, or null (having said why) when it cannot be read. */
+function linked(defaults: FigureState): FigureState | null {
+  try {
+    return decode(location.hash, defaults);
+  } catch (error) {
+    message(`This link could not be read (${error instanceof LinkError ? error.message : String(error)}), so here is ${state ? 'the figure as it was' : "the paper's Figure 1"}.`);
+    return null;
+  }
+}
+
 async function start(): Promise<void> {
   preset = await loadModule();
   const defaults = presetState(preset, 'figure1');
-  state = defaults;
-  if (location.hash.length > 1) {
-    try {
-      state = decode(location.hash, defaults);
-    } catch (error) {
-      message(`This link could not be read (${error instanceof LinkError ? error.message : String(error)}), so here is the paper's Figure 1.`);
-    }
-  }
+  const first = location.hash.length > 1 ? linked(defaults) : null;
+  state = first ?? defaults;
   wireControls();
   wirePointer();
   wireKeyboard();
   if (!update(state) && state !== defaults) update(defaults);
+  // A link pasted into the address bar of the open page: the figure it holds. (The page's own
+  // changes to the fragment replace it, which fires nothing.)
+  window.addEventListener('hashchange', () => {
+    const next = linked(defaults);
+    if (next) {
+      view.level = null;
+      update(next);
+    }
+  });
 }
 
 window.octofieldFigure = {

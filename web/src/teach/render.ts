@@ -1,6 +1,6 @@
 // Drawing a figure: model and view state in, SVG out. The drawing holds no state of its own;
 // it is redrawn whole on every change (the figures have tens of cells), and exports as it is.
-import type { FigureModel, LeafModel, NodeModel } from './figure';
+import type { FigureModel, LeafModel, NodeModel, SegmentModel } from './figure';
 import type { FigureState } from './state';
 
 export interface ViewState {
@@ -12,12 +12,12 @@ export interface ViewState {
 }
 
 export const STYLE = `
-  .leaf { stroke: #5b6b7c; stroke-width: 0.6; vector-effect: non-scaling-stroke; fill: none; }
-  .leaf.empty:focus { outline: none; }
+  .leaf { stroke: #5b6b7c; stroke-width: 0.6; vector-effect: non-scaling-stroke; fill: none; pointer-events: all; }
+  .leaf:focus { outline: none; stroke: #1747a6; stroke-width: 3; }
   .segment { stroke: #15202b; stroke-width: 2.2; vector-effect: non-scaling-stroke; stroke-linecap: round; }
   .segment.source { stroke: #d2361f; stroke-width: 4; }
   .vertex { fill: #fff; stroke: #15202b; stroke-width: 1.2; vector-effect: non-scaling-stroke; cursor: grab; }
-  .vertex:focus { fill: #ffd35a; outline: none; }
+  .vertex:focus { fill: #ffd35a; stroke: #1747a6; stroke-width: 4; outline: none; }
   .arrow { stroke: #2b4d7a; fill: #2b4d7a; vector-effect: non-scaling-stroke; }
   .arrow.surface { stroke: #d26a00; fill: #d26a00; }
   .surface-mark { fill: #d26a00; }
@@ -27,8 +27,8 @@ export const STYLE = `
   .node.split { stroke: #2f6fdb; stroke-width: 2; }
   .note { font-family: system-ui, sans-serif; font-weight: 600; fill: #15202b; text-anchor: middle; dominant-baseline: middle; paint-order: stroke; stroke: #fff; stroke-width: 0.12px; }
   .probe { fill: #2f6fdb; stroke: #fff; stroke-width: 1.5; vector-effect: non-scaling-stroke; cursor: grab; }
-  .probe:focus { outline: none; stroke: #ffd35a; }
-  .parent-outline, .focus-outline, .arrows, .note, .path, .surface-mark { pointer-events: none; }
+  .probe:focus { outline: none; stroke: #15202b; stroke-width: 4; }
+  .highlight, .arrows, .note, .path, .surface-mark { pointer-events: none; }
   .path { fill: none; stroke: #2f6fdb; stroke-width: 1.5; stroke-dasharray: 3 2; vector-effect: non-scaling-stroke; }
 `;
 
@@ -77,7 +77,9 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
   const v = model.volume;
   const margin = v.size * 0.04;
   const viewBox = [v.x - margin, -(v.y + v.size) - margin, v.size + 2 * margin, v.size + 2 * margin].map(f).join(' ');
-  const out: string[] = [`<svg xmlns="http://www.w3.org/2000/svg" viewBox="${viewBox}" role="img" aria-labelledby="figure-title">`];
+  // A group, not an image: its leaves, vertices and probe can be focused, and an image's parts
+  // are not there for assistive technology.
+  const out: string[] = [`<svg xmlns="http://www.w3.org/2000/svg" viewBox="${viewBox}" role="group" aria-labelledby="figure-title">`];
   out.push(`<title id="figure-title">A ${state.params.max_per_leaf}-object quadtree of depth ${model.depth} around a shape of ${model.segments.length} segments</title>`);
   out.push(`<style>${STYLE}</style>`);
   const building = view.level !== null;
@@ -92,31 +94,17 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
         : `Leaf at depth ${l.depth} holding ${l.count} segments`;
       const focusable = l.count === 0 ? 'tabindex="0"' : '';
       out.push(rect(`leaf ${l.count === 0 ? 'empty' : 'surface'}`, l,
-        `${fill} data-leaf="${i}" data-depth="${l.depth}" data-count="${l.count}" data-averaged="${l.averagedFrom}" ${focusable} aria-label="${label}"`));
+        `${fill} data-leaf="${i}" data-depth="${l.depth}" data-count="${l.count}" data-averaged="${l.averagedFrom}" ${focusable} role="img" aria-label="${label}"`));
     });
   } else {
     out.push(...steps(model, state, view.level!));
   }
   out.push('</g>');
 
-  // Figure 3: an empty leaf, its parent in bold, and the segments its direction came from.
-  const focus = view.focus ?? (state.layers.parent ? defaultFocus(model) : null);
-  const focused = focus !== null && !building ? model.leaves[focus] : undefined;
-  let sources = new Set<number>();
-  if (focused && focused.count === 0 && state.layers.parent) {
-    const parent = parentOf(focused);
-    if (parent) {
-      sources = new Set(model.piecesIn(parent.depth, parent.cx, parent.cy));
-      out.push(rect('parent-outline', parent, `data-depth="${parent.depth}"`));
-    }
-    out.push(rect('focus-outline', focused));
-  }
-
   out.push('<g class="segments">');
-  model.segments.forEach((s, i) => {
-    out.push(`<line class="segment${sources.has(i) ? ' source' : ''}" x1="${f(s.x0)}" y1="${Y(s.y0)}" x2="${f(s.x1)}" y2="${Y(s.y1)}"/>`);
-  });
+  model.segments.forEach((s) => out.push(segment('segment', s)));
   out.push('</g>');
+  out.push(`<g class="highlight">${renderHighlight(model, state, view)}</g>`);
 
   if (state.layers.arrows && !building) {
     // Figure 2: each leaf's force; length in proportion to magnitude, with a floor so that
@@ -148,6 +136,28 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
     out.push(`<circle class="probe" cx="${f(view.probe.x)}" cy="${Y(view.probe.y)}" r="${f(v.size * 0.014)}" tabindex="0" role="button" aria-label="Probe: drag it, or use the arrow keys, to see the leaf under it and the path a particle released there takes"/>`);
   }
   out.push('</svg>');
+  return out.join('');
+}
+
+function segment(cls: string, s: SegmentModel): string {
+  return `<line class="${cls}" x1="${f(s.x0)}" y1="${Y(s.y0)}" x2="${f(s.x1)}" y2="${Y(s.y1)}"/>`;
+}
+
+/** Figure 3 over the drawing: the empty leaf pointed at or focused (else the deepest), its
+ * parent in bold, and the segments its direction came from in red. Redrawn alone as the
+ * pointer or the focus moves, so the element under either stays where it is. */
+export function renderHighlight(model: FigureModel, state: FigureState, view: ViewState): string {
+  if (!state.layers.parent || view.level !== null) return '';
+  const focus = view.focus ?? defaultFocus(model);
+  const focused = focus === null ? undefined : model.leaves[focus];
+  if (!focused || focused.count > 0) return '';
+  const out: string[] = [];
+  const parent = parentOf(focused);
+  if (parent) {
+    out.push(rect('parent-outline', parent, `data-depth="${parent.depth}"`));
+    for (const i of model.piecesIn(parent.depth, parent.cx, parent.cy)) out.push(segment('segment source', model.segments[i]));
+  }
+  out.push(rect('focus-outline', focused));
   return out.join('');
 }
 
