@@ -13,11 +13,11 @@ export interface ViewState {
 
 export const STYLE = `
   .leaf { stroke: #5b6b7c; stroke-width: 0.6; vector-effect: non-scaling-stroke; fill: none; pointer-events: all; }
-  .leaf:focus { outline: none; stroke: #1747a6; stroke-width: 3; }
+  .leaf:focus { outline: none; stroke: #1747a6; stroke-width: 4; }
   .segment { stroke: #15202b; stroke-width: 2.2; vector-effect: non-scaling-stroke; stroke-linecap: round; }
   .segment.source { stroke: #d2361f; stroke-width: 4; }
   .vertex { fill: #fff; stroke: #15202b; stroke-width: 1.2; vector-effect: non-scaling-stroke; cursor: grab; }
-  .vertex:focus { fill: #ffd35a; stroke: #1747a6; stroke-width: 4; outline: none; }
+  .vertex:focus { fill: #ffd35a; stroke: #1747a6; stroke-width: 5; outline: none; }
   .arrow { stroke: #2b4d7a; fill: #2b4d7a; vector-effect: non-scaling-stroke; }
   .arrow.surface { stroke: #d26a00; fill: #d26a00; }
   .surface-mark { fill: #d26a00; }

@@ -1,0 +1,55 @@
+// Every page a person opens, checked by axe-core (run from node_modules, nothing fetched): no
+// serious or critical violations.
+import { expect, test, type Frame, type Page } from '@playwright/test';
+import { createRequire } from 'node:module';
+
+const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
+
+/** axe's serious and critical violations in `frame`, each as its rule and the elements. */
+async function violations(frame: Page | Frame): Promise<string[]> {
+  await frame.addScriptTag({ path: AXE });
+  const found = await frame.evaluate(async () => {
+    const axe = (window as unknown as { axe: { run(context: Document, options: object): Promise<{ violations: { id: string; impact: string; help: string; nodes: { target: string[] }[] }[] }> } }).axe;
+    const result = await axe.run(document, { resultTypes: ['violations'] });
+    return result.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, targets: v.nodes.map((n) => n.target.join(' ')) }));
+  });
+  return found
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.id} (${v.impact}: ${v.help}): ${v.targets.slice(0, 5).join(', ')}${v.targets.length > 5 ? ` and ${v.targets.length - 5} more` : ''}`);
+}
+
+test('the app has no serious or critical accessibility violations', async ({ page }) => {
+  await page.goto('./?paused');
+  await page.evaluate(() => window.octofield.ready);
+  expect(await violations(page)).toEqual([]);
+});
+
+test('the teaching view has none, in each of the paper\'s figures and with the probe out', async ({ page }) => {
+  await page.goto('quadtree.html');
+  await page.evaluate(() => window.octofieldFigure.ready);
+  for (const figure of ['Figure 1', 'Figure 2', 'Figure 3']) {
+    await page.getByRole('button', { name: figure, exact: true }).click();
+    expect(await violations(page), figure).toEqual([]);
+  }
+  await page.getByLabel('Probe').check();
+  await page.getByRole('button', { name: 'Level ▶' }).click();
+  expect(await violations(page), 'with the probe, stepping through').toEqual([]);
+});
+
+test('the embed page has none', async ({ page }) => {
+  await page.goto('embed.html?autoplay=0');
+  await page.evaluate(() => window.octofield.ready);
+  expect(await violations(page)).toEqual([]);
+});
+
+test('the two example pages have none, with what they embed', async ({ page }) => {
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  expect(await violations(page), 'element.html').toEqual([]);
+  await page.goto('examples/iframe.html');
+  const frame = page.frames().find((f) => f.url().includes('embed.html'))!;
+  await frame.waitForFunction(() => window.octofield !== undefined);
+  await frame.evaluate(() => window.octofield.ready);
+  expect(await violations(page), 'iframe.html').toEqual([]);
+  expect(await violations(frame), 'its frame').toEqual([]);
+});
