@@ -43,9 +43,17 @@ impl Camera {
     /// A scene's camera when it says nothing else: behind its first moving object (a flight is
     /// best seen from behind the airplane), else an overview of the terrain.
     pub fn default_for(terrain: &TerrainSpec, objects: &[ObjectSpec]) -> Self {
-        match objects.iter().position(|o| o.moving) {
+        let first_moving = objects.iter().position(|o| o.moving);
+        Self::default_from(terrain.size, terrain.amplitude, first_moving)
+    }
+
+    /// `default_for`, from the few numbers it depends on: the terrain's size and amplitude and
+    /// the index of the first moving object. (`migrate` reads them from an older scene's JSON,
+    /// before it is parsed.)
+    pub(super) fn default_from(size: f32, amplitude: f32, first_moving: Option<usize>) -> Self {
+        match first_moving {
             Some(i) => Camera::Follow { object: i as u32 },
-            None => Camera::overview(terrain),
+            None => Camera::overview_of(size, amplitude),
         }
     }
 
@@ -53,7 +61,11 @@ impl Camera {
     /// amplitude), aimed a little right of its centre, where the cloud demo starts and where the
     /// app's panel leaves the least room.
     pub fn overview(terrain: &TerrainSpec) -> Self {
-        let (half, height) = (terrain.size * 0.5, terrain.amplitude);
+        Self::overview_of(terrain.size, terrain.amplitude)
+    }
+
+    fn overview_of(size: f32, amplitude: f32) -> Self {
+        let (half, height) = (size * 0.5, amplitude);
         let radius = Vec3::new(half, height * 0.5, half).length();
         let target = Vec3::new(radius * 0.12, height * 0.5, 0.0);
         let position = target + OVERVIEW_FROM.normalize() * radius * OVERVIEW_DISTANCE;

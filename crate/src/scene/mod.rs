@@ -522,11 +522,18 @@ fn migrate(value: &mut serde_json::Value, from: u64) {
 }
 
 /// `Camera::default_for` an older scene's JSON, as far as it can be read: nothing when its
-/// terrain or objects are not what a scene has, which the scene's own errors then say.
+/// terrain or objects are not what a scene has, which the scene's own errors then say. (Read
+/// field by field: parsing the terrain and objects here would build a second copy of their
+/// parsers into the WASM module, 15 kB gzipped.)
 fn default_camera(scene: &serde_json::Map<String, serde_json::Value>) -> Option<serde_json::Value> {
-    let terrain: TerrainSpec = serde_json::from_value(scene.get("terrain")?.clone()).ok()?;
-    let objects: Vec<ObjectSpec> = serde_json::from_value(scene.get("objects")?.clone()).ok()?;
-    serde_json::to_value(Camera::default_for(&terrain, &objects)).ok()
+    let terrain = scene.get("terrain")?;
+    let number = |key: &str| terrain.get(key)?.as_f64().map(|v| v as f32);
+    let objects = scene.get("objects")?.as_array()?;
+    let first_moving = objects
+        .iter()
+        .position(|o| o.get("moving").and_then(serde_json::Value::as_bool) == Some(true));
+    let camera = Camera::default_from(number("size")?, number("amplitude")?, first_moving);
+    serde_json::to_value(camera).ok()
 }
 
 fn tree_params(path: &str, params: &TreeParams) -> Result<(), SceneError> {
