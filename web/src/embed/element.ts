@@ -53,6 +53,8 @@ export class OctofieldScene extends HTMLElement {
     } catch (error) {
       // No WebGL, most likely: a box that says so, not a blank one.
       this.fail(`The scene could not start: ${error instanceof Error ? error.message : String(error)}`);
+      this.ready = Promise.reject(error);
+      this.ready.catch(() => undefined);
       return;
     }
     this.runtime.view.fields = false;
