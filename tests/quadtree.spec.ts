@@ -258,14 +258,20 @@ test('tabbing through Figure 3 moves through every part of the figure once, each
   const stops = await page.locator('#figure [tabindex="0"]').count();
   // Into the figure: past the skip link and the link back to the app.
   await page.locator('header a').focus();
+  // Timed in the page, from the key to the focus moved, handled and laid out: the page's own
+  // work for a Tab (the old page's focus loop took 0.5 s here), not how soon a machine busy
+  // with other things gets round to the next frame.
   await page.evaluate(() => {
     const times: number[] = [];
     (window as unknown as { tabs: number[] }).tabs = times;
+    let start = 0;
     window.addEventListener('keydown', (e) => {
-      if (e.key !== 'Tab') return;
-      const start = performance.now();
-      requestAnimationFrame(() => times.push(performance.now() - start));
+      if (e.key === 'Tab') start = performance.now();
     }, true);
+    window.addEventListener('focusin', () => {
+      document.body.getBoundingClientRect();
+      times.push(performance.now() - start);
+    });
   });
   const seen: string[] = [];
   for (let i = 0; i < stops; i++) {
@@ -287,7 +293,7 @@ test('tabbing through Figure 3 moves through every part of the figure once, each
   await page.keyboard.press('Tab');
   await expect(page.getByRole('button', { name: 'Figure 1' })).toBeFocused();
   const times = () => page.evaluate(() => (window as unknown as { tabs: number[] }).tabs);
-  await expect.poll(async () => (await times()).length).toBe(stops + 1);
+  expect((await times()).length).toBe(stops + 1);
   expect(Math.max(...(await times()))).toBeLessThan(100);
   expect(errors).toEqual([]);
 });
