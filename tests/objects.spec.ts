@@ -91,3 +91,29 @@ test('editing one airplane of the squadron leaves the others flying and their me
   expect(now.slice(0, 2)).toEqual(flown.slice(0, 2));
   expect(now[2].geometry).not.toBe(flown[2].geometry);
 });
+
+test('the camera keeps following its airplane when another is deleted, and stays put when its own is', async ({ page }) => {
+  await open(page);
+  await page.getByLabel('Scene').selectOption({ label: 'Three airplanes in the canyon' });
+  await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(3);
+  const camera = async () => (await page.evaluate(() => window.octofield.scene()))!.camera;
+  // Follow the third: the preset follows the first; the menu follows the one selected.
+  expect(await camera()).toEqual({ kind: 'follow', object: 0 });
+  await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Airplane 3 (object 3)' });
+  await page.getByLabel('Camera').selectOption({ label: 'Orbit (drag to turn)' });
+  await page.getByLabel('Camera').selectOption({ label: 'Follow a moving object' });
+  expect(await camera()).toEqual({ kind: 'follow', object: 2 });
+  // Delete the first: the third is now object 1, and still the one followed.
+  await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Airplane 1 (object 1)' });
+  await page.getByRole('button', { name: 'Delete the selected item' }).click();
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects.map((o) => o.name))).toEqual(['Airplane 2', 'Airplane 3']);
+  expect(await camera()).toEqual({ kind: 'follow', object: 1 });
+  // Delete the one followed: the camera stays where it was, to be turned from there.
+  const at = await page.evaluate(() => window.octofield.project([0, 0, 0]));
+  await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Airplane 3 (object 2)' });
+  await page.getByRole('button', { name: 'Delete the selected item' }).click();
+  await expect.poll(async () => (await camera()).kind).toBe('orbit');
+  await expect(page.getByLabel('Camera').locator('option:checked')).toHaveText('Orbit (drag to turn)');
+  const still = await page.evaluate(() => window.octofield.project([0, 0, 0]));
+  expect(Math.hypot(still![0] - at![0], still![1] - at![1])).toBeLessThan(1);
+});
