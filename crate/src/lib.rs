@@ -12,6 +12,7 @@ pub mod field;
 pub mod figures;
 pub mod geometry;
 pub mod import;
+mod json;
 pub mod rng;
 pub mod scene;
 pub mod tree;
@@ -21,7 +22,7 @@ pub mod world;
 
 pub use field::{FieldKind, UniformField};
 pub use geometry::{Aabb, GeometryError, Heightfield, Mesh, Polyline, Pose, Segment, Triangle};
-pub use scene::{Scene, SceneError};
+pub use scene::{Parsed, Scene, SceneError};
 pub use tree::{
     Cell, Hit, Leaf, LeafInfo, Octree, Quadtree, SurroundingVolume, Tree, TreeError, TreeParams,
 };

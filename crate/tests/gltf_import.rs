@@ -32,11 +32,29 @@ fn assert_bounds(import: &Import, min: [f32; 3], max: [f32; 3]) {
     assert_near(bounds.max, max);
 }
 
-fn malformed(result: Result<Import, ImportError>) -> String {
+/// The error of a refused file, and its message as the user reads it.
+fn refused(result: Result<Import, ImportError>) -> (ImportError, String) {
     match result {
-        Err(ImportError::Malformed(description)) => description,
-        other => panic!("expected a malformed-file error, got {other:?}"),
+        Err(error) => {
+            let message = error.to_string();
+            (error, message)
+        }
+        Ok(import) => panic!(
+            "expected an error, got {} triangles",
+            import.mesh.triangle_count()
+        ),
     }
+}
+
+/// The description inside an error of one class (`BadAccessor`, say), for messages checked
+/// below.
+macro_rules! class {
+    ($class:ident, $result:expr) => {
+        match refused($result) {
+            (ImportError::$class(description), _) => description,
+            (other, _) => panic!("expected {}, got {other:?}", stringify!($class)),
+        }
+    };
 }
 
 /// One node, one mesh, one indexed primitive: the base the error cases break.
@@ -341,16 +359,16 @@ fn empty_and_foreign_bytes_are_not_gltf() {
     let mut rng = octofield::rng::Rng::new(7);
     let mut noise: Vec<u8> = (0..4096).map(|_| rng.next_u64() as u8).collect();
     noise[0] = 0x01;
-    assert_eq!(load(&noise), Err(ImportError::NotGltf));
-    assert_eq!(
-        load(b"solid cube\nfacet normal 0 0 1\n"),
-        Err(ImportError::NotGltf)
-    );
+    class!(NotGltf, load(&noise));
+    class!(NotGltf, load(b"solid cube\nfacet normal 0 0 1\n"));
     // JSON, but not glTF.
+    let (_, message) = refused(load(br#"{"version": 1, "terrain": {}}"#));
     assert_eq!(
-        load(br#"{"version": 1, "terrain": {}}"#),
-        Err(ImportError::NotGltf)
+        message,
+        "this is not a glTF 2.0 file: its JSON has no `asset`"
     );
+    // An HTML page where a model was expected (a server's "not found" page, say).
+    class!(NotGltf, load(b"<!doctype html><title>404</title>"));
 }
 
 #[test]
@@ -372,14 +390,14 @@ fn a_truncated_glb_says_it_is_cut_short() {
         bin_start + 9,
         bytes.len() - 1,
     ] {
-        let description = malformed(load(&bytes[..cut]));
+        let (error, message) = refused(load(&bytes[..cut]));
         assert!(
-            description.contains("cut short"),
-            "cut at {cut}: {description}"
+            matches!(error, ImportError::Truncated(_)) && message.contains("cut short"),
+            "cut at {cut}: {error:?}"
         );
     }
     for cut in 1..4 {
-        assert_eq!(load(&bytes[..cut]), Err(ImportError::NotGltf));
+        class!(NotGltf, load(&bytes[..cut]));
     }
 }
 
@@ -388,12 +406,9 @@ fn an_external_buffer_is_named() {
     let mut root = single_triangle().json();
     root["buffers"][0]["uri"] = json!("model.bin");
     let error = load(&serde_json::to_vec(&root).unwrap()).unwrap_err();
-    assert_eq!(
-        error,
-        ImportError::ExternalBuffer {
-            buffer: 0,
-            uri: "model.bin".into()
-        }
+    assert!(
+        matches!(error, ImportError::MissingBuffer { buffer: 0, .. }),
+        "{error:?}"
     );
     let message = error.to_string();
     assert!(
@@ -411,12 +426,17 @@ fn compressed_geometry_names_its_extension() {
         let error = load(&glb::glb(&root, Some(&single_triangle().bin))).unwrap_err();
         assert_eq!(
             error,
-            ImportError::Compressed {
-                extension: extension.into()
+            ImportError::UnsupportedExtension {
+                names: vec![extension.into()]
             }
         );
         let message = error.to_string();
-        assert!(message.contains(extension) && message.contains("not supported"));
+        assert!(
+            message.contains(extension)
+                && message.contains("does not support it")
+                && message.contains("without mesh compression"),
+            "{message}"
+        );
     }
 }
 
@@ -431,18 +451,40 @@ fn draco_used_but_not_required_leaves_accessors_without_data() {
         .remove("bufferView");
     assert!(matches!(
         load(&glb::glb(&root, Some(&g.bin))),
-        Err(ImportError::Compressed { .. })
+        Err(ImportError::UnsupportedExtension { .. })
     ));
 }
 
+/// The glTF specification: "If a required extension is not supported by the loader, the asset
+/// must not be loaded." Extensions that change only the looks are honoured by ignoring them.
 #[test]
-fn other_required_extensions_are_noted() {
+fn unknown_required_extensions_refuse_the_file_by_name() {
     let g = single_triangle();
     let mut root = g.json();
-    root["extensionsRequired"] = json!(["KHR_materials_unlit", "EXT_mesh_gpu_instancing"]);
-    let import = load(&glb::glb(&root, Some(&g.bin))).unwrap();
-    assert_eq!(import.skipped.len(), 1);
-    assert!(import.skipped[0].contains("EXT_mesh_gpu_instancing"));
+    root["extensionsRequired"] = json!([
+        "KHR_materials_unlit",
+        "EXT_mesh_gpu_instancing",
+        "ACME_warp"
+    ]);
+    let error = load(&glb::glb(&root, Some(&g.bin))).unwrap_err();
+    assert_eq!(
+        error,
+        ImportError::UnsupportedExtension {
+            names: vec!["EXT_mesh_gpu_instancing".into(), "ACME_warp".into()]
+        }
+    );
+    assert_eq!(
+        error.to_string(),
+        "the model requires the extensions 'EXT_mesh_gpu_instancing', 'ACME_warp', and this \
+         importer does not support them"
+    );
+    // Used but not required: the file must load without it, and does.
+    let mut root = g.json();
+    root["extensionsUsed"] = json!(["ACME_warp"]);
+    assert!(load(&glb::glb(&root, Some(&g.bin))).is_ok());
+    let mut root = g.json();
+    root["extensionsRequired"] = json!(["KHR_materials_unlit", "KHR_texture_transform"]);
+    assert!(load(&glb::glb(&root, Some(&g.bin))).is_ok());
 }
 
 #[test]
@@ -467,7 +509,7 @@ fn an_accessor_past_its_buffer_is_malformed() {
     let g = single_triangle();
     let mut root = g.json();
     root["accessors"][0]["count"] = json!(4);
-    let description = malformed(load(&glb::glb(&root, Some(&g.bin))));
+    let description = class!(BadAccessor, load(&glb::glb(&root, Some(&g.bin))));
     assert!(description.contains("runs past the end"), "{description}");
     assert!(
         description.starts_with("mesh 'tri' primitive 0: accessor 0"),
@@ -476,23 +518,23 @@ fn an_accessor_past_its_buffer_is_malformed() {
 
     let mut root = g.json();
     root["accessors"][0]["byteOffset"] = json!(4);
-    malformed(load(&glb::glb(&root, Some(&g.bin))));
+    class!(BadAccessor, load(&glb::glb(&root, Some(&g.bin))));
 
     let mut root = g.json();
     root["bufferViews"][0]["byteLength"] = json!(g.bin.len() + 1);
-    let description = malformed(load(&glb::glb(&root, Some(&g.bin))));
+    let description = class!(BadAccessor, load(&glb::glb(&root, Some(&g.bin))));
     assert!(description.contains("buffer view 0"), "{description}");
 
     // A stride shorter than the element would let a small view claim many elements.
     let mut root = g.json();
     root["bufferViews"][0]["byteStride"] = json!(4);
-    let description = malformed(load(&glb::glb(&root, Some(&g.bin))));
+    let description = class!(BadAccessor, load(&glb::glb(&root, Some(&g.bin))));
     assert!(description.contains("byteStride"), "{description}");
 
     // The buffer says it is longer than the BIN chunk.
     let mut root = g.json();
     root["buffers"][0]["byteLength"] = json!(g.bin.len() + 8);
-    malformed(load(&glb::glb(&root, Some(&g.bin))));
+    class!(Truncated, load(&glb::glb(&root, Some(&g.bin))));
 }
 
 #[test]
@@ -511,7 +553,7 @@ fn an_index_past_the_vertex_count_is_malformed() {
     );
     let node = g.node(json!({ "mesh": mesh }));
     g.scene(&[node]);
-    let description = malformed(load(&g.glb()));
+    let description = class!(IndexOutOfRange, load(&g.glb()));
     assert_eq!(
         description,
         "mesh 0 primitive 0: index 7 is past its 3 vertices"
@@ -523,7 +565,7 @@ fn wrong_component_types_are_malformed() {
     let g = single_triangle();
     let mut root = g.json();
     root["accessors"][0]["componentType"] = json!(UNSIGNED_SHORT);
-    let description = malformed(load(&glb::glb(&root, Some(&g.bin))));
+    let description = class!(BadAccessor, load(&glb::glb(&root, Some(&g.bin))));
     assert!(
         description.contains("positions must be VEC3 of FLOAT"),
         "{description}"
@@ -531,7 +573,7 @@ fn wrong_component_types_are_malformed() {
 
     let mut root = g.json();
     root["accessors"][1]["componentType"] = json!(FLOAT);
-    let description = malformed(load(&glb::glb(&root, Some(&g.bin))));
+    let description = class!(BadAccessor, load(&glb::glb(&root, Some(&g.bin))));
     assert!(
         description.contains("indices must be SCALAR"),
         "{description}"
@@ -539,7 +581,7 @@ fn wrong_component_types_are_malformed() {
 
     let mut root = g.json();
     root["accessors"][0]["type"] = json!("VEC2");
-    malformed(load(&glb::glb(&root, Some(&g.bin))));
+    class!(BadAccessor, load(&glb::glb(&root, Some(&g.bin))));
 }
 
 #[test]
@@ -559,7 +601,7 @@ fn quantized_positions_are_read_when_the_extension_allows_them() {
     let node = g.node(json!({ "mesh": mesh, "scale": [2.0, 2.0, 2.0] }));
     g.scene(&[node]);
     let mut root = g.json();
-    malformed(load(&glb::glb(&root, Some(&g.bin))));
+    class!(BadAccessor, load(&glb::glb(&root, Some(&g.bin))));
     root["extensionsUsed"] = json!(["KHR_mesh_quantization"]);
     root["extensionsRequired"] = json!(["KHR_mesh_quantization"]);
     let import = load(&glb::glb(&root, Some(&g.bin))).unwrap();
@@ -577,7 +619,7 @@ fn interleaved_positions_are_read_with_their_stride() {
     assert_bounds(&import, [0., 0., 0.], [2., 2., 0.]);
     // One more element would run 16 bytes past the view.
     g.accessors[positions]["count"] = json!(4);
-    malformed(load(&g.glb()));
+    class!(BadAccessor, load(&g.glb()));
 }
 
 #[test]
@@ -590,47 +632,76 @@ fn sparse_accessors_substitute_their_values() {
     // A sparse index past the accessor's count.
     let mut g = g.clone();
     g.bin[g.views[index_view]["byteOffset"].as_u64().unwrap() as usize] = 3;
-    malformed(load(&g.glb()));
+    class!(BadAccessor, load(&g.glb()));
 }
 
 #[test]
-fn bad_base64_and_unknown_versions_are_malformed() {
+fn bad_base64_and_unknown_versions_are_named() {
     let mut root = single_triangle().json();
     root["buffers"][0]["uri"] = json!("data:application/octet-stream;base64,AAA*AAAA");
-    let description = malformed(load(&serde_json::to_vec(&root).unwrap()));
-    assert!(description.contains("base64"), "{description}");
+    let (error, message) = refused(load(&serde_json::to_vec(&root).unwrap()));
+    assert!(
+        matches!(error, ImportError::MissingBuffer { buffer: 0, .. }) && message.contains("base64"),
+        "{message}"
+    );
 
     let mut root = single_triangle().json();
     root["asset"]["version"] = json!("1.0");
-    let description = malformed(load(&serde_json::to_vec(&root).unwrap()));
+    let description = class!(NotGltf, load(&serde_json::to_vec(&root).unwrap()));
     assert!(description.contains("version 1.0"), "{description}");
 
     let mut bytes = single_triangle().glb();
     bytes[4] = 1;
-    let description = malformed(load(&bytes));
-    assert!(description.contains("GLB version 1"), "{description}");
+    let description = class!(NotGltf, load(&bytes));
+    assert!(description.contains("GLB of version 1"), "{description}");
+}
+
+/// JSON of the wrong shape is said in words: no serde type names (`struct HeadAsset`, `Root`)
+/// reach the user.
+#[test]
+fn json_of_the_wrong_shape_is_said_plainly() {
+    for (asset, said) in [
+        (json!([1, 2]), "`asset` is not an object"),
+        (json!(5), "`asset` is not an object"),
+        (json!({ "version": 2 }), "`asset.version` is not text"),
+        (json!({}), "`asset` has no `version`"),
+    ] {
+        let text = serde_json::to_vec(&json!({ "asset": asset })).unwrap();
+        assert_eq!(class!(BadJson, load(&text)), said);
+    }
+    let mut root = single_triangle().json();
+    root["nodes"] = json!({ "mesh": 0 });
+    let description = class!(BadJson, load(&serde_json::to_vec(&root).unwrap()));
+    assert!(
+        description.starts_with("must be a list [...], not an object {...}")
+            && !description.contains("struct")
+            && !description.contains("Vec<"),
+        "{description}"
+    );
+    let description = class!(BadJson, load(br#"{"asset": {"version": "2.0"},"#));
+    assert!(description.contains("line 1"), "{description}");
 }
 
 #[test]
 fn a_node_cycle_is_malformed() {
     let mut g = single_triangle();
     g.nodes[0]["children"] = json!([0]);
-    let description = malformed(load(&g.glb()));
+    let description = class!(BadNodes, load(&g.glb()));
     assert!(
         description.contains("node 0 appears twice"),
         "{description}"
     );
     g.nodes[0]["children"] = json!([9]);
-    malformed(load(&g.glb()));
+    class!(IndexOutOfRange, load(&g.glb()));
 }
 
 #[test]
 fn non_finite_transforms_are_malformed() {
     let mut g = single_triangle();
     g.nodes[0]["translation"] = json!([1e39, 0.0, 0.0]);
-    malformed(load(&g.glb()));
+    class!(NonFinite, load(&g.glb()));
     g.nodes[0] = json!({ "mesh": 0, "rotation": [0.0, 0.0, 0.0, 0.0] });
-    malformed(load(&g.glb()));
+    class!(NonFinite, load(&g.glb()));
 }
 
 /// Counts and lengths that would ask for gigabytes are refused before anything is allocated.
@@ -642,12 +713,12 @@ fn absurd_sizes_are_refused_fast() {
         let mut root = g.json();
         root["accessors"][0]["count"] = count.clone();
         root["accessors"][1]["count"] = count;
-        malformed(load(&glb::glb(&root, Some(&g.bin))));
+        class!(BadAccessor, load(&glb::glb(&root, Some(&g.bin))));
     }
     let mut root = g.json();
     root["bufferViews"][0]["byteLength"] = json!(u64::MAX);
     root["buffers"][0]["byteLength"] = json!(u64::MAX);
-    malformed(load(&glb::glb(&root, Some(&g.bin))));
+    class!(Truncated, load(&glb::glb(&root, Some(&g.bin))));
 
     // 1000 triangles in a few kilobytes, placed by 4001 nodes: 4,001,000 triangles.
     let mut g = Gltf::new();
@@ -687,7 +758,7 @@ fn deeply_nested_json_is_refused_without_overflowing_the_stack() {
         "[".repeat(depth),
         "]".repeat(depth)
     );
-    malformed(load(text.as_bytes()));
+    class!(BadJson, load(text.as_bytes()));
 }
 
 /// Panics are caught so that a failure names the mutation that caused it.
@@ -828,5 +899,5 @@ fn the_committed_fixtures_are_current() {
     let cube = load(&on_disk("box.glb")).unwrap();
     assert_eq!(cube.mesh.triangle_count(), 12);
     assert_outward(&cube, [0.0; 3]);
-    malformed(load(&on_disk("broken.glb")));
+    refused(load(&on_disk("broken.glb")));
 }

@@ -12,6 +12,10 @@ fn fly(world: &mut World, end_x: f32, limit: usize, what: &str) -> usize {
     for step in 1..=limit {
         world.step();
         let stats = world.stats();
+        assert!(
+            stats.checks_complete,
+            "{what}: the exact checks ran out at step {step}"
+        );
         assert_eq!(
             stats.intersections,
             0,

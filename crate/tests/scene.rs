@@ -253,3 +253,218 @@ fn a_camera_that_cannot_be_is_named() {
         }
     );
 }
+
+/// The whole message of a refused scene, as the page shows it.
+fn refusal(text: &str) -> String {
+    Scene::from_json(text).unwrap_err().to_string()
+}
+
+/// Runs natively without the `schema` feature (which turns `deny_unknown_fields` off on the
+/// tagged enums for ts-rs): the build that ships refuses it, and so must the tests.
+#[test]
+fn an_unknown_field_in_an_emitter_shape_is_refused() {
+    let shape = json!({ "kind": "ball", "center": [38, 8, 0], "radius": 7, "bogus": 1 });
+    let error = refusal(&with(&["emitters", "0", "shape"], shape));
+    assert!(
+        error.contains("emitters[0].shape") && error.contains("unknown field `bogus`"),
+        "{error}"
+    );
+    let mesh = json!({ "kind": "builtin", "model": "box", "extra": true });
+    let mut canyon = serde_json::to_value(Scene::canyon(1)).unwrap();
+    canyon["objects"][0]["mesh"] = mesh;
+    let error = refusal(&canyon.to_string());
+    assert!(
+        error.contains("objects[0].mesh") && error.contains("unknown field `extra`"),
+        "{error}"
+    );
+}
+
+/// serde reads a struct from an array by position: `[8, 6, ...]` would become N = 8 and depth
+/// 6 whatever the author meant by the order.
+#[test]
+fn a_struct_given_as_an_array_is_refused() {
+    let tree = json!([8, 6, 6.0, 2.0, 10.0]);
+    let error = refusal(&with(&["tree"], tree));
+    assert_eq!(
+        error,
+        "scene field `tree`: must be an object {...} of named fields, not a list [...]"
+    );
+    let terrain = json!(["valley_ridge", 1, 100.0, 65, 14.0]);
+    assert_eq!(field_error(&with(&["terrain"], terrain)), "terrain");
+    let step = json!([0.016, 2, 1.0, true]);
+    assert_eq!(field_error(&with(&["step"], step)), "step");
+    // Vectors are lists, as they always were.
+    assert!(Scene::from_json(&with(&["fields", "0", "acceleration"], json!([0, -9.8, 0]))).is_ok());
+    // A list of the wrong length is named too.
+    let error = refusal(&with(
+        &["fields", "0", "acceleration"],
+        json!([0, -9.8, 0, 1]),
+    ));
+    assert!(error.contains("fields[0].acceleration"), "{error}");
+}
+
+/// A key given twice is refused by the core before any parser resolves it (JSON.parse and
+/// serde_json's Value both keep the last one silently).
+#[test]
+fn a_key_given_twice_is_refused_by_name() {
+    let text = Scene::default().to_json();
+    let twice = text.replacen("\"max_depth\":8", "\"max_depth\":8,\"max_depth\":20", 1);
+    assert_ne!(twice, text);
+    assert_eq!(
+        refusal(&twice),
+        "scene field `tree.max_depth`: is given twice: each field of a scene may appear only once"
+    );
+    let twice = text.replacen("{\"version\":5", "{\"version\":5,\"version\":5", 1);
+    assert_eq!(field_error(&twice), "version");
+}
+
+#[test]
+fn a_scene_that_is_not_an_object_says_what_it_is() {
+    for (text, said) in [
+        ("null", "null"),
+        ("[]", "a list [...]"),
+        ("[1, 2, 3]", "a list [...]"),
+        ("42", "a number"),
+        ("\"scene\"", "text"),
+        ("true", "true or false"),
+    ] {
+        assert_eq!(
+            refusal(text),
+            format!("a scene is a JSON object {{...}}, not {said}"),
+            "{text}"
+        );
+    }
+    assert_eq!(
+        refusal(&with(&["version"], json!("5"))),
+        "the scene has no valid `version` number"
+    );
+}
+
+/// No Rust type names (`u32`, `f32`, `struct TerrainSpec`, `Vec3`) in what the user reads.
+#[test]
+fn messages_are_in_words_not_type_names() {
+    let cases = [
+        (
+            with(&["tree", "max_per_leaf"], json!("eight")),
+            "must be a whole number from 0 to 4294967295, not the text \"eight\"",
+        ),
+        (
+            with(&["emitters", "0", "count"], json!(-5)),
+            "must be a whole number from 0 to 4294967295, not -5",
+        ),
+        (
+            with(&["tree", "strength"], json!(null)),
+            "must be a number, not null",
+        ),
+        (
+            with(&["step", "guard"], json!(1)),
+            "must be true or false, not 1",
+        ),
+        (
+            with(&["terrain"], json!(7)),
+            "must be an object {...} of named fields, not a number",
+        ),
+        (
+            with(&["fields", "0", "acceleration"], json!({ "x": 0 })),
+            "must be a list of 3 numbers, not an object {...}",
+        ),
+        (
+            with(&["objects"], json!({})),
+            "must be a list [...], not an object {...}",
+        ),
+    ];
+    for (text, said) in cases {
+        let error = refusal(&text);
+        assert!(error.ends_with(said), "{error}");
+        for leak in ["u32", "f32", "struct", "Vec3", "Vec<", "expected"] {
+            assert!(!error.contains(leak), "{error}");
+        }
+    }
+    let mut v4 = serde_json::to_value(Scene::default()).unwrap();
+    v4.as_object_mut().unwrap().remove("terrain");
+    assert_eq!(
+        refusal(&v4.to_string()),
+        "the scene: missing field `terrain`"
+    );
+}
+
+/// A version 1 scene had no objects: one that holds some anyway loses them in bringing it up
+/// to date, and says so.
+#[test]
+fn a_migration_that_drops_data_says_what() {
+    let mut v1 = serde_json::to_value(Scene::canyon(1)).unwrap();
+    let scene = v1.as_object_mut().unwrap();
+    scene.remove("camera");
+    scene.insert("version".into(), json!(1));
+    scene.insert(
+        "emitter".into(),
+        json!({ "count": 10, "seed": 1, "shape": { "kind": "blanket", "thickness": 1 } }),
+    );
+    scene.remove("emitters");
+    let parsed = Scene::parse(&v1.to_string()).unwrap();
+    assert!(parsed.scene.objects.is_empty());
+    assert_eq!(
+        parsed.dropped,
+        vec!["`objects`, which a version 1 scene does not have".to_string()]
+    );
+    // A version 3 scene that turned a guard off it could not have had.
+    let mut v3 = serde_json::to_value(Scene::default()).unwrap();
+    v3["version"] = json!(3);
+    v3["step"]["guard"] = json!(false);
+    v3.as_object_mut().unwrap().remove("camera");
+    let parsed = Scene::parse(&v3.to_string()).unwrap();
+    assert!(parsed.scene.step.guard);
+    assert_eq!(
+        parsed.dropped,
+        vec!["`step.guard`, which a version 3 scene does not have".to_string()]
+    );
+    // Nothing dropped from a scene of today, or from an older one that has only its own fields.
+    assert!(
+        Scene::parse(&Scene::default().to_json())
+            .unwrap()
+            .dropped
+            .is_empty()
+    );
+    assert!(
+        Scene::parse(&version_3(&Scene::canyon(1)))
+            .unwrap()
+            .dropped
+            .is_empty()
+    );
+}
+
+#[test]
+fn a_model_address_must_be_http_without_credentials() {
+    let with_url = |url: &str| {
+        let mut scene = serde_json::to_value(Scene::canyon(1)).unwrap();
+        scene["objects"][0]["mesh"] = json!({ "kind": "imported", "name": "m.glb", "url": url });
+        scene.to_string()
+    };
+    for good in [
+        "models/box.glb",
+        "/models/box.glb",
+        "https://example.org/box.glb",
+        "HTTP://example.org:8080/a/b.glb?x=1#y",
+        "//example.org/box.glb",
+        "box.glb?v=user@example",
+    ] {
+        assert!(Scene::from_json(&with_url(good)).is_ok(), "{good}");
+    }
+    for bad in [
+        "javascript:alert(1)",
+        "JavaScript:alert(1)",
+        "data:model/gltf-binary;base64,Z2xURg==",
+        "file:///etc/passwd",
+        "blob:https://example.org/1234",
+        "https://user:secret@example.org/box.glb",
+        "//user@example.org/box.glb",
+        "https:\\\\user:pw@example.org/box.glb",
+        " https://example.org/box.glb",
+    ] {
+        assert_eq!(field_error(&with_url(bad)), "objects[0].mesh.url", "{bad}");
+    }
+    let error = refusal(&with_url("javascript:alert(1)"));
+    assert!(error.ends_with("not a `javascript:` one"), "{error}");
+    let error = refusal(&with_url("https://user:secret@example.org/box.glb"));
+    assert!(error.contains("user name or password"), "{error}");
+}

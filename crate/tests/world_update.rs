@@ -151,3 +151,43 @@ fn a_scene_built_edit_by_edit_is_held_to_the_same_budget_as_one_built_at_once() 
     assert_eq!(world.bodies().len(), 1);
     assert_eq!(world.scene().objects.len(), 1);
 }
+
+/// A link's model may arrive after its scene is running: the object left out for want of it is
+/// built on the next update of the same scene, and the others fly on.
+#[test]
+fn an_object_left_out_is_built_when_its_mesh_arrives() {
+    let mut scene = small();
+    let mut model = ObjectSpec::airplane("linked", Vec3::new(0.0, 30.0, 0.0), Vec3::ZERO);
+    model.mesh = MeshSource::Imported {
+        name: "linked.glb".into(),
+        url: Some("models/linked.glb".into()),
+    };
+    model.moving = false;
+    scene.objects = vec![
+        ObjectSpec::airplane(
+            "plane",
+            Vec3::new(-30.0, 30.0, 0.0),
+            Vec3::new(4.0, 0.0, 0.0),
+        ),
+        model,
+    ];
+    let mut world = World::from_scene(&scene).unwrap();
+    assert_eq!(world.left_out(), ["linked"]);
+    for _ in 0..5 {
+        world.step();
+    }
+    let plane = world.bodies()[0].clone();
+    assert_eq!(
+        world.update(&scene, &mut |_| {}).unwrap(),
+        Rebuilt::default()
+    );
+    world.add_mesh("linked.glb", Model::Box.mesh());
+    let rebuilt = world.update(&scene, &mut |_| {}).unwrap();
+    assert!(rebuilt.objects && !rebuilt.particles, "{rebuilt:?}");
+    assert!(world.left_out().is_empty());
+    let indices: Vec<usize> = world.bodies().iter().map(|b| b.index).collect();
+    assert_eq!(indices, [0, 1]);
+    // The airplane was kept as it flew, not built again.
+    assert_eq!(world.bodies()[0].id, plane.id);
+    assert_eq!(world.bodies()[0].position, plane.position);
+}

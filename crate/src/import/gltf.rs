@@ -22,6 +22,10 @@ use serde::de::{self, DeserializeSeed, IgnoredAny, MapAccess, SeqAccess, Visitor
 use std::borrow::Cow;
 
 /// Extensions that replace the accessors' data with compressed streams we cannot decode.
+pub(super) fn is_compression(extension: &str) -> bool {
+    COMPRESSION.contains(&extension)
+}
+
 const COMPRESSION: [&str; 3] = [
     "KHR_draco_mesh_compression",
     "EXT_meshopt_compression",
@@ -32,7 +36,11 @@ const COMPRESSION: [&str; 3] = [
 const QUANTIZATION: &str = "KHR_mesh_quantization";
 
 /// Required extensions that change only how a model looks, never its shape, so ignoring them
-/// loses nothing a field needs. Any other required extension is named in `Import::skipped`.
+/// loses nothing a field needs. Any other required extension refuses the file, as the glTF
+/// specification says of an extension a loader does not support.
+/// Unsupported required extensions named in a message, at most.
+const MAX_NAMED_EXTENSIONS: usize = 8;
+
 const LOOKS_ONLY: [&str; 5] = [
     "KHR_materials_",
     "KHR_texture_",
@@ -64,11 +72,13 @@ pub fn load(bytes: &[u8]) -> Result<Import, ImportError> {
     } else if starts_like_json(bytes) {
         (bytes, None)
     } else {
-        return Err(ImportError::NotGltf);
+        return Err(ImportError::NotGltf(
+            "expected a binary .glb or a .gltf (JSON) file".into(),
+        ));
     };
     let root = parse_json(json)?;
     let mut notes = Notes::default();
-    let quantized = check_extensions(&root, &mut notes)?;
+    let quantized = check_extensions(&root)?;
     let buffers = resolve_buffers(&root, bin)?;
     let context = Context {
         root: &root,
@@ -115,18 +125,23 @@ impl Notes {
     }
 }
 
-fn malformed(description: impl Into<String>) -> ImportError {
-    ImportError::Malformed(description.into())
+fn bad_accessor(description: impl Into<String>) -> ImportError {
+    ImportError::BadAccessor(description.into())
+}
+
+fn missing(description: impl Into<String>) -> ImportError {
+    ImportError::IndexOutOfRange(description.into())
 }
 
 fn too_large(what: &'static str, count: u64, limit: u64) -> ImportError {
     ImportError::TooLarge { what, count, limit }
 }
 
-/// Says where a malformed piece is, for errors raised deeper down that only know an accessor.
+/// Says where a bad piece is, for errors raised deeper down that only know an accessor.
 fn within(label: &str) -> impl Fn(ImportError) -> ImportError + '_ {
     move |error| match error {
-        ImportError::Malformed(description) => malformed(format!("{label}: {description}")),
+        ImportError::BadAccessor(d) => bad_accessor(format!("{label}: {d}")),
+        ImportError::IndexOutOfRange(d) => missing(format!("{label}: {d}")),
         other => other,
     }
 }
@@ -144,9 +159,7 @@ fn u32_at(bytes: &[u8], at: u64) -> Option<u32> {
 }
 
 fn cut_short(what: impl std::fmt::Display) -> ImportError {
-    malformed(format!(
-        "the GLB is cut short ({what}); was the download or copy incomplete?"
-    ))
+    ImportError::Truncated(format!("the GLB {what}"))
 }
 
 /// The GLB container (glTF 2.0 specification, "Binary glTF Layout"): a 12-byte header of magic,
@@ -154,16 +167,16 @@ fn cut_short(what: impl std::fmt::Display) -> ImportError {
 /// an optional `BIN` chunk after it is buffer 0, and chunks of other types are to be ignored.
 fn split_glb(bytes: &[u8]) -> Result<(&[u8], Option<&[u8]>), ImportError> {
     let (Some(version), Some(length)) = (u32_at(bytes, 4), u32_at(bytes, 8)) else {
-        return Err(cut_short("its 12-byte header is incomplete"));
+        return Err(cut_short("has an incomplete 12-byte header"));
     };
     if version != 2 {
-        return Err(malformed(format!(
-            "GLB version {version} is not supported, only glTF 2.0"
+        return Err(ImportError::NotGltf(format!(
+            "it is a GLB of version {version}"
         )));
     }
     let file = range(bytes, 0, u64::from(length)).ok_or_else(|| {
         cut_short(format_args!(
-            "its header says {length} bytes, but there are {}",
+            "header says {length} bytes, but there are {}",
             bytes.len()
         ))
     })?;
@@ -173,25 +186,27 @@ fn split_glb(bytes: &[u8]) -> Result<(&[u8], Option<&[u8]>), ImportError> {
     while at < file.len() as u64 {
         let (Some(chunk_length), Some(kind)) = (u32_at(file, at), range(file, at + 4, 4)) else {
             return Err(cut_short(format_args!(
-                "a chunk header at byte {at} is incomplete"
+                "has an incomplete chunk header at byte {at}"
             )));
         };
         let data = range(file, at + 8, u64::from(chunk_length)).ok_or_else(|| {
             cut_short(format_args!(
-                "a chunk of {chunk_length} bytes at byte {at} runs past the end"
+                "has a chunk of {chunk_length} bytes at byte {at} that runs past its end"
             ))
         })?;
         match kind {
             b"JSON" if json.is_none() => json = Some(data),
             _ if json.is_none() => {
-                return Err(malformed("the first chunk of the GLB is not its JSON"));
+                return Err(ImportError::NotGltf(
+                    "the first chunk of the GLB is not its JSON".into(),
+                ));
             }
             b"BIN\0" if bin.is_none() => bin = Some(data),
             _ => {}
         }
         at += 8 + u64::from(chunk_length);
     }
-    let json = json.ok_or_else(|| cut_short("it has no JSON chunk"))?;
+    let json = json.ok_or_else(|| cut_short("has no JSON chunk"))?;
     Ok((json, bin))
 }
 
@@ -217,34 +232,36 @@ fn trim_json(mut json: &[u8]) -> &[u8] {
 }
 
 /// Just enough of the root to tell a glTF 2.0 file from other JSON and from glTF 1.0, whose
-/// schema would otherwise fail to parse with a message about some field deep inside.
+/// schema would otherwise fail to parse with a message about some field deep inside. The asset
+/// is read as any JSON and looked at here, so that its messages are in words, not serde's.
 #[derive(Deserialize)]
 struct Head {
-    asset: Option<HeadAsset>,
-}
-
-#[derive(Deserialize)]
-struct HeadAsset {
-    version: Option<String>,
+    asset: Option<serde_json::Value>,
 }
 
 fn parse_json(json: &[u8]) -> Result<Root, ImportError> {
     let json = trim_json(json);
-    let not_json = |e: serde_json::Error| malformed(format!("its JSON is not valid ({e})"));
+    let not_json = |e: serde_json::Error| ImportError::BadJson(crate::json::plain(&e.to_string()));
     census(json)?;
     let head: Head = serde_json::from_slice(json).map_err(not_json)?;
-    let version = head
+    let asset = head
         .asset
-        .ok_or(ImportError::NotGltf)?
-        .version
-        .ok_or_else(|| malformed("its asset has no version"))?;
+        .ok_or_else(|| ImportError::NotGltf("its JSON has no `asset`".into()))?;
+    let version = match asset.get("version") {
+        Some(serde_json::Value::String(version)) => version.clone(),
+        Some(_) => return Err(ImportError::BadJson("`asset.version` is not text".into())),
+        None if asset.is_object() => {
+            return Err(ImportError::BadJson("`asset` has no `version`".into()));
+        }
+        None => return Err(ImportError::BadJson("`asset` is not an object".into())),
+    };
     if !version.starts_with("2.") {
-        return Err(malformed(format!(
-            "glTF version {} is not supported, only 2.0",
+        return Err(ImportError::NotGltf(format!(
+            "it says glTF version {}",
             shorten(&version)
         )));
     }
-    serde_json::from_slice(json).map_err(|e| malformed(format!("its JSON is not valid glTF ({e})")))
+    serde_json::from_slice(json).map_err(not_json)
 }
 
 /// Counts the JSON's values without keeping any, so that a file whose parsed form would not fit
@@ -258,7 +275,7 @@ fn census(json: &[u8]) -> Result<(), ImportError> {
     if let Some(error) = counts.over {
         return Err(error);
     }
-    counted.map_err(|e| malformed(format!("its JSON is not valid ({e})")))
+    counted.map_err(|e| ImportError::BadJson(crate::json::plain(&e.to_string())))
 }
 
 #[derive(Default)]
@@ -357,25 +374,23 @@ impl<'de> Visitor<'de> for Count<'_> {
     }
 }
 
-/// Refuses compressed geometry, notes required extensions that might change the shape, and says
-/// whether positions may be quantised.
-fn check_extensions(root: &Root, notes: &mut Notes) -> Result<bool, ImportError> {
-    for extension in &root.extensions_required {
-        if COMPRESSION.contains(&extension.as_str()) {
-            return Err(ImportError::Compressed {
-                extension: extension.clone(),
-            });
-        }
-        let understood = extension == QUANTIZATION
-            || LOOKS_ONLY
-                .iter()
-                .any(|prefix| extension.starts_with(prefix));
-        if !understood {
-            notes.push(format!(
-                "extension '{}' is required but not supported: the geometry was read without it",
-                shorten(extension)
-            ));
-        }
+/// Refuses a file that requires an extension this importer does not honour (compressed
+/// geometry among them), naming every one, and says whether positions may be quantised.
+fn check_extensions(root: &Root) -> Result<bool, ImportError> {
+    let unsupported: Vec<String> = root
+        .extensions_required
+        .iter()
+        .filter(|extension| {
+            *extension != QUANTIZATION
+                && !LOOKS_ONLY
+                    .iter()
+                    .any(|prefix| extension.starts_with(prefix))
+        })
+        .take(MAX_NAMED_EXTENSIONS)
+        .map(|extension| shorten(extension))
+        .collect();
+    if !unsupported.is_empty() {
+        return Err(ImportError::UnsupportedExtension { names: unsupported });
     }
     Ok(root
         .extensions_used
@@ -395,22 +410,30 @@ fn resolve_buffers<'a>(
         let data = match (&buffer.uri, bin) {
             (None, Some(bin)) if index == 0 => Cow::Borrowed(bin),
             (None, _) => {
-                return Err(malformed(format!(
-                    "buffer {index} has no uri, and no GLB binary chunk stands for it"
-                )));
+                return Err(ImportError::MissingBuffer {
+                    buffer: index,
+                    why: "has no uri, and no GLB binary chunk stands for it".into(),
+                });
             }
             (Some(uri), _) => Cow::Owned(
                 data_uri(uri)
-                    .ok_or_else(|| ImportError::ExternalBuffer {
+                    .ok_or_else(|| ImportError::MissingBuffer {
                         buffer: index,
-                        uri: shorten(uri),
+                        why: format!(
+                            "is stored in a separate file, '{}': buffers must be embedded \
+                             (export a .glb, or a .gltf with embedded buffers)",
+                            shorten(uri)
+                        ),
                     })?
-                    .map_err(|e| malformed(format!("buffer {index}: {e}")))?,
+                    .map_err(|e| ImportError::MissingBuffer {
+                        buffer: index,
+                        why: format!("cannot be read: {e}"),
+                    })?,
             ),
         };
         let declared = buffer.byte_length.0;
         if (data.len() as u64) < declared {
-            return Err(malformed(format!(
+            return Err(ImportError::Truncated(format!(
                 "buffer {index} declares {declared} bytes but holds {}",
                 data.len()
             )));
@@ -499,7 +522,7 @@ fn instances(root: &Root) -> Result<Vec<Instance>, ImportError> {
         Some(scene) => root
             .scenes
             .get(scene.value())
-            .ok_or_else(|| malformed(format!("the default scene {scene} does not exist")))?
+            .ok_or_else(|| missing(format!("the default scene {scene} does not exist")))?
             .nodes
             .iter()
             .map(|n| n.value())
@@ -528,18 +551,18 @@ fn instances(root: &Root) -> Result<Vec<Instance>, ImportError> {
     let mut instances = Vec::new();
     while let Some((index, world_from_parent)) = stack.pop() {
         let (Some(node), Some(seen)) = (root.nodes.get(index), seen.get_mut(index)) else {
-            return Err(malformed(format!("node {index} does not exist")));
+            return Err(missing(format!("node {index} does not exist")));
         };
         if *seen {
-            return Err(malformed(format!(
-                "node {index} appears twice in the scene (glTF nodes must form trees)"
+            return Err(ImportError::BadNodes(format!(
+                "node {index} appears twice in the scene"
             )));
         }
         *seen = true;
         let world_from_local = world_from_parent * local_transform(node, index)?;
         if let Some(mesh) = node.mesh {
             if root.meshes.get(mesh.value()).is_none() {
-                return Err(malformed(format!(
+                return Err(missing(format!(
                     "node {index} refers to mesh {mesh}, which does not exist"
                 )));
             }
@@ -558,7 +581,7 @@ fn instances(root: &Root) -> Result<Vec<Instance>, ImportError> {
 /// The node's `parent_from_node` transform: its `matrix` (column-major, as glam stores it), else
 /// translation * rotation * scale. The rotation is normalised here, since exporters round it.
 fn local_transform(node: &json::Node, index: usize) -> Result<Mat4, ImportError> {
-    let bad = || malformed(format!("node {index} has a transform that is not finite"));
+    let bad = || ImportError::NonFinite(format!("the transform of node {index}"));
     let transform = match node.matrix {
         Some(columns) => Mat4::from_cols_array(&columns),
         None => {
@@ -744,11 +767,11 @@ fn accessor<'a>(context: &Context<'a>, index: usize, role: Role) -> Result<Data<
     let accessor = root
         .accessors
         .get(index)
-        .ok_or_else(|| malformed(format!("accessor {index} does not exist")))?;
+        .ok_or_else(|| missing(format!("accessor {index} does not exist")))?;
     let (Checked::Valid(component), Checked::Valid(kind)) =
         (accessor.component_type, accessor.type_)
     else {
-        return Err(malformed(format!(
+        return Err(bad_accessor(format!(
             "accessor {index} has an unknown componentType or type"
         )));
     };
@@ -776,7 +799,7 @@ fn accessor<'a>(context: &Context<'a>, index: usize, role: Role) -> Result<Data<
                 "indices must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT"
             }
         };
-        return Err(malformed(format!(
+        return Err(bad_accessor(format!(
             "accessor {index} holds {} of {}, but {expected}",
             type_name(kind),
             component_name(component)
@@ -788,7 +811,7 @@ fn accessor<'a>(context: &Context<'a>, index: usize, role: Role) -> Result<Data<
         normalized: accessor.normalized,
     };
     let count = usize::try_from(accessor.count.0).map_err(|_| {
-        malformed(format!(
+        bad_accessor(format!(
             "accessor {index} claims {} elements",
             accessor.count.0
         ))
@@ -806,8 +829,8 @@ fn accessor<'a>(context: &Context<'a>, index: usize, role: Role) -> Result<Data<
         )?),
         None => {
             if let Some(extension) = context.compression_used {
-                return Err(ImportError::Compressed {
-                    extension: extension.clone(),
+                return Err(ImportError::UnsupportedExtension {
+                    names: vec![extension.clone()],
                 });
             }
             None
@@ -820,13 +843,13 @@ fn accessor<'a>(context: &Context<'a>, index: usize, role: Role) -> Result<Data<
                 .ok()
                 .filter(|&n| n <= count)
                 .ok_or_else(|| {
-                    malformed(format!(
+                    bad_accessor(format!(
                         "accessor {index} has {} sparse values for {count} elements",
                         sparse.count.0
                     ))
                 })?;
             let Checked::Valid(index_component) = sparse.indices.component_type else {
-                return Err(malformed(format!(
+                return Err(bad_accessor(format!(
                     "the sparse indices of accessor {index} have an unknown componentType"
                 )));
             };
@@ -876,20 +899,20 @@ fn elements<'a>(
     what: &str,
 ) -> Result<Elements<'a>, ImportError> {
     let buffer_view = context.root.buffer_views.get(view).ok_or_else(|| {
-        malformed(format!(
+        missing(format!(
             "{what} refers to buffer view {view}, which does not exist"
         ))
     })?;
     let buffer_index = buffer_view.buffer.value();
     let buffer = context.buffers.get(buffer_index).ok_or_else(|| {
-        malformed(format!(
+        missing(format!(
             "buffer view {view} refers to buffer {buffer_index}, which does not exist"
         ))
     })?;
     let view_start = buffer_view.byte_offset.map_or(0, |o| o.0);
     let view_length = buffer_view.byte_length.0;
     let view_bytes = range(buffer, view_start, view_length).ok_or_else(|| {
-        malformed(format!(
+        bad_accessor(format!(
             "buffer view {view} ({view_length} bytes from byte {view_start}) runs past the end \
              of buffer {buffer_index} ({} bytes)",
             buffer.len()
@@ -901,7 +924,7 @@ fn elements<'a>(
         _ => size,
     };
     if stride < size {
-        return Err(malformed(format!(
+        return Err(bad_accessor(format!(
             "buffer view {view} has a byteStride of {stride}, less than the {size} bytes of an \
              element of {what}"
         )));
@@ -913,7 +936,7 @@ fn elements<'a>(
     let bytes = span
         .and_then(|span| range(view_bytes, offset, span as u64))
         .ok_or_else(|| {
-            malformed(format!(
+            bad_accessor(format!(
                 "{what} ({count} elements of {size} bytes from byte {offset}) runs past the end \
                  of buffer view {view} ({} bytes)",
                 view_bytes.len()
@@ -1012,7 +1035,7 @@ fn plan_triangles<'a>(
         .map_err(within(&label))?;
     let corners = indices.as_ref().map_or(positions.count, |i| i.count);
     if corners % 3 != 0 {
-        return Err(malformed(format!(
+        return Err(bad_accessor(format!(
             "{label}: {corners} {} is not a whole number of triangles",
             if indices.is_some() {
                 "indices"
@@ -1087,7 +1110,7 @@ fn assemble(
                 indices,
                 ..
             } = plan;
-            let unreadable = || malformed(format!("{label}: its data could not be read"));
+            let unreadable = || bad_accessor(format!("{label}: its data could not be read"));
             let base = positions.len();
             data.read_into(Vec3::ZERO, Elements::vec3, &mut positions)
                 .ok_or_else(unreadable)?;
@@ -1101,7 +1124,7 @@ fn assemble(
                         .read_into(0, Elements::index, &mut corners)
                         .ok_or_else(unreadable)?;
                     if let Some(&index) = corners.iter().find(|&&i| i as usize >= data.count) {
-                        return Err(malformed(format!(
+                        return Err(missing(format!(
                             "{label}: index {index} is past its {} vertices",
                             data.count
                         )));

@@ -46,25 +46,38 @@ pub struct Import {
     pub skipped: Vec<String>,
 }
 
-/// Why a model could not be imported. The messages are shown to the user as they are.
+/// Why a model could not be imported, by what a caller may do about it: the file is not glTF,
+/// was cut short, has broken JSON, breaks the rules of its accessors or refers to what it does
+/// not have, needs an extension or a buffer this importer cannot have, holds nothing to import,
+/// too much, or numbers that are not finite. The messages are shown to the user as they are,
+/// and name the part of the file at fault.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ImportError {
     #[error("the file is empty")]
     Empty,
-    #[error("this is not a glTF file: expected a binary .glb or a .gltf (JSON) file")]
-    NotGltf,
-    #[error(
-        "the model uses {extension} mesh compression, which is not supported: export it again \
-         without compression"
-    )]
-    Compressed { extension: String },
-    #[error(
-        "buffer {buffer} is stored in a separate file, '{uri}': buffers must be embedded \
-         (export a .glb, or a .gltf with embedded buffers)"
-    )]
-    ExternalBuffer { buffer: usize, uri: String },
-    #[error("the glTF file is malformed: {0}")]
-    Malformed(String),
+    /// Not glTF 2.0 at all: another format, other JSON, or glTF of another version.
+    #[error("this is not a glTF 2.0 file: {0}")]
+    NotGltf(String),
+    #[error("the file is cut short ({0}); was the download or copy incomplete?")]
+    Truncated(String),
+    /// The JSON is not JSON, or not what glTF's schema says.
+    #[error("the glTF file's JSON is not valid: {0}")]
+    BadJson(String),
+    /// An accessor (or its buffer view) of the wrong type, size or layout for what it holds.
+    #[error("the model's geometry data is malformed: {0}")]
+    BadAccessor(String),
+    /// A reference to a node, mesh, accessor, buffer view or vertex that is not there.
+    #[error("the model refers to something it does not have: {0}")]
+    IndexOutOfRange(String),
+    /// `extensionsRequired` names extensions this importer cannot honour; the glTF
+    /// specification says such a file must not be loaded.
+    #[error("{}", unsupported_message(names))]
+    UnsupportedExtension { names: Vec<String> },
+    #[error("buffer {buffer} {why}")]
+    MissingBuffer { buffer: usize, why: String },
+    /// The node hierarchy is not a tree (a node used twice, a cycle).
+    #[error("the model's nodes do not form a tree: {0}")]
+    BadNodes(String),
     #[error("the model has no triangles to import{}", skipped_note(*.skipped))]
     NoTriangles { skipped: usize },
     #[error("the model is too large: {count} {what}, more than the limit of {limit}")]
@@ -73,8 +86,40 @@ pub enum ImportError {
         count: u64,
         limit: u64,
     },
+    #[error("the model holds a number that is not finite: {0}")]
+    NonFinite(String),
     #[error("the imported mesh was refused: {0}")]
-    Geometry(#[from] GeometryError),
+    Geometry(GeometryError),
+}
+
+impl From<GeometryError> for ImportError {
+    fn from(error: GeometryError) -> Self {
+        match error {
+            GeometryError::NonFinite { vertex } => {
+                Self::NonFinite(format!("vertex {vertex} of the merged mesh"))
+            }
+            other => Self::Geometry(other),
+        }
+    }
+}
+
+fn unsupported_message(names: &[String]) -> String {
+    let list = names
+        .iter()
+        .map(|n| format!("'{n}'"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let (noun, it) = if names.len() == 1 {
+        ("extension", "it")
+    } else {
+        ("extensions", "them")
+    };
+    let hint = if names.iter().any(|n| gltf::is_compression(n)) {
+        ": export it again without mesh compression"
+    } else {
+        ""
+    };
+    format!("the model requires the {noun} {list}, and this importer does not support {it}{hint}")
 }
 
 fn skipped_note(skipped: usize) -> String {

@@ -12,6 +12,7 @@ pub use objects::{MeshSource, ObjectSpec};
 pub use terrain::{TerrainPreset, TerrainSpec};
 
 use crate::field::{FieldKind, Region, UniformField};
+use crate::json;
 use crate::tree::TreeParams;
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
@@ -59,6 +60,15 @@ pub struct Scene {
     pub camera: Camera,
 }
 
+/// A scene as `Scene::parse` read it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parsed {
+    pub scene: Scene,
+    /// What bringing an older scene up to date left out, one line each (a version 1 scene's
+    /// `objects`, which that version did not have): empty for a scene of this version.
+    pub dropped: Vec<String>,
+}
+
 /// Particles at rest, placed uniformly at random (from `seed`) in a shape, never underground.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -103,8 +113,13 @@ pub struct StepSettings {
 pub enum SceneError {
     #[error("the scene is not valid JSON: {0}")]
     Syntax(String),
+    #[error("a scene is a JSON object {{...}}, not {found}")]
+    NotAnObject { found: &'static str },
     #[error("scene field `{path}`: {message}")]
     Field { path: String, message: String },
+    /// Wrong as a whole (a field missing at the top, say), not in one field.
+    #[error("the scene: {0}")]
+    Whole(String),
     #[error("the scene is version {found}, newer than this build reads ({SCENE_VERSION})")]
     FutureVersion { found: u64 },
     #[error("the scene has no valid `version` number")]
@@ -213,8 +228,25 @@ impl Scene {
 
     /// Parses and validates a scene. Errors name the field that is wrong, as a dotted path.
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
-        let mut value: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| SceneError::Syntax(e.to_string()))?;
+        Self::parse(text).map(|parsed| parsed.scene)
+    }
+
+    /// As `from_json`, saying also what bringing an older scene up to date dropped. Every
+    /// struct must be a JSON object (an array is not read by position), and no object may give
+    /// a key twice (which JSON parsers resolve silently, each its own way).
+    pub fn parse(text: &str) -> Result<Parsed, SceneError> {
+        let mut value = json::parse_unique(text).map_err(|e| match e {
+            json::ParseError::Syntax(e) => SceneError::Syntax(e.to_string()),
+            json::ParseError::Duplicate(d) => SceneError::field(
+                d.path,
+                "is given twice: each field of a scene may appear only once",
+            ),
+        })?;
+        if !value.is_object() {
+            return Err(SceneError::NotAnObject {
+                found: json::describe(&value),
+            });
+        }
         let version = match value.get("version").and_then(|v| v.as_u64()) {
             Some(found) if found > SCENE_VERSION as u64 => {
                 return Err(SceneError::FutureVersion { found });
@@ -222,11 +254,16 @@ impl Scene {
             Some(found) if found >= 1 => found,
             _ => return Err(SceneError::NoVersion),
         };
-        migrate(&mut value, version);
-        let scene: Scene = serde_path_to_error::deserialize(value)
-            .map_err(|e| SceneError::field(e.path().to_string(), e.inner().to_string()))?;
+        let dropped = migrate(&mut value, version);
+        let scene: Scene = serde_path_to_error::deserialize(json::Strict(value)).map_err(|e| {
+            let message = json::plain(&e.inner().to_string());
+            match e.path().to_string().as_str() {
+                "." => SceneError::Whole(message),
+                path => SceneError::field(path, message),
+            }
+        })?;
         scene.validate()?;
-        Ok(scene)
+        Ok(Parsed { scene, dropped })
     }
 
     /// The paper's second demo (section 4, Figure 5): an airplane at the mouth of a winding
@@ -409,6 +446,7 @@ impl Scene {
                 name(&at("mesh.name"), mesh, MAX_NAME)?;
                 if let Some(url) = url {
                     name(&at("mesh.url"), url, MAX_URL)?;
+                    model_url(&at("mesh.url"), url)?;
                 }
             }
             vector(&at("position"), o.position, MAX_EXTENT)?;
@@ -498,37 +536,52 @@ fn canyon_drive(terrain: &TerrainSpec, boxes: usize, strength: f32) -> Vec<Unifo
         .collect()
 }
 
-/// Brings an older scene's JSON up to this version, one version at a time.
-fn migrate(value: &mut serde_json::Value, from: u64) {
+/// Brings an older scene's JSON up to this version, one version at a time, and says what that
+/// dropped: a field that an older version did not have, given anyway, which the migration
+/// replaces (a version 1 scene's `objects`, a version 3 scene's `step.guard`).
+fn migrate(value: &mut serde_json::Value, from: u64) -> Vec<String> {
+    use serde_json::Value;
+    let mut dropped = Vec::new();
+    let mut put =
+        |map: &mut serde_json::Map<String, Value>, key: &str, value: Value, path: &str| {
+            if let Some(old) = map.insert(key.into(), value.clone())
+                && old != value
+            {
+                dropped.push(format!(
+                    "`{path}`, which a version {from} scene does not have"
+                ));
+            }
+        };
     if from < 2
         && let Some(scene) = value.as_object_mut()
     {
         // Version 2 added objects; a version 1 scene had none.
-        scene.insert("objects".into(), serde_json::Value::Array(Vec::new()));
+        put(scene, "objects", Value::Array(Vec::new()), "objects");
     }
     if from < 3
         && let Some(scene) = value.as_object_mut()
         && let Some(emitter) = scene.remove("emitter")
     {
         // Version 3 has any number of emitters; a version 2 scene had one.
-        scene.insert("emitters".into(), serde_json::Value::Array(vec![emitter]));
+        put(scene, "emitters", Value::Array(vec![emitter]), "emitters");
     }
     if from < 4
         && let Some(step) = value.get_mut("step").and_then(|s| s.as_object_mut())
     {
         // Version 4 added the guard, on unless a scene turns it off.
-        step.insert("guard".into(), true.into());
+        put(step, "guard", true.into(), "step.guard");
     }
     if from < 5
         && let Some(scene) = value.as_object_mut()
         && let Some(camera) = default_camera(scene)
     {
         // Version 5 carries its camera; an older scene gets the one the app gave it.
-        scene.insert("camera".into(), camera);
+        put(scene, "camera", camera, "camera");
     }
     if let Some(scene) = value.as_object_mut() {
         scene.insert("version".into(), SCENE_VERSION.into());
     }
+    dropped
 }
 
 /// `Camera::default_for` an older scene's JSON, as far as it can be read: nothing when its
@@ -560,6 +613,42 @@ fn name(path: &str, text: &str, limit: usize) -> Result<(), SceneError> {
             path,
             format!("must be 1 to {limit} characters with no control characters"),
         ));
+    }
+    Ok(())
+}
+
+/// A model's address as a scene may name it: an `http:` or `https:` URL, or one relative to the
+/// page that opens the scene, with no user name or password in it (a link must not carry
+/// credentials, nor send the reader's browser to log in somewhere). Read as a browser reads a
+/// URL: a backslash counts as a slash, and letters of the scheme in either case.
+fn model_url(path: &str, url: &str) -> Result<(), SceneError> {
+    let refuse = |why: &str| Err(SceneError::field(path, why.to_string()));
+    if url.trim() != url {
+        return refuse("must not start or end with spaces");
+    }
+    let url = url.replace('\\', "/");
+    let scheme_end = url.find(|c: char| !(c.is_ascii_alphanumeric() || "+-.".contains(c)));
+    let rest = match scheme_end {
+        Some(end)
+            if end > 0
+                && url[end..].starts_with(':')
+                && url.as_bytes()[0].is_ascii_alphabetic() =>
+        {
+            let scheme = url[..end].to_ascii_lowercase();
+            if scheme != "http" && scheme != "https" {
+                return refuse(&format!(
+                    "must be an http(s) address or one relative to the page, not a `{scheme}:` one"
+                ));
+            }
+            &url[end + 1..]
+        }
+        _ => url.as_str(),
+    };
+    if let Some(authority) = rest.strip_prefix("//") {
+        let host = authority.split(['/', '?', '#']).next().unwrap_or_default();
+        if host.contains('@') {
+            return refuse("must not hold a user name or password (`user:password@`)");
+        }
     }
     Ok(())
 }

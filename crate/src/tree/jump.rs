@@ -1,11 +1,19 @@
 //! A dense table of the tree's nodes at one level, so a query starts there instead of at the
 //! root: the first levels of every descent become one load. The level is 7 for the octree
-//! (64^3 cells, 1.25 MiB) and 10 for the quadtree, or the tree's depth if that is less. On the
-//! benchmark terrain three quarters of the points lie in leaves no deeper than 7, and finish
-//! with that one load.
+//! (64^3 cells, 1.25 MiB) and 10 for the quadtree, or the tree's depth if that is less, and
+//! shallower for a tree of few nodes: the table has at most `CELLS_PER_NODE` cells per node of
+//! the tree, so that it is charged to the scene's node allowance with the nodes (`cells`) and a
+//! small object's field does not carry a table many times its own size. On the benchmark
+//! terrain three quarters of the points lie in leaves no deeper than 7, and finish with that
+//! one load.
 
 use super::layout::{child_position, is_leaf};
 use super::{Cell, MAX_DEPTH};
+
+/// The most table cells per node of the tree: with 8, the benchmark terrain (about 40,000
+/// nodes) keeps its table at level 7, and a small object's field gets one of a few thousand
+/// cells instead of 262,144.
+const CELLS_PER_NODE: usize = 8;
 
 #[derive(Clone, Debug)]
 pub(crate) struct JumpTable {
@@ -19,10 +27,14 @@ pub(crate) struct JumpTable {
 }
 
 impl JumpTable {
-    /// A table over a tree whose deepest leaf is at `depth`: at most 2^18 cells.
+    /// A table over a tree whose deepest leaf is at `depth`: at most 2^18 cells, and at most
+    /// `CELLS_PER_NODE` per slot of the tree.
     pub(crate) fn build(slots: &[u32], dim: usize, depth: u8) -> Self {
         debug_assert!(depth <= MAX_DEPTH);
-        let level = depth.min((18 / dim) as u8 + 1);
+        let mut level = depth.min((18 / dim) as u8 + 1);
+        while level > 1 && 1usize << ((level as usize - 1) * dim) > CELLS_PER_NODE * slots.len() {
+            level -= 1;
+        }
         let bits = (level - 1) as usize;
         let cells = 1usize << (bits * dim);
         let mut table = Self {
@@ -67,6 +79,11 @@ impl JumpTable {
             index |= ((c >> below) as usize) << (a * bits);
         }
         (self.slots[index], self.depths[index])
+    }
+
+    /// The table's cells, which a scene's node allowance counts as nodes (each is smaller).
+    pub(crate) fn cells(&self) -> usize {
+        self.slots.len()
     }
 
     pub(crate) fn memory_bytes(&self) -> usize {

@@ -23,8 +23,9 @@ use thiserror::Error;
 /// `f32` position resolves no finer than about 2^-20 of the volume anyway.
 pub const MAX_DEPTH: u8 = 20;
 
-/// The most nodes a scene's trees may have together (with their counts and piece ranges,
-/// 192 MiB): past it the build stops with an error rather than exhausting a browser tab.
+/// The most nodes a scene's trees may have together, the cells of their jump tables counted as
+/// nodes (with their counts and piece ranges, 192 MiB): past it the build stops with an error
+/// rather than exhausting a browser tab.
 pub const MAX_NODES: usize = 1 << 24;
 
 /// The most entries the surface leaves' piece lists (`layout`) of a scene's trees may have
@@ -305,6 +306,12 @@ impl<P: Primitive> Tree<P> {
     /// All nodes, internal ones included.
     pub fn node_count(&self) -> usize {
         self.slots.len()
+    }
+
+    /// What the tree takes of a scene's node allowance: its nodes, and the cells of its jump
+    /// table (a few per node at most, each smaller than a node).
+    pub fn allowance_nodes(&self) -> usize {
+        self.slots.len() + self.jump.cells()
     }
 
     /// The depth of the deepest leaf.

@@ -5,7 +5,7 @@
 //! this module's memory, at the pointers and lengths below. A view is valid until the next call
 //! that can allocate or move the data: `step` (particles are re-sorted in place of a spare
 //! buffer every few steps) for positions, and nothing for the leaves and the terrain, which are
-//! built once per `Engine`. Memory growth detaches every view, so JavaScript checks
+//! built once per `Engine` (the leaves when the overlay first asks). Memory growth detaches every view, so JavaScript checks
 //! `memory.buffer` before each read (web/src/engine/views.ts).
 
 mod bench;
@@ -24,6 +24,29 @@ use wasm_bindgen::prelude::*;
 /// magnitude`. Keep in sync with `LEAF_STRIDE` in web/src/engine/views.ts, which checks it
 /// against `leafStride()` at start-up.
 const LEAF_STRIDE: usize = 10;
+
+/// The most leaves the octree overlay is given: past this a tree is too large to draw (and its
+/// leaves, 40 bytes each here and as many on the page, are not made at all).
+const MAX_OVERLAY_LEAVES: usize = 300_000;
+
+/// The limits the page needs, read from here so that each is written once: the overlay's cap
+/// and the importer's file size (checked by the page as a fetched model arrives).
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Limits {
+    max_overlay_leaves: usize,
+    max_import_bytes: usize,
+}
+
+/// `Limits` as JSON.
+#[wasm_bindgen]
+pub fn limits() -> String {
+    serde_json::to_string(&Limits {
+        max_overlay_leaves: MAX_OVERLAY_LEAVES,
+        max_import_bytes: import::limits::MAX_INPUT_BYTES,
+    })
+    .expect("limits always serialise")
+}
 
 #[wasm_bindgen(js_name = leafStride)]
 pub fn leaf_stride() -> usize {
@@ -73,11 +96,25 @@ struct Imported {
     max: [f32; 3],
 }
 
-/// Parses and validates a scene without building it; the error names the field at fault.
+/// What `checkScene` says of a scene it accepts.
+#[derive(Serialize)]
+struct Checked {
+    /// The scene as this version writes it (migrated, every key once), as JSON text.
+    scene: String,
+    /// What bringing an older scene up to date dropped (`Parsed::dropped`).
+    dropped: Vec<String>,
+}
+
+/// Parses and validates a scene's text without building it, before anything it names (a
+/// model's address) is acted on: `Checked` as JSON, or the error naming the field at fault.
 #[wasm_bindgen(js_name = checkScene)]
-pub fn check_scene(scene_json: &str) -> Result<(), JsError> {
-    Scene::from_json(scene_json)?;
-    Ok(())
+pub fn check_scene(scene_json: &str) -> Result<String, JsError> {
+    let parsed = Scene::parse(scene_json)?;
+    let checked = Checked {
+        scene: parsed.scene.to_json(),
+        dropped: parsed.dropped,
+    };
+    Ok(serde_json::to_string(&checked).expect("a checked scene always serialises"))
 }
 
 /// The imported meshes, by name, for scenes whose objects name them. It outlives engines, so
@@ -122,12 +159,27 @@ impl Library {
         Arc::make_mut(&mut self.meshes).insert(name, mesh);
         Ok(serde_json::to_string(&imported).expect("an import summary always serialises"))
     }
+
+    /// Lets go of the mesh held under `name` (its model was removed from the scene and from
+    /// the history): engines that still share the old library keep it until `useLibrary`.
+    #[wasm_bindgen(js_name = removeModel)]
+    pub fn remove_model(&mut self, name: &str) {
+        Arc::make_mut(&mut self.meshes).remove(name);
+    }
+
+    /// How many meshes are held.
+    #[wasm_bindgen(js_name = modelCount)]
+    pub fn model_count(&self) -> usize {
+        self.meshes.len()
+    }
 }
 
 /// A running world and the buffers JavaScript reads from it.
 #[wasm_bindgen]
 pub struct Engine {
     world: World,
+    /// The terrain tree's leaves for the overlay, made when first asked for (`prepareLeaves`)
+    /// and let go when the field is built again.
     leaves: Vec<f32>,
     /// `POSE_STRIDE` floats per body, refreshed by `step` (in place: no allocation).
     poses: Vec<f32>,
@@ -146,10 +198,9 @@ impl Engine {
         let scene = Scene::from_json(scene_json)?;
         let world =
             World::from_scene_with(&scene, library.meshes.clone(), &mut reporter(progress))?;
-        let leaves = flatten_leaves(world.terrain_tree());
         let mut engine = Engine {
             world,
-            leaves,
+            leaves: Vec::new(),
             poses: Vec::new(),
         };
         engine.refresh_poses();
@@ -166,7 +217,7 @@ impl Engine {
         let scene = Scene::from_json(scene_json)?;
         self.world =
             World::from_scene_with(&scene, library.meshes.clone(), &mut reporter(progress))?;
-        self.leaves = flatten_leaves(self.world.terrain_tree());
+        self.leaves = Vec::new();
         self.refresh_poses();
         Ok(())
     }
@@ -242,7 +293,7 @@ impl Engine {
         self.world.set_library(library.meshes.clone());
         let rebuilt = self.world.update(&scene, &mut reporter(progress))?;
         if rebuilt.field {
-            self.leaves = flatten_leaves(self.world.terrain_tree());
+            self.leaves = Vec::new();
         }
         self.refresh_poses();
         Ok(serde_json::to_string(&rebuilt).expect("Rebuilt always serialises"))
@@ -279,6 +330,30 @@ impl Engine {
         self.world.particles().positions().as_ptr().cast()
     }
 
+    /// Takes its imported meshes from `library` as it is now (after `Library::removeModel`,
+    /// so that the removed mesh is let go here too).
+    #[wasm_bindgen(js_name = useLibrary)]
+    pub fn use_library(&mut self, library: &Library) {
+        self.world.set_library(library.meshes.clone());
+    }
+
+    /// Makes the terrain tree's leaves for the overlay, unless there are more than
+    /// `MAX_OVERLAY_LEAVES` (then nothing is made, and false comes back): the cap is applied
+    /// before a leaf is made, not after all of them are.
+    #[wasm_bindgen(js_name = prepareLeaves)]
+    pub fn prepare_leaves(&mut self) -> bool {
+        let tree = self.world.terrain_tree();
+        if tree.leaf_count() > MAX_OVERLAY_LEAVES {
+            self.leaves = Vec::new();
+            return false;
+        }
+        if self.leaves.is_empty() {
+            self.leaves = flatten_leaves(tree);
+        }
+        true
+    }
+
+    /// Leaves made by `prepareLeaves`.
     #[wasm_bindgen(js_name = leafCount)]
     pub fn leaf_count(&self) -> usize {
         self.leaves.len() / LEAF_STRIDE

@@ -21,8 +21,8 @@ pub enum BodyError {
     Tree { name: String, source: TreeError },
 }
 
-/// What all of a scene's fields may use together (triangles after tessellation, tree nodes and
-/// the leaves' piece lists), so that no scene, however small its JSON, can build more than a
+/// What all of a scene's fields may use together (triangles after tessellation, tree nodes with
+/// their jump tables, and the leaves' piece lists), so that no scene, however small its JSON, can build more than a
 /// browser tab holds.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Budget {
@@ -50,14 +50,15 @@ impl Budget {
                 limit: MAX_TRIANGLES,
             });
         }
-        if tree.node_count() > self.trees.nodes {
+        let nodes = tree.allowance_nodes();
+        if nodes > self.trees.nodes {
             return Err(TreeError::TooManyNodes { limit: MAX_NODES });
         }
         if tree.piece_entries() > self.trees.pieces {
             return Err(TreeError::TooManyPieces { limit: MAX_PIECES });
         }
         self.triangles -= triangles;
-        self.trees.nodes -= tree.node_count();
+        self.trees.nodes -= nodes;
         self.trees.pieces -= tree.piece_entries();
         Ok(())
     }
@@ -255,6 +256,22 @@ mod tests {
             },
         };
         let tree = Body::build(0, &boxed(Some(0.5)), &mesh, &mut few_nodes, &mut |_| {});
+        // A tree's jump table counts with its nodes: an allowance of exactly its nodes is short.
+        let built = Octree::build(&mesh, &boxed(None).tree).unwrap();
+        let mut exact = Budget {
+            triangles: 1000,
+            trees: Allowance {
+                nodes: built.node_count(),
+                pieces: MAX_PIECES,
+            },
+        };
+        assert!(matches!(
+            exact.charge(&built),
+            Err(TreeError::TooManyNodes { .. })
+        ));
+        exact.trees.nodes = built.allowance_nodes();
+        exact.charge(&built).unwrap();
+        assert_eq!(exact.trees.nodes, 0);
         assert!(matches!(
             tree,
             Err(BodyError::Tree {

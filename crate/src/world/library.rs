@@ -16,6 +16,19 @@ impl MeshLibrary {
         self.meshes.insert(name.into(), Arc::new(mesh));
     }
 
+    /// Lets go of a mesh (objects built from it keep their own share).
+    pub fn remove(&mut self, name: &str) -> Option<Arc<Mesh>> {
+        self.meshes.remove(name)
+    }
+
+    pub fn len(&self) -> usize {
+        self.meshes.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.meshes.is_empty()
+    }
+
     pub fn contains(&self, name: &str) -> bool {
         self.meshes.contains_key(name)
     }

@@ -64,6 +64,10 @@ pub struct Stats {
     pub inside_objects: u32,
     /// Objects touching the terrain or each other now, by exact triangle tests.
     pub intersections: u32,
+    /// Whether the exact checks behind `inside_objects` and `intersections` looked at
+    /// everything; false when they ran out of their work budget (`STATS_WORK`), and those two
+    /// count only what was looked at.
+    pub checks_complete: bool,
     pub objects: u32,
     /// Whether the guard corrects what the field lets through (`StepSettings::guard`).
     pub guard: bool,
@@ -225,8 +229,9 @@ impl World {
             });
         }
         // Everything that can fail first, into locals; nothing changes until all of it has
-        // succeeded. Kept objects are shared, not copied.
-        let objects_changed = scene.objects != self.scene.objects;
+        // succeeded. Kept objects are shared, not copied. An object left out for want of its
+        // mesh is built once the mesh is here (a link's model that arrived after its scene).
+        let objects_changed = scene.objects != self.scene.objects || self.arrived(scene);
         let tree_changed = scene.tree != self.scene.tree;
         let kept: Vec<Kept> = if objects_changed {
             let specs = self
@@ -312,6 +317,13 @@ impl World {
         self.fields = FieldSet::new(&scene.fields);
         self.scene = scene.clone();
         Ok(rebuilt)
+    }
+
+    /// Whether an object of `scene` that was left out for want of its mesh has it now.
+    fn arrived(&self, scene: &Scene) -> bool {
+        scene.objects.iter().enumerate().any(|(i, spec)| {
+            !self.bodies.iter().any(|b| b.index == i) && self.library.resolve(spec).is_some()
+        })
     }
 
     /// Holds an imported mesh under `name`, for objects that name it (`MeshSource::Imported`).
@@ -518,11 +530,16 @@ impl World {
 
     /// The numbers of the stats panel, measuring the particles against the terrain and the
     /// objects now: an O(particles) pass, so call it when the numbers are wanted (a few times a
-    /// second in the app, every step in the tests).
+    /// second in the app, every step in the tests). The exact checks against the objects share
+    /// one `STATS_WORK` for the whole scene, so that no scene (many large objects, many
+    /// particles) can make a measurement take long; past it, `checks_complete` is false and
+    /// `inside_objects` and `intersections` count what was checked.
     pub fn stats(&self) -> Stats {
         let tree = self.terrain_tree();
         let mut clearance = Clearance::measure(&self.terrain, self.particles.positions());
-        let inside_objects = self.particles_inside_objects();
+        let mut work = Work::new(STATS_WORK);
+        let inside_objects = self.particles_inside_objects(&mut work);
+        let intersections = self.intersections(&mut work);
         clearance.penetrations += inside_objects;
         let guard = self.scene.step.guard;
         Stats {
@@ -533,7 +550,8 @@ impl World {
             tree_bytes: tree.memory_bytes() as u64,
             clearance,
             inside_objects,
-            intersections: self.intersections(),
+            intersections,
+            checks_complete: !work.exhausted(),
             objects: self.bodies.len() as u32,
             guard,
             crossings_prevented: self.seen.crossings,
@@ -544,29 +562,39 @@ impl World {
     }
 
     /// Particles inside the closed mesh of any object, looking only at the triangles of the
-    /// leaves along each test ray.
-    fn particles_inside_objects(&self) -> u32 {
+    /// leaves along each test ray, until `work` runs out.
+    fn particles_inside_objects(&self, work: &mut Work) -> u32 {
         let mut inside = 0;
         let mut seen = Vec::new();
         for field in &self.objects[1..] {
             for p in self.particles.positions() {
-                inside += field.contains(field.to_local(*p), &mut seen) as u32;
+                match field.contains_within(field.to_local(*p), &mut seen, work) {
+                    Some(found) => inside += found as u32,
+                    None => return inside,
+                }
             }
         }
         inside
     }
 
     /// Moving bodies touching the terrain, and pairs of bodies (one of them moving) touching
-    /// each other, now, by exact triangle tests (against the other's leaves' triangles).
-    /// Obstacles stay where the scene put them, so they are not checked against the terrain or
-    /// each other.
-    fn intersections(&self) -> u32 {
+    /// each other, now, by exact triangle tests (against the other's leaves' triangles), until
+    /// `work` runs out. Obstacles stay where the scene put them, so they are not checked
+    /// against the terrain or each other.
+    fn intersections(&self, work: &mut Work) -> u32 {
         let mut count = 0;
         let mut triangles = Vec::new();
         let mut local = Vec::new();
         for (i, a) in self.bodies.iter().enumerate() {
+            if work.exhausted() {
+                break;
+            }
             a.triangles_in_world(a.pose(), &mut triangles);
             if a.moving {
+                // The heightfield's test looks at the cells under each triangle: a few each.
+                if !work.take(triangles.len() as u64) {
+                    break;
+                }
                 count += self.terrain.touches(&triangles) as u32;
             }
             for (j, b) in self.bodies.iter().enumerate().skip(i + 1) {
@@ -581,10 +609,48 @@ impl World {
                         .iter()
                         .map(|t| Triangle(t.0.map(|p| to_local.transform_point3(p)))),
                 );
-                count += other.first_contact(&local).is_some() as u32;
+                match other.first_contact_within(&local, work) {
+                    Some(contact) => count += contact.is_some() as u32,
+                    None => return count,
+                }
             }
         }
         count
+    }
+}
+
+/// How much the exact checks of one `World::stats` may do in all, in triangles looked at (a
+/// ray or triangle test each, and the leaf lists gathered): about 50 ms natively. On the app's
+/// scenes they need a small part of it; a scene of 64 large objects in a dense cloud needs far
+/// more, and its stats stay quick.
+pub const STATS_WORK: u64 = 2_000_000;
+
+/// What a bounded computation may still do (`STATS_WORK`).
+pub struct Work {
+    left: u64,
+    exhausted: bool,
+}
+
+impl Work {
+    pub fn new(units: u64) -> Self {
+        Self {
+            left: units,
+            exhausted: false,
+        }
+    }
+
+    /// Takes `units` if they are left; once they are not, nothing more is taken.
+    pub fn take(&mut self, units: u64) -> bool {
+        if self.exhausted || units > self.left {
+            self.exhausted = true;
+            return false;
+        }
+        self.left -= units;
+        true
+    }
+
+    pub fn exhausted(&self) -> bool {
+        self.exhausted
     }
 }
 

@@ -1,3 +1,4 @@
+use super::Work;
 use super::guard::BOX_SLACK;
 use crate::geometry::{
     Aabb, Entry, Mesh, Pose, Triangle, ray_hits, segment_enters, triangles_intersect,
@@ -213,12 +214,26 @@ impl FieldObject {
     /// The unit normal (local) of a triangle of the object's surface that one of `triangles`
     /// (local) touches, if any touches.
     pub fn first_contact(&self, triangles_in_local: &[Triangle]) -> Option<Vec3> {
+        self.first_contact_within(triangles_in_local, &mut Work::new(u64::MAX))
+            .flatten()
+    }
+
+    /// As `first_contact`, taking a unit of `work` for each surface triangle tested; `None`
+    /// when the work ran out before the answer was known.
+    pub fn first_contact_within(
+        &self,
+        triangles_in_local: &[Triangle],
+        work: &mut Work,
+    ) -> Option<Option<Vec3>> {
         let mut found = None;
         for t in triangles_in_local {
             let Some(bounds) = self.query_box(&t.0) else {
                 continue;
             };
-            let _ = self.tree.for_each_surface_leaf_in(&bounds, |pieces| {
+            let flow = self.tree.for_each_surface_leaf_in(&bounds, |pieces| {
+                if !work.take(pieces.len() as u64) {
+                    return ControlFlow::Break(());
+                }
                 for &i in pieces {
                     let surface = self.mesh.triangle(i as usize);
                     if triangles_intersect(t, &surface) {
@@ -231,28 +246,49 @@ impl FieldObject {
             if found.is_some() {
                 break;
             }
+            if flow.is_break() {
+                return None;
+            }
         }
-        found
+        Some(found)
     }
 
     /// Whether a local point is inside the object's closed mesh: the parity of the triangles a
     /// ray from it crosses, looking only at the leaves along the ray. `seen` is scratch space
     /// (a triangle listed by several leaves is counted once).
     pub fn contains(&self, point_in_local: Vec3, seen: &mut Vec<u32>) -> bool {
+        self.contains_within(point_in_local, seen, &mut Work::new(u64::MAX))
+            .unwrap_or(false)
+    }
+
+    /// As `contains`, taking a unit of `work` for each triangle the ray's leaves list; `None`
+    /// when the work ran out before the answer was known.
+    pub fn contains_within(
+        &self,
+        point_in_local: Vec3,
+        seen: &mut Vec<u32>,
+        work: &mut Work,
+    ) -> Option<bool> {
         let pieces = self.tree.piece_bounds();
         if !pieces.contains(point_in_local) {
-            return false;
+            return Some(false);
         }
         let reach = (pieces.max.y - point_in_local.y) / CONTAINS_RAY.y;
         let Some(bounds) = self.query_box(&[point_in_local, point_in_local + CONTAINS_RAY * reach])
         else {
-            return false;
+            return Some(false);
         };
         seen.clear();
-        let _ = self.tree.for_each_surface_leaf_in(&bounds, |leaf| {
+        let flow = self.tree.for_each_surface_leaf_in(&bounds, |leaf| {
+            if !work.take(leaf.len() as u64) {
+                return ControlFlow::Break(());
+            }
             seen.extend_from_slice(leaf);
             ControlFlow::Continue(())
         });
+        if flow.is_break() {
+            return None;
+        }
         seen.sort_unstable();
         seen.dedup();
         let crossings = seen
@@ -265,7 +301,7 @@ impl FieldObject {
                 )
             })
             .count();
-        crossings % 2 == 1
+        Some(crossings % 2 == 1)
     }
 }
 

@@ -1,0 +1,489 @@
+//! JSON from outside (a scene in a link, a glTF file's JSON) read strictly and explained plainly.
+//!
+//! serde reads a struct from a JSON array by position and lets the last of two equal keys win,
+//! so a scene written `"tree": [8, 6, ...]` or with a key given twice would be taken silently
+//! with values the author did not mean; and its messages name Rust types ("expected struct
+//! TerrainSpec", "expected u32") that mean nothing to the person who wrote the JSON. This module
+//! parses with duplicate keys refused (`parse_unique`), deserializes structs only from JSON
+//! objects (`Strict`), and words serde's messages for people (`plain`).
+
+use serde::de::{
+    self, DeserializeSeed, Deserializer, IntoDeserializer, MapAccess, SeqAccess, Visitor,
+};
+use serde_json::{Map, Number, Value};
+use std::fmt;
+
+/// A key that an object of the text gives twice: the path of that object's field (`tree.max_depth`).
+#[derive(Debug)]
+pub(crate) struct DuplicateKey {
+    pub path: String,
+}
+
+/// Why `parse_unique` refused the text.
+#[derive(Debug)]
+pub(crate) enum ParseError {
+    Syntax(serde_json::Error),
+    Duplicate(DuplicateKey),
+}
+
+/// Parses JSON text into a `Value`, refusing any object that gives a key twice (serde_json's own
+/// `Value` keeps the last). serde_json's nesting limit (128) bounds the recursion.
+pub(crate) fn parse_unique(text: &str) -> Result<Value, ParseError> {
+    let mut path = Vec::new();
+    let mut duplicate = None;
+    let mut deserializer = serde_json::Deserializer::from_str(text);
+    let parsed = Build {
+        path: &mut path,
+        duplicate: &mut duplicate,
+    }
+    .deserialize(&mut deserializer)
+    .and_then(|value| deserializer.end().map(|()| value));
+    match (parsed, duplicate) {
+        (_, Some(path)) => Err(ParseError::Duplicate(DuplicateKey { path })),
+        (Ok(value), None) => Ok(value),
+        (Err(error), None) => Err(ParseError::Syntax(error)),
+    }
+}
+
+enum Step {
+    Key(String),
+    Index(usize),
+}
+
+/// A path as serde_path_to_error writes one: `objects[2].mesh.url`.
+fn path_text(path: &[Step]) -> String {
+    let mut out = String::new();
+    for step in path {
+        match step {
+            Step::Key(key) if out.is_empty() => out.push_str(key),
+            Step::Key(key) => {
+                out.push('.');
+                out.push_str(key);
+            }
+            Step::Index(i) => out.push_str(&format!("[{i}]")),
+        }
+    }
+    out
+}
+
+/// Builds one value and everything in it, noting where it is for the message of a duplicate.
+struct Build<'a> {
+    path: &'a mut Vec<Step>,
+    duplicate: &'a mut Option<String>,
+}
+
+impl<'de> DeserializeSeed<'de> for Build<'_> {
+    type Value = Value;
+
+    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<Value, D::Error> {
+        deserializer.deserialize_any(self)
+    }
+}
+
+impl<'de> Visitor<'de> for Build<'_> {
+    type Value = Value;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("any JSON value")
+    }
+
+    fn visit_bool<E: de::Error>(self, v: bool) -> Result<Value, E> {
+        Ok(Value::Bool(v))
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Value, E> {
+        Ok(Value::Number(v.into()))
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Value, E> {
+        Ok(Value::Number(v.into()))
+    }
+
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Value, E> {
+        // JSON text has no NaN or infinity, so every number it holds is finite.
+        Ok(Number::from_f64(v).map_or(Value::Null, Value::Number))
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<Value, E> {
+        Ok(Value::String(v.to_owned()))
+    }
+
+    fn visit_string<E: de::Error>(self, v: String) -> Result<Value, E> {
+        Ok(Value::String(v))
+    }
+
+    fn visit_unit<E: de::Error>(self) -> Result<Value, E> {
+        Ok(Value::Null)
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
+        let mut items = Vec::new();
+        loop {
+            self.path.push(Step::Index(items.len()));
+            let item = seq.next_element_seed(Build {
+                path: &mut *self.path,
+                duplicate: &mut *self.duplicate,
+            });
+            self.path.pop();
+            match item? {
+                Some(item) => items.push(item),
+                None => return Ok(Value::Array(items)),
+            }
+        }
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
+        let mut object = Map::new();
+        while let Some(key) = map.next_key::<String>()? {
+            self.path.push(Step::Key(key.clone()));
+            if object.contains_key(&key) {
+                *self.duplicate = Some(path_text(self.path));
+                return Err(de::Error::custom("a key is given twice"));
+            }
+            let value = map.next_value_seed(Build {
+                path: &mut *self.path,
+                duplicate: &mut *self.duplicate,
+            });
+            self.path.pop();
+            object.insert(key, value?);
+        }
+        Ok(Value::Object(object))
+    }
+}
+
+/// What a JSON value is, in the words a message uses.
+pub(crate) fn describe(value: &Value) -> &'static str {
+    match value {
+        Value::Null => "null",
+        Value::Bool(_) => "true or false",
+        Value::Number(_) => "a number",
+        Value::String(_) => "text",
+        Value::Array(_) => "a list [...]",
+        Value::Object(_) => "an object {...}",
+    }
+}
+
+/// A `Value` to deserialize from as `serde_json::Value` does, except that a struct must be a
+/// JSON object: an array is refused, not read by position.
+pub(crate) struct Strict(pub Value);
+
+macro_rules! forward_to_value {
+    ($($method:ident)*) => {
+        $(fn $method<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
+            self.0.$method(visitor)
+        })*
+    };
+}
+
+impl<'de> Deserializer<'de> for Strict {
+    type Error = serde_json::Error;
+
+    fn deserialize_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
+        match self.0 {
+            Value::Array(items) => visit_array(items, visitor),
+            Value::Object(map) => visit_object(map, visitor),
+            other => other.deserialize_any(visitor),
+        }
+    }
+
+    fn deserialize_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        _fields: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        match self.0 {
+            Value::Object(map) => visit_object(map, visitor),
+            other => Err(de::Error::custom(format!(
+                "must be an object {{...}} of named fields, not {}",
+                describe(&other)
+            ))),
+        }
+    }
+
+    fn deserialize_seq<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
+        match self.0 {
+            Value::Array(items) => visit_array(items, visitor),
+            other => other.deserialize_seq(visitor),
+        }
+    }
+
+    fn deserialize_tuple<V: Visitor<'de>>(
+        self,
+        _len: usize,
+        visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        self.deserialize_seq(visitor)
+    }
+
+    fn deserialize_tuple_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        _len: usize,
+        visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        self.deserialize_seq(visitor)
+    }
+
+    fn deserialize_map<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
+        match self.0 {
+            Value::Object(map) => visit_object(map, visitor),
+            other => other.deserialize_map(visitor),
+        }
+    }
+
+    fn deserialize_option<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
+        match self.0 {
+            Value::Null => visitor.visit_none(),
+            other => visitor.visit_some(Strict(other)),
+        }
+    }
+
+    fn deserialize_newtype_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        visitor.visit_newtype_struct(self)
+    }
+
+    fn deserialize_enum<V: Visitor<'de>>(
+        self,
+        name: &'static str,
+        variants: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        // Only unit variants are read this way here (`"preset": "canyon"`); enums with data are
+        // internally tagged objects, read through `deserialize_any`.
+        self.0.deserialize_enum(name, variants, visitor)
+    }
+
+    forward_to_value! {
+        deserialize_bool deserialize_i8 deserialize_i16 deserialize_i32 deserialize_i64
+        deserialize_u8 deserialize_u16 deserialize_u32 deserialize_u64 deserialize_f32
+        deserialize_f64 deserialize_char deserialize_str deserialize_string deserialize_bytes
+        deserialize_byte_buf deserialize_unit deserialize_identifier deserialize_ignored_any
+    }
+
+    fn deserialize_unit_struct<V: Visitor<'de>>(
+        self,
+        name: &'static str,
+        visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        self.0.deserialize_unit_struct(name, visitor)
+    }
+}
+
+/// An array's items, each read strictly; all of them must be taken.
+fn visit_array<'de, V: Visitor<'de>>(
+    items: Vec<Value>,
+    visitor: V,
+) -> Result<V::Value, serde_json::Error> {
+    let len = items.len();
+    let mut seq = Items(items.into_iter());
+    let value = visitor.visit_seq(&mut seq)?;
+    if seq.0.len() == 0 {
+        Ok(value)
+    } else {
+        Err(de::Error::invalid_length(
+            len,
+            &"fewer elements in the list",
+        ))
+    }
+}
+
+fn visit_object<'de, V: Visitor<'de>>(
+    map: Map<String, Value>,
+    visitor: V,
+) -> Result<V::Value, serde_json::Error> {
+    let mut entries = Entries {
+        iter: map.into_iter(),
+        value: None,
+    };
+    let value = visitor.visit_map(&mut entries)?;
+    match entries.iter.next() {
+        None => Ok(value),
+        Some((key, _)) => Err(de::Error::custom(format!("unknown field `{key}`"))),
+    }
+}
+
+struct Items(std::vec::IntoIter<Value>);
+
+impl<'de> SeqAccess<'de> for Items {
+    type Error = serde_json::Error;
+
+    fn next_element_seed<T: DeserializeSeed<'de>>(
+        &mut self,
+        seed: T,
+    ) -> Result<Option<T::Value>, Self::Error> {
+        self.0
+            .next()
+            .map(|item| seed.deserialize(Strict(item)))
+            .transpose()
+    }
+
+    fn size_hint(&self) -> Option<usize> {
+        Some(self.0.len())
+    }
+}
+
+struct Entries {
+    iter: serde_json::map::IntoIter,
+    value: Option<Value>,
+}
+
+impl<'de> MapAccess<'de> for Entries {
+    type Error = serde_json::Error;
+
+    fn next_key_seed<K: DeserializeSeed<'de>>(
+        &mut self,
+        seed: K,
+    ) -> Result<Option<K::Value>, Self::Error> {
+        let Some((key, value)) = self.iter.next() else {
+            return Ok(None);
+        };
+        self.value = Some(value);
+        seed.deserialize(key.into_deserializer()).map(Some)
+    }
+
+    fn next_value_seed<V: DeserializeSeed<'de>>(
+        &mut self,
+        seed: V,
+    ) -> Result<V::Value, Self::Error> {
+        let value = self
+            .value
+            .take()
+            .ok_or_else(|| de::Error::custom("a value was asked for before its key"))?;
+        seed.deserialize(Strict(value))
+    }
+
+    fn size_hint(&self) -> Option<usize> {
+        Some(self.iter.len())
+    }
+}
+
+/// serde's message for data of the wrong shape, in words for whoever wrote the JSON: "invalid
+/// type: string \"eight\", expected u32" becomes "must be a whole number from 0 to 4294967295,
+/// not the text \"eight\"", and no Rust type name (`struct TerrainSpec`, `Vec3`) is left in it.
+/// Messages of other forms (a missing or unknown field, an unknown variant) are kept as they are.
+pub(crate) fn plain(message: &str) -> String {
+    let (head, rest) = message.split_once(", expected ").unwrap_or((message, ""));
+    // serde_json adds where the error is, for errors read from text.
+    let (expected, place) = match rest.rfind(" at line ") {
+        Some(at) => (&rest[..at], &rest[at..]),
+        None => (rest, ""),
+    };
+    let found = if let Some(found) = head.strip_prefix("invalid type: ") {
+        unexpected(found)
+    } else if let Some(found) = head.strip_prefix("invalid value: ") {
+        unexpected(found)
+    } else if let Some(len) = head.strip_prefix("invalid length ") {
+        format!("a list of {len}")
+    } else {
+        return message.to_owned();
+    };
+    format!("must be {}, not {found}{place}", expectation(expected))
+}
+
+/// serde's `Unexpected`, as a message says it.
+fn unexpected(found: &str) -> String {
+    let literal = |s: &str| s.trim_matches('`').to_owned();
+    if let Some(text) = found.strip_prefix("string ") {
+        format!("the text {text}")
+    } else if let Some(n) = found
+        .strip_prefix("integer ")
+        .or_else(|| found.strip_prefix("floating point "))
+        .or_else(|| found.strip_prefix("boolean "))
+    {
+        literal(n)
+    } else {
+        match found {
+            "map" => "an object {...}".into(),
+            "sequence" => "a list [...]".into(),
+            "unit value" | "null" => "null".into(),
+            other => other.into(),
+        }
+    }
+}
+
+/// A visitor's `expecting`, as a message says it.
+fn expectation(expected: &str) -> String {
+    let whole = |max: u64| format!("a whole number from 0 to {max}");
+    match expected {
+        "u8" => whole(u8::MAX.into()),
+        "u16" => whole(u16::MAX.into()),
+        "u32" => whole(u32::MAX.into()),
+        "u64" | "usize" => whole(u64::MAX),
+        "i8" | "i16" | "i32" | "i64" | "isize" => "a whole number".into(),
+        "f32" | "f64" => "a number".into(),
+        "a boolean" => "true or false".into(),
+        "a string" | "a borrowed string" | "a char" => "text".into(),
+        "option" => "a value or null".into(),
+        _ => {
+            if let Some(n) = expected
+                .strip_prefix("a sequence of ")
+                .and_then(|rest| rest.split(' ').next())
+            {
+                format!("a list of {n} numbers")
+            } else if expected.starts_with("struct ") || expected.starts_with("internally tagged") {
+                "an object {...}".into()
+            } else if expected.starts_with("a sequence") || expected.starts_with("tuple") {
+                "a list [...]".into()
+            } else if expected.starts_with("fewer elements") {
+                "a shorter list".into()
+            } else {
+                // Already words (a variant list, "a nonempty string"): no type names in it.
+                expected.to_owned()
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn duplicate_keys_are_found_where_they_are() {
+        let path = |text: &str| match parse_unique(text) {
+            Err(ParseError::Duplicate(d)) => d.path,
+            other => panic!("expected a duplicate, got {other:?}"),
+        };
+        assert_eq!(path(r#"{"a": 1, "a": 2}"#), "a");
+        assert_eq!(path(r#"{"a": [{"b": 1}, {"c": 1, "c": 1}]}"#), "a[1].c");
+        assert!(parse_unique(r#"{"a": {"b": 1}, "b": {"a": 1}}"#).is_ok());
+        assert!(matches!(
+            parse_unique("{\"a\": 1,"),
+            Err(ParseError::Syntax(_))
+        ));
+    }
+
+    #[test]
+    fn serde_messages_lose_their_type_names() {
+        for (serde, plain_words) in [
+            (
+                "invalid type: string \"eight\", expected u32",
+                "must be a whole number from 0 to 4294967295, not the text \"eight\"",
+            ),
+            (
+                "invalid value: integer `-5`, expected u32",
+                "must be a whole number from 0 to 4294967295, not -5",
+            ),
+            (
+                "invalid type: null, expected f32",
+                "must be a number, not null",
+            ),
+            (
+                "invalid type: sequence, expected struct HeadAsset at line 1 column 12",
+                "must be an object {...}, not a list [...] at line 1 column 12",
+            ),
+            (
+                "invalid type: map, expected a sequence of 3 Vec3 values",
+                "must be a list of 3 numbers, not an object {...}",
+            ),
+            ("missing field `kind`", "missing field `kind`"),
+        ] {
+            assert_eq!(plain(serde), plain_words);
+        }
+    }
+}
