@@ -15,13 +15,19 @@ ensure_wasm_toolchain
 
 step "cargo fmt --check" "run 'cargo fmt --manifest-path $manifest' to format the Rust code"
 cargo fmt --manifest-path $manifest -- --check
-step "cargo clippy (native, with the schema feature, and wasm32)" "fix the lints printed above"
-cargo clippy --manifest-path $manifest --all-targets --features schema --quiet -- -D warnings
+step "cargo clippy (native, the schema check with its feature, and wasm32)" "fix the lints printed above"
+cargo clippy --manifest-path $manifest --all-targets --quiet -- -D warnings
+cargo clippy --manifest-path $manifest --features schema --test schema --quiet -- -D warnings
 cargo clippy --manifest-path $manifest --target wasm32-unknown-unknown --lib --quiet -- -D warnings
-# One build for every test, the schema check (tests/schema.rs: the TypeScript types are
-# generated from the Rust ones and current) among them.
-step "cargo test" "a Rust test failed (named above); run it alone with 'cargo test --manifest-path $manifest --features schema NAME'"
-cargo test --manifest-path $manifest --features schema --quiet
+# The tests run the crate as it ships, without features: the `schema` feature changes the types
+# (ts-rs cannot read `deny_unknown_fields` on tagged enums, so it is off there), and only the
+# schema check (tests/schema.rs: the TypeScript types are generated from the Rust ones and
+# current) is built with it.
+step "cargo test" "a Rust test failed (named above); run it alone with 'cargo test --manifest-path $manifest NAME'"
+cargo test --manifest-path $manifest --quiet
+step "the TypeScript schema (cargo test --features schema --test schema)" \
+  "regenerate it: UPDATE_SCHEMA=1 cargo test --manifest-path $manifest --features schema --test schema"
+cargo test --manifest-path $manifest --features schema --test schema --quiet
 
 bash scripts/build-web.sh
 step "tsc --noEmit" "fix the TypeScript errors printed above"

@@ -1,6 +1,6 @@
 // Every page a person opens, checked by axe-core (run from node_modules, nothing fetched): no
 // serious or critical violations.
-import { expect, test, type Frame, type Page } from '@playwright/test';
+import { expect, test, type Frame, type Page } from './guarded';
 import { createRequire } from 'node:module';
 
 const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');

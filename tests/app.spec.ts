@@ -1,5 +1,5 @@
 // The cloud-over-terrain demo in a real Chromium, driven through window.octofield and the UI.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './guarded';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { distinctColors, expectMessage, open, setNumber, watchErrors } from './helpers';
 
@@ -37,19 +37,23 @@ test('the overlay draws every leaf, and N moves the leaf count as the N-objects 
   await open(page);
   const leaves = async () => (await page.evaluate(() => window.octofield.stats()))!.leaves;
   const atN8 = await leaves();
+  const boxes = async () => (await page.evaluate(() => window.octofield.view())).overlayBoxes;
+  // The leaves are made only when the overlay is first shown, not with every load.
+  expect(await boxes()).toBe(0);
   await page.getByLabel('Octree leaves').check();
-  let view = await page.evaluate(() => window.octofield.view());
-  expect(view.overlayVisible).toBe(true);
-  expect(view.overlayBoxes).toBe(atN8);
+  await expect.poll(boxes).toBe(atN8);
+  expect((await page.evaluate(() => window.octofield.view())).overlayVisible).toBe(true);
   await page.getByLabel('Octree leaves').uncheck();
-  view = await page.evaluate(() => window.octofield.view());
-  expect(view.overlayVisible).toBe(false);
+  expect((await page.evaluate(() => window.octofield.view())).overlayVisible).toBe(false);
 
-  // Fewer pieces allowed per leaf: more splits, more leaves; more allowed: fewer.
+  // Fewer pieces allowed per leaf: more splits, more leaves; more allowed: fewer. The new
+  // field's leaves are made when the overlay is shown again.
   await setNumber(page, 'N (max per leaf)', '4');
   await expect.poll(leaves).toBeGreaterThan(atN8);
   const atN4 = await leaves();
-  expect((await page.evaluate(() => window.octofield.view())).overlayBoxes).toBe(atN4);
+  expect(await boxes()).toBe(atN8);
+  await page.getByLabel('Octree leaves').check();
+  await expect.poll(boxes).toBe(atN4);
   await setNumber(page, 'N (max per leaf)', '16');
   await expect.poll(leaves).toBeLessThan(atN8);
   expect((await page.evaluate(() => window.octofield.scene()))!.tree.max_per_leaf).toBe(16);

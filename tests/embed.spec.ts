@@ -1,5 +1,5 @@
 // Embedding a scene in another page: an iframe of embed.html, and the <octofield-scene> element.
-import { expect, test, type Frame, type Page } from '@playwright/test';
+import { expect, test, type Frame, type Page } from './guarded';
 import { ELEMENT_PAGE_BUDGET, pageWeight } from '../scripts/page-weight.mjs';
 import type { Scene } from '../web/src/engine/schema';
 import { distinctColors, fragment } from './helpers';

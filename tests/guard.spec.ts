@@ -1,7 +1,7 @@
 // Collision-free for certain, as a user meets it: the panel's own values that make the paper's
 // field let particles into the ground, with the exact guard on (the default) and turned off in
 // the panel.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './guarded';
 import { open, typeNumber } from './helpers';
 
 interface Sampled {

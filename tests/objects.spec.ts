@@ -1,5 +1,5 @@
 // The airplane through the canyon, and models the user brings, in a real Chromium.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './guarded';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { expectMessage, open, setNumber } from './helpers';
 

@@ -1,6 +1,6 @@
 // A docs page on another origin, as docs are really hosted: the built site (the library, the
 // embed page) on one port, host pages on another, served here by a server of the test's own.
-import { expect, test, type Frame, type Page } from '@playwright/test';
+import { expect, test, type Frame, type Page } from './guarded';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { distinctColors, watchErrors } from './helpers';

@@ -1,5 +1,5 @@
 // The teaching view: the paper's Figures 1-3 live, driven as a teacher would.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './guarded';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import { watchErrors } from './helpers';

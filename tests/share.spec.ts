@@ -1,5 +1,5 @@
 // Sharing a scene by link, keeping it across reloads, and refusing hostile links.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './guarded';
 import { expectMessage, fragment, open, setNumber } from './helpers';
 
 const sceneOf = (page: Page) => page.evaluate(() => window.octofield.scene());

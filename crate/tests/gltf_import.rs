@@ -368,7 +368,10 @@ fn empty_and_foreign_bytes_are_not_gltf() {
         "this is not a glTF 2.0 file: its JSON has no `asset`"
     );
     // An HTML page where a model was expected (a server's "not found" page, say).
-    class!(NotGltf, load(b"<!doctype html><title>404</title>"));
+    assert_eq!(
+        class!(NotGltf, load(b"\n <!doctype html><title>404</title>")),
+        "it is an HTML or XML page (a server's error or sign-in page, perhaps)"
+    );
 }
 
 #[test]

@@ -71,6 +71,11 @@ pub fn load(bytes: &[u8]) -> Result<Import, ImportError> {
         split_glb(bytes)?
     } else if starts_like_json(bytes) {
         (bytes, None)
+    } else if first_byte(bytes) == Some(b'<') {
+        // What a server sends instead of the file it does not have, or will not give.
+        return Err(ImportError::NotGltf(
+            "it is an HTML or XML page (a server's error or sign-in page, perhaps)".into(),
+        ));
     } else {
         return Err(ImportError::NotGltf(
             "expected a binary .glb or a .gltf (JSON) file".into(),
@@ -212,9 +217,14 @@ fn split_glb(bytes: &[u8]) -> Result<(&[u8], Option<&[u8]>), ImportError> {
 
 const BOM: &[u8] = b"\xEF\xBB\xBF";
 
-fn starts_like_json(bytes: &[u8]) -> bool {
+/// The first byte that is not white space (nor a byte-order mark).
+fn first_byte(bytes: &[u8]) -> Option<u8> {
     let bytes = bytes.strip_prefix(BOM).unwrap_or(bytes);
-    bytes.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'{')
+    bytes.iter().copied().find(|b| !b.is_ascii_whitespace())
+}
+
+fn starts_like_json(bytes: &[u8]) -> bool {
+    first_byte(bytes) == Some(b'{')
 }
 
 /// Some writers pad the JSON chunk with zeros rather than spaces, and a `.gltf` saved by an

@@ -617,10 +617,16 @@ fn name(path: &str, text: &str, limit: usize) -> Result<(), SceneError> {
     Ok(())
 }
 
-/// A model's address as a scene may name it: an `http:` or `https:` URL, or one relative to the
+/// A model's address as a scene may name it (`check_model_url` for one typed in before it is
+/// in a scene): an `http:` or `https:` URL, or one relative to the
 /// page that opens the scene, with no user name or password in it (a link must not carry
 /// credentials, nor send the reader's browser to log in somewhere). Read as a browser reads a
 /// URL: a backslash counts as a slash, and letters of the scheme in either case.
+pub fn check_model_url(url: &str) -> Result<(), SceneError> {
+    name("url", url, limits::MAX_URL)?;
+    model_url("url", url)
+}
+
 fn model_url(path: &str, url: &str) -> Result<(), SceneError> {
     let refuse = |why: &str| Err(SceneError::field(path, why.to_string()));
     if url.trim() != url {

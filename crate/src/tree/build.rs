@@ -18,7 +18,7 @@ use std::ops::Range;
 impl<P: Primitive> Tree<P> {
     /// Builds the tree around pieces that `Mesh` or `Polyline` validated (finite, nonzero size),
     /// within `allowance` (and `Allowance::MAX`), calling `progress` with the fraction of the
-    /// volume done, at most about a hundred times.
+    /// volume done, about a hundred times, and again every `PROGRESS_EVERY_NODES` nodes.
     pub(crate) fn from_primitives(
         primitives: &[P],
         params: &TreeParams,
@@ -169,6 +169,12 @@ impl<P: Primitive> Builder<'_, P> {
         }
         let group = (self.slots.len() - 1) / children;
         let first = self.slots.len();
+        // A tree that splits without end in a small part of its volume (N = 1 at depth 20)
+        // may make millions of nodes before a hundredth of the volume is done: it says it is
+        // still at work every so many nodes, so a caller can show it and offer to cancel.
+        if first % PROGRESS_EVERY_NODES < children {
+            (self.progress)(self.done as f32);
+        }
         self.slots.resize(first + children, 0);
         self.counts.resize(first + children, 0);
         self.leaf_starts.resize(first + children, NOT_SURFACE);
@@ -308,6 +314,9 @@ impl<P: Primitive> Builder<'_, P> {
         }
     }
 }
+
+/// Nodes made between progress reports that the volume done alone would not send.
+const PROGRESS_EVERY_NODES: usize = 1 << 16;
 
 /// Marks the nodes of `Builder::leaf_starts` that are not surface leaves.
 const NOT_SURFACE: u32 = u32::MAX;

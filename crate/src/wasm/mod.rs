@@ -117,6 +117,16 @@ pub fn check_scene(scene_json: &str) -> Result<String, JsError> {
     Ok(serde_json::to_string(&checked).expect("a checked scene always serialises"))
 }
 
+/// Whether a model's address may be fetched (http(s), no credentials), before it is: the rule a
+/// scene's `mesh.url` is held to.
+#[wasm_bindgen(js_name = checkModelUrl)]
+pub fn check_model_url(url: &str) -> Result<(), JsError> {
+    crate::scene::check_model_url(url).map_err(|e| match e {
+        crate::SceneError::Field { message, .. } => JsError::new(&message),
+        other => other.into(),
+    })
+}
+
 /// The imported meshes, by name, for scenes whose objects name them. It outlives engines, so
 /// a model can be imported before the scene that uses it is built (a shared link's models are
 /// fetched first).

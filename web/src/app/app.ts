@@ -2,11 +2,10 @@
 // and redo, the scene kept in localStorage and shared by link, and models the user brings.
 import * as THREE from 'three';
 import type { Camera, Scene } from '../engine/schema';
-import { MAX_OVERLAY_LEAVES } from '../engine/views';
 import { Gizmo, type GizmoMode } from '../edit/gizmo';
 import { History } from '../edit/history';
 import { remove, type Edit, type Selection } from '../edit/operations';
-import { fetchModel, loadSceneText } from '../embed/scene-source';
+import { fetchModel, fetchModels, leftOutFiles, openSceneText, type Opened, type PendingModel } from '../embed/scene-source';
 import { Runtime, type CameraOnLoad, type ShownStats } from '../runtime/runtime';
 import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { setSceneAside, REFUSED_KEY, savedScene, saveScene } from '../share/storage';
@@ -15,6 +14,19 @@ import { Panel } from '../ui/panel';
 import { StatsPanel } from '../ui/stats';
 import { EmitterView } from '../view3d/emitters';
 import { objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
+
+/** A new scene (a link, a preset) cancels a build that has run this long rather than wait for
+ * it: a field of millions of nodes can take many seconds before the budget refuses it. */
+const SUPERSEDE_AFTER_MS = 1000;
+
+/** A file name from an address's last part, its percent-escapes decoded where they can be. */
+function safeDecode(part: string): string {
+  try {
+    return decodeURIComponent(part);
+  } catch {
+    return part;
+  }
+}
 
 export class App {
   readonly runtime: Runtime;
@@ -27,7 +39,12 @@ export class App {
   private readonly history = new History();
   private gizmoMode: GizmoMode = 'translate';
   private presets: [string, Scene][] = [];
-  private busy = false;
+  /** Models picked or dropped are brought in one after another, none dropped. */
+  private intake: Promise<void> = Promise.resolve();
+  /** Models on their way in (imported, not yet in a scene): kept when unused ones are let go. */
+  private incoming = new Set<string>();
+  /** The fetches of the last opened link's models, which a newer scene stops. */
+  private linkModels = new AbortController();
   /** Edits are applied one after another, each to the scene the one before it made. */
   private queue: Promise<unknown> = Promise.resolve();
   readonly modelOptions: ModelOptions = { moving: false, tessellate: true, edgeFraction: 0.1 };
@@ -44,27 +61,34 @@ export class App {
         this.panel.showCamera(this.runtime.camera().kind);
         this.emitters.update(scene.emitters);
         this.keep();
-        if (loaded.leftOut.length > 0) {
-          // Said as loudly as an error: part of the scene is missing.
+        const files = loaded.leftOut.length > 0 ? leftOutFiles(this.runtime, scene) : [];
+        if (files.length > 0) {
+          // Said as loudly as an error: part of the scene is missing. (Models by address are
+          // fetched behind the scene, and say why if they cannot be had.)
           this.messages.error(
-            `Left out: ${loaded.leftOut.join(', ')}. A model added from a file cannot travel in a link or survive a reload; add it again.`,
+            `Left out: ${files.join(', ')}. A model added from a file cannot travel in a link or survive a reload; add it again.`,
           );
         }
       },
       stats: (stats: ShownStats) => this.statsPanel.show(stats),
-      progress: (f) => (f === null ? this.progress.done() : this.progress.update('Building the octree fields', f)),
+      progress: (f) =>
+        f === null
+          ? this.progress.done('build')
+          : this.progress.update('build', 'Building the octree fields', f, () => this.runtime.cancelBuild('the build was cancelled')),
       restarted: (reason) => this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`),
+      failed: (reason) => this.messages.error(`The engine cannot run any more: ${reason}.`),
     });
     this.emitters = new EmitterView(this.runtime.stage.scene);
     this.gizmo = new Gizmo(this.runtime.stage, (edit) => void this.commit(edit));
     this.panel = new Panel(root.querySelector<HTMLElement>('.panel')!, this.runtime.view, this.modelOptions, {
-      view: () => {
-        this.runtime.applyView();
-        const v = this.runtime.view;
-        if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
-          this.messages.info(`This octree has too many leaves to draw (more than ${MAX_OVERLAY_LEAVES.toLocaleString('en')}): raise N or lower the depth to see it.`);
-        }
-      },
+      view: () =>
+        void this.runtime.applyView().then(async () => {
+          const v = this.runtime.view;
+          if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
+            const { maxOverlayLeaves } = await this.runtime.engine.limits();
+            this.messages.info(`This octree has too many leaves to draw (more than ${maxOverlayLeaves.toLocaleString('en')}): raise N or lower the depth to see it.`);
+          }
+        }),
       preset: (name) => void this.loadPreset(name),
       addModel: () => root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
       addModelUrl: () => {
@@ -121,51 +145,103 @@ export class App {
   /** Starts with the scene of the link, else the one kept from last time, else the cloud demo;
    * a link pasted into the address bar of the open page later is opened too. */
   async start(): Promise<void> {
-    window.addEventListener('hashchange', () => void this.openLink());
+    window.addEventListener('hashchange', () => void this.openLink().then((why) => why && this.linkRefused(why, 'the scene you had runs on')));
     this.presets = await this.runtime.presets();
-    if (await this.openLink()) return;
+    const why = await this.openLink();
+    if (why === null) return;
     const kept = savedScene();
+    let fallback = 'the demo runs';
     if (kept !== null) {
       try {
-        await loadSceneText(this.runtime, kept, (m) => this.messages.error(m));
-        return;
+        await this.open(kept);
+        fallback = 'your last scene runs';
       } catch (error) {
         setSceneAside();
-        const why = error instanceof Error ? error.message : String(error);
-        this.messages.error(`Your last scene could not be opened (${why}), so the demo runs; it is kept in this browser's storage as "${REFUSED_KEY}".`);
+        const reason = error instanceof Error ? error.message : String(error);
+        this.messages.error(`Your last scene could not be opened (${reason}), so the demo runs; it is kept in this browser's storage as "${REFUSED_KEY}".`);
       }
     }
-    await this.runtime.load(this.presets[0][1], false, 'move');
+    if (fallback === 'the demo runs') await this.runtime.load(this.presets[0][1], false, 'move');
+    if (why !== '') this.linkRefused(why, fallback);
   }
 
-  /** Opens the scene in the URL's fragment, if there is one, as an undoable step; false if
-   * none could be opened (the scene that ran before stays). */
-  private async openLink(): Promise<boolean> {
-    const kept = 'Here is your last scene instead.';
-    const report = (m: string) => this.messages.error(m);
-    let linked: string | null = null;
+  private linkRefused(why: string, instead: string): void {
+    this.messages.error(`This link could not be opened: ${why}. Instead, ${instead}.`);
+  }
+
+  /** Opens the scene in the URL's fragment, if there is one, as an undoable step. The fragment
+   * is taken off the address first, so that a link that cannot be opened (or stalls the page)
+   * is not opened again by a reload, and the same link pasted again is a new one. Resolves with
+   * null when it opened, '' when there was no link, else why it could not be opened. */
+  private async openLink(): Promise<string | null> {
+    const hash = location.hash;
+    if (hash.length <= 1) return '';
+    history.replaceState(null, '', location.pathname + location.search);
+    let text: string | null;
     try {
-      linked = decodeFragment(location.hash);
+      text = decodeFragment(hash);
     } catch (error) {
-      this.messages.error(`This link could not be opened: ${error instanceof LinkError ? error.message : String(error)}. ${kept}`);
-      return false;
+      return error instanceof LinkError ? error.message : String(error);
     }
-    if (linked === null) return false;
-    const text = linked;
+    if (text === null) return '';
+    const linked = text;
+    // A new scene does not wait for a field that has been building for seconds.
+    this.runtime.cancelBuild('a new scene was opened before it was built', SUPERSEDE_AFTER_MS);
     return this.serialized(async () => {
       const before = this.runtime.scene();
       try {
-        await loadSceneText(this.runtime, text, report);
+        await this.open(linked);
         if (before) this.history.push(before);
-        this.updateUndo();
-        // From here on the scene is the user's, kept in storage: later reloads show their edits.
-        history.replaceState(null, '', location.pathname + location.search);
-        return true;
+        this.afterHistory();
+        return null;
       } catch (error) {
-        this.messages.error(`This link could not be opened: ${error instanceof Error ? error.message : String(error)}. ${kept}`);
-        return false;
+        return error instanceof Error ? error.message : String(error);
       }
     });
+  }
+
+  /** Opens a scene's text (a link's, the kept one): checked, built, its notes said, and its
+   * models fetched behind it, each arriving one rebuilding the scene. */
+  private async open(text: string): Promise<void> {
+    this.linkModels.abort();
+    const opened: Opened = await openSceneText(this.runtime, text);
+    for (const note of opened.notes) this.messages.info(note);
+    const signal = (this.linkModels = new AbortController()).signal;
+    void fetchModels(this.runtime, opened.models, {
+      progress: (model, fraction, bytes, cancel) =>
+        this.progress.update(model.url, `Fetching ${objectName(model.object)}${fraction === null ? ` (${(bytes / 2 ** 20).toFixed(1)} MiB)` : ''}`, fraction, cancel),
+      done: (model) => this.progress.done(model.url),
+      arrived: (model) => this.modelArrived(model),
+      failed: (message) => this.messages.error(message),
+    }, signal);
+  }
+
+  /** A link's model is in the engine: the scene as it is now is built again, which gives the
+   * object that was waiting for it its body (the rest flies on). */
+  private modelArrived(model: PendingModel): Promise<void> {
+    this.incoming.add(model.name);
+    return this.serialized(async () => {
+      const scene = this.runtime.scene();
+      try {
+        if (scene) await this.runtime.load(scene);
+      } catch (error) {
+        this.refused(error);
+      } finally {
+        this.incoming.delete(model.name);
+      }
+    });
+  }
+
+  /** After the history changed: the undo buttons, and every imported model that neither the
+   * scene nor the history (nor a model on its way in) names any more let go, in the worker and
+   * here. */
+  private afterHistory(): void {
+    this.updateUndo();
+    const keep = new Set(this.incoming);
+    for (const scene of [this.runtime.scene(), ...this.history.scenes()]) {
+      for (const o of scene?.objects ?? []) if (o.mesh.kind === 'imported') keep.add(o.mesh.name);
+    }
+    void this.runtime.engine.keepOnly(keep).catch(() => undefined);
   }
 
   /** Runs `task` after every change of scene asked for before it has finished: edits, undo and
@@ -186,7 +262,7 @@ export class App {
       try {
         await this.runtime.load(typeof edit === 'function' ? edit(before) : edit, false, camera);
         this.history.push(before);
-        this.updateUndo();
+        this.afterHistory();
       } catch (error) {
         this.refused(error);
       }
@@ -222,7 +298,7 @@ export class App {
         else this.history.revertRedo(target);
         this.refused(error);
       }
-      this.updateUndo();
+      this.afterHistory();
     });
   }
 
@@ -234,6 +310,7 @@ export class App {
   async loadPreset(name: string): Promise<void> {
     const preset = this.presets.find(([n]) => n === name);
     if (!preset) return;
+    this.runtime.cancelBuild('another scene was chosen before it was built', SUPERSEDE_AFTER_MS);
     await this.commit(preset[1], 'move');
   }
 
@@ -337,15 +414,25 @@ export class App {
     });
   }
 
-  /** Adds a .glb or .gltf file to the scene as an object; on any failure the scene is kept. */
-  async addModel(file: Blob, fileName: string, url: string | null = null): Promise<void> {
+  /** Adds a .glb or .gltf file to the scene as an object, after any picked before it (none is
+   * dropped); on any failure the scene is kept. Resolves when this one is in, or refused. */
+  addModel(file: Blob, fileName: string, url: string | null = null): Promise<void> {
+    const next = this.intake.then(() => this.bringIn(file, fileName, url));
+    this.intake = next;
+    return next;
+  }
+
+  private async bringIn(file: Blob, fileName: string, url: string | null): Promise<void> {
     const current = this.runtime.scene();
-    if (!current || this.busy) return;
     const display = objectName(fileName);
-    this.busy = true;
+    if (!current) {
+      this.messages.error(`${display} could not be added: no scene is running yet.`);
+      return;
+    }
     const meshName = uniqueMeshName(current, display, (name) => this.runtime.engine.importedFrom(name) !== undefined);
+    this.incoming.add(meshName);
     try {
-      this.progress.update(`Reading ${display}`, 0);
+      this.progress.update('model', `Reading ${display}`, 0);
       const start = performance.now();
       const summary = await this.runtime.import(meshName, file, url);
       const imported = performance.now();
@@ -361,30 +448,41 @@ export class App {
     } catch (error) {
       this.messages.error(`${display} could not be added: ${error instanceof Error ? error.message : String(error)}`);
     } finally {
-      this.busy = false;
-      this.progress.done();
+      this.incoming.delete(meshName);
+      this.progress.done('model');
     }
   }
 
-  /** A model from an address (this site, or one that allows it): a link can fetch it again. */
+  /** A model from an address (this site, or one that allows it): a link can fetch it again.
+   * The address is checked by the rule a scene's is held to before anything is fetched. */
   async addModelFromUrl(url: string): Promise<void> {
+    const display = objectName(url);
     let model: Blob;
+    let name: string;
+    const fetching = new AbortController();
     try {
-      model = await fetchModel(url);
+      await this.runtime.engine.checkUrl(url);
+      const address = new URL(url, location.href);
+      name = safeDecode(address.pathname.split('/').pop() || '') || 'model';
+      const { maxImportBytes } = await this.runtime.engine.limits();
+      model = await fetchModel(url, maxImportBytes, fetching.signal, (fraction, bytes) =>
+        this.progress.update(url, `Fetching ${display}${fraction === null ? ` (${(bytes / 2 ** 20).toFixed(1)} MiB)` : ''}`, fraction, () => fetching.abort()),
+      );
     } catch (error) {
-      this.messages.error(`${objectName(url)} could not be fetched: ${error instanceof Error ? error.message : String(error)}`);
+      this.messages.error(`${display} could not be fetched: ${error instanceof Error ? error.message : String(error)}`);
       return;
+    } finally {
+      this.progress.done(url);
     }
-    const name = decodeURIComponent(new URL(url, location.href).pathname.split('/').pop() || 'model');
     await this.addModel(model, name, url);
   }
 
   private wireModels(): void {
     const picker = this.root.querySelector<HTMLInputElement>('input[type=file]')!;
     picker.addEventListener('change', () => {
-      const file = picker.files?.[0];
+      const files = [...(picker.files ?? [])];
       picker.value = '';
-      if (file) void this.addModel(file, file.name);
+      for (const file of files) void this.addModel(file, file.name);
     });
     this.root.addEventListener('dragover', (e) => {
       e.preventDefault();
@@ -394,8 +492,7 @@ export class App {
     this.root.addEventListener('drop', (e) => {
       e.preventDefault();
       this.root.classList.remove('dropping');
-      const file = e.dataTransfer?.files[0];
-      if (file) void this.addModel(file, file.name);
+      for (const file of e.dataTransfer?.files ?? []) void this.addModel(file, file.name);
     });
   }
 }

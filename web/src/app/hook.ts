@@ -33,6 +33,9 @@ export interface OctofieldHook {
     overlayBoxes: number;
     overlayVisible: boolean;
     particles: number;
+    /** The imported models the page and its engine hold (a model no scene of the history
+     * names any more is let go). */
+    models: string[];
     /** The objects drawn, with each one's index in the scene (objects left out leave gaps),
      * its geometry's id, which changes only when its mesh is sent again, and its box in the
      * world as drawn. */
@@ -87,6 +90,7 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
       overlayBoxes: r.overlay.boxCount,
       overlayVisible: r.overlay.boxes.visible,
       particles: r.particles.count,
+      models: r.engine.models(),
       objects: (r.objects.group.children as THREE.Mesh[]).map((o) => {
         const box = new THREE.Box3().setFromObject(o);
         return {

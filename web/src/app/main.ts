@@ -27,4 +27,7 @@ installHook(
   },
   ready,
 );
-ready.catch((e: unknown) => app.messages.error(`The demo could not start: ${String(e)}`));
+// An engine that cannot run has said so (EngineClient's `failed`); anything else is said here.
+ready.catch((e: unknown) => {
+  if (app.runtime.engine.usable) app.messages.error(`The demo could not start: ${e instanceof Error ? e.message : String(e)}`);
+});

@@ -41,6 +41,11 @@ export class History {
     this.future.push(scene);
   }
 
+  /** Every scene undo or redo can return to. */
+  scenes(): Scene[] {
+    return [...this.past, ...this.future];
+  }
+
   get canUndo(): boolean {
     return this.past.length > 0;
   }

@@ -32,6 +32,8 @@ export class OctofieldScene extends HTMLElement {
   private loading: Promise<unknown> = Promise.resolve();
   /** Counts the loads asked for: one that is no longer the latest when its turn comes is skipped. */
   private asked = 0;
+  /** Stops fetching the models of the scene before, when another is loaded or the element goes. */
+  private models = new AbortController();
 
   connectedCallback(): void {
     if (this.runtime) return;
@@ -43,11 +45,14 @@ export class OctofieldScene extends HTMLElement {
     try {
       this.runtime = new Runtime(shadow.querySelector<HTMLElement>('.viewport')!, {
         loaded: (scene, loaded) => {
-          const notices = noticesOf(this.runtime!, loaded);
-          if (notices.length > 0) this.say(notices.join(' '));
+          const runtime = this.runtime!;
+          void noticesOf(runtime, scene, loaded).then((notices) => {
+            if (notices.length > 0 && this.runtime === runtime) this.say(notices.join(' '));
+          });
           if (!announced) this.dispatchEvent(new CustomEvent<Scene>('ready', { detail: scene }));
           announced = true;
         },
+        failed: (why) => this.fail(`The scene stopped: ${why}.`),
         stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
       });
     } catch (error) {
@@ -65,6 +70,7 @@ export class OctofieldScene extends HTMLElement {
 
   /** Removed from the page: its engine, drawing and clock stop for good. */
   disconnectedCallback(): void {
+    this.models.abort();
     this.runtime?.dispose();
     this.runtime = null;
     this.shadowRoot?.replaceChildren();
@@ -109,9 +115,13 @@ export class OctofieldScene extends HTMLElement {
     const load = this.loading.then(() => {
       if (ticket !== this.asked || !this.runtime) return;
       this.message!.hidden = true;
-      return loadLinked(this.runtime, this.getAttribute('scene'), (text) => this.fail(text));
+      this.models.abort();
+      this.models = new AbortController();
+      return loadLinked(this.runtime, this.getAttribute('scene'), (text) => this.fail(text), this.models.signal);
     });
     this.loading = load.catch(() => undefined);
+    // Said in the box and by the `error` event; `whenReady` hands the rejection on to whoever asks.
+    load.catch(() => undefined);
     return load;
   }
 

@@ -18,10 +18,11 @@ function say(text: string): void {
 }
 
 const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
-  loaded: (_, loaded) => {
-    const notices = noticesOf(runtime, loaded);
-    if (notices.length > 0) say(notices.join(' '));
-  },
+  loaded: (scene, loaded) =>
+    void noticesOf(runtime, scene, loaded).then((notices) => {
+      if (notices.length > 0) say(notices.join(' '));
+    }),
+  failed: (why) => say(`The scene stopped: ${why}.`),
 });
 runtime.view.boxes = params.get('overlay') === '1';
 runtime.view.fields = false;
@@ -38,7 +39,7 @@ play.addEventListener('click', () => setPlaying(!runtime.isPlaying));
 const open = root.querySelector<HTMLAnchorElement>('[data-action=open]')!;
 open.href = new URL(`./${location.hash}`, location.href).href;
 
-const ready = loadLinked(runtime, location.hash, say);
+const ready = loadLinked(runtime, location.hash, say, new AbortController().signal);
 // A scene that cannot start has said why in the frame; the hook's `ready` rejects with it.
 ready.catch(() => undefined);
 installHook({ runtime, load: (scene) => runtime.load(scene, true, 'move'), setPlaying }, ready);

@@ -1,116 +1,208 @@
 // Where a shared scene comes from: a link's fragment (or a whole link), its models fetched
 // from where they came from; else the cloud demo. The app, embed.html and <octofield-scene>
-// all open links this way.
+// all open links this way: the core checks the scene's text first, nothing it names is fetched
+// unless it accepts it, the scene runs at once, and its models come in behind it, each with
+// progress, a timeout and a cancel.
 import type { Loaded } from '../engine/client';
-import type { Scene } from '../engine/schema';
+import { NOT_FETCHED } from '../engine/protocol';
+import type { ObjectSpec, Scene } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
-import { decodeFragment, LinkError } from '../share/link';
+import { decodeFragment } from '../share/link';
 import { uniqueMeshName } from '../app/models';
-import { MAX_IMPORT_BYTES, MAX_OVERLAY_LEAVES } from '../engine/views';
 
-/** A scene may fetch this many models, each at most the importer's limit. */
+/** A scene may fetch this many models; the others are left out, with a message. */
 const MAX_FETCHED_MODELS = 16;
 
-/** The address a scene names for a model, if it may be fetched: http(s) only (relative
- * addresses resolve against this page), never `data:`, `javascript:` or `file:`. */
-function modelAddress(url: unknown): URL | null {
-  if (typeof url !== 'string' || url.length > 2048) return null;
+/** A fetch that gets nothing for this long is given up. */
+export const STALL_MS = 15_000;
+
+/** A model a running scene names by address, not here yet: `name` is what the engine will hold
+ * it under (the scene names it so), `object` the object's name, for messages. */
+export interface PendingModel {
+  name: string;
+  url: string;
+  object: string;
+}
+
+/** A scene that opened, and what is still to come or was left out of it. */
+export interface Opened {
+  scene: Scene;
+  /** Its models to fetch, in order. */
+  models: PendingModel[];
+  /** What to tell the reader now: what migrating it dropped, models over the limit. */
+  notes: string[];
+}
+
+const reason = (error: unknown) => String(error instanceof Error ? error.message : error);
+
+/** Why a fetch of a model failed, in words. */
+class FetchError extends Error {}
+
+/** The bytes of the model at `url`, without credentials, as they arrive: `progress` hears the
+ * fraction (null when the server gives no length) and the bytes so far; refused past `maxBytes`
+ * (so that a server which gives no length cannot fill the page), after `STALL_MS` with nothing
+ * arriving, and when `signal` aborts. The address must have passed `EngineClient.checkUrl` or
+ * the scene check. */
+export async function fetchModel(
+  url: string,
+  maxBytes: number,
+  signal?: AbortSignal,
+  progress?: (fraction: number | null, bytes: number) => void,
+): Promise<Blob> {
+  const stop = new AbortController();
+  const cancel = () => stop.abort('cancelled');
+  signal?.addEventListener('abort', cancel);
+  let stall = 0;
+  const waiting = () => {
+    clearTimeout(stall);
+    stall = window.setTimeout(() => stop.abort('stalled'), STALL_MS);
+  };
+  const mib = (bytes: number) => `${Math.round(bytes / 2 ** 20)} MiB`;
+  const tooLarge = (size: string) => new FetchError(`too large: ${size}, more than the limit of ${mib(maxBytes)}`);
   try {
-    const address = new URL(url, location.href);
-    return address.protocol === 'https:' || address.protocol === 'http:' ? address : null;
-  } catch {
-    return null;
-  }
-}
-
-/** The bytes of the model at `url` (http(s) only), without credentials; refused past the
- * importer's limit as they arrive, so that a server which gives no length cannot fill the page. */
-export async function fetchModel(url: string): Promise<Blob> {
-  const address = modelAddress(url);
-  if (address === null) throw new Error('its address is not http(s)');
-  const response = await fetch(address, { credentials: 'omit' });
-  if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
-  const tooLarge = () => new Error(`larger than ${MAX_IMPORT_BYTES / 2 ** 20} MiB`);
-  if (Number(response.headers.get('content-length') ?? 0) > MAX_IMPORT_BYTES) throw tooLarge();
-  if (response.body === null) return response.blob();
-  const reader = response.body.getReader();
-  const parts: Uint8Array<ArrayBuffer>[] = [];
-  let size = 0;
-  for (;;) {
-    const { done, value } = await reader.read();
-    if (done) return new Blob(parts);
-    size += value.byteLength;
-    if (size > MAX_IMPORT_BYTES) {
-      void reader.cancel();
-      throw tooLarge();
+    waiting();
+    const response = await fetch(new URL(url, location.href), { credentials: 'omit', signal: stop.signal });
+    if (!response.ok) {
+      const status = `${response.status} ${response.statusText}`.trim();
+      throw new FetchError(response.status === 404 ? `not found (${status})` : `the server refused it (${status})`);
     }
-    parts.push(value);
+    const length = Number(response.headers.get('content-length') ?? NaN);
+    if (length > maxBytes) throw tooLarge(`the server says ${mib(length)}`);
+    if (response.body === null) return await response.blob();
+    const reader = response.body.getReader();
+    const parts: Uint8Array<ArrayBuffer>[] = [];
+    let size = 0;
+    for (;;) {
+      waiting();
+      const { done, value } = await reader.read();
+      if (done) return new Blob(parts);
+      size += value.byteLength;
+      if (size > maxBytes) {
+        void reader.cancel().catch(() => undefined);
+        throw tooLarge(`more than ${mib(maxBytes)} arrived`);
+      }
+      parts.push(value);
+      progress?.(length > 0 ? Math.min(1, size / length) : null, size);
+    }
+  } catch (error) {
+    if (error instanceof FetchError) throw error;
+    if (stop.signal.aborted) {
+      throw new FetchError(stop.signal.reason === 'stalled' ? `timed out: nothing arrived for ${STALL_MS / 1000} s` : 'cancelled');
+    }
+    throw new FetchError(error instanceof TypeError ? NOT_FETCHED : reason(error));
+  } finally {
+    clearTimeout(stall);
+    signal?.removeEventListener('abort', cancel);
+    // Lets go of a body left unread (a refused length) or still coming.
+    stop.abort('done');
   }
 }
 
-/** Imports the models a scene names by address, before the scene is built (objects whose
- * model cannot be had are left out by the engine, which says so). A model already imported
- * from the same address is used again, under whatever name it has; one whose name another
- * model of this session has (a file dropped here, another address) comes in under a name of
- * its own, which the scene returned names. The text is not trusted: only the fields read here
- * are looked at, and the engine validates the rest. */
-export async function fetchModels(runtime: Runtime, scene: Scene, report: (message: string) => void): Promise<Scene> {
-  const objects = Array.isArray(scene.objects) ? scene.objects : [];
+/** The models of an accepted scene that must be fetched, and the scene naming each under the
+ * name it will have here: a model already imported from the same address is used again, under
+ * whatever name it has; one whose name another model of this session has (a file dropped here,
+ * another address) comes in under a name of its own. At most `MAX_FETCHED_MODELS`. */
+function planModels(runtime: Runtime, scene: Scene): Opened {
   const engine = runtime.engine;
   /** The name each model of this scene (by its name in the scene) has in the engine. */
   const names = new Map<string, string>();
-  let fetched = 0;
-  for (const o of objects) {
-    const mesh = o?.mesh;
-    if (mesh?.kind !== 'imported' || typeof mesh.name !== 'string' || mesh.url === null || names.has(mesh.name)) continue;
-    const url = String(mesh.url);
+  const models: PendingModel[] = [];
+  const notes: string[] = [];
+  for (const o of scene.objects) {
+    const mesh = o.mesh;
+    if (mesh.kind !== 'imported' || mesh.url === null || names.has(mesh.name)) continue;
+    const url = mesh.url;
     const here = engine.importedFrom(mesh.name);
     const known = here === url ? mesh.name : engine.importedAs(url);
     if (known !== undefined) {
       names.set(mesh.name, known);
       continue;
     }
-    if (fetched++ >= MAX_FETCHED_MODELS) {
-      report(`The model of "${String(o.name).slice(0, 80)}" is not fetched (at most ${MAX_FETCHED_MODELS} models a scene); it is left out.`);
+    if (models.length >= MAX_FETCHED_MODELS) {
+      notes.push(`The model of "${o.name}" is not fetched (at most ${MAX_FETCHED_MODELS} models a scene); it is left out.`);
+      names.set(mesh.name, mesh.name);
       continue;
     }
-    const name = here === undefined ? mesh.name : uniqueMeshName({ ...scene, objects: objects.filter((x) => x?.mesh) }, mesh.name, (n) => engine.importedFrom(n) !== undefined);
+    const name = here === undefined ? mesh.name : uniqueMeshName(scene, mesh.name, (n) => engine.importedFrom(n) !== undefined);
     names.set(mesh.name, name);
-    try {
-      await runtime.import(name, await fetchModel(url), url);
-    } catch (error) {
-      report(`The model of "${String(o.name).slice(0, 80)}" could not be had from ${url.slice(0, 200)} (${error instanceof Error ? error.message : String(error)}); it is left out.`);
-    }
+    models.push({ name, url, object: o.name });
   }
-  const renamed = (o: Scene['objects'][number]) => {
-    const mesh = o?.mesh;
-    if (mesh?.kind !== 'imported' || mesh.url === null) return o;
-    const name = names.get(mesh.name);
-    return name === undefined || name === mesh.name ? o : { ...o, mesh: { ...mesh, name } };
+  const renamed = (o: ObjectSpec): ObjectSpec => {
+    const mesh = o.mesh;
+    if (mesh.kind !== 'imported' || mesh.url === null) return o;
+    const name = names.get(mesh.name) ?? mesh.name;
+    return name === mesh.name ? o : { ...o, mesh: { ...mesh, name } };
   };
-  return Array.isArray(scene.objects) ? { ...scene, objects: scene.objects.map(renamed) } : scene;
+  return { scene: { ...scene, objects: scene.objects.map(renamed) }, models, notes };
 }
 
-/** Loads a scene's JSON text, its models fetched first, seen from its camera; rejects if the
- * engine refuses it. */
-export async function loadSceneText(runtime: Runtime, json: string, report: (message: string) => void): Promise<Scene> {
-  let scene: Scene;
-  try {
-    scene = JSON.parse(json) as Scene;
-  } catch {
-    throw new LinkError('the link holds no valid scene');
+/** Opens a scene's JSON text: checked by the core first (nothing it names is fetched if it is
+ * refused), then built and shown from its camera at once; its models are left for the caller
+ * to fetch (`fetchModels`). Rejects with the core's reason. */
+export async function openSceneText(runtime: Runtime, text: string): Promise<Opened> {
+  const checked = await runtime.engine.check(text);
+  const opened = planModels(runtime, JSON.parse(checked.scene) as Scene);
+  await runtime.load(opened.scene, true, 'move');
+  const dropped = checked.dropped.length > 0 ? [`This older scene was brought up to date without ${checked.dropped.join(' and ')}.`] : [];
+  return { ...opened, scene: runtime.scene() ?? opened.scene, notes: [...dropped, ...opened.notes] };
+}
+
+/** What `fetchModels` tells its caller as each model comes in or does not. */
+export interface ModelEvents {
+  /** A fetch's progress (null fraction: the size is unknown), with its cancel; `done` when it
+   * is over either way. */
+  progress?(model: PendingModel, fraction: number | null, bytes: number, cancel: () => void): void;
+  done?(model: PendingModel): void;
+  /** The model is in the engine: the caller rebuilds the scene, which then has its object. */
+  arrived(model: PendingModel): Promise<void>;
+  /** Why it could not be had, said in full. */
+  failed(message: string): void;
+}
+
+/** Fetches and imports a scene's models one after another, until `signal` aborts (a newer scene
+ * was opened); never rejects. */
+export async function fetchModels(runtime: Runtime, models: PendingModel[], events: ModelEvents, signal: AbortSignal): Promise<void> {
+  const { maxImportBytes } = await runtime.engine.limits();
+  for (const model of models) {
+    if (signal.aborted) return;
+    const one = new AbortController();
+    const abort = () => one.abort();
+    signal.addEventListener('abort', abort);
+    try {
+      const file = await fetchModel(model.url, maxImportBytes, one.signal, (fraction, bytes) =>
+        events.progress?.(model, fraction, bytes, () => one.abort()),
+      );
+      events.done?.(model);
+      if (signal.aborted) return;
+      await runtime.import(model.name, file, model.url);
+      await events.arrived(model);
+    } catch (error) {
+      events.done?.(model);
+      if (signal.aborted) return;
+      events.failed(`The model of "${model.object}" could not be had from ${model.url.slice(0, 200)}: ${reason(error)}; it is left out.`);
+    } finally {
+      signal.removeEventListener('abort', abort);
+    }
   }
-  await runtime.load(await fetchModels(runtime, scene, report), true, 'move');
-  return runtime.scene()!;
+}
+
+/** The objects of a scene that name a model from a file this page does not have: a file cannot
+ * travel in a link or survive a reload. (Models by address are fetched, and say why if not.) */
+export function leftOutFiles(runtime: Runtime, scene: Scene): string[] {
+  return scene.objects
+    .filter((o) => o.mesh.kind === 'imported' && o.mesh.url === null && runtime.engine.importedFrom(o.mesh.name) === undefined)
+    .map((o) => o.name);
 }
 
 /** What the reader of an embedded scene is told once it is built: objects left out, and an
  * overlay asked for that is too large to draw. */
-export function noticesOf(runtime: Runtime, loaded: Loaded): string[] {
+export async function noticesOf(runtime: Runtime, scene: Scene, loaded: Loaded): Promise<string[]> {
   const notices: string[] = [];
-  if (loaded.leftOut.length > 0) notices.push(`Left out: ${loaded.leftOut.join(', ')} (its model could not be had).`);
+  const files = loaded.leftOut.length > 0 ? leftOutFiles(runtime, scene) : [];
+  if (files.length > 0) notices.push(`Left out: ${files.join(', ')} (a model from a file cannot travel in a link).`);
   if ((runtime.view.boxes || runtime.view.arrows) && runtime.overlayTooLarge) {
-    notices.push(`The octree has too many leaves to draw (more than ${MAX_OVERLAY_LEAVES.toLocaleString('en')}), so the overlay is off.`);
+    const { maxOverlayLeaves } = await runtime.engine.limits();
+    notices.push(`The octree has too many leaves to draw (more than ${maxOverlayLeaves.toLocaleString('en')}), so the overlay is off.`);
   }
   return notices;
 }
@@ -122,11 +214,10 @@ export function fragmentOf(link: string | null): string {
   return hash >= 0 ? link.slice(hash) : link.startsWith('s=') ? `#${link}` : '';
 }
 
-const reason = (error: unknown) => String(error instanceof Error ? error.message : error);
-
-/** Loads the scene a link names into `runtime`; on a bad link says why, and loads the demo.
- * Rejects, having said why, when no scene can run at all (the engine's files did not load). */
-export async function loadLinked(runtime: Runtime, link: string | null, report: (message: string) => void): Promise<void> {
+/** Loads the scene a link names into `runtime`, its models fetched behind it until `signal`
+ * aborts; on a bad link says why, and loads the demo. Rejects, having said why, when no scene
+ * can run at all (the engine's files did not load). */
+export async function loadLinked(runtime: Runtime, link: string | null, report: (message: string) => void, signal: AbortSignal): Promise<void> {
   const demo = async () => runtime.load((await runtime.presets())[0][1], true, 'move');
   try {
     let json: string | null = null;
@@ -136,13 +227,22 @@ export async function loadLinked(runtime: Runtime, link: string | null, report: 
       report(`The scene's link could not be read (${reason(error)}); showing the demo.`);
     }
     if (json === null) return await demo();
+    let opened: Opened;
     try {
-      await loadSceneText(runtime, json, report);
+      opened = await openSceneText(runtime, json);
     } catch (error) {
       if (!runtime.engine.usable) throw error;
       report(`The scene's link could not be opened (${reason(error)}); showing the demo.`);
-      await demo();
+      return await demo();
     }
+    for (const note of opened.notes) report(note);
+    void fetchModels(runtime, opened.models, {
+      arrived: async () => {
+        const scene = runtime.scene();
+        if (scene && !signal.aborted) await runtime.load(scene).catch((e: unknown) => report(reason(e)));
+      },
+      failed: report,
+    }, signal);
   } catch (error) {
     report(`The scene could not start: ${reason(error)}.`);
     throw error;

@@ -7,18 +7,35 @@ import type { Rebuilt, Scene, Stats } from './schema';
  * headers. */
 export const NOT_FETCHED = 'its server did not answer, or does not allow this page to fetch it (CORS)';
 
+/** The core's limits that the page needs (crate/src/wasm: `limits()`), read from the module so
+ * that each is written once. */
+export interface Limits {
+  /** The most leaves the overlay is given; a larger tree is not drawn. */
+  maxOverlayLeaves: number;
+  /** The importer's limit on a file's size, checked by the page as a fetched model arrives. */
+  maxImportBytes: number;
+}
+
 export type Request =
+  /** Parse and validate a scene's text (`Scene::parse`) without building it. */
+  | { kind: 'check'; id: number; scene: string }
+  /** Whether a model's address may be fetched (http(s), no credentials). */
+  | { kind: 'checkUrl'; id: number; url: string }
   /** Build `scene` (JSON), reusing what it can of the running world unless `fresh`. */
   | { kind: 'load'; id: number; scene: string; fresh: boolean }
   /** Advance `steps` steps; fill `buffer` and `poseBuffer` (returned from an earlier frame)
    * with the positions and the objects' poses. */
   | { kind: 'step'; id: number; steps: number; buffer: ArrayBuffer | null; poseBuffer: ArrayBuffer | null; stats: boolean }
   | { kind: 'stats'; id: number }
+  /** The terrain tree's leaves for the overlay, made now (null: more than the overlay's cap). */
+  | { kind: 'leaves'; id: number }
   /** The named scenes of the preset menu, the first being the default (the cloud demo). */
   | { kind: 'presets'; id: number }
   /** Import a glTF file and hold the mesh under `name` for objects that name it. The file is
    * read here, off the page's thread. */
-  | { kind: 'import'; id: number; name: string; file: Blob };
+  | { kind: 'import'; id: number; name: string; file: Blob }
+  /** Let go of the meshes held under `names`: no scene the page can return to names them. */
+  | { kind: 'forget'; id: number; names: string[] };
 
 export interface TerrainData {
   positions: Float32Array;
@@ -48,9 +65,13 @@ export interface ImportSummary {
 }
 
 export type Response =
-  /** Once, when the worker's module has started (`error` null) or could not (why). */
-  | { kind: 'started'; id: 0; error: string | null }
+  /** Once, when the worker's module has started (`error` null, with its limits) or could not
+   * (why). */
+  | { kind: 'started'; id: 0; error: string | null; limits: Limits | null }
   | { kind: 'progress'; id: number; fraction: number }
+  /** A scene the core accepts, as this version writes it, and what migrating it dropped. */
+  | { kind: 'checked'; id: number; scene: string; dropped: string[] }
+  | { kind: 'urlChecked'; id: number }
   | {
       kind: 'loaded';
       id: number;
@@ -58,9 +79,6 @@ export type Response =
       rebuilt: Rebuilt;
       /** Present when the terrain was rebuilt. */
       terrain: TerrainData | null;
-      /** Present when the field was rebuilt and has at most MAX_OVERLAY_LEAVES leaves;
-       * LEAF_STRIDE floats per leaf. */
-      leaves: Float32Array | null;
       /** Present when the objects were rebuilt. */
       objects: ObjectData[] | null;
       /** Objects of the scene left out because their imported mesh is not here. */
@@ -68,12 +86,15 @@ export type Response =
       positions: Float32Array;
       /** POSE_STRIDE floats per object: position.xyz, rotation.xyzw. */
       poses: Float32Array;
-      stats: Stats;
       buildMs: number;
     }
   | { kind: 'stepped'; id: number; positions: Float32Array; poses: Float32Array; stepMs: number; stats: Stats | null }
   | { kind: 'stats'; id: number; stats: Stats }
+  /** LEAF_STRIDE floats per leaf, or null when the tree has more than `maxOverlayLeaves`. */
+  | { kind: 'leaves'; id: number; leaves: Float32Array | null }
   | { kind: 'presets'; id: number; presets: [string, Scene][] }
   | { kind: 'imported'; id: number; summary: ImportSummary }
+  /** The meshes the worker still holds, after a `forget`. */
+  | { kind: 'forgotten'; id: number; models: number }
   /** `fatal`: the module trapped and the worker must be replaced. */
   | { kind: 'failed'; id: number; message: string; fatal: boolean };

@@ -133,7 +133,13 @@ inside_objects: number,
 /**
  * Objects touching the terrain or each other now, by exact triangle tests.
  */
-intersections: number, objects: number, 
+intersections: number, 
+/**
+ * Whether the exact checks behind `inside_objects` and `intersections` looked at
+ * everything; false when they ran out of their work budget (`STATS_WORK`), and those two
+ * count only what was looked at.
+ */
+checks_complete: boolean, objects: number, 
 /**
  * Whether the guard corrects what the field lets through (`StepSettings::guard`).
  */

@@ -11,21 +11,13 @@ export const LEAF_STRIDE = 10;
  * crate/src/wasm/mod.rs; the worker checks it at start-up. */
 export const POSE_STRIDE = 7;
 
-/** The most leaves the overlay draws: past this a tree is too large to draw as boxes (about
- * 1 KiB of vertices a leaf), and its leaves are not sent to the page at all. */
-export const MAX_OVERLAY_LEAVES = 300_000;
-
-/** The importer's limit on a file's size (crate/src/import: 200 MiB), checked before the bytes
- * are read, by the worker for a file and as they arrive for a model fetched by address. */
-export const MAX_IMPORT_BYTES = 200 * 1024 * 1024;
-
+/** Where a leaf's numbers are among its LEAF_STRIDE floats (the size follows min.xyz, and the
+ * magnitude the direction). */
 export const Leaf = {
   MIN_X: 0,
-  SIZE: 3,
   DEPTH: 4,
   COUNT: 5,
   DIR_X: 6,
-  MAGNITUDE: 9,
 } as const;
 
 /** A copy of `length` floats at `ptr`: the copy can be transferred to another thread. */

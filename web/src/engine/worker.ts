@@ -1,9 +1,9 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
 // blocks the page, and everything else talks to it through messages (protocol.ts).
-import init, { Engine, Library, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
-import { NOT_FETCHED, type ImportSummary, type ObjectData, type Request, type Response, type TerrainData } from './protocol';
+import init, { Engine, Library, checkModelUrl, checkScene, leafStride, limits as coreLimits, poseStride, scenePresets } from '../../pkg/octofield.js';
+import { NOT_FETCHED, type ImportSummary, type Limits, type ObjectData, type Request, type Response, type TerrainData } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
-import { LEAF_STRIDE, MAX_IMPORT_BYTES, MAX_OVERLAY_LEAVES, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
+import { LEAF_STRIDE, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
 
 interface WorkerScope {
   postMessage(message: Response, transfer?: Transferable[]): void;
@@ -17,6 +17,7 @@ let engine: Engine | null = null;
 let library: Library;
 /** The bodies (by `Body::id`) whose meshes the page has: the last load's. */
 let meshesSent = new Set<number>();
+let limits: Limits;
 
 /** The WASM module, beside this script wherever it was loaded from (fetched with CORS when
  * that is another origin than the page's). */
@@ -30,6 +31,7 @@ const ready = init({ module_or_path: WASM_URL })
   .then((exports) => {
     memory = exports.memory;
     library = new Library();
+    limits = JSON.parse(coreLimits()) as Limits;
     if (leafStride() !== LEAF_STRIDE || poseStride() !== POSE_STRIDE) {
       throw new Error(`layout mismatch: WASM says ${leafStride()}/${poseStride()}, views.ts says ${LEAF_STRIDE}/${POSE_STRIDE}`);
     }
@@ -37,8 +39,8 @@ const ready = init({ module_or_path: WASM_URL })
 // The page learns that this script ran, and whether the module could start: if not, it says
 // why rather than waiting for answers that never come.
 ready.then(
-  () => scope.postMessage({ kind: 'started', id: 0, error: null }),
-  (error: unknown) => scope.postMessage({ kind: 'started', id: 0, error: error instanceof Error ? error.message : String(error) }),
+  () => scope.postMessage({ kind: 'started', id: 0, error: null, limits }),
+  (error: unknown) => scope.postMessage({ kind: 'started', id: 0, error: error instanceof Error ? error.message : String(error), limits: null }),
 );
 
 function positions(e: Engine, target?: Float32Array): Float32Array {
@@ -80,8 +82,6 @@ function load(id: number, scene: string, fresh: boolean): void {
         indices: copyUints(memory, e.terrainIndicesPtr(), e.terrainIndexCount()),
       }
     : null;
-  const leafCount = e.leafCount();
-  const leaves = rebuilt.field && leafCount <= MAX_OVERLAY_LEAVES ? copyFloats(memory, e.leavesPtr(), LEAF_STRIDE * leafCount) : null;
   const names = JSON.parse(e.objectNames()) as [string, number, number][];
   // Only bodies built since the last load bring their meshes: the page keeps the others.
   const objects: ObjectData[] | null = rebuilt.objects
@@ -95,18 +95,33 @@ function load(id: number, scene: string, fresh: boolean): void {
   const pos = positions(e);
   const transfer: Transferable[] = [pos.buffer];
   if (terrain) transfer.push(terrain.positions.buffer, terrain.indices.buffer);
-  if (leaves) transfer.push(leaves.buffer);
   for (const o of objects ?? []) if (o.positions && o.indices) transfer.push(o.positions.buffer, o.indices.buffer);
   scope.postMessage(
     {
-      kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, leaves, objects,
-      leftOut: JSON.parse(e.leftOut()) as string[], positions: pos, poses: poses(e), stats: stats(e), buildMs,
+      kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, objects,
+      leftOut: JSON.parse(e.leftOut()) as string[], positions: pos, poses: poses(e), buildMs,
     },
     transfer,
   );
 }
 
 async function handle(request: Request): Promise<void> {
+  if (request.kind === 'check') {
+    const checked = JSON.parse(checkScene(request.scene)) as { scene: string; dropped: string[] };
+    scope.postMessage({ kind: 'checked', id: request.id, ...checked });
+    return;
+  }
+  if (request.kind === 'checkUrl') {
+    checkModelUrl(request.url);
+    scope.postMessage({ kind: 'urlChecked', id: request.id });
+    return;
+  }
+  if (request.kind === 'forget') {
+    for (const name of request.names) library.removeModel(name);
+    engine?.useLibrary(library);
+    scope.postMessage({ kind: 'forgotten', id: request.id, models: library.modelCount() });
+    return;
+  }
   if (request.kind === 'load') {
     load(request.id, request.scene, request.fresh);
     return;
@@ -117,8 +132,8 @@ async function handle(request: Request): Promise<void> {
   }
   if (request.kind === 'import') {
     // The importer refuses more, but only after the bytes are in WASM memory: refuse first.
-    if (request.file.size > MAX_IMPORT_BYTES) {
-      throw new Error(`the model is too large: ${(request.file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of ${MAX_IMPORT_BYTES / 2 ** 20} MiB`);
+    if (request.file.size > limits.maxImportBytes) {
+      throw new Error(`the model is too large: ${(request.file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of ${limits.maxImportBytes / 2 ** 20} MiB`);
     }
     const bytes = new Uint8Array(await request.file.arrayBuffer());
     const summary = JSON.parse(library.importModel(request.name, bytes)) as ImportSummary;
@@ -135,6 +150,9 @@ async function handle(request: Request): Promise<void> {
     const s = request.stats ? stats(engine) : null;
     const p = poses(engine, request.poseBuffer ? new Float32Array(request.poseBuffer) : undefined);
     scope.postMessage({ kind: 'stepped', id: request.id, positions: pos, poses: p, stepMs, stats: s }, [pos.buffer, p.buffer]);
+  } else if (request.kind === 'leaves') {
+    const leaves = engine.prepareLeaves() ? copyFloats(memory, engine.leavesPtr(), LEAF_STRIDE * engine.leafCount()) : null;
+    scope.postMessage({ kind: 'leaves', id: request.id, leaves }, leaves ? [leaves.buffer] : []);
   } else {
     scope.postMessage({ kind: 'stats', id: request.id, stats: stats(engine) });
   }

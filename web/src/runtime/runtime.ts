@@ -67,6 +67,8 @@ export interface RuntimeEvents {
   progress?(fraction: number | null): void;
   /** The engine stopped and was restarted with the last scene that loaded. */
   restarted?(reason: string): void;
+  /** The engine cannot run any more (its files did not load, or it kept stopping). */
+  failed?(reason: string): void;
 }
 
 export class Runtime {
@@ -108,9 +110,13 @@ export class Runtime {
     this.overlay = new OverlayView(this.stage.scene);
     this.fields = new FieldView(this.stage.scene);
     this.objects = new ObjectsView(this.stage.scene);
-    this.engine = new EngineClient((loaded, reason) => {
-      this.accept(loaded);
-      this.events.restarted?.(reason);
+    this.engine = new EngineClient({
+      restarted: (loaded, reason, crashed) => {
+        void this.accept(loaded).then(() => {
+          if (crashed) this.events.restarted?.(reason);
+        });
+      },
+      failed: (reason) => this.events.failed?.(reason),
     });
     requestAnimationFrame((t) => this.frame(t));
   }
@@ -124,17 +130,26 @@ export class Runtime {
       const loaded = await this.engine.load(JSON.stringify(scene), fresh, (f) => {
         if (performance.now() - started > 100) this.events.progress?.(f);
       });
-      this.accept(loaded, camera);
+      await this.accept(loaded, camera);
     } finally {
       this.events.progress?.(null);
     }
   }
 
-  private accept(loaded: Loaded, camera: CameraOnLoad = 'adopt'): void {
+  /** Stops a build that has run for `after` milliseconds, for a new scene that should not wait
+   * for it; the scene that ran before comes back (`EngineClient.cancelBuild`). */
+  cancelBuild(why: string, after = 0): boolean {
+    return this.engine.cancelBuild(why, after);
+  }
+
+  /** Shows a scene the engine built, then (as a request of their own, so that no build waits
+   * for them) its overlay's leaves if the overlay is on and its stats, and only then says it is
+   * loaded. A stopped engine leaves the overlay empty and the stats as they were. */
+  private async accept(loaded: Loaded, camera: CameraOnLoad = 'adopt'): Promise<void> {
     const scene = JSON.parse(loaded.scene) as Scene;
     const first = this.current === null;
     if (loaded.terrain) this.terrain.update(loaded.terrain);
-    if (loaded.rebuilt.field) this.overlay.update(loaded.leaves);
+    if (loaded.rebuilt.field) this.overlay.invalidate();
     if (loaded.objects) this.objects.update(loaded.objects);
     this.objects.setPoses(loaded.poses);
     if (loaded.terrain) this.stage.fitDepth(this.terrain.bounds());
@@ -143,9 +158,13 @@ export class Runtime {
     this.volume = this.fieldVolume(scene);
     this.fields.update(scene.fields, this.volume);
     this.recycled = this.particles.setPositions(loaded.positions);
-    this.setStats(loaded.stats);
-    this.applyView();
     this.stage.invalidate();
+    try {
+      await this.applyView();
+      this.setStats(await this.engine.stats());
+    } catch {
+      // The engine stopped meanwhile: it says so itself, and a restart loads the scene again.
+    }
     this.events.loaded?.(scene, loaded);
   }
 
@@ -171,9 +190,10 @@ export class Runtime {
     this.stage.invalidate();
   }
 
-  /** Whether the terrain's tree is too large for the overlay to draw. */
+  /** Whether the terrain's tree is too large for the overlay to draw (known once it was
+   * asked to draw it). */
   get overlayTooLarge(): boolean {
-    return (this.latest?.leaves ?? 0) > this.overlay.boxCount;
+    return this.overlay.tooLarge;
   }
 
   /** The terrain's surrounding volume, from its bounds and the dead space (paper section 3). */
@@ -184,10 +204,24 @@ export class Runtime {
     return new THREE.Box3().setFromCenterAndSize(box.getCenter(new THREE.Vector3()), new THREE.Vector3(side, side, side));
   }
 
-  /** Applies `view` (changed by the caller) to the drawing. */
-  applyView(): void {
+  /** Applies `view` (changed by the caller) to the drawing; the overlay's leaves are asked of
+   * the engine the first time it is shown after the field was built. Resolves when they are
+   * drawn (or the engine, stopped, could not give them); never rejects. */
+  async applyView(): Promise<void> {
     const v = this.view;
     this.overlay.show(v.boxes, v.arrows);
+    this.applyFilter();
+    if ((v.boxes || v.arrows) && this.overlay.stale) {
+      try {
+        if (await this.overlay.fill(() => this.engine.leaves())) this.stage.invalidate();
+      } catch {
+        // The engine stopped: it says so itself, and a restart builds the field again.
+      }
+    }
+  }
+
+  private applyFilter(): void {
+    const v = this.view;
     const axis = { none: -1, x: 0, y: 1, z: 2 }[v.slice];
     const lo = axis >= 0 ? this.volume.min.getComponent(axis) : 0;
     const hi = axis >= 0 ? this.volume.max.getComponent(axis) : 0;

@@ -34,9 +34,18 @@ export function encodeScene(scene: Scene): string {
   return `#s=${toBase64Url(deflateSync(strToU8(JSON.stringify(scene)), { level: 9 }))}`;
 }
 
-/** The scene JSON text in a fragment, or `null` when the fragment holds no scene. */
+/** The scene JSON text in a fragment, or `null` when the fragment holds no scene. A fragment
+ * that a mail client or chat percent-encoded (`#s%3D...`) is read as the link it was. */
 export function decodeFragment(fragment: string): string | null {
-  const match = /^#?s=(.*)$/s.exec(fragment);
+  let text = fragment.startsWith('#') ? fragment.slice(1) : fragment;
+  if (/^s%3d/i.test(text)) {
+    try {
+      text = decodeURIComponent(text);
+    } catch {
+      throw new LinkError('the link is garbled: its percent-encoding is broken');
+    }
+  }
+  const match = /^s=(.*)$/s.exec(text);
   if (!match) return null;
   const data = match[1];
   if (data.length > MAX_LINK_CHARS) throw new LinkError(`the link is too long for a scene (${data.length} characters)`);

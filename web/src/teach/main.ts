@@ -387,8 +387,13 @@ async function start(): Promise<void> {
   });
 }
 
+/** The page's start; a module that cannot load leaves a message, not a blank page, and no
+ * rejection that nobody handles (`ready` hands it on to whoever asks). */
+const ready = start();
+ready.catch((error: unknown) => message(`The figure could not start: ${error instanceof Error ? error.message : String(error)}.`));
+
 window.octofieldFigure = {
-  ready: start(),
+  ready,
   state: () => state,
   leaves: () => model.leaves.length,
   depth: () => model.depth,

@@ -21,6 +21,8 @@ export class Messages {
   }
 
   private show(text: string, kind: 'error' | 'info'): void {
+    // Emptied first, so that the same message said again is announced again.
+    this.box.textContent = '';
     this.box.textContent = text;
     this.box.dataset.kind = kind;
     this.box.hidden = false;
@@ -33,30 +35,49 @@ export class Messages {
   }
 }
 
-/** A progress bar for long builds, shown only when one is under way. */
+/** Progress bars for what takes a while (a build, a model on its way), one a row, each shown
+ * only while it is under way and with a Cancel button when it can be cancelled. */
 export class Progress {
   private readonly box: HTMLElement;
-  private readonly bar: HTMLProgressElement;
-  private readonly label: HTMLElement;
+  private readonly rows = new Map<string, { row: HTMLElement; label: HTMLElement; bar: HTMLProgressElement; cancel: HTMLButtonElement }>();
 
   constructor(parent: HTMLElement) {
     this.box = document.createElement('div');
     this.box.className = 'progress';
     this.box.hidden = true;
-    this.label = document.createElement('span');
-    this.bar = document.createElement('progress');
-    this.bar.max = 1;
-    this.box.append(this.label, this.bar);
     parent.appendChild(this.box);
   }
 
-  update(what: string, fraction: number): void {
-    this.label.textContent = `${what} ${Math.round(fraction * 100)}%`;
-    this.bar.value = fraction;
+  /** Shows the task `key` at `fraction` (null: how far is not known), with `cancel` if given. */
+  update(key: string, what: string, fraction: number | null, cancel?: () => void): void {
+    let row = this.rows.get(key);
+    if (!row) {
+      const element = document.createElement('div');
+      element.className = 'progress-row';
+      const label = document.createElement('span');
+      const bar = document.createElement('progress');
+      bar.max = 1;
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.textContent = 'Cancel';
+      element.append(label, bar, button);
+      this.box.appendChild(element);
+      row = { row: element, label, bar, cancel: button };
+      this.rows.set(key, row);
+    }
+    row.label.textContent = fraction === null ? what : `${what} ${Math.round(fraction * 100)}%`;
+    if (fraction === null) row.bar.removeAttribute('value');
+    else row.bar.value = fraction;
+    row.bar.setAttribute('aria-label', what);
+    row.cancel.hidden = !cancel;
+    row.cancel.onclick = cancel ? () => cancel() : null;
+    row.cancel.setAttribute('aria-label', `Cancel: ${what}`);
     this.box.hidden = false;
   }
 
-  done(): void {
-    this.box.hidden = true;
+  done(key: string): void {
+    this.rows.get(key)?.row.remove();
+    this.rows.delete(key);
+    this.box.hidden = this.rows.size === 0;
   }
 }

@@ -7,11 +7,17 @@ const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
   ['fps', 'Frame rate', (s) => `${s.fps.toFixed(0)} fps`],
   ['leaves', 'Octree leaves', (s) => `${s.leaves.toLocaleString('en')} (depth ${s.tree_depth})`],
   ['min_clearance', 'Min clearance', (s) => (s.min_clearance === null ? '–' : s.min_clearance.toFixed(2))],
-  ['penetrations', 'Penetrations', (s) => String(s.penetrations)],
+  ['penetrations', 'Penetrations', (s) => atLeast(s, s.penetrations)],
   ['objects', 'Objects', (s) => String(s.objects)],
-  ['intersections', 'Intersections', (s) => String(s.intersections)],
+  ['intersections', 'Intersections', (s) => atLeast(s, s.intersections)],
   ['guard', 'Guard', guardText],
 ];
+
+/** A count of the exact checks, which on a scene too large to check in full within their work
+ * budget count what they looked at. */
+function atLeast(s: ShownStats, n: number): string {
+  return s.checks_complete ? String(n) : `at least ${n} (not all checked)`;
+}
 
 /** How often the exact guard had to stop what the field let through. */
 function guardText(s: ShownStats): string {

@@ -1,19 +1,23 @@
-// The octree overlay: every leaf's box as one line-segment geometry coloured by depth, optional
-// force arrows, and a depth filter and a slice plane applied in the vertex shader, so changing
-// them costs nothing however many leaves there are.
+// The octree overlay: every leaf's box (and optional force arrow) drawn as instances of one
+// small line geometry, read straight from the leaves the engine sent (LEAF_STRIDE floats each,
+// no copy); a depth filter and a slice plane applied in the vertex shader, so changing them
+// costs nothing however many leaves there are. The leaves are asked of the engine only when the
+// overlay is shown, and never for a tree over the overlay's cap (the engine refuses to make them).
 import * as THREE from 'three';
 import { LEAF_STRIDE, Leaf } from '../engine/views';
 
-/** The twelve edges of a unit cube, as pairs of corner numbers (bit 0 = x, 1 = y, 2 = z). */
+/** The twelve edges of a unit cube, as pairs of corners (bit 0 = x, 1 = y, 2 = z). */
 const EDGES = [0, 1, 2, 3, 4, 5, 6, 7, 0, 2, 1, 3, 4, 6, 5, 7, 0, 4, 1, 5, 2, 6, 3, 7];
 
-const UP = new THREE.Vector3(0, 1, 0);
-const ACROSS = new THREE.Vector3(1, 0, 0);
+/** An arrow in its own plane, in units of its length: a shaft from the leaf's centre along its
+ * direction, and two barbs back from the tip (x along the shaft, y across it). */
+const ARROW = [0, 0, 1, 0, 1, 0, 0.7, 0.18, 1, 0, 0.7, -0.18];
 
 const vertexShader = /* glsl */ `
+  attribute vec4 aBox;
   attribute float aDepth;
-  attribute vec3 aCenter;
-  attribute float aSurface;
+  attribute float aCount;
+  attribute vec3 aDir;
   uniform float uMinDepth;
   uniform float uMaxDepth;
   uniform float uDeepest;
@@ -22,18 +26,27 @@ const vertexShader = /* glsl */ `
   uniform float uArrows;
   varying vec3 vColor;
   void main() {
+    vec3 center = aBox.xyz + 0.5 * aBox.w;
     bool hidden = aDepth < uMinDepth || aDepth > uMaxDepth;
-    if (uSliceAxis >= 0) hidden = hidden || aCenter[uSliceAxis] > uSlice;
+    if (uSliceAxis >= 0) hidden = hidden || center[uSliceAxis] > uSlice;
     if (hidden) {
       gl_Position = vec4(0.0, 0.0, -2.0, 1.0);
       return;
     }
-    float t = uDeepest > 1.0 ? (aDepth - 1.0) / (uDeepest - 1.0) : 1.0;
-    vec3 deep = vec3(0.85, 0.18, 0.12);
-    vec3 shallow = vec3(0.15, 0.35, 0.85);
-    vColor = uArrows > 0.5 ? mix(vec3(0.1, 0.1, 0.1), vec3(0.95, 0.35, 0.0), aSurface)
-                           : mix(shallow, deep, t);
-    gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+    float surface = aCount > 0.0 ? 1.0 : 0.0;
+    vec3 world;
+    if (uArrows > 0.5) {
+      // Barbs in a plane through the shaft: across it, away from whichever axis it is not near.
+      vec3 side = normalize(cross(abs(aDir.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0), aDir));
+      float length = 0.42 * aBox.w;
+      world = center + (aDir * position.x + side * position.y) * length;
+      vColor = mix(vec3(0.1, 0.1, 0.1), vec3(0.95, 0.35, 0.0), surface);
+    } else {
+      world = aBox.xyz + position * aBox.w;
+      float t = uDeepest > 1.0 ? (aDepth - 1.0) / (uDeepest - 1.0) : 1.0;
+      vColor = mix(vec3(0.15, 0.35, 0.85), vec3(0.85, 0.18, 0.12), t);
+    }
+    gl_Position = projectionMatrix * modelViewMatrix * vec4(world, 1.0);
   }
 `;
 
@@ -67,12 +80,26 @@ function material(arrows: boolean): THREE.ShaderMaterial {
   });
 }
 
+/** The line geometry every leaf is an instance of: `vertices` (x y z each) for one leaf. */
+function template(vertices: number[]): THREE.InstancedBufferGeometry {
+  const geometry = new THREE.InstancedBufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(vertices, 3));
+  geometry.instanceCount = 0;
+  return geometry;
+}
+
+const BOX = EDGES.flatMap((corner) => [corner & 1, (corner >> 1) & 1, (corner >> 2) & 1]);
+const ARROW_3D = Array.from({ length: ARROW.length / 2 }, (_, i) => [ARROW[2 * i], ARROW[2 * i + 1], 0]).flat();
+
 export class OverlayView {
-  readonly boxes = new THREE.LineSegments(new THREE.BufferGeometry(), material(false));
-  readonly arrows = new THREE.LineSegments(new THREE.BufferGeometry(), material(true));
+  readonly boxes = new THREE.LineSegments(template(BOX), material(false));
+  readonly arrows = new THREE.LineSegments(template(ARROW_3D), material(true));
   private leafCount = 0;
-  /** Leaves not yet turned into geometry: that waits until the overlay is first shown. */
-  private pending: Float32Array | null = null;
+  /** Whether the leaves drawn are of an older field: new ones are asked for when next shown. */
+  private outdated = true;
+  private overCap = false;
+  /** The request for leaves under way, which a second `fill` waits for. */
+  private filling: Promise<boolean> | null = null;
 
   constructor(parent: THREE.Object3D) {
     for (const lines of [this.boxes, this.arrows]) {
@@ -87,87 +114,62 @@ export class OverlayView {
     return this.leafCount;
   }
 
-  /** New leaves (null: too many to draw); drawn when the overlay is shown. */
-  update(leaves: Float32Array | null): void {
-    this.pending = leaves ?? new Float32Array();
+  /** Whether the last field's tree had more leaves than the overlay's cap. */
+  get tooLarge(): boolean {
+    return this.overCap;
+  }
+
+  /** Whether the leaves drawn (if any) are of an older field. */
+  get stale(): boolean {
+    return this.outdated;
+  }
+
+  /** The field was built again: its leaves are asked for when the overlay is next shown. */
+  invalidate(): void {
+    this.outdated = true;
+  }
+
+  /** Draws the leaves `get` brings (null: too many to draw); true if it drew any. */
+  fill(get: () => Promise<Float32Array | null>): Promise<boolean> {
+    this.filling ??= (async () => {
+      try {
+        this.outdated = false;
+        const leaves = await get();
+        this.update(leaves);
+        return leaves !== null;
+      } catch (error) {
+        this.outdated = true;
+        throw error;
+      } finally {
+        this.filling = null;
+      }
+    })();
+    return this.filling;
+  }
+
+  private update(leaves: Float32Array | null): void {
+    this.overCap = leaves === null;
+    const data = leaves ?? new Float32Array(LEAF_STRIDE);
     this.leafCount = leaves ? leaves.length / LEAF_STRIDE : 0;
-    if (this.boxes.visible || this.arrows.visible) this.build();
-  }
-
-  private build(): void {
-    const leaves = this.pending;
-    this.pending = null;
-    if (!leaves) return;
-    const n = leaves.length / LEAF_STRIDE;
-    const boxPositions = new Float32Array(n * 24 * 3);
-    const boxDepth = new Float32Array(n * 24);
-    const boxCenter = new Float32Array(n * 24 * 3);
-    const boxSurface = new Float32Array(n * 24);
-    // An arrow: a shaft and two barbs, from the leaf's centre along its direction.
-    const arrowPositions = new Float32Array(n * 6 * 3);
-    const arrowDepth = new Float32Array(n * 6);
-    const arrowCenter = new Float32Array(n * 6 * 3);
-    const arrowSurface = new Float32Array(n * 6);
-    const dir = new THREE.Vector3();
-    const side = new THREE.Vector3();
-    const tip = new THREE.Vector3();
+    const buffer = new THREE.InstancedInterleavedBuffer(data, LEAF_STRIDE);
     let deepest = 1;
-    for (let i = 0; i < n; i++) {
-      const o = i * LEAF_STRIDE;
-      const [x, y, z, size] = [leaves[o + Leaf.MIN_X], leaves[o + 1], leaves[o + 2], leaves[o + Leaf.SIZE]];
-      const depth = leaves[o + Leaf.DEPTH];
-      const surface = leaves[o + Leaf.COUNT] > 0 ? 1 : 0;
-      deepest = Math.max(deepest, depth);
-      const [cx, cy, cz] = [x + size / 2, y + size / 2, z + size / 2];
-      for (let e = 0; e < 24; e++) {
-        const corner = EDGES[e];
-        const v = i * 24 + e;
-        boxPositions.set([x + (corner & 1) * size, y + ((corner >> 1) & 1) * size, z + ((corner >> 2) & 1) * size], v * 3);
-        boxDepth[v] = depth;
-        boxCenter.set([cx, cy, cz], v * 3);
-        boxSurface[v] = surface;
-      }
-      dir.set(leaves[o + Leaf.DIR_X], leaves[o + Leaf.DIR_X + 1], leaves[o + Leaf.DIR_X + 2]);
-      const length = size * 0.42;
-      tip.set(cx, cy, cz).addScaledVector(dir, length);
-      // Barbs in a plane through the shaft: across it, away from whichever axis it is not near.
-      side.copy(Math.abs(dir.y) < 0.9 ? UP : ACROSS).cross(dir).normalize();
-      const barb = length * 0.3;
-      const back = tip.clone().addScaledVector(dir, -barb);
-      const a = back.clone().addScaledVector(side, barb * 0.6);
-      const b = back.clone().addScaledVector(side, -barb * 0.6);
-      arrowPositions.set([cx, cy, cz, tip.x, tip.y, tip.z, tip.x, tip.y, tip.z, a.x, a.y, a.z, tip.x, tip.y, tip.z, b.x, b.y, b.z], i * 18);
-      for (let k = 0; k < 6; k++) {
-        arrowDepth[i * 6 + k] = depth;
-        arrowCenter.set([cx, cy, cz], (i * 6 + k) * 3);
-        arrowSurface[i * 6 + k] = surface;
-      }
+    for (let i = 0; i < this.leafCount; i++) deepest = Math.max(deepest, data[i * LEAF_STRIDE + Leaf.DEPTH]);
+    for (const lines of [this.boxes, this.arrows]) {
+      const geometry = lines.geometry as THREE.InstancedBufferGeometry;
+      // Lets the renderer free the buffers of the leaves drawn before.
+      geometry.dispose();
+      geometry.setAttribute('aBox', new THREE.InterleavedBufferAttribute(buffer, 4, Leaf.MIN_X));
+      geometry.setAttribute('aDepth', new THREE.InterleavedBufferAttribute(buffer, 1, Leaf.DEPTH));
+      geometry.setAttribute('aCount', new THREE.InterleavedBufferAttribute(buffer, 1, Leaf.COUNT));
+      geometry.setAttribute('aDir', new THREE.InterleavedBufferAttribute(buffer, 3, Leaf.DIR_X));
+      geometry.instanceCount = this.leafCount;
+      lines.material.uniforms.uDeepest.value = deepest;
     }
-    this.replace(this.boxes, boxPositions, boxDepth, boxCenter, boxSurface);
-    this.replace(this.arrows, arrowPositions, arrowDepth, arrowCenter, arrowSurface);
-    for (const lines of [this.boxes, this.arrows]) lines.material.uniforms.uDeepest.value = deepest;
-  }
-
-  private replace(
-    lines: THREE.LineSegments<THREE.BufferGeometry, THREE.ShaderMaterial>,
-    positions: Float32Array,
-    depth: Float32Array,
-    center: Float32Array,
-    surface: Float32Array,
-  ): void {
-    const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-    geometry.setAttribute('aDepth', new THREE.BufferAttribute(depth, 1));
-    geometry.setAttribute('aCenter', new THREE.BufferAttribute(center, 3));
-    geometry.setAttribute('aSurface', new THREE.BufferAttribute(surface, 1));
-    lines.geometry.dispose();
-    lines.geometry = geometry;
   }
 
   show(boxes: boolean, arrows: boolean): void {
     this.boxes.visible = boxes;
     this.arrows.visible = arrows;
-    if (boxes || arrows) this.build();
   }
 
   filter(f: OverlayFilter): void {
