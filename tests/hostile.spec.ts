@@ -210,9 +210,9 @@ test("a link's models that cannot be had say the real reason, and the scene runs
     ['page.glb', /this is not a glTF 2\.0 file: it is an HTML or XML page \(a server's error or sign-in page, perhaps\)/],
     ['junk.glb', /this is not a glTF 2\.0 file: expected a binary \.glb or a \.gltf \(JSON\) file/],
     ['warp.glb', /the model requires the extension 'ACME_space_warp', and this importer does not support it/],
-    ['no-cors.glb', /does not allow this page to fetch it \(CORS\)/],
+    ['no-cors.glb', /its server did not answer, or does not allow this page to fetch it \(CORS\)/],
     ['huge.glb', /too large: the server says 300 MiB, more than the limit of 200 MiB/],
-    ['endless.glb', /too large: more than 200 MiB arrived/],
+    ['endless.glb', /too large: more than the limit of 200 MiB arrived/],
     ['stall.glb', /timed out: nothing arrived for 15 s/],
   ];
   for (const [file, reason] of cases) {

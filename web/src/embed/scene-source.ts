@@ -58,7 +58,8 @@ export async function fetchModel(
     stall = window.setTimeout(() => stop.abort('stalled'), STALL_MS);
   };
   const mib = (bytes: number) => `${Math.round(bytes / 2 ** 20)} MiB`;
-  const tooLarge = (size: string) => new FetchError(`too large: ${size}, more than the limit of ${mib(maxBytes)}`);
+  const limit = `the limit of ${mib(maxBytes)}`;
+  const tooLarge = (detail: string) => new FetchError(`too large: ${detail}`);
   try {
     waiting();
     const response = await fetch(new URL(url, location.href), { credentials: 'omit', signal: stop.signal });
@@ -67,7 +68,7 @@ export async function fetchModel(
       throw new FetchError(response.status === 404 ? `not found (${status})` : `the server refused it (${status})`);
     }
     const length = Number(response.headers.get('content-length') ?? NaN);
-    if (length > maxBytes) throw tooLarge(`the server says ${mib(length)}`);
+    if (length > maxBytes) throw tooLarge(`the server says ${mib(length)}, more than ${limit}`);
     if (response.body === null) return await response.blob();
     const reader = response.body.getReader();
     const parts: Uint8Array<ArrayBuffer>[] = [];
@@ -79,7 +80,7 @@ export async function fetchModel(
       size += value.byteLength;
       if (size > maxBytes) {
         void reader.cancel().catch(() => undefined);
-        throw tooLarge(`more than ${mib(maxBytes)} arrived`);
+        throw tooLarge(`more than ${limit} arrived`);
       }
       parts.push(value);
       progress?.(length > 0 ? Math.min(1, size / length) : null, size);
