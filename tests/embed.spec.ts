@@ -131,17 +131,19 @@ test('scene links set one after another on the element load in turn, and the las
   const edited: Scene = { ...demo, tree: { ...demo.tree, max_per_leaf: 5 } };
   await page.route('**/models/box.glb', async (route) => {
     await new Promise((resolve) => setTimeout(resolve, 1500));
-    await route.continue();
+    // The element may have given up on it meanwhile.
+    await route.continue().catch(() => undefined);
   });
   const asked = page.waitForRequest('**/models/box.glb');
-  const fetched = page.waitForResponse('**/models/box.glb');
   await element.evaluate((e, link) => e.setAttribute('scene', link), fragment(JSON.stringify(withModel)));
-  // The second while the first is under way.
+  // The first runs while its model comes; the second is set while the model is under way,
+  // and stops that fetch.
   await asked;
+  await expect.poll(async () => (await sceneOf()).objects.length).toBe(1);
   await element.evaluate((e, link) => e.setAttribute('scene', link), fragment(JSON.stringify(edited)));
-  await fetched;
   await expect.poll(sceneOf).toEqual(edited);
-  // Still the last one asked for, once everything has settled.
+  // Still the last one asked for, once the first one's model would have come.
+  await page.waitForTimeout(2500);
   await element.evaluate((e) => (e as unknown as { step(n: number): Promise<void> }).step(1));
   expect(await sceneOf()).toEqual(edited);
 });

@@ -69,7 +69,7 @@ test('a broken file shows the message and keeps the scene', async ({ page }) => 
   await drop(page, 'broken.glb', 'broken.glb');
   await expectMessage(page, /broken\.glb could not be added: .*cut short/);
   await page.locator('input[type=file]').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('hello') });
-  await expectMessage(page, /notes\.txt could not be added: this is not a glTF file/);
+  await expectMessage(page, /notes\.txt could not be added: this is not a glTF 2\.0 file/);
   expect(await page.evaluate(() => window.octofield.scene())).toEqual(scene);
   const steps = (await page.evaluate(() => window.octofield.stats()))!.steps;
   await page.evaluate(() => window.octofield.step(5));

@@ -123,7 +123,7 @@ test('every kind of bad link says why and keeps the last good scene', async ({ p
     ['nested ten thousand deep', fragment(nested), /not valid JSON|recursion/],
     ['with a __proto__ key', fragment(json.replace(version, `"__proto__":{"polluted":1},${version}`)), /unknown field `__proto__`/],
     ['that unpacks to a gigabyte', fragment(' '.repeat(5_000_000)), /more than a scene can be/],
-    ['that is not a scene', fragment('[1, 2, 3]'), /no valid `version`/],
+    ['that is not a scene', fragment('[1, 2, 3]'), /a scene is a JSON object \{\.\.\.\}, not a list/],
   ];
   for (const [what, hash, reason] of bad) {
     await page.goto(`./${hash}`);
@@ -201,8 +201,9 @@ test("a link's model never takes the place of another model of the same name", a
   for (const round of [1, 2]) {
     await page.evaluate((hash) => (location.hash = hash), fragment(JSON.stringify(linked)));
     await expect.poll(async () => (await sceneOf(page))!.objects[0].mesh).toEqual({ kind: 'imported', name: 'box.glb (2)', url: 'models/box.glb' });
+    // The model comes in behind the scene, and its object with it.
+    await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
     expect(fetched.length).toBe(1);
-    expect(await page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
     if (round === 1) {
       await page.getByRole('button', { name: 'Undo' }).click();
       await expect.poll(async () => (await sceneOf(page))!.objects[0].mesh).toEqual(mine.objects[0].mesh);

@@ -52,7 +52,8 @@ export class OctofieldScene extends HTMLElement {
           if (!announced) this.dispatchEvent(new CustomEvent<Scene>('ready', { detail: scene }));
           announced = true;
         },
-        failed: (why) => this.fail(`The scene stopped: ${why}.`),
+        // Before a scene ran, the load that fails says why itself.
+        failed: (why) => announced && this.fail(`The scene stopped: ${why}.`),
         stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
       });
     } catch (error) {

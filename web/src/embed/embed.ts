@@ -22,7 +22,8 @@ const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
     void noticesOf(runtime, scene, loaded).then((notices) => {
       if (notices.length > 0) say(notices.join(' '));
     }),
-  failed: (why) => say(`The scene stopped: ${why}.`),
+  // Before a scene ran, the load that fails says why itself.
+  failed: (why) => runtime.scene() !== null && say(`The scene stopped: ${why}.`),
 });
 runtime.view.boxes = params.get('overlay') === '1';
 runtime.view.fields = false;
