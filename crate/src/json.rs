@@ -5,12 +5,14 @@
 //! with values the author did not mean; and its messages name Rust types ("expected struct
 //! TerrainSpec", "expected u32") that mean nothing to the person who wrote the JSON. This module
 //! parses with duplicate keys refused (`parse_unique`), deserializes structs only from JSON
-//! objects (`Strict`), and words serde's messages for people (`plain`).
+//! objects (`deserialize`), and words serde's messages for people (`plain`).
 
 use serde::de::{
-    self, DeserializeSeed, Deserializer, IntoDeserializer, MapAccess, SeqAccess, Visitor,
+    self, DeserializeOwned, DeserializeSeed, Deserializer, IntoDeserializer, MapAccess, SeqAccess,
+    Visitor,
 };
 use serde_json::{Map, Number, Value};
+use std::cell::RefCell;
 use std::fmt;
 
 /// A key that an object of the text gives twice: the path of that object's field (`tree.max_depth`).
@@ -50,7 +52,7 @@ enum Step {
     Index(usize),
 }
 
-/// A path as serde_path_to_error writes one: `objects[2].mesh.url`.
+/// A path as a message names it: `objects[2].mesh.url`.
 fn path_text(path: &[Step]) -> String {
     let mut out = String::new();
     for step in path {
@@ -163,25 +165,58 @@ pub(crate) fn describe(value: &Value) -> &'static str {
     }
 }
 
-/// A `Value` to deserialize from as `serde_json::Value` does, except that a struct must be a
-/// JSON object: an array is refused, not read by position.
-pub(crate) struct Strict(pub Value);
+/// Deserializes a `T` from `value` as `serde_json::Value` would, except that a struct must be a
+/// JSON object (an array is refused, not read by position); an error comes with the path of
+/// the value at fault (`objects[2].mesh.url`), or none when the whole value is at fault.
+/// (The path is kept here rather than by serde_path_to_error, whose wrappers of every visitor
+/// made the scene's parser larger in the WASM module.)
+pub(crate) fn deserialize<T: DeserializeOwned>(
+    value: Value,
+) -> Result<T, (Option<String>, serde_json::Error)> {
+    let trail = RefCell::new(Trail::default());
+    T::deserialize(Strict {
+        value,
+        trail: &trail,
+    })
+    .map_err(|error| (trail.into_inner().failed_at, error))
+}
+
+/// Where deserializing is, and where it first failed (the deepest place: it is noted on the
+/// way out).
+#[derive(Default)]
+struct Trail {
+    steps: Vec<Step>,
+    failed_at: Option<String>,
+}
+
+impl Trail {
+    fn fail(&mut self) {
+        if self.failed_at.is_none() {
+            self.failed_at = Some(path_text(&self.steps));
+        }
+    }
+}
+
+struct Strict<'t> {
+    value: Value,
+    trail: &'t RefCell<Trail>,
+}
 
 macro_rules! forward_to_value {
     ($($method:ident)*) => {
         $(fn $method<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
-            self.0.$method(visitor)
+            self.value.$method(visitor)
         })*
     };
 }
 
-impl<'de> Deserializer<'de> for Strict {
+impl<'de> Deserializer<'de> for Strict<'_> {
     type Error = serde_json::Error;
 
     fn deserialize_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
-        match self.0 {
-            Value::Array(items) => visit_array(items, visitor),
-            Value::Object(map) => visit_object(map, visitor),
+        match self.value {
+            Value::Array(items) => visit_array(items, self.trail, visitor),
+            Value::Object(map) => visit_object(map, self.trail, visitor),
             other => other.deserialize_any(visitor),
         }
     }
@@ -192,8 +227,8 @@ impl<'de> Deserializer<'de> for Strict {
         _fields: &'static [&'static str],
         visitor: V,
     ) -> Result<V::Value, Self::Error> {
-        match self.0 {
-            Value::Object(map) => visit_object(map, visitor),
+        match self.value {
+            Value::Object(map) => visit_object(map, self.trail, visitor),
             other => Err(de::Error::custom(format!(
                 "must be an object {{...}} of named fields, not {}",
                 describe(&other)
@@ -202,8 +237,8 @@ impl<'de> Deserializer<'de> for Strict {
     }
 
     fn deserialize_seq<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
-        match self.0 {
-            Value::Array(items) => visit_array(items, visitor),
+        match self.value {
+            Value::Array(items) => visit_array(items, self.trail, visitor),
             other => other.deserialize_seq(visitor),
         }
     }
@@ -226,16 +261,19 @@ impl<'de> Deserializer<'de> for Strict {
     }
 
     fn deserialize_map<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
-        match self.0 {
-            Value::Object(map) => visit_object(map, visitor),
+        match self.value {
+            Value::Object(map) => visit_object(map, self.trail, visitor),
             other => other.deserialize_map(visitor),
         }
     }
 
     fn deserialize_option<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
-        match self.0 {
+        match self.value {
             Value::Null => visitor.visit_none(),
-            other => visitor.visit_some(Strict(other)),
+            value => visitor.visit_some(Strict {
+                value,
+                trail: self.trail,
+            }),
         }
     }
 
@@ -255,7 +293,7 @@ impl<'de> Deserializer<'de> for Strict {
     ) -> Result<V::Value, Self::Error> {
         // Only unit variants are read this way here (`"preset": "canyon"`); enums with data are
         // internally tagged objects, read through `deserialize_any`.
-        self.0.deserialize_enum(name, variants, visitor)
+        self.value.deserialize_enum(name, variants, visitor)
     }
 
     forward_to_value! {
@@ -270,19 +308,24 @@ impl<'de> Deserializer<'de> for Strict {
         name: &'static str,
         visitor: V,
     ) -> Result<V::Value, Self::Error> {
-        self.0.deserialize_unit_struct(name, visitor)
+        self.value.deserialize_unit_struct(name, visitor)
     }
 }
 
 /// An array's items, each read strictly; all of them must be taken.
 fn visit_array<'de, V: Visitor<'de>>(
     items: Vec<Value>,
+    trail: &RefCell<Trail>,
     visitor: V,
 ) -> Result<V::Value, serde_json::Error> {
     let len = items.len();
-    let mut seq = Items(items.into_iter());
+    let mut seq = Items {
+        iter: items.into_iter(),
+        next: 0,
+        trail,
+    };
     let value = visitor.visit_seq(&mut seq)?;
-    if seq.0.len() == 0 {
+    if seq.iter.len() == 0 {
         Ok(value)
     } else {
         Err(de::Error::invalid_length(
@@ -294,11 +337,13 @@ fn visit_array<'de, V: Visitor<'de>>(
 
 fn visit_object<'de, V: Visitor<'de>>(
     map: Map<String, Value>,
+    trail: &RefCell<Trail>,
     visitor: V,
 ) -> Result<V::Value, serde_json::Error> {
     let mut entries = Entries {
         iter: map.into_iter(),
         value: None,
+        trail,
     };
     let value = visitor.visit_map(&mut entries)?;
     match entries.iter.next() {
@@ -307,34 +352,51 @@ fn visit_object<'de, V: Visitor<'de>>(
     }
 }
 
-struct Items(std::vec::IntoIter<Value>);
+struct Items<'t> {
+    iter: std::vec::IntoIter<Value>,
+    next: usize,
+    trail: &'t RefCell<Trail>,
+}
 
-impl<'de> SeqAccess<'de> for Items {
+impl<'de> SeqAccess<'de> for Items<'_> {
     type Error = serde_json::Error;
 
     fn next_element_seed<T: DeserializeSeed<'de>>(
         &mut self,
         seed: T,
     ) -> Result<Option<T::Value>, Self::Error> {
-        self.0
-            .next()
-            .map(|item| seed.deserialize(Strict(item)))
-            .transpose()
+        let Some(value) = self.iter.next() else {
+            return Ok(None);
+        };
+        self.trail.borrow_mut().steps.push(Step::Index(self.next));
+        self.next += 1;
+        let item = seed.deserialize(Strict {
+            value,
+            trail: self.trail,
+        });
+        let mut trail = self.trail.borrow_mut();
+        if item.is_err() {
+            trail.fail();
+        }
+        trail.steps.pop();
+        item.map(Some)
     }
 
     fn size_hint(&self) -> Option<usize> {
-        Some(self.0.len())
+        Some(self.iter.len())
     }
 }
 
-struct Entries {
+struct Entries<'t> {
     iter: serde_json::map::IntoIter,
     value: Option<Value>,
+    trail: &'t RefCell<Trail>,
 }
 
-impl<'de> MapAccess<'de> for Entries {
+impl<'de> MapAccess<'de> for Entries<'_> {
     type Error = serde_json::Error;
 
+    /// The key stays on the trail until its value is read (`next_value_seed`).
     fn next_key_seed<K: DeserializeSeed<'de>>(
         &mut self,
         seed: K,
@@ -343,7 +405,14 @@ impl<'de> MapAccess<'de> for Entries {
             return Ok(None);
         };
         self.value = Some(value);
-        seed.deserialize(key.into_deserializer()).map(Some)
+        self.trail.borrow_mut().steps.push(Step::Key(key.clone()));
+        let read = seed.deserialize(key.into_deserializer());
+        if read.is_err() {
+            let mut trail = self.trail.borrow_mut();
+            trail.fail();
+            trail.steps.pop();
+        }
+        read.map(Some)
     }
 
     fn next_value_seed<V: DeserializeSeed<'de>>(
@@ -354,7 +423,16 @@ impl<'de> MapAccess<'de> for Entries {
             .value
             .take()
             .ok_or_else(|| de::Error::custom("a value was asked for before its key"))?;
-        seed.deserialize(Strict(value))
+        let read = seed.deserialize(Strict {
+            value,
+            trail: self.trail,
+        });
+        let mut trail = self.trail.borrow_mut();
+        if read.is_err() {
+            trail.fail();
+        }
+        trail.steps.pop();
+        read
     }
 
     fn size_hint(&self) -> Option<usize> {

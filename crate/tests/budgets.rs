@@ -13,7 +13,7 @@ fn big_box(i: usize, scale: f32) -> ObjectSpec {
     ObjectSpec {
         name: format!("box {i}"),
         mesh: MeshSource::Builtin { model: Model::Box },
-        moving: i % 2 == 0,
+        moving: i.is_multiple_of(2),
         position: Vec3::new(0.0, 14.0, 0.0),
         rotation: Quat::from_rotation_y(i as f32 * 0.1),
         scale,
@@ -34,8 +34,10 @@ fn big_box(i: usize, scale: f32) -> ObjectSpec {
 /// Checked in full, that is tens of millions of triangle tests for one measurement.
 #[test]
 fn stats_over_many_large_objects_stay_within_their_work() {
-    let mut scene = Scene::default();
-    scene.objects = (0..32).map(|i| big_box(i, 24.0)).collect();
+    let mut scene = Scene {
+        objects: (0..32).map(|i| big_box(i, 24.0)).collect(),
+        ..Scene::default()
+    };
     scene.emitters[0].count = 200_000;
     scene.emitters[0].shape = EmitterShape::Ball {
         center: Vec3::new(0.0, 14.0, 0.0),
@@ -57,10 +59,12 @@ fn stats_over_many_large_objects_stay_within_their_work() {
 /// The cloud demo with an obstacle in its path is checked in full, well within the budget.
 #[test]
 fn ordinary_scenes_are_checked_in_full() {
-    let mut scene = Scene::default();
     let mut obstacle = big_box(1, 8.0);
     obstacle.position = Vec3::new(20.0, 4.0, 0.0);
-    scene.objects = vec![obstacle];
+    let scene = Scene {
+        objects: vec![obstacle],
+        ..Scene::default()
+    };
     let mut world = World::from_scene(&scene).unwrap();
     for _ in 0..20 {
         world.step();
@@ -103,9 +107,11 @@ fn a_small_field_carries_a_small_jump_table() {
 /// 64 small objects: their tables are counted with their nodes, and all of it is small.
 #[test]
 fn many_small_fields_take_little_memory() {
-    let mut scene = Scene::default();
-    scene.emitters.clear();
-    scene.objects = (0..64).map(|i| big_box(i, 2.0)).collect();
+    let scene = Scene {
+        emitters: Vec::new(),
+        objects: (0..64).map(|i| big_box(i, 2.0)).collect(),
+        ..Scene::default()
+    };
     let world =
         World::from_scene_with(&scene, Arc::new(MeshLibrary::default()), &mut |_| {}).unwrap();
     let charged: usize = world

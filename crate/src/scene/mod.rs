@@ -255,11 +255,11 @@ impl Scene {
             _ => return Err(SceneError::NoVersion),
         };
         let dropped = migrate(&mut value, version);
-        let scene: Scene = serde_path_to_error::deserialize(json::Strict(value)).map_err(|e| {
-            let message = json::plain(&e.inner().to_string());
-            match e.path().to_string().as_str() {
-                "." => SceneError::Whole(message),
-                path => SceneError::field(path, message),
+        let scene: Scene = json::deserialize(value).map_err(|(path, e)| {
+            let message = json::plain(&e.to_string());
+            match path {
+                Some(path) if !path.is_empty() => SceneError::field(path, message),
+                _ => SceneError::Whole(message),
             }
         })?;
         scene.validate()?;
