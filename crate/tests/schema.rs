@@ -9,7 +9,10 @@ use octofield::scene::{
     TerrainPreset, TerrainSpec,
 };
 use octofield::tree::TreeParams;
-use octofield::world::{Clearance, Rebuilt, Stats};
+use octofield::world::{
+    BodyInspection, CellView, Clearance, FieldHere, HitHere, Inspection, Placement, Rebuilt, Stats,
+    TreeHere, TreeMemory,
+};
 use ts_rs::{Config, TS};
 
 fn declarations() -> String {
@@ -33,6 +36,14 @@ fn declarations() -> String {
         Stats::decl(&cfg),
         Clearance::decl(&cfg),
         Rebuilt::decl(&cfg),
+        Inspection::decl(&cfg),
+        TreeHere::decl(&cfg),
+        CellView::decl(&cfg),
+        Placement::decl(&cfg),
+        FieldHere::decl(&cfg),
+        BodyInspection::decl(&cfg),
+        HitHere::decl(&cfg),
+        TreeMemory::decl(&cfg),
     ];
     let mut out = String::from(
         "// Generated from the Rust definitions in crate/ by crate/tests/schema.rs. Do not edit:\n\

@@ -6,11 +6,13 @@
 //! - `query`: `leaf_at`, `hit_test` and the enumeration of leaves.
 
 mod build;
+mod explain;
 mod forces;
 mod jump;
 mod layout;
 mod query;
 
+pub use explain::NodeView;
 pub use query::{Hit, Leaf, LeafInfo, Located, NodeInfo};
 
 use crate::geometry::{Aabb, Mesh, Polyline, Primitive, Segment, Triangle, Vector};
@@ -338,8 +340,7 @@ impl<P: Primitive> Tree<P> {
 
     /// Bytes a dense grid of `(direction, magnitude)` cells at the deepest leaf's size would take.
     pub fn dense_grid_bytes(&self) -> u128 {
-        let per_axis = 1u128 << (self.deepest - 1);
-        per_axis.pow(P::V::DIM as u32) * std::mem::size_of::<(P::V, f32)>() as u128
+        self.dense_grid_bytes_at(self.deepest)
     }
 
     pub fn cell_bounds(&self, cell: Cell) -> Aabb<P::V> {

@@ -124,7 +124,7 @@ impl<P: Primitive> Tree<P> {
     /// The cell coordinates at `max_depth` of a point in the tree's own frame, or `None` outside
     /// the surrounding volume (or for a NaN point).
     #[inline(always)]
-    fn finest_coords(&self, point: P::V) -> Option<[u32; 3]> {
+    pub(super) fn finest_coords(&self, point: P::V) -> Option<[u32; 3]> {
         let mut c = [0u32; 3];
         let limit = self.finest as f32;
         for (a, c) in c.iter_mut().enumerate().take(P::V::DIM) {
@@ -271,22 +271,25 @@ impl<P: Primitive> Tree<P> {
         // Start from the smallest node whose cell holds the whole box, not from the root.
         let differ = (0..P::V::DIM).fold(0, |d, a| d | (lo[a] ^ hi[a]));
         let common = self.params.max_depth - (u32::BITS - differ.leading_zeros()) as u8;
-        let (at, cell) = self.node_towards(&lo, common);
+        let shift = (self.params.max_depth - common) as u32;
+        let (at, cell) = self.node_over(Cell {
+            depth: common,
+            coords: lo.map(|c| c >> shift),
+        });
         self.surface_leaves_under(at, cell, &lo, &hi, &mut visit)
     }
 
-    /// The node on the way to the finest cell `coords` at `depth`, or the leaf above it: its
-    /// position in `slots` and its cell.
-    fn node_towards(&self, coords: &[u32; 3], depth: u8) -> (usize, Cell) {
-        let mut at = 0;
-        let mut cell = Cell::ROOT;
-        while cell.depth < depth && !is_leaf(self.slots[at]) {
-            let shift = (self.params.max_depth - cell.depth - 1) as u32;
-            let child = (0..P::V::DIM).fold(0, |n, a| n | ((coords[a] >> shift) & 1) << a);
+    /// The node on the way from the root to `cell` that is `cell` itself or the leaf the tree
+    /// ends in above it, with its position in `slots`.
+    pub(super) fn node_over(&self, cell: Cell) -> (usize, Cell) {
+        let (mut at, mut here) = (0, Cell::ROOT);
+        while here.depth < cell.depth && !is_leaf(self.slots[at]) {
+            let shift = (cell.depth - here.depth - 1) as u32;
+            let child = (0..P::V::DIM).fold(0, |n, a| n | ((cell.coords[a] >> shift) & 1) << a);
             at = child_position(self.slots[at], P::V::CHILDREN, child as usize);
-            cell = cell.child(child as usize);
+            here = here.child(child as usize);
         }
-        (at, cell)
+        (at, here)
     }
 
     /// `for_each_surface_leaf_in` below the node at `at`, for finest coordinates `lo..=hi`.
@@ -323,8 +326,7 @@ impl<P: Primitive> Tree<P> {
 
     /// The pieces a leaf holds, by its cell: empty for an empty leaf or a cell that is not a leaf.
     pub fn leaf_pieces(&self, cell: Cell) -> &[u32] {
-        let shift = (self.params.max_depth - cell.depth) as u32;
-        let (at, here) = self.node_towards(&cell.coords.map(|c| c << shift), cell.depth);
+        let (at, here) = self.node_over(cell);
         if here != cell || !is_leaf(self.slots[at]) {
             return &[];
         }

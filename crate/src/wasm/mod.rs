@@ -256,6 +256,30 @@ impl Engine {
         self.refresh_poses();
     }
 
+    /// Everything that acts at a world point, explained (`World::inspect`), as JSON.
+    pub fn inspect(&self, x: f32, y: f32, z: f32) -> Result<String, JsError> {
+        let point = Vec3::new(x, y, z);
+        if !point.is_finite() {
+            return Err(JsError::new(
+                "the point to inspect must be three finite numbers",
+            ));
+        }
+        Ok(serde_json::to_string(&self.world.inspect(point))
+            .expect("an inspection always serialises"))
+    }
+
+    /// What moves object `i` of `objectNames()` now (`World::inspect_body`), as JSON, or `null`.
+    #[wasm_bindgen(js_name = inspectBody)]
+    pub fn inspect_body(&self, i: usize) -> String {
+        serde_json::to_string(&self.world.inspect_body(i)).expect("an inspection always serialises")
+    }
+
+    /// Every tree's memory beside the dense grids it stands in for (`World::memory`), as JSON.
+    #[wasm_bindgen(js_name = memoryJson)]
+    pub fn memory_json(&self) -> String {
+        serde_json::to_string(&self.world.memory()).expect("memory figures always serialise")
+    }
+
     #[wasm_bindgen(js_name = sceneJson)]
     pub fn scene_json(&self) -> String {
         self.world.scene().to_json()

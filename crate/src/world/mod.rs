@@ -7,6 +7,7 @@
 
 mod body;
 mod guard;
+mod inspect;
 mod integrate;
 mod library;
 mod metrics;
@@ -16,6 +17,10 @@ mod particles;
 use body::Budget;
 pub use body::{Body, BodyError};
 use guard::{Motion, Seen};
+pub use inspect::{
+    BodyInspection, CellView, FieldHere, HitHere, Inspection, MAX_SHOWN_TRIANGLES, PATH_SECONDS,
+    Placement, TreeHere, TreeMemory,
+};
 pub use integrate::trace;
 pub use library::MeshLibrary;
 pub use metrics::Clearance;

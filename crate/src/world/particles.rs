@@ -72,6 +72,15 @@ impl Particles {
         })
     }
 
+    /// One particle at rest at `point`: the probe of the inspector.
+    pub(crate) fn at(point: Vec3) -> Self {
+        Self {
+            positions: vec![point],
+            velocities: vec![Vec3::ZERO],
+            ..Self::default()
+        }
+    }
+
     pub fn len(&self) -> usize {
         self.positions.len()
     }

@@ -1,7 +1,7 @@
 // `window.octofield`: the supported way for tests and host pages to drive the page (see the
 // README). Everything goes through the App, as a user's clicks do.
 import * as THREE from 'three';
-import type { Scene } from '../engine/schema';
+import type { BodyInspection, Inspection, Scene, TreeMemory } from '../engine/schema';
 import type { Runtime, ShownStats } from '../runtime/runtime';
 
 export interface OctofieldHook {
@@ -29,6 +29,16 @@ export interface OctofieldHook {
   /** Where a world point appears in the page, in CSS pixels from its top left, or null when
    * it is behind the camera: for tests, and for host pages that put labels over the scene. */
   project(point: [number, number, number]): [number, number] | null;
+  /** Everything that acts at a world point, explained (the trees whose volumes hold it, each
+   * one's leaf and the pieces it averaged, the uniform fields, the resultant, the path of a
+   * particle released there), as plain data: what the inspector draws. */
+  inspect(point: [number, number, number]): Promise<Inspection>;
+  /** What moves the object at index `i` of `view().objects` now: its hit test's samples and
+   * leaves in each other object, the fields, the resultant; null for an index with no moving
+   * object. */
+  inspectObject(i: number): Promise<BodyInspection | null>;
+  /** Every tree's memory beside the dense grids it stands in for. */
+  memory(): Promise<TreeMemory[]>;
   view(): {
     overlayBoxes: number;
     overlayVisible: boolean;
@@ -83,6 +93,9 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
       const rect = r.stage.renderer.domElement.getBoundingClientRect();
       return [rect.left + ((p.x + 1) / 2) * rect.width, rect.top + ((1 - p.y) / 2) * rect.height];
     },
+    inspect: (point) => r.explain({ of: 'point', point }),
+    inspectObject: (index) => r.explain({ of: 'object', index }),
+    memory: () => r.explain({ of: 'memory' }),
     view: () => ({
       overlayBoxes: r.overlay.boxCount,
       overlayVisible: r.overlay.boxes.visible,

@@ -1,6 +1,6 @@
 // The page's handle on the engine worker: requests become promises, and a worker whose module
 // trapped is replaced and given back the last scene that loaded.
-import { NOT_FETCHED, type ImportSummary, type Request, type Response } from './protocol';
+import { NOT_FETCHED, type Answers, type ImportSummary, type Question, type Request, type Response } from './protocol';
 import type { Scene, Stats } from './schema';
 import workerScript from './worker.ts?worker&url';
 
@@ -9,7 +9,7 @@ const WORKER_URL = new URL(workerScript, import.meta.url).href;
 
 type Loaded = Extract<Response, { kind: 'loaded' }>;
 type Stepped = Extract<Response, { kind: 'stepped' }>;
-type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'presets' | 'imported' }>;
+type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'presets' | 'imported' | 'explained' }>;
 
 /** A worker running the engine's script from `WORKER_URL`, even when that is on another origin
  * (the <octofield-scene> library on a CDN): a page may only start a worker from a script of its
@@ -188,6 +188,12 @@ export class EngineClient {
   async stats(): Promise<Stats> {
     const reply = await this.send({ kind: 'stats' });
     return (reply as Extract<Response, { kind: 'stats' }>).stats;
+  }
+
+  /** The engine's explanation of the forces at a point, on a moving object, or of memory. */
+  async explain<Q extends Question>(question: Q): Promise<Answers[Q['of']]> {
+    const reply = await this.send({ kind: 'explain', question });
+    return (reply as Extract<Response, { kind: 'explained' }>).answer as Answers[Q['of']];
   }
 }
 

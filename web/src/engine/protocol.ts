@@ -1,6 +1,6 @@
 // The messages between the page and the engine worker. Bulk data travels as transferred
 // typed arrays, never as JSON; scenes travel as the JSON the core parses.
-import type { Rebuilt, Scene, Stats } from './schema';
+import type { BodyInspection, Inspection, Rebuilt, Scene, Stats, TreeMemory } from './schema';
 
 /** Why a file of the engine's (its script, its WASM module) did not load when the request itself
  * failed: a browser does not say whether the server is down or refused this page by its CORS
@@ -18,7 +18,22 @@ export type Request =
   | { kind: 'presets'; id: number }
   /** Import a glTF file and hold the mesh under `name` for objects that name it. The file is
    * read here, off the page's thread. */
-  | { kind: 'import'; id: number; name: string; file: Blob };
+  | { kind: 'import'; id: number; name: string; file: Blob }
+  /** Explain the forces at a world point, or on a moving object, or the trees' memory. */
+  | { kind: 'explain'; id: number; question: Question };
+
+/** What the inspector asks the engine. */
+export type Question =
+  | { of: 'point'; point: [number, number, number] }
+  | { of: 'object'; index: number }
+  | { of: 'memory' };
+
+/** The engine's answer to each question. */
+export interface Answers {
+  point: Inspection;
+  object: BodyInspection | null;
+  memory: TreeMemory[];
+}
 
 export interface TerrainData {
   positions: Float32Array;
@@ -75,5 +90,6 @@ export type Response =
   | { kind: 'stats'; id: number; stats: Stats }
   | { kind: 'presets'; id: number; presets: [string, Scene][] }
   | { kind: 'imported'; id: number; summary: ImportSummary }
+  | { kind: 'explained'; id: number; answer: Answers[keyof Answers] }
   /** `fatal`: the module trapped and the worker must be replaced. */
   | { kind: 'failed'; id: number; message: string; fatal: boolean };

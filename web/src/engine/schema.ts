@@ -197,3 +197,112 @@ export type Rebuilt = { terrain: boolean,
  * The terrain's octree field.
  */
 field: boolean, particles: boolean, objects: boolean, };
+
+export type Inspection = { point: [number, number, number], 
+/**
+ * Every object whose surrounding volume holds the point, the terrain first.
+ */
+trees: Array<TreeHere>, fields: Array<FieldHere>, 
+/**
+ * The acceleration of a particle there: the fields' and the trees' forces together.
+ */
+resultant: [number, number, number], 
+/**
+ * Where a particle released there at rest goes, one point per step for `PATH_SECONDS`.
+ */
+path: Array<[number, number, number]>, };
+
+export type TreeHere = { 
+/**
+ * The scene's index of the object, or `None` for the terrain.
+ */
+object: number | null, name: string, world_from_local: Placement, max_per_leaf: number, 
+/**
+ * The leaf that holds the point.
+ */
+leaf: CellView, 
+/**
+ * For an empty leaf, its parent: the cell whose pieces gave it its direction.
+ */
+parent: CellView | null, 
+/**
+ * The leaf's repulsion, in world space: unit direction, magnitude, and the force.
+ */
+direction: [number, number, number], magnitude: number, force: [number, number, number], 
+/**
+ * The pieces whose normals were averaged for the direction (the leaf's own, or an empty
+ * leaf's parent's), as indices of the mesh the tree was built from.
+ */
+averaged_from: Array<number>, 
+/**
+ * Those triangles in world space, 9 numbers each, the first `MAX_SHOWN_TRIANGLES`.
+ */
+triangles: Array<number>, 
+/**
+ * How many of `averaged_from` are not in `triangles`.
+ */
+triangles_left_out: number, 
+/**
+ * The build around the point, level by level from the root to the leaf's depth: the cells
+ * next to the point's at each level, with their counts.
+ */
+levels: Array<Array<CellView>>, };
+
+export type CellView = { depth: number, 
+/**
+ * Pieces that overlap the cell: against N (`max_per_leaf`), why it was split or not.
+ */
+count: number, min: [number, number, number], size: number, leaf: boolean, surface: boolean, };
+
+export type Placement = { position: [number, number, number], 
+/**
+ * `[x, y, z, w]`.
+ */
+rotation: [number, number, number, number], };
+
+export type FieldHere = { 
+/**
+ * Its index in the scene's `fields`.
+ */
+index: number, kind: FieldKind, acceleration: [number, number, number], };
+
+export type BodyInspection = { object: number, name: string, position: [number, number, number], velocity: [number, number, number], 
+/**
+ * The objects whose volumes some of its samples are in.
+ */
+hits: Array<HitHere>, fields: Array<FieldHere>, 
+/**
+ * Its own engine's push.
+ */
+thrust: [number, number, number], resultant: [number, number, number], };
+
+export type HitHere = { object: number | null, name: string, world_from_local: Placement, 
+/**
+ * The samples (triangle centroids) inside that object's volume, in world space.
+ */
+samples: Array<[number, number, number]>, 
+/**
+ * The leaves they fell in, each once, in that object's frame.
+ */
+leaves: Array<CellView>, 
+/**
+ * The greatest depth among them, whose magnitude the force takes (section 3).
+ */
+depth: number, force: [number, number, number], };
+
+export type TreeMemory = { object: number | null, name: string, 
+/**
+ * What the tree keeps, its leaves' piece lists for the exact checks included. Byte counts
+ * are doubles, as JSON numbers are: a dense grid of the deepest tree allowed has 2^57 cells.
+ */
+tree_bytes: number, 
+/**
+ * A dense grid of `(direction, magnitude)` at the finest leaf's size: what represents the
+ * same field exactly.
+ */
+dense_finest_bytes: number, 
+/**
+ * A dense grid at the coarsest surface leaf's size: the same worst-case resolution at the
+ * surface as the tree.
+ */
+dense_same_error_bytes: number, };

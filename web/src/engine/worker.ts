@@ -1,7 +1,7 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
 // blocks the page, and everything else talks to it through messages (protocol.ts).
 import init, { Engine, Library, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
-import { NOT_FETCHED, type ImportSummary, type ObjectData, type Request, type Response, type TerrainData } from './protocol';
+import { NOT_FETCHED, type Answers, type ImportSummary, type ObjectData, type Question, type Request, type Response, type TerrainData } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
 import { LEAF_STRIDE, MAX_IMPORT_BYTES, MAX_OVERLAY_LEAVES, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
 
@@ -135,8 +135,21 @@ async function handle(request: Request): Promise<void> {
     const s = request.stats ? stats(engine) : null;
     const p = poses(engine, request.poseBuffer ? new Float32Array(request.poseBuffer) : undefined);
     scope.postMessage({ kind: 'stepped', id: request.id, positions: pos, poses: p, stepMs, stats: s }, [pos.buffer, p.buffer]);
+  } else if (request.kind === 'explain') {
+    scope.postMessage({ kind: 'explained', id: request.id, answer: explain(engine, request.question) });
   } else {
     scope.postMessage({ kind: 'stats', id: request.id, stats: stats(engine) });
+  }
+}
+
+function explain(e: Engine, q: Question): Answers[keyof Answers] {
+  switch (q.of) {
+    case 'point':
+      return JSON.parse(e.inspect(q.point[0], q.point[1], q.point[2])) as Answers['point'];
+    case 'object':
+      return JSON.parse(e.inspectBody(q.index)) as Answers['object'];
+    case 'memory':
+      return JSON.parse(e.memoryJson()) as Answers['memory'];
   }
 }
 

@@ -3,7 +3,7 @@
 // wrap one. State flows one way: a Scene goes to the engine; what comes back is drawn.
 import * as THREE from 'three';
 import { EngineClient, type Loaded, type Stepped } from '../engine/client';
-import type { ImportSummary } from '../engine/protocol';
+import type { Answers, ImportSummary, Question } from '../engine/protocol';
 import type { Camera, Scene, Stats } from '../engine/schema';
 import { FieldView } from '../view3d/fields';
 import { ObjectsView } from '../view3d/objects';
@@ -307,6 +307,11 @@ export class Runtime {
     const ray = new THREE.Raycaster(new THREE.Vector3(t.x, 1e4, t.z), new THREE.Vector3(0, -1, 0));
     const hit = ray.intersectObject(this.terrain.mesh)[0];
     return [t.x, hit ? hit.point.y : t.y, t.z];
+  }
+
+  /** The engine's explanation of the forces at a point, on a moving object, or of memory. */
+  explain<Q extends Question>(question: Q): Promise<Answers[Q['of']]> {
+    return this.engine.explain(question);
   }
 
   stats(): ShownStats | null {
