@@ -5,9 +5,9 @@
 use super::Triangle;
 use glam::Vec3;
 
-/// How far outside its edges a triangle still counts as hit, as a fraction of its size: a segment
-/// through an edge or vertex that two triangles share enters at least one of them, however the
-/// rounding falls.
+/// How far outside its edges a triangle still counts as hit, as a fraction of its longest edge:
+/// a segment through an edge or vertex that two triangles share enters at least one of them,
+/// however the rounding falls. The caller adds the slack its own frame needs (`segment_enters`).
 const EDGE_SLACK: f32 = 1e-5;
 
 /// How far behind its plane a start still counts as in front, relative to the coordinates'
@@ -43,8 +43,11 @@ impl Entry {
 }
 
 /// Whether the segment `from -> to` passes from the front of the triangle to behind it, through
-/// the triangle. Crossings from behind (out of a closed object) are not entries.
-pub fn segment_enters(t: &Triangle, from: Vec3, to: Vec3) -> Option<Entry> {
+/// the triangle or within `slack` (a distance) of its edges. Crossings from behind (out of a
+/// closed object) are not entries. The slack is for the rounding of the frame the segment was
+/// carried into: a point that slides along a face past its edge is, to the rounding of a
+/// moved object's pose, on either side of that edge, and is stopped rather than let through.
+pub fn segment_enters(t: &Triangle, from: Vec3, to: Vec3, slack: f32) -> Option<Entry> {
     let [a, b, c] = t.0;
     let cross = (b - a).cross(c - a);
     // Most triangles near a moving point are not entered: its end is in front of their plane.
@@ -60,12 +63,13 @@ pub fn segment_enters(t: &Triangle, from: Vec3, to: Vec3) -> Option<Entry> {
     }
     let at = (start_distance / (start_distance - end_distance)).max(0.0);
     let x = from + (to - from) * at;
-    // Edge functions: twice the areas of the sub-triangles x makes with each edge, signed; all
-    // at least zero inside. Measured against `area2`, the slack is relative to the triangle.
-    let slack = -EDGE_SLACK * area2;
-    let inside = (b - a).cross(x - a).dot(normal) >= slack
-        && (c - b).cross(x - b).dot(normal) >= slack
-        && (a - c).cross(x - c).dot(normal) >= slack;
+    // Edge functions: each edge's length times the signed distance of x from it, positive
+    // inside. So the slack, a distance, is scaled by the edge's length.
+    let (ab, bc, ca) = (b - a, c - b, a - c);
+    let reach = EDGE_SLACK * ab.length().max(bc.length()).max(ca.length()) + slack;
+    let inside = ab.cross(x - a).dot(normal) >= -reach * ab.length()
+        && bc.cross(x - b).dot(normal) >= -reach * bc.length()
+        && ca.cross(x - c).dot(normal) >= -reach * ca.length();
     inside.then_some(Entry {
         at,
         start_distance,
@@ -91,7 +95,7 @@ mod tests {
     fn a_fall_through_the_floor_enters_it_where_it_meets_it() {
         let [t, _] = floor();
         let entry =
-            segment_enters(&t, Vec3::new(1.5, 0.5, 1.0), Vec3::new(1.5, 0.5, -3.0)).unwrap();
+            segment_enters(&t, Vec3::new(1.5, 0.5, 1.0), Vec3::new(1.5, 0.5, -3.0), 0.0).unwrap();
         assert_eq!(entry.at, 0.25);
         assert_eq!(entry.normal, Vec3::Z);
         // Backed off to 0.1 above the floor, along the fall.
@@ -103,16 +107,16 @@ mod tests {
     fn rising_out_of_the_floor_or_missing_it_is_no_entry() {
         let [t, _] = floor();
         assert_eq!(
-            segment_enters(&t, Vec3::new(1.5, 0.5, -1.0), Vec3::new(1.5, 0.5, 1.0)),
+            segment_enters(&t, Vec3::new(1.5, 0.5, -1.0), Vec3::new(1.5, 0.5, 1.0), 0.0),
             None
         );
         // Beside the triangle (its hypotenuse is x = y): (0.5, 1.5) is over the other one.
         assert_eq!(
-            segment_enters(&t, Vec3::new(0.5, 1.5, 1.0), Vec3::new(0.5, 1.5, -1.0)),
+            segment_enters(&t, Vec3::new(0.5, 1.5, 1.0), Vec3::new(0.5, 1.5, -1.0), 0.0),
             None
         );
         assert_eq!(
-            segment_enters(&t, Vec3::new(1.5, 0.5, 2.0), Vec3::new(1.5, 0.5, 0.5)),
+            segment_enters(&t, Vec3::new(1.5, 0.5, 2.0), Vec3::new(1.5, 0.5, 0.5), 0.0),
             None
         );
     }
@@ -126,9 +130,20 @@ mod tests {
             (Vec3::new(0.3, 1.7, 1.0), Vec3::new(1.7, 0.3, -1.0)),
         ] {
             assert!(
-                segment_enters(&t, from, to).is_some() || segment_enters(&u, from, to).is_some()
+                segment_enters(&t, from, to, 0.0).is_some()
+                    || segment_enters(&u, from, to, 0.0).is_some()
             );
         }
+    }
+
+    #[test]
+    fn a_crossing_just_past_an_edge_counts_within_the_slack() {
+        // The floor's triangle (0,0)-(2,0)-(2,2) has its edge y = 0; down through y = -0.001.
+        let [t, _] = floor();
+        let (from, to) = (Vec3::new(1.0, -0.001, 1.0), Vec3::new(1.0, -0.001, -1.0));
+        assert_eq!(segment_enters(&t, from, to, 0.0), None);
+        assert!(segment_enters(&t, from, to, 0.002).is_some());
+        assert_eq!(segment_enters(&t, from, to, 0.0005), None);
     }
 
     #[test]
@@ -137,7 +152,7 @@ mod tests {
         // 0.01 over the floor, or a hair under it (rounding), sliding down into it.
         for z in [0.01, -1e-7] {
             let (from, to) = (Vec3::new(1.5, 0.5, z), Vec3::new(1.7, 0.5, -1.0));
-            let entry = segment_enters(&t, from, to).unwrap();
+            let entry = segment_enters(&t, from, to, 0.0).unwrap();
             let stop = entry.stop(from, to, 0.1);
             assert!((stop - Vec3::new(1.5, 0.5, 0.1)).length() < 1e-6, "{stop}");
         }

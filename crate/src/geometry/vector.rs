@@ -34,11 +34,9 @@ pub trait Vector:
     fn length(self) -> f32;
     fn is_finite(self) -> bool;
     fn normalize_or_zero(self) -> Self;
-    /// A unit vector in 30 bits, so a tree leaf can hold its direction inline: each component
-    /// in fixed point, `30 / DIM` bits (10 in 3D, 15 in 2D). Decoding is a multiply per
-    /// component, with no square root, which matters as every particle decodes a direction
-    /// every step. Components 0 and ±1 come back exactly; the others within 1/1022 (3D) or
-    /// 1/32766 (2D), so the decoded length is 1 within 0.2% (3D).
+    /// A unit vector in 30 bits, so a tree leaf can hold its direction inline. This default,
+    /// the 2D one, keeps each component in fixed point, 15 bits each (within 1/16383, 0 and ±1
+    /// exact); `Vec3` maps the sphere onto an octahedron instead (`octahedral`).
     fn encode_unit(self) -> u32 {
         let steps = component_steps(Self::DIM);
         let bits = 30 / Self::DIM;
@@ -107,6 +105,17 @@ impl Vector for Vec2 {
 }
 
 impl Vector for Vec3 {
+    /// Octahedral: the unit sphere folded onto the octahedron |x| + |y| + |z| = 1 and flattened
+    /// to its (x, y) square, two 15-bit components (`octahedral`).
+    fn encode_unit(self) -> u32 {
+        octahedral::encode(self)
+    }
+
+    #[inline(always)]
+    fn decode_unit(code: u32) -> Self {
+        octahedral::decode(code)
+    }
+
     const DIM: usize = 3;
     const ZERO: Self = Vec3::ZERO;
     const UP: Self = Vec3::Y;
@@ -134,6 +143,70 @@ impl Vector for Vec3 {
     }
     fn normalize_or_zero(self) -> Self {
         Vec3::normalize_or_zero(self)
+    }
+}
+
+/// The octahedral encoding of unit vectors (Meyer et al., "On Floating-Point Normal Vectors",
+/// 2010; Cigolle et al., "A Survey of Efficient Representations for Independent Unit Vectors",
+/// 2014): the sphere is mapped onto the octahedron, whose lower half is folded over the upper,
+/// and the (x, y) of that square kept in two 15-bit components. Every direction comes back
+/// within 0.006° (of the best of the four codes around it, chosen when encoding), and decoding
+/// normalises, so the length is 1 to rounding, as the paper's "normalized" direction asks.
+mod octahedral {
+    use glam::{Vec2, Vec3};
+
+    /// Steps of a component: codes `0..=2 * STEPS` fit in 15 bits, with -1, 0 and 1 exact.
+    const STEPS: u32 = (1 << 14) - 1;
+    const BITS: u32 = 15;
+
+    fn sign(v: f32) -> f32 {
+        if v >= 0.0 { 1.0 } else { -1.0 }
+    }
+
+    /// The square's point of a unit vector.
+    fn fold(v: Vec3) -> Vec2 {
+        let p = v / (v.x.abs() + v.y.abs() + v.z.abs());
+        if p.z >= 0.0 {
+            Vec2::new(p.x, p.y)
+        } else {
+            Vec2::new((1.0 - p.y.abs()) * sign(p.x), (1.0 - p.x.abs()) * sign(p.y))
+        }
+    }
+
+    #[inline(always)]
+    fn unfold(u: f32, w: f32) -> Vec3 {
+        let z = 1.0 - u.abs() - w.abs();
+        let t = (-z).max(0.0);
+        // Branch-free: the lower half's points move towards the axes by `t`.
+        let x = u - if u >= 0.0 { t } else { -t };
+        let y = w - if w >= 0.0 { t } else { -t };
+        Vec3::new(x, y, z).normalize()
+    }
+
+    fn component(code: u32) -> f32 {
+        (code as i32 - STEPS as i32) as f32 * (1.0 / STEPS as f32)
+    }
+
+    pub(super) fn encode(v: Vec3) -> u32 {
+        let f = fold(v) * STEPS as f32 + Vec2::splat(STEPS as f32);
+        // Of the four codes around the point, the one that decodes closest to `v`.
+        let (u0, w0) = (f.x.floor().max(0.0) as u32, f.y.floor().max(0.0) as u32);
+        let mut best = (f32::MAX, 0);
+        for (u, w) in [(u0, w0), (u0 + 1, w0), (u0, w0 + 1), (u0 + 1, w0 + 1)] {
+            let (u, w) = (u.min(2 * STEPS), w.min(2 * STEPS));
+            // The sine of the angle: its cosine is 1 to within f32's precision at these angles.
+            let off = unfold(component(u), component(w)).cross(v).length();
+            if off < best.0 {
+                best = (off, u | w << BITS);
+            }
+        }
+        best.1
+    }
+
+    #[inline(always)]
+    pub(super) fn decode(code: u32) -> Vec3 {
+        let mask = (1 << BITS) - 1;
+        unfold(component(code & mask), component(code >> BITS & mask))
     }
 }
 
@@ -168,13 +241,22 @@ mod tests {
             }
             let bits = v.encode_unit();
             assert!(bits < 1 << 30);
-            worst = worst.max((Vec3::decode_unit(bits) - v).length());
+            let back = Vec3::decode_unit(bits);
+            // The angle between them, from the dot and cross products of the unit vectors.
+            let angle = back.cross(v).length().atan2(back.dot(v)).to_degrees();
+            worst = worst.max(angle);
+            assert!(
+                (back.length() - 1.0).abs() < 1e-6,
+                "{back}: length {}",
+                back.length()
+            );
             let w = v.truncate().normalize();
             assert!(
                 (Vec2::decode_unit(w.encode_unit()) - w).length() < 1e-4,
                 "{w}"
             );
         }
-        assert!(worst < 2e-3, "worst error {worst}");
+        assert!(worst < 0.01, "worst error {worst} degrees");
+        println!("worst direction error {worst} degrees");
     }
 }

@@ -184,6 +184,14 @@ impl FieldObject {
         self.earliest(first, tree.pieces_at(&end), from_in_local, to_in_local)
     }
 
+    /// How far past a triangle's edge a segment in this object's frame still enters it: the
+    /// rounding of a point carried from the world into the frame, forty times over (`f32` keeps
+    /// about seven digits of the larger of the frame's offset and the object's size).
+    fn edge_slack(&self) -> f32 {
+        let reach = self.world_from_local.translation.abs().max_element() + self.tree.volume().size;
+        40.0 * f32::EPSILON * reach
+    }
+
     /// The earlier of `first` and the first entry into one of `pieces`.
     #[inline]
     fn earliest(
@@ -193,6 +201,7 @@ impl FieldObject {
         from: Vec3,
         to: Vec3,
     ) -> Option<Entry> {
+        let slack = self.edge_slack();
         for &i in pieces {
             let [x, y, z, offset] = self.planes[i as usize];
             let ahead = x * to.x + y * to.y + z * to.z;
@@ -201,7 +210,7 @@ impl FieldObject {
             if ahead - offset > 4.0 * f32::EPSILON * (offset.abs() + ahead.abs()) {
                 continue;
             }
-            if let Some(e) = segment_enters(&self.mesh.triangle(i as usize), from, to)
+            if let Some(e) = segment_enters(&self.mesh.triangle(i as usize), from, to, slack)
                 && first.is_none_or(|f| e.at < f.at)
             {
                 first = Some(e);
