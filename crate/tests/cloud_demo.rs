@@ -2,19 +2,7 @@
 //! over a valley and a ridge, with gravity, "moves across the surface of the terrain and deforms
 //! to roughly follow the contour of the terrain", never entering it.
 
-use glam::Vec3;
 use octofield::{Scene, World};
-
-fn spread(positions: &[Vec3], axis: usize) -> f32 {
-    let n = positions.len() as f32;
-    let mean = positions.iter().map(|p| p[axis]).sum::<f32>() / n;
-    (positions
-        .iter()
-        .map(|p| (p[axis] - mean).powi(2))
-        .sum::<f32>()
-        / n)
-        .sqrt()
-}
 
 #[test]
 fn the_cloud_flows_over_the_terrain_without_entering_it() {
@@ -55,32 +43,127 @@ fn the_cloud_flows_over_the_terrain_without_entering_it() {
     );
 }
 
+/// The cloud's width across the wind (z): the range of its middle 90 %, so that a few
+/// stragglers do not count.
+fn width_across(world: &World) -> f32 {
+    let mut z: Vec<f32> = world.particles().positions().iter().map(|p| p.z).collect();
+    z.sort_by(f32::total_cmp);
+    let at = |f: f32| z[((z.len() - 1) as f32 * f).round() as usize];
+    at(0.95) - at(0.05)
+}
+
+/// The greatest height of a particle above the terrain under it.
+fn highest_above_ground(world: &World) -> f32 {
+    let terrain = world.terrain();
+    world
+        .particles()
+        .positions()
+        .iter()
+        .filter_map(|p| terrain.height_at(p.x, p.z).map(|h| p.y - h))
+        .fold(f32::MIN, f32::max)
+}
+
 #[test]
-fn the_cloud_is_squeezed_in_the_valley_and_spreads_past_the_ridge() {
+fn the_cloud_is_squeezed_in_the_valley_and_spreads_as_it_clears_the_ridge() {
     let mut world = World::from_scene(&Scene::default()).unwrap();
     assert_eq!(world.stats().particles, 10_000);
-    let across_at_start = spread(world.particles().positions(), 2);
-    // Figures 4e-4g: "the cloud being compressed as it flows through a valley".
-    while world.stats().clearance.center.x > 10.0 {
+    let at_start = width_across(&world);
+    let mut at_150 = 0.0;
+    // Figures 4e-4g: "the cloud being compressed as it flows through a valley" (the ranges
+    // stand from x = 5 to x = 28).
+    let mut in_valley = f32::MAX;
+    for step in 1..=800 {
         world.step();
+        let center = world.stats().clearance.center;
+        if (5.0..28.0).contains(&center.x) {
+            in_valley = in_valley.min(width_across(&world));
+        }
+        if step == 150 {
+            at_150 = width_across(&world);
+        }
     }
-    let across_in_valley = spread(world.particles().positions(), 2);
     assert!(
-        across_in_valley < 0.5 * across_at_start,
-        "across the valley the cloud narrows: {across_at_start} -> {across_in_valley}"
+        in_valley < 0.75 * at_start,
+        "across the valley the cloud narrows: {at_start} -> {in_valley}"
     );
-    // Figures 4h-4i: "the cloud expand as it clears the mountain ridge" (the ridge is at x = -20).
-    while world.stats().clearance.center.x > -14.0 {
-        world.step();
-    }
-    let along_at_ridge = spread(world.particles().positions(), 0);
-    while world.stats().clearance.center.x > -30.0 {
-        world.step();
-    }
-    let along_past_ridge = spread(world.particles().positions(), 0);
+    // Figures 4h-4i: "the cloud expand as it clears the mountain ridge" (its crest is at
+    // x = -14); after 800 steps it is past it, and still over the terrain.
+    let stats = world.stats();
+    assert!(stats.clearance.center.x < -14.0, "{stats:?}");
+    assert_eq!(stats.clearance.over_terrain, 10_000);
+    let past_ridge = width_across(&world);
     assert!(
-        along_past_ridge > 2.0 * along_at_ridge,
-        "past the ridge the cloud stretches out: {along_at_ridge} -> {along_past_ridge}"
+        past_ridge > 2.0 * in_valley && past_ridge > at_start,
+        "past the ridge the cloud spreads out again: {at_start} -> {in_valley} -> {past_ridge}"
     );
-    assert_eq!(world.stats().clearance.penetrations, 0);
+    assert!(
+        past_ridge >= 0.6 * at_150,
+        "wider than 60 % of its width at step 150: {at_150} -> {past_ridge}"
+    );
+}
+
+#[test]
+fn no_jet_the_cloud_stays_near_the_ground_whatever_the_emitter_seed() {
+    // The default emitter and three others: the cloud's shape, not a lucky draw.
+    for (seed, count) in [(7, 10_000), (1, 3000), (2, 3000), (3, 3000)] {
+        let mut scene = Scene::default();
+        scene.emitters[0].seed = seed;
+        scene.emitters[0].count = count;
+        let mut world = World::from_scene(&scene).unwrap();
+        for step in 1..=800 {
+            world.step();
+            let c = world.stats().clearance;
+            assert_eq!(
+                c.penetrations, 0,
+                "seed {seed}, step {step}: below the surface"
+            );
+            if [300, 450, 800].contains(&step) {
+                let high = highest_above_ground(&world);
+                assert!(
+                    high <= 15.0,
+                    "seed {seed}, step {step}: a particle {high} above the ground"
+                );
+            }
+        }
+    }
+}
+
+/// How far the top of the cloud demo's highest-reaching surface leaf is above the ground
+/// under it, with N = `n`: where a surface leaf pushes ten times as hard as an empty one.
+fn surface_leaf_reach(n: u32) -> f32 {
+    let mut scene = Scene::default();
+    scene.tree.max_per_leaf = n;
+    let world = World::from_scene(&scene).unwrap();
+    let terrain = world.terrain();
+    let half = scene.terrain.size / 2.0;
+    let mut reach = f32::MIN;
+    for leaf in world.terrain_tree().leaves().filter(|l| l.surface()) {
+        let (lo, hi) = (leaf.bounds.min, leaf.bounds.max);
+        let mut ground = f32::MIN;
+        for i in 0..=8 {
+            for k in 0..=8 {
+                let x = (lo.x + (hi.x - lo.x) * i as f32 / 8.0).clamp(-half, half);
+                let z = (lo.z + (hi.z - lo.z) * k as f32 / 8.0).clamp(-half, half);
+                ground = ground.max(terrain.height_at(x, z).unwrap());
+            }
+        }
+        reach = reach.max(hi.y - ground);
+    }
+    reach
+}
+
+#[test]
+fn no_surface_leaf_reaches_far_above_the_ground() {
+    // The jet's cause: with N = 8, cells 7 units tall (depth 5) that hold only the tops of a
+    // few bumps are surface leaves, and push ten times as hard all the way up.
+    let volume = World::from_scene(&Scene::default())
+        .unwrap()
+        .terrain_tree()
+        .volume()
+        .bounds();
+    let side = volume.max.x - volume.min.x;
+    let cell = |depth: i32| side / 2f32.powi(depth - 1);
+    assert!(surface_leaf_reach(8) > 0.9 * cell(5));
+    let reach = surface_leaf_reach(Scene::default().tree.max_per_leaf);
+    assert!(reach <= cell(6) + 1e-3, "{reach}");
 }

@@ -20,7 +20,7 @@ fn new_tree_parameters_rebuild_the_field_and_keep_the_particles() {
     let before: Vec<Vec3> = world.particles().positions().to_vec();
     let leaves = world.terrain_tree().leaf_count();
     let mut scene = small();
-    scene.tree.max_per_leaf = 2;
+    scene.tree.max_per_leaf += 3;
     let rebuilt = world.update(&scene, &mut |_| {}).unwrap();
     assert_eq!(
         rebuilt,
@@ -33,8 +33,8 @@ fn new_tree_parameters_rebuild_the_field_and_keep_the_particles() {
     );
     assert_eq!(world.particles().positions(), &before[..]);
     assert_eq!(world.stats().steps, 10);
-    // The N-objects rule: a smaller N splits more.
-    assert!(world.terrain_tree().leaf_count() > leaves);
+    // The N-objects rule: a larger N splits less.
+    assert!(world.terrain_tree().leaf_count() < leaves);
 }
 
 #[test]

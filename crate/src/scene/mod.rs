@@ -114,7 +114,21 @@ impl SceneError {
 
 impl Default for Scene {
     /// The paper's first demo (section 4, Figure 4): a cloud blown by wind over a valley and a
-    /// ridge, with gravity over the whole scene.
+    /// ridge, with gravity over the whole scene. The numbers are chosen for how the cloud moves:
+    ///
+    /// - N = 1: with N = 8, a cell 7 units on a side that catches only the tops of a few bumps
+    ///   of the flat ground is a surface leaf, ten times as strong as the empty leaves around it
+    ///   (section 3) throughout its 7 units, and throws the particles that drift into it 20
+    ///   units up (the jet of earlier versions). With N = 1 every cell that holds more than one
+    ///   triangle is split, so a surface leaf is about as small as the triangles it holds.
+    /// - strength 1.8: the push of an empty leaf (strength x depth) beats gravity from depth 6
+    ///   down, so the cloud floats within a depth-5 cell (7 units) of the ground, where the
+    ///   paper's cloud "deforms to roughly follow the contour of the terrain". At strength 2 it
+    ///   beat gravity from depth 5, in cells of 14 units: the cloud rode at whatever height the
+    ///   14-unit grid put their tops, and a slope rising into the next cell lifted it 14 more.
+    /// - drag 2 with a wind of 12 (a steady speed of 6 units a second over flat ground): the
+    ///   cloud follows the field rather than overshooting it, so rising ground lifts it instead
+    ///   of throwing it; it reaches the ridge after about 10 seconds (600 steps).
     fn default() -> Self {
         Self {
             version: SCENE_VERSION,
@@ -133,7 +147,7 @@ impl Default for Scene {
                 },
                 UniformField {
                     kind: FieldKind::Wind,
-                    acceleration: Vec3::new(-8.0, 0.0, 0.0),
+                    acceleration: Vec3::new(-12.0, 0.0, 0.0),
                     region: None,
                 },
             ],
@@ -141,15 +155,19 @@ impl Default for Scene {
                 count: 10_000,
                 seed: 7,
                 shape: EmitterShape::Ball {
-                    center: Vec3::new(38.0, 8.0, 0.0),
+                    center: Vec3::new(40.0, 8.0, 0.0),
                     radius: 7.0,
                 },
             }],
-            tree: TreeParams::default(),
+            tree: TreeParams {
+                max_per_leaf: 1,
+                strength: 1.8,
+                ..TreeParams::default()
+            },
             step: StepSettings {
                 dt: 1.0 / 60.0,
                 substeps: 2,
-                drag: 1.0,
+                drag: 2.0,
             },
             objects: Vec::new(),
         }
@@ -288,7 +306,7 @@ impl Scene {
         Self {
             tree: TreeParams {
                 strength: 1.4,
-                ..default.tree
+                ..TreeParams::default()
             },
             terrain,
             fields: vec![

@@ -12,7 +12,9 @@ use std::f32::consts::TAU;
 #[cfg_attr(feature = "schema", derive(ts_rs::TS))]
 pub enum TerrainPreset {
     /// For the paper's cloud demo (Figure 4): wind from +x meets a valley between two ranges,
-    /// which squeezes the cloud, then a ridge across its path, past which it spreads again.
+    /// which squeezes the cloud (Figures 4e-4g), then a mountain ridge across its path whose
+    /// crest is highest where the cloud crosses it, so that its slopes push the cloud apart as
+    /// it clears it (4h-4i).
     ValleyRidge,
     /// Seeded rolling hills.
     Rolling,
@@ -48,9 +50,15 @@ impl TerrainSpec {
                 let noise = Roughness::new(self.seed, 4);
                 Heightfield::from_fn(origin, size, n, |x, z| {
                     let (u, w) = (x / size, z / size);
-                    let along = plateau(u, 0.0, 0.3, 0.08);
-                    let walls = smoothstep(0.06, 0.24, w.abs());
-                    let ridge = 0.6 * (-((u + 0.2) / 0.12).powi(2)).exp();
+                    // The ranges: a floor 20 units wide between walls that rise over 16 more,
+                    // narrower than the cloud, so the walls squeeze it from the sides.
+                    let along = plateau(u, 0.05, 0.28, 0.06);
+                    let walls = smoothstep(0.1, 0.26, w.abs());
+                    // Highest on the cloud's course (w = 0) and gone at the sides: its slopes
+                    // push the cloud outwards as it climbs and clears it. Particles do not push
+                    // each other, so a cloud squeezed between walls stays narrow on level
+                    // ground, and a ridge level across the terrain would only hold it back.
+                    let ridge = 0.5 * (-((u + 0.14) / 0.14).powi(2) - (w / 0.15).powi(2)).exp();
                     a * (along * walls + ridge + 0.08 * noise.at(u, w))
                 })
             }
