@@ -7,22 +7,35 @@ use octofield::scene::{EmitterShape, MeshSource, Model, ObjectSpec};
 use octofield::{Scene, TreeParams, World};
 
 /// Flies a scene until every moving body is past `end_x` (or `limit` steps), asserting at every
-/// step that nothing touches the terrain or another body. Returns the steps taken.
+/// step that nothing touches the terrain or another body and, in a canyon, that every body is
+/// below the lower of the canyon's rims where it is (Figure 5: through the canyon, not over
+/// the mountains). Returns the steps taken.
 fn fly(world: &mut World, end_x: f32, limit: usize, what: &str) -> usize {
+    let spec = world.scene().terrain;
+    let half = spec.size * 0.5;
+    let terrain = world.terrain().clone();
     for step in 1..=limit {
         world.step();
         let stats = world.stats();
+        let positions: Vec<Vec3> = world.bodies().iter().map(|b| b.position).collect();
         assert_eq!(
-            stats.intersections,
-            0,
-            "{what}: an intersection at step {step}: {:?}",
-            world
-                .bodies()
-                .iter()
-                .map(|b| b.position)
-                .collect::<Vec<_>>()
+            stats.intersections, 0,
+            "{what}: an intersection at step {step}: {positions:?}"
         );
-        if world.bodies().iter().all(|b| b.position.x > end_x) {
+        for (i, p) in positions.iter().enumerate() {
+            let Some(rims) = spec.canyon_rims(p.x).filter(|_| p.x.abs() < half) else {
+                continue;
+            };
+            let rim = rims
+                .iter()
+                .filter_map(|&z| terrain.height_at(p.x, z.clamp(-half, half)))
+                .fold(f32::MAX, f32::min);
+            assert!(
+                p.y < rim,
+                "{what}: body {i} at step {step} is at {p}, above the canyon's rim at {rim}"
+            );
+        }
+        if positions.iter().all(|p| p.x > end_x) {
             return step;
         }
     }
@@ -37,20 +50,17 @@ fn fly(world: &mut World, end_x: f32, limit: usize, what: &str) -> usize {
 }
 
 #[test]
-fn the_airplane_flies_the_whole_canyon_without_touching_it() {
+fn every_airplane_of_the_canyon_presets_flies_the_whole_canyon_below_its_rim() {
+    // The presets' own seed (1) and others: the canyon and its bends change with the seed.
     for seed in 1..=6 {
-        let scene = Scene::canyon(seed);
-        let mut world = World::from_scene(&scene).unwrap();
-        let end = scene.terrain.size * 0.5 - 10.0;
-        let steps = fly(&mut world, end, 4000, &format!("canyon seed {seed}"));
-        // Through the canyon, not over the mountains: its walls are 40 high.
-        let body = &world.bodies()[0];
-        let floor = scene.terrain.above_canyon_floor(body.position.x, 0.0);
-        assert!(
-            body.position.y - floor.y < 30.0,
-            "seed {seed}: flew out of the canyon"
-        );
-        assert!(steps < 4000);
+        for (name, scene) in [
+            ("canyon", Scene::canyon(seed)),
+            ("squadron", Scene::squadron(seed)),
+        ] {
+            let mut world = World::from_scene(&scene).unwrap();
+            let end = scene.terrain.size * 0.5 - 10.0;
+            fly(&mut world, end, 4000, &format!("{name} seed {seed}"));
+        }
     }
 }
 
@@ -66,19 +76,6 @@ fn the_airplane_faces_its_velocity() {
         nose.dot(body.velocity.normalize()) > 0.99,
         "{nose} vs {}",
         body.velocity
-    );
-}
-
-#[test]
-fn several_airplanes_fly_the_canyon_together() {
-    let scene = Scene::squadron(1);
-    assert_eq!(scene.objects.len(), 3);
-    let mut world = World::from_scene(&scene).unwrap();
-    fly(
-        &mut world,
-        scene.terrain.size * 0.5 - 10.0,
-        5000,
-        "squadron",
     );
 }
 

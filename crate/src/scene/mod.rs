@@ -238,6 +238,11 @@ impl Scene {
     /// canyon, with gravity over the whole scene and a driving force that pushes along the
     /// canyon: a chain of uniform boxes down its course, each pushing along the course where it
     /// is, so the airplane is steered by the walls' fields only where it strays.
+    ///
+    /// A box every 5 units, so that the push turns with the bends: with boxes 14 units long the
+    /// push at a bend still pointed the old way and carried the airplane into the outer wall,
+    /// whose surface leaves (ten times as strong) threw it out of the canyon. Drag 2 with a
+    /// drive of 10 keeps the cruising speed of 5 units a second and damps what a wall gives.
     pub fn canyon(seed: u32) -> Self {
         let terrain = TerrainSpec {
             preset: TerrainPreset::Canyon,
@@ -254,20 +259,26 @@ impl Scene {
         );
         let mut scene = Self::flight(terrain, vec![airplane]);
         scene.fields.truncate(1);
-        scene.fields.extend(canyon_drive(&terrain, 14, 8.0));
+        scene.fields.extend(canyon_drive(&terrain, 40, 10.0));
+        scene.step.drag = 2.0;
         scene
     }
 
-    /// Several airplanes in the canyon, one behind another.
+    /// Three airplanes in the canyon, one behind another, 22 units apart: farther than the
+    /// follow camera sits behind the leader, and far enough that when they bunch up in a bend
+    /// one's field never throws the next against a wall.
     pub fn squadron(seed: u32) -> Self {
         let mut scene = Self::canyon(seed);
         let terrain = scene.terrain;
+        let last = terrain.size * -0.5 + 12.0;
         scene.objects = (0..3)
             .map(|i| {
-                let x = terrain.size * -0.5 + 12.0 - 9.0 * i as f32;
-                let at = terrain
-                    .above_canyon_floor(x.max(terrain.size * -0.5 + 2.0), 6.0 + 3.0 * i as f32);
-                ObjectSpec::airplane(&format!("Airplane {}", i + 1), at, Vec3::new(8.0, 0.0, 0.0))
+                let x = last + 22.0 * (2 - i) as f32;
+                ObjectSpec::airplane(
+                    &format!("Airplane {}", i + 1),
+                    terrain.above_canyon_floor(x, 6.0),
+                    terrain.along_canyon(x) * 6.0,
+                )
             })
             .collect();
         scene
@@ -445,17 +456,24 @@ impl Scene {
 }
 
 /// `boxes` driving-force boxes along the canyon of `terrain`, each pushing with `strength`
-/// along the canyon's course at its middle, covering the canyon's width and height.
+/// along the canyon's course at its middle, covering the canyon's width and height. The last
+/// reaches a quarter of the terrain past its end, so that airplanes through the canyon fly on
+/// out of the scene instead of slowing down in the way of the ones behind.
 fn canyon_drive(terrain: &TerrainSpec, boxes: usize, strength: f32) -> Vec<UniformField> {
     let half = terrain.size * 0.5;
     let length = terrain.size / boxes as f32;
     let center = |x: f32| terrain.canyon_center(x).unwrap_or(0.0);
     (0..boxes)
         .map(|i| {
-            let (x0, x1) = (-half + i as f32 * length, -half + (i + 1) as f32 * length);
+            let x0 = -half + i as f32 * length;
+            let x1 = if i + 1 == boxes {
+                half + 0.25 * terrain.size
+            } else {
+                x0 + length
+            };
             let zs = (0..=8).map(|k| center(x0 + (x1 - x0) * k as f32 / 8.0));
             let (z0, z1) = zs.fold((f32::MAX, f32::MIN), |(lo, hi), z| (lo.min(z), hi.max(z)));
-            let course = terrain.along_canyon(0.5 * (x0 + x1));
+            let course = terrain.along_canyon(0.5 * (x0 + x1.min(half)));
             UniformField {
                 kind: FieldKind::Drive,
                 acceleration: course * strength,

@@ -105,6 +105,18 @@ impl TerrainSpec {
         glam::Vec3::new(1.0, 0.0, z(x + 0.5) - z(x - 0.5)).normalize()
     }
 
+    /// The z of the canyon's two rims at x, where its walls reach their full height on either
+    /// side, for the canyon preset; `None` for other presets.
+    pub fn canyon_rims(&self, x: f32) -> Option<[f32; 2]> {
+        (self.preset == TerrainPreset::Canyon).then(|| {
+            let path = CanyonPath::new(self.seed);
+            let u = x / self.size;
+            let half = (CANYON_FLOOR + CANYON_SLOPE) / path.steepness(u) * self.size;
+            let z = path.at(u) * self.size;
+            [z - half, z + half]
+        })
+    }
+
     /// The z of the canyon's floor at x, for the canyon preset; `None` for other presets.
     pub fn canyon_center(&self, x: f32) -> Option<f32> {
         (self.preset == TerrainPreset::Canyon)
