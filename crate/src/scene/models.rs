@@ -24,13 +24,20 @@ impl Model {
             Model::Airplane => {
                 parts.cuboid(Vec3::new(-2.0, -0.25, -0.25), Vec3::new(2.0, 0.25, 0.25));
                 parts.nose(Vec3::new(2.0, 0.0, 0.0), 0.25, 0.7);
-                for (near, far) in [(0.25, 2.2), (-2.2, -0.25)] {
-                    parts.cuboid(Vec3::new(-0.45, -0.05, near), Vec3::new(0.55, 0.05, far));
-                }
-                for (near, far) in [(0.25, 0.85), (-0.85, -0.25)] {
-                    parts.cuboid(Vec3::new(-2.0, -0.04, near), Vec3::new(-1.45, 0.04, far));
-                }
-                parts.cuboid(Vec3::new(-2.0, 0.25, -0.04), Vec3::new(-1.35, 1.0, 0.04));
+                // Swept, tapered wings and tailplanes (root chord, tip chord set back), and a
+                // swept fin: the outline that reads as an airplane from far away.
+                parts.wing(0.25, 2.2, (-0.6, 0.7), (-1.0, -0.4), 0.05);
+                parts.wing(0.25, 0.95, (-2.0, -1.35), (-2.0, -1.7), 0.04);
+                parts.hexahedron([
+                    Vec3::new(-2.0, 0.25, -0.04),
+                    Vec3::new(-1.2, 0.25, -0.04),
+                    Vec3::new(-2.0, 1.0, -0.04),
+                    Vec3::new(-1.65, 1.0, -0.04),
+                    Vec3::new(-2.0, 0.25, 0.04),
+                    Vec3::new(-1.2, 0.25, 0.04),
+                    Vec3::new(-2.0, 1.0, 0.04),
+                    Vec3::new(-1.65, 1.0, 0.04),
+                ]);
             }
             Model::Box => parts.cuboid(Vec3::splat(-0.5), Vec3::splat(0.5)),
         }
@@ -47,16 +54,21 @@ struct Parts {
 impl Parts {
     /// A box, its faces counter-clockwise seen from outside.
     fn cuboid(&mut self, min: Vec3, max: Vec3) {
-        let base = self.positions.len() as u32;
-        for i in 0..8 {
-            let pick = |bit: u32, lo: f32, hi: f32| if i >> bit & 1 == 1 { hi } else { lo };
-            self.positions.push(Vec3::new(
+        self.hexahedron(std::array::from_fn(|i| {
+            let pick = |bit: usize, lo: f32, hi: f32| if i >> bit & 1 == 1 { hi } else { lo };
+            Vec3::new(
                 pick(0, min.x, max.x),
                 pick(1, min.y, max.y),
                 pick(2, min.z, max.z),
-            ));
-        }
-        // Corner numbers: bit 0 = +x, bit 1 = +y, bit 2 = +z.
+            )
+        }))
+    }
+
+    /// Six planar faces on eight corners numbered as a box's (bit 0 = the +x side, bit 1 =
+    /// +y, bit 2 = +z), its faces counter-clockwise seen from outside.
+    fn hexahedron(&mut self, corners: [Vec3; 8]) {
+        let base = self.positions.len() as u32;
+        self.positions.extend(corners);
         const QUADS: [[u32; 4]; 6] = [
             [0, 2, 3, 1],
             [4, 5, 7, 6],
@@ -68,6 +80,33 @@ impl Parts {
         for q in QUADS {
             self.triangles.push([base + q[0], base + q[1], base + q[2]]);
             self.triangles.push([base + q[0], base + q[2], base + q[3]]);
+        }
+    }
+
+    /// A pair of flat wings, `thickness` either side of y = 0, from the fuselage's sides at
+    /// |z| = `root` out to |z| = `tip`, each edge running from its root's (trailing, leading)
+    /// x to its tip's.
+    fn wing(
+        &mut self,
+        root: f32,
+        tip: f32,
+        at_root: (f32, f32),
+        at_tip: (f32, f32),
+        thickness: f32,
+    ) {
+        for side in [1.0f32, -1.0] {
+            // The corner with bit 2 set is on the +z side: the tip on the right, the root on the left.
+            let (near, far) = if side > 0.0 {
+                ((root, at_root), (tip, at_tip))
+            } else {
+                ((-tip, at_tip), (-root, at_root))
+            };
+            self.hexahedron(std::array::from_fn(|i| {
+                let (z, (trailing, leading)) = if i & 4 == 0 { near } else { far };
+                let x = if i & 1 == 0 { trailing } else { leading };
+                let y = if i & 2 == 0 { -thickness } else { thickness };
+                Vec3::new(x, y, z)
+            }));
         }
     }
 
@@ -103,9 +142,10 @@ mod tests {
     #[test]
     fn models_are_closed_with_outward_faces() {
         assert!((signed_volume(&Model::Box.mesh()) - 1.0).abs() < 1e-5);
-        // Fuselage 4 x 0.5 x 0.5, nose 0.5^2 x 0.7 / 3, wings 2 x 1 x 0.1 x 1.95, tailplane
-        // halves 2 x 0.55 x 0.08 x 0.6, fin 0.65 x 0.75 x 0.08.
-        let expected = 1.0 + 0.175 / 3.0 + 0.39 + 0.0528 + 0.039;
+        // Fuselage 4 x 0.5 x 0.5, nose 0.5^2 x 0.7 / 3; trapezoids (mean chord x span x
+        // thickness): wings 2 x (1.3 + 0.6) / 2 x 1.95 x 0.1, tailplane halves
+        // 2 x (0.65 + 0.3) / 2 x 0.7 x 0.08, fin (0.8 + 0.35) / 2 x 0.75 x 0.08.
+        let expected = 1.0 + 0.175 / 3.0 + 0.18525 * 2.0 + 0.0266 * 2.0 + 0.0345;
         assert!((signed_volume(&Model::Airplane.mesh()) - expected).abs() < 1e-4);
         let airplane = Model::Airplane.mesh();
         assert_eq!(airplane.triangle_count(), 6 * 12 + 6);
@@ -116,7 +156,7 @@ mod tests {
         );
         assert!(mesh_contains(&airplane, &b, Vec3::new(0.0, 0.0, 0.0)));
         assert!(
-            mesh_contains(&airplane, &b, Vec3::new(0.0, 0.0, 1.5)),
+            mesh_contains(&airplane, &b, Vec3::new(-0.4, 0.0, 1.5)),
             "in the wing"
         );
     }
