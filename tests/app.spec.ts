@@ -1,7 +1,7 @@
 // The cloud-over-terrain demo in a real Chromium, driven through window.octofield and the UI.
 import { expect, test } from '@playwright/test';
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { distinctColors, expectMessage, open, setNumber, watchErrors } from './helpers';
+import { distinctColors, expectMessage, heightsAboveGround, open, setNumber, watchErrors, widthAcross } from './helpers';
 
 test('the page loads with no console errors and draws the scene', async ({ page }) => {
   const errors = watchErrors(page);
@@ -36,35 +36,56 @@ test('the cloud moves downwind without entering the ground', async ({ page }) =>
 test('the overlay draws every leaf, and N moves the leaf count as the N-objects rule says', async ({ page }) => {
   await open(page);
   const leaves = async () => (await page.evaluate(() => window.octofield.stats()))!.leaves;
-  const atN8 = await leaves();
+  const atDefault = await leaves();
+  expect((await page.evaluate(() => window.octofield.scene()))!.tree.max_per_leaf).toBe(1);
   await page.getByLabel('Octree leaves').check();
   let view = await page.evaluate(() => window.octofield.view());
   expect(view.overlayVisible).toBe(true);
-  expect(view.overlayBoxes).toBe(atN8);
+  expect(view.overlayBoxes).toBe(atDefault);
+  await expect(page.locator('.legend')).toContainText('Leaf boxes by depth, 1 to 8');
   await page.getByLabel('Octree leaves').uncheck();
   view = await page.evaluate(() => window.octofield.view());
   expect(view.overlayVisible).toBe(false);
 
-  // Fewer pieces allowed per leaf: more splits, more leaves; more allowed: fewer.
+  // More pieces allowed per leaf: fewer splits, fewer leaves.
   await setNumber(page, 'N (max per leaf)', '4');
-  await expect.poll(leaves).toBeGreaterThan(atN8);
+  await expect.poll(leaves).toBeLessThan(atDefault);
   const atN4 = await leaves();
   expect((await page.evaluate(() => window.octofield.view())).overlayBoxes).toBe(atN4);
   await setNumber(page, 'N (max per leaf)', '16');
-  await expect.poll(leaves).toBeLessThan(atN8);
+  await expect.poll(leaves).toBeLessThan(atN4);
   expect((await page.evaluate(() => window.octofield.scene()))!.tree.max_per_leaf).toBe(16);
+});
+
+test('force arrows are as long as their leaf is strong, and the legend gives the scale', async ({ page }) => {
+  await open(page);
+  await page.getByLabel('Force arrows').check();
+  const legend = page.locator('.legend');
+  await expect(legend).toContainText('Force of a surface leaf');
+  // The strongest leaf of the default tree: a surface leaf at depth 8, strength 1.8, surface x 10.
+  const scene = (await page.evaluate(() => window.octofield.scene()))!;
+  const strongest = scene.tree.strength * scene.tree.max_depth * scene.tree.surface_multiplier;
+  const text = (await legend.textContent())!;
+  const [, perUnit, shown, longest] = /1 unit of length is ([\d.]+) units\/s²; the strongest \(([\d.]+)\) is ([\d.]+) long/.exec(text)!;
+  expect(Number(shown)).toBeCloseTo(strongest, 0);
+  // In proportion: the strongest's length is its magnitude over the stated units per length.
+  expect(Number(longest)).toBeCloseTo(strongest / Number(perUnit), 1);
+  // And it fits in the smallest leaf (side 112 / 2^7 at depth 8), as in the teaching view.
+  expect(Number(longest)).toBeLessThan(112 / 128);
 });
 
 test('a broken parameter shows a message and the previous scene keeps running', async ({ page }) => {
   await open(page);
   const scene = (await page.evaluate(() => window.octofield.scene()))!;
 
+  // The panel's ranges keep N in bounds: a 0 typed becomes 1, the least there is.
   await setNumber(page, 'N (max per leaf)', '0');
-  await expectMessage(page, /max_per_leaf/);
-  await expect(page.getByRole('textbox', { name: 'N (max per leaf)' })).toHaveValue('8');
-
-  await setNumber(page, 'Particles (first emitter)', '1000000');
-  await expectMessage(page, /emitters\[0\]\.count.*200000/);
+  await expect(page.getByRole('textbox', { name: 'N (max per leaf)' })).toHaveValue('1');
+  // A field's numbers have no range in the panel: the core refuses what is out of its own.
+  await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Wind field 2 (everywhere)' });
+  await setNumber(page, 'Acceleration x', '1000000');
+  await expectMessage(page, /fields\[1\]\.acceleration.*10000/);
+  await expect(page.getByRole('textbox', { name: 'Acceleration x' })).toHaveValue('-12');
 
   // NaN cannot be typed into the panel; a script or a link can send it, and JSON makes it null.
   const refused = await page.evaluate(async (s) => {
@@ -79,6 +100,78 @@ test('a broken parameter shows a message and the previous scene keeps running', 
   const steps = (await page.evaluate(() => window.octofield.stats()))!.steps;
   await page.evaluate(() => window.octofield.play());
   await expect.poll(async () => (await page.evaluate(() => window.octofield.stats()))!.steps).toBeGreaterThan(steps);
+});
+
+test('Step runs a visible half second, and the timeline says so', async ({ page }) => {
+  await open(page);
+  const clock = page.locator('.timeline .clock');
+  await expect(clock).toHaveText('Step 0 · 0.0 s');
+  await page.getByRole('button', { name: /^Step/ }).click();
+  await expect(clock).toHaveText('Step 30 · 0.5 s');
+  await page.getByRole('button', { name: /^Step/ }).click();
+  await expect(clock).toHaveText('Step 60 · 1.0 s');
+  expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(60);
+});
+
+test('for a reader who prefers reduced motion the app starts paused, and says so', async ({ browser }) => {
+  const context = await browser.newContext({ reducedMotion: 'reduce' });
+  const page = await context.newPage();
+  await open(page, './');
+  await expect(page.getByRole('status').filter({ hasText: 'reduced motion' })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeVisible();
+  await page.waitForTimeout(1500);
+  expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(0);
+  await page.getByRole('button', { name: 'Play', exact: true }).click();
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.stats()))!.steps).toBeGreaterThan(0);
+  await expect(page.getByRole('status').filter({ hasText: 'reduced motion' })).toHaveCount(0);
+  await context.close();
+});
+
+test('after an edit and a reload, choosing the demo in the Scene menu runs it as on a first visit', async ({ page, browser }) => {
+  const first = await (await browser.newContext()).newPage();
+  await open(first);
+  const demo = await first.evaluate(() => ({ scene: window.octofield.scene(), camera: window.octofield.view().camera }));
+  const menu = page.getByLabel('Scene', { exact: true });
+
+  await open(page);
+  await expect(menu).toHaveValue('cloud');
+  await setNumber(page, 'Wind x', '-4');
+  await expect(menu).toHaveValue('custom');
+  await page.evaluate(() => window.octofield.step(50));
+  await page.reload();
+  await page.evaluate(() => window.octofield.ready);
+  // The edit was kept; Reset would start it again, the menu says it is not the demo.
+  expect((await page.evaluate(() => window.octofield.scene()))!.fields[1].acceleration[0]).toBe(-4);
+  await expect(menu).toHaveValue('custom');
+
+  await menu.selectOption({ label: 'Cloud over terrain (Figure 4)' });
+  await expect.poll(() => page.evaluate(() => window.octofield.scene())).toEqual(demo.scene);
+  await expect(menu).toHaveValue('cloud');
+  expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(0);
+  const camera = await page.evaluate(() => window.octofield.view().camera);
+  expect(camera.mode).toBe('orbit');
+  for (let i = 0; i < 3; i++) {
+    expect(camera.position[i]).toBeCloseTo(demo.camera.position[i], 1);
+    expect(camera.target[i]).toBeCloseTo(demo.camera.target[i], 1);
+  }
+});
+
+test('the default cloud stays near the ground, never enters it, and spreads again past the ridge (Figure 4)', async ({ page }) => {
+  await open(page);
+  let at150 = 0;
+  for (let step = 1; step <= 800; step++) {
+    await page.evaluate(() => window.octofield.step(1));
+    expect((await page.evaluate(() => window.octofield.stats()))!.penetrations, `step ${step}`).toBe(0);
+    if (step === 150) at150 = widthAcross((await heightsAboveGround(page)).positions);
+    if ([300, 450, 800].includes(step)) {
+      const { above, positions } = await heightsAboveGround(page);
+      // Every particle is over the terrain, none below its surface, none more than 15 above it.
+      expect(above.length, `step ${step}`).toBe(positions.length / 3);
+      expect(Math.min(...above), `step ${step}`).toBeGreaterThanOrEqual(0);
+      expect(Math.max(...above), `step ${step}`).toBeLessThanOrEqual(15);
+      if (step === 800) expect(widthAcross(positions)).toBeGreaterThanOrEqual(0.6 * at150);
+    }
+  }
 });
 
 test('a screenshot of the default view, for the README', async ({ page }) => {

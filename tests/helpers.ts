@@ -1,5 +1,5 @@
 // Shared by the browser tests: open a page through its automation hook and watch its console.
-import { expect, type Page } from '@playwright/test';
+import { expect, type Locator, type Page } from '@playwright/test';
 import { deflateSync, strToU8 } from 'fflate';
 import { PNG } from 'pngjs';
 
@@ -39,7 +39,8 @@ export async function expectMessage(page: Page, text: RegExp): Promise<void> {
 
 /** Types a value into a lil-gui number field and commits it, as a user does. */
 export async function setNumber(page: Page, label: string, value: string): Promise<void> {
-  const input = page.getByRole('textbox', { name: label });
+  // On a touch screen lil-gui's number fields are spin buttons, to bring up the number pad.
+  const input = page.getByRole('textbox', { name: label }).or(page.getByRole('spinbutton', { name: label }));
   await input.fill(value);
   await input.press('Enter');
 }
@@ -48,4 +49,73 @@ export async function setNumber(page: Page, label: string, value: string): Promi
 export function fragment(text: string): string {
   const bytes = deflateSync(strToU8(text), { level: 9 });
   return '#s=' + Buffer.from(bytes).toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+/** Whether the element `locator` finds is what a pointer at its centre would hit: shown, and
+ * not covered by anything else. */
+export async function centreIsItself(locator: Locator): Promise<boolean> {
+  await locator.scrollIntoViewIfNeeded();
+  return locator.evaluate((element) => {
+    const r = element.getBoundingClientRect();
+    if (r.width === 0 || r.height === 0) return false;
+    const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+    return hit !== null && (hit === element || element.contains(hit));
+  });
+}
+
+/** The terrain's surface height under each particle, from the terrain as drawn (the page's
+ * triangles, binned on a grid here): the tests' own measure, independent of the engine's. */
+export async function heightsAboveGround(page: Page): Promise<{ above: number[]; positions: number[] }> {
+  const { positions, terrain, indices } = await page.evaluate(() => {
+    const t = window.octofield.terrain();
+    return { positions: Array.from(window.octofield.positions()), terrain: Array.from(t.positions), indices: Array.from(t.indices) };
+  });
+  let [minX, maxX, minZ, maxZ] = [Infinity, -Infinity, Infinity, -Infinity];
+  for (let i = 0; i < terrain.length; i += 3) {
+    [minX, maxX] = [Math.min(minX, terrain[i]), Math.max(maxX, terrain[i])];
+    [minZ, maxZ] = [Math.min(minZ, terrain[i + 2]), Math.max(maxZ, terrain[i + 2])];
+  }
+  const cells = 64;
+  const bin = (x: number, z: number) => {
+    const i = Math.min(cells - 1, Math.max(0, Math.floor(((x - minX) / (maxX - minX)) * cells)));
+    const k = Math.min(cells - 1, Math.max(0, Math.floor(((z - minZ) / (maxZ - minZ)) * cells)));
+    return i * cells + k;
+  };
+  const bins: number[][] = Array.from({ length: cells * cells }, () => []);
+  for (let t = 0; t < indices.length; t += 3) {
+    const v = [indices[t], indices[t + 1], indices[t + 2]].map((j) => [terrain[3 * j], terrain[3 * j + 2]]);
+    const [x0, x1] = [Math.min(...v.map((p) => p[0])), Math.max(...v.map((p) => p[0]))];
+    const [z0, z1] = [Math.min(...v.map((p) => p[1])), Math.max(...v.map((p) => p[1]))];
+    const [a, b] = [bin(x0, z0), bin(x1, z1)];
+    for (let i = Math.floor(a / cells); i <= Math.floor(b / cells); i++) {
+      for (let k = a % cells; k <= b % cells; k++) bins[i * cells + k].push(t);
+    }
+  }
+  /** The height of the triangle under (x, z), by barycentric interpolation; null off the terrain. */
+  const ground = (x: number, z: number): number | null => {
+    if (x < minX || x > maxX || z < minZ || z > maxZ) return null;
+    for (const t of bins[bin(x, z)]) {
+      const [a, b, c] = [indices[t], indices[t + 1], indices[t + 2]].map((j) => [terrain[3 * j], terrain[3 * j + 1], terrain[3 * j + 2]]);
+      const d = (b[2] - c[2]) * (a[0] - c[0]) + (c[0] - b[0]) * (a[2] - c[2]);
+      const u = ((b[2] - c[2]) * (x - c[0]) + (c[0] - b[0]) * (z - c[2])) / d;
+      const v = ((c[2] - a[2]) * (x - c[0]) + (a[0] - c[0]) * (z - c[2])) / d;
+      if (u >= -1e-6 && v >= -1e-6 && u + v <= 1 + 1e-6) return u * a[1] + v * b[1] + (1 - u - v) * c[1];
+    }
+    return null;
+  };
+  const above: number[] = [];
+  for (let i = 0; i < positions.length; i += 3) {
+    const h = ground(positions[i], positions[i + 2]);
+    if (h !== null) above.push(positions[i + 1] - h);
+  }
+  return { above, positions };
+}
+
+/** The width of the cloud across the wind (z): the range of its middle 90 %. */
+export function widthAcross(positions: number[]): number {
+  const z: number[] = [];
+  for (let i = 2; i < positions.length; i += 3) z.push(positions[i]);
+  z.sort((a, b) => a - b);
+  const at = (f: number) => z[Math.round((z.length - 1) * f)];
+  return at(0.95) - at(0.05);
 }

@@ -1,4 +1,4 @@
-// The airplane through the canyon, and models the user brings, in a real Chromium.
+// The airplane through the canyon, its cameras, and models the user brings, in a real Chromium.
 import { expect, test, type Page } from '@playwright/test';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { expectMessage, open, setNumber } from './helpers';
@@ -21,7 +21,7 @@ test('the canyon preset loads and the airplane flies down the canyon', async ({ 
   await open(page);
   await page.getByLabel('Scene').selectOption({ label: 'Airplane through a canyon (Figure 5)' });
   await expect.poll(() => page.evaluate(() => window.octofield.scene()?.terrain.preset)).toBe('canyon');
-  await expect(page.getByLabel('Follow the airplane')).toBeChecked();
+  await expect(page.getByLabel('Camera')).toHaveValue('follow');
   const start = (await page.evaluate(() => window.octofield.view().objects))[0];
   expect(start.name).toBe('Airplane');
   await page.evaluate(() => window.octofield.step(600));
@@ -89,4 +89,59 @@ test('editing one airplane of the squadron leaves the others flying and their me
   // The two not edited are where they had flown to, with the same geometry; the third is new.
   expect(now.slice(0, 2)).toEqual(flown.slice(0, 2));
   expect(now[2].geometry).not.toBe(flown[2].geometry);
+});
+
+test('the flight cameras: follow, overhead as in Figure 5, and Reset puts the camera back', async ({ page }) => {
+  await open(page);
+  await page.getByLabel('Scene', { exact: true }).selectOption({ label: 'Airplane through a canyon (Figure 5)' });
+  await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
+  await page.evaluate(() => window.octofield.pause());
+  await page.evaluate(() => window.octofield.step(300));
+  const canvas = (await page.locator('.viewport canvas').boundingBox())!;
+  const airplane = async () => (await page.evaluate(() => window.octofield.view().objects))[0].position;
+  const onScreen = async () => {
+    const p = await page.evaluate((at) => window.octofield.project(at), await airplane());
+    return p !== null && p[0] > canvas.x && p[0] < canvas.x + canvas.width && p[1] > canvas.y && p[1] < canvas.y + canvas.height;
+  };
+  // Following, the camera is behind the airplane, which is in the picture.
+  await expect.poll(onScreen).toBe(true);
+
+  // Overhead: straight above it, looking down.
+  await page.getByLabel('Camera').selectOption({ label: 'Overhead (Figure 5)' });
+  await expect.poll(async () => {
+    const [{ camera }, at] = [await page.evaluate(() => window.octofield.view()), await airplane()];
+    return Math.hypot(camera.position[0] - at[0], camera.position[2] - at[2]) < 2 && camera.position[1] - at[1] > 40;
+  }).toBe(true);
+
+  // Orbiting by hand, the user drags and zooms the airplane out of the picture...
+  await page.getByLabel('Camera').selectOption({ label: 'Orbit (drag)' });
+  await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height - 5, { steps: 8 });
+  await page.mouse.up();
+  for (let i = 0; i < 6; i++) await page.mouse.wheel(0, -400);
+  await page.locator('.viewport canvas').focus();
+  for (let i = 0; i < 8; i++) await page.keyboard.press('ArrowLeft');
+  await expect.poll(onScreen).toBe(false);
+  // ...and Reset starts the flight again, with the camera over the whole canyon.
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.stats()))!.steps).toBe(0);
+  await expect.poll(onScreen).toBe(true);
+});
+
+test('the keyboard orbits and zooms the camera', async ({ page }) => {
+  await open(page);
+  const camera = () => page.evaluate(() => window.octofield.view().camera);
+  const distance = (c: { position: number[]; target: number[] }) => Math.hypot(...c.position.map((p, i) => p - c.target[i]));
+  const start = await camera();
+  await page.locator('.viewport canvas').focus();
+  await page.keyboard.press('ArrowLeft');
+  await expect.poll(async () => (await camera()).position[0]).not.toBeCloseTo(start.position[0], 0);
+  expect(distance(await camera())).toBeCloseTo(distance(start), 0);
+  const before = distance(await camera());
+  await page.keyboard.press('+');
+  await expect.poll(async () => distance(await camera())).toBeLessThan(before * 0.95);
+  await page.keyboard.press('-');
+  await page.keyboard.press('-');
+  await expect.poll(async () => distance(await camera())).toBeGreaterThan(before * 1.05);
 });

@@ -15,7 +15,7 @@ test('an edited scene opens from its link as the same scene, with the same motio
   await setNumber(page, 'N (max per leaf)', '6');
   await page.getByRole('button', { name: 'Add a wind field' }).click();
   await expect.poll(async () => (await sceneOf(page))!.fields.length).toBe(3);
-  await setNumber(page, 'Particles (first emitter)', '3000');
+  await setNumber(page, 'Particles', '3000');
   await expect.poll(async () => (await sceneOf(page))!.emitters[0].count).toBe(3000);
   await page.getByRole('button', { name: 'Copy link' }).click();
   const copied = await page.evaluate(() => navigator.clipboard.readText());
@@ -34,6 +34,7 @@ test('an edited scene opens from its link as the same scene, with the same motio
 
 test('edits made while another is being built each keep what the others did', async ({ page }) => {
   await open(page);
+  const n = (await sceneOf(page))!.tree.max_per_leaf;
   await page.getByRole('button', { name: 'Add an emitter' }).click();
   await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(2);
   await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Emitter 2 (2000 particles)' });
@@ -53,7 +54,7 @@ test('edits made while another is being built each keep what the others did', as
   await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(2);
   expect((await sceneOf(page))!.tree.max_per_leaf).toBe(5);
   await page.getByRole('button', { name: 'Undo' }).click();
-  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(8);
+  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(n);
 });
 
 test('a kept scene that no longer opens is set aside, not lost, and the demo runs', async ({ page }) => {

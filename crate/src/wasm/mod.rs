@@ -54,6 +54,17 @@ pub fn scene_presets() -> String {
     serde_json::to_string(&presets).expect("scenes always serialise")
 }
 
+/// The limits a scene is checked against that the page's controls need for their ranges, as
+/// JSON `{ maxParticles, maxDepth }` (all emitters' particles together; the deepest tree).
+#[wasm_bindgen(js_name = sceneLimits)]
+pub fn scene_limits() -> String {
+    serde_json::json!({
+        "maxParticles": crate::scene::limits::MAX_PARTICLES,
+        "maxDepth": crate::tree::MAX_DEPTH,
+    })
+    .to_string()
+}
+
 /// Floats per object in `Engine::poses_ptr`: `position.xyz, rotation.xyzw`.
 const POSE_STRIDE: usize = 7;
 

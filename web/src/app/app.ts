@@ -1,5 +1,6 @@
-// The full app: a Runtime with its chrome (panel, stats, messages, toolbar), editing with undo
-// and redo, the scene kept in localStorage and shared by link, and models the user brings.
+// The full app: a Runtime with its chrome (toolbar, panel, timeline, legend, stats, messages),
+// editing with undo and redo, the scene kept in localStorage and shared by link, and models
+// the user brings. From a phone to a desktop: below 760 px the panel is a drawer (style.css).
 import * as THREE from 'three';
 import type { Scene } from '../engine/schema';
 import { MAX_OVERLAY_LEAVES } from '../engine/views';
@@ -10,24 +11,40 @@ import { fetchModel, loadSceneText } from '../embed/scene-source';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { setSceneAside, REFUSED_KEY, savedScene, saveScene } from '../share/storage';
-import { Messages, Progress } from '../ui/messages';
+import { describe } from '../ui/describe';
+import { Legend } from '../ui/legend';
+import { Loading, Messages, Progress } from '../ui/messages';
 import { Panel } from '../ui/panel';
 import { StatsPanel } from '../ui/stats';
+import { Timeline } from '../ui/timeline';
+import { Tooltip } from '../ui/tooltip';
 import { EmitterView } from '../view3d/emitters';
 import { objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
+
+/** How much simulated time one press of Step runs: enough to see the cloud move. */
+const STEP_SECONDS = 0.5;
+
+/** Below this width the panel is a drawer and the statistics start folded (style.css). */
+const NARROW = '(max-width: 759px)';
 
 export class App {
   readonly runtime: Runtime;
   readonly messages: Messages;
   readonly emitters: EmitterView;
   private readonly progress: Progress;
+  private readonly loading: Loading;
+  private readonly timeline: Timeline;
+  private readonly legend: Legend;
   private readonly statsPanel: StatsPanel;
-  private readonly panel: Panel;
+  private readonly tooltip: Tooltip;
+  private panel: Panel | null = null;
   private readonly gizmo: Gizmo;
   private readonly history = new History();
   private gizmoMode: GizmoMode = 'translate';
   private presets: [string, Scene][] = [];
   private busy = false;
+  /** Why the clock is paused when the user did not pause it (reduced motion), or ''. */
+  private pausedBecause = '';
   /** Edits are applied one after another, each to the scene the one before it made. */
   private queue: Promise<unknown> = Promise.resolve();
   readonly modelOptions: ModelOptions = { moving: false, tessellate: true, edgeFraction: 0.1 };
@@ -35,13 +52,25 @@ export class App {
   lastModel: { importMs: number; fieldMs: number; doneAt: number } | null = null;
 
   constructor(private readonly root: HTMLElement) {
-    this.messages = new Messages(root);
-    this.progress = new Progress(root);
-    this.statsPanel = new StatsPanel(root.querySelector<HTMLElement>('.stats-box')!);
+    const stage = root.querySelector<HTMLElement>('.stage')!;
+    const hud = root.querySelector<HTMLElement>('.hud')!;
+    const narrow = matchMedia(NARROW).matches;
+    this.messages = new Messages(stage);
+    this.loading = new Loading(stage);
+    this.tooltip = new Tooltip(stage);
+    this.timeline = new Timeline(hud);
+    this.progress = new Progress(hud);
+    this.legend = new Legend(hud, !narrow);
+    this.statsPanel = new StatsPanel(hud, !narrow);
+    root.querySelector<HTMLElement>('.panel')!.hidden = true;
     this.runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
       loaded: (scene, loaded) => {
-        this.panel.show(scene);
+        this.loading.done();
+        root.querySelector<HTMLElement>('.panel')!.hidden = false;
+        this.panel?.show(scene, loaded.stats.tree_depth);
         this.emitters.update(scene.emitters);
+        this.showLegend();
+        this.showClock();
         saveScene(JSON.stringify(scene));
         if (loaded.leftOut.length > 0) {
           // Said as loudly as an error: part of the scene is missing.
@@ -50,39 +79,25 @@ export class App {
           );
         }
       },
-      stats: (stats: ShownStats) => this.statsPanel.show(stats),
-      progress: (f) => (f === null ? this.progress.done() : this.progress.update('Building the octree fields', f)),
+      stats: (stats: ShownStats) => {
+        this.statsPanel.show(stats);
+        this.showClock();
+      },
+      stepped: () => this.timeline.progress(this.runtime.courseProgress()),
+      progress: (f) => {
+        if (f === null) this.progress.done();
+        else {
+          this.progress.update('Building the octree fields', f);
+          this.loading.update('Building the octree fields', f);
+        }
+      },
       restarted: (reason) => this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`),
+      ended: () => this.showClock(),
     });
     this.emitters = new EmitterView(this.runtime.stage.scene);
     this.gizmo = new Gizmo(this.runtime.stage, (edit) => void this.commit(edit));
-    this.panel = new Panel(root.querySelector<HTMLElement>('.panel')!, this.runtime.view, this.modelOptions, {
-      view: () => {
-        this.runtime.applyView();
-        const v = this.runtime.view;
-        if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
-          this.messages.info(`This octree has too many leaves to draw (more than ${MAX_OVERLAY_LEAVES.toLocaleString('en')}): raise N or lower the depth to see it.`);
-        }
-      },
-      preset: (name) => void this.loadPreset(name),
-      addModel: () => root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
-      addModelUrl: () => {
-        const url = window.prompt('The address of a .glb (same site, or one that allows it):');
-        if (url) void this.addModelFromUrl(url.trim());
-      },
-      commit: (edit) => void this.commit(edit),
-      select: (selection) => this.showGizmo(selection),
-      mode: (mode) => {
-        this.gizmoMode = mode;
-        this.showGizmo(this.panel.edit.selected);
-      },
-      target: () => this.runtime.groundUnderTarget(),
-      sceneBox: () => {
-        const box = this.runtime.terrain.bounds().expandByVector(new THREE.Vector3(0, 20, 0));
-        return { min: box.min.toArray(), max: box.max.toArray() };
-      },
-    });
     this.wireToolbar();
+    this.wireDrawer();
     this.wireKeys();
     this.wirePicking();
     this.wireModels();
@@ -92,13 +107,15 @@ export class App {
    * a link pasted into the address bar of the open page later is opened too. */
   async start(): Promise<void> {
     window.addEventListener('hashchange', () => void this.openLink());
-    this.presets = await this.runtime.presets();
-    if (await this.openLink()) return;
+    const [presets, limits] = await Promise.all([this.runtime.presets(), this.runtime.engine.limits()]);
+    this.presets = presets;
+    this.panel = this.makePanel(limits);
+    if (await this.openLink()) return this.cameraForScene();
     const kept = savedScene();
     if (kept !== null) {
       try {
         await loadSceneText(this.runtime, kept, (m) => this.messages.error(m));
-        return;
+        return this.cameraForScene();
       } catch (error) {
         setSceneAside();
         const why = error instanceof Error ? error.message : String(error);
@@ -106,6 +123,39 @@ export class App {
       }
     }
     await this.runtime.load(this.presets[0][1]);
+  }
+
+  private makePanel(limits: Awaited<ReturnType<Runtime['engine']['limits']>>): Panel {
+    const panel = new Panel(this.root.querySelector<HTMLElement>('.panel')!, this.runtime.view, this.modelOptions, {
+      view: () => {
+        this.runtime.applyView();
+        this.showLegend();
+        const v = this.runtime.view;
+        if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
+          this.messages.info(`This octree has too many leaves to draw (more than ${MAX_OVERLAY_LEAVES.toLocaleString('en')}): raise N or lower the depth limit to see it.`);
+        }
+      },
+      preset: (name) => void this.loadPreset(name),
+      addModel: () => this.root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
+      addModelUrl: () => {
+        const url = window.prompt('The address of a .glb (same site, or one that allows it):');
+        if (url) void this.addModelFromUrl(url.trim());
+      },
+      commit: (edit) => void this.commit(edit),
+      select: (selection) => this.showGizmo(selection),
+      mode: (mode) => {
+        this.gizmoMode = mode;
+        this.showGizmo(this.panel?.edit.selected ?? null);
+      },
+      target: () => this.runtime.groundUnderTarget(),
+      sceneBox: () => {
+        const box = this.runtime.terrain.bounds().expandByVector(new THREE.Vector3(0, 20, 0));
+        return { min: box.min.toArray(), max: box.max.toArray() };
+      },
+    }, this.presets, limits, matchMedia(NARROW).matches);
+    const scene = this.runtime.scene();
+    if (scene) panel.show(scene, this.runtime.stats()?.tree_depth ?? 1);
+    return panel;
   }
 
   /** Opens the scene in the URL's fragment, if there is one, as an undoable step; false if
@@ -147,13 +197,17 @@ export class App {
   }
 
   /** An edit (a scene, or a change to make to the current one): applied if the engine accepts
-   * it, and then undoable. */
-  commit(edit: Scene | Edit): Promise<void> {
+   * it, and then undoable. `fresh` starts the scene over (a preset) instead of changing only
+   * what differs. */
+  commit(edit: Scene | Edit, fresh = false): Promise<void> {
     return this.serialized(async () => {
       const before = this.runtime.scene();
       if (!before) return;
+      const after = typeof edit === 'function' ? edit(before) : edit;
+      // A control set to the value it had is no edit (a number clamped to the end of its range).
+      if (!fresh && JSON.stringify(after) === JSON.stringify(before)) return;
       try {
-        await this.runtime.load(typeof edit === 'function' ? edit(before) : edit);
+        await this.runtime.load(after, fresh);
         this.history.push(before);
         this.updateUndo();
       } catch (error) {
@@ -165,7 +219,7 @@ export class App {
   private refused(error: unknown): void {
     this.messages.error(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
     const current = this.runtime.scene();
-    if (current) this.panel.show(current);
+    if (current) this.panel?.show(current, this.runtime.stats()?.tree_depth ?? 1);
   }
 
   undo(): Promise<void> {
@@ -183,7 +237,7 @@ export class App {
       const target = current && (way === 'undo' ? this.history.undo(current) : this.history.redo(current));
       if (!current || !target) return;
       // Items are picked by index, which another scene may give to something else.
-      this.panel.edit.setSelection(null);
+      this.panel?.edit.setSelection(null);
       try {
         await this.runtime.load(target);
       } catch (error) {
@@ -200,14 +254,41 @@ export class App {
     this.button('redo').disabled = !this.history.canRedo;
   }
 
+  /** Loads a preset from its first step, as on a first visit: the camera on the whole terrain,
+   * or behind the airplane of a flight. */
   async loadPreset(name: string): Promise<void> {
     const preset = this.presets.find(([n]) => n === name);
     if (!preset) return;
-    await this.commit(preset[1]);
-    this.runtime.stage.frame(this.runtime.terrain.bounds());
-    // A flight is best seen from behind the airplane.
-    this.runtime.view.follow = preset[1].objects.some((o) => o.moving);
-    this.panel.refresh();
+    await this.commit(preset[1], true);
+    this.cameraForScene();
+    this.setPlaying(this.pausedBecause === '');
+  }
+
+  /** The camera a scene starts with: behind its first moving object, else over the terrain.
+   * Riding along, the camera is inside the field boxes: they start hidden then. */
+  private cameraForScene(): void {
+    const scene = this.runtime.scene();
+    const view = this.runtime.view;
+    view.camera = scene?.objects.some((o) => o.moving) && this.runtime.canFollow ? 'follow' : 'orbit';
+    view.fields = view.camera === 'orbit';
+    this.runtime.applyView();
+    this.showLegend();
+    this.runtime.resetCamera();
+    this.panel?.refresh();
+  }
+
+  /** Starts the running scene again from its first step, with the camera where it starts. */
+  private restart(): Promise<void> {
+    return this.serialized(async () => {
+      const scene = this.runtime.scene();
+      if (!scene) return;
+      try {
+        await this.runtime.load(scene, true);
+        this.runtime.resetCamera();
+      } catch (error) {
+        this.refused(error);
+      }
+    });
   }
 
   /** The link that opens this scene as it is now. */
@@ -227,24 +308,44 @@ export class App {
     return this.root.querySelector<HTMLButtonElement>(`[data-action=${action}]`)!;
   }
 
-  setPlaying(playing: boolean): void {
+  /** `because`: why the app, not the user, pauses it (shown until Play is pressed). */
+  setPlaying(playing: boolean, because = ''): void {
+    this.pausedBecause = playing ? '' : because;
     this.runtime.setPlaying(playing);
-    this.button('play').textContent = playing ? 'Pause' : 'Play';
+    this.showClock();
+  }
+
+  /** The timeline and the Play button: the time, and what the clock does and why. */
+  private showClock(): void {
+    const scene = this.runtime.scene();
+    const stats = this.runtime.stats();
+    if (scene && stats) this.timeline.time(stats.steps, scene.step.dt);
+    const play = this.button('play');
+    const ended = this.runtime.ended;
+    play.textContent = ended ? 'Replay' : this.runtime.isPlaying ? 'Pause' : 'Play';
+    play.classList.toggle('attention', ended || this.pausedBecause !== '');
+    const what = scene && scene.emitters.length > 0 ? 'The cloud has left the terrain.' : 'Everything has flown off the terrain.';
+    this.timeline.say(ended ? `${what} Press Replay to see it again.` : this.pausedBecause || (this.runtime.isPlaying ? '' : 'Paused'));
+    this.timeline.progress(this.runtime.courseProgress());
+  }
+
+  private showLegend(): void {
+    const scene = this.runtime.scene();
+    if (scene) this.legend.show({ scene, view: this.runtime.view, overlay: this.runtime.overlay.legend });
   }
 
   private wireToolbar(): void {
     const on = (action: string, f: () => void) => this.button(action).addEventListener('click', f);
-    on('play', () => this.setPlaying(!this.runtime.isPlaying));
+    on('play', () => {
+      if (this.runtime.ended) void this.restart().then(() => this.setPlaying(true));
+      else this.setPlaying(!this.runtime.isPlaying);
+    });
     on('step', () => {
       this.setPlaying(false);
-      void this.runtime.step(1);
+      const scene = this.runtime.scene();
+      if (scene) void this.runtime.step(Math.max(1, Math.round(STEP_SECONDS / scene.step.dt)));
     });
-    on('reset', () =>
-      void this.serialized(async () => {
-        const scene = this.runtime.scene();
-        if (scene) await this.runtime.load(scene, true).catch((e: unknown) => this.refused(e));
-      }),
-    );
+    on('reset', () => void this.restart());
     on('undo', () => void this.undo());
     on('redo', () => void this.redo());
     const copy = (text: string, what: string) =>
@@ -254,7 +355,24 @@ export class App {
       );
     on('link', () => void copy(this.link(), 'Link'));
     on('embed', () => void copy(this.embedCode(), 'Embed code'));
+    this.button('step').title = `Run ${STEP_SECONDS} s of simulated time, then pause`;
     this.updateUndo();
+  }
+
+  /** The panel as a drawer on narrow screens: the Controls button opens and closes it, under
+   * the toolbar whatever height its wrapping gives it. */
+  private wireDrawer(): void {
+    const toggle = this.button('controls');
+    const toolbar = this.root.querySelector<HTMLElement>('.toolbar')!;
+    const set = (open: boolean) => {
+      this.root.classList.toggle('drawer-open', open);
+      toggle.setAttribute('aria-expanded', String(open));
+    };
+    toggle.addEventListener('click', () => set(!this.root.classList.contains('drawer-open')));
+    new ResizeObserver(() => this.root.style.setProperty('--toolbar-height', `${toolbar.offsetHeight}px`)).observe(toolbar);
+    window.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape' && this.root.classList.contains('drawer-open')) set(false);
+    });
   }
 
   private wireKeys(): void {
@@ -262,16 +380,16 @@ export class App {
       const target = e.target as HTMLElement;
       if (target.closest('input, textarea, select')) return;
       const key = e.key.toLowerCase();
+      const selected = this.panel?.edit.selected ?? null;
       if ((e.ctrlKey || e.metaKey) && key === 'z') {
         e.preventDefault();
         void (e.shiftKey ? this.redo() : this.undo());
       } else if ((e.ctrlKey || e.metaKey) && key === 'y') {
         e.preventDefault();
         void this.redo();
-      } else if (key === 'delete' && this.panel.edit.selected) {
+      } else if (key === 'delete' && selected) {
         e.preventDefault();
-        const selected = this.panel.edit.selected;
-        this.panel.edit.setSelection(null);
+        this.panel?.edit.setSelection(null);
         void this.commit((latest) => remove(latest, selected));
       }
     });
@@ -282,32 +400,65 @@ export class App {
     if (scene) this.gizmo.show(scene, selection, this.gizmoMode);
   }
 
-  /** A click on a field box, an emitter ball or an object selects it. */
+  /** The field box, emitter ball or object under a point of the canvas (client coordinates). */
+  private pick(clientX: number, clientY: number): Selection | null {
+    const canvas = this.runtime.stage.renderer.domElement;
+    const rect = canvas.getBoundingClientRect();
+    const pointer = new THREE.Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    const ray = new THREE.Raycaster();
+    this.runtime.stage.updateMatrices();
+    ray.setFromCamera(pointer, this.runtime.stage.camera);
+    // Field boxes are picked by their edges and arrows: a line within about 6 pixels.
+    ray.params.Line.threshold = (6 / rect.height) * this.runtime.stage.camera.position.distanceTo(this.runtime.stage.controls.target);
+    const pickable = [this.runtime.objects.group, this.emitters.group, ...(this.runtime.view.fields ? [this.runtime.fields.group] : [])];
+    for (const hit of ray.intersectObjects(pickable, true)) {
+      const d = hit.object.userData;
+      if (d.object !== undefined) return { kind: 'object', index: d.object };
+      if (d.emitter !== undefined) return { kind: 'emitter', index: d.emitter };
+      if (d.field !== undefined) return { kind: 'field', index: d.field };
+    }
+    return null;
+  }
+
+  /** A click or tap on a field box, an emitter ball or an object selects it; the pointer
+   * resting on one says what it is. */
   private wirePicking(): void {
     const canvas = this.runtime.stage.renderer.domElement;
     let down: { x: number; y: number } | null = null;
     canvas.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
     canvas.addEventListener('pointerup', (e) => {
       if (!down || this.gizmo.dragging || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4) return;
-      const rect = canvas.getBoundingClientRect();
-      const pointer = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
-      const ray = new THREE.Raycaster();
-      this.runtime.stage.updateMatrices();
-      ray.setFromCamera(pointer, this.runtime.stage.camera);
-      const pickable = [this.runtime.objects.group, this.emitters.group, ...(this.runtime.view.fields ? [this.runtime.fields.group] : [])];
-      for (const hit of ray.intersectObjects(pickable, true)) {
-        const d = hit.object.userData;
-        const selection: Selection | null =
-          d.object !== undefined ? { kind: 'object', index: d.object }
-          : d.emitter !== undefined ? { kind: 'emitter', index: d.emitter }
-          : d.field !== undefined && this.runtime.scene()?.fields[d.field]?.region ? { kind: 'field', index: d.field }
-          : null;
-        if (selection) {
-          this.panel.edit.setSelection(selection);
-          return;
-        }
-      }
+      const picked = this.pick(e.clientX, e.clientY);
+      const scene = this.runtime.scene();
+      // A field acting everywhere has no box of its own to move: it is named, not selected.
+      if (picked && scene && (picked.kind !== 'field' || scene.fields[picked.index]?.region)) this.panel?.edit.setSelection(picked);
+      if (picked && scene && e.pointerType !== 'mouse') this.showLabel(picked, e.clientX, e.clientY);
     });
+    let pending: PointerEvent | null = null;
+    canvas.addEventListener('pointermove', (e) => {
+      if (e.pointerType !== 'mouse' || e.buttons !== 0) {
+        this.tooltip.hide();
+        return;
+      }
+      if (pending === null) {
+        requestAnimationFrame(() => {
+          const last = pending!;
+          pending = null;
+          const picked = this.pick(last.clientX, last.clientY);
+          if (picked) this.showLabel(picked, last.clientX, last.clientY);
+          else this.tooltip.hide();
+        });
+      }
+      pending = e;
+    });
+    canvas.addEventListener('pointerleave', () => this.tooltip.hide());
+  }
+
+  /** Says what `picked` is, next to the point (client coordinates) it was found at. */
+  private showLabel(picked: Selection, clientX: number, clientY: number): void {
+    const scene = this.runtime.scene();
+    const rect = this.root.querySelector<HTMLElement>('.stage')!.getBoundingClientRect();
+    if (scene) this.tooltip.show(describe(scene, picked), clientX - rect.left, clientY - rect.top);
   }
 
   /** Adds a .glb or .gltf file to the scene as an object; on any failure the scene is kept. */

@@ -19,7 +19,6 @@ export interface OctofieldHook {
   step(n: number): Promise<void>;
   play(): void;
   pause(): void;
-  /** What the 3D view draws, for tests: the overlay's leaf boxes, the particles, the objects. */
   /** How long the last model added took: its import, then building its field (milliseconds),
    * and when it was done (`performance.now()`). */
   lastModel(): { importMs: number; fieldMs: number; doneAt: number } | null;
@@ -28,6 +27,11 @@ export interface OctofieldHook {
   /** Where a world point appears in the page, in CSS pixels from its top left, or null when
    * it is behind the camera: for tests, and for host pages that put labels over the scene. */
   project(point: [number, number, number]): [number, number] | null;
+  /** The terrain as drawn: vertex positions (x y z) and triangles (three indices each), for
+   * tests that measure against the surface themselves. */
+  terrain(): { positions: Float32Array; indices: Uint32Array };
+  /** What the 3D view draws, for tests: the overlay's leaf boxes, the particles, the objects,
+   * and where the camera is and what it looks at. */
   view(): {
     overlayBoxes: number;
     overlayVisible: boolean;
@@ -35,6 +39,7 @@ export interface OctofieldHook {
     /** The objects drawn, with each one's index in the scene (objects left out leave gaps)
      * and its geometry's id, which changes only when its mesh is sent again. */
     objects: { name: string; index: number; geometry: string; position: [number, number, number] }[];
+    camera: { mode: string; position: [number, number, number]; target: [number, number, number] };
   };
 }
 
@@ -75,6 +80,11 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
       const rect = r.stage.renderer.domElement.getBoundingClientRect();
       return [rect.left + ((p.x + 1) / 2) * rect.width, rect.top + ((1 - p.y) / 2) * rect.height];
     },
+    terrain: () => {
+      const g = r.terrain.mesh.geometry;
+      const positions = g.getAttribute('position')?.array as Float32Array | undefined;
+      return { positions: new Float32Array(positions ?? []), indices: new Uint32Array(g.getIndex()?.array ?? []) };
+    },
     view: () => ({
       overlayBoxes: r.overlay.boxCount,
       overlayVisible: r.overlay.boxes.visible,
@@ -85,6 +95,7 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
         geometry: o.geometry.uuid,
         position: o.position.toArray(),
       })),
+      camera: { mode: r.view.camera, position: r.stage.camera.position.toArray(), target: r.stage.controls.target.toArray() },
     }),
   };
 }

@@ -4,7 +4,12 @@ import { installHook } from './hook';
 
 const root = document.querySelector<HTMLElement>('#app')!;
 const app = new App(root);
-if (new URLSearchParams(location.search).has('paused')) app.setPlaying(false);
+// A reader who asked their system for reduced motion starts with a still scene, and is told why.
+if (matchMedia('(prefers-reduced-motion: reduce)').matches) {
+  app.setPlaying(false, 'Paused, as your system asks for reduced motion: press Play to start.');
+} else if (new URLSearchParams(location.search).has('paused')) {
+  app.setPlaying(false);
+}
 
 const ready = app.start();
 // The hook's `load` is a user's load: refused scenes reject, with the reason shown.

@@ -1,11 +1,11 @@
 // The page's handle on the engine worker: requests become promises, and a worker whose module
 // trapped is replaced and given back the last scene that loaded.
-import type { ImportSummary, Request, Response } from './protocol';
+import type { ImportSummary, Request, Response, SceneLimits } from './protocol';
 import type { Scene, Stats } from './schema';
 
 type Loaded = Extract<Response, { kind: 'loaded' }>;
 type Stepped = Extract<Response, { kind: 'stepped' }>;
-type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'presets' | 'imported' }>;
+type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'presets' | 'limits' | 'imported' }>;
 
 interface Pending {
   resolve: (reply: Reply) => void;
@@ -97,6 +97,12 @@ export class EngineClient {
   async presets(): Promise<[string, Scene][]> {
     const reply = await this.send({ kind: 'presets' });
     return (reply as Extract<Response, { kind: 'presets' }>).presets;
+  }
+
+  /** The core's limits on a scene, for the ranges of the page's controls. */
+  async limits(): Promise<SceneLimits> {
+    const reply = await this.send({ kind: 'limits' });
+    return (reply as Extract<Response, { kind: 'limits' }>).limits;
   }
 
   /** Imports a glTF file under `name`; rejects with the importer's message. */

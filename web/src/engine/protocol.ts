@@ -11,6 +11,8 @@ export type Request =
   | { kind: 'stats'; id: number }
   /** The named scenes of the preset menu, the first being the default (the cloud demo). */
   | { kind: 'presets'; id: number }
+  /** The core's limits on a scene that the page's controls need (SceneLimits). */
+  | { kind: 'limits'; id: number }
   /** Import a glTF file and hold the mesh under `name` for objects that name it. The file is
    * read here, off the page's thread. */
   | { kind: 'import'; id: number; name: string; file: Blob };
@@ -30,6 +32,14 @@ export interface ObjectData {
   /** The mesh, in the body's frame; null when this build's mesh was sent before. */
   positions: Float32Array | null;
   indices: Uint32Array | null;
+}
+
+/** The core's limits on a scene (crate/src/wasm/mod.rs, `sceneLimits`). */
+export interface SceneLimits {
+  /** Particles, all emitters together. */
+  maxParticles: number;
+  /** The deepest tree. */
+  maxDepth: number;
 }
 
 /** What an import brought in. */
@@ -67,6 +77,7 @@ export type Response =
   | { kind: 'stepped'; id: number; positions: Float32Array; poses: Float32Array; stepMs: number; stats: Stats | null }
   | { kind: 'stats'; id: number; stats: Stats }
   | { kind: 'presets'; id: number; presets: [string, Scene][] }
+  | { kind: 'limits'; id: number; limits: SceneLimits }
   | { kind: 'imported'; id: number; summary: ImportSummary }
   /** `fatal`: the module trapped and the worker must be replaced. */
   | { kind: 'failed'; id: number; message: string; fatal: boolean };

@@ -1,7 +1,7 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
 // blocks the page, and everything else talks to it through messages (protocol.ts).
-import init, { Engine, Library, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
-import type { ImportSummary, ObjectData, Request, Response, TerrainData } from './protocol';
+import init, { Engine, Library, leafStride, poseStride, sceneLimits, scenePresets } from '../../pkg/octofield.js';
+import type { ImportSummary, ObjectData, Request, Response, SceneLimits, TerrainData } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
 import { LEAF_STRIDE, MAX_IMPORT_BYTES, MAX_OVERLAY_LEAVES, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
 
@@ -98,6 +98,10 @@ async function handle(request: Request): Promise<void> {
   }
   if (request.kind === 'presets') {
     scope.postMessage({ kind: 'presets', id: request.id, presets: JSON.parse(scenePresets()) as [string, Scene][] });
+    return;
+  }
+  if (request.kind === 'limits') {
+    scope.postMessage({ kind: 'limits', id: request.id, limits: JSON.parse(sceneLimits()) as SceneLimits });
     return;
   }
   if (request.kind === 'import') {

@@ -9,7 +9,7 @@ import { FieldView } from '../view3d/fields';
 import { ObjectsView } from '../view3d/objects';
 import { OverlayView } from '../view3d/overlay';
 import { ParticleView } from '../view3d/particles';
-import { Stage } from '../view3d/stage';
+import { Stage, SUN_DIRECTION, type CameraMode } from '../view3d/stage';
 import { TerrainView } from '../view3d/terrain';
 
 /** How often the running scene's stats are measured. */
@@ -26,12 +26,12 @@ export interface ViewSettings {
   /** Where the slice cuts, from 0 (the volume's low side) to 1. */
   slicePosition: number;
   fields: boolean;
-  /** The camera follows the first moving object. */
-  follow: boolean;
+  /** The camera: orbited by the user, or riding behind or above the first moving object. */
+  camera: CameraMode;
 }
 
 export const DEFAULT_VIEW: ViewSettings = {
-  boxes: false, arrows: false, minDepth: 1, maxDepth: 20, slice: 'none', slicePosition: 1, fields: true, follow: false,
+  boxes: false, arrows: false, minDepth: 1, maxDepth: 20, slice: 'none', slicePosition: 1, fields: true, camera: 'orbit',
 };
 
 /** The stats panel's numbers: the engine's measurements and the page's own timings. */
@@ -52,6 +52,8 @@ export interface RuntimeEvents {
   progress?(fraction: number | null): void;
   /** The engine stopped and was restarted with the last scene that loaded. */
   restarted?(reason: string): void;
+  /** Everything that moves has left the terrain (`isOver`): the clock has stopped. */
+  ended?(): void;
 }
 
 export class Runtime {
@@ -72,6 +74,8 @@ export class Runtime {
   private stopped = false;
   /** The object the follow camera follows: the first moving object built. */
   private followed: THREE.Object3D | null = null;
+  /** Whether the scene is over (`isOver`), as of the last stats. */
+  private over = false;
   /** What `dispose` undoes besides the engine and the stage: listeners and observers. */
   private readonly disposers: (() => void)[] = [];
   private playing = true;
@@ -87,7 +91,7 @@ export class Runtime {
   constructor(viewport: HTMLElement, private readonly events: RuntimeEvents = {}) {
     this.stage = new Stage(viewport);
     this.terrain = new TerrainView(this.stage.scene);
-    this.particles = new ParticleView(this.stage.scene);
+    this.particles = new ParticleView(this.stage.scene, SUN_DIRECTION);
     this.overlay = new OverlayView(this.stage.scene);
     this.fields = new FieldView(this.stage.scene);
     this.objects = new ObjectsView(this.stage.scene);
@@ -114,21 +118,70 @@ export class Runtime {
   private accept(loaded: Loaded): void {
     const scene = JSON.parse(loaded.scene) as Scene;
     const first = this.current === null;
-    if (loaded.terrain) this.terrain.update(loaded.terrain);
+    if (loaded.terrain) {
+      this.terrain.update(loaded.terrain);
+      this.stage.light(this.terrain.bounds());
+    }
     if (loaded.rebuilt.field) this.overlay.update(loaded.leaves);
     if (loaded.objects) this.objects.update(loaded.objects);
     this.objects.setPoses(loaded.poses);
+    this.stage.shadowsChanged();
     const moving = scene.objects.findIndex((o, index) => o.moving && this.objects.mesh(index) !== null);
     this.followed = moving >= 0 ? this.objects.mesh(moving) : null;
     this.current = scene;
     this.volume = this.fieldVolume(scene);
     this.fields.update(scene.fields, this.volume);
     this.recycled = this.particles.setPositions(loaded.positions);
+    this.over = false;
     this.setStats(loaded.stats);
     this.applyView();
-    if (first) this.stage.frame(this.terrain.bounds());
+    if (first) this.resetCamera();
     this.stage.invalidate();
     this.events.loaded?.(scene, loaded);
+  }
+
+  /** Puts the camera where this scene starts: over the whole terrain, or (riding) right
+   * behind or above the object it follows. */
+  resetCamera(): void {
+    if (this.view.camera !== 'orbit' && this.followed) {
+      this.stage.updateMatrices();
+      this.stage.ride(this.view.camera, this.followed, null);
+    } else {
+      this.stage.frame(this.terrain.bounds());
+    }
+  }
+
+  /** Whether the scene has an object the camera can follow. */
+  get canFollow(): boolean {
+    return this.followed !== null;
+  }
+
+  /** How far along the terrain (from its low x side to its high) the followed object is, 0 to
+   * 1: its progress down the canyon. Null with nothing to follow. */
+  courseProgress(): number | null {
+    if (!this.followed) return null;
+    const box = this.terrain.bounds();
+    return THREE.MathUtils.clamp((this.followed.position.x - box.min.x) / (box.max.x - box.min.x), 0, 1);
+  }
+
+  /** Whether nothing that moves is over the terrain any more: every particle has left it and
+   * every moving object is past its edges (the cloud of Figure 4j has gone, the airplanes are
+   * out of the canyon). A scene with nothing that moves is never over. */
+  private isOver(stats: Stats): boolean {
+    const scene = this.current;
+    if (!scene) return false;
+    const box = this.terrain.bounds();
+    const moving = scene.objects
+      .map((o, index) => (o.moving ? this.objects.mesh(index) : null))
+      .filter((m): m is THREE.Object3D => m !== null);
+    if (stats.particles === 0 && moving.length === 0) return false;
+    const outside = (p: THREE.Vector3) => p.x < box.min.x || p.x > box.max.x || p.z < box.min.z || p.z > box.max.z;
+    return stats.over_terrain === 0 && moving.every((m) => outside(m.position));
+  }
+
+  /** Whether the scene is over: see `isOver`. */
+  get ended(): boolean {
+    return this.over;
   }
 
   /** Whether the terrain's tree is too large for the overlay to draw. */
@@ -158,6 +211,12 @@ export class Runtime {
 
   private setStats(stats: Stats): void {
     this.latest = { ...stats, step_ms: this.stepMs, fps: this.fps };
+    const over = this.isOver(stats);
+    if (over && !this.over) {
+      this.over = true;
+      this.setPlaying(false);
+      this.events.ended?.();
+    }
     this.events.stats?.(this.latest);
   }
 
@@ -165,6 +224,7 @@ export class Runtime {
     this.stepMs = stepped.stepMs;
     this.recycled = this.particles.setPositions(stepped.positions);
     this.objects.setPoses(stepped.poses);
+    if (this.objects.count > 0) this.stage.shadowsChanged();
     this.recycledPoses = stepped.poses;
     this.stage.invalidate();
     if (stepped.stats) this.setStats(stepped.stats);
@@ -245,8 +305,8 @@ export class Runtime {
       }
       this.owed = Math.min(this.owed, MAX_STEPS_PER_FRAME);
     }
-    this.particles.setPixelsPerUnit(this.stage.pixelsPerUnit());
-    if (this.view.follow && this.followed) this.stage.follow(this.followed, dt / 1000);
+    if (this.view.camera !== 'orbit' && this.followed) this.stage.ride(this.view.camera, this.followed, dt / 1000);
+    this.particles.setView(this.stage.pixelsPerUnit(), this.stage.camera.position.distanceTo(this.stage.controls.target));
     this.stage.render();
   }
 

@@ -2,6 +2,7 @@
 // it is redrawn whole on every change (the figures have tens of cells), and exports as it is.
 import type { FigureModel, LeafModel, NodeModel } from './figure';
 import type { FigureState } from './state';
+import { arrowLength, arrowScale } from '../view3d/arrows';
 
 export interface ViewState {
   /** The leaf under the pointer or keyboard focus, by index in `model.leaves`. */
@@ -119,15 +120,13 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
   out.push('</g>');
 
   if (state.layers.arrows && !building) {
-    // Figure 2: each leaf's force; length in proportion to magnitude, with a floor so that
-    // the weak forces of large empty cells still show their direction.
-    const maxMagnitude = Math.max(...model.leaves.map((l) => l.magnitude));
+    // Figure 2: each leaf's force, length in proportion to magnitude (arrows.ts).
     const smallest = Math.min(...model.leaves.map((l) => l.size));
-    const perUnit = (0.85 * smallest) / maxMagnitude;
+    const scale = arrowScale(Math.max(...model.leaves.map((l) => l.magnitude)), smallest);
     out.push('<g class="arrows">');
     for (const l of model.leaves) {
       const [cx, cy] = [l.x + l.size / 2, l.y + l.size / 2];
-      const length = Math.max(l.magnitude * perUnit, smallest * 0.3);
+      const length = arrowLength(scale, l.magnitude);
       out.push(arrow(`arrow${l.count > 0 ? ' surface' : ''}`, cx, cy, l.dx, l.dy, length, smallest * 0.025));
       if (l.count > 0) out.push(`<circle class="surface-mark" cx="${f(cx)}" cy="${Y(cy)}" r="${f(smallest * 0.06)}"/>`);
     }

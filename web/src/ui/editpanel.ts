@@ -6,6 +6,7 @@ import type { FieldKind, Scene } from '../engine/schema';
 import type { GizmoMode } from '../edit/gizmo';
 import * as edit from '../edit/operations';
 import type { Edit, Selection } from '../edit/operations';
+import { LogSlider } from './logslider';
 
 export interface EditHandlers {
   commit: (edit: Edit) => void;
@@ -26,7 +27,13 @@ export class EditPanel {
   private picker: ReturnType<GUI['add']>;
   private details: GUI;
 
-  constructor(private readonly folder: GUI, private readonly on: EditHandlers) {
+  /** `fewest` and `most`: the range of an emitter's particle count. */
+  constructor(
+    private readonly folder: GUI,
+    private readonly on: EditHandlers,
+    private readonly fewest: number,
+    private readonly most: number,
+  ) {
     this.picker = folder.add(this.state, 'picked', [NONE]).name('Selected');
     folder
       .add(this.state, 'mode', { Move: 'translate', Rotate: 'rotate', Resize: 'scale' })
@@ -128,18 +135,18 @@ export class EditPanel {
         });
     } else if (s.kind === 'emitter') {
       const e = scene.emitters[s.index];
-      const n = { count: e.count, radius: e.shape.kind === 'ball' ? e.shape.radius : 0 };
-      this.details.add(n, 'count', 0, 1_000_000, 1).name('Particles').onFinishChange((v: number) => commit((latest) => edit.setCount(latest, s.index, v)));
+      new LogSlider(this.details, 'Particles of this emitter', this.fewest, this.most, (v) => commit((latest) => edit.setCount(latest, s.index, v))).set(e.count);
       if (e.shape.kind === 'ball') {
-        this.details.add(n, 'radius', 0, 100, 0.1).name('Radius').onFinishChange((v: number) => commit((latest) => edit.setRadius(latest, s.index, v)));
+        const n = { radius: e.shape.radius };
+        this.details.add(n, 'radius', 0.5, 40, 0.1).name('Radius').onFinishChange((v: number) => commit((latest) => edit.setRadius(latest, s.index, v)));
       }
     } else {
       const o = scene.objects[s.index];
-      const n = { moving: o.moving, scale: o.scale };
+      const n = { moving: o.moving };
       this.details.add(n, 'moving').name('Moving').onChange((v: boolean) => {
         commit((latest) => ({ ...latest, objects: latest.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) }));
       });
-      this.details.add(n, 'scale', 0.01, 100, 0.01).name('Scale').onFinishChange((v: number) => commit((latest) => edit.setScale(latest, s.index, v)));
+      new LogSlider(this.details, 'Scale', 0.01, 100, (v) => commit((latest) => edit.setScale(latest, s.index, v)), false).set(o.scale);
     }
   }
 }

@@ -60,3 +60,33 @@ export class Progress {
     this.box.hidden = true;
   }
 }
+
+/** What covers the view until the first scene runs: what is under way, and how far along. */
+export class Loading {
+  private readonly box: HTMLElement;
+  private readonly label: HTMLElement;
+  private readonly bar: HTMLProgressElement;
+
+  constructor(parent: HTMLElement) {
+    this.box = document.createElement('div');
+    this.box.className = 'loading';
+    this.box.setAttribute('role', 'status');
+    this.label = document.createElement('span');
+    this.label.textContent = 'Starting the engine…';
+    this.bar = document.createElement('progress');
+    this.bar.setAttribute('aria-label', 'Loading');
+    this.box.append(this.label, this.bar);
+    parent.appendChild(this.box);
+  }
+
+  /** A build under way, `fraction` done. */
+  update(what: string, fraction: number): void {
+    this.label.textContent = `${what}: ${Math.round(fraction * 100)} %`;
+    this.bar.max = 1;
+    this.bar.value = fraction;
+  }
+
+  done(): void {
+    this.box.remove();
+  }
+}

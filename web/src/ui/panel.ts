@@ -1,13 +1,15 @@
 // The control panel (lil-gui). Scene controls make an edit of whatever scene is current and
 // hand it to `commit`; the core validates the result, and on refusal the app calls `show` with
 // the scene that is still running, so the panel never disagrees with what runs. View controls
-// change only how things are drawn.
+// change only how things are drawn. A control shows only in scenes it applies to, and the
+// Scene menu names the running scene, or says it is one of the user's own.
 import GUI, { type Controller } from 'lil-gui';
+import type { SceneLimits } from '../engine/protocol';
 import type { Scene, TerrainPreset, UniformField } from '../engine/schema';
 import type { ModelOptions } from '../app/models';
-
 import type { ViewSettings } from '../runtime/runtime';
 import { EditPanel, type EditHandlers } from './editpanel';
+import { LogSlider } from './logslider';
 
 export interface PanelHandlers extends EditHandlers {
   view: (view: ViewSettings) => void;
@@ -17,18 +19,22 @@ export interface PanelHandlers extends EditHandlers {
   addModelUrl: () => void;
 }
 
+/** The Scene menu: the engine's presets by name, and what an edited scene is called. */
 const PRESETS: Record<string, string> = {
   'Cloud over terrain (Figure 4)': 'cloud',
   'Airplane through a canyon (Figure 5)': 'canyon',
   'Three airplanes in the canyon': 'squadron',
   'Two airplanes head-on': 'head_on',
 };
+const CUSTOM = 'custom';
+
+/** The fewest particles the slider offers. */
+const FEWEST_PARTICLES = 100;
 
 interface SceneControls {
   preset: TerrainPreset;
   seed: number;
   size: number;
-  resolution: number;
   n: number;
   maxDepth: number;
   deadSpace: number;
@@ -37,7 +43,6 @@ interface SceneControls {
   windX: number;
   windZ: number;
   gravity: number;
-  particles: number;
 }
 
 function fieldOf(scene: Scene, kind: UniformField['kind']): UniformField | undefined {
@@ -51,7 +56,6 @@ function controlsOf(scene: Scene): SceneControls {
     preset: scene.terrain.preset,
     seed: scene.terrain.seed,
     size: scene.terrain.size,
-    resolution: scene.terrain.resolution,
     n: scene.tree.max_per_leaf,
     maxDepth: scene.tree.max_depth,
     deadSpace: scene.tree.dead_space,
@@ -60,23 +64,17 @@ function controlsOf(scene: Scene): SceneControls {
     windX: wind[0],
     windZ: wind[2],
     gravity: -gravity[1],
-    particles: scene.emitters[0]?.count ?? 0,
   };
 }
 
-/** `scene` with the first field of `kind` given a new acceleration (added, acting everywhere,
- * if there is none). */
+/** `scene` with the first field of `kind` given a new acceleration. */
 function withAcceleration(
   scene: Scene,
   kind: UniformField['kind'],
   change: (a: [number, number, number]) => [number, number, number],
 ): Scene {
   const i = scene.fields.findIndex((f) => f.kind === kind);
-  const fields =
-    i < 0
-      ? [...scene.fields, { kind, acceleration: change([0, 0, 0]), region: null }]
-      : scene.fields.map((f, j) => (j === i ? { ...f, acceleration: change(f.acceleration) } : f));
-  return { ...scene, fields };
+  return { ...scene, fields: scene.fields.map((f, j) => (j === i ? { ...f, acceleration: change(f.acceleration) } : f)) };
 }
 
 /** Each control writes its own value into a scene and nothing else, so that an edit still
@@ -85,7 +83,6 @@ const SETTERS: { [K in keyof SceneControls]: (s: Scene, value: SceneControls[K])
   preset: (s, preset) => ({ ...s, terrain: { ...s.terrain, preset } }),
   seed: (s, seed) => ({ ...s, terrain: { ...s.terrain, seed } }),
   size: (s, size) => ({ ...s, terrain: { ...s.terrain, size } }),
-  resolution: (s, resolution) => ({ ...s, terrain: { ...s.terrain, resolution } }),
   n: (s, max_per_leaf) => ({ ...s, tree: { ...s.tree, max_per_leaf } }),
   maxDepth: (s, max_depth) => ({ ...s, tree: { ...s.tree, max_depth } }),
   deadSpace: (s, dead_space) => ({ ...s, tree: { ...s.tree, dead_space } }),
@@ -94,68 +91,109 @@ const SETTERS: { [K in keyof SceneControls]: (s: Scene, value: SceneControls[K])
   windX: (s, x) => withAcceleration(s, 'wind', (a) => [x, a[1], a[2]]),
   windZ: (s, z) => withAcceleration(s, 'wind', (a) => [a[0], a[1], z]),
   gravity: (s, g) => withAcceleration(s, 'gravity', (a) => [a[0], -g, a[2]]),
-  particles: (s, count) => ({ ...s, emitters: s.emitters.map((e, i) => (i === 0 ? { ...e, count } : e)) }),
 };
+
+/** The name of the preset `scene` is, unchanged, or `CUSTOM`. */
+function presetOf(scene: Scene, presets: [string, Scene][]): string {
+  const text = JSON.stringify(scene);
+  return presets.find(([, preset]) => JSON.stringify(preset) === text)?.[0] ?? CUSTOM;
+}
 
 export class Panel {
   readonly gui: GUI;
   readonly edit: EditPanel;
+  private readonly menu = { scene: CUSTOM };
+  private readonly sceneMenu: Controller;
   private readonly controls: SceneControls;
-  private readonly controllers: Controller[] = [];
+  private readonly controllers = new Map<keyof SceneControls, Controller>();
+  private readonly folders: Record<'terrain' | 'field' | 'forces' | 'cloud' | 'look' | 'edit' | 'mine', GUI>;
+  private readonly particles: LogSlider;
+  private readonly resolution: LogSlider;
+  /** The depth of the tree last shown, so that a filter showing all depths keeps doing so. */
+  private depth = 0;
+  private readonly camera: Controller;
+  private readonly depths: [Controller, Controller];
+  private readonly sliceAt: Controller;
 
-  constructor(container: HTMLElement, view: ViewSettings, models: ModelOptions, on: PanelHandlers) {
+  constructor(
+    container: HTMLElement,
+    private readonly view: ViewSettings,
+    models: ModelOptions,
+    on: PanelHandlers,
+    private readonly presets: [string, Scene][],
+    limits: SceneLimits,
+    /** On a small screen: the folders start closed, but for the tree's and the view's. */
+    compact: boolean,
+  ) {
     this.gui = new GUI({ container, title: 'octofield' });
-    const menu = { scene: 'cloud' };
-    this.gui.add(menu, 'scene', PRESETS).name('Scene').onChange((name: string) => on.preset(name));
-    const onView = on.view;
-    // Placeholders until `show` puts the running scene's values in.
-    this.controls = {
-      preset: 'valley_ridge', seed: 0, size: 1, resolution: 2, n: 0, maxDepth: 0, deadSpace: 0,
-      strength: 0, surfaceMultiplier: 0, windX: 0, windZ: 0, gravity: 0, particles: 0,
-    };
+    this.sceneMenu = this.gui
+      .add(this.menu, 'scene', { ...PRESETS, 'Custom (your edits)': CUSTOM })
+      .name('Scene')
+      .onChange((name: string) => {
+        if (name !== CUSTOM) on.preset(name);
+      });
+    // The first preset's values until `show` puts the running scene's in; the page shows the
+    // panel only once a scene runs, so no value that is not the running scene's is on screen.
+    const values = controlsOf(presets[0][1]);
+    this.controls = values;
     const add = <K extends keyof SceneControls>(folder: GUI, key: K, ...args: unknown[]) => {
-      const c = (folder.add as (o: object, k: string, ...a: unknown[]) => Controller)(this.controls, key, ...args);
+      const c = (folder.add as (o: object, k: string, ...a: unknown[]) => Controller)(values, key, ...args);
       c.onFinishChange((value: SceneControls[K]) => on.commit((latest) => SETTERS[key](latest, value)));
-      this.controllers.push(c);
+      this.controllers.set(key, c);
       return c;
     };
     const terrain = this.gui.addFolder('Terrain');
     add(terrain, 'preset', {
       'Valley and ridge': 'valley_ridge', Canyon: 'canyon', 'Rolling hills': 'rolling', 'Sines (benchmark)': 'sines',
     }).name('Preset');
-    add(terrain, 'seed', 0, 9999, 1).name('Seed');
-    add(terrain, 'size', 10, 1000, 1).name('Size');
-    add(terrain, 'resolution', 2, 513, 1).name('Resolution');
-    // The minimums let a bad value reach the core, whose message says what is wrong with it.
+    add(terrain, 'seed').min(0).step(1).name('Seed');
+    add(terrain, 'size', 20, 400, 1).name('Size');
+    this.resolution = new LogSlider(terrain, 'Resolution', 9, 513, (resolution) =>
+      on.commit((s) => ({ ...s, terrain: { ...s.terrain, resolution } })),
+    );
     const field = this.gui.addFolder('Octree field (section 3)');
-    add(field, 'n', 0, 64, 1).name('N (max per leaf)');
-    add(field, 'maxDepth', 0, 14, 1).name('Max depth');
-    add(field, 'deadSpace', 0, 40, 0.5).name('Dead space');
-    add(field, 'strength', 0, 10, 0.1).name('Strength');
-    add(field, 'surfaceMultiplier', 0, 50, 0.5).name('Surface ×');
+    add(field, 'n', 1, 16, 1).name('N (max per leaf)');
+    add(field, 'maxDepth', 1, 12, 1).name('Depth limit of the tree');
+    add(field, 'deadSpace', 0, 20, 0.5).name('Dead space');
+    add(field, 'strength', 0, 5, 0.05).name('Strength (per depth)');
+    add(field, 'surfaceMultiplier', 1, 30, 0.5).name('Surface ×');
     const forces = this.gui.addFolder('Uniform fields');
     add(forces, 'windX', -30, 30, 0.5).name('Wind x');
     add(forces, 'windZ', -30, 30, 0.5).name('Wind z');
-    add(forces, 'gravity', -5, 30, 0.1).name('Gravity');
+    add(forces, 'gravity', 0, 20, 0.1).name('Gravity');
     const cloud = this.gui.addFolder('Cloud');
-    add(cloud, 'particles', 0, 1_000_000, 1).name('Particles (first emitter)');
-    const look = this.gui.addFolder('Overlay');
-    const viewChanged = () => onView(view);
+    this.particles = new LogSlider(cloud, 'Particles', FEWEST_PARTICLES, limits.maxParticles, (count) =>
+      on.commit((s) => ({ ...s, emitters: s.emitters.map((e, i) => (i === 0 ? { ...e, count } : e)) })),
+    );
+    const look = this.gui.addFolder('View');
+    const viewChanged = () => {
+      this.sliceAt.show(view.slice !== 'none');
+      on.view(view);
+    };
+    this.camera = look
+      .add(view, 'camera', { 'Orbit (drag)': 'orbit', 'Follow the airplane': 'follow', 'Overhead (Figure 5)': 'overhead' })
+      .name('Camera')
+      .onChange(viewChanged);
     look.add(view, 'boxes').name('Octree leaves').onChange(viewChanged);
     look.add(view, 'arrows').name('Force arrows').onChange(viewChanged);
-    look.add(view, 'minDepth', 1, 20, 1).name('Min depth').onChange(viewChanged);
-    look.add(view, 'maxDepth', 1, 20, 1).name('Max depth').onChange(viewChanged);
-    look.add(view, 'slice', ['none', 'x', 'y', 'z']).name('Slice axis').onChange(viewChanged);
-    look.add(view, 'slicePosition', 0, 1, 0.01).name('Slice at').onChange(viewChanged);
+    this.depths = [
+      look.add(view, 'minDepth', 1, limits.maxDepth, 1).name('Show depths from').onChange(viewChanged),
+      look.add(view, 'maxDepth', 1, limits.maxDepth, 1).name('Show depths to').onChange(viewChanged),
+    ];
+    look.add(view, 'slice', { None: 'none', x: 'x', y: 'y', z: 'z' }).name('Slice across').onChange(viewChanged);
+    this.sliceAt = look.add(view, 'slicePosition', 0, 1, 0.01).name('Slice at').onChange(viewChanged);
+    this.sliceAt.show(view.slice !== 'none');
     look.add(view, 'fields').name('Field boxes').onChange(viewChanged);
-    look.add(view, 'follow').name('Follow the airplane').onChange(viewChanged);
-    this.edit = new EditPanel(this.gui.addFolder('Edit the scene'), on);
+    const edit = this.gui.addFolder('Edit the scene');
+    this.edit = new EditPanel(edit, on, FEWEST_PARTICLES, limits.maxParticles);
     const mine = this.gui.addFolder('Your model (.glb, .gltf)');
     mine.add({ add: on.addModel }, 'add').name('Add a model… (or drop a file)');
     mine.add({ add: on.addModelUrl }, 'add').name('Add a model from a link…');
     mine.add(models, 'moving', { 'As an obstacle': false, 'As a moving object': true }).name('Add it');
     mine.add(models, 'tessellate').name('Tessellate (section 3)');
     mine.add(models, 'edgeFraction', 0.02, 0.5, 0.01).name('Edge / model size');
+    this.folders = { terrain, field, forces, cloud, look, edit, mine };
+    if (compact) for (const folder of [terrain, forces, cloud, edit, mine]) folder.close();
   }
 
   /** Shows view settings changed elsewhere. */
@@ -163,10 +201,32 @@ export class Panel {
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }
 
-  /** Shows the scene that runs now. */
-  show(scene: Scene): void {
-    Object.assign(this.controls, controlsOf(scene));
-    for (const c of this.controllers) c.updateDisplay();
+  /** Shows the scene that runs now (with `depth`, the depth its terrain's tree reached). */
+  show(scene: Scene, depth: number): void {
+    const values = controlsOf(scene);
+    Object.assign(this.controls, values);
+    for (const c of this.controllers.values()) c.updateDisplay();
+    this.menu.scene = presetOf(scene, this.presets);
+    this.sceneMenu.updateDisplay();
+    const has = (kind: UniformField['kind']) => fieldOf(scene, kind) !== undefined;
+    this.controllers.get('windX')!.show(has('wind'));
+    this.controllers.get('windZ')!.show(has('wind'));
+    this.controllers.get('gravity')!.show(has('gravity'));
+    this.folders.forces.show(has('wind') || has('gravity'));
+    this.folders.cloud.show(scene.emitters.length > 0);
+    if (scene.emitters.length > 0) this.particles.set(scene.emitters[0].count);
+    const follows = scene.objects.some((o) => o.moving);
+    if (!follows) this.view.camera = 'orbit';
+    this.camera.show(follows);
+    this.camera.updateDisplay();
+    this.resolution.set(scene.terrain.resolution);
+    // The depth filter runs over the depths this tree has; one that showed all still does.
+    const deepest = Math.max(depth, 1);
+    for (const c of this.depths) c.max(deepest);
+    if (this.view.maxDepth >= this.depth || this.view.maxDepth > deepest) this.view.maxDepth = deepest;
+    this.view.minDepth = Math.min(this.view.minDepth, this.view.maxDepth);
+    this.depth = deepest;
+    for (const c of this.depths) c.updateDisplay();
     this.edit.show(scene);
   }
 }

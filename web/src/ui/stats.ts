@@ -1,9 +1,10 @@
-// The stats panel: what the engine measured, and the page's own timings.
+// The stats panel: what the engine measured, and the page's own timings. The step count and
+// the simulated time are the timeline's (timeline.ts).
 import type { ShownStats } from '../runtime/runtime';
 
 const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
   ['particles', 'Particles', (s) => s.particles.toLocaleString('en')],
-  ['step_ms', 'Step', (s) => `${s.step_ms.toFixed(2)} ms`],
+  ['step_ms', 'Cost of a step', (s) => `${s.step_ms.toFixed(2)} ms`],
   ['fps', 'Frame rate', (s) => `${s.fps.toFixed(0)} fps`],
   ['leaves', 'Octree leaves', (s) => `${s.leaves.toLocaleString('en')} (depth ${s.tree_depth})`],
   ['min_clearance', 'Min clearance', (s) => (s.min_clearance === null ? '–' : s.min_clearance.toFixed(2))],
@@ -13,9 +14,16 @@ const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
 ];
 
 export class StatsPanel {
+  readonly element: HTMLDetailsElement;
   private readonly cells = new Map<keyof ShownStats, HTMLElement>();
 
-  constructor(parent: HTMLElement) {
+  constructor(parent: HTMLElement, open: boolean) {
+    this.element = document.createElement('details');
+    this.element.className = 'stats-box';
+    this.element.open = open;
+    this.element.hidden = true;
+    const summary = document.createElement('summary');
+    summary.textContent = 'Statistics';
     const table = document.createElement('table');
     table.className = 'stats';
     table.setAttribute('aria-label', 'Simulation statistics');
@@ -29,10 +37,12 @@ export class StatsPanel {
       td.dataset.stat = key;
       this.cells.set(key, td);
     }
-    parent.appendChild(table);
+    this.element.append(summary, table);
+    parent.appendChild(this.element);
   }
 
   show(stats: ShownStats): void {
+    this.element.hidden = false;
     for (const [key, , format] of ROWS) this.cells.get(key)!.textContent = format(stats);
     this.cells.get('penetrations')!.classList.toggle('bad', stats.penetrations > 0);
     this.cells.get('intersections')!.classList.toggle('bad', stats.intersections > 0);

@@ -1,5 +1,6 @@
-// Uniform fields as translucent boxes with arrows: a field with a region is drawn as that box,
-// one that acts everywhere as the box of the scene.
+// Uniform fields as boxes with arrows: a field with a region is drawn as that translucent box,
+// one that acts everywhere as the edges of the scene's box (faces over the whole view would
+// tint everything and cost a pass over every pixel).
 import * as THREE from 'three';
 import type { FieldKind, UniformField } from '../engine/schema';
 
@@ -7,6 +8,13 @@ export const FIELD_COLORS: Record<FieldKind, number> = {
   gravity: 0x3b6fd1,
   wind: 0x18a5a5,
   drive: 0xe07b16,
+};
+
+/** What each kind of field is called, for labels and the legend. */
+export const FIELD_NAMES: Record<FieldKind, string> = {
+  gravity: 'Gravity',
+  wind: 'Wind',
+  drive: 'Driving force',
 };
 
 export class FieldView {
@@ -45,17 +53,22 @@ function fieldBox(field: UniformField, box: THREE.Box3): THREE.Group {
   const size = box.getSize(new THREE.Vector3());
   const center = box.getCenter(new THREE.Vector3());
   const geometry = new THREE.BoxGeometry(size.x, size.y, size.z);
-  const faces = new THREE.Mesh(
-    geometry,
-    new THREE.MeshBasicMaterial({ color, transparent: true, opacity: 0.035, depthWrite: false, side: THREE.DoubleSide }),
-  );
   const edges = new THREE.LineSegments(
     new THREE.EdgesGeometry(geometry),
     new THREE.LineBasicMaterial({ color, transparent: true, opacity: 0.45 }),
   );
-  faces.position.copy(center);
   edges.position.copy(center);
-  group.add(faces, edges);
+  group.add(edges);
+  if (field.region) {
+    const faces = new THREE.Mesh(
+      geometry,
+      new THREE.MeshBasicMaterial({ color, transparent: true, opacity: 0.035, depthWrite: false, side: THREE.DoubleSide }),
+    );
+    faces.position.copy(center);
+    group.add(faces);
+  } else {
+    geometry.dispose();
+  }
   const a = new THREE.Vector3(...field.acceleration);
   const strength = a.length();
   if (strength > 0) {

@@ -50,6 +50,8 @@ export class ObjectsView {
     // over a large model on the page's thread.
     const material = new THREE.MeshStandardMaterial({ flatShading: true, roughness: 0.55, metalness: 0.1 });
     const mesh = new THREE.Mesh(geometry, material);
+    mesh.castShadow = true;
+    mesh.receiveShadow = true;
     mesh.userData.id = o.id;
     return mesh;
   }

@@ -1,8 +1,21 @@
-// The octree overlay: every leaf's box as one line-segment geometry coloured by depth, optional
-// force arrows, and a depth filter and a slice plane applied in the vertex shader, so changing
-// them costs nothing however many leaves there are.
+// The octree overlay: every leaf's box as one line-segment geometry coloured by depth (leaves
+// that hold surface in full colour, empty ones faint), optional force arrows (length in
+// proportion to magnitude, as in the teaching view), and a depth filter and a slice plane
+// applied in the vertex shader, so changing them costs nothing however many leaves there are.
 import * as THREE from 'three';
 import { LEAF_STRIDE, Leaf } from '../engine/views';
+import { arrowLength, arrowScale, type ArrowScale } from './arrows';
+
+/** The overlay's colours, for the shader and the legend alike: boxes from the shallowest
+ * depth to the deepest, and arrows of leaves with and without surface. */
+export const OVERLAY_COLORS = {
+  shallow: new THREE.Color(0.15, 0.35, 0.85),
+  deep: new THREE.Color(0.85, 0.18, 0.12),
+  surfaceArrow: new THREE.Color(0.95, 0.35, 0.0),
+  emptyArrow: new THREE.Color(0.1, 0.1, 0.1),
+  /** How much an empty leaf's box is faded towards white. */
+  emptyFade: 0.65,
+};
 
 /** The twelve edges of a unit cube, as pairs of corner numbers (bit 0 = x, 1 = y, 2 = z). */
 const EDGES = [0, 1, 2, 3, 4, 5, 6, 7, 0, 2, 1, 3, 4, 6, 5, 7, 0, 4, 1, 5, 2, 6, 3, 7];
@@ -20,6 +33,11 @@ const vertexShader = /* glsl */ `
   uniform int uSliceAxis;
   uniform float uSlice;
   uniform float uArrows;
+  uniform vec3 uShallow;
+  uniform vec3 uDeep;
+  uniform vec3 uSurfaceArrow;
+  uniform vec3 uEmptyArrow;
+  uniform float uEmptyFade;
   varying vec3 vColor;
   void main() {
     bool hidden = aDepth < uMinDepth || aDepth > uMaxDepth;
@@ -29,10 +47,9 @@ const vertexShader = /* glsl */ `
       return;
     }
     float t = uDeepest > 1.0 ? (aDepth - 1.0) / (uDeepest - 1.0) : 1.0;
-    vec3 deep = vec3(0.85, 0.18, 0.12);
-    vec3 shallow = vec3(0.15, 0.35, 0.85);
-    vColor = uArrows > 0.5 ? mix(vec3(0.1, 0.1, 0.1), vec3(0.95, 0.35, 0.0), aSurface)
-                           : mix(shallow, deep, t);
+    vec3 box = mix(uShallow, uDeep, t);
+    vColor = uArrows > 0.5 ? mix(uEmptyArrow, uSurfaceArrow, aSurface)
+                           : mix(mix(box, vec3(1.0), uEmptyFade), box, aSurface);
     gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
   }
 `;
@@ -59,6 +76,11 @@ function material(arrows: boolean): THREE.ShaderMaterial {
       uSliceAxis: { value: -1 },
       uSlice: { value: 0 },
       uArrows: { value: arrows ? 1 : 0 },
+      uShallow: { value: OVERLAY_COLORS.shallow },
+      uDeep: { value: OVERLAY_COLORS.deep },
+      uSurfaceArrow: { value: OVERLAY_COLORS.surfaceArrow },
+      uEmptyArrow: { value: OVERLAY_COLORS.emptyArrow },
+      uEmptyFade: { value: OVERLAY_COLORS.emptyFade },
     },
     vertexShader,
     fragmentShader,
@@ -73,6 +95,8 @@ export class OverlayView {
   private leafCount = 0;
   /** Leaves not yet turned into geometry: that waits until the overlay is first shown. */
   private pending: Float32Array | null = null;
+  /** The deepest leaf and the arrows' scale of the geometry drawn, for the legend. */
+  private drawn: { deepest: number; scale: ArrowScale } | null = null;
 
   constructor(parent: THREE.Object3D) {
     for (const lines of [this.boxes, this.arrows]) {
@@ -87,8 +111,14 @@ export class OverlayView {
     return this.leafCount;
   }
 
+  /** What the drawn geometry shows: its deepest leaf, and how long its arrows are. */
+  get legend(): { deepest: number; scale: ArrowScale } | null {
+    return this.drawn;
+  }
+
   /** New leaves (null: too many to draw); drawn when the overlay is shown. */
   update(leaves: Float32Array | null): void {
+    this.drawn = null;
     this.pending = leaves ?? new Float32Array();
     this.leafCount = leaves ? leaves.length / LEAF_STRIDE : 0;
     if (this.boxes.visible || this.arrows.visible) this.build();
@@ -112,6 +142,14 @@ export class OverlayView {
     const side = new THREE.Vector3();
     const tip = new THREE.Vector3();
     let deepest = 1;
+    let strongest = 0;
+    let smallest = Infinity;
+    for (let i = 0; i < n; i++) {
+      const o = i * LEAF_STRIDE;
+      strongest = Math.max(strongest, leaves[o + Leaf.MAGNITUDE]);
+      smallest = Math.min(smallest, leaves[o + Leaf.SIZE]);
+    }
+    const scale = arrowScale(strongest, smallest);
     for (let i = 0; i < n; i++) {
       const o = i * LEAF_STRIDE;
       const [x, y, z, size] = [leaves[o + Leaf.MIN_X], leaves[o + 1], leaves[o + 2], leaves[o + Leaf.SIZE]];
@@ -128,7 +166,7 @@ export class OverlayView {
         boxSurface[v] = surface;
       }
       dir.set(leaves[o + Leaf.DIR_X], leaves[o + Leaf.DIR_X + 1], leaves[o + Leaf.DIR_X + 2]);
-      const length = size * 0.42;
+      const length = arrowLength(scale, leaves[o + Leaf.MAGNITUDE]);
       tip.set(cx, cy, cz).addScaledVector(dir, length);
       // Barbs in a plane through the shaft: across it, away from whichever axis it is not near.
       side.copy(Math.abs(dir.y) < 0.9 ? UP : ACROSS).cross(dir).normalize();
@@ -146,6 +184,7 @@ export class OverlayView {
     this.replace(this.boxes, boxPositions, boxDepth, boxCenter, boxSurface);
     this.replace(this.arrows, arrowPositions, arrowDepth, arrowCenter, arrowSurface);
     for (const lines of [this.boxes, this.arrows]) lines.material.uniforms.uDeepest.value = deepest;
+    this.drawn = n > 0 ? { deepest, scale } : null;
   }
 
   private replace(

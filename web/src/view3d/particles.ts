@@ -1,45 +1,71 @@
-// The cloud as shaded point sprites: one draw call, positions straight from the engine's
-// transferred buffer.
+// The cloud as lit point sprites: one draw call, positions straight from the engine's
+// transferred buffer. Each sprite is shaded as a small sphere under the stage's sun, its size
+// falls off with distance, and the far side of the cloud is a little darker than the near
+// side, so that its depth reads without sorting or blending anything.
 import * as THREE from 'three';
+
+/** A particle's drawn diameter, in world units. */
+const SIZE = 0.7;
 
 const vertexShader = /* glsl */ `
   uniform float uSize;
   uniform float uPixelsPerUnit;
-  varying float vFog;
+  uniform float uFocus;
+  uniform vec3 uSun;
+  varying vec3 vSun;
+  varying float vDepthShade;
+  #include <fog_pars_vertex>
   void main() {
-    vec4 mv = modelViewMatrix * vec4(position, 1.0);
-    gl_Position = projectionMatrix * mv;
-    gl_PointSize = max(2.0, uSize * uPixelsPerUnit / -mv.z);
-    vFog = smoothstep(250.0, 600.0, -mv.z);
+    vec4 mvPosition = modelViewMatrix * vec4(position, 1.0);
+    gl_Position = projectionMatrix * mvPosition;
+    gl_PointSize = max(2.0, uSize * uPixelsPerUnit / -mvPosition.z);
+    vSun = normalize((viewMatrix * vec4(uSun, 0.0)).xyz);
+    // 1 at the point the camera looks at, darker behind it, lighter in front.
+    vDepthShade = clamp(1.0 - 0.45 * (-mvPosition.z / uFocus - 1.0), 0.72, 1.08);
+    #include <fog_vertex>
   }
 `;
 
 const fragmentShader = /* glsl */ `
   uniform vec3 uColor;
-  varying float vFog;
+  uniform vec3 uShadow;
+  varying vec3 vSun;
+  varying float vDepthShade;
+  #include <fog_pars_fragment>
   void main() {
     vec2 p = gl_PointCoord * 2.0 - 1.0;
     float r2 = dot(p, p);
     if (r2 > 1.0) discard;
     vec3 n = vec3(p.x, -p.y, sqrt(1.0 - r2));
-    float light = 0.45 + 0.55 * max(dot(n, normalize(vec3(0.4, 0.7, 0.6))), 0.0);
-    vec3 color = mix(uColor * light, vec3(0.875, 0.914, 0.949), vFog);
+    float lit = max(dot(n, vSun), 0.0);
+    vec3 color = mix(uShadow, uColor, 0.35 + 0.65 * lit) * vDepthShade;
+    color += 0.18 * pow(max(dot(reflect(-vSun, n), vec3(0.0, 0.0, 1.0)), 0.0), 12.0);
     gl_FragColor = vec4(color, 1.0);
+    #include <colorspace_fragment>
+    #include <fog_fragment>
   }
 `;
 
 export class ParticleView {
   readonly points: THREE.Points<THREE.BufferGeometry, THREE.ShaderMaterial>;
 
-  constructor(parent: THREE.Object3D) {
+  /** `sun`: the direction towards the light, in world space. */
+  constructor(parent: THREE.Object3D, sun: THREE.Vector3) {
     const material = new THREE.ShaderMaterial({
-      uniforms: {
-        uSize: { value: 0.45 },
-        uPixelsPerUnit: { value: 800 },
-        uColor: { value: new THREE.Color(0xf2f7ff) },
-      },
+      uniforms: THREE.UniformsUtils.merge([
+        THREE.UniformsLib.fog,
+        {
+          uSize: { value: SIZE },
+          uPixelsPerUnit: { value: 800 },
+          uFocus: { value: 100 },
+          uSun: { value: sun.clone().normalize() },
+          uColor: { value: new THREE.Color(0xfbfdff) },
+          uShadow: { value: new THREE.Color(0x56647a) },
+        },
+      ]),
       vertexShader,
       fragmentShader,
+      fog: true,
     });
     this.points = new THREE.Points(new THREE.BufferGeometry(), material);
     this.points.frustumCulled = false;
@@ -67,7 +93,11 @@ export class ParticleView {
     return null;
   }
 
-  setPixelsPerUnit(value: number): void {
-    this.points.material.uniforms.uPixelsPerUnit.value = value;
+  /** The camera's scale (pixels per unit at distance 1) and how far it is from what it looks
+   * at, for the sprites' size and depth shading. */
+  setView(pixelsPerUnit: number, focus: number): void {
+    const u = this.points.material.uniforms;
+    u.uPixelsPerUnit.value = pixelsPerUnit;
+    u.uFocus.value = Math.max(focus, 1);
   }
 }

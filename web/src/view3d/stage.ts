@@ -1,13 +1,38 @@
-// The three.js stage: renderer, camera, orbit controls and light. Views add their objects to
-// `stage.scene` and hold no simulation state.
+// The three.js stage: renderer, camera, orbit controls (by pointer and by keyboard), sky and
+// light. Views add their objects to `stage.scene` and hold no simulation state.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { Sky } from './sky';
+
+/** How the camera moves: the user orbits it, or it rides behind or above the followed object. */
+export type CameraMode = 'orbit' | 'follow' | 'overhead';
+
+/** The keyboard's orbit and zoom: one press turns the view by this angle, or moves the camera
+ * this fraction nearer or farther. */
+const KEY_TURN = THREE.MathUtils.degToRad(6);
+const KEY_ZOOM = 1.15;
+/** And Shift with an arrow key pans the view by this many pixels. */
+const KEY_PAN = 40;
+
+/** Where the camera rides: behind and above a followed object (its nose along +x), looking
+ * ahead of it; and above it for the overhead view of Figure 5, high enough to see the canyon
+ * walls on both sides. */
+const FOLLOW_BEHIND = 16;
+const FOLLOW_ABOVE = 7;
+const FOLLOW_AHEAD = 6;
+const OVERHEAD_HEIGHT = 70;
+
+/** The sun: from the right (+x, where the paper's wind comes from), high, and a little towards
+ * the camera, so ridges cast shadows down their far side. */
+export const SUN_DIRECTION = new THREE.Vector3(0.55, 0.75, 0.35).normalize();
 
 export class Stage {
   readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
   readonly camera = new THREE.PerspectiveCamera(45, 1, 0.5, 2000);
   readonly controls: OrbitControls;
+  readonly sun: THREE.DirectionalLight;
+  private readonly sky: Sky;
   private readonly resizes = new ResizeObserver(() => this.resize());
   private readonly scratch = [new THREE.Vector3(), new THREE.Vector3()];
   /** Whether the picture is out of date: a paused or held scene whose camera stays still is
@@ -18,19 +43,35 @@ export class Stage {
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.outputColorSpace = THREE.SRGBColorSpace;
-    container.appendChild(this.renderer.domElement);
-    this.scene.background = new THREE.Color(0xdfe9f2);
-    this.scene.fog = new THREE.Fog(0xdfe9f2, 250, 600);
+    // The terrain shadows itself and the objects shadow it. The map is drawn again only when
+    // what casts shadows moved (`shadowsChanged`), not every frame.
+    this.renderer.shadowMap.enabled = true;
+    this.renderer.shadowMap.type = THREE.PCFShadowMap;
+    this.renderer.shadowMap.autoUpdate = false;
+    const canvas = this.renderer.domElement;
+    canvas.tabIndex = 0;
+    canvas.setAttribute('role', 'application');
+    canvas.setAttribute('aria-roledescription', '3D view');
+    canvas.setAttribute(
+      'aria-label',
+      '3D view. Drag, or use the arrow keys, to orbit; Shift and the arrow keys to pan; the wheel, pinch, or + and − to zoom.',
+    );
+    container.appendChild(canvas);
+    this.sky = new Sky(this.scene);
     // Looking along -z, so the paper's wind (towards -x) blows from right to left.
     this.camera.position.set(35, 62, 100);
-    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls = new OrbitControls(this.camera, canvas);
     this.controls.target.set(0, 0, 0);
     this.controls.enableDamping = true;
     this.controls.maxPolarAngle = Math.PI * 0.495;
-    this.scene.add(new THREE.HemisphereLight(0xf4f8ff, 0x4a3f33, 1.6));
-    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-    sun.position.set(60, 120, 40);
-    this.scene.add(sun);
+    this.scene.add(new THREE.HemisphereLight(0xe8f1ff, 0x5a4a38, 1.25));
+    this.sun = new THREE.DirectionalLight(0xfff4e0, 2.6);
+    this.sun.castShadow = true;
+    this.sun.shadow.mapSize.set(2048, 2048);
+    this.sun.shadow.bias = -0.0004;
+    this.sun.shadow.normalBias = 0.4;
+    this.scene.add(this.sun, this.sun.target);
+    canvas.addEventListener('keydown', (e) => this.key(e));
     this.resizes.observe(container);
     this.resize();
   }
@@ -43,31 +84,105 @@ export class Stage {
     this.renderer.forceContextLoss();
   }
 
-  /** Frames an object's bounds from the current viewing direction. */
-  frame(box: THREE.Box3): void {
+  /** Puts the sun's shadow camera around `box` (the terrain), and fog and sky at its scale. */
+  light(box: THREE.Box3): void {
     const center = box.getCenter(new THREE.Vector3());
     const radius = box.getSize(new THREE.Vector3()).length() * 0.5;
-    const direction = this.camera.position.clone().sub(this.controls.target).normalize();
-    // Far enough that the bounding sphere fits the vertical field of view; aimed a little right
-    // of centre, since the panel covers the right of the page.
-    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov) / 2);
-    center.x += radius * 0.12;
-    this.controls.target.copy(center);
-    this.camera.position.copy(center).addScaledVector(direction, distance);
-    this.camera.far = radius * 12;
-    this.camera.updateProjectionMatrix();
+    this.sun.target.position.copy(center);
+    this.sun.position.copy(center).addScaledVector(SUN_DIRECTION, radius * 2);
+    const s = this.sun.shadow.camera;
+    [s.left, s.right, s.top, s.bottom] = [-radius, radius, radius, -radius];
+    [s.near, s.far] = [radius * 0.5, radius * 3.5];
+    s.updateProjectionMatrix();
+    this.sun.updateMatrixWorld();
+    this.sun.target.updateMatrixWorld();
+    this.shadowsChanged();
   }
 
-  /** Eases the camera behind and above a moving object (its nose along +x), looking where it
-   * goes. Called every frame, so it works in scratch vectors. */
-  follow(object: THREE.Object3D, dt: number): void {
+  /** What casts shadows changed (a new terrain, an object moved): draw the shadow map again. */
+  shadowsChanged(): void {
+    this.renderer.shadowMap.needsUpdate = true;
+    this.changed = true;
+  }
+
+  /** Looks at `box` from the current viewing direction, as close as it can while every corner
+   * of the box stays in view at the canvas's present shape (a phone held upright needs to be
+   * farther away than a wide window). */
+  frame(box: THREE.Box3): void {
+    const center = box.getCenter(new THREE.Vector3());
+    const direction = this.camera.position.clone().sub(this.controls.target).normalize();
+    if (direction.lengthSq() === 0) direction.set(0, 0.5, 1).normalize();
+    const corners = [0, 1, 2, 3, 4, 5, 6, 7].map(
+      (i) => new THREE.Vector3(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z),
+    );
+    const radius = box.getSize(new THREE.Vector3()).length() * 0.5;
+    const fits = (distance: number) => {
+      this.camera.position.copy(center).addScaledVector(direction, distance);
+      this.camera.lookAt(center);
+      this.camera.updateMatrixWorld();
+      return corners.every((c) => {
+        const p = c.clone().project(this.camera);
+        return p.z < 1 && Math.abs(p.x) <= 0.96 && Math.abs(p.y) <= 0.94;
+      });
+    };
+    // The least distance that fits, by bisection between one that does not and one that does.
+    let [near, far] = [radius * 0.2, radius * 8];
+    for (let i = 0; i < 30; i++) {
+      const mid = (near + far) / 2;
+      if (fits(mid)) far = mid;
+      else near = mid;
+    }
+    fits(far);
+    this.sky.fit(far, radius);
+    this.controls.target.copy(center);
+    this.camera.far = radius * 12 + far;
+    this.camera.updateProjectionMatrix();
+    this.changed = true;
+  }
+
+  /** Eases the camera to where `mode` puts it for `object` (its nose along +x); with `dt` 0 it
+   * goes there at once. Called every frame, so it works in scratch vectors. */
+  ride(mode: Exclude<CameraMode, 'orbit'>, object: THREE.Object3D, dt: number | null): void {
     const [flat, wanted] = this.scratch;
-    flat.set(1, 0, 0).applyQuaternion(object.quaternion).setY(0).normalize();
-    wanted.copy(object.position).addScaledVector(flat, -16).setY(wanted.y + 7);
-    const k = 1 - Math.exp(-dt / 0.4);
-    this.camera.position.lerp(wanted, k);
-    wanted.copy(object.position).addScaledVector(flat, 6);
+    const k = dt === null ? 1 : 1 - Math.exp(-dt / 0.4);
+    if (mode === 'follow') {
+      flat.set(1, 0, 0).applyQuaternion(object.quaternion).setY(0).normalize();
+      wanted.copy(object.position).addScaledVector(flat, -FOLLOW_BEHIND).setY(wanted.y + FOLLOW_ABOVE);
+      this.camera.position.lerp(wanted, k);
+      wanted.copy(object.position).addScaledVector(flat, FOLLOW_AHEAD);
+    } else {
+      // Straight down, +x to the right of the picture as in Figure 5 (a hair towards +z, so
+      // that the orbit controls know which way is up).
+      wanted.copy(object.position).add(flat.set(0, OVERHEAD_HEIGHT, 0.01 * OVERHEAD_HEIGHT));
+      this.camera.position.lerp(wanted, k);
+      wanted.copy(object.position);
+    }
     this.controls.target.lerp(wanted, k);
+    if (dt === null) this.changed = true;
+  }
+
+  /** The keyboard's orbit, pan and zoom on the focused canvas. */
+  private key(e: KeyboardEvent): void {
+    const c = this.controls;
+    const turn: Record<string, [number, number]> = {
+      ArrowLeft: [KEY_TURN, 0], ArrowRight: [-KEY_TURN, 0], ArrowUp: [0, KEY_TURN], ArrowDown: [0, -KEY_TURN],
+    };
+    if (e.key in turn && !e.shiftKey) {
+      const [left, up] = turn[e.key];
+      c.rotateLeft(left);
+      c.rotateUp(up);
+    } else if (e.key in turn) {
+      const [left, up] = turn[e.key];
+      c.pan(Math.sign(left) * KEY_PAN, Math.sign(up) * KEY_PAN);
+    } else if (e.key === '+' || e.key === '=' || e.key === 'PageUp') {
+      c.dollyIn(KEY_ZOOM);
+    } else if (e.key === '-' || e.key === '_' || e.key === 'PageDown') {
+      c.dollyOut(KEY_ZOOM);
+    } else {
+      return;
+    }
+    e.preventDefault();
+    this.changed = true;
   }
 
   private resize(): void {
@@ -98,11 +213,12 @@ export class Stage {
   }
 
   /** Draws the frame if anything changed since the last one (the orbit controls notice the
-   * camera moving, by the user, `frame` or `follow`, and easing to a stop). */
+   * camera moving, by the user, `frame` or `ride`, and easing to a stop). */
   render(): void {
     if (this.controls.update()) this.changed = true;
     if (!this.changed) return;
     this.changed = false;
+    this.sky.follow(this.camera);
     this.renderer.render(this.scene, this.camera);
   }
 }

@@ -1,4 +1,4 @@
-// The terrain as a lit mesh, coloured by height.
+// The terrain as a lit mesh, coloured by height, shadowing itself under the stage's sun.
 import * as THREE from 'three';
 import type { TerrainData } from '../engine/protocol';
 
@@ -27,6 +27,8 @@ export class TerrainView {
   constructor(parent: THREE.Object3D) {
     const material = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.92, metalness: 0 });
     this.mesh = new THREE.Mesh(new THREE.BufferGeometry(), material);
+    this.mesh.castShadow = true;
+    this.mesh.receiveShadow = true;
     parent.add(this.mesh);
   }
 

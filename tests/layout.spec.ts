@@ -1,0 +1,121 @@
+// The app on a phone and on a desktop: every action in reach of a finger or a pointer, nothing
+// covering anything, each working when tapped or clicked.
+import { expect, test, type Locator, type Page } from '@playwright/test';
+import { centreIsItself, open, setNumber } from './helpers';
+
+const VIEWPORTS = [
+  { name: 'phone', width: 390, height: 844, touch: true },
+  { name: 'desktop', width: 1280, height: 800, touch: false },
+];
+
+/** The folders of the panel in the cloud demo, in order. */
+const FOLDERS = ['Terrain', 'Octree field (section 3)', 'Uniform fields', 'Cloud', 'View', 'Edit the scene', 'Your model (.glb, .gltf)'];
+
+const clock = (page: Page) => page.locator('.timeline .clock');
+const steps = async (page: Page) => (await page.evaluate(() => window.octofield.stats()))!.steps;
+
+for (const viewport of VIEWPORTS) {
+  test.describe(`at ${viewport.width}x${viewport.height}`, () => {
+    test.use({ viewport: { width: viewport.width, height: viewport.height }, hasTouch: viewport.touch, isMobile: viewport.touch });
+
+    /** A tap on a phone, a click on a desktop, after checking that it is there to be hit. */
+    const press = async (target: Locator) => {
+      await expect(target).toBeVisible();
+      expect(await centreIsItself(target), `${await target.textContent()} is covered or off the page`).toBe(true);
+      await (viewport.touch ? target.tap() : target.click());
+    };
+
+    test('every toolbar action is in view, uncovered, and works', async ({ page, context }) => {
+      await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+      await open(page);
+      const button = (name: string) => page.getByRole('toolbar').getByRole('button', { name, exact: true });
+      // The toolbar never runs off the side of the page.
+      const toolbar = await page.getByRole('toolbar').boundingBox();
+      expect(toolbar!.x + toolbar!.width).toBeLessThanOrEqual(viewport.width);
+
+      await expect(clock(page)).toHaveText(/^Step 0 · 0\.0 s$/);
+      await press(button('Play'));
+      await expect(button('Pause')).toBeVisible();
+      await expect.poll(() => steps(page)).toBeGreaterThan(0);
+      await press(button('Pause'));
+      await expect(button('Play')).toBeVisible();
+      // No step left in flight: the count is settled.
+      await page.evaluate(() => window.octofield.step(0));
+
+      const before = await steps(page);
+      await press(page.getByRole('button', { name: /^Step/ }));
+      await expect.poll(() => steps(page)).toBe(before + 30);
+      await expect(clock(page)).toHaveText(`Step ${before + 30} · ${((before + 30) / 60).toFixed(1)} s`);
+
+      await press(button('Reset'));
+      await expect(clock(page)).toHaveText('Step 0 · 0.0 s');
+
+      // An edit, for Undo and Redo to work on: the wind, typed in the panel.
+      if (viewport.touch) await press(button('Controls'));
+      const forces = page.locator('.panel button.lil-title', { hasText: 'Uniform fields' });
+      if ((await forces.getAttribute('aria-expanded')) === 'false') await press(forces);
+      await setNumber(page, 'Wind x', '-5');
+      await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.fields[1].acceleration[0]).toBe(-5);
+      if (viewport.touch) await press(button('Controls'));
+      await press(button('Undo'));
+      await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.fields[1].acceleration[0]).toBe(-12);
+      await press(button('Redo'));
+      await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.fields[1].acceleration[0]).toBe(-5);
+
+      await press(button('Copy link'));
+      await expect(page.getByRole('alert')).toHaveText('Link copied.');
+      expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(await page.evaluate(() => window.octofield.link()));
+      await press(button('Copy embed code'));
+      await expect(page.getByRole('alert')).toHaveText('Embed code copied.');
+      expect(await page.evaluate(() => navigator.clipboard.readText())).toMatch(/^<iframe src="[^"]*embed\.html#s=/);
+
+      await press(page.getByRole('toolbar').getByRole('link', { name: 'The 2D figures' }));
+      await expect(page).toHaveURL(/quadtree\.html/);
+    });
+
+    test('every panel folder is in view, uncovered, and opens and closes', async ({ page }) => {
+      await open(page);
+      const panel = page.getByRole('complementary', { name: 'Controls' });
+      if (viewport.touch) {
+        // The drawer is shut, and covers nothing, until Controls opens it.
+        await expect(panel).not.toBeInViewport();
+        await press(page.getByRole('button', { name: 'Controls' }));
+        await expect(page.getByRole('button', { name: 'Controls' })).toHaveAttribute('aria-expanded', 'true');
+      }
+      await expect(panel).toBeInViewport();
+      const titles = panel.locator('button.lil-title:visible');
+      await expect(titles).toHaveText(FOLDERS);
+      for (const name of FOLDERS) {
+        const title = panel.locator('button.lil-title', { hasText: name });
+        const open = await title.getAttribute('aria-expanded');
+        await press(title);
+        await expect(title).toHaveAttribute('aria-expanded', open === 'true' ? 'false' : 'true');
+        await press(title);
+        await expect(title).toHaveAttribute('aria-expanded', String(open));
+      }
+      if (viewport.touch) {
+        await press(page.getByRole('button', { name: 'Controls' }));
+        await expect(panel).not.toBeInViewport();
+      }
+    });
+
+    test('the timeline, legend and statistics cover none of the controls', async ({ page }) => {
+      await open(page);
+      const boxes = await page.locator('.toolbar, .hud > :visible, .panel:visible').evaluateAll((elements) =>
+        elements.map((e) => {
+          const r = e.getBoundingClientRect();
+          return { name: e.className, left: r.left, right: r.right, top: r.top, bottom: r.bottom };
+        }),
+      );
+      expect(boxes.length).toBeGreaterThanOrEqual(3);
+      for (const [i, a] of boxes.entries()) {
+        expect(a.right, a.name).toBeLessThanOrEqual(viewport.width);
+        expect(a.bottom, a.name).toBeLessThanOrEqual(viewport.height);
+        for (const b of boxes.slice(i + 1)) {
+          const apart = a.right <= b.left || b.right <= a.left || a.bottom <= b.top || b.bottom <= a.top;
+          expect(apart, `${a.name} and ${b.name} overlap`).toBe(true);
+        }
+      }
+    });
+  });
+}
