@@ -1,7 +1,7 @@
 // The cloud-over-terrain demo in a real Chromium, driven through window.octofield and the UI.
 import { expect, test } from '@playwright/test';
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { distinctColors, expectMessage, heightsAboveGround, open, setNumber, watchErrors, widthAcross } from './helpers';
+import { distinctColors, expectMessage, gridOf, heightsAboveGround, open, setNumber, watchErrors, widthAcross } from './helpers';
 
 test('the page loads with no console errors and draws the scene', async ({ page }) => {
   const errors = watchErrors(page);
@@ -134,19 +134,19 @@ test('after an edit and a reload, choosing the demo in the Scene menu runs it as
   const menu = page.getByLabel('Scene', { exact: true });
 
   await open(page);
-  await expect(menu).toHaveValue('cloud');
+  await expect(menu).toHaveValue('Cloud over terrain (Figure 4)');
   await setNumber(page, 'Wind x', '-4');
-  await expect(menu).toHaveValue('custom');
+  await expect(menu).toHaveValue('Custom (your edits)');
   await page.evaluate(() => window.octofield.step(50));
   await page.reload();
   await page.evaluate(() => window.octofield.ready);
   // The edit was kept; Reset would start it again, the menu says it is not the demo.
   expect((await page.evaluate(() => window.octofield.scene()))!.fields[1].acceleration[0]).toBe(-4);
-  await expect(menu).toHaveValue('custom');
+  await expect(menu).toHaveValue('Custom (your edits)');
 
   await menu.selectOption({ label: 'Cloud over terrain (Figure 4)' });
   await expect.poll(() => page.evaluate(() => window.octofield.scene())).toEqual(demo.scene);
-  await expect(menu).toHaveValue('cloud');
+  await expect(menu).toHaveValue('Cloud over terrain (Figure 4)');
   expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(0);
   const camera = await page.evaluate(() => window.octofield.view().camera);
   expect(camera.mode).toBe('orbit');
@@ -157,20 +157,34 @@ test('after an edit and a reload, choosing the demo in the Scene menu runs it as
 });
 
 test('the default cloud stays near the ground, never enters it, and spreads again past the ridge (Figure 4)', async ({ page }) => {
+  // 800 steps measured one by one: a small window, so that drawing each under software
+  // rendering does not take the test's whole time.
+  await page.setViewportSize({ width: 480, height: 360 });
   await open(page);
+  /** Runs up to step `to`, one step at a time, and gives the penetrations after each. */
+  const runTo = (to: number) =>
+    page.evaluate(async (last) => {
+      const penetrations: number[] = [];
+      while (window.octofield.stats()!.steps < last) {
+        await window.octofield.step(1);
+        penetrations.push(window.octofield.stats()!.penetrations);
+      }
+      return penetrations;
+    }, to);
   let at150 = 0;
-  for (let step = 1; step <= 800; step++) {
-    await page.evaluate(() => window.octofield.step(1));
-    expect((await page.evaluate(() => window.octofield.stats()))!.penetrations, `step ${step}`).toBe(0);
-    if (step === 150) at150 = widthAcross((await heightsAboveGround(page)).positions);
-    if ([300, 450, 800].includes(step)) {
-      const { above, positions } = await heightsAboveGround(page);
-      // Every particle is over the terrain, none below its surface, none more than 15 above it.
-      expect(above.length, `step ${step}`).toBe(positions.length / 3);
-      expect(Math.min(...above), `step ${step}`).toBeGreaterThanOrEqual(0);
-      expect(Math.max(...above), `step ${step}`).toBeLessThanOrEqual(15);
-      if (step === 800) expect(widthAcross(positions)).toBeGreaterThanOrEqual(0.6 * at150);
+  for (const step of [150, 300, 450, 800]) {
+    expect((await runTo(step)).every((p) => p === 0), `a particle below the surface before step ${step}`).toBe(true);
+    expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(step);
+    const { above, positions } = await heightsAboveGround(page);
+    if (step === 150) {
+      at150 = widthAcross(positions);
+      continue;
     }
+    // Every particle is over the terrain, none below its surface, none more than 15 above it.
+    expect(above.length, `step ${step}`).toBe(positions.length / 3);
+    expect(Math.min(...above), `step ${step}`).toBeGreaterThanOrEqual(0);
+    expect(Math.max(...above), `step ${step}`).toBeLessThanOrEqual(15);
+    if (step === 800) expect(widthAcross(positions)).toBeGreaterThanOrEqual(0.6 * at150);
   }
 });
 
@@ -183,4 +197,22 @@ test('a screenshot of the default view, for the README', async ({ page }) => {
   writeFileSync('test-results/screenshots/default-view.png', png);
   if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/default-view.png', png);
   expect(distinctColors(png)).toBeGreaterThan(50);
+});
+
+test('a strip of the cloud at steps 0 to 800, for the README beside Figures 4a-4j', async ({ page }) => {
+  await page.setViewportSize({ width: 1000, height: 620 });
+  await open(page);
+  // The legend once is enough: folded, as a reader who has read it would.
+  await page.locator('.legend summary').click();
+  const frames: Buffer[] = [];
+  for (const step of [0, 150, 300, 450, 600, 800]) {
+    await page.evaluate((n) => window.octofield.step(n - window.octofield.stats()!.steps), step);
+    await page.waitForTimeout(500);
+    frames.push(await page.locator('.stage').screenshot());
+  }
+  const strip = gridOf(frames, 3);
+  mkdirSync('test-results/screenshots', { recursive: true });
+  writeFileSync('test-results/screenshots/cloud-strip.png', strip);
+  if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/cloud-strip.png', strip);
+  expect(distinctColors(strip)).toBeGreaterThan(50);
 });

@@ -119,3 +119,25 @@ export function widthAcross(positions: number[]): number {
   const at = (f: number) => z[Math.round((z.length - 1) * f)];
   return at(0.95) - at(0.05);
 }
+
+/** PNG frames of one size, each halved (2 x 2 pixels averaged), in a grid `columns` wide. */
+export function gridOf(frames: Buffer[], columns: number): Buffer {
+  const images = frames.map((f) => PNG.sync.read(f));
+  const [w, h] = [Math.floor(images[0].width / 2), Math.floor(images[0].height / 2)];
+  const rows = Math.ceil(images.length / columns);
+  const out = new PNG({ width: w * columns, height: h * rows });
+  images.forEach((image, n) => {
+    const [ox, oy] = [(n % columns) * w, Math.floor(n / columns) * h];
+    for (let y = 0; y < h; y++) {
+      for (let x = 0; x < w; x++) {
+        const o = ((oy + y) * out.width + ox + x) * 4;
+        for (let c = 0; c < 4; c++) {
+          let sum = 0;
+          for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]]) sum += image.data[((2 * y + dy) * image.width + 2 * x + dx) * 4 + c];
+          out.data[o + c] = sum / 4;
+        }
+      }
+    }
+  });
+  return PNG.sync.write(out);
+}

@@ -21,7 +21,7 @@ test('the canyon preset loads and the airplane flies down the canyon', async ({ 
   await open(page);
   await page.getByLabel('Scene').selectOption({ label: 'Airplane through a canyon (Figure 5)' });
   await expect.poll(() => page.evaluate(() => window.octofield.scene()?.terrain.preset)).toBe('canyon');
-  await expect(page.getByLabel('Camera')).toHaveValue('follow');
+  await expect(page.getByLabel('Camera')).toHaveValue('Follow the airplane');
   const start = (await page.evaluate(() => window.octofield.view().objects))[0];
   expect(start.name).toBe('Airplane');
   await page.evaluate(() => window.octofield.step(600));
@@ -113,15 +113,14 @@ test('the flight cameras: follow, overhead as in Figure 5, and Reset puts the ca
     return Math.hypot(camera.position[0] - at[0], camera.position[2] - at[2]) < 2 && camera.position[1] - at[1] > 40;
   }).toBe(true);
 
-  // Orbiting by hand, the user drags and zooms the airplane out of the picture...
+  // Orbiting by hand, the user turns and pans the airplane out of the picture...
   await page.getByLabel('Camera').selectOption({ label: 'Orbit (drag)' });
   await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
   await page.mouse.down();
-  await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height - 5, { steps: 8 });
+  await page.mouse.move(canvas.x + canvas.width / 2 + 150, canvas.y + canvas.height / 2, { steps: 8 });
   await page.mouse.up();
-  for (let i = 0; i < 6; i++) await page.mouse.wheel(0, -400);
   await page.locator('.viewport canvas').focus();
-  for (let i = 0; i < 8; i++) await page.keyboard.press('ArrowLeft');
+  for (let i = 0; i < 25; i++) await page.keyboard.press('Shift+ArrowLeft');
   await expect.poll(onScreen).toBe(false);
   // ...and Reset starts the flight again, with the camera over the whole canyon.
   await page.getByRole('button', { name: 'Reset' }).click();

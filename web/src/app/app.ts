@@ -61,7 +61,7 @@ export class App {
     this.timeline = new Timeline(hud);
     this.progress = new Progress(hud);
     this.legend = new Legend(hud, !narrow);
-    this.statsPanel = new StatsPanel(hud, !narrow);
+    this.statsPanel = new StatsPanel(hud, false);
     root.querySelector<HTMLElement>('.panel')!.hidden = true;
     this.runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
       loaded: (scene, loaded) => {
@@ -259,9 +259,11 @@ export class App {
   async loadPreset(name: string): Promise<void> {
     const preset = this.presets.find(([n]) => n === name);
     if (!preset) return;
+    // The clock stays as the user left it, but a scene that had ended gives way to one that runs.
+    const over = this.runtime.ended;
     await this.commit(preset[1], true);
     this.cameraForScene();
-    this.setPlaying(this.pausedBecause === '');
+    if (over) this.setPlaying(true);
   }
 
   /** The camera a scene starts with: behind its first moving object, else over the terrain.

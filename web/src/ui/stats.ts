@@ -15,6 +15,7 @@ const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
 
 export class StatsPanel {
   readonly element: HTMLDetailsElement;
+  private readonly summary: HTMLElement;
   private readonly cells = new Map<keyof ShownStats, HTMLElement>();
 
   constructor(parent: HTMLElement, open: boolean) {
@@ -24,6 +25,7 @@ export class StatsPanel {
     this.element.hidden = true;
     const summary = document.createElement('summary');
     summary.textContent = 'Statistics';
+    this.summary = summary;
     const table = document.createElement('table');
     table.className = 'stats';
     table.setAttribute('aria-label', 'Simulation statistics');
@@ -43,6 +45,9 @@ export class StatsPanel {
 
   show(stats: ShownStats): void {
     this.element.hidden = false;
+    // Folded, it still says what the paper is about: nothing went through anything.
+    const crossings = [`${stats.penetrations} penetrations`, ...(stats.objects > 0 ? [`${stats.intersections} intersections`] : [])];
+    this.summary.textContent = `Statistics: ${crossings.join(', ')}`;
     for (const [key, , format] of ROWS) this.cells.get(key)!.textContent = format(stats);
     this.cells.get('penetrations')!.classList.toggle('bad', stats.penetrations > 0);
     this.cells.get('intersections')!.classList.toggle('bad', stats.intersections > 0);

@@ -14,6 +14,10 @@ const KEY_ZOOM = 1.15;
 /** And Shift with an arrow key pans the view by this many pixels. */
 const KEY_PAN = 40;
 
+/** How far below the middle of the picture `frame` puts a box's middle, as a fraction of the
+ * picture's half-height. */
+const FRAME_BELOW = 0.2;
+
 /** Where the camera rides: behind and above a followed object (its nose along +x), looking
  * ahead of it; and above it for the overhead view of Figure 5, high enough to see the canyon
  * walls on both sides. */
@@ -58,8 +62,9 @@ export class Stage {
     );
     container.appendChild(canvas);
     this.sky = new Sky(this.scene);
-    // Looking along -z, so the paper's wind (towards -x) blows from right to left.
-    this.camera.position.set(35, 62, 100);
+    // Looking along -z from a little right of the middle and above, so the paper's wind
+    // (towards -x) blows from right to left across the picture.
+    this.camera.position.set(22, 52, 100);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.target.set(0, 0, 0);
     this.controls.enableDamping = true;
@@ -107,22 +112,28 @@ export class Stage {
 
   /** Looks at `box` from the current viewing direction, as close as it can while every corner
    * of the box stays in view at the canvas's present shape (a phone held upright needs to be
-   * farther away than a wide window). */
+   * farther away than a wide window), a little below the middle of the picture: the top is
+   * sky, where the timeline and legend sit. */
   frame(box: THREE.Box3): void {
     const center = box.getCenter(new THREE.Vector3());
     const direction = this.camera.position.clone().sub(this.controls.target).normalize();
     if (direction.lengthSq() === 0) direction.set(0, 0.5, 1).normalize();
+    const up = new THREE.Vector3(0, 1, 0).projectOnPlane(direction).normalize();
     const corners = [0, 1, 2, 3, 4, 5, 6, 7].map(
       (i) => new THREE.Vector3(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z),
     );
     const radius = box.getSize(new THREE.Vector3()).length() * 0.5;
+    const halfHeight = Math.tan(THREE.MathUtils.degToRad(this.camera.fov) / 2);
+    const target = new THREE.Vector3();
     const fits = (distance: number) => {
-      this.camera.position.copy(center).addScaledVector(direction, distance);
-      this.camera.lookAt(center);
+      // The box's middle a fifth of the half-height below the picture's.
+      target.copy(center).addScaledVector(up, FRAME_BELOW * distance * halfHeight);
+      this.camera.position.copy(target).addScaledVector(direction, distance);
+      this.camera.lookAt(target);
       this.camera.updateMatrixWorld();
       return corners.every((c) => {
         const p = c.clone().project(this.camera);
-        return p.z < 1 && Math.abs(p.x) <= 0.96 && Math.abs(p.y) <= 0.94;
+        return p.z < 1 && Math.abs(p.x) <= 0.96 && p.y >= -0.96 && p.y <= 0.96 - 2 * FRAME_BELOW;
       });
     };
     // The least distance that fits, by bisection between one that does not and one that does.
@@ -134,7 +145,7 @@ export class Stage {
     }
     fits(far);
     this.sky.fit(far, radius);
-    this.controls.target.copy(center);
+    this.controls.target.copy(target);
     this.camera.far = radius * 12 + far;
     this.camera.updateProjectionMatrix();
     this.changed = true;
@@ -175,9 +186,10 @@ export class Stage {
       const [left, up] = turn[e.key];
       c.pan(Math.sign(left) * KEY_PAN, Math.sign(up) * KEY_PAN);
     } else if (e.key === '+' || e.key === '=' || e.key === 'PageUp') {
-      c.dollyIn(KEY_ZOOM);
-    } else if (e.key === '-' || e.key === '_' || e.key === 'PageDown') {
+      // OrbitControls' "dolly out" divides the distance (its wheel turned forwards does this).
       c.dollyOut(KEY_ZOOM);
+    } else if (e.key === '-' || e.key === '_' || e.key === 'PageDown') {
+      c.dollyIn(KEY_ZOOM);
     } else {
       return;
     }
