@@ -266,12 +266,13 @@ export class App {
     if (over) this.setPlaying(true);
   }
 
-  /** The camera a scene starts with: behind its first moving object, else over the terrain.
-   * Riding along, the camera is inside the field boxes: they start hidden then. */
+  /** The camera a scene starts with: behind the airplane of a flight down a canyon, else
+   * over the whole terrain and what flies over it. Riding along, the camera is inside the field
+   * boxes: they start hidden then. */
   private cameraForScene(): void {
     const scene = this.runtime.scene();
     const view = this.runtime.view;
-    view.camera = scene?.objects.some((o) => o.moving) && this.runtime.canFollow ? 'follow' : 'orbit';
+    view.camera = scene?.terrain.preset === 'canyon' && this.runtime.canFollow ? 'follow' : 'orbit';
     view.fields = view.camera === 'orbit';
     this.runtime.applyView();
     this.showLegend();

@@ -14,6 +14,9 @@ import { TerrainView } from '../view3d/terrain';
 
 /** How often the running scene's stats are measured. */
 const STATS_EVERY_MS = 250;
+/** How much room the camera leaves around objects it frames on their own. */
+const FRAME_AROUND_OBJECTS = 8;
+
 /** At most this many steps per frame when the page falls behind real time. */
 const MAX_STEPS_PER_FRAME = 3;
 
@@ -90,7 +93,7 @@ export class Runtime {
 
   constructor(viewport: HTMLElement, private readonly events: RuntimeEvents = {}) {
     this.stage = new Stage(viewport);
-    this.terrain = new TerrainView(this.stage.scene);
+    this.terrain = new TerrainView(this.stage.scene, SUN_DIRECTION);
     this.particles = new ParticleView(this.stage.scene, SUN_DIRECTION);
     this.overlay = new OverlayView(this.stage.scene);
     this.fields = new FieldView(this.stage.scene);
@@ -125,6 +128,7 @@ export class Runtime {
     if (loaded.rebuilt.field) this.overlay.update(loaded.leaves);
     if (loaded.objects) this.objects.update(loaded.objects);
     this.objects.setPoses(loaded.poses);
+    this.stage.setShadows(this.objects.count > 0);
     this.stage.shadowsChanged();
     const moving = scene.objects.findIndex((o, index) => o.moving && this.objects.mesh(index) !== null);
     this.followed = moving >= 0 ? this.objects.mesh(moving) : null;
@@ -140,15 +144,20 @@ export class Runtime {
     this.events.loaded?.(scene, loaded);
   }
 
-  /** Puts the camera where this scene starts: over the whole terrain, or (riding) right
-   * behind or above the object it follows. */
+  /** Puts the camera where this scene starts: over the whole terrain (or around what flies
+   * high over it), or (riding) right behind or above the object it follows. */
   resetCamera(): void {
+    this.stage.updateMatrices();
     if (this.view.camera !== 'orbit' && this.followed) {
-      this.stage.updateMatrices();
       this.stage.ride(this.view.camera, this.followed, null);
-    } else {
-      this.stage.frame(this.terrain.bounds());
+      return;
     }
+    // The terrain and the objects on or over it; objects flying far above it (the head-on
+    // airplanes) on their own, or they would be specks over a distant terrain.
+    const terrain = this.terrain.bounds();
+    const things = this.objects.bounds();
+    const high = !things.isEmpty() && things.min.y > terrain.max.y + terrain.getSize(new THREE.Vector3()).x / 4;
+    this.stage.frame(high ? things.expandByScalar(FRAME_AROUND_OBJECTS) : terrain.union(things));
   }
 
   /** Whether the scene has an object the camera can follow. */
@@ -157,9 +166,9 @@ export class Runtime {
   }
 
   /** How far along the terrain (from its low x side to its high) the followed object is, 0 to
-   * 1: its progress down the canyon. Null with nothing to follow. */
+   * 1: its progress down the canyon. Null with nothing to follow, or no canyon to follow. */
   courseProgress(): number | null {
-    if (!this.followed) return null;
+    if (!this.followed || this.current?.terrain.preset !== 'canyon') return null;
     const box = this.terrain.bounds();
     return THREE.MathUtils.clamp((this.followed.position.x - box.min.x) / (box.max.x - box.min.x), 0, 1);
   }

@@ -51,7 +51,6 @@ export class ObjectsView {
     const material = new THREE.MeshStandardMaterial({ flatShading: true, roughness: 0.55, metalness: 0.1 });
     const mesh = new THREE.Mesh(geometry, material);
     mesh.castShadow = true;
-    mesh.receiveShadow = true;
     mesh.userData.id = o.id;
     return mesh;
   }
@@ -62,6 +61,11 @@ export class ObjectsView {
       m.position.set(poses[o], poses[o + 1], poses[o + 2]);
       m.quaternion.set(poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]);
     });
+  }
+
+  /** The box around every object as placed now (empty with none). */
+  bounds(): THREE.Box3 {
+    return new THREE.Box3().setFromObject(this.group);
   }
 
   /** The mesh of the scene's object `index`, placed at its pose; null for an object that was

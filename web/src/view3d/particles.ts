@@ -4,8 +4,9 @@
 // side, so that its depth reads without sorting or blending anything.
 import * as THREE from 'three';
 
-/** A particle's drawn diameter, in world units. */
-const SIZE = 0.7;
+/** A particle's drawn diameter, in world units: what the frame budget allows, the sprites'
+ * pixels being most of a frame's cost under software rendering. */
+const SIZE = 0.5;
 
 const vertexShader = /* glsl */ `
   uniform float uSize;
@@ -38,8 +39,7 @@ const fragmentShader = /* glsl */ `
     if (r2 > 1.0) discard;
     vec3 n = vec3(p.x, -p.y, sqrt(1.0 - r2));
     float lit = max(dot(n, vSun), 0.0);
-    vec3 color = mix(uShadow, uColor, 0.35 + 0.65 * lit) * vDepthShade;
-    color += 0.18 * pow(max(dot(reflect(-vSun, n), vec3(0.0, 0.0, 1.0)), 0.0), 12.0);
+    vec3 color = mix(uShadow, uColor, 0.3 + 0.7 * lit) * vDepthShade;
     gl_FragColor = vec4(color, 1.0);
     #include <colorspace_fragment>
     #include <fog_fragment>

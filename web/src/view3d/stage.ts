@@ -44,12 +44,13 @@ export class Stage {
   private changed = true;
 
   constructor(readonly container: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true });
+    // Transparent: the sky behind it is the page's (sky.ts).
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true });
+    this.renderer.setClearColor(0x000000, 0);
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.outputColorSpace = THREE.SRGBColorSpace;
-    // The terrain shadows itself and the objects shadow it. The map is drawn again only when
-    // what casts shadows moved (`shadowsChanged`), not every frame.
-    this.renderer.shadowMap.enabled = true;
+    // Objects shadow the terrain (which shadows itself in its colours, terrain.ts): a shadow
+    // map only in scenes with objects (`setShadows`), drawn again only when they moved.
     this.renderer.shadowMap.type = THREE.PCFShadowMap;
     this.renderer.shadowMap.autoUpdate = false;
     const canvas = this.renderer.domElement;
@@ -61,7 +62,7 @@ export class Stage {
       '3D view. Drag, or use the arrow keys, to orbit; Shift and the arrow keys to pan; the wheel, pinch, or + and − to zoom.',
     );
     container.appendChild(canvas);
-    this.sky = new Sky(this.scene);
+    this.sky = new Sky(this.scene, container);
     // Looking along -z from a little right of the middle and above, so the paper's wind
     // (towards -x) blows from right to left across the picture.
     this.camera.position.set(22, 52, 100);
@@ -101,6 +102,18 @@ export class Stage {
     s.updateProjectionMatrix();
     this.sun.updateMatrixWorld();
     this.sun.target.updateMatrixWorld();
+    this.shadowsChanged();
+  }
+
+  /** Draws objects' shadows or not: a scene without objects needs no shadow map. */
+  setShadows(on: boolean): void {
+    if (this.renderer.shadowMap.enabled === on) return;
+    this.renderer.shadowMap.enabled = on;
+    // Materials are compiled with shadows or without.
+    this.scene.traverse((o) => {
+      const material = (o as THREE.Mesh).material as THREE.Material | THREE.Material[] | undefined;
+      for (const m of [material ?? []].flat()) m.needsUpdate = true;
+    });
     this.shadowsChanged();
   }
 
@@ -230,7 +243,6 @@ export class Stage {
     if (this.controls.update()) this.changed = true;
     if (!this.changed) return;
     this.changed = false;
-    this.sky.follow(this.camera);
     this.renderer.render(this.scene, this.camera);
   }
 }
