@@ -82,6 +82,7 @@ test('the element takes a scene link, and a bad one gives the demo and a message
   // A scene of the app's, edited so it differs from the demo: N = 5.
   await page.goto('?paused');
   await page.evaluate(() => window.octofield.ready);
+  const demo = (await page.evaluate(() => window.octofield.scene()))!;
   const edited = await page.evaluate(async () => {
     const s = window.octofield.scene()!;
     await window.octofield.load({ ...s, tree: { ...s.tree, max_per_leaf: 5 } });
@@ -95,7 +96,7 @@ test('the element takes a scene link, and a bad one gives the demo and a message
   await expect.poll(sceneOf).toEqual(edited);
   await page.evaluate(() => document.querySelector('octofield-scene')!.setAttribute('scene', '#s=garbage!!'));
   await expect(page.locator('octofield-scene').locator('.message')).toContainText('could not be read');
-  await expect.poll(async () => ((await sceneOf()) as { tree: { max_per_leaf: number } }).tree.max_per_leaf).toBe(8);
+  await expect.poll(async () => ((await sceneOf()) as { tree: { max_per_leaf: number } }).tree.max_per_leaf).toBe(demo.tree.max_per_leaf);
 });
 
 test('an embed asked for an overlay too large to draw says so', async ({ page }) => {

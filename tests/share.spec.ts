@@ -59,6 +59,7 @@ test('edits made while another is being built each keep what the others did', as
 
 test('a kept scene that no longer opens is set aside, not lost, and the demo runs', async ({ page }) => {
   await open(page);
+  const demo = (await sceneOf(page))!;
   const refused = JSON.stringify({ ...(await sceneOf(page))!, tree: { ...(await sceneOf(page))!.tree, max_per_leaf: 0 } });
   await page.evaluate((text) => localStorage.setItem('octofield.scene', text), refused);
   await page.reload();
@@ -66,7 +67,7 @@ test('a kept scene that no longer opens is set aside, not lost, and the demo run
   await page.evaluate(() => window.octofield.ready);
   await expectMessage(page, /Your last scene could not be opened \(.*max_per_leaf.*\), so the demo runs; it is kept .* "octofield\.scene\.refused"/);
   expect(await page.evaluate(() => localStorage.getItem('octofield.scene.refused'))).toBe(refused);
-  expect((await sceneOf(page))!.tree.max_per_leaf).toBe(8);
+  expect(await sceneOf(page)).toEqual(demo);
 });
 
 test('the default scene has a link of under 2,000 characters', async ({ page }) => {
@@ -117,7 +118,7 @@ test('every kind of bad link says why and keeps the last good scene', async ({ p
     ['garbled', '#s=!!not*base64$$', /garbled/],
     ['from a future version', fragment(json.replace('"version":3', '"version":99')), /version 99, newer than this build/],
     ['with a million particles', fragment(json.replace(/"count":\d+/, '"count":1000000')), /emitters\[0\]\.count/],
-    ['with NaN (null in JSON)', fragment(json.replace('"strength":2', '"strength":null')), /tree\.strength/],
+    ['with NaN (null in JSON)', fragment(json.replace(/"strength":[\d.]+/, '"strength":null')), /tree\.strength/],
     ['nested ten thousand deep', fragment(nested), /not valid JSON|recursion/],
     ['with a __proto__ key', fragment(json.replace('"version":3', '"__proto__":{"polluted":1},"version":3')), /unknown field `__proto__`/],
     ['that unpacks to a gigabyte', fragment(' '.repeat(5_000_000)), /more than a scene can be/],
