@@ -1,6 +1,7 @@
 // The app on a phone and on a desktop: every action in reach of a finger or a pointer, nothing
 // covering anything, each working when tapped or clicked.
 import { expect, test, type Locator, type Page } from '@playwright/test';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { centreIsItself, open, setNumber } from './helpers';
 
 const VIEWPORTS = [
@@ -101,6 +102,13 @@ for (const viewport of VIEWPORTS) {
 
     test('the timeline, legend and statistics cover none of the controls', async ({ page }) => {
       await open(page);
+      if (viewport.touch) {
+        await page.evaluate(() => window.octofield.step(300));
+        const png = await page.screenshot();
+        mkdirSync('test-results/screenshots', { recursive: true });
+        writeFileSync('test-results/screenshots/phone.png', png);
+        if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/phone.png', png);
+      }
       const boxes = await page.locator('.toolbar, .hud > :visible, .panel:visible').evaluateAll((elements) =>
         elements.map((e) => {
           const r = e.getBoundingClientRect();

@@ -112,6 +112,10 @@ test('the flight cameras: follow, overhead as in Figure 5, and Reset puts the ca
     const [{ camera }, at] = [await page.evaluate(() => window.octofield.view()), await airplane()];
     return Math.hypot(camera.position[0] - at[0], camera.position[2] - at[2]) < 2 && camera.position[1] - at[1] > 40;
   }).toBe(true);
+  const png = await page.screenshot();
+  mkdirSync('test-results/screenshots', { recursive: true });
+  writeFileSync('test-results/screenshots/canyon-overhead.png', png);
+  if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/canyon-overhead.png', png);
 
   // Orbiting by hand, the user turns and pans the airplane out of the picture...
   await page.getByLabel('Camera').selectOption({ label: 'Orbit (drag)' });

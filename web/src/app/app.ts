@@ -13,7 +13,7 @@ import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { setSceneAside, REFUSED_KEY, savedScene, saveScene } from '../share/storage';
 import { describe } from '../ui/describe';
 import { Legend } from '../ui/legend';
-import { Loading, Messages, Progress } from '../ui/messages';
+import { Messages, Progress } from '../ui/messages';
 import { Panel } from '../ui/panel';
 import { StatsPanel } from '../ui/stats';
 import { Timeline } from '../ui/timeline';
@@ -32,7 +32,7 @@ export class App {
   readonly messages: Messages;
   readonly emitters: EmitterView;
   private readonly progress: Progress;
-  private readonly loading: Loading;
+  private readonly loading: Progress;
   private readonly timeline: Timeline;
   private readonly legend: Legend;
   private readonly statsPanel: StatsPanel;
@@ -56,7 +56,7 @@ export class App {
     const hud = root.querySelector<HTMLElement>('.hud')!;
     const narrow = matchMedia(NARROW).matches;
     this.messages = new Messages(stage);
-    this.loading = new Loading(stage);
+    this.loading = new Progress(stage, 'Starting the engine…');
     this.tooltip = new Tooltip(stage);
     this.timeline = new Timeline(hud);
     this.progress = new Progress(hud);

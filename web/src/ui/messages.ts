@@ -33,60 +33,35 @@ export class Messages {
   }
 }
 
-/** A progress bar for long builds, shown only when one is under way. */
+/** A progress bar for a long build: a small one in the HUD, shown only while one is under way,
+ * or (`waiting`, the words until there is a fraction to show) what covers the view until the
+ * first scene runs. */
 export class Progress {
   private readonly box: HTMLElement;
   private readonly bar: HTMLProgressElement;
   private readonly label: HTMLElement;
 
-  constructor(parent: HTMLElement) {
+  constructor(parent: HTMLElement, waiting?: string) {
     this.box = document.createElement('div');
-    this.box.className = 'progress';
-    this.box.hidden = true;
+    this.box.className = waiting === undefined ? 'progress' : 'loading';
+    this.box.setAttribute('role', 'status');
+    this.box.hidden = waiting === undefined;
     this.label = document.createElement('span');
+    this.label.textContent = waiting ?? '';
     this.bar = document.createElement('progress');
     this.bar.max = 1;
+    this.bar.setAttribute('aria-label', 'Progress');
     this.box.append(this.label, this.bar);
     parent.appendChild(this.box);
   }
 
   update(what: string, fraction: number): void {
-    this.label.textContent = `${what} ${Math.round(fraction * 100)}%`;
+    this.label.textContent = `${what}: ${Math.round(fraction * 100)} %`;
     this.bar.value = fraction;
     this.box.hidden = false;
   }
 
   done(): void {
     this.box.hidden = true;
-  }
-}
-
-/** What covers the view until the first scene runs: what is under way, and how far along. */
-export class Loading {
-  private readonly box: HTMLElement;
-  private readonly label: HTMLElement;
-  private readonly bar: HTMLProgressElement;
-
-  constructor(parent: HTMLElement) {
-    this.box = document.createElement('div');
-    this.box.className = 'loading';
-    this.box.setAttribute('role', 'status');
-    this.label = document.createElement('span');
-    this.label.textContent = 'Starting the engine…';
-    this.bar = document.createElement('progress');
-    this.bar.setAttribute('aria-label', 'Loading');
-    this.box.append(this.label, this.bar);
-    parent.appendChild(this.box);
-  }
-
-  /** A build under way, `fraction` done. */
-  update(what: string, fraction: number): void {
-    this.label.textContent = `${what}: ${Math.round(fraction * 100)} %`;
-    this.bar.max = 1;
-    this.bar.value = fraction;
-  }
-
-  done(): void {
-    this.box.remove();
   }
 }
