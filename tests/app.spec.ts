@@ -188,6 +188,41 @@ test('the default cloud stays near the ground, never enters it, and spreads agai
   }
 });
 
+test('until the first scene runs the view says what is loading, and the panel shows no values', async ({ page }) => {
+  // The engine's module held back, as on a slow connection.
+  let release: () => void = () => undefined;
+  const held = new Promise<void>((resolve) => (release = resolve));
+  await page.route('**/*.wasm', async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.goto('./?paused');
+  await expect(page.getByRole('status').filter({ hasText: 'Starting the engine' })).toBeVisible();
+  await expect(page.getByRole('complementary', { name: 'Controls' })).toBeHidden();
+  await expect(page.locator('.timeline')).toBeHidden();
+  release();
+  await page.waitForFunction(() => window.octofield !== undefined);
+  await page.evaluate(() => window.octofield.ready);
+  await expect(page.getByRole('status').filter({ hasText: 'Starting the engine' })).toHaveCount(0);
+  await expect(page.getByRole('complementary', { name: 'Controls' })).toBeVisible();
+  const scene = (await page.evaluate(() => window.octofield.scene()))!;
+  await expect(page.getByRole('textbox', { name: 'N (max per leaf)' })).toHaveValue(String(scene.tree.max_per_leaf));
+  await expect(page.getByRole('textbox', { name: 'Gravity' })).toHaveValue(String(-scene.fields[0].acceleration[1]));
+});
+
+test("resting the pointer on the emitter's ball says what it is", async ({ page }) => {
+  await open(page);
+  const scene = (await page.evaluate(() => window.octofield.scene()))!;
+  const shape = scene.emitters[0].shape as { center: [number, number, number] };
+  // At the ball's middle, inside the cloud: particles are never picked, only field boxes,
+  // emitter balls and objects.
+  const [x, y] = (await page.evaluate((c) => window.octofield.project(c), shape.center))!;
+  await page.mouse.move(x, y);
+  await expect(page.getByRole('tooltip')).toHaveText(`Emitter 1: ${scene.emitters[0].count.toLocaleString('en')} particles, placed in this ball of radius 7 at the start.`);
+  await page.mouse.move(5, 400);
+  await expect(page.getByRole('tooltip')).toBeHidden();
+});
+
 test('a screenshot of the default view, for the README', async ({ page }) => {
   await open(page);
   await page.evaluate(() => window.octofield.step(240));
