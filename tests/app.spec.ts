@@ -223,6 +223,19 @@ test("resting the pointer on the emitter's ball says what it is", async ({ page 
   await expect(page.getByRole('tooltip')).toBeHidden();
 });
 
+test('when the cloud has left the terrain, Play becomes Replay, which starts it again', async ({ page }) => {
+  await open(page);
+  const stats = async () => (await page.evaluate(() => window.octofield.stats()))!;
+  await page.evaluate(() => window.octofield.step(1300));
+  expect((await stats()).over_terrain).toBe(0);
+  await expect(page.getByRole('status').filter({ hasText: 'The cloud has left the terrain' })).toBeVisible();
+  await page.getByRole('button', { name: 'Replay' }).click();
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await expect.poll(async () => (await stats()).over_terrain).toBe((await stats()).particles);
+  await expect.poll(async () => (await stats()).steps).toBeGreaterThan(0);
+  expect((await stats()).steps).toBeLessThan(1300);
+});
+
 test('a screenshot of the default view, for the README', async ({ page }) => {
   await open(page);
   await page.evaluate(() => window.octofield.step(240));

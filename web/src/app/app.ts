@@ -92,7 +92,8 @@ export class App {
         }
       },
       restarted: (reason) => this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`),
-      ended: () => this.showClock(),
+      // Nothing left to watch: the clock stops, and Play becomes Replay.
+      ended: () => this.setPlaying(false),
     });
     this.emitters = new EmitterView(this.runtime.stage.scene);
     this.gizmo = new Gizmo(this.runtime.stage, (edit) => void this.commit(edit));

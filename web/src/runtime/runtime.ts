@@ -55,7 +55,7 @@ export interface RuntimeEvents {
   progress?(fraction: number | null): void;
   /** The engine stopped and was restarted with the last scene that loaded. */
   restarted?(reason: string): void;
-  /** Everything that moves has left the terrain (`isOver`): the clock has stopped. */
+  /** Everything that moves has left the terrain (`isOver`). */
   ended?(): void;
 }
 
@@ -223,7 +223,6 @@ export class Runtime {
     const over = this.isOver(stats);
     if (over && !this.over) {
       this.over = true;
-      this.setPlaying(false);
       this.events.ended?.();
     }
     this.events.stats?.(this.latest);

@@ -86,8 +86,4 @@ export class LogSlider {
     this.range.value = String(Math.round(t * TRACK));
     this.range.setAttribute('aria-valuetext', value.toLocaleString('en'));
   }
-
-  show(visible: boolean): void {
-    this.row.hidden = !visible;
-  }
 }
