@@ -15,7 +15,7 @@ test('an edited scene opens from its link as the same scene, with the same motio
   await setNumber(page, 'N (max per leaf)', '6');
   await page.getByRole('button', { name: 'Add a wind field' }).click();
   await expect.poll(async () => (await sceneOf(page))!.fields.length).toBe(3);
-  await setNumber(page, 'Particles (first emitter)', '3000');
+  await setNumber(page, 'Particles', '3000');
   await expect.poll(async () => (await sceneOf(page))!.emitters[0].count).toBe(3000);
   await page.getByRole('button', { name: 'Copy link' }).click();
   const copied = await page.evaluate(() => navigator.clipboard.readText());
@@ -34,6 +34,7 @@ test('an edited scene opens from its link as the same scene, with the same motio
 
 test('edits made while another is being built each keep what the others did', async ({ page }) => {
   await open(page);
+  const n = (await sceneOf(page))!.tree.max_per_leaf;
   await page.getByRole('button', { name: 'Add an emitter' }).click();
   await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(2);
   await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Emitter 2 (2000 particles)' });
@@ -53,11 +54,12 @@ test('edits made while another is being built each keep what the others did', as
   await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(2);
   expect((await sceneOf(page))!.tree.max_per_leaf).toBe(5);
   await page.getByRole('button', { name: 'Undo' }).click();
-  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(8);
+  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(n);
 });
 
 test('a kept scene that no longer opens is set aside, not lost, and the demo runs', async ({ page }) => {
   await open(page);
+  const demo = (await sceneOf(page))!;
   const refused = JSON.stringify({ ...(await sceneOf(page))!, tree: { ...(await sceneOf(page))!.tree, max_per_leaf: 0 } });
   // Kept by an older version: put in place as the next page starts, after this one (leaving)
   // has kept its own scene.
@@ -67,7 +69,7 @@ test('a kept scene that no longer opens is set aside, not lost, and the demo run
   await page.evaluate(() => window.octofield.ready);
   await expectMessage(page, /Your last scene could not be opened \(.*max_per_leaf.*\), so the demo runs; it is kept .* "octofield\.scene\.refused"/);
   expect(await page.evaluate(() => localStorage.getItem('octofield.scene.refused'))).toBe(refused);
-  expect((await sceneOf(page))!.tree.max_per_leaf).toBe(8);
+  expect(await sceneOf(page)).toEqual(demo);
 });
 
 test('the default scene has a link of under 2,000 characters', async ({ page }) => {
@@ -119,7 +121,7 @@ test('every kind of bad link says why and keeps the last good scene', async ({ p
     ['garbled', '#s=!!not*base64$$', /garbled/],
     ['from a future version', fragment(json.replace(version, '"version":99')), /version 99, newer than this build/],
     ['with a million particles', fragment(json.replace(/"count":\d+/, '"count":1000000')), /emitters\[0\]\.count/],
-    ['with NaN (null in JSON)', fragment(json.replace('"strength":2', '"strength":null')), /tree\.strength/],
+    ['with NaN (null in JSON)', fragment(json.replace(/"strength":[\d.]+/, '"strength":null')), /tree\.strength/],
     ['nested ten thousand deep', fragment(nested), /not valid JSON|recursion/],
     ['with a __proto__ key', fragment(json.replace(version, `"__proto__":{"polluted":1},${version}`)), /unknown field `__proto__`/],
     ['that unpacks to a gigabyte', fragment(' '.repeat(5_000_000)), /more than a scene can be/],

@@ -20,7 +20,6 @@ export interface OctofieldHook {
   step(n: number): Promise<void>;
   play(): void;
   pause(): void;
-  /** What the 3D view draws, for tests: the overlay's leaf boxes, the particles, the objects. */
   /** How long the last model added took: its import, then building its field (milliseconds),
    * and when it was done (`performance.now()`). */
   lastModel(): { importMs: number; fieldMs: number; doneAt: number } | null;
@@ -39,6 +38,11 @@ export interface OctofieldHook {
   inspectObject(i: number): Promise<BodyInspection | null>;
   /** Every tree's memory beside the dense grids it stands in for. */
   memory(): Promise<TreeMemory[]>;
+  /** The terrain as drawn: vertex positions (x y z) and triangles (three indices each), for
+   * tests that measure against the surface themselves. */
+  terrain(): { positions: Float32Array; indices: Uint32Array };
+  /** What the 3D view draws, for tests: the overlay's leaf boxes, the particles, the objects,
+   * and where the camera is and what it looks at. */
   view(): {
     overlayBoxes: number;
     overlayVisible: boolean;
@@ -53,6 +57,8 @@ export interface OctofieldHook {
       position: [number, number, number];
       bounds: { min: [number, number, number]; max: [number, number, number] };
     }[];
+    /** Where the camera is, what it looks at, and what it does (the scene's camera kind). */
+    camera: { mode: string; position: [number, number, number]; target: [number, number, number] };
   };
 }
 
@@ -96,6 +102,11 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
     inspect: (point) => r.explain({ of: 'point', point }),
     inspectObject: (index) => r.explain({ of: 'object', index }),
     memory: () => r.explain({ of: 'memory' }),
+    terrain: () => {
+      const g = r.terrain.mesh.geometry;
+      const positions = g.getAttribute('position')?.array as Float32Array | undefined;
+      return { positions: new Float32Array(positions ?? []), indices: new Uint32Array(g.getIndex()?.array ?? []) };
+    },
     view: () => ({
       overlayBoxes: r.overlay.boxCount,
       overlayVisible: r.overlay.boxes.visible,
@@ -110,6 +121,7 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
           bounds: { min: box.min.toArray(), max: box.max.toArray() },
         };
       }),
+      camera: { mode: r.camera().kind, position: r.stage.camera.position.toArray(), target: r.stage.controls.target.toArray() },
     }),
   };
 }

@@ -127,7 +127,7 @@ const reason = (error: unknown) => String(error instanceof Error ? error.message
 /** Loads the scene a link names into `runtime`; on a bad link says why, and loads the demo.
  * Rejects, having said why, when no scene can run at all (the engine's files did not load). */
 export async function loadLinked(runtime: Runtime, link: string | null, report: (message: string) => void): Promise<void> {
-  const demo = async () => runtime.load((await runtime.presets())[0][1], true, 'move');
+  const demo = async () => runtime.load((await runtime.presets())[0][1], true, 'frame');
   try {
     let json: string | null = null;
     try {

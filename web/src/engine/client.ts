@@ -1,6 +1,6 @@
 // The page's handle on the engine worker: requests become promises, and a worker whose module
 // trapped is replaced and given back the last scene that loaded.
-import { NOT_FETCHED, type Answers, type ImportSummary, type Question, type Request, type Response } from './protocol';
+import { NOT_FETCHED, type Answers, type ImportSummary, type Question, type Request, type Response, type SceneLimits } from './protocol';
 import type { Scene, Stats } from './schema';
 import workerScript from './worker.ts?worker&url';
 
@@ -9,7 +9,7 @@ const WORKER_URL = new URL(workerScript, import.meta.url).href;
 
 type Loaded = Extract<Response, { kind: 'loaded' }>;
 type Stepped = Extract<Response, { kind: 'stepped' }>;
-type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'presets' | 'imported' | 'explained' }>;
+type Reply = Loaded | Stepped | Extract<Response, { kind: 'stats' | 'presets' | 'limits' | 'imported' | 'explained' }>;
 
 /** A worker running the engine's script from `WORKER_URL`, even when that is on another origin
  * (the <octofield-scene> library on a CDN): a page may only start a worker from a script of its
@@ -155,6 +155,12 @@ export class EngineClient {
   async presets(): Promise<[string, Scene][]> {
     const reply = await this.send({ kind: 'presets' });
     return (reply as Extract<Response, { kind: 'presets' }>).presets;
+  }
+
+  /** The core's limits on a scene, for the ranges of the page's controls. */
+  async limits(): Promise<SceneLimits> {
+    const reply = await this.send({ kind: 'limits' });
+    return (reply as Extract<Response, { kind: 'limits' }>).limits;
   }
 
   /** Imports a glTF file under `name`; rejects with the importer's message. */

@@ -101,7 +101,7 @@ export type MeshSource = { "kind": "builtin", model: Model, } | { "kind": "impor
 
 export type Model = "airplane" | "box";
 
-export type Camera = { "kind": "follow", object: number, } | { "kind": "orbit", position: [number, number, number], target: [number, number, number], } | { "kind": "fixed", position: [number, number, number], target: [number, number, number], };
+export type Camera = { "kind": "follow", object: number, } | { "kind": "overhead", object: number, } | { "kind": "orbit", position: [number, number, number], target: [number, number, number], } | { "kind": "fixed", position: [number, number, number], target: [number, number, number], };
 
 export type TreeParams = { 
 /**

@@ -1,7 +1,7 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
 // blocks the page, and everything else talks to it through messages (protocol.ts).
-import init, { Engine, Library, leafStride, poseStride, scenePresets } from '../../pkg/octofield.js';
-import { NOT_FETCHED, type Answers, type ImportSummary, type ObjectData, type Question, type Request, type Response, type TerrainData } from './protocol';
+import init, { Engine, Library, leafStride, poseStride, sceneLimits, scenePresets } from '../../pkg/octofield.js';
+import { NOT_FETCHED, type Answers, type ImportSummary, type ObjectData, type Question, type Request, type Response, type SceneLimits, type TerrainData } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
 import { LEAF_STRIDE, MAX_IMPORT_BYTES, MAX_OVERLAY_LEAVES, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
 
@@ -113,6 +113,10 @@ async function handle(request: Request): Promise<void> {
   }
   if (request.kind === 'presets') {
     scope.postMessage({ kind: 'presets', id: request.id, presets: JSON.parse(scenePresets()) as [string, Scene][] });
+    return;
+  }
+  if (request.kind === 'limits') {
+    scope.postMessage({ kind: 'limits', id: request.id, limits: JSON.parse(sceneLimits()) as SceneLimits });
     return;
   }
   if (request.kind === 'import') {

@@ -9,11 +9,14 @@ import { FieldView } from '../view3d/fields';
 import { ObjectsView } from '../view3d/objects';
 import { OverlayView } from '../view3d/overlay';
 import { ParticleView } from '../view3d/particles';
-import { Stage } from '../view3d/stage';
+import { Stage, SUN_DIRECTION } from '../view3d/stage';
 import { TerrainView } from '../view3d/terrain';
 
 /** How often the running scene's stats are measured. */
 const STATS_EVERY_MS = 250;
+/** How much room the camera leaves around objects it frames on their own. */
+const FRAME_AROUND_OBJECTS = 8;
+
 /** At most this many steps per frame when the page falls behind real time. */
 const MAX_STEPS_PER_FRAME = 3;
 
@@ -40,14 +43,19 @@ export interface Pose {
   target: V3;
 }
 
-/** How a load treats the scene's camera: `move` there (a link, a preset, the first scene), or
- * only `adopt` what it follows and whether the reader may turn it, from where the camera is (an
- * edit, which must not jerk the view; it carries the camera as it was). */
-export type CameraOnLoad = 'move' | 'adopt';
+/** How a load treats the scene's camera: `move` there (a link, a kept scene), `frame` there
+ * (a preset, the first visit: an orbit or fixed camera is then drawn back from its direction
+ * until the terrain and what is over it fit the page, whatever its shape), or only `adopt` what
+ * it follows and whether the reader may turn it, from where the camera is (an edit, which must
+ * not jerk the view; it carries the camera as it was). */
+export type CameraOnLoad = 'move' | 'frame' | 'adopt';
 
 /** A camera pose as a scene keeps it: to a thousandth of a unit, so that a camera at rest reads
  * the same however often the orbit controls have gone over it. */
 const kept = (v: THREE.Vector3): V3 => v.toArray().map((x) => Math.round(x * 1000) / 1000) as V3;
+
+/** Whether a camera rides along with an object (behind it, or above it). */
+const rides = (c: Camera): c is Extract<Camera, { object: number }> => c.kind === 'follow' || c.kind === 'overhead';
 
 /** The stats panel's numbers: the engine's measurements and the page's own timings. */
 export interface ShownStats extends Stats {
@@ -67,6 +75,8 @@ export interface RuntimeEvents {
   progress?(fraction: number | null): void;
   /** The engine stopped and was restarted with the last scene that loaded. */
   restarted?(reason: string): void;
+  /** Everything that moves has left the terrain (`isOver`). */
+  ended?(): void;
 }
 
 export class Runtime {
@@ -86,9 +96,13 @@ export class Runtime {
   private recycledPoses: Float32Array | null = null;
   private stopped = false;
   /** What the camera does now: the scene's camera as the reader has moved it since. */
-  private viewpoint: { kind: Camera['kind']; object: number } = { kind: 'orbit', object: 0 };
-  /** The object the follow camera follows, when it is built (an object left out is not). */
+  private viewpoint: Camera = { kind: 'orbit', position: [0, 0, 0], target: [0, 0, 0] };
+  /** The object the camera rides with, when it is built (an object left out is not). */
   private followed: THREE.Object3D | null = null;
+  /** The camera the scene started with, and how it was put there: what Reset goes back to. */
+  private start: { camera: Camera; how: CameraOnLoad } | null = null;
+  /** Whether the scene is over (`isOver`), as of the last stats. */
+  private over = false;
   /** What `dispose` undoes besides the engine and the stage: listeners and observers. */
   private readonly disposers: (() => void)[] = [];
   private playing = true;
@@ -103,8 +117,8 @@ export class Runtime {
 
   constructor(viewport: HTMLElement, private readonly events: RuntimeEvents = {}) {
     this.stage = new Stage(viewport);
-    this.terrain = new TerrainView(this.stage.scene);
-    this.particles = new ParticleView(this.stage.scene);
+    this.terrain = new TerrainView(this.stage.scene, SUN_DIRECTION);
+    this.particles = new ParticleView(this.stage.scene, SUN_DIRECTION);
     this.overlay = new OverlayView(this.stage.scene);
     this.fields = new FieldView(this.stage.scene);
     this.objects = new ObjectsView(this.stage.scene);
@@ -133,26 +147,32 @@ export class Runtime {
   private accept(loaded: Loaded, camera: CameraOnLoad = 'adopt'): void {
     const scene = JSON.parse(loaded.scene) as Scene;
     const first = this.current === null;
-    if (loaded.terrain) this.terrain.update(loaded.terrain);
+    if (loaded.terrain) {
+      this.terrain.update(loaded.terrain);
+      this.stage.light(this.terrain.bounds());
+    }
     if (loaded.rebuilt.field) this.overlay.update(loaded.leaves);
     if (loaded.objects) this.objects.update(loaded.objects);
     this.objects.setPoses(loaded.poses);
+    this.stage.setShadows(this.objects.count > 0);
+    this.stage.shadowsChanged();
     if (loaded.terrain) this.stage.fitDepth(this.terrain.bounds());
     this.current = scene;
-    this.setCamera(scene.camera, first || camera === 'move');
     this.volume = this.fieldVolume(scene);
     this.fields.update(scene.fields, this.volume);
     this.recycled = this.particles.setPositions(loaded.positions);
+    this.over = false;
     this.setStats(loaded.stats);
     this.applyView();
+    this.setCamera(scene.camera, first && camera === 'adopt' ? 'move' : camera);
     this.stage.invalidate();
     this.events.loaded?.(scene, loaded);
   }
 
   /** The camera as it is now, as a scene keeps it. */
   camera(): Camera {
-    const { kind, object } = this.viewpoint;
-    return kind === 'follow' ? { kind, object } : { kind, ...this.pose() };
+    const c = this.viewpoint;
+    return rides(c) ? c : { kind: c.kind, ...this.pose() };
   }
 
   /** Where the camera is and what it looks at now. */
@@ -160,15 +180,73 @@ export class Runtime {
     return { position: kept(this.stage.camera.position), target: kept(this.stage.controls.target) };
   }
 
-  /** Makes `camera` the camera: following an object of the running scene (at once behind it
-   * when `move`), or at its pose (`move`) and turnable by the reader or fixed there. */
-  setCamera(camera: Camera, move = true): void {
-    this.viewpoint = { kind: camera.kind, object: camera.kind === 'follow' ? camera.object : 0 };
-    this.followed = camera.kind === 'follow' ? this.objects.mesh(camera.object) : null;
-    if (camera.kind !== 'follow' && move) this.stage.look(camera.position, camera.target);
-    if (this.followed && move) this.stage.follow(this.followed, Infinity);
+  /** Makes `camera` the camera: riding with an object of the running scene (at once behind or
+   * above it, unless only adopted), or at its pose and turnable by the reader or fixed there.
+   * A camera put somewhere (not adopted) is what Reset goes back to. */
+  setCamera(camera: Camera, how: CameraOnLoad = 'move'): void {
+    this.viewpoint = camera;
+    this.followed = rides(camera) ? this.objects.mesh(camera.object) : null;
+    if (how !== 'adopt') {
+      this.start = { camera, how };
+      this.stage.updateMatrices();
+      if (rides(camera)) {
+        if (this.followed) this.stage.ride(camera.kind, this.followed, null);
+      } else {
+        this.stage.look(camera.position, camera.target);
+        if (how === 'frame') this.frameScene();
+      }
+    }
     this.stage.controls.enabled = camera.kind !== 'fixed';
     this.stage.invalidate();
+  }
+
+  /** From the camera's direction, as near as the terrain and the objects on or over it fit the
+   * page; objects flying far above it (the head-on airplanes) on their own, or they would be
+   * specks over a distant terrain. */
+  private frameScene(): void {
+    const terrain = this.terrain.bounds();
+    const things = this.objects.bounds();
+    const high = !things.isEmpty() && things.min.y > terrain.max.y + terrain.getSize(new THREE.Vector3()).x / 4;
+    this.stage.frame(high ? things.expandByScalar(FRAME_AROUND_OBJECTS) : terrain.union(things));
+  }
+
+  /** Puts the camera back where the scene started (Reset). */
+  resetCamera(): void {
+    if (this.start) this.setCamera(this.start.camera, this.start.how);
+  }
+
+  /** The first moving object of the running scene that is built, by its index, or -1: what a
+   * camera asked to ride along rides with. */
+  firstMoving(): number {
+    return this.current?.objects.findIndex((o, index) => o.moving && this.objects.mesh(index) !== null) ?? -1;
+  }
+
+  /** How far along the terrain (from its low x side to its high) the followed object is, 0 to
+   * 1: its progress down the canyon. Null with nothing to follow, or no canyon to follow. */
+  courseProgress(): number | null {
+    if (!this.followed || this.current?.terrain.preset !== 'canyon') return null;
+    const box = this.terrain.bounds();
+    return THREE.MathUtils.clamp((this.followed.position.x - box.min.x) / (box.max.x - box.min.x), 0, 1);
+  }
+
+  /** Whether nothing that moves is over the terrain any more: every particle has left it and
+   * every moving object is past its edges (the cloud of Figure 4j has gone, the airplanes are
+   * out of the canyon). A scene with nothing that moves is never over. */
+  private isOver(stats: Stats): boolean {
+    const scene = this.current;
+    if (!scene) return false;
+    const box = this.terrain.bounds();
+    const moving = scene.objects
+      .map((o, index) => (o.moving ? this.objects.mesh(index) : null))
+      .filter((m): m is THREE.Object3D => m !== null);
+    if (stats.particles === 0 && moving.length === 0) return false;
+    const outside = (p: THREE.Vector3) => p.x < box.min.x || p.x > box.max.x || p.z < box.min.z || p.z > box.max.z;
+    return stats.over_terrain === 0 && moving.every((m) => outside(m.position));
+  }
+
+  /** Whether the scene is over: see `isOver`. */
+  get ended(): boolean {
+    return this.over;
   }
 
   /** Whether the terrain's tree is too large for the overlay to draw. */
@@ -198,6 +276,11 @@ export class Runtime {
 
   private setStats(stats: Stats): void {
     this.latest = { ...stats, step_ms: this.stepMs, fps: this.fps };
+    const over = this.isOver(stats);
+    if (over && !this.over) {
+      this.over = true;
+      this.events.ended?.();
+    }
     this.events.stats?.(this.latest);
   }
 
@@ -205,6 +288,7 @@ export class Runtime {
     this.stepMs = stepped.stepMs;
     this.recycled = this.particles.setPositions(stepped.positions);
     this.objects.setPoses(stepped.poses);
+    if (this.objects.count > 0) this.stage.shadowsChanged();
     this.recycledPoses = stepped.poses;
     this.stage.invalidate();
     if (stepped.stats) this.setStats(stepped.stats);
@@ -285,8 +369,9 @@ export class Runtime {
       }
       this.owed = Math.min(this.owed, MAX_STEPS_PER_FRAME);
     }
-    this.particles.setPixelsPerUnit(this.stage.pixelsPerUnit());
-    if (this.followed) this.stage.follow(this.followed, dt / 1000);
+    const c = this.viewpoint;
+    if (rides(c) && this.followed) this.stage.ride(c.kind, this.followed, dt / 1000);
+    this.particles.setView(this.stage.pixelsPerUnit(), this.stage.camera.position.distanceTo(this.stage.controls.target));
     this.stage.render(dt);
   }
 
