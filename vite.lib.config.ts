@@ -1,4 +1,4 @@
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 import { fileURLToPath } from 'node:url';
 
 // The <octofield-scene> element as a library for other pages: dist/lib/octofield-scene.js, with
@@ -9,6 +9,15 @@ import { fileURLToPath } from 'node:url';
 // NOTE: built as an app with a script entry, not in Vite's library mode: library mode inlines
 // every asset, which put the 760 kB WASM module into the worker as base64 (1 MB), and leaves
 // the code unminified.
+/** The element's engine runs the module built for size (scripts/build-wasm.sh), not the app's. */
+const compactEngine: Plugin = {
+  name: 'octofield-compact-engine',
+  enforce: 'pre',
+  transform(code, id) {
+    return id.endsWith('/engine/worker.ts') ? code.replaceAll('../../pkg/', '../../pkg-compact/') : null;
+  },
+};
+
 export default defineConfig({
   root: 'web',
   base: './',
@@ -25,5 +34,6 @@ export default defineConfig({
       output: { entryFileNames: '[name].js' },
     },
   },
-  worker: { format: 'es' },
+  // The worker is bundled on its own, with its own plugins.
+  worker: { format: 'es', plugins: () => [compactEngine] },
 });

@@ -16,6 +16,16 @@ step "wasm-bindgen --target web" "see wasm-bindgen's message above; 'cargo clean
 wasm-bindgen --target web --out-dir web/pkg --out-name octofield \
   --remove-name-section --remove-producers-section \
   crate/target/wasm32-unknown-unknown/release/octofield.wasm
+# The <octofield-scene> library's module (web/pkg-compact/): the same code built for size, since
+# every reader of a docs page downloads it: 30 KiB less gzipped, for steps about 1.5 times as
+# long as the app's, which the small scenes of a docs page can spare.
+step "cargo build --target wasm32-unknown-unknown --release, for size (the element's module)" \
+  "the Rust core does not compile for wasm32: see the errors above"
+CARGO_PROFILE_RELEASE_OPT_LEVEL=s cargo build --manifest-path crate/Cargo.toml --target wasm32-unknown-unknown \
+  --release --lib --quiet --target-dir crate/target/compact
+wasm-bindgen --target web --out-dir web/pkg-compact --out-name octofield \
+  --remove-name-section --remove-producers-section \
+  crate/target/compact/wasm32-unknown-unknown/release/octofield.wasm
 if command -v wasm-opt >/dev/null 2>&1; then
   log "wasm-opt -O3"
   wasm-opt -O3 --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \

@@ -41,46 +41,47 @@ async function guardOffAndReset(page: Page): Promise<void> {
   await expect.poll(async () => (await stats(page)).steps).toBe(0);
 }
 
-test('gravity at 29.4 from the panel: the guard keeps every particle over the ground, and off they fall through', async ({ page }) => {
+test('gravity at 29.4 from the panel: the guard keeps every particle over the ground, the field alone does not', async ({ page }) => {
   await open(page);
   await typeNumber(page, 'Gravity', '29.4');
   await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()!)).fields[0].acceleration[1]).toBeCloseTo(-29.4);
-  const guarded = await sample(page, 600, 20);
+  const guarded = await sample(page, 600, 10);
   expect(guarded.worst).toBe(0);
-  // The terrain's lowest point is about -1.7: nothing is below it.
-  expect(guarded.lowest).toBeGreaterThan(-2);
   expect((await stats(page)).crossings_prevented_total).toBeGreaterThan(0);
   await expect(page.locator('td[data-stat="guard"]')).toHaveText(/^stopped [1-9][\d,]*/);
 
   await guardOffAndReset(page);
-  const alone = await sample(page, 600, 20);
-  expect(alone.worst).toBeGreaterThan(0);
-  expect(alone.lowest).toBeLessThan(-150);
+  expect((await sample(page, 600, 10)).worst).toBeGreaterThan(0);
   await expect(page.locator('td[data-stat="guard"]')).toHaveText('off (field alone)');
 });
 
-test('wind at -24 from the panel: none under the ridge with the guard, hundreds without it', async ({ page }) => {
+test('gravity at 29.4 and strength 1 from the panel: none under the ground with the guard, and without it they fall far through', async ({ page }) => {
   await open(page);
-  await typeNumber(page, 'Wind x', '-24');
-  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()!)).fields[1].acceleration[0]).toBe(-24);
-  expect((await sample(page, 900, 15)).worst).toBe(0);
-  expect((await stats(page)).crossings_prevented_total).toBeGreaterThan(0);
-  await guardOffAndReset(page);
-  expect((await sample(page, 900, 15)).worst).toBeGreaterThan(100);
-});
-
-test('terrain seed 4, where the field alone lets the cloud graze the ground: 0 penetrations at every sample with the guard', async ({ page }) => {
-  // Found by the Rust matrix (crate/tests/collision_free.rs): at wind -16 the paper's field
-  // lets hundreds of particles through on this seed.
-  await open(page);
-  await typeNumber(page, 'Seed', '4');
-  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()!)).terrain.seed).toBe(4);
-  await typeNumber(page, 'Wind x', '-16');
-  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()!)).fields[1].acceleration[0]).toBe(-16);
+  await typeNumber(page, 'Gravity', '29.4');
+  await typeNumber(page, 'Strength', '1');
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()!)).tree.strength).toBe(1);
   await page.getByRole('button', { name: 'Reset' }).click();
   await expect.poll(async () => (await stats(page)).steps).toBe(0);
-  expect((await sample(page, 800, 20)).worst).toBe(0);
+  const guarded = await sample(page, 900, 15);
+  expect(guarded.worst).toBe(0);
+  // The terrain's lowest point is near y = 0: nothing is below it.
+  expect(guarded.lowest).toBeGreaterThan(-2);
+  await guardOffAndReset(page);
+  expect((await sample(page, 900, 15)).lowest).toBeLessThan(-150);
+});
+
+test('terrain seed 20 with the wind at -30, where the field alone lets the cloud into the ground: 0 penetrations at every sample with the guard', async ({ page }) => {
+  // Found by the Rust matrix and a probe of the demo (crate/tests/collision_free.rs): with the
+  // wind at -30 the paper's field lets particles through on this seed.
+  await open(page);
+  await typeNumber(page, 'Seed', '20');
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()!)).terrain.seed).toBe(20);
+  await typeNumber(page, 'Wind x', '-30');
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()!)).fields[1].acceleration[0]).toBe(-30);
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect.poll(async () => (await stats(page)).steps).toBe(0);
+  expect((await sample(page, 900, 10)).worst).toBe(0);
   expect((await stats(page)).crossings_prevented_total).toBeGreaterThan(0);
   await guardOffAndReset(page);
-  expect((await sample(page, 800, 20)).worst).toBeGreaterThan(0);
+  expect((await sample(page, 900, 10)).worst).toBeGreaterThan(0);
 });

@@ -15,7 +15,7 @@ test('inspect() explains a point over the terrain: its leaf holds it, and the fo
     expect(point[a]).toBeGreaterThanOrEqual(t.leaf.min[a]);
     expect(point[a]).toBeLessThanOrEqual(t.leaf.min[a] + t.leaf.size);
   }
-  expect(t.max_per_leaf).toBe(8);
+  expect(t.max_per_leaf).toBe((await page.evaluate(() => window.octofield.scene()!)).tree.max_per_leaf);
   // A leaf with surface lists its own pieces (at most N unless at max depth); an empty one
   // lists its parent's, more than N.
   if (t.leaf.surface) expect(t.averaged_from.length).toBe(t.leaf.count);

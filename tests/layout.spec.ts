@@ -10,7 +10,7 @@ const VIEWPORTS = [
 ];
 
 /** The folders of the panel in the cloud demo, in order. */
-const FOLDERS = ['Terrain', 'Octree field (section 3)', 'Uniform fields', 'Cloud', 'View', 'Edit the scene', 'Your model (.glb, .gltf)'];
+const FOLDERS = ['Terrain', 'Octree field (section 3)', 'Uniform fields', 'Collision guard (beyond the paper)', 'Cloud', 'View', 'Edit the scene', 'Your model (.glb, .gltf)'];
 
 const clock = (page: Page) => page.locator('.timeline .clock');
 const steps = async (page: Page) => (await page.evaluate(() => window.octofield.stats()))!.steps;

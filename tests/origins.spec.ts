@@ -165,5 +165,5 @@ test("the canyon's embed code, pasted into a docs page, follows the airplane, an
   await app.goto(open!.replace('/#', '/?paused#'));
   await app.evaluate(() => window.octofield.ready);
   expect((await app.evaluate(() => window.octofield.scene()))!.camera).toEqual({ kind: 'follow', object: 0 });
-  await expect(app.getByLabel('Camera').locator('option:checked')).toHaveText('Follow a moving object');
+  await expect(app.getByLabel('Camera').locator('option:checked')).toHaveText('Follow the airplane');
 });

@@ -561,6 +561,7 @@ fn migrate(value: &mut serde_json::Value, from: u64) {
     }
     if from < 5
         && let Some(scene) = value.as_object_mut()
+        && !scene.contains_key("camera")
         && let Some(camera) = default_camera(scene)
     {
         // Version 5 carries its camera; an older scene gets the one the app gave it.
