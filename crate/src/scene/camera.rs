@@ -15,6 +15,9 @@ pub enum Camera {
     /// Behind and above one of the scene's objects (by index in `objects`), looking where it
     /// goes, and easing after it as it moves.
     Follow { object: u32 },
+    /// High straight above one of the scene's objects, looking down with +x to the right, as
+    /// the paper's Figure 5 shows the canyon, and easing after it as it moves.
+    Overhead { object: u32 },
     /// At `position`, looking at `target`; the reader may turn, pan and zoom about the target.
     Orbit {
         #[cfg_attr(feature = "schema", ts(type = "[number, number, number]"))]

@@ -137,7 +137,21 @@ impl SceneError {
 
 impl Default for Scene {
     /// The paper's first demo (section 4, Figure 4): a cloud blown by wind over a valley and a
-    /// ridge, with gravity over the whole scene.
+    /// ridge, with gravity over the whole scene. The numbers are chosen for how the cloud moves:
+    ///
+    /// - N = 1: with N = 8, a cell 7 units on a side that catches only the tops of a few bumps
+    ///   of the flat ground is a surface leaf, ten times as strong as the empty leaves around it
+    ///   (section 3) throughout its 7 units, and throws the particles that drift into it 20
+    ///   units up (the jet of earlier versions). With N = 1 every cell that holds more than one
+    ///   triangle is split, so a surface leaf is about as small as the triangles it holds.
+    /// - strength 1.8: the push of an empty leaf (strength x depth) beats gravity from depth 6
+    ///   down, so the cloud floats within a depth-5 cell (7 units) of the ground, where the
+    ///   paper's cloud "deforms to roughly follow the contour of the terrain". At strength 2 it
+    ///   beat gravity from depth 5, in cells of 14 units: the cloud rode at whatever height the
+    ///   14-unit grid put their tops, and a slope rising into the next cell lifted it 14 more.
+    /// - drag 2 with a wind of 12 (a steady speed of 6 units a second over flat ground): the
+    ///   cloud follows the field rather than overshooting it, so rising ground lifts it instead
+    ///   of throwing it; it reaches the ridge after about 10 seconds (600 steps).
     fn default() -> Self {
         let terrain = TerrainSpec {
             preset: TerrainPreset::ValleyRidge,
@@ -157,7 +171,7 @@ impl Default for Scene {
                 },
                 UniformField {
                     kind: FieldKind::Wind,
-                    acceleration: Vec3::new(-8.0, 0.0, 0.0),
+                    acceleration: Vec3::new(-12.0, 0.0, 0.0),
                     region: None,
                 },
             ],
@@ -165,15 +179,19 @@ impl Default for Scene {
                 count: 10_000,
                 seed: 7,
                 shape: EmitterShape::Ball {
-                    center: Vec3::new(38.0, 8.0, 0.0),
+                    center: Vec3::new(40.0, 8.0, 0.0),
                     radius: 7.0,
                 },
             }],
-            tree: TreeParams::default(),
+            tree: TreeParams {
+                max_per_leaf: 1,
+                strength: 1.8,
+                ..TreeParams::default()
+            },
             step: StepSettings {
                 dt: 1.0 / 60.0,
                 substeps: 2,
-                drag: 1.0,
+                drag: 2.0,
                 guard: true,
             },
             objects: Vec::new(),
@@ -218,9 +236,12 @@ impl Scene {
                 seed: 1,
                 shape: EmitterShape::Blanket { thickness: 6.0 },
             }],
+            // The step of the benchmark as first measured, whatever the demo's settings.
             step: StepSettings {
+                dt: 1.0 / 60.0,
                 substeps: 1,
-                ..default.step
+                drag: 1.0,
+                guard: true,
             },
             ..default
         }
@@ -270,6 +291,11 @@ impl Scene {
     /// canyon, with gravity over the whole scene and a driving force that pushes along the
     /// canyon: a chain of uniform boxes down its course, each pushing along the course where it
     /// is, so the airplane is steered by the walls' fields only where it strays.
+    ///
+    /// A box every 5 units, so that the push turns with the bends: with boxes 14 units long the
+    /// push at a bend still pointed the old way and carried the airplane into the outer wall,
+    /// whose surface leaves (ten times as strong) threw it out of the canyon. Drag 2 with a
+    /// drive of 10 keeps the cruising speed of 5 units a second and damps what a wall gives.
     pub fn canyon(seed: u32) -> Self {
         let terrain = TerrainSpec {
             preset: TerrainPreset::Canyon,
@@ -286,20 +312,26 @@ impl Scene {
         );
         let mut scene = Self::flight(terrain, vec![airplane]);
         scene.fields.truncate(1);
-        scene.fields.extend(canyon_drive(&terrain, 14, 8.0));
+        scene.fields.extend(canyon_drive(&terrain, 40, 10.0));
+        scene.step.drag = 2.0;
         scene
     }
 
-    /// Several airplanes in the canyon, one behind another.
+    /// Three airplanes in the canyon, one behind another, 22 units apart: farther than the
+    /// follow camera sits behind the leader, and far enough that when they bunch up in a bend
+    /// one's field never throws the next against a wall.
     pub fn squadron(seed: u32) -> Self {
         let mut scene = Self::canyon(seed);
         let terrain = scene.terrain;
+        let last = terrain.size * -0.5 + 12.0;
         scene.objects = (0..3)
             .map(|i| {
-                let x = terrain.size * -0.5 + 12.0 - 9.0 * i as f32;
-                let at = terrain
-                    .above_canyon_floor(x.max(terrain.size * -0.5 + 2.0), 6.0 + 3.0 * i as f32);
-                ObjectSpec::airplane(&format!("Airplane {}", i + 1), at, Vec3::new(8.0, 0.0, 0.0))
+                let x = last + 22.0 * (2 - i) as f32;
+                ObjectSpec::airplane(
+                    &format!("Airplane {}", i + 1),
+                    terrain.above_canyon_floor(x, 6.0),
+                    terrain.along_canyon(x) * 6.0,
+                )
             })
             .collect();
         scene
@@ -338,7 +370,7 @@ impl Scene {
         Self {
             tree: TreeParams {
                 strength: 1.4,
-                ..default.tree
+                ..TreeParams::default()
             },
             terrain,
             fields: vec![
@@ -480,10 +512,11 @@ impl Scene {
 }
 
 impl Scene {
-    /// A camera follows one of this scene's objects, or looks from somewhere at something else.
+    /// A camera follows one of this scene's objects (from behind or above), or looks from
+    /// somewhere at something else.
     fn validate_camera(&self) -> Result<(), SceneError> {
         match self.camera {
-            Camera::Follow { object } => {
+            Camera::Follow { object } | Camera::Overhead { object } => {
                 let count = self.objects.len();
                 if object as usize >= count {
                     let has = match count {
@@ -513,17 +546,24 @@ impl Scene {
 }
 
 /// `boxes` driving-force boxes along the canyon of `terrain`, each pushing with `strength`
-/// along the canyon's course at its middle, covering the canyon's width and height.
+/// along the canyon's course at its middle, covering the canyon's width and height. The last
+/// reaches a quarter of the terrain past its end, so that airplanes through the canyon fly on
+/// out of the scene instead of slowing down in the way of the ones behind.
 fn canyon_drive(terrain: &TerrainSpec, boxes: usize, strength: f32) -> Vec<UniformField> {
     let half = terrain.size * 0.5;
     let length = terrain.size / boxes as f32;
     let center = |x: f32| terrain.canyon_center(x).unwrap_or(0.0);
     (0..boxes)
         .map(|i| {
-            let (x0, x1) = (-half + i as f32 * length, -half + (i + 1) as f32 * length);
+            let x0 = -half + i as f32 * length;
+            let x1 = if i + 1 == boxes {
+                half + 0.25 * terrain.size
+            } else {
+                x0 + length
+            };
             let zs = (0..=8).map(|k| center(x0 + (x1 - x0) * k as f32 / 8.0));
             let (z0, z1) = zs.fold((f32::MAX, f32::MIN), |(lo, hi), z| (lo.min(z), hi.max(z)));
-            let course = terrain.along_canyon(0.5 * (x0 + x1));
+            let course = terrain.along_canyon(0.5 * (x0 + x1.min(half)));
             UniformField {
                 kind: FieldKind::Drive,
                 acceleration: course * strength,
@@ -573,6 +613,7 @@ fn migrate(value: &mut serde_json::Value, from: u64) -> Vec<String> {
     }
     if from < 5
         && let Some(scene) = value.as_object_mut()
+        && !scene.contains_key("camera")
         && let Some(camera) = default_camera(scene)
     {
         // Version 5 carries its camera; an older scene gets the one the app gave it.

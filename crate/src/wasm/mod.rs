@@ -29,13 +29,16 @@ const LEAF_STRIDE: usize = 10;
 /// leaves, 40 bytes each here and as many on the page, are not made at all).
 const MAX_OVERLAY_LEAVES: usize = 300_000;
 
-/// The limits the page needs, read from here so that each is written once: the overlay's cap
-/// and the importer's file size (checked by the page as a fetched model arrives).
+/// The limits the page needs, read from here so that each is written once: the overlay's cap,
+/// the importer's file size (checked by the page as a fetched model arrives), and the ranges of
+/// the panel's controls.
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct Limits {
     max_overlay_leaves: usize,
     max_import_bytes: usize,
+    max_particles: u32,
+    max_depth: u8,
 }
 
 /// `Limits` as JSON.
@@ -44,6 +47,8 @@ pub fn limits() -> String {
     serde_json::to_string(&Limits {
         max_overlay_leaves: MAX_OVERLAY_LEAVES,
         max_import_bytes: import::limits::MAX_INPUT_BYTES,
+        max_particles: crate::scene::limits::MAX_PARTICLES,
+        max_depth: crate::tree::MAX_DEPTH,
     })
     .expect("limits always serialise")
 }
@@ -315,6 +320,30 @@ impl Engine {
             self.world.step();
         }
         self.refresh_poses();
+    }
+
+    /// Everything that acts at a world point, explained (`World::inspect`), as JSON.
+    pub fn inspect(&self, x: f32, y: f32, z: f32) -> Result<String, JsError> {
+        let point = Vec3::new(x, y, z);
+        if !point.is_finite() {
+            return Err(JsError::new(
+                "the point to inspect must be three finite numbers",
+            ));
+        }
+        Ok(serde_json::to_string(&self.world.inspect(point))
+            .expect("an inspection always serialises"))
+    }
+
+    /// What moves object `i` of `objectNames()` now (`World::inspect_body`), as JSON, or `null`.
+    #[wasm_bindgen(js_name = inspectBody)]
+    pub fn inspect_body(&self, i: usize) -> String {
+        serde_json::to_string(&self.world.inspect_body(i)).expect("an inspection always serialises")
+    }
+
+    /// Every tree's memory beside the dense grids it stands in for (`World::memory`), as JSON.
+    #[wasm_bindgen(js_name = memoryJson)]
+    pub fn memory_json(&self) -> String {
+        serde_json::to_string(&self.world.memory()).expect("memory figures always serialise")
     }
 
     #[wasm_bindgen(js_name = sceneJson)]

@@ -1,5 +1,6 @@
-// The full app: a Runtime with its chrome (panel, stats, messages, toolbar), editing with undo
-// and redo, the scene kept in localStorage and shared by link, and models the user brings.
+// The full app: a Runtime with its chrome (toolbar, panel, timeline, legend, stats, messages),
+// editing with undo and redo, the scene kept in localStorage and shared by link, and models
+// the user brings. From a phone to a desktop: below 760 px the panel is a drawer (style.css).
 import * as THREE from 'three';
 import type { Camera, Scene } from '../engine/schema';
 import { Gizmo, type GizmoMode } from '../edit/gizmo';
@@ -9,11 +10,21 @@ import { fetchModel, fetchModels, leftOutFiles, openSceneText, type Opened, type
 import { Runtime, type CameraOnLoad, type ShownStats } from '../runtime/runtime';
 import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { setSceneAside, REFUSED_KEY, savedScene, saveScene } from '../share/storage';
+import { describe } from '../ui/describe';
+import { Legend } from '../ui/legend';
 import { Messages, Progress } from '../ui/messages';
 import { Panel } from '../ui/panel';
 import { StatsPanel } from '../ui/stats';
+import { Timeline } from '../ui/timeline';
+import { Tooltip } from '../ui/tooltip';
 import { EmitterView } from '../view3d/emitters';
 import { objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
+
+/** How much simulated time one press of Step runs: enough to see the cloud move. */
+const STEP_SECONDS = 0.5;
+
+/** Below this width the panel is a drawer and the statistics start folded (style.css). */
+const NARROW = '(max-width: 759px)';
 
 /** A new scene (a link, a preset) cancels a build that has run this long rather than wait for
  * it: a field of millions of nodes can take many seconds before the budget refuses it. */
@@ -33,8 +44,12 @@ export class App {
   readonly messages: Messages;
   readonly emitters: EmitterView;
   private readonly progress: Progress;
+  private readonly loading: Progress;
+  private readonly timeline: Timeline;
+  private readonly legend: Legend;
   private readonly statsPanel: StatsPanel;
-  private readonly panel: Panel;
+  private readonly tooltip: Tooltip;
+  private panel: Panel | null = null;
   private readonly gizmo: Gizmo;
   private readonly history = new History();
   private gizmoMode: GizmoMode = 'translate';
@@ -45,6 +60,8 @@ export class App {
   private incoming = new Set<string>();
   /** The fetches of the last opened link's models, which a newer scene stops. */
   private linkModels = new AbortController();
+  /** Why the clock is paused when the user did not pause it (reduced motion), or ''. */
+  private pausedBecause = '';
   /** Edits are applied one after another, each to the scene the one before it made. */
   private queue: Promise<unknown> = Promise.resolve();
   readonly modelOptions: ModelOptions = { moving: false, tessellate: true, edgeFraction: 0.1 };
@@ -52,14 +69,26 @@ export class App {
   lastModel: { importMs: number; fieldMs: number; doneAt: number } | null = null;
 
   constructor(private readonly root: HTMLElement) {
-    this.messages = new Messages(root);
-    this.progress = new Progress(root);
-    this.statsPanel = new StatsPanel(root.querySelector<HTMLElement>('.stats-box')!);
+    const stage = root.querySelector<HTMLElement>('.stage')!;
+    const hud = root.querySelector<HTMLElement>('.hud')!;
+    const narrow = matchMedia(NARROW).matches;
+    this.messages = new Messages(stage);
+    this.loading = new Progress(stage, 'Starting the engine…');
+    this.tooltip = new Tooltip(stage);
+    this.timeline = new Timeline(hud);
+    this.progress = new Progress(hud);
+    this.legend = new Legend(hud, !narrow);
+    this.statsPanel = new StatsPanel(hud, false);
+    root.querySelector<HTMLElement>('.panel')!.hidden = true;
     this.runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
       loaded: (scene, loaded) => {
-        this.panel.show(scene);
-        this.panel.showCamera(this.runtime.camera().kind);
+        this.loading.close();
+        root.querySelector<HTMLElement>('.panel')!.hidden = false;
+        this.panel?.show(scene, this.runtime.stats()?.tree_depth ?? 1);
         this.emitters.update(scene.emitters);
+        this.showLegend();
+        this.showClock();
+        this.panel?.showCamera(this.runtime.camera().kind);
         this.keep();
         const files = loaded.leftOut.length > 0 ? leftOutFiles(this.runtime, scene) : [];
         if (files.length > 0) {
@@ -70,48 +99,34 @@ export class App {
           );
         }
       },
-      stats: (stats: ShownStats) => this.statsPanel.show(stats),
-      progress: (f) =>
-        f === null
-          ? this.progress.done('build')
-          : this.progress.update('build', 'Building the octree fields', f, () => this.runtime.cancelBuild('the build was cancelled')),
+      stats: (stats: ShownStats) => {
+        this.statsPanel.show(stats);
+        this.showClock();
+      },
+      stepped: () => this.timeline.progress(this.runtime.courseProgress()),
+      progress: (f) => {
+        if (f === null) {
+          this.progress.done('build');
+          this.loading.done('build');
+        } else {
+          this.progress.update('build', 'Building the octree fields', f, () => this.runtime.cancelBuild('the build was cancelled'));
+          this.loading.update('build', 'Building the octree fields', f);
+        }
+      },
       restarted: (reason) => this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`),
-      failed: (reason) => this.messages.error(`The engine cannot run any more: ${reason}.`),
+      failed: (reason) => {
+        this.loading.close();
+        this.messages.error(`The engine cannot run any more: ${reason}.`);
+      },
+      // Nothing left to watch: the clock stops, and Play becomes Replay.
+      ended: () => this.setPlaying(false),
     });
     this.emitters = new EmitterView(this.runtime.stage.scene);
     this.gizmo = new Gizmo(this.runtime.stage, (edit) => void this.commit(edit));
-    this.panel = new Panel(root.querySelector<HTMLElement>('.panel')!, this.runtime.view, this.modelOptions, {
-      view: () =>
-        void this.runtime.applyView().then(async () => {
-          const v = this.runtime.view;
-          if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
-            const { maxOverlayLeaves } = await this.runtime.engine.limits();
-            this.messages.info(`This octree has too many leaves to draw (more than ${maxOverlayLeaves.toLocaleString('en')}): raise N or lower the depth to see it.`);
-          }
-        }),
-      preset: (name) => void this.loadPreset(name),
-      addModel: () => root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
-      addModelUrl: () => {
-        const url = window.prompt('The address of a .glb (same site, or one that allows it):');
-        if (url) void this.addModelFromUrl(url.trim());
-      },
-      commit: (edit) => void this.commit(edit),
-      select: (selection) => this.showGizmo(selection),
-      mode: (mode) => {
-        this.gizmoMode = mode;
-        this.showGizmo(this.panel.edit.selected);
-      },
-      target: () => this.runtime.groundUnderTarget(),
-      pose: () => this.runtime.pose(),
-      camera: (kind) => this.chooseCamera(kind),
-      sceneBox: () => {
-        const box = this.runtime.terrain.bounds().expandByVector(new THREE.Vector3(0, 20, 0));
-        return { min: box.min.toArray(), max: box.max.toArray() };
-      },
-    });
     // The camera as the user left it is kept with the scene, for the next visit.
     window.addEventListener('pagehide', () => this.keep());
     this.wireToolbar();
+    this.wireDrawer();
     this.wireKeys();
     this.wirePicking();
     this.wireModels();
@@ -123,30 +138,35 @@ export class App {
     if (scene) saveScene(JSON.stringify(scene));
   }
 
-  /** The panel's camera menu: follow the selected object, else the first moving one; or stay
-   * where the camera is, turnable by the user or fixed. */
+  /** The panel's camera menu: ride behind or above the selected object, else the first moving
+   * one; or stay where the camera is, turnable by the user or fixed. Riding along, the camera is
+   * inside the field boxes: they are hidden then. */
   private chooseCamera(kind: Camera['kind']): void {
-    const scene = this.runtime.scene();
-    if (!scene) return;
-    if (kind !== 'follow') {
-      this.runtime.setCamera({ kind, ...this.runtime.pose() }, false);
-      return;
+    if (kind === 'orbit' || kind === 'fixed') {
+      this.runtime.setCamera({ kind, ...this.runtime.pose() }, 'adopt');
+    } else {
+      const selected = this.panel?.edit.selected;
+      const object = selected?.kind === 'object' && this.runtime.objects.mesh(selected.index) ? selected.index : this.runtime.firstMoving();
+      if (object < 0) {
+        this.messages.info('There is no moving object to ride with: select an object, then choose the camera.');
+        this.panel?.showCamera(this.runtime.camera().kind);
+        return;
+      }
+      this.runtime.setCamera({ kind, object });
     }
-    const selected = this.panel.edit.selected;
-    const object = selected?.kind === 'object' ? selected.index : scene.objects.findIndex((o) => o.moving);
-    if (object < 0 || !this.runtime.objects.mesh(object)) {
-      this.messages.info('There is no moving object to follow: select an object to follow it.');
-      this.panel.showCamera(this.runtime.camera().kind);
-      return;
-    }
-    this.runtime.setCamera({ kind: 'follow', object });
+    this.runtime.view.fields = kind === 'orbit' || kind === 'fixed';
+    this.runtime.applyView();
+    this.showLegend();
+    this.panel?.refresh();
   }
 
   /** Starts with the scene of the link, else the one kept from last time, else the cloud demo;
    * a link pasted into the address bar of the open page later is opened too. */
   async start(): Promise<void> {
     window.addEventListener('hashchange', () => void this.openLink().then((why) => why && this.linkRefused(why, 'the scene you had runs on')));
-    this.presets = await this.runtime.presets();
+    const [presets, limits] = await Promise.all([this.runtime.presets(), this.runtime.engine.limits()]);
+    this.presets = presets;
+    this.panel = this.makePanel(limits);
     const why = await this.openLink();
     if (why === null) return;
     const kept = savedScene();
@@ -161,12 +181,47 @@ export class App {
         this.messages.error(`Your last scene could not be opened (${reason}), so the demo runs; it is kept in this browser's storage as "${REFUSED_KEY}".`);
       }
     }
-    if (fallback === 'the demo runs') await this.runtime.load(this.presets[0][1], false, 'move');
+    if (fallback === 'the demo runs') await this.runtime.load(this.presets[0][1], false, 'frame');
     if (why !== '') this.linkRefused(why, fallback);
   }
 
   private linkRefused(why: string, instead: string): void {
     this.messages.error(`This link could not be opened: ${why}. Instead, ${instead}.`);
+  }
+
+  private makePanel(limits: Awaited<ReturnType<Runtime['engine']['limits']>>): Panel {
+    const panel = new Panel(this.root.querySelector<HTMLElement>('.panel')!, this.runtime.view, this.modelOptions, {
+      view: () =>
+        void this.runtime.applyView().then(() => {
+          this.showLegend();
+          const v = this.runtime.view;
+          if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
+            this.messages.info(`This octree has too many leaves to draw (more than ${limits.maxOverlayLeaves.toLocaleString('en')}): raise N or lower the depth limit to see it.`);
+          }
+        }),
+      preset: (name) => void this.loadPreset(name),
+      addModel: () => this.root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
+      addModelUrl: () => {
+        const url = window.prompt('The address of a .glb (same site, or one that allows it):');
+        if (url) void this.addModelFromUrl(url.trim());
+      },
+      commit: (edit) => void this.commit(edit),
+      select: (selection) => this.showGizmo(selection),
+      mode: (mode) => {
+        this.gizmoMode = mode;
+        this.showGizmo(this.panel?.edit.selected ?? null);
+      },
+      target: () => this.runtime.groundUnderTarget(),
+      pose: () => this.runtime.pose(),
+      camera: (kind) => this.chooseCamera(kind),
+      sceneBox: () => {
+        const box = this.runtime.terrain.bounds().expandByVector(new THREE.Vector3(0, 20, 0));
+        return { min: box.min.toArray(), max: box.max.toArray() };
+      },
+    }, this.presets, limits, matchMedia(NARROW).matches);
+    const scene = this.runtime.scene();
+    if (scene) panel.show(scene, this.runtime.stats()?.tree_depth ?? 1);
+    return panel;
   }
 
   /** Opens the scene in the URL's fragment, if there is one, as an undoable step. The fragment
@@ -253,14 +308,18 @@ export class App {
   }
 
   /** An edit (a scene, or a change to make to the current one): applied if the engine accepts
-   * it, and then undoable. The camera stays where it is unless `camera` says to `move` it
-   * where the new scene's is. */
-  commit(edit: Scene | Edit, camera: CameraOnLoad = 'adopt'): Promise<void> {
+   * it, and then undoable. `fresh` starts the scene over (a preset) instead of changing only
+   * what differs; the camera stays where it is unless `camera` says to put it where the new
+   * scene's is. */
+  commit(edit: Scene | Edit, fresh = false, camera: CameraOnLoad = 'adopt'): Promise<void> {
     return this.serialized(async () => {
       const before = this.runtime.scene();
       if (!before) return;
+      const after = typeof edit === 'function' ? edit(before) : edit;
+      // A control set to the value it had is no edit (a number clamped to the end of its range).
+      if (!fresh && JSON.stringify(after) === JSON.stringify(before)) return;
       try {
-        await this.runtime.load(typeof edit === 'function' ? edit(before) : edit, false, camera);
+        await this.runtime.load(after, fresh, camera);
         this.history.push(before);
         this.afterHistory();
       } catch (error) {
@@ -272,7 +331,7 @@ export class App {
   private refused(error: unknown): void {
     this.messages.error(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
     const current = this.runtime.scene();
-    if (current) this.panel.show(current);
+    if (current) this.panel?.show(current, this.runtime.stats()?.tree_depth ?? 1);
   }
 
   undo(): Promise<void> {
@@ -290,7 +349,7 @@ export class App {
       const target = current && (way === 'undo' ? this.history.undo(current) : this.history.redo(current));
       if (!current || !target) return;
       // Items are picked by index, which another scene may give to something else.
-      this.panel.edit.setSelection(null);
+      this.panel?.edit.setSelection(null);
       try {
         await this.runtime.load(target);
       } catch (error) {
@@ -307,11 +366,36 @@ export class App {
     this.button('redo').disabled = !this.history.canRedo;
   }
 
+  /** Loads a preset from its first step, as on a first visit: the camera on the whole terrain,
+   * or behind the airplane of a flight. */
   async loadPreset(name: string): Promise<void> {
     const preset = this.presets.find(([n]) => n === name);
     if (!preset) return;
+    // The clock stays as the user left it, but a scene that had ended gives way to one that runs.
+    const over = this.runtime.ended;
     this.runtime.cancelBuild('another scene was chosen before it was built', SUPERSEDE_AFTER_MS);
-    await this.commit(preset[1], 'move');
+    await this.commit(preset[1], true, 'frame');
+    // Riding along, the camera is inside the field boxes: they start hidden then.
+    const kind = this.runtime.camera().kind;
+    this.runtime.view.fields = kind === 'orbit' || kind === 'fixed';
+    this.runtime.applyView();
+    this.showLegend();
+    this.panel?.refresh();
+    if (over) this.setPlaying(true);
+  }
+
+  /** Starts the running scene again from its first step, with the camera where it starts. */
+  private restart(): Promise<void> {
+    return this.serialized(async () => {
+      const scene = this.runtime.scene();
+      if (!scene) return;
+      try {
+        await this.runtime.load(scene, true);
+        this.runtime.resetCamera();
+      } catch (error) {
+        this.refused(error);
+      }
+    });
   }
 
   /** The link that opens this scene as it is now. */
@@ -331,24 +415,44 @@ export class App {
     return this.root.querySelector<HTMLButtonElement>(`[data-action=${action}]`)!;
   }
 
-  setPlaying(playing: boolean): void {
+  /** `because`: why the app, not the user, pauses it (shown until Play is pressed). */
+  setPlaying(playing: boolean, because = ''): void {
+    this.pausedBecause = playing ? '' : because;
     this.runtime.setPlaying(playing);
-    this.button('play').textContent = playing ? 'Pause' : 'Play';
+    this.showClock();
+  }
+
+  /** The timeline and the Play button: the time, and what the clock does and why. */
+  private showClock(): void {
+    const scene = this.runtime.scene();
+    const stats = this.runtime.stats();
+    if (scene && stats) this.timeline.time(stats.steps, scene.step.dt);
+    const play = this.button('play');
+    const ended = this.runtime.ended;
+    play.textContent = ended ? 'Replay' : this.runtime.isPlaying ? 'Pause' : 'Play';
+    play.classList.toggle('attention', ended || this.pausedBecause !== '');
+    const what = scene && scene.emitters.length > 0 ? 'The cloud has left the terrain.' : 'Everything has flown off the terrain.';
+    this.timeline.say(ended ? `${what} Press Replay to see it again.` : this.pausedBecause || (this.runtime.isPlaying ? '' : 'Paused'));
+    this.timeline.progress(this.runtime.courseProgress());
+  }
+
+  private showLegend(): void {
+    const scene = this.runtime.scene();
+    if (scene) this.legend.show({ scene, view: this.runtime.view, overlay: this.runtime.overlay.legend });
   }
 
   private wireToolbar(): void {
     const on = (action: string, f: () => void) => this.button(action).addEventListener('click', f);
-    on('play', () => this.setPlaying(!this.runtime.isPlaying));
+    on('play', () => {
+      if (this.runtime.ended) void this.restart().then(() => this.setPlaying(true));
+      else this.setPlaying(!this.runtime.isPlaying);
+    });
     on('step', () => {
       this.setPlaying(false);
-      void this.runtime.step(1);
+      const scene = this.runtime.scene();
+      if (scene) void this.runtime.step(Math.max(1, Math.round(STEP_SECONDS / scene.step.dt)));
     });
-    on('reset', () =>
-      void this.serialized(async () => {
-        const scene = this.runtime.scene();
-        if (scene) await this.runtime.load(scene, true).catch((e: unknown) => this.refused(e));
-      }),
-    );
+    on('reset', () => void this.restart());
     on('undo', () => void this.undo());
     on('redo', () => void this.redo());
     const copy = (text: string, what: string) =>
@@ -358,7 +462,24 @@ export class App {
       );
     on('link', () => void copy(this.link(), 'Link'));
     on('embed', () => void copy(this.embedCode(), 'Embed code'));
+    this.button('step').title = `Run ${STEP_SECONDS} s of simulated time, then pause`;
     this.updateUndo();
+  }
+
+  /** The panel as a drawer on narrow screens: the Controls button opens and closes it, under
+   * the toolbar whatever height its wrapping gives it. */
+  private wireDrawer(): void {
+    const toggle = this.button('controls');
+    const toolbar = this.root.querySelector<HTMLElement>('.toolbar')!;
+    const set = (open: boolean) => {
+      this.root.classList.toggle('drawer-open', open);
+      toggle.setAttribute('aria-expanded', String(open));
+    };
+    toggle.addEventListener('click', () => set(!this.root.classList.contains('drawer-open')));
+    new ResizeObserver(() => this.root.style.setProperty('--toolbar-height', `${toolbar.offsetHeight}px`)).observe(toolbar);
+    window.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape' && this.root.classList.contains('drawer-open')) set(false);
+    });
   }
 
   private wireKeys(): void {
@@ -366,16 +487,16 @@ export class App {
       const target = e.target as HTMLElement;
       if (target.closest('input, textarea, select')) return;
       const key = e.key.toLowerCase();
+      const selected = this.panel?.edit.selected ?? null;
       if ((e.ctrlKey || e.metaKey) && key === 'z') {
         e.preventDefault();
         void (e.shiftKey ? this.redo() : this.undo());
       } else if ((e.ctrlKey || e.metaKey) && key === 'y') {
         e.preventDefault();
         void this.redo();
-      } else if (key === 'delete' && this.panel.edit.selected) {
+      } else if (key === 'delete' && selected) {
         e.preventDefault();
-        const selected = this.panel.edit.selected;
-        this.panel.edit.setSelection(null);
+        this.panel?.edit.setSelection(null);
         void this.commit((latest) => remove(latest, selected, this.runtime.pose()));
       }
     });
@@ -386,32 +507,65 @@ export class App {
     if (scene) this.gizmo.show(scene, selection, this.gizmoMode);
   }
 
-  /** A click on a field box, an emitter ball or an object selects it. */
+  /** The field box, emitter ball or object under a point of the canvas (client coordinates). */
+  private pick(clientX: number, clientY: number): Selection | null {
+    const canvas = this.runtime.stage.renderer.domElement;
+    const rect = canvas.getBoundingClientRect();
+    const pointer = new THREE.Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    const ray = new THREE.Raycaster();
+    this.runtime.stage.updateMatrices();
+    ray.setFromCamera(pointer, this.runtime.stage.camera);
+    // Field boxes are picked by their edges and arrows: a line within about 6 pixels.
+    ray.params.Line.threshold = (6 / rect.height) * this.runtime.stage.camera.position.distanceTo(this.runtime.stage.controls.target);
+    const pickable = [this.runtime.objects.group, this.emitters.group, ...(this.runtime.view.fields ? [this.runtime.fields.group] : [])];
+    for (const hit of ray.intersectObjects(pickable, true)) {
+      const d = hit.object.userData;
+      if (d.object !== undefined) return { kind: 'object', index: d.object };
+      if (d.emitter !== undefined) return { kind: 'emitter', index: d.emitter };
+      if (d.field !== undefined) return { kind: 'field', index: d.field };
+    }
+    return null;
+  }
+
+  /** A click or tap on a field box, an emitter ball or an object selects it; the pointer
+   * resting on one says what it is. */
   private wirePicking(): void {
     const canvas = this.runtime.stage.renderer.domElement;
     let down: { x: number; y: number } | null = null;
     canvas.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
     canvas.addEventListener('pointerup', (e) => {
       if (!down || this.gizmo.dragging || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4) return;
-      const rect = canvas.getBoundingClientRect();
-      const pointer = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
-      const ray = new THREE.Raycaster();
-      this.runtime.stage.updateMatrices();
-      ray.setFromCamera(pointer, this.runtime.stage.camera);
-      const pickable = [this.runtime.objects.group, this.emitters.group, ...(this.runtime.view.fields ? [this.runtime.fields.group] : [])];
-      for (const hit of ray.intersectObjects(pickable, true)) {
-        const d = hit.object.userData;
-        const selection: Selection | null =
-          d.object !== undefined ? { kind: 'object', index: d.object }
-          : d.emitter !== undefined ? { kind: 'emitter', index: d.emitter }
-          : d.field !== undefined && this.runtime.scene()?.fields[d.field]?.region ? { kind: 'field', index: d.field }
-          : null;
-        if (selection) {
-          this.panel.edit.setSelection(selection);
-          return;
-        }
-      }
+      const picked = this.pick(e.clientX, e.clientY);
+      const scene = this.runtime.scene();
+      // A field acting everywhere has no box of its own to move: it is named, not selected.
+      if (picked && scene && (picked.kind !== 'field' || scene.fields[picked.index]?.region)) this.panel?.edit.setSelection(picked);
+      if (picked && scene && e.pointerType !== 'mouse') this.showLabel(picked, e.clientX, e.clientY);
     });
+    let pending: PointerEvent | null = null;
+    canvas.addEventListener('pointermove', (e) => {
+      if (e.pointerType !== 'mouse' || e.buttons !== 0) {
+        this.tooltip.hide();
+        return;
+      }
+      if (pending === null) {
+        requestAnimationFrame(() => {
+          const last = pending!;
+          pending = null;
+          const picked = this.pick(last.clientX, last.clientY);
+          if (picked) this.showLabel(picked, last.clientX, last.clientY);
+          else this.tooltip.hide();
+        });
+      }
+      pending = e;
+    });
+    canvas.addEventListener('pointerleave', () => this.tooltip.hide());
+  }
+
+  /** Says what `picked` is, next to the point (client coordinates) it was found at. */
+  private showLabel(picked: Selection, clientX: number, clientY: number): void {
+    const scene = this.runtime.scene();
+    const rect = this.root.querySelector<HTMLElement>('.stage')!.getBoundingClientRect();
+    if (scene) this.tooltip.show(describe(scene, picked), clientX - rect.left, clientY - rect.top);
   }
 
   /** Adds a .glb or .gltf file to the scene as an object, after any picked before it (none is

@@ -1,7 +1,7 @@
 // `window.octofield`: the supported way for tests and host pages to drive the page (see the
 // README). Everything goes through the App, as a user's clicks do.
 import * as THREE from 'three';
-import type { Scene } from '../engine/schema';
+import type { BodyInspection, Inspection, Scene, TreeMemory } from '../engine/schema';
 import type { Runtime, ShownStats } from '../runtime/runtime';
 
 export interface OctofieldHook {
@@ -20,7 +20,6 @@ export interface OctofieldHook {
   step(n: number): Promise<void>;
   play(): void;
   pause(): void;
-  /** What the 3D view draws, for tests: the overlay's leaf boxes, the particles, the objects. */
   /** How long the last model added took: its import, then building its field (milliseconds),
    * and when it was done (`performance.now()`). */
   lastModel(): { importMs: number; fieldMs: number; doneAt: number } | null;
@@ -29,6 +28,21 @@ export interface OctofieldHook {
   /** Where a world point appears in the page, in CSS pixels from its top left, or null when
    * it is behind the camera: for tests, and for host pages that put labels over the scene. */
   project(point: [number, number, number]): [number, number] | null;
+  /** Everything that acts at a world point, explained (the trees whose volumes hold it, each
+   * one's leaf and the pieces it averaged, the uniform fields, the resultant, the path of a
+   * particle released there), as plain data: what the inspector draws. */
+  inspect(point: [number, number, number]): Promise<Inspection>;
+  /** What moves the object at index `i` of `view().objects` now: its hit test's samples and
+   * leaves in each other object, the fields, the resultant; null for an index with no moving
+   * object. */
+  inspectObject(i: number): Promise<BodyInspection | null>;
+  /** Every tree's memory beside the dense grids it stands in for. */
+  memory(): Promise<TreeMemory[]>;
+  /** The terrain as drawn: vertex positions (x y z) and triangles (three indices each), for
+   * tests that measure against the surface themselves. */
+  terrain(): { positions: Float32Array; indices: Uint32Array };
+  /** What the 3D view draws, for tests: the overlay's leaf boxes, the particles, the objects,
+   * and where the camera is and what it looks at. */
   view(): {
     overlayBoxes: number;
     overlayVisible: boolean;
@@ -46,6 +60,8 @@ export interface OctofieldHook {
       position: [number, number, number];
       bounds: { min: [number, number, number]; max: [number, number, number] };
     }[];
+    /** Where the camera is, what it looks at, and what it does (the scene's camera kind). */
+    camera: { mode: string; position: [number, number, number]; target: [number, number, number] };
   };
 }
 
@@ -86,6 +102,14 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
       const rect = r.stage.renderer.domElement.getBoundingClientRect();
       return [rect.left + ((p.x + 1) / 2) * rect.width, rect.top + ((1 - p.y) / 2) * rect.height];
     },
+    inspect: (point) => r.explain({ of: 'point', point }),
+    inspectObject: (index) => r.explain({ of: 'object', index }),
+    memory: () => r.explain({ of: 'memory' }),
+    terrain: () => {
+      const g = r.terrain.mesh.geometry;
+      const positions = g.getAttribute('position')?.array as Float32Array | undefined;
+      return { positions: new Float32Array(positions ?? []), indices: new Uint32Array(g.getIndex()?.array ?? []) };
+    },
     view: () => ({
       overlayBoxes: r.overlay.boxCount,
       overlayVisible: r.overlay.boxes.visible,
@@ -101,6 +125,7 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
           bounds: { min: box.min.toArray(), max: box.max.toArray() },
         };
       }),
+      camera: { mode: r.camera().kind, position: r.stage.camera.position.toArray(), target: r.stage.controls.target.toArray() },
     }),
   };
 }

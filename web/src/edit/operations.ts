@@ -38,17 +38,17 @@ export function addEmitter(scene: Scene, at: V3): Scene {
   return { ...scene, emitters: [...scene.emitters, emitter] };
 }
 
-/** `scene` without an item. A camera that followed a deleted object stays at `pose`, where the
- * camera is now; one that followed a later object follows it still, at its new index. */
+/** `scene` without an item. A camera that rode with a deleted object stays at `pose`, where the
+ * camera is now; one that rode with a later object rides with it still, at its new index. */
 export function remove(scene: Scene, s: Selection, pose: Pose): Scene {
   const without = <T>(list: T[]) => list.filter((_, i) => i !== s.index);
   if (s.kind === 'field') return { ...scene, fields: without(scene.fields) };
   if (s.kind === 'emitter') return { ...scene, emitters: without(scene.emitters) };
   const c = scene.camera;
   const camera: Camera =
-    c.kind !== 'follow' || c.object < s.index ? c
+    (c.kind !== 'follow' && c.kind !== 'overhead') || c.object < s.index ? c
     : c.object === s.index ? { kind: 'orbit', ...pose }
-    : { kind: 'follow', object: c.object - 1 };
+    : { ...c, object: c.object - 1 };
   return { ...scene, objects: without(scene.objects), camera };
 }
 

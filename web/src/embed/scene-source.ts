@@ -219,7 +219,7 @@ export function fragmentOf(link: string | null): string {
  * aborts; on a bad link says why, and loads the demo. Rejects, having said why, when no scene
  * can run at all (the engine's files did not load). */
 export async function loadLinked(runtime: Runtime, link: string | null, report: (message: string) => void, signal: AbortSignal): Promise<void> {
-  const demo = async () => runtime.load((await runtime.presets())[0][1], true, 'move');
+  const demo = async () => runtime.load((await runtime.presets())[0][1], true, 'frame');
   try {
     let json: string | null = null;
     try {

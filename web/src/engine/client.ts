@@ -1,6 +1,6 @@
 // The page's handle on the engine worker: requests become promises, and a worker whose module
 // trapped is replaced and given back the last scene that loaded (a few times, not forever).
-import { NOT_FETCHED, type ImportSummary, type Limits, type Request, type Response } from './protocol';
+import { NOT_FETCHED, type Answers, type ImportSummary, type Limits, type Question, type Request, type Response } from './protocol';
 import type { Scene, Stats } from './schema';
 import workerScript from './worker.ts?worker&url';
 
@@ -291,6 +291,12 @@ export class EngineClient {
   async stats(): Promise<Stats> {
     const reply = await this.send({ kind: 'stats' });
     return (reply as Extract<Response, { kind: 'stats' }>).stats;
+  }
+
+  /** The engine's explanation of the forces at a point, on a moving object, or of memory. */
+  async explain<Q extends Question>(question: Q): Promise<Answers[Q['of']]> {
+    const reply = await this.send({ kind: 'explain', question });
+    return (reply as Extract<Response, { kind: 'explained' }>).answer as Answers[Q['of']];
   }
 }
 

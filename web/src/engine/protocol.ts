@@ -1,6 +1,6 @@
 // The messages between the page and the engine worker. Bulk data travels as transferred
 // typed arrays, never as JSON; scenes travel as the JSON the core parses.
-import type { Rebuilt, Scene, Stats } from './schema';
+import type { BodyInspection, Inspection, Rebuilt, Scene, Stats, TreeMemory } from './schema';
 
 /** Why a file of the engine's (its script, its WASM module) did not load when the request itself
  * failed: a browser does not say whether the server is down or refused this page by its CORS
@@ -14,6 +14,10 @@ export interface Limits {
   maxOverlayLeaves: number;
   /** The importer's limit on a file's size, checked by the page as a fetched model arrives. */
   maxImportBytes: number;
+  /** Particles, all emitters together. */
+  maxParticles: number;
+  /** The deepest tree. */
+  maxDepth: number;
 }
 
 export type Request =
@@ -35,7 +39,22 @@ export type Request =
    * read here, off the page's thread. */
   | { kind: 'import'; id: number; name: string; file: Blob }
   /** Let go of the meshes held under `names`: no scene the page can return to names them. */
-  | { kind: 'forget'; id: number; names: string[] };
+  | { kind: 'forget'; id: number; names: string[] }
+  /** Explain the forces at a world point, or on a moving object, or the trees' memory. */
+  | { kind: 'explain'; id: number; question: Question };
+
+/** What the inspector asks the engine. */
+export type Question =
+  | { of: 'point'; point: [number, number, number] }
+  | { of: 'object'; index: number }
+  | { of: 'memory' };
+
+/** The engine's answer to each question. */
+export interface Answers {
+  point: Inspection;
+  object: BodyInspection | null;
+  memory: TreeMemory[];
+}
 
 export interface TerrainData {
   positions: Float32Array;
@@ -96,5 +115,6 @@ export type Response =
   | { kind: 'imported'; id: number; summary: ImportSummary }
   /** The meshes the worker still holds, after a `forget`. */
   | { kind: 'forgotten'; id: number; models: number }
+  | { kind: 'explained'; id: number; answer: Answers[keyof Answers] }
   /** `fatal`: the module trapped and the worker must be replaced. */
   | { kind: 'failed'; id: number; message: string; fatal: boolean };

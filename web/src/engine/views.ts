@@ -15,9 +15,11 @@ export const POSE_STRIDE = 7;
  * magnitude the direction). */
 export const Leaf = {
   MIN_X: 0,
+  SIZE: 3,
   DEPTH: 4,
   COUNT: 5,
   DIR_X: 6,
+  MAGNITUDE: 9,
 } as const;
 
 /** A copy of `length` floats at `ptr`: the copy can be transferred to another thread. */

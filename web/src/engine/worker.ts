@@ -1,7 +1,7 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
 // blocks the page, and everything else talks to it through messages (protocol.ts).
 import init, { Engine, Library, checkModelUrl, checkScene, leafStride, limits as coreLimits, poseStride, scenePresets } from '../../pkg/octofield.js';
-import { NOT_FETCHED, type ImportSummary, type Limits, type ObjectData, type Request, type Response, type TerrainData } from './protocol';
+import { NOT_FETCHED, type Answers, type ImportSummary, type Limits, type ObjectData, type Question, type Request, type Response, type TerrainData } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
 import { LEAF_STRIDE, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
 
@@ -153,8 +153,21 @@ async function handle(request: Request): Promise<void> {
   } else if (request.kind === 'leaves') {
     const leaves = engine.prepareLeaves() ? copyFloats(memory, engine.leavesPtr(), LEAF_STRIDE * engine.leafCount()) : null;
     scope.postMessage({ kind: 'leaves', id: request.id, leaves }, leaves ? [leaves.buffer] : []);
+  } else if (request.kind === 'explain') {
+    scope.postMessage({ kind: 'explained', id: request.id, answer: explain(engine, request.question) });
   } else {
     scope.postMessage({ kind: 'stats', id: request.id, stats: stats(engine) });
+  }
+}
+
+function explain(e: Engine, q: Question): Answers[keyof Answers] {
+  switch (q.of) {
+    case 'point':
+      return JSON.parse(e.inspect(q.point[0], q.point[1], q.point[2])) as Answers['point'];
+    case 'object':
+      return JSON.parse(e.inspectBody(q.index)) as Answers['object'];
+    case 'memory':
+      return JSON.parse(e.memoryJson()) as Answers['memory'];
   }
 }
 

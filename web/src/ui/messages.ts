@@ -36,15 +36,26 @@ export class Messages {
 }
 
 /** Progress bars for what takes a while (a build, a model on its way), one a row, each shown
- * only while it is under way and with a Cancel button when it can be cancelled. */
+ * only while it is under way and with a Cancel button when it can be cancelled; or (`waiting`,
+ * the words until there is a fraction to show) what covers the view until the first scene runs,
+ * taken away by `close`. */
 export class Progress {
   private readonly box: HTMLElement;
   private readonly rows = new Map<string, { row: HTMLElement; label: HTMLElement; bar: HTMLProgressElement; cancel: HTMLButtonElement }>();
+  private covering: boolean;
+  private closed = false;
 
-  constructor(parent: HTMLElement) {
+  constructor(parent: HTMLElement, waiting?: string) {
+    this.covering = waiting !== undefined;
     this.box = document.createElement('div');
-    this.box.className = 'progress';
-    this.box.hidden = true;
+    this.box.className = this.covering ? 'loading' : 'progress';
+    this.box.setAttribute('role', 'status');
+    this.box.hidden = !this.covering;
+    if (waiting !== undefined) {
+      const heading = document.createElement('span');
+      heading.textContent = waiting;
+      this.box.appendChild(heading);
+    }
     parent.appendChild(this.box);
   }
 
@@ -72,12 +83,20 @@ export class Progress {
     row.cancel.hidden = !cancel;
     row.cancel.onclick = cancel ? () => cancel() : null;
     row.cancel.setAttribute('aria-label', `Cancel: ${what}`);
-    this.box.hidden = false;
+    if (!this.closed) this.box.hidden = false;
   }
 
   done(key: string): void {
     this.rows.get(key)?.row.remove();
     this.rows.delete(key);
-    this.box.hidden = this.rows.size === 0;
+    this.box.hidden = this.closed || (this.rows.size === 0 && !this.covering);
   }
+
+  /** The cover's end: the first scene runs, and it is not shown again. */
+  close(): void {
+    this.covering = false;
+    this.closed = true;
+    this.box.hidden = true;
+  }
+
 }

@@ -1,10 +1,24 @@
 // The octree overlay: every leaf's box (and optional force arrow) drawn as instances of one
 // small line geometry, read straight from the leaves the engine sent (LEAF_STRIDE floats each,
-// no copy); a depth filter and a slice plane applied in the vertex shader, so changing them
-// costs nothing however many leaves there are. The leaves are asked of the engine only when the
-// overlay is shown, and never for a tree over the overlay's cap (the engine refuses to make them).
+// no copy): boxes coloured by depth (leaves that hold surface in full colour, empty ones faint),
+// arrows in length in proportion to magnitude (as in the teaching view), and a depth filter and
+// a slice plane applied in the vertex shader, so changing them costs nothing however many leaves
+// there are. The leaves are asked of the engine only when the overlay is shown, and never for a
+// tree over the overlay's cap (the engine refuses to make them).
 import * as THREE from 'three';
 import { LEAF_STRIDE, Leaf } from '../engine/views';
+import { arrowScale, type ArrowScale } from './arrows';
+
+/** The overlay's colours, for the shader and the legend alike: boxes from the shallowest
+ * depth to the deepest, and arrows of leaves with and without surface. */
+export const OVERLAY_COLORS = {
+  shallow: new THREE.Color(0.15, 0.35, 0.85),
+  deep: new THREE.Color(0.85, 0.18, 0.12),
+  surfaceArrow: new THREE.Color(0.95, 0.35, 0.0),
+  emptyArrow: new THREE.Color(0.1, 0.1, 0.1),
+  /** How much an empty leaf's box is faded towards white. */
+  emptyFade: 0.65,
+};
 
 /** The twelve edges of a unit cube, as pairs of corners (bit 0 = x, 1 = y, 2 = z). */
 const EDGES = [0, 1, 2, 3, 4, 5, 6, 7, 0, 2, 1, 3, 4, 6, 5, 7, 0, 4, 1, 5, 2, 6, 3, 7];
@@ -18,12 +32,20 @@ const vertexShader = /* glsl */ `
   attribute float aDepth;
   attribute float aCount;
   attribute vec3 aDir;
+  attribute float aMagnitude;
   uniform float uMinDepth;
   uniform float uMaxDepth;
   uniform float uDeepest;
   uniform int uSliceAxis;
   uniform float uSlice;
   uniform float uArrows;
+  uniform float uPerUnit;
+  uniform float uFloor;
+  uniform vec3 uShallow;
+  uniform vec3 uDeep;
+  uniform vec3 uSurfaceArrow;
+  uniform vec3 uEmptyArrow;
+  uniform float uEmptyFade;
   varying vec3 vColor;
   void main() {
     vec3 center = aBox.xyz + 0.5 * aBox.w;
@@ -37,14 +59,16 @@ const vertexShader = /* glsl */ `
     vec3 world;
     if (uArrows > 0.5) {
       // Barbs in a plane through the shaft: across it, away from whichever axis it is not near.
+      // The length is arrowLength (arrows.ts) in the shader's words.
       vec3 side = normalize(cross(abs(aDir.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0), aDir));
-      float length = 0.42 * aBox.w;
+      float length = max(aMagnitude * uPerUnit, uFloor);
       world = center + (aDir * position.x + side * position.y) * length;
-      vColor = mix(vec3(0.1, 0.1, 0.1), vec3(0.95, 0.35, 0.0), surface);
+      vColor = mix(uEmptyArrow, uSurfaceArrow, surface);
     } else {
       world = aBox.xyz + position * aBox.w;
       float t = uDeepest > 1.0 ? (aDepth - 1.0) / (uDeepest - 1.0) : 1.0;
-      vColor = mix(vec3(0.15, 0.35, 0.85), vec3(0.85, 0.18, 0.12), t);
+      vec3 box = mix(uShallow, uDeep, t);
+      vColor = mix(mix(box, vec3(1.0), uEmptyFade), box, surface);
     }
     gl_Position = projectionMatrix * modelViewMatrix * vec4(world, 1.0);
   }
@@ -72,6 +96,13 @@ function material(arrows: boolean): THREE.ShaderMaterial {
       uSliceAxis: { value: -1 },
       uSlice: { value: 0 },
       uArrows: { value: arrows ? 1 : 0 },
+      uPerUnit: { value: 1 },
+      uFloor: { value: 0 },
+      uShallow: { value: OVERLAY_COLORS.shallow },
+      uDeep: { value: OVERLAY_COLORS.deep },
+      uSurfaceArrow: { value: OVERLAY_COLORS.surfaceArrow },
+      uEmptyArrow: { value: OVERLAY_COLORS.emptyArrow },
+      uEmptyFade: { value: OVERLAY_COLORS.emptyFade },
     },
     vertexShader,
     fragmentShader,
@@ -100,6 +131,8 @@ export class OverlayView {
   private overCap = false;
   /** The request for leaves under way, which a second `fill` waits for. */
   private filling: Promise<boolean> | null = null;
+  /** The deepest leaf and the arrows' scale of the geometry drawn, for the legend. */
+  private drawn: { deepest: number; scale: ArrowScale } | null = null;
 
   constructor(parent: THREE.Object3D) {
     for (const lines of [this.boxes, this.arrows]) {
@@ -112,6 +145,11 @@ export class OverlayView {
   /** How many leaf boxes the geometry draws (before the depth filter and slice). */
   get boxCount(): number {
     return this.leafCount;
+  }
+
+  /** What the drawn geometry shows: its deepest leaf, and how long its arrows are. */
+  get legend(): { deepest: number; scale: ArrowScale } | null {
+    return this.drawn;
   }
 
   /** Whether the last field's tree had more leaves than the overlay's cap. */
@@ -153,7 +191,15 @@ export class OverlayView {
     this.leafCount = leaves ? leaves.length / LEAF_STRIDE : 0;
     const buffer = new THREE.InstancedInterleavedBuffer(data, LEAF_STRIDE);
     let deepest = 1;
-    for (let i = 0; i < this.leafCount; i++) deepest = Math.max(deepest, data[i * LEAF_STRIDE + Leaf.DEPTH]);
+    let strongest = 0;
+    let smallest = Infinity;
+    for (let i = 0; i < this.leafCount; i++) {
+      const o = i * LEAF_STRIDE;
+      deepest = Math.max(deepest, data[o + Leaf.DEPTH]);
+      strongest = Math.max(strongest, data[o + Leaf.MAGNITUDE]);
+      smallest = Math.min(smallest, data[o + Leaf.SIZE]);
+    }
+    const scale = arrowScale(strongest, smallest);
     for (const lines of [this.boxes, this.arrows]) {
       const geometry = lines.geometry as THREE.InstancedBufferGeometry;
       // Lets the renderer free the buffers of the leaves drawn before.
@@ -162,9 +208,14 @@ export class OverlayView {
       geometry.setAttribute('aDepth', new THREE.InterleavedBufferAttribute(buffer, 1, Leaf.DEPTH));
       geometry.setAttribute('aCount', new THREE.InterleavedBufferAttribute(buffer, 1, Leaf.COUNT));
       geometry.setAttribute('aDir', new THREE.InterleavedBufferAttribute(buffer, 3, Leaf.DIR_X));
+      geometry.setAttribute('aMagnitude', new THREE.InterleavedBufferAttribute(buffer, 1, Leaf.MAGNITUDE));
       geometry.instanceCount = this.leafCount;
-      lines.material.uniforms.uDeepest.value = deepest;
+      const u = lines.material.uniforms;
+      u.uDeepest.value = deepest;
+      u.uPerUnit.value = scale.perUnit;
+      u.uFloor.value = scale.floor;
     }
+    this.drawn = this.leafCount > 0 ? { deepest, scale } : null;
   }
 
   show(boxes: boolean, arrows: boolean): void {
