@@ -108,9 +108,10 @@ export class App {
         if (f === null) {
           this.progress.done('build');
           this.loading.done('build');
+        } else if (this.loading.covers) {
+          this.loading.update('build', 'Building the octree fields', f);
         } else {
           this.progress.update('build', 'Building the octree fields', f, () => this.runtime.cancelBuild('the build was cancelled'));
-          this.loading.update('build', 'Building the octree fields', f);
         }
       },
       restarted: (reason) => this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`),

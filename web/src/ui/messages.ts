@@ -92,6 +92,11 @@ export class Progress {
     this.box.hidden = this.closed || (this.rows.size === 0 && !this.covering);
   }
 
+  /** Whether this is a cover still shown: what is under way is said there, not under it. */
+  get covers(): boolean {
+    return !this.closed && this.covering;
+  }
+
   /** The cover's end: the first scene runs, and it is not shown again. */
   close(): void {
     this.covering = false;
