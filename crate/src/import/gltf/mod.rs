@@ -1,0 +1,144 @@
+//! glTF 2.0, binary (`.glb`) or JSON (`.gltf`) with embedded buffers, to one world-space mesh.
+//!
+//! Only the `gltf` crate's JSON schema types are used, not its loader: in 1.4 its validation
+//! indexes the accessors with the POSITION number from the file, its GLB reader subtracts the
+//! header size from the file's length field, and both panic on hostile bytes. So the container,
+//! the buffers and the accessors are read here: every lookup goes through `get` and every byte
+//! range is checked, with checked arithmetic, before it is read.
+
+mod accessors;
+mod assembly;
+mod buffers;
+mod container;
+mod extensions;
+mod nodes;
+
+use super::limits::{MAX_INPUT_BYTES, MAX_SKIPPED_MESSAGES};
+use super::{Import, ImportError};
+
+use accessors::Context;
+use assembly::{assemble, plan_meshes};
+use buffers::resolve_buffers;
+use container::{first_byte, parse_json, split_glb, starts_like_json};
+use extensions::{COMPRESSION, check_extensions};
+use nodes::instances;
+
+pub(super) use extensions::is_compression;
+
+/// Reads a `.glb` or a `.gltf` from its bytes and merges every triangle primitive of the scene,
+/// placed by its node's world transform, into one mesh. Which format it is comes from the bytes:
+/// a GLB starts with the magic `glTF`, a `.gltf` with a JSON object.
+///
+/// The scene is the default one, else the first, else (a file with no scenes) every node that
+/// is nobody's child. Primitives that are not triangle lists are left out and listed in
+/// `skipped`.
+pub fn load(bytes: &[u8]) -> Result<Import, ImportError> {
+    if bytes.is_empty() {
+        return Err(ImportError::Empty);
+    }
+    if bytes.len() > MAX_INPUT_BYTES {
+        return Err(too_large(
+            "bytes in the file",
+            bytes.len() as u64,
+            MAX_INPUT_BYTES as u64,
+        ));
+    }
+    let (json, bin) = if bytes.starts_with(b"glTF") {
+        split_glb(bytes)?
+    } else if starts_like_json(bytes) {
+        (bytes, None)
+    } else if first_byte(bytes) == Some(b'<') {
+        // What a server sends instead of the file it does not have, or will not give.
+        return Err(ImportError::NotGltf(
+            "it is an HTML or XML page (a server's error or sign-in page, perhaps)".into(),
+        ));
+    } else {
+        return Err(ImportError::NotGltf(
+            "expected a binary .glb or a .gltf (JSON) file".into(),
+        ));
+    };
+    let root = parse_json(json)?;
+    let mut notes = Notes::default();
+    let quantized = check_extensions(&root)?;
+    let buffers = resolve_buffers(&root, bin)?;
+    let context = Context {
+        root: &root,
+        buffers: &buffers,
+        quantized,
+        compression_used: root
+            .extensions_used
+            .iter()
+            .find(|e| COMPRESSION.contains(&e.as_str())),
+    };
+    let instances = instances(&root)?;
+    let plans = plan_meshes(&context, &instances, &mut notes)?;
+    assemble(&instances, &plans, notes)
+}
+
+/// What did not make it into the mesh, kept short enough to show.
+#[derive(Default)]
+struct Notes {
+    messages: Vec<String>,
+    left_out: usize,
+    skipped_primitives: usize,
+}
+
+impl Notes {
+    fn push(&mut self, message: String) {
+        if self.messages.len() < MAX_SKIPPED_MESSAGES {
+            self.messages.push(message);
+        } else {
+            self.left_out += 1;
+        }
+    }
+
+    fn skip_primitive(&mut self, message: String) {
+        self.skipped_primitives += 1;
+        self.push(message);
+    }
+
+    fn into_messages(mut self) -> Vec<String> {
+        if self.left_out > 0 {
+            self.messages
+                .push(format!("... and {} more like these", self.left_out));
+        }
+        self.messages
+    }
+}
+
+fn bad_accessor(description: impl Into<String>) -> ImportError {
+    ImportError::BadAccessor(description.into())
+}
+
+fn missing(description: impl Into<String>) -> ImportError {
+    ImportError::IndexOutOfRange(description.into())
+}
+
+fn too_large(what: &'static str, count: u64, limit: u64) -> ImportError {
+    ImportError::TooLarge { what, count, limit }
+}
+
+/// Says where a bad piece is, for errors raised deeper down that only know an accessor.
+fn within(label: &str) -> impl Fn(ImportError) -> ImportError + '_ {
+    move |error| match error {
+        ImportError::BadAccessor(d) => bad_accessor(format!("{label}: {d}")),
+        ImportError::IndexOutOfRange(d) => missing(format!("{label}: {d}")),
+        other => other,
+    }
+}
+
+/// `len` bytes from `start`, if they are all there. Written as two `get`s so that no sum can
+/// overflow.
+fn range(bytes: &[u8], start: u64, len: u64) -> Option<&[u8]> {
+    let start = usize::try_from(start).ok()?;
+    let len = usize::try_from(len).ok()?;
+    bytes.get(start..)?.get(..len)
+}
+
+fn u32_at(bytes: &[u8], at: u64) -> Option<u32> {
+    Some(u32::from_le_bytes(range(bytes, at, 4)?.try_into().ok()?))
+}
+
+fn cut_short(what: impl std::fmt::Display) -> ImportError {
+    ImportError::Truncated(format!("the GLB {what}"))
+}
