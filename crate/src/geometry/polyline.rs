@@ -59,23 +59,6 @@ impl Polyline {
     pub fn bounds(&self) -> Aabb<Vec2> {
         Aabb::of_points(self.vertices.iter().copied()).expect("a Polyline has vertices")
     }
-
-    /// The same outline with every segment cut into pieces no longer than `max_length`, as the
-    /// paper's Figure 1 draws its object "as many smaller line segments".
-    pub fn subdivided(&self, max_length: f32) -> Result<Self, GeometryError> {
-        if !(max_length.is_finite() && max_length > 0.0) {
-            return Err(GeometryError::BadEdgeLength(max_length));
-        }
-        let mut vertices = Vec::new();
-        for s in &self.segments {
-            let k = (s.length() / max_length).ceil().max(1.0) as usize;
-            vertices.extend((0..k).map(|i| s.0[0].lerp(s.0[1], i as f32 / k as f32)));
-        }
-        if !self.closed {
-            vertices.push(self.segments[self.segments.len() - 1].0[1]);
-        }
-        Self::new(vertices, self.closed)
-    }
 }
 
 #[cfg(test)]
@@ -116,22 +99,5 @@ mod tests {
             Polyline::new(repeated, false).unwrap().dropped_degenerate(),
             1
         );
-    }
-
-    #[test]
-    fn subdivision_keeps_the_outline() {
-        let p = Polyline::new(square(), true)
-            .unwrap()
-            .subdivided(0.25)
-            .unwrap();
-        assert_eq!(p.segments().len(), 16);
-        assert!(p.segments().iter().all(|s| s.length() <= 0.25 + 1e-6));
-        assert_eq!(p.bounds(), Aabb::new(Vec2::ZERO, Vec2::ONE));
-        let open = Polyline::new(square(), false)
-            .unwrap()
-            .subdivided(0.5)
-            .unwrap();
-        assert_eq!(open.segments().len(), 6);
-        assert_eq!(*open.vertices().last().unwrap(), Vec2::new(0.0, 1.0));
     }
 }

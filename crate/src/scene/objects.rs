@@ -76,12 +76,4 @@ impl ObjectSpec {
             tessellate: Some(0.6),
         }
     }
-
-    /// The key of this object's mesh in a `MeshLibrary`, for imported meshes.
-    pub fn imported_name(&self) -> Option<&str> {
-        match &self.mesh {
-            MeshSource::Imported { name, .. } => Some(name),
-            MeshSource::Builtin { .. } => None,
-        }
-    }
 }

@@ -29,10 +29,6 @@ impl MeshLibrary {
         self.meshes.is_empty()
     }
 
-    pub fn contains(&self, name: &str) -> bool {
-        self.meshes.contains_key(name)
-    }
-
     /// The mesh of an object: built in, or imported and held here.
     pub fn resolve(&self, spec: &ObjectSpec) -> Option<Arc<Mesh>> {
         match &spec.mesh {

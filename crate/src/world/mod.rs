@@ -151,14 +151,6 @@ impl World {
         Self::from_scene_with(scene, Arc::default(), &mut |_| {})
     }
 
-    /// As `from_scene`, calling `progress` with the fraction of the terrain's field built.
-    pub fn from_scene_with_progress(
-        scene: &Scene,
-        progress: &mut dyn FnMut(f32),
-    ) -> Result<Self, WorldError> {
-        Self::from_scene_with(scene, Arc::default(), progress)
-    }
-
     /// Builds a scene whose imported objects take their meshes from `library`; objects whose
     /// mesh is not there are left out (`left_out`). `progress` gets the fraction of all the
     /// fields built, weighed by triangles. All of the scene's fields share one `Budget`.
