@@ -1,7 +1,7 @@
 //! The triangle mesh every object becomes before its field is built (paper section 3: "the object
 //! is converted into a triangular mesh so that the system has a uniform object type").
 
-use super::{Aabb, Primitive, Triangle};
+use super::{Aabb, Primitive, Triangle, Vector};
 use glam::Vec3;
 use thiserror::Error;
 
@@ -42,16 +42,23 @@ pub struct Mesh {
 }
 
 /// A triangle whose area is below this fraction of its longest edge squared has no usable normal.
+/// The one rule for the points of a mesh or a polyline: at least one, and every one finite
+/// (a NaN or an infinity would make every box test of the tree answer nonsense).
+pub(crate) fn check_points<V: Vector>(points: &[V]) -> Result<(), GeometryError> {
+    if points.is_empty() {
+        return Err(GeometryError::NoVertices);
+    }
+    match points.iter().position(|p| !p.is_finite()) {
+        Some(vertex) => Err(GeometryError::NonFinite { vertex }),
+        None => Ok(()),
+    }
+}
+
 const DEGENERATE: f32 = 1e-6;
 
 impl Mesh {
     pub fn new(positions: Vec<Vec3>, triangles: Vec<[u32; 3]>) -> Result<Self, GeometryError> {
-        if positions.is_empty() {
-            return Err(GeometryError::NoVertices);
-        }
-        if let Some(vertex) = positions.iter().position(|p| !p.is_finite()) {
-            return Err(GeometryError::NonFinite { vertex });
-        }
+        check_points(&positions)?;
         for (triangle, t) in triangles.iter().enumerate() {
             if let Some(&index) = t.iter().find(|&&i| i as usize >= positions.len()) {
                 return Err(GeometryError::IndexOutOfRange {

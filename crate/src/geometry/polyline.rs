@@ -1,6 +1,7 @@
 //! The 2D object of the paper's Figures 1-3: "each line of the figure is actually defined as many
 //! smaller line segments (imitating the 3D equivalent, the subdivided triangular mesh)".
 
+use super::mesh::check_points;
 use super::{Aabb, GeometryError, Segment};
 use glam::Vec2;
 
@@ -17,12 +18,7 @@ pub struct Polyline {
 
 impl Polyline {
     pub fn new(vertices: Vec<Vec2>, closed: bool) -> Result<Self, GeometryError> {
-        if vertices.is_empty() {
-            return Err(GeometryError::NoVertices);
-        }
-        if let Some(vertex) = vertices.iter().position(|p| !p.is_finite()) {
-            return Err(GeometryError::NonFinite { vertex });
-        }
+        check_points(&vertices)?;
         let n = vertices.len();
         let pairs = if closed && n > 2 { n } else { n - 1 };
         let all = (0..pairs).map(|i| Segment([vertices[i], vertices[(i + 1) % n]]));

@@ -42,8 +42,9 @@ pub mod limits {
     pub const MAX_OBJECTS: usize = 64;
     pub const MAX_NAME: usize = 80;
     pub const MAX_URL: usize = 2048;
-    /// Triangles of one object after tessellation.
-    pub const MAX_TRIANGLES: u64 = 4_000_000;
+    /// Triangles of one object after tessellation: as many as an import may bring, so that
+    /// any model that imports can be tessellated up to the same bound.
+    pub use crate::import::limits::MAX_TRIANGLES;
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

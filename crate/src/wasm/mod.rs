@@ -210,11 +210,8 @@ impl Engine {
         progress: &js_sys::Function,
         library: &Library,
     ) -> Result<Engine, JsError> {
-        let scene = Scene::from_json(scene_json)?;
-        let world =
-            World::from_scene_with(&scene, library.meshes.clone(), &mut reporter(progress))?;
         let mut engine = Engine {
-            world,
+            world: Self::build(scene_json, progress, library)?,
             leaves: Vec::new(),
             poses: Vec::new(),
         };
@@ -229,12 +226,24 @@ impl Engine {
         progress: &js_sys::Function,
         library: &Library,
     ) -> Result<(), JsError> {
-        let scene = Scene::from_json(scene_json)?;
-        self.world =
-            World::from_scene_with(&scene, library.meshes.clone(), &mut reporter(progress))?;
+        self.world = Self::build(scene_json, progress, library)?;
         self.leaves = Vec::new();
         self.refresh_poses();
         Ok(())
+    }
+
+    /// A new world of `scene_json`, as `new` and `reset` both make one.
+    fn build(
+        scene_json: &str,
+        progress: &js_sys::Function,
+        library: &Library,
+    ) -> Result<World, JsError> {
+        let scene = Scene::from_json(scene_json)?;
+        Ok(World::from_scene_with(
+            &scene,
+            library.meshes.clone(),
+            &mut reporter(progress),
+        )?)
     }
 
     fn refresh_poses(&mut self) {

@@ -1,10 +1,10 @@
 // Typed-array views into the WASM module's memory. Each is made fresh for one read and never
 // kept: memory growth detaches every earlier view of `memory.buffer`, and particle positions
-// move to a new buffer whenever the core re-sorts them (crate/src/wasm.rs says when each
-// pointer stays valid).
+// move to a new buffer whenever the core re-sorts them (crate/src/wasm/mod.rs says when
+// each pointer stays valid).
 
 /** Floats per leaf in `Engine.leavesPtr()`: min.xyz, size, depth, count, direction.xyz, magnitude.
- * Keep in sync with LEAF_STRIDE in crate/src/wasm.rs; the worker checks it at start-up. */
+ * Keep in sync with LEAF_STRIDE in crate/src/wasm/mod.rs; the worker checks it at start-up. */
 export const LEAF_STRIDE = 10;
 
 /** Floats per object pose: position.xyz, rotation.xyzw. Keep in sync with POSE_STRIDE in

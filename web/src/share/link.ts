@@ -4,12 +4,13 @@
 // and validates (schema, version, limits) before anything runs.
 import { Inflate, deflateSync, strFromU8, strToU8 } from 'fflate';
 import type { Scene } from '../engine/schema';
+import { LinkError } from './link-error';
 
 /** The longest fragment accepted, and the most text it may inflate to. */
 export const MAX_LINK_CHARS = 64 * 1024;
 export const MAX_SCENE_BYTES = 1024 * 1024;
 
-export class LinkError extends Error {}
+export { LinkError };
 
 function toBase64Url(bytes: Uint8Array): string {
   let binary = '';

@@ -1,6 +1,7 @@
 // The teaching view's state, all of it: the shape, the tree parameters and the layers. It lives
 // in the URL fragment, so a teacher can hand out a link to exactly this figure.
 import type { TreeParams } from '../engine/schema';
+import { LinkError } from '../share/link-error';
 import type { Preset } from './figure';
 
 export const LAYERS = ['cells', 'arrows', 'parent'] as const;
@@ -35,7 +36,7 @@ export function encode(state: FigureState): string {
   return `#n=${p.max_per_leaf}&d=${p.max_depth}&s=${p.dead_space}&c=${state.closed ? 1 : 0}&l=${layers}&v=${v}`;
 }
 
-export class LinkError extends Error {}
+export { LinkError };
 
 function number(params: URLSearchParams, key: string, lo: number, hi: number, integer: boolean): number {
   const text = params.get(key);
