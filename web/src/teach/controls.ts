@@ -1,0 +1,88 @@
+// The teaching view's controls: the paper's figures as presets, the tree's parameters, the
+// layers, the probe, edit or draw, the step-through of the build, and the link and exports.
+import type { TreeParams } from '../engine/schema';
+import { $, message, type FigurePage } from './figure-page';
+import { defaultFocus } from './render';
+import { LAYERS, presetState, type PresetName } from './state';
+
+function download(name: string, blob: Blob): void {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+function exportPng(page: FigurePage): void {
+  const image = new Image();
+  image.onload = () => {
+    const canvas = document.createElement('canvas');
+    canvas.width = canvas.height = 1600;
+    const context = canvas.getContext('2d')!;
+    context.fillStyle = '#fff';
+    context.fillRect(0, 0, canvas.width, canvas.height);
+    context.drawImage(image, 0, 0, canvas.width, canvas.height);
+    canvas.toBlob((blob) => blob && download('quadtree.png', blob), 'image/png');
+  };
+  image.onerror = () => message('The PNG could not be made in this browser; try Export SVG.');
+  image.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(page.exportSvg())}`;
+}
+
+export function wireControls(page: FigurePage): void {
+  const { view } = page;
+  for (const button of document.querySelectorAll<HTMLButtonElement>('[data-preset]')) {
+    button.addEventListener('click', () => {
+      const name = button.dataset.preset as PresetName;
+      view.level = null;
+      page.update(presetState(page.preset, name));
+      if (name === 'figure3') {
+        view.focus = defaultFocus(page.model);
+        page.draw();
+      }
+    });
+  }
+  const numberInput = (id: string, key: keyof TreeParams) =>
+    $<HTMLInputElement>(id).addEventListener('change', (e) => {
+      page.update(page.withParams({ [key]: Number((e.target as HTMLInputElement).value) }));
+    });
+  numberInput('#n', 'max_per_leaf');
+  numberInput('#depth', 'max_depth');
+  numberInput('#dead', 'dead_space');
+  $<HTMLInputElement>('#closed').addEventListener('change', (e) => {
+    page.update({ ...page.state, closed: (e.target as HTMLInputElement).checked });
+  });
+  for (const layer of LAYERS) {
+    $<HTMLInputElement>(`[data-layer=${layer}]`).addEventListener('change', (e) => {
+      page.update({ ...page.state, layers: { ...page.state.layers, [layer]: (e.target as HTMLInputElement).checked } }, true);
+    });
+  }
+  $<HTMLInputElement>('#probe').addEventListener('change', (e) => {
+    const v = page.model.volume;
+    view.probe = (e.target as HTMLInputElement).checked ? { x: v.x + v.size * 0.12, y: v.y + v.size * 0.88 } : null;
+    page.draw();
+  });
+  for (const radio of document.querySelectorAll<HTMLInputElement>('[name=mode]')) {
+    radio.addEventListener('change', () => (page.mode = radio.value as 'edit' | 'draw'));
+  }
+  $('#level-prev').addEventListener('click', () => {
+    view.level = Math.max(1, (view.level ?? page.model.depth + 1) - 1);
+    page.draw();
+  });
+  $('#level-next').addEventListener('click', () => {
+    const next = (view.level ?? 0) + 1;
+    view.level = next > page.model.depth ? null : next;
+    page.draw();
+  });
+  $('#level-done').addEventListener('click', () => {
+    view.level = null;
+    page.draw();
+  });
+  $('#copy-link').addEventListener('click', () => {
+    navigator.clipboard.writeText(location.href).then(
+      () => message('Link copied: it opens this figure as it is now.'),
+      () => message(`Copy this link: ${location.href}`),
+    );
+  });
+  $('#export-svg').addEventListener('click', () => download('quadtree.svg', new Blob([page.exportSvg()], { type: 'image/svg+xml' })));
+  $('#export-png').addEventListener('click', () => exportPng(page));
+}

@@ -1,0 +1,164 @@
+// The teaching view's one piece of state and the one way it changes: controls, pointer and
+// keyboard (controls.ts, pointer.ts, keyboard.ts) all call `update`, which rebuilds the model
+// (quadtree, WASM), redraws, and writes the state into the URL.
+import type { TreeParams } from '../engine/schema';
+import { compute, type Cell, type FigureModel, type Preset } from './figure';
+import { depthColor, render, renderHighlight, type ViewState } from './render';
+import { encode, LAYERS, type FigureState, type Layer, type PresetName } from './state';
+
+const EXPLAIN: Record<PresetName, string> = {
+  figure1:
+    'The square around the shape is its surrounding volume: the shape’s bounds plus some dead space. ' +
+    'It is cut into four, and every quarter that holds more than N segments is cut again, until no cell ' +
+    'holds more than N. That is an N-objects quadtree (section 3); the paper’s Figure 1 is a 6-object ' +
+    'quadtree of depth 4. Colour shows depth.',
+  figure2:
+    'Every leaf pushes along the average of the outward normals of the segments in it, made unit length. ' +
+    'The push grows with depth, and is ten times stronger in leaves that hold part of the shape (orange), ' +
+    'so that approaching objects are kept off its surface (section 3). Arrow length shows the strength.',
+  figure3:
+    'A leaf with no segments has no normals to average. It takes the direction its parent would have had: ' +
+    'the average normal of all the segments in the parent, outlined in bold, with those segments in red ' +
+    '(section 3, Figure 3). Point at an empty leaf, or tab to one, to see where its direction comes from.',
+};
+
+/** Which layer each figure of the paper shows, for the explanation beside it. */
+const LAYER_OF: Record<PresetName, Layer> = { figure1: 'cells', figure2: 'arrows', figure3: 'parent' };
+
+export const $ = <T extends Element>(selector: string) => document.querySelector<T>(selector)!;
+
+/** Says `text` where the page shows messages, for ten seconds. */
+export function message(text: string): void {
+  const box = $<HTMLElement>('#message');
+  box.textContent = text;
+  box.hidden = false;
+  window.clearTimeout(Number(box.dataset.timer));
+  box.dataset.timer = String(window.setTimeout(() => (box.hidden = true), 10_000));
+}
+
+export class FigurePage {
+  readonly figureBox = $<HTMLElement>('#figure');
+  readonly view: ViewState = { focus: null, level: null, probe: null };
+  mode: 'edit' | 'draw' = 'edit';
+  state!: FigureState;
+  model!: FigureModel;
+
+  constructor(readonly preset: Preset) {}
+
+  /** Applies a new state if the core accepts it; otherwise says why and keeps the old one. The
+   * tree is built in `square` when given (held still during a drag), else around the shape. */
+  update(next: FigureState, keepView = false, square?: Cell): boolean {
+    try {
+      this.model = compute(next.vertices, next.closed, next.params, square);
+    } catch (error) {
+      message(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
+      this.showControls();
+      return false;
+    }
+    this.state = next;
+    if (!keepView) this.view.focus = null;
+    if (this.view.level !== null) this.view.level = Math.min(this.view.level, this.model.depth);
+    this.draw();
+    this.showControls();
+    history.replaceState(null, '', encode(this.state));
+    return true;
+  }
+
+  draw(): void {
+    const { model, state, view } = this;
+    const active = document.activeElement as HTMLElement | null;
+    const refocus = active?.dataset.vertex ?? active?.dataset.leaf ?? (active?.classList.contains('probe') ? 'probe' : undefined);
+    this.figureBox.innerHTML = render(model, state, view);
+    if (refocus !== undefined) {
+      const selector = refocus === 'probe' ? '.probe' : active?.dataset.vertex !== undefined ? `[data-vertex="${refocus}"]` : `[data-leaf="${refocus}"]`;
+      this.figureBox.querySelector<SVGElement>(selector)?.focus();
+    }
+    const empty = model.leaves.filter((l) => l.count === 0).length;
+    const summary = $('#summary');
+    summary.textContent =
+      `${model.leaves.length} leaves (${empty} empty), depth ${model.depth}, ${model.segments.length} segments.`;
+    if (state.layers.cells) {
+      const depths = [...new Set(model.leaves.map((l) => l.depth))].sort((a, b) => a - b);
+      const legend = document.createElement('span');
+      legend.className = 'legend';
+      for (const d of depths) {
+        const key = document.createElement('span');
+        key.innerHTML = `<i style="background:${depthColor(d)}"></i>depth ${d}`;
+        legend.appendChild(key);
+      }
+      summary.appendChild(legend);
+    }
+    const level = view.level;
+    $('#level-text').textContent = level === null
+      ? 'Showing the finished tree.'
+      : `Level ${level} of ${model.depth}: ${model.nodes.filter((n) => n.depth === level && !n.leaf).length} cells split, each held more than N = ${state.params.max_per_leaf} segments.`;
+    this.showProbe();
+  }
+
+  /** Redraws Figure 3's highlight alone, for the leaf now under the pointer or focused. */
+  showHighlight(focus: number | null): void {
+    this.view.focus = focus;
+    const layer = this.figureBox.querySelector('g.highlight');
+    if (layer) layer.innerHTML = renderHighlight(this.model, this.state, this.view);
+  }
+
+  private showControls(): void {
+    const state = this.state;
+    $<HTMLInputElement>('#n').value = String(state.params.max_per_leaf);
+    $<HTMLInputElement>('#depth').value = String(state.params.max_depth);
+    $<HTMLInputElement>('#dead').value = String(state.params.dead_space);
+    $<HTMLInputElement>('#closed').checked = state.closed;
+    for (const layer of LAYERS) $<HTMLInputElement>(`[data-layer=${layer}]`).checked = state.layers[layer];
+    $<HTMLInputElement>('#probe').checked = this.view.probe !== null;
+    const shown = (['figure3', 'figure2', 'figure1'] as const).find((p) => state.layers[LAYER_OF[p]]) ?? 'figure1';
+    $('#explain').textContent = EXPLAIN[shown];
+  }
+
+  private showProbe(): void {
+    const out = $('#probe-readout');
+    const probe = this.view.probe;
+    if (!probe) {
+      out.textContent = '';
+      return;
+    }
+    const leaf = this.model.probe(probe.x, probe.y);
+    out.textContent = leaf === null
+      ? 'The probe is outside the surrounding volume: no force.'
+      : `Leaf at depth ${leaf.depth}${leaf.surface ? ', holding surface' : ', empty'}: direction (${leaf.dx.toFixed(2)}, ${leaf.dy.toFixed(2)}), magnitude ${leaf.magnitude.toFixed(1)}. The dashed line is the path of a particle released there.`;
+  }
+
+  withParams(change: Partial<TreeParams>): FigureState {
+    return { ...this.state, params: { ...this.state.params, ...change } };
+  }
+
+  /** Figure coordinates (y up) of a pointer event. */
+  toFigure(event: { clientX: number; clientY: number }): { x: number; y: number } {
+    const svg = this.figureBox.querySelector('svg')!;
+    const point = new DOMPoint(event.clientX, event.clientY).matrixTransform(svg.getScreenCTM()!.inverse());
+    return { x: point.x, y: -point.y };
+  }
+
+  moveVertex(i: number, x: number, y: number, square?: Cell): void {
+    const vertices = [...this.state.vertices];
+    vertices[2 * i] = x;
+    vertices[2 * i + 1] = y;
+    this.update({ ...this.state, vertices }, true, square);
+  }
+
+  removeVertex(i: number): void {
+    const state = this.state;
+    const minimum = state.closed ? 3 : 2;
+    if (state.vertices.length / 2 <= minimum) {
+      message(`A ${state.closed ? 'closed' : 'open'} shape needs at least ${minimum} vertices.`);
+      return;
+    }
+    const vertices = [...state.vertices];
+    vertices.splice(2 * i, 2);
+    this.update({ ...state, vertices });
+  }
+
+  /** The figure as a standalone SVG document (its styles are inside it). */
+  exportSvg(): string {
+    return `<?xml version="1.0" encoding="UTF-8"?>\n${render(this.model, this.state, { ...this.view, probe: null })}`;
+  }
+}

@@ -1,0 +1,34 @@
+// The figure from the keyboard: arrow keys move the focused vertex or the probe (Shift: five
+// times as far), Delete removes a vertex, and a focused empty leaf shows its parent (Figure 3).
+import type { FigurePage } from './figure-page';
+
+export function wireKeyboard(page: FigurePage): void {
+  const box = page.figureBox;
+  box.addEventListener('keydown', (e) => {
+    const target = e.target as SVGElement;
+    const step = (e.shiftKey ? 0.05 : 0.01) * page.model.volume.size;
+    const delta = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] }[e.key];
+    const probe = page.view.probe;
+    if (target.dataset.vertex !== undefined) {
+      const i = Number(target.dataset.vertex);
+      const v = page.state.vertices;
+      if (delta) {
+        page.moveVertex(i, v[2 * i] + delta[0], v[2 * i + 1] + delta[1]);
+        e.preventDefault();
+      } else if (e.key === 'Delete' || e.key === 'Backspace') {
+        page.removeVertex(i);
+        e.preventDefault();
+      }
+    } else if (target.classList.contains('probe') && delta && probe) {
+      page.view.probe = { x: probe.x + delta[0], y: probe.y + delta[1] };
+      page.draw();
+      e.preventDefault();
+    }
+  });
+  // Focus only redraws the highlight: redrawing the figure would replace the focused leaf and
+  // focus its copy, which would come back here.
+  box.addEventListener('focusin', (e) => {
+    const leaf = (e.target as SVGElement).dataset?.leaf;
+    if (leaf !== undefined && page.state.layers.parent) page.showHighlight(Number(leaf));
+  });
+}

@@ -1,0 +1,84 @@
+// The figure under the pointer: drag a vertex or the probe, click an edge to add a vertex and
+// drag it, double-click a vertex to remove it, draw a new shape, and point at an empty leaf to
+// see its parent (Figure 3).
+import type { Cell } from './figure';
+import { message, type FigurePage } from './figure-page';
+
+/** The edge (from vertex i to the next) of the page's shape nearest to a point, if within
+ * `tolerance`. */
+function nearestEdge(page: FigurePage, p: { x: number; y: number }, tolerance: number): number | null {
+  const { vertices: v, closed } = page.state;
+  const n = v.length / 2;
+  let best: number | null = null;
+  let bestDistance = tolerance;
+  for (let i = 0; i < (closed ? n : n - 1); i++) {
+    const j = (i + 1) % n;
+    const [ax, ay, bx, by] = [v[2 * i], v[2 * i + 1], v[2 * j], v[2 * j + 1]];
+    const [dx, dy] = [bx - ax, by - ay];
+    const t = Math.max(0, Math.min(1, ((p.x - ax) * dx + (p.y - ay) * dy) / (dx * dx + dy * dy || 1)));
+    const d = Math.hypot(ax + t * dx - p.x, ay + t * dy - p.y);
+    if (d < bestDistance) [best, bestDistance] = [i, d];
+  }
+  return best;
+}
+
+export function wirePointer(page: FigurePage): void {
+  const box = page.figureBox;
+  // A dragged vertex keeps the square it started in, so the drawing does not rescale under the
+  // pointer; the square is fitted to the shape again when it is let go.
+  let dragging: { kind: 'vertex'; index: number; square: Cell } | { kind: 'probe' } | { kind: 'draw'; points: number[] } | null = null;
+  box.addEventListener('pointerdown', (e) => {
+    const target = e.target as SVGElement;
+    const p = page.toFigure(e);
+    if (target.dataset.vertex !== undefined && page.mode === 'edit') {
+      dragging = { kind: 'vertex', index: Number(target.dataset.vertex), square: page.model.volume };
+    } else if (target.classList.contains('probe')) {
+      dragging = { kind: 'probe' };
+    } else if (page.mode === 'draw') {
+      dragging = { kind: 'draw', points: [p.x, p.y] };
+    } else if (page.mode === 'edit') {
+      const edge = nearestEdge(page, p, page.model.volume.size * 0.015);
+      if (edge !== null) {
+        const square = page.model.volume;
+        const vertices = [...page.state.vertices];
+        vertices.splice(2 * (edge + 1), 0, p.x, p.y);
+        page.update({ ...page.state, vertices }, false, square);
+        dragging = { kind: 'vertex', index: edge + 1, square };
+      }
+    }
+    if (dragging) {
+      box.setPointerCapture(e.pointerId);
+      e.preventDefault();
+    }
+  });
+  box.addEventListener('pointermove', (e) => {
+    const p = page.toFigure(e);
+    if (dragging?.kind === 'vertex') page.moveVertex(dragging.index, p.x, p.y, dragging.square);
+    else if (dragging?.kind === 'probe') {
+      page.view.probe = p;
+      page.draw();
+    } else if (dragging?.kind === 'draw') {
+      const pts = dragging.points;
+      const spacing = page.model.volume.size * 0.01;
+      if (Math.hypot(p.x - pts[pts.length - 2], p.y - pts[pts.length - 1]) > spacing) pts.push(p.x, p.y);
+    } else {
+      const leaf = (e.target as SVGElement).dataset?.leaf;
+      const focus = leaf === undefined ? null : Number(leaf);
+      if (focus !== page.view.focus && page.state.layers.parent) page.showHighlight(focus);
+    }
+  });
+  const end = () => {
+    if (dragging?.kind === 'draw') {
+      if (dragging.points.length >= 6) page.update({ ...page.state, vertices: dragging.points });
+      else message('Draw a longer stroke: a shape needs a few points.');
+    }
+    if (dragging?.kind === 'vertex') page.update(page.state, true);
+    dragging = null;
+  };
+  box.addEventListener('pointerup', end);
+  box.addEventListener('pointercancel', end);
+  box.addEventListener('dblclick', (e) => {
+    const vertex = (e.target as SVGElement).dataset.vertex;
+    if (vertex !== undefined) page.removeVertex(Number(vertex));
+  });
+}
