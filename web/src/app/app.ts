@@ -6,7 +6,7 @@ import type { Camera, Scene } from '../engine/schema';
 import { Gizmo, type GizmoMode } from '../edit/gizmo';
 import { History } from '../edit/history';
 import { remove, type Edit, type Selection } from '../edit/operations';
-import { fetchModel, fetchModels, leftOutFiles, openSceneText, type Opened, type PendingModel } from '../embed/scene-source';
+import { fetchModel, fetchModels, leftOutFiles, openSceneText, type Opened, type PendingModel } from '../session/scene-source';
 import { Runtime, type CameraOnLoad, type ShownStats } from '../runtime/runtime';
 import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { setSceneAside, REFUSED_KEY, savedScene, saveScene } from '../share/storage';
@@ -18,7 +18,7 @@ import { StatsPanel } from '../ui/stats';
 import { Timeline } from '../ui/timeline';
 import { Tooltip } from '../ui/tooltip';
 import { EmitterView } from '../view3d/emitters';
-import { objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
+import { objectName, placeModel, uniqueMeshName, type ModelOptions } from '../session/models';
 
 /** How much simulated time one press of Step runs: enough to see the cloud move. */
 const STEP_SECONDS = 0.5;

@@ -1,6 +1,6 @@
 import '../ui/style.css';
 import { App } from './app';
-import { installHook } from './hook';
+import { installHook } from '../session/hook';
 
 const root = document.querySelector<HTMLElement>('#app')!;
 const app = new App(root);

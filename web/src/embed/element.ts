@@ -13,7 +13,7 @@
 // the load under way; of several set meanwhile, only the last is loaded.
 import type { Scene } from '../engine/schema';
 import { Runtime, type ShownStats } from '../runtime/runtime';
-import { loadLinked, noticesOf } from './scene-source';
+import { loadLinked, noticesOf } from '../session/scene-source';
 
 const STYLE = `
   :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }

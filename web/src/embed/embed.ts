@@ -2,9 +2,9 @@
 // does a reader who prefers reduced motion; `?overlay=1` shows the octree. The clock holds
 // while the frame is scrolled out of view or its tab is hidden.
 import './embed.css';
-import { installHook } from '../app/hook';
+import { installHook } from '../session/hook';
 import { Runtime } from '../runtime/runtime';
-import { loadLinked, noticesOf } from './scene-source';
+import { loadLinked, noticesOf } from '../session/scene-source';
 
 const params = new URLSearchParams(location.search);
 const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;

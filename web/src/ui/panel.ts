@@ -6,7 +6,7 @@
 import GUI, { type Controller } from 'lil-gui';
 import type { Limits } from '../engine/protocol';
 import type { Camera, Scene, TerrainPreset, UniformField } from '../engine/schema';
-import type { ModelOptions } from '../app/models';
+import type { ModelOptions } from '../session/models';
 import type { ViewSettings } from '../runtime/runtime';
 import { EditPanel, type EditHandlers } from './editpanel';
 import { LogSlider } from './logslider';

@@ -8,7 +8,7 @@ import { NOT_FETCHED } from '../engine/protocol';
 import type { ObjectSpec, Scene } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
 import { decodeFragment } from '../share/link';
-import { uniqueMeshName } from '../app/models';
+import { uniqueMeshName } from './models';
 
 /** A scene may fetch this many models; the others are left out, with a message. */
 const MAX_FETCHED_MODELS = 16;
