@@ -236,4 +236,13 @@ fn memory_is_shown_beside_the_dense_grids() {
         (m[1].dense_finest_bytes, m[1].dense_same_error_bytes),
         (128.0, 128.0)
     );
+    // Those cells are the depth-2 halves of the volume [-0.5, 4.5]^3: 2.5 a side.
+    assert_eq!((m[1].finest_depth, m[1].finest_cell), (2, 2.5));
+    assert_eq!((m[1].same_error_depth, m[1].same_error_cell), (2, 2.5));
+    // The terrain's finest cells are smaller than its coarsest surface leaf's, or the same.
+    assert!(m[0].finest_cell <= m[0].same_error_cell);
+    assert_eq!(
+        m[0].dense_finest_bytes,
+        16.0 * 8f64.powi(m[0].finest_depth as i32 - 1)
+    );
 }

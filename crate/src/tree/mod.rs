@@ -350,8 +350,13 @@ impl<P: Primitive> Tree<P> {
         self.dense_grid_bytes_at(self.deepest)
     }
 
+    /// The edge of a cell at `depth` (the root's, the volume's, at depth 1).
+    pub fn cell_size(&self, depth: u8) -> f32 {
+        self.volume.size / (1u32 << (depth.max(1) - 1)) as f32
+    }
+
     pub fn cell_bounds(&self, cell: Cell) -> Aabb<P::V> {
-        let side = self.volume.size / (1u32 << (cell.depth - 1)) as f32;
+        let side = self.cell_size(cell.depth);
         let mut min = self.volume.min;
         for a in 0..P::V::DIM {
             min = min.with_axis(a, min.axis(a) + cell.coords[a] as f32 * side);

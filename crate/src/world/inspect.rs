@@ -179,6 +179,14 @@ pub struct TreeMemory {
     /// A dense grid at the coarsest surface leaf's size: the same worst-case resolution at the
     /// surface as the tree.
     pub dense_same_error_bytes: f64,
+    /// The depth of the finest leaf, and the edge of its cell in the tree's units: the cells of
+    /// `dense_finest_bytes`.
+    pub finest_depth: u8,
+    pub finest_cell: f32,
+    /// The depth of the coarsest leaf that holds surface, and its cell's edge: the cells of
+    /// `dense_same_error_bytes`, whose worst error at the surface is the tree's.
+    pub same_error_depth: u8,
+    pub same_error_cell: f32,
 }
 
 impl World {
@@ -329,14 +337,18 @@ impl World {
         self.named_trees()
             .map(|(object, name, field)| {
                 let tree: &Octree = field.tree();
+                let finest_depth = tree.depth();
+                let same_error_depth = tree.shallowest_surface_depth();
                 TreeMemory {
                     object,
                     name: name.to_string(),
                     tree_bytes: tree.memory_bytes() as f64,
-                    dense_finest_bytes: tree.dense_grid_bytes() as f64,
-                    dense_same_error_bytes: tree
-                        .dense_grid_bytes_at(tree.shallowest_surface_depth())
-                        as f64,
+                    dense_finest_bytes: tree.dense_grid_bytes_at(finest_depth) as f64,
+                    dense_same_error_bytes: tree.dense_grid_bytes_at(same_error_depth) as f64,
+                    finest_depth,
+                    finest_cell: tree.cell_size(finest_depth),
+                    same_error_depth,
+                    same_error_cell: tree.cell_size(same_error_depth),
                 }
             })
             .collect()

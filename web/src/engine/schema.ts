@@ -311,4 +311,14 @@ dense_finest_bytes: number,
  * A dense grid at the coarsest surface leaf's size: the same worst-case resolution at the
  * surface as the tree.
  */
-dense_same_error_bytes: number, };
+dense_same_error_bytes: number, 
+/**
+ * The depth of the finest leaf, and the edge of its cell in the tree's units: the cells of
+ * `dense_finest_bytes`.
+ */
+finest_depth: number, finest_cell: number, 
+/**
+ * The depth of the coarsest leaf that holds surface, and its cell's edge: the cells of
+ * `dense_same_error_bytes`, whose worst error at the surface is the tree's.
+ */
+same_error_depth: number, same_error_cell: number, };
