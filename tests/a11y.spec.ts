@@ -24,6 +24,21 @@ test('the app has no serious or critical accessibility violations', async ({ pag
   expect(await violations(page)).toEqual([]);
 });
 
+test('the app with the inspector open on a point, the plots and the memory shown, has none', async ({ page }) => {
+  await page.goto('./?paused');
+  await page.evaluate(() => window.octofield.ready);
+  await page.getByRole('button', { name: 'Inspect', exact: true }).click();
+  const card = page.getByRole('region', { name: 'Inspector' });
+  for (const [axis, value] of [['x', '0'], ['y', '10'], ['z', '0']]) await card.getByLabel(axis, { exact: true }).fill(value);
+  await card.getByRole('button', { name: 'Inspect', exact: true }).click();
+  await expect(card.getByRole('status')).toContainText('Inspected (0.00, 10.0, 0.00)');
+  await page.getByText('Plots over time').click();
+  await expect(page.locator('.plots canvas')).toHaveCount(4);
+  await page.getByText('Memory beside dense grids').click();
+  await expect(page.locator('.memory-table tbody tr')).toHaveCount(1);
+  expect(await violations(page)).toEqual([]);
+});
+
 test('the teaching view has none, in each of the paper\'s figures and with the probe out', async ({ page }) => {
   await page.goto('quadtree.html');
   await page.evaluate(() => window.octofieldFigure.ready);

@@ -100,6 +100,36 @@ for (const viewport of VIEWPORTS) {
       }
     });
 
+    test('the inspector opens from the toolbar, covers none of the controls, and closes', async ({ page }) => {
+      await open(page);
+      const inspect = page.getByRole('toolbar').getByRole('button', { name: 'Inspect', exact: true });
+      await press(inspect);
+      const card = page.getByRole('region', { name: 'Inspector' });
+      await expect(card).toBeInViewport();
+      for (const [axis, value] of [['x', '0'], ['y', '10'], ['z', '0']]) await card.getByLabel(axis, { exact: true }).fill(value);
+      await press(card.getByRole('button', { name: 'Inspect', exact: true }));
+      await expect(card.getByRole('status')).toContainText('Inspected');
+      const boxes = await page.locator('.toolbar, .hud > :visible, .panel:visible, .inspect-card').evaluateAll((elements) =>
+        elements.map((e) => {
+          const r = e.getBoundingClientRect();
+          return { name: e.className, left: r.left, right: r.right, top: r.top, bottom: r.bottom };
+        }),
+      );
+      const mine = boxes.find((b) => b.name === 'inspect-card')!;
+      expect(mine.right).toBeLessThanOrEqual(viewport.width);
+      expect(mine.bottom).toBeLessThanOrEqual(viewport.height);
+      for (const b of boxes.filter((b) => b !== mine)) {
+        const apart = mine.right <= b.left || b.right <= mine.left || mine.bottom <= b.top || b.bottom <= mine.top;
+        expect(apart, `the inspector and ${b.name} overlap`).toBe(true);
+      }
+      for (const name of ['Go closer', 'Close the inspector']) {
+        expect(await centreIsItself(card.getByRole('button', { name })), `${name} is covered or off the page`).toBe(true);
+      }
+      await press(card.getByRole('button', { name: 'Close the inspector' }));
+      await expect(card).toBeHidden();
+      await expect(inspect).toHaveAttribute('aria-pressed', 'false');
+    });
+
     test('the timeline, legend and statistics cover none of the controls', async ({ page }) => {
       await open(page);
       if (viewport.touch) {

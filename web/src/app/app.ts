@@ -12,12 +12,15 @@ import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { setSceneAside, REFUSED_KEY, savedScene, saveScene } from '../share/storage';
 import { describe } from '../ui/describe';
 import { Legend } from '../ui/legend';
+import { MemoryPanel } from '../ui/memory';
 import { Messages, Progress } from '../ui/messages';
 import { Panel } from '../ui/panel';
+import { Plots } from '../ui/plots';
 import { StatsPanel } from '../ui/stats';
 import { Timeline } from '../ui/timeline';
 import { Tooltip } from '../ui/tooltip';
 import { EmitterView } from '../view3d/emitters';
+import { Inspecting } from './inspecting';
 import { objectName, placeModel, uniqueMeshName, type ModelOptions } from './models';
 
 /** How much simulated time one press of Step runs: enough to see the cloud move. */
@@ -48,6 +51,9 @@ export class App {
   private readonly timeline: Timeline;
   private readonly legend: Legend;
   private readonly statsPanel: StatsPanel;
+  private readonly plots: Plots;
+  private readonly memory: MemoryPanel;
+  readonly inspecting: Inspecting;
   private readonly tooltip: Tooltip;
   private panel: Panel | null = null;
   private readonly gizmo: Gizmo;
@@ -79,6 +85,8 @@ export class App {
     this.progress = new Progress(hud);
     this.legend = new Legend(hud, !narrow);
     this.statsPanel = new StatsPanel(hud, false);
+    this.plots = new Plots(hud);
+    this.memory = new MemoryPanel(hud, () => this.runtime.explain({ of: 'memory' }));
     root.querySelector<HTMLElement>('.panel')!.hidden = true;
     this.runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
       loaded: (scene, loaded) => {
@@ -90,6 +98,8 @@ export class App {
         this.showClock();
         this.panel?.showCamera(this.runtime.camera().kind);
         this.keep();
+        this.memory.invalidate();
+        this.inspecting.loaded();
         const files = loaded.leftOut.length > 0 ? leftOutFiles(this.runtime, scene) : [];
         if (files.length > 0) {
           // Said as loudly as an error: part of the scene is missing. (Models by address are
@@ -101,9 +111,14 @@ export class App {
       },
       stats: (stats: ShownStats) => {
         this.statsPanel.show(stats);
+        const scene = this.runtime.scene();
+        if (scene) this.plots.record(stats, scene.step.dt);
         this.showClock();
       },
-      stepped: () => this.timeline.progress(this.runtime.courseProgress()),
+      stepped: () => {
+        this.timeline.progress(this.runtime.courseProgress());
+        this.inspecting.stepped();
+      },
       progress: (f) => {
         if (f === null) {
           this.progress.done('build');
@@ -122,6 +137,12 @@ export class App {
       ended: () => this.setPlaying(false),
     });
     this.emitters = new EmitterView(this.runtime.stage.scene);
+    this.inspecting = new Inspecting(this.runtime, stage, this.button('inspect'), (camera) => {
+      this.runtime.view.fields = camera.kind === 'orbit' || camera.kind === 'fixed';
+      void this.runtime.applyView();
+      this.showLegend();
+      this.panel?.showCamera(camera.kind);
+    });
     this.gizmo = new Gizmo(this.runtime.stage, (edit) => void this.commit(edit));
     // The camera as the user left it is kept with the scene, for the next visit.
     window.addEventListener('pagehide', () => this.keep());
@@ -207,6 +228,7 @@ export class App {
       },
       commit: (edit) => void this.commit(edit),
       select: (selection) => this.showGizmo(selection),
+      inspect: (object) => this.inspecting.inspectObject(object),
       mode: (mode) => {
         this.gizmoMode = mode;
         this.showGizmo(this.panel?.edit.selected ?? null);
@@ -453,6 +475,7 @@ export class App {
       if (scene) void this.runtime.step(Math.max(1, Math.round(STEP_SECONDS / scene.step.dt)));
     });
     on('reset', () => void this.restart());
+    on('inspect', () => this.inspecting.setActive(!this.inspecting.active));
     on('undo', () => void this.undo());
     on('redo', () => void this.redo());
     const copy = (text: string, what: string) =>
@@ -479,6 +502,7 @@ export class App {
     new ResizeObserver(() => this.root.style.setProperty('--toolbar-height', `${toolbar.offsetHeight}px`)).observe(toolbar);
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.root.classList.contains('drawer-open')) set(false);
+      else if (e.key === 'Escape' && this.inspecting.active) this.inspecting.setActive(false);
     });
   }
 
@@ -535,6 +559,11 @@ export class App {
     canvas.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
     canvas.addEventListener('pointerup', (e) => {
       if (!down || this.gizmo.dragging || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4) return;
+      // In inspect mode a click asks why things move there, and selects nothing.
+      if (this.inspecting.active) {
+        this.inspecting.pick(e.clientX, e.clientY);
+        return;
+      }
       const picked = this.pick(e.clientX, e.clientY);
       const scene = this.runtime.scene();
       // A field acting everywhere has no box of its own to move: it is named, not selected.

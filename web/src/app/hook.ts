@@ -3,6 +3,7 @@
 import * as THREE from 'three';
 import type { BodyInspection, Inspection, Scene, TreeMemory } from '../engine/schema';
 import type { Runtime, ShownStats } from '../runtime/runtime';
+import type { InspectorReport } from '../view3d/inspector';
 
 export interface OctofieldHook {
   /** Resolves when the first scene is running. */
@@ -38,6 +39,10 @@ export interface OctofieldHook {
   inspectObject(i: number): Promise<BodyInspection | null>;
   /** Every tree's memory beside the dense grids it stands in for. */
   memory(): Promise<TreeMemory[]>;
+  /** What the inspector draws now (the app only; null when it shows nothing): the point or
+   * object inspected, each tree's leaf box and outlined parent in the world, the highlighted
+   * triangles' corners, the arrows, the path, the hit-test samples and the build level shown. */
+  inspector(): InspectorReport | null;
   /** The terrain as drawn: vertex positions (x y z) and triangles (three indices each), for
    * tests that measure against the surface themselves. */
   terrain(): { positions: Float32Array; indices: Uint32Array };
@@ -79,6 +84,7 @@ export interface Hosted {
   setPlaying(playing: boolean): void;
   lastModel?: { importMs: number; fieldMs: number; doneAt: number } | null;
   link?(): string;
+  inspector?(): InspectorReport | null;
 }
 
 export function installHook(page: Hosted, ready: Promise<void>): void {
@@ -105,6 +111,7 @@ export function installHook(page: Hosted, ready: Promise<void>): void {
     inspect: (point) => r.explain({ of: 'point', point }),
     inspectObject: (index) => r.explain({ of: 'object', index }),
     memory: () => r.explain({ of: 'memory' }),
+    inspector: () => page.inspector?.() ?? null,
     terrain: () => {
       const g = r.terrain.mesh.geometry;
       const positions = g.getAttribute('position')?.array as Float32Array | undefined;

@@ -29,6 +29,7 @@ installHook(
       return app.lastModel;
     },
     link: () => app.link(),
+    inspector: () => app.inspecting.report(),
   },
   ready,
 );

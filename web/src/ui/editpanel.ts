@@ -19,6 +19,8 @@ export interface EditHandlers {
   sceneBox: () => { min: [number, number, number]; max: [number, number, number] };
   /** Where the camera is now, for a camera whose object is deleted. */
   pose: () => Pose;
+  /** Show what moves the scene's object `index` (the inspector). */
+  inspect: (index: number) => void;
 }
 
 const NONE = '(nothing selected)';
@@ -150,6 +152,7 @@ export class EditPanel {
         commit((latest) => ({ ...latest, objects: latest.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) }));
       });
       new LogSlider(this.details, 'Scale', 0.01, 100, (v) => commit((latest) => edit.setScale(latest, s.index, v)), false).set(o.scale);
+      this.details.add({ inspect: () => this.on.inspect(s.index) }, 'inspect').name('Inspect its forces');
     }
   }
 }

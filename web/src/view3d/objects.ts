@@ -68,6 +68,12 @@ export class ObjectsView {
     return new THREE.Box3().setFromObject(this.group);
   }
 
+  /** The engine's body number of the scene's object `index` (its place among the objects
+   * built, in the engine's order), or -1 for an object left out. */
+  bodyOf(index: number): number {
+    return this.meshes.findIndex((mesh) => mesh.userData.object === index);
+  }
+
   /** The mesh of the scene's object `index`, placed at its pose; null for an object that was
    * left out. */
   mesh(index: number): THREE.Object3D | null {

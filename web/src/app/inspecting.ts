@@ -1,0 +1,202 @@
+// Inspect mode: a click in the 3D view (on the terrain, an object or the air) or a typed point
+// asks the engine why things move there (`explain`), and the inspector draws the answer
+// (view3d/inspector.ts) and its card lists its numbers (ui/inspect-card.ts). A moving object
+// clicked is asked about again every few frames as it flies. Nothing here is drawn or computed
+// from anything but the engine's answers.
+import * as THREE from 'three';
+import type { Question } from '../engine/protocol';
+import type { BodyInspection, Camera, Inspection } from '../engine/schema';
+import type { Runtime } from '../runtime/runtime';
+import { InspectCard } from '../ui/inspect-card';
+import { InspectorView, inspectScale, type InspectorReport } from '../view3d/inspector';
+
+type V3 = [number, number, number];
+
+/** How often a moving object is asked about again while the clock runs: its hit test costs
+ * about a step, so not every frame. */
+const REASK_MS = 150;
+
+/** The longest arrow, as a fraction of the camera's distance to what is inspected. */
+const ARROW_REACH = 0.25;
+
+/** How near "Go closer" brings the camera: this many of the leaf's widths, and no nearer than
+ * `NEAREST` units. */
+const LEAVES_AWAY = 7;
+const NEAREST = 6;
+
+type Asked = { of: 'point'; point: V3 } | { of: 'object'; index: number };
+
+export class Inspecting {
+  readonly view: InspectorView;
+  readonly card: InspectCard;
+  /** What is inspected: a point, or a scene's object by its index. */
+  private asked: Asked | null = null;
+  private answer: Inspection | BodyInspection | null = null;
+  /** The step the answer is of. */
+  private step = 0;
+  /** Answers to questions older than the latest are dropped. */
+  private sequence = 0;
+  private inFlight = false;
+  private lastAsked = 0;
+
+  constructor(
+    private readonly runtime: Runtime,
+    stage: HTMLElement,
+    private readonly button: HTMLButtonElement,
+    /** The camera was changed here (the panel's menu shows it). */
+    private readonly cameraChanged: (camera: Camera) => void,
+  ) {
+    const s = runtime.stage;
+    // A pixel's height in world units at distance 1: the labels' size on screen.
+    this.view = new InspectorView(s.scene, () => (2 * Math.tan(THREE.MathUtils.degToRad(s.camera.fov) / 2)) / Math.max(1, s.renderer.domElement.clientHeight));
+    this.card = new InspectCard(stage, {
+      close: () => this.setActive(false),
+      point: (p) => this.ask({ of: 'point', point: p }),
+      level: () => this.draw(),
+      closer: () => this.goCloser(),
+    });
+  }
+
+  get active(): boolean {
+    return this.card.isOpen;
+  }
+
+  /** Turns inspect mode on (the card, clicks inspect) or off (everything it drew cleared). */
+  setActive(on: boolean): void {
+    this.button.setAttribute('aria-pressed', String(on));
+    this.runtime.stage.renderer.domElement.classList.toggle('inspecting', on);
+    if (on) {
+      this.card.open();
+    } else {
+      this.asked = null;
+      this.answer = null;
+      this.sequence++;
+      this.card.close();
+      this.view.clear();
+      this.runtime.stage.invalidate();
+    }
+  }
+
+  /** What the drawing shows, for tests. */
+  report(): InspectorReport | null {
+    return this.view.drawn;
+  }
+
+  /** A click at a point of the canvas (client coordinates): the object or terrain under it, or
+   * the air at the depth of the point the camera looks at. */
+  pick(clientX: number, clientY: number): void {
+    const stage = this.runtime.stage;
+    const rect = stage.renderer.domElement.getBoundingClientRect();
+    const pointer = new THREE.Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    stage.updateMatrices();
+    const ray = new THREE.Raycaster();
+    ray.setFromCamera(pointer, stage.camera);
+    const hit = ray.intersectObjects([this.runtime.objects.group, this.runtime.terrain.mesh], true)[0];
+    const index = hit?.object.userData.object as number | undefined;
+    if (hit && index !== undefined && this.runtime.scene()?.objects[index]?.moving) {
+      this.inspectObject(index);
+      return;
+    }
+    let point = hit?.point;
+    if (!point) {
+      // In the air: along the ray, as deep into the picture as the point the camera orbits.
+      const forward = stage.camera.getWorldDirection(new THREE.Vector3());
+      const depth = stage.controls.target.clone().sub(stage.camera.position).dot(forward);
+      point = ray.ray.at(depth / Math.max(ray.ray.direction.dot(forward), 1e-3), new THREE.Vector3());
+    }
+    this.ask({ of: 'point', point: point.toArray() });
+  }
+
+  /** Inspects the scene's object `index` as it flies. */
+  inspectObject(index: number): void {
+    this.setActive(true);
+    this.ask({ of: 'object', index });
+  }
+
+  /** A step went by: a flying object is asked about again, every `REASK_MS` at most. */
+  stepped(): void {
+    if (this.asked?.of === 'object' && !this.inFlight && performance.now() - this.lastAsked >= REASK_MS) void this.ask(this.asked);
+  }
+
+  /** A new scene runs: what was inspected is asked about again in it. */
+  loaded(): void {
+    if (this.asked) void this.ask(this.asked);
+  }
+
+  private async ask(asked: Asked): Promise<void> {
+    this.setActive(true);
+    this.asked = asked;
+    const sequence = ++this.sequence;
+    let question: Question = asked;
+    if (asked.of === 'object') {
+      const body = this.runtime.objects.bodyOf(asked.index);
+      if (body < 0) {
+        this.card.say('That object is not in the scene any more. Click another one, or a point.');
+        this.view.clear();
+        this.runtime.stage.invalidate();
+        return;
+      }
+      question = { of: 'object', index: body };
+    }
+    this.inFlight = true;
+    this.lastAsked = performance.now();
+    try {
+      const answer = await this.runtime.explain(question);
+      if (sequence !== this.sequence) return;
+      this.answer = answer;
+      this.step = this.runtime.stats()?.steps ?? 0;
+      if (answer === null) {
+        this.card.say('That object is not in the scene any more. Click another one, or a point.');
+        this.view.clear();
+      }
+      this.draw();
+    } catch (error) {
+      if (sequence === this.sequence) this.card.say(`Could not inspect it: ${error instanceof Error ? error.message : String(error)}. Try again once the scene runs.`);
+    } finally {
+      this.inFlight = false;
+    }
+  }
+
+  /** Draws the answer held, to a scale fitted to the camera's distance now. */
+  private draw(): void {
+    const a = this.answer;
+    if (!a) return;
+    const at = 'point' in a ? a.point : a.position;
+    const reach = ARROW_REACH * this.runtime.stage.camera.position.distanceTo(new THREE.Vector3(...at));
+    const accelerations: V3[] = 'point' in a
+      ? [a.resultant, ...a.fields.map((f) => f.acceleration), ...a.trees.map((t) => t.force)]
+      : [a.resultant, a.thrust, ...a.fields.map((f) => f.acceleration), ...a.hits.map((h) => h.force)];
+    const scale = inspectScale(Math.max(...accelerations.map((v) => Math.hypot(...v))), reach);
+    if ('point' in a) {
+      this.view.showPoint(a, scale, this.card.level);
+      this.card.showPoint(a, scale, this.step);
+    } else {
+      this.view.showBody(a, scale);
+      this.card.showBody(a, scale, this.step);
+    }
+    this.runtime.stage.invalidate();
+  }
+
+  /** The camera near what is inspected: a few leaves' widths from a point (turnable there), or
+   * riding behind a flying object. */
+  private goCloser(): void {
+    const a = this.answer;
+    if (!a) return;
+    let camera: Camera;
+    if ('point' in a) {
+      const leaf = Math.min(...a.trees.map((t) => t.leaf.size), Infinity);
+      const distance = Math.max(NEAREST, Number.isFinite(leaf) ? LEAVES_AWAY * leaf : NEAREST);
+      const stage = this.runtime.stage;
+      const target = new THREE.Vector3(...a.point);
+      const from = stage.camera.position.clone().sub(target).normalize();
+      camera = { kind: 'orbit', position: target.clone().addScaledVector(from, distance).toArray(), target: a.point };
+      this.runtime.setCamera(camera, 'adopt');
+      stage.look(camera.position, camera.target);
+    } else {
+      camera = { kind: 'follow', object: a.object };
+      this.runtime.setCamera(camera, 'adopt');
+    }
+    this.cameraChanged(camera);
+    this.draw();
+  }
+}

@@ -1,0 +1,148 @@
+// Plots over time: how well the field does as the scene runs (clearance, penetrations, the
+// guard's prevented crossings, particles, the cost of a step), one row per step whose stats the
+// runtime measured, drawn with uPlot and exported as CSV. Folded at first: uPlot is fetched only
+// when the panel is first opened, so the page does not carry it until then.
+import type uPlot from 'uplot';
+import type { ShownStats } from '../runtime/runtime';
+
+/** The columns kept per step measured, in the CSV's order. */
+const COLUMNS = ['step', 'time_s', 'min_clearance', 'mean_clearance', 'penetrations', 'crossings_prevented', 'particles', 'step_ms'] as const;
+type Column = (typeof COLUMNS)[number];
+
+/** The most rows kept: a long run drops its oldest. */
+const MAX_ROWS = 100_000;
+
+/** The charts: a title, and the columns drawn in it against time, each in its colour. */
+const CHARTS: { title: string; series: [Column, string, string][] }[] = [
+  { title: 'Clearance over the terrain', series: [['min_clearance', 'minimum', '#c0271d'], ['mean_clearance', 'mean', '#2f6fdb']] },
+  { title: 'Through the surface, per step', series: [['penetrations', 'penetrations', '#c0271d'], ['crossings_prevented', "guard's prevented crossings", '#e07b16']] },
+  { title: 'Particles in the scene', series: [['particles', 'particles', '#18a5a5']] },
+  { title: 'Cost of a step (ms)', series: [['step_ms', 'step time', '#5b4a8a']] },
+];
+
+const WIDTH = 300;
+const HEIGHT = 110;
+
+export class Plots {
+  readonly element: HTMLDetailsElement;
+  private readonly rows: Record<Column, (number | null)[]> = Object.fromEntries(COLUMNS.map((c) => [c, []])) as unknown as Record<Column, (number | null)[]>;
+  private charts: uPlot[] | null = null;
+  private loading: Promise<void> | null = null;
+  private redrawQueued = false;
+  private readonly holder: HTMLElement;
+  private readonly count: HTMLElement;
+
+  constructor(parent: HTMLElement) {
+    this.element = document.createElement('details');
+    this.element.className = 'plots';
+    const summary = document.createElement('summary');
+    summary.textContent = 'Plots over time';
+    this.holder = document.createElement('div');
+    this.holder.className = 'plot-charts';
+    const tools = document.createElement('div');
+    tools.className = 'plot-tools';
+    const download = document.createElement('button');
+    download.type = 'button';
+    download.textContent = 'Download CSV';
+    download.addEventListener('click', () => this.download());
+    this.count = document.createElement('span');
+    this.count.className = 'note';
+    tools.append(download, this.count);
+    this.element.append(summary, tools, this.holder);
+    this.element.addEventListener('toggle', () => {
+      if (this.element.open) void this.draw();
+    });
+    parent.appendChild(this.element);
+  }
+
+  /** Keeps a measurement (`dt`: the scene's step, for the time). A step measured again
+   * replaces its row; a step count that went back (a reset, a new scene) starts afresh; a scene
+   * measured before its first step has no step to keep. */
+  record(stats: ShownStats, dt: number): void {
+    const steps = this.rows.step;
+    const last = steps.length > 0 ? steps[steps.length - 1]! : -1;
+    if (stats.steps < last) this.clear();
+    if (stats.steps === 0) return;
+    if (stats.steps === last) for (const c of COLUMNS) this.rows[c].pop();
+    const values: Record<Column, number | null> = {
+      step: stats.steps,
+      time_s: stats.steps * dt,
+      min_clearance: stats.min_clearance,
+      mean_clearance: stats.mean_clearance,
+      penetrations: stats.penetrations,
+      crossings_prevented: stats.guard ? stats.crossings_prevented : null,
+      particles: stats.particles,
+      step_ms: stats.step_ms,
+    };
+    for (const c of COLUMNS) {
+      this.rows[c].push(values[c]);
+      if (this.rows[c].length > MAX_ROWS) this.rows[c].shift();
+    }
+    this.queueRedraw();
+  }
+
+  private clear(): void {
+    for (const c of COLUMNS) this.rows[c].length = 0;
+  }
+
+  /** The measurements as CSV, one row per step measured (an empty cell: nothing to measure). */
+  csv(): string {
+    const lines = [COLUMNS.join(',')];
+    for (let i = 0; i < this.rows.step.length; i++) lines.push(COLUMNS.map((c) => this.rows[c][i] ?? '').join(','));
+    return lines.join('\n') + '\n';
+  }
+
+  private download(): void {
+    const url = URL.createObjectURL(new Blob([this.csv()], { type: 'text/csv' }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = 'octofield-stats.csv';
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+  }
+
+  private queueRedraw(): void {
+    this.count.textContent = `${this.rows.step.length.toLocaleString('en')} steps measured`;
+    if (this.redrawQueued || !this.element.open || !this.charts) return;
+    this.redrawQueued = true;
+    requestAnimationFrame(() => {
+      this.redrawQueued = false;
+      this.update();
+    });
+  }
+
+  private update(): void {
+    const time = this.rows.time_s as number[];
+    CHARTS.forEach((chart, k) => this.charts?.[k].setData([time, ...chart.series.map(([c]) => this.rows[c])] as uPlot.AlignedData));
+  }
+
+  /** Makes the charts the first time the panel opens (uPlot fetched then), and brings them up
+   * to date. */
+  private async draw(): Promise<void> {
+    this.loading ??= (async () => {
+      const [{ default: UPlot }] = await Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]);
+      this.charts = CHARTS.map((chart) => {
+        const figure = document.createElement('figure');
+        const caption = document.createElement('figcaption');
+        caption.textContent = chart.title;
+        figure.appendChild(caption);
+        this.holder.appendChild(figure);
+        return new UPlot(
+          {
+            width: WIDTH,
+            height: HEIGHT,
+            scales: { x: { time: false } },
+            axes: [{ label: 'time (s)', labelSize: 16, size: 30 }, { size: 44 }],
+            series: [{ label: 'time (s)' }, ...chart.series.map(([, label, stroke]) => ({ label, stroke, width: 1.5, spanGaps: false }))],
+            legend: { show: true },
+            cursor: { drag: { x: false, y: false } },
+          },
+          [[], ...chart.series.map(() => [])],
+          figure,
+        );
+      });
+    })();
+    await this.loading;
+    this.update();
+  }
+}
