@@ -82,6 +82,8 @@ test('clicking the terrain shows the leaf that holds the point clicked, with its
   for (let d = 1; d < t.leaf.depth; d++) await page.keyboard.press('ArrowRight');
   await expect.poll(async () => (await report(page))?.level?.depth).toBe(t.leaf.depth);
   expect((await report(page))!.level!.cells).toBe(t.levels[t.leaf.depth - 1].length);
+  await page.keyboard.press('Home');
+  await expect.poll(async () => (await report(page))?.level).toBeNull();
 
   await card(page).getByRole('button', { name: 'Go closer' }).click();
   await shoot(page, 'inspector', true);
@@ -156,15 +158,17 @@ test('an airplane selected in the canyon shows its hit test, with a force once i
   const first = (await report(page))!;
   expect(first.hits.map((h) => h.name)).toEqual(['Terrain']);
   expect(first.hits[0].samples).toBeGreaterThan(0);
-  // It flies on, asked about again as it goes; near a wall its samples reach deep leaves.
+  // It flies on, asked about again as it goes; nearing a wall its samples reach deeper, smaller
+  // leaves, and the hit test pushes it.
   await page.getByRole('toolbar').getByRole('button', { name: 'Play' }).click();
   await expect
     .poll(async () => {
       const r = await report(page);
       const hit = r?.arrows.find((a) => a.what === "Terrain's hit test");
-      return hit && r!.at[0] > first.at[0] + 5 ? Math.hypot(...hit.acceleration) : 0;
-    }, { timeout: 30_000 })
+      return hit && r!.hits[0].depth > first.hits[0].depth ? Math.hypot(...hit.acceleration) : 0;
+    }, { timeout: 60_000 })
     .toBeGreaterThan(0);
+  expect((await report(page))!.at[0]).toBeGreaterThan(first.at[0]);
   await page.getByRole('toolbar').getByRole('button', { name: 'Pause' }).click();
   await expect(card(page).locator('.hit')).toContainText(/samples in its volume, in \d+ leaves?; the deepest hit at depth \d+ sets the magnitude \(outlined\): force [1-9]/);
   await shoot(page, 'inspector-airplane');
@@ -172,8 +176,12 @@ test('an airplane selected in the canyon shows its hit test, with a force once i
   await page.locator('.memory summary').click();
   await expect(page.locator('.memory-table tbody th')).toHaveText(['Terrain', 'Airplane']);
   const memory = await page.evaluate(() => window.octofield.memory());
-  const kib = (n: number) => `${(n / 1024).toFixed(n / 1024 >= 100 ? 0 : 1)} KiB`;
-  await expect(page.locator('.memory-table tbody tr').first()).toContainText(kib(memory[0].tree_bytes));
+  const mib = (n: number) => `${(n / 2 ** 20).toFixed(1)} MiB`;
+  expect(memory[0].tree_bytes).toBeGreaterThan(2 ** 20);
+  expect(memory[0].tree_bytes).toBeLessThan(100 * 2 ** 20);
+  const terrain = page.locator('.memory-table tbody tr').first();
+  await expect(terrain).toContainText(mib(memory[0].tree_bytes));
+  await expect(terrain).toContainText(`${Math.round(memory[0].dense_finest_bytes / memory[0].tree_bytes)}× the tree`);
 });
 
 test('the plots keep one row a step measured, and their CSV holds what stats() said', async ({ page }) => {

@@ -21,8 +21,8 @@ const ARROW_REACH = 0.25;
 
 /** How near "Go closer" brings the camera: this many of the leaf's widths, and no nearer than
  * `NEAREST` units. */
-const LEAVES_AWAY = 7;
-const NEAREST = 6;
+const LEAVES_AWAY = 12;
+const NEAREST = 14;
 
 type Asked = { of: 'point'; point: V3 } | { of: 'object'; index: number };
 
@@ -177,6 +177,20 @@ export class Inspecting {
     this.runtime.stage.invalidate();
   }
 
+  /** The middle of the part of the canvas the card does not cover, from -1 to 1 across and up
+   * (the card is beside the view on a desktop, below it on a phone). */
+  private freeCentre(): THREE.Vector2 {
+    const canvas = this.runtime.stage.renderer.domElement.getBoundingClientRect();
+    const card = this.card.element.getBoundingClientRect();
+    const beside = card.height > canvas.height / 2;
+    const [left, top, right, bottom] = beside
+      ? [canvas.left, canvas.top, card.left, canvas.bottom]
+      : [canvas.left, canvas.top, canvas.right, card.top];
+    const x = ((left + right) / 2 - canvas.left) / canvas.width;
+    const y = ((top + bottom) / 2 - canvas.top) / canvas.height;
+    return new THREE.Vector2(2 * x - 1, 1 - 2 * y);
+  }
+
   /** The camera near what is inspected: a few leaves' widths from a point (turnable there), or
    * riding behind a flying object. */
   private goCloser(): void {
@@ -187,9 +201,15 @@ export class Inspecting {
       const leaf = Math.min(...a.trees.map((t) => t.leaf.size), Infinity);
       const distance = Math.max(NEAREST, Number.isFinite(leaf) ? LEAVES_AWAY * leaf : NEAREST);
       const stage = this.runtime.stage;
-      const target = new THREE.Vector3(...a.point);
-      const from = stage.camera.position.clone().sub(target).normalize();
-      camera = { kind: 'orbit', position: target.clone().addScaledVector(from, distance).toArray(), target: a.point };
+      const point = new THREE.Vector3(...a.point);
+      const back = stage.camera.position.clone().sub(point).normalize();
+      // Looking past the point so that it shows in the middle of what the card leaves free.
+      const free = this.freeCentre();
+      const halfHeight = distance * Math.tan(THREE.MathUtils.degToRad(stage.camera.fov) / 2);
+      const right = new THREE.Vector3(0, 1, 0).cross(back).normalize();
+      const up = back.clone().cross(right);
+      const target = point.clone().addScaledVector(right, -free.x * halfHeight * stage.camera.aspect).addScaledVector(up, -free.y * halfHeight);
+      camera = { kind: 'orbit', position: target.clone().addScaledVector(back, distance).toArray(), target: target.toArray() };
       this.runtime.setCamera(camera, 'adopt');
       stage.look(camera.position, camera.target);
     } else {

@@ -4,7 +4,7 @@
 import type { TreeMemory } from '../engine/schema';
 import { escapeHtml } from './html';
 
-export function bytes(n: number): string {
+function bytes(n: number): string {
   const units = ['bytes', 'KiB', 'MiB', 'GiB', 'TiB', 'PiB', 'EiB'];
   let i = 0;
   while (n >= 1024 && i < units.length - 1) {
@@ -14,10 +14,12 @@ export function bytes(n: number): string {
   return i === 0 ? `${n} bytes` : `${n >= 100 ? n.toFixed(0) : n.toFixed(1)} ${units[i]}`;
 }
 
-/** How many times `dense` is `tree`, said so that a huge ratio still reads. */
-export function ratio(dense: number, tree: number): string {
+/** How `dense` compares with `tree`, said so that a huge ratio still reads, and a grid
+ * smaller than the tree says so. */
+function ratio(dense: number, tree: number): string {
   const r = dense / Math.max(tree, 1);
-  return r >= 1e6 ? `${r.toExponential(1).replace('e+', ' × 10^')}×` : r >= 10 ? `${Math.round(r).toLocaleString('en')}×` : `${r.toFixed(1)}×`;
+  const times = (x: number) => (x >= 1e6 ? x.toExponential(1).replace('e+', ' × 10^') : x >= 10 ? Math.round(x).toLocaleString('en') : x.toFixed(1));
+  return r >= 1 ? `${times(r)}× the tree` : `1/${times(1 / r)} of the tree`;
 }
 
 const cell = (size: number) => (size >= 10 ? size.toFixed(1) : size.toPrecision(2));

@@ -24,10 +24,15 @@ export const INSPECTOR_COLORS = {
   level: { split: 0x546e7a, surface: 0xd81b60, empty: 0x9e9e9e },
 };
 
-/** How arrows are drawn: `perUnit` world units of length per unit of acceleration. */
+/** How arrows are drawn: `perUnit` world units of length per unit of acceleration, the
+ * longest at most `reach` long. */
 export interface InspectScale {
   perUnit: number;
+  reach: number;
 }
+
+/** Arrows shorter than this fraction of the reach are drawn without a label. */
+const LABELLED = 0.15;
 
 /** A scale for arrows whose strongest is `strongest` long at most `reach` world units: a round
  * number of acceleration units per unit of length (1, 2 or 5 times a power of ten), so that the
@@ -36,7 +41,7 @@ export function inspectScale(strongest: number, reach: number): InspectScale {
   const raw = Math.max(strongest, 1e-6) / Math.max(reach, 1e-6);
   const power = 10 ** Math.floor(Math.log10(raw));
   const step = [1, 2, 5, 10].find((m) => m * power >= raw)! * power;
-  return { perUnit: 1 / step };
+  return { perUnit: 1 / step, reach };
 }
 
 /** What the drawing shows, read back from what was drawn: for tests, through the hook. */
@@ -54,11 +59,14 @@ export interface InspectorReport {
   arrows: { what: string; from: V3; acceleration: V3; length: number }[];
   /** Points of the released particle's path drawn. */
   path: number;
-  /** Hit-test samples drawn, and hit leaves, per object hit. */
-  hits: { name: string; samples: number; leaves: number }[];
+  /** Hit-test samples drawn, hit leaves, and the deepest's depth, per object hit. */
+  hits: { name: string; samples: number; leaves: number; depth: number }[];
   /** Cells of the build level drawn (the depth scrubber), and their labels. */
   level: { depth: number; cells: number; labels: string[] } | null;
 }
+
+/** A dot on the released particle's path every this many steps (half a second at 1/60 s). */
+const PATH_DOTS_EVERY = 30;
 
 /** The twelve edges of a unit cube, as pairs of corners (bit 0 = x, 1 = y, 2 = z). */
 const EDGES = [0, 1, 2, 3, 4, 5, 6, 7, 0, 2, 1, 3, 4, 6, 5, 7, 0, 4, 1, 5, 2, 6, 3, 7];
@@ -87,6 +95,13 @@ function cellEdges(cell: CellView, color: number, opacity = 1): THREE.LineSegmen
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(p, 3));
   return onTop(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color, opacity })));
+}
+
+/** The faces of a cell, faint: what makes a small leaf stand out from afar. */
+function cellFaces(cell: CellView, color: number): THREE.Mesh {
+  const box = new THREE.Mesh(new THREE.BoxGeometry(cell.size, cell.size, cell.size), new THREE.MeshBasicMaterial({ color, opacity: 0.22 }));
+  box.position.set(cell.min[0] + cell.size / 2, cell.min[1] + cell.size / 2, cell.min[2] + cell.size / 2);
+  return onTop(box);
 }
 
 /** A group placed as an object's frame is in the world. */
@@ -135,10 +150,13 @@ export class InspectorView {
     let cells = 0;
     for (const t of i.trees) {
       const frame = framed(t.world_from_local);
-      frame.add(cellEdges(t.leaf, INSPECTOR_COLORS.leaf));
+      frame.add(cellEdges(t.leaf, INSPECTOR_COLORS.leaf), cellFaces(t.leaf, INSPECTOR_COLORS.leaf));
       report.leaves.push({ name: t.name, ...this.worldBox(frame, t.leaf), depth: t.leaf.depth, surface: t.leaf.surface });
-      const corner: V3 = [t.leaf.min[0] + t.leaf.size, t.leaf.min[1] + t.leaf.size, t.leaf.min[2] + t.leaf.size];
-      frame.add(this.label(`${t.name}: depth ${t.leaf.depth}, ${t.leaf.count} of N = ${t.max_per_leaf}, ${t.leaf.surface ? 'surface' : 'empty'}`, INSPECTOR_COLORS.leaf, corner));
+      const corner: V3 = [t.leaf.min[0] + t.leaf.size, t.leaf.min[1], t.leaf.min[2] + t.leaf.size];
+      const leafLabel = this.label(`${t.name}'s leaf: depth ${t.leaf.depth}, ${t.leaf.count} of N = ${t.max_per_leaf}, ${t.leaf.surface ? 'surface' : 'empty'}`, INSPECTOR_COLORS.leaf, corner);
+      // Below the box's corner, out of the way of the arrows that start in it.
+      leafLabel.center.set(-0.05, 1.2);
+      frame.add(leafLabel);
       if (t.parent) {
         frame.add(cellEdges(t.parent, INSPECTOR_COLORS.parent));
         report.parents.push({ name: t.name, ...this.worldBox(frame, t.parent) });
@@ -170,8 +188,14 @@ export class InspectorView {
     if (i.path.length > 1) {
       const g = new THREE.BufferGeometry().setFromPoints(i.path.map((p) => new THREE.Vector3(...p)));
       this.group.add(onTop(new THREE.Line(g, new THREE.LineBasicMaterial({ color: INSPECTOR_COLORS.path }))));
+      // A dot every half second, so the path reads as a speed too.
+      const dots = i.path.filter((_, k) => k % PATH_DOTS_EVERY === 0).map((p) => new THREE.Vector3(...p));
+      const d = new THREE.BufferGeometry().setFromPoints(dots);
+      this.group.add(onTop(new THREE.Points(d, new THREE.PointsMaterial({ color: INSPECTOR_COLORS.path, size: 5, sizeAttenuation: false }))));
       const end = i.path[i.path.length - 1];
-      this.group.add(this.label('path after 4 s', INSPECTOR_COLORS.path, end, 13));
+      const label = this.label('path after 4 s', INSPECTOR_COLORS.path, end, 13);
+      label.center.set(1.05, 1.1);
+      this.group.add(label);
     }
     report.path = i.path.length;
     this.report = report;
@@ -190,8 +214,8 @@ export class InspectorView {
       }
       this.group.add(frame);
       const g = new THREE.BufferGeometry().setFromPoints(hit.samples.map((p) => new THREE.Vector3(...p)));
-      this.group.add(onTop(new THREE.Points(g, new THREE.PointsMaterial({ color: INSPECTOR_COLORS.samples, size: 5, sizeAttenuation: false }))));
-      report.hits.push({ name: hit.name, samples: hit.samples.length, leaves: hit.leaves.length });
+      this.group.add(onTop(new THREE.Points(g, new THREE.PointsMaterial({ color: INSPECTOR_COLORS.samples, size: 3, sizeAttenuation: false }))));
+      report.hits.push({ name: hit.name, samples: hit.samples.length, leaves: hit.leaves.length, depth: hit.depth });
       this.arrow(report, scale, `${hit.name}'s hit test`, b.position, hit.force, INSPECTOR_COLORS.tree);
     }
     for (const f of b.fields) this.arrow(report, scale, f.kind, b.position, f.acceleration, FIELD_COLORS[f.kind]);
@@ -218,18 +242,23 @@ export class InspectorView {
   }
 
   /** An arrow of `acceleration` from `from`, to the drawing's scale, with its size written at
-   * its tip. A zero one is listed but not drawn. */
+   * its tip unless it is too short for a label of its own (the card lists every number). A
+   * zero one is listed but not drawn. */
   private arrow(report: InspectorReport, scale: InspectScale, what: string, from: V3, acceleration: V3, color: number, bold = false): void {
     const magnitude = length3(acceleration);
     const length = magnitude * scale.perUnit;
     report.arrows.push({ what, from, acceleration, length });
-    if (length <= 1e-6) return;
+    if (length <= 1e-6 || length < LABELLED * scale.reach) return;
     const dir = new THREE.Vector3(...acceleration).normalize();
     const head = Math.min(length * 0.3, Math.max(length * 0.15, 0.6));
     const arrow = new THREE.ArrowHelper(dir, new THREE.Vector3(...from), length, color, head, head * (bold ? 0.6 : 0.45));
     this.group.add(onTop(arrow));
     const tip = new THREE.Vector3(...from).addScaledVector(dir, length);
-    this.group.add(this.label(`${what} ${fmt(magnitude)}`, color, tip.toArray(), 13));
+    const label = this.label(`${what} ${fmt(magnitude)}`, color, tip.toArray(), 13);
+    // The sum's label to the left of its tip, the others' to the right: the two longest arrows
+    // often point nearly the same way.
+    if (bold) label.center.set(1.05, -0.2);
+    this.group.add(label);
   }
 
   /** A small cross where the point is. */
