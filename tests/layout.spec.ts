@@ -109,6 +109,8 @@ for (const viewport of VIEWPORTS) {
       for (const [axis, value] of [['x', '0'], ['y', '10'], ['z', '0']]) await card.getByLabel(axis, { exact: true }).fill(value);
       await press(card.getByRole('button', { name: 'Inspect', exact: true }));
       await expect(card.getByRole('status')).toContainText('Inspected');
+      mkdirSync('test-results/screenshots', { recursive: true });
+      writeFileSync(`test-results/screenshots/inspector-${viewport.name}.png`, await page.screenshot());
       const boxes = await page.locator('.toolbar, .hud > :visible, .panel:visible, .inspect-card').evaluateAll((elements) =>
         elements.map((e) => {
           const r = e.getBoundingClientRect();

@@ -58,6 +58,7 @@ export class InspectCard {
   private readonly scrubberText: HTMLElement;
   private readonly scrubberRow: HTMLElement;
   private readonly closer: HTMLButtonElement;
+  private readonly hint: HTMLElement;
 
   constructor(parent: HTMLElement, on: InspectCardHandlers) {
     const e = (this.element = document.createElement('section'));
@@ -77,7 +78,7 @@ export class InspectCard {
       <div class="inspect-body"></div>
       <div class="scrubber" hidden>
         <label>The build, level by level <input type="range" min="0" max="1" step="1" value="0"></label>
-        <output></output>
+        <span class="level-note"></span>
       </div>
       <button type="button" class="go-closer" hidden>Go closer</button>`;
     const q = <T extends Element>(s: string) => e.querySelector<T>(s)!;
@@ -85,9 +86,10 @@ export class InspectCard {
     this.status = q('.status');
     this.inputs = [...e.querySelectorAll<HTMLInputElement>('.typed input')];
     this.scrubber = q('.scrubber input');
-    this.scrubberText = q('.scrubber output');
+    this.scrubberText = q('.scrubber .level-note');
     this.scrubberRow = q('.scrubber');
     this.closer = q('.go-closer');
+    this.hint = q('.hint');
     q<HTMLButtonElement>('.close').addEventListener('click', () => on.close());
     q<HTMLFormElement>('.typed').addEventListener('submit', (ev) => {
       ev.preventDefault();
@@ -120,6 +122,7 @@ export class InspectCard {
     this.status.textContent = '';
     this.scrubberRow.hidden = true;
     this.closer.hidden = true;
+    this.hint.hidden = false;
     this.scrubber.value = '0';
   }
 
@@ -145,6 +148,8 @@ export class InspectCard {
     this.scrubberRow.hidden = deepest === 0;
     this.sayLevel();
     this.closer.hidden = false;
+    // Once something is inspected, the card keeps to its numbers.
+    this.hint.hidden = true;
     const trees = i.trees.length === 0 ? '<p>No object’s volume holds this point: only the uniform fields act here.</p>' : i.trees.map(treeText).join('');
     const rows = [
       ...i.trees.map((t) => row(INSPECTOR_COLORS.tree, `${t.name}'s leaf`, t.force)),
@@ -165,6 +170,7 @@ export class InspectCard {
   showBody(b: BodyInspection, scale: InspectScale, step: number): void {
     this.scrubberRow.hidden = true;
     this.closer.hidden = false;
+    this.hint.hidden = true;
     const hits = b.hits.length === 0
       ? '<p>None of its samples is in another object’s volume: no field pushes it.</p>'
       : b.hits.map((h) => `<h3>${swatch(INSPECTOR_COLORS.samples)}${escapeHtml(h.name)}</h3>
