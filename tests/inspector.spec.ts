@@ -144,7 +144,7 @@ test('clicking the air in an empty leaf highlights exactly its parent\'s triangl
   await shoot(page, 'inspector-empty-leaf');
 });
 
-test('an airplane selected in the canyon shows its hit test, and a force from deeper leaves as it nears the canyon's surface', async ({ page }) => {
+test('an airplane selected in the canyon shows its hit test, and a force from deeper leaves as it nears the canyon\'s surface', async ({ page }) => {
   await open(page);
   await page.getByLabel('Scene').selectOption({ label: 'Airplane through a canyon (Figure 5)' });
   await expect.poll(() => page.evaluate(() => window.octofield.scene()?.terrain.preset)).toBe('canyon');

@@ -148,6 +148,7 @@ export class Inspecting {
       if (answer === null) {
         this.card.say('That object is not in the scene any more. Click another one, or a point.');
         this.view.clear();
+        this.runtime.stage.invalidate();
       }
       this.draw();
     } catch (error) {

@@ -86,7 +86,7 @@ export class Plots {
   }
 
   /** The measurements as CSV, one row per step measured (an empty cell: nothing to measure). */
-  csv(): string {
+  private csv(): string {
     const lines = [COLUMNS.join(',')];
     for (let i = 0; i < this.rows.step.length; i++) lines.push(COLUMNS.map((c) => this.rows[c][i] ?? '').join(','));
     return lines.join('\n') + '\n';
