@@ -78,7 +78,8 @@ test('a scene that would build for seconds gives way to the next one', async ({ 
   const slow = slowScene(good);
   const next = { ...good, tree: { ...good.tree, max_per_leaf: 6 } };
   await page.goto(`/?paused${fragment(JSON.stringify(slow))}`);
-  await expect(page.getByText(/Building the octree fields/)).toBeVisible();
+  // The HUD's row (the loading cover keeps one too, hidden once a scene ran).
+  await expect(page.locator('.hud').getByText(/Building the octree fields/)).toBeVisible();
   await page.waitForTimeout(1200);
   const asked = Date.now();
   await page.goto(`/?paused${fragment(JSON.stringify(next))}`);

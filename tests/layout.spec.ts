@@ -46,7 +46,10 @@ for (const viewport of VIEWPORTS) {
       const before = await steps(page);
       await press(page.getByRole('button', { name: /^Step/ }));
       await expect.poll(() => steps(page)).toBe(before + 30);
-      await expect(clock(page)).toHaveText(`Step ${before + 30} · ${((before + 30) / 60).toFixed(1)} s`);
+      // The scene's own step (1/60 s as the core keeps it), so that a count like 123 rounds as
+      // the timeline rounds it.
+      const dt = (await page.evaluate(() => window.octofield.scene()))!.step.dt;
+      await expect(clock(page)).toHaveText(`Step ${before + 30} · ${((before + 30) * dt).toFixed(1)} s`);
 
       await press(button('Reset'));
       await expect(clock(page)).toHaveText('Step 0 · 0.0 s');
