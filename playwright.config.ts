@@ -4,8 +4,7 @@ import { SITE_PORT as port } from './tests/ports';
 
 // Playwright's own browser download may be unreachable: use $CHROMIUM_PATH, else Debian's
 // Chromium when it is there, else Playwright's (for machines with internet).
-const executablePath =
-  process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+const executablePath = process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 
 export default defineConfig({
   testDir: 'tests',

@@ -6,8 +6,7 @@ import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { ELEMENT_PAGE_BUDGET, pageWeight } from './page-weight.mjs';
 
 const PORT = 4174;
-const executablePath =
-  process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+const executablePath = process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 
 function native(group, name) {
   const file = `crate/target/criterion/${group}/${name}/new/estimates.json`;
@@ -26,24 +25,34 @@ function sphereGlb(rows, columns) {
     const theta = (Math.PI * i) / rows;
     for (let j = 0; j <= columns; j++) {
       const phi = (2 * Math.PI * j) / columns;
-      positions.set([5 * Math.sin(theta) * Math.cos(phi), 5 * Math.cos(theta), 5 * Math.sin(theta) * Math.sin(phi)], 3 * (i * (columns + 1) + j));
+      positions.set(
+        [5 * Math.sin(theta) * Math.cos(phi), 5 * Math.cos(theta), 5 * Math.sin(theta) * Math.sin(phi)],
+        3 * (i * (columns + 1) + j),
+      );
     }
   }
   const indices = new Uint32Array(rows * columns * 6);
   let k = 0;
   for (let i = 0; i < rows; i++) {
     for (let j = 0; j < columns; j++) {
-      const a = i * (columns + 1) + j, b = a + columns + 1;
+      const a = i * (columns + 1) + j,
+        b = a + columns + 1;
       indices.set([a, a + 1, b, a + 1, b + 1, b], k);
       k += 6;
     }
   }
   const bin = Buffer.concat([Buffer.from(positions.buffer), Buffer.from(indices.buffer)]);
   const json = JSON.stringify({
-    asset: { version: '2.0' }, scene: 0, scenes: [{ nodes: [0] }], nodes: [{ mesh: 0 }],
+    asset: { version: '2.0' },
+    scene: 0,
+    scenes: [{ nodes: [0] }],
+    nodes: [{ mesh: 0 }],
     meshes: [{ primitives: [{ attributes: { POSITION: 0 }, indices: 1 }] }],
     buffers: [{ byteLength: bin.length }],
-    bufferViews: [{ buffer: 0, byteLength: positions.byteLength }, { buffer: 0, byteOffset: positions.byteLength, byteLength: indices.byteLength }],
+    bufferViews: [
+      { buffer: 0, byteLength: positions.byteLength },
+      { buffer: 0, byteOffset: positions.byteLength, byteLength: indices.byteLength },
+    ],
     accessors: [
       { bufferView: 0, componentType: 5126, count: vertices, type: 'VEC3', min: [-5, -5, -5], max: [5, 5, 5] },
       { bufferView: 1, componentType: 5125, count: indices.length, type: 'SCALAR' },
@@ -135,7 +144,9 @@ try {
     const wasm = results.find((r) => r.name === name);
     const ratio = nativeMs && wasm ? (wasm.meanMs / nativeMs).toFixed(2) : '–';
     const n = nativeMs ? nativeMs.toFixed(2) : '(not run)';
-    console.log(`${name.padEnd(30)} ${n.padStart(11)} ${wasm.meanMs.toFixed(2).padStart(11)} ${ratio.padStart(15)}   ${target}; WASM within 1.6x`);
+    console.log(
+      `${name.padEnd(30)} ${n.padStart(11)} ${wasm.meanMs.toFixed(2).padStart(11)} ${ratio.padStart(15)}   ${target}; WASM within 1.6x`,
+    );
   }
   const guardRatio = (on, off) => (on && off ? (on / off).toFixed(2) : '–');
   const wasmStep = (name) => results.find((r) => r.name === name)?.medianMs;
@@ -154,7 +165,10 @@ try {
   const kib = (bytes) => `${(bytes / 1024).toFixed(1)} KiB`;
   console.log(
     `\na page with one <octofield-scene> (examples/element.html): ${kib(weight.total)} gzipped (target at most ${kib(ELEMENT_PAGE_BUDGET)}), of which ` +
-      weight.files.filter(([, bytes]) => bytes > 1024).map(([url, bytes]) => `${url.split('/').pop()} ${kib(bytes)}`).join(', '),
+      weight.files
+        .filter(([, bytes]) => bytes > 1024)
+        .map(([url, bytes]) => `${url.split('/').pop()} ${kib(bytes)}`)
+        .join(', '),
   );
 } finally {
   process.kill(-server.pid);

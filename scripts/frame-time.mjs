@@ -22,7 +22,16 @@ const MEASURE_MS = 6000;
 const executablePath = process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 const browser = await chromium.launch({
   executablePath,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  args: [
+    '--no-sandbox',
+    '--disable-gpu',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+    '--no-first-run',
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+  ],
 });
 
 /** Milliseconds between animation frames while the default scene plays, from fresh storage. */
@@ -62,5 +71,7 @@ for (const [url, gaps] of results) {
   gaps.sort((a, b) => a - b);
   const mean = gaps.reduce((a, b) => a + b, 0) / gaps.length;
   const at = (f) => gaps[Math.floor((gaps.length - 1) * f)];
-  console.log(`${url}  ${gaps.length} frames  median ${at(0.5).toFixed(1)} ms  mean ${mean.toFixed(1)} ms  90th percentile ${at(0.9).toFixed(1)} ms`);
+  console.log(
+    `${url}  ${gaps.length} frames  median ${at(0.5).toFixed(1)} ms  mean ${mean.toFixed(1)} ms  90th percentile ${at(0.9).toFixed(1)} ms`,
+  );
 }

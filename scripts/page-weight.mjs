@@ -15,7 +15,14 @@ export const ELEMENT_PAGE_BUDGET = 400 * 1024;
 export async function pageWeight(browser, url, ready) {
   const context = await browser.newContext();
   const bodies = [];
-  context.on('response', (response) => bodies.push(response.body().then((b) => [response.url(), gzipSync(b).length], () => [response.url(), 0])));
+  context.on('response', (response) =>
+    bodies.push(
+      response.body().then(
+        (b) => [response.url(), gzipSync(b).length],
+        () => [response.url(), 0],
+      ),
+    ),
+  );
   try {
     const page = await context.newPage();
     await page.goto(url);

@@ -32,6 +32,8 @@ cargo test --manifest-path $manifest --features schema --test schema --quiet
 bash scripts/build-web.sh
 step "tsc --noEmit" "fix the TypeScript errors printed above"
 npx tsc --noEmit -p .
+step "biome ci (the TypeScript's format and lint)" "run 'npx biome check --write .' to format, then fix the lints printed above"
+npx biome ci . --colors=off
 ensure_chromium
 step "playwright" "a browser test failed (named above; traces in test-results/); run it alone with 'npx playwright test tests/FILE.spec.ts'"
 npx playwright test

@@ -9,13 +9,25 @@ const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 async function violations(frame: Page | Frame): Promise<string[]> {
   await frame.addScriptTag({ path: AXE });
   const found = await frame.evaluate(async () => {
-    const axe = (window as unknown as { axe: { run(context: Document, options: object): Promise<{ violations: { id: string; impact: string; help: string; nodes: { target: string[] }[] }[] }> } }).axe;
+    const axe = (
+      window as unknown as {
+        axe: {
+          run(
+            context: Document,
+            options: object,
+          ): Promise<{ violations: { id: string; impact: string; help: string; nodes: { target: string[] }[] }[] }>;
+        };
+      }
+    ).axe;
     const result = await axe.run(document, { resultTypes: ['violations'] });
     return result.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, targets: v.nodes.map((n) => n.target.join(' ')) }));
   });
   return found
     .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map((v) => `${v.id} (${v.impact}: ${v.help}): ${v.targets.slice(0, 5).join(', ')}${v.targets.length > 5 ? ` and ${v.targets.length - 5} more` : ''}`);
+    .map(
+      (v) =>
+        `${v.id} (${v.impact}: ${v.help}): ${v.targets.slice(0, 5).join(', ')}${v.targets.length > 5 ? ` and ${v.targets.length - 5} more` : ''}`,
+    );
 }
 
 test('the app has no serious or critical accessibility violations', async ({ page }) => {
@@ -29,7 +41,12 @@ test('the app with the inspector open on a point, the plots and the memory shown
   await page.evaluate(() => window.octofield.ready);
   await page.getByRole('button', { name: 'Inspect', exact: true }).click();
   const card = page.getByRole('region', { name: 'Inspector' });
-  for (const [axis, value] of [['x', '0'], ['y', '10'], ['z', '0']]) await card.getByLabel(axis, { exact: true }).fill(value);
+  for (const [axis, value] of [
+    ['x', '0'],
+    ['y', '10'],
+    ['z', '0'],
+  ])
+    await card.getByLabel(axis, { exact: true }).fill(value);
   await card.getByRole('button', { name: 'Inspect', exact: true }).click();
   await expect(card.getByRole('status')).toContainText('Inspected (0.00, 10.0, 0.00)');
   await page.getByText('Plots over time').click();
@@ -39,7 +56,7 @@ test('the app with the inspector open on a point, the plots and the memory shown
   expect(await violations(page)).toEqual([]);
 });
 
-test('the teaching view has none, in each of the paper\'s figures and with the probe out', async ({ page }) => {
+test("the teaching view has none, in each of the paper's figures and with the probe out", async ({ page }) => {
   await page.goto('quadtree.html');
   await page.evaluate(() => window.octofieldFigure.ready);
   for (const figure of ['Figure 1', 'Figure 2', 'Figure 3']) {

@@ -95,7 +95,10 @@ test('a broken parameter shows a message and the previous scene keeps running', 
   const refused = await page.evaluate(async (s) => {
     const bad = structuredClone(s);
     bad.fields[1].acceleration[0] = Number.NaN;
-    return window.octofield.load(bad).then(() => 'loaded', (e: Error) => e.message);
+    return window.octofield.load(bad).then(
+      () => 'loaded',
+      (e: Error) => e.message,
+    );
   }, scene);
   expect(refused).toMatch(/fields\[1\]\.acceleration\[0\]/);
   await expectMessage(page, /fields\[1\]\.acceleration/);
@@ -177,7 +180,10 @@ test('the default cloud stays near the ground, never enters it, and spreads agai
     }, to);
   let at150 = 0;
   for (const step of [150, 300, 450, 800]) {
-    expect((await runTo(step)).every((p) => p === 0), `a particle below the surface before step ${step}`).toBe(true);
+    expect(
+      (await runTo(step)).every((p) => p === 0),
+      `a particle below the surface before step ${step}`,
+    ).toBe(true);
     expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(step);
     const { above, positions } = await heightsAboveGround(page);
     if (step === 150) {
@@ -222,7 +228,9 @@ test("resting the pointer on the emitter's ball says what it is", async ({ page 
   // emitter balls and objects.
   const [x, y] = (await page.evaluate((c) => window.octofield.project(c), shape.center))!;
   await page.mouse.move(x, y);
-  await expect(page.getByRole('tooltip')).toHaveText(`Emitter 1: ${scene.emitters[0].count.toLocaleString('en')} particles, placed in this ball of radius 7 at the start.`);
+  await expect(page.getByRole('tooltip')).toHaveText(
+    `Emitter 1: ${scene.emitters[0].count.toLocaleString('en')} particles, placed in this ball of radius 7 at the start.`,
+  );
   await page.mouse.move(5, 400);
   await expect(page.getByRole('tooltip')).toBeHidden();
 });

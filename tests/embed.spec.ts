@@ -123,11 +123,20 @@ test('scene links set one after another on the element load in turn, and the las
   // The first link's model is slow to come; the second link has none and would be built first.
   const withModel: Scene = {
     ...demo,
-    objects: [{
-      name: 'Box', mesh: { kind: 'imported', name: 'box.glb', url: `${baseURL}models/box.glb` }, moving: false,
-      position: [20, 6, 0], rotation: [0, 0, 0, 1], scale: 4, velocity: [0, 0, 0], thrust: 0, tessellate: null,
-      tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
-    }],
+    objects: [
+      {
+        name: 'Box',
+        mesh: { kind: 'imported', name: 'box.glb', url: `${baseURL}models/box.glb` },
+        moving: false,
+        position: [20, 6, 0],
+        rotation: [0, 0, 0, 1],
+        scale: 4,
+        velocity: [0, 0, 0],
+        thrust: 0,
+        tessellate: null,
+        tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
+      },
+    ],
   };
   const edited: Scene = { ...demo, tree: { ...demo.tree, max_per_leaf: 5 } };
   await page.route('**/models/box.glb', async (route) => {
@@ -151,11 +160,17 @@ test('scene links set one after another on the element load in turn, and the las
 
 test(`a page with one element costs at most ${ELEMENT_PAGE_BUDGET / 1024} KiB gzipped`, async ({ browser, baseURL }) => {
   const { total, files } = await pageWeight(browser, `${baseURL}examples/element.html`, () =>
-    customElements.whenDefined('octofield-scene').then(() => (document.querySelector('octofield-scene') as unknown as { whenReady(): Promise<void> }).whenReady()),
+    customElements
+      .whenDefined('octofield-scene')
+      .then(() => (document.querySelector('octofield-scene') as unknown as { whenReady(): Promise<void> }).whenReady()),
   );
   // The library, its worker and the WASM module are separate files, all of them fetched.
-  expect(files.map(([url]) => url.replace(/-[\w-]{8}\./, '.'))).toEqual(expect.arrayContaining([
-    expect.stringMatching(/lib\/octofield-scene\.js$/), expect.stringMatching(/lib\/assets\/worker\.js$/), expect.stringMatching(/lib\/assets\/octofield_bg\.wasm$/),
-  ]));
+  expect(files.map(([url]) => url.replace(/-[\w-]{8}\./, '.'))).toEqual(
+    expect.arrayContaining([
+      expect.stringMatching(/lib\/octofield-scene\.js$/),
+      expect.stringMatching(/lib\/assets\/worker\.js$/),
+      expect.stringMatching(/lib\/assets\/octofield_bg\.wasm$/),
+    ]),
+  );
   expect(total).toBeLessThanOrEqual(ELEMENT_PAGE_BUDGET);
 });

@@ -38,7 +38,13 @@ test('a worker that keeps stopping is restarted twice within a minute, then the 
   const workers: Worker[] = [];
   page.on('worker', (w) => workers.push(w));
   await open(page);
-  const stepOnce = () => page.evaluate(() => window.octofield.step(1).then(() => 'stepped', (e: Error) => e.message));
+  const stepOnce = () =>
+    page.evaluate(() =>
+      window.octofield.step(1).then(
+        () => 'stepped',
+        (e: Error) => e.message,
+      ),
+    );
   for (let crash = 1; crash <= 3; crash++) {
     const current = workers[workers.length - 1];
     await crashOn(current, 'step');
@@ -67,7 +73,9 @@ test('a worker that stops before any scene ran is not restarted, and the page sa
     void crashOn(w, 'load');
   });
   await page.goto('/?paused');
-  await expect(message(page)).toHaveText(/The engine cannot run any more: the engine stopped before any scene ran \(.*a test crash on load\)\./);
+  await expect(message(page)).toHaveText(
+    /The engine cannot run any more: the engine stopped before any scene ran \(.*a test crash on load\)\./,
+  );
   await page.waitForTimeout(1000);
   expect(workers.length).toBe(1);
 });
@@ -108,8 +116,15 @@ test('the Cancel of a long build brings back the scene that ran', async ({ page 
  * inside every box. Measured in full, its stats take seconds (crate/tests/budgets.rs). */
 function crowded(good: Scene): Scene {
   const box = (i: number): Scene['objects'][number] => ({
-    name: `box ${i}`, mesh: { kind: 'builtin', model: 'box' }, moving: i % 2 === 0, position: [0, 14, 0],
-    rotation: [0, Math.sin(i * 0.05), 0, Math.cos(i * 0.05)], scale: 24, velocity: [0, 0, 0], thrust: 0, tessellate: 1,
+    name: `box ${i}`,
+    mesh: { kind: 'builtin', model: 'box' },
+    moving: i % 2 === 0,
+    position: [0, 14, 0],
+    rotation: [0, Math.sin(i * 0.05), 0, Math.cos(i * 0.05)],
+    scale: 24,
+    velocity: [0, 0, 0],
+    thrust: 0,
+    tessellate: 1,
     tree: { max_per_leaf: 4, max_depth: 6, dead_space: 1, strength: 2, surface_multiplier: 10 },
   });
   return {

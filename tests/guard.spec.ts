@@ -55,7 +55,9 @@ test('gravity at 29.4 from the panel: the guard keeps every particle over the gr
   await expect(page.locator('td[data-stat="guard"]')).toHaveText('off (field alone)');
 });
 
-test('gravity at 29.4 and strength 1 from the panel: none under the ground with the guard, and without it they fall far through', async ({ page }) => {
+test('gravity at 29.4 and strength 1 from the panel: none under the ground with the guard, and without it they fall far through', async ({
+  page,
+}) => {
   await open(page);
   await typeNumber(page, 'Gravity', '29.4');
   await typeNumber(page, 'Strength', '1');
@@ -70,7 +72,9 @@ test('gravity at 29.4 and strength 1 from the panel: none under the ground with 
   expect((await sample(page, 900, 15)).lowest).toBeLessThan(-150);
 });
 
-test('terrain seed 20 with the wind at -30, where the field alone lets the cloud into the ground: 0 penetrations at every sample with the guard', async ({ page }) => {
+test('terrain seed 20 with the wind at -30, where the field alone lets the cloud into the ground: 0 penetrations at every sample with the guard', async ({
+  page,
+}) => {
   // Found by the Rust matrix and a probe of the demo (crate/tests/collision_free.rs): with the
   // wind at -30 the paper's field lets particles through on this seed.
   await open(page);

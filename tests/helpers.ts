@@ -57,7 +57,7 @@ export async function typeNumber(page: Page, label: string, value: string): Prom
 /** The app's own encoding of a scene in a link (share/link.ts), for links made by hand. */
 export function fragment(text: string): string {
   const bytes = deflateSync(strToU8(text), { level: 9 });
-  return '#s=' + Buffer.from(bytes).toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+  return `#s=${Buffer.from(bytes).toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '')}`;
 }
 
 /** Whether the element `locator` finds is what a pointer at its centre would hit: shown, and
@@ -142,7 +142,13 @@ export function gridOf(frames: Buffer[], columns: number): Buffer {
         const o = ((oy + y) * out.width + ox + x) * 4;
         for (let c = 0; c < 4; c++) {
           let sum = 0;
-          for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]]) sum += image.data[((2 * y + dy) * image.width + 2 * x + dx) * 4 + c];
+          for (const [dx, dy] of [
+            [0, 0],
+            [1, 0],
+            [0, 1],
+            [1, 1],
+          ])
+            sum += image.data[((2 * y + dy) * image.width + 2 * x + dx) * 4 + c];
           out.data[o + c] = sum / 4;
         }
       }

@@ -49,7 +49,9 @@ test.beforeAll(async () => {
         setTimeout(() => response.writeHead(200, glb).end(BOX), 3000);
         return;
       case '/page.glb':
-        response.writeHead(200, { ...cors, 'content-type': 'text/html' }).end('<!doctype html><title>Sign in</title><h1>Please sign in</h1>');
+        response
+          .writeHead(200, { ...cors, 'content-type': 'text/html' })
+          .end('<!doctype html><title>Sign in</title><h1>Please sign in</h1>');
         return;
       case '/junk.glb':
         response.writeHead(200, glb).end(Buffer.from(Array.from({ length: 4096 }, (_, i) => (i * 7919 + 13) % 251)));
@@ -133,11 +135,20 @@ async function goodScene(page: Page) {
 function withModel(scene: object, url: string, name = 'linked.glb') {
   return {
     ...scene,
-    objects: [{
-      name, mesh: { kind: 'imported', name, url }, moving: false, position: [20, 4, 0], rotation: [0, 0, 0, 1],
-      scale: 4, velocity: [0, 0, 0], thrust: 0, tessellate: null,
-      tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
-    }],
+    objects: [
+      {
+        name,
+        mesh: { kind: 'imported', name, url },
+        moving: false,
+        position: [20, 4, 0],
+        rotation: [0, 0, 0, 1],
+        scale: 4,
+        velocity: [0, 0, 0],
+        thrust: 0,
+        tessellate: null,
+        tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
+      },
+    ],
   };
 }
 
@@ -157,15 +168,45 @@ test('malformed scenes of every JSON type are refused in words, ask for nothing,
     ['text', '"a scene"', /not text/],
     ['an empty list', '[]', /not a list \[\.\.\.\]/],
     ['an empty object', '{}', /the scene has no valid `version` number/],
-    ['the tree as a list', json.replace(/"tree":\{[^}]*\}/, '"tree":[8,6,6,2,10]'), /scene field `tree`: must be an object \{\.\.\.\} of named fields, not a list/],
+    [
+      'the tree as a list',
+      json.replace(/"tree":\{[^}]*\}/, '"tree":[8,6,6,2,10]'),
+      /scene field `tree`: must be an object \{\.\.\.\} of named fields, not a list/,
+    ],
     ['a key given twice', json.replace('"max_depth":8', '"max_depth":8,"max_depth":20'), /`tree\.max_depth`: is given twice/],
-    ['an unknown field in an emitter shape', json.replace('"radius":7', '"radius":7,"bogus":1'), /emitters\[0\]\.shape.*unknown field `bogus`/],
-    ['a count as text', json.replace(/"count":\d+/, '"count":"many"'), /emitters\[0\]\.count.*must be a whole number .*, not the text "many"/],
+    [
+      'an unknown field in an emitter shape',
+      json.replace('"radius":7', '"radius":7,"bogus":1'),
+      /emitters\[0\]\.shape.*unknown field `bogus`/,
+    ],
+    [
+      'a count as text',
+      json.replace(/"count":\d+/, '"count":"many"'),
+      /emitters\[0\]\.count.*must be a whole number .*, not the text "many"/,
+    ],
     ['mesh as a number', JSON.stringify({ ...good, objects: [{ ...box, mesh: 12345 }] }), /objects\[0\]\.mesh/],
-    ['mesh as an object without a kind', JSON.stringify({ ...good, objects: [{ ...box, mesh: { url: `${MODELS}/box.glb` } }] }), /objects\[0\]\.mesh.*kind/],
+    [
+      'mesh as an object without a kind',
+      JSON.stringify({ ...good, objects: [{ ...box, mesh: { url: `${MODELS}/box.glb` } }] }),
+      /objects\[0\]\.mesh.*kind/,
+    ],
     ['a javascript: address', JSON.stringify(withModel(good, 'javascript:alert(1)')), /objects\[0\]\.mesh\.url.*not a `javascript:` one/],
-    ['credentials in the address', JSON.stringify(withModel(good, `http://user:secret@localhost:${MODEL_PORT}/box.glb`)), /objects\[0\]\.mesh\.url.*user name or password/],
-    ['65 objects with models', JSON.stringify({ ...good, objects: Array.from({ length: 65 }, (_, i) => ({ ...box, mesh: { kind: 'imported', name: `m${i}.glb`, url: `${MODELS}/m${i}.glb` } })) }), /at most 64 objects, not 65/],
+    [
+      'credentials in the address',
+      JSON.stringify(withModel(good, `http://user:secret@localhost:${MODEL_PORT}/box.glb`)),
+      /objects\[0\]\.mesh\.url.*user name or password/,
+    ],
+    [
+      '65 objects with models',
+      JSON.stringify({
+        ...good,
+        objects: Array.from({ length: 65 }, (_, i) => ({
+          ...box,
+          mesh: { kind: 'imported', name: `m${i}.glb`, url: `${MODELS}/m${i}.glb` },
+        })),
+      }),
+      /at most 64 objects, not 65/,
+    ],
   ];
   for (const [what, text, reason] of cases) {
     await paste(page, fragment(text));
@@ -218,7 +259,11 @@ test("a link's models that cannot be had say the real reason, and the scene runs
   for (const [file, reason] of cases) {
     const url = `${MODELS}/${file}`;
     await paste(page, fragment(JSON.stringify(withModel(good, url))));
-    await said(page, new RegExp(`The model of "linked\\.glb" could not be had from ${url.replace(/\./g, '\\.')}: ${reason.source}; it is left out\\.`), 30_000);
+    await said(
+      page,
+      new RegExp(`The model of "linked\\.glb" could not be had from ${url.replace(/\./g, '\\.')}: ${reason.source}; it is left out\\.`),
+      30_000,
+    );
     // The scene of the link runs, without its model.
     expect((await sceneOf(page))!.objects[0].mesh).toEqual({ kind: 'imported', name: 'linked.glb', url });
     expect(await page.evaluate(() => window.octofield.view().objects.length)).toBe(0);

@@ -63,7 +63,9 @@ test('clicking the terrain shows the leaf that holds the point clicked, with its
   // Its numbers, on the card: depth, pieces against N, surface or empty, magnitude, the sum.
   const text = (await card(page).textContent())!.replace(/\s+/g, ' ');
   expect(text).toContain(`Leaf at depth ${t.leaf.depth}`);
-  expect(text).toContain(`${t.leaf.count} ${t.leaf.count === 1 ? 'piece' : 'pieces'} against N = ${t.max_per_leaf}, ${t.leaf.surface ? 'surface' : 'empty'}`);
+  expect(text).toContain(
+    `${t.leaf.count} ${t.leaf.count === 1 ? 'piece' : 'pieces'} against N = ${t.max_per_leaf}, ${t.leaf.surface ? 'surface' : 'empty'}`,
+  );
   expect(text).toContain(`magnitude ${num(t.magnitude)}`);
   const resultant = card(page).getByRole('row', { name: /Resultant/ });
   await expect(resultant).toContainText(num(Math.hypot(...expected.resultant)));
@@ -94,7 +96,7 @@ test('clicking the terrain shows the leaf that holds the point clicked, with its
   await expect(inspectButton(page)).toHaveAttribute('aria-pressed', 'false');
 });
 
-test('clicking the air in an empty leaf highlights exactly its parent\'s triangles', async ({ page }) => {
+test("clicking the air in an empty leaf highlights exactly its parent's triangles", async ({ page }) => {
   await open(page);
   const { target } = await page.evaluate(() => window.octofield.view().camera);
   await inspectButton(page).click();
@@ -144,7 +146,9 @@ test('clicking the air in an empty leaf highlights exactly its parent\'s triangl
   await shoot(page, 'inspector-empty-leaf');
 });
 
-test('an airplane selected in the canyon shows its hit test, and a force from deeper leaves as it nears the canyon\'s surface', async ({ page }) => {
+test("an airplane selected in the canyon shows its hit test, and a force from deeper leaves as it nears the canyon's surface", async ({
+  page,
+}) => {
   await open(page);
   await page.getByLabel('Scene').selectOption({ label: 'Airplane through a canyon (Figure 5)' });
   await expect.poll(() => page.evaluate(() => window.octofield.scene()?.terrain.preset)).toBe('canyon');
@@ -162,15 +166,20 @@ test('an airplane selected in the canyon shows its hit test, and a force from de
   // leaves, and the hit test pushes it.
   await page.getByRole('toolbar').getByRole('button', { name: 'Play' }).click();
   await expect
-    .poll(async () => {
-      const r = await report(page);
-      const hit = r?.arrows.find((a) => a.what === "Terrain's hit test");
-      return hit && r!.hits[0].depth > first.hits[0].depth ? Math.hypot(...hit.acceleration) : 0;
-    }, { timeout: 60_000 })
+    .poll(
+      async () => {
+        const r = await report(page);
+        const hit = r?.arrows.find((a) => a.what === "Terrain's hit test");
+        return hit && r!.hits[0].depth > first.hits[0].depth ? Math.hypot(...hit.acceleration) : 0;
+      },
+      { timeout: 60_000 },
+    )
     .toBeGreaterThan(0);
   expect((await report(page))!.at[0]).toBeGreaterThan(first.at[0]);
   await page.getByRole('toolbar').getByRole('button', { name: 'Pause' }).click();
-  await expect(card(page).locator('.hit')).toContainText(/samples in its volume, in \d+ leaves?; the deepest hit at depth \d+ sets the magnitude \(outlined\): force [1-9]/);
+  await expect(card(page).locator('.hit')).toContainText(
+    /samples in its volume, in \d+ leaves?; the deepest hit at depth \d+ sets the magnitude \(outlined\): force [1-9]/,
+  );
   await shoot(page, 'inspector-airplane');
   // Memory, for every object: the terrain and the airplane.
   await page.locator('.memory summary').click();
@@ -199,7 +208,9 @@ test('the plots keep one row a step measured, and their CSV holds what stats() s
   });
   const download = page.waitForEvent('download');
   await page.getByRole('button', { name: 'Download CSV' }).click();
-  const csv = readFileSync(await (await download).path(), 'utf8').trim().split('\n');
+  const csv = readFileSync(await (await download).path(), 'utf8')
+    .trim()
+    .split('\n');
   expect(csv[0]).toBe('step,time_s,min_clearance,mean_clearance,penetrations,crossings_prevented,particles,step_ms');
   const rows = csv.slice(1).map((line) => line.split(','));
   expect(rows).toHaveLength(300);

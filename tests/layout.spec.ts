@@ -10,7 +10,16 @@ const VIEWPORTS = [
 ];
 
 /** The folders of the panel in the cloud demo, in order. */
-const FOLDERS = ['Terrain', 'Octree field (section 3)', 'Uniform fields', 'Collision guard (beyond the paper)', 'Cloud', 'View', 'Edit the scene', 'Your model (.glb, .gltf)'];
+const FOLDERS = [
+  'Terrain',
+  'Octree field (section 3)',
+  'Uniform fields',
+  'Collision guard (beyond the paper)',
+  'Cloud',
+  'View',
+  'Edit the scene',
+  'Your model (.glb, .gltf)',
+];
 
 const clock = (page: Page) => page.locator('.timeline .clock');
 const steps = async (page: Page) => (await page.evaluate(() => window.octofield.stats()))!.steps;
@@ -109,7 +118,12 @@ for (const viewport of VIEWPORTS) {
       await press(inspect);
       const card = page.getByRole('region', { name: 'Inspector' });
       await expect(card).toBeInViewport();
-      for (const [axis, value] of [['x', '0'], ['y', '10'], ['z', '0']]) await card.getByLabel(axis, { exact: true }).fill(value);
+      for (const [axis, value] of [
+        ['x', '0'],
+        ['y', '10'],
+        ['z', '0'],
+      ])
+        await card.getByLabel(axis, { exact: true }).fill(value);
       await press(card.getByRole('button', { name: 'Inspect', exact: true }));
       await expect(card.getByRole('status')).toContainText('Inspected');
       mkdirSync('test-results/screenshots', { recursive: true });

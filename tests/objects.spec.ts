@@ -135,10 +135,12 @@ test('the flight cameras: follow, overhead as in Figure 5, and Reset puts the ca
 
   // Overhead: straight above it, looking down.
   await page.getByLabel('Camera').selectOption({ label: 'Overhead (Figure 5)' });
-  await expect.poll(async () => {
-    const [{ camera }, at] = [await page.evaluate(() => window.octofield.view()), await airplane()];
-    return Math.hypot(camera.position[0] - at[0], camera.position[2] - at[2]) < 2 && camera.position[1] - at[1] > 40;
-  }).toBe(true);
+  await expect
+    .poll(async () => {
+      const [{ camera }, at] = [await page.evaluate(() => window.octofield.view()), await airplane()];
+      return Math.hypot(camera.position[0] - at[0], camera.position[2] - at[2]) < 2 && camera.position[1] - at[1] > 40;
+    })
+    .toBe(true);
   const png = await page.screenshot();
   mkdirSync('test-results/screenshots', { recursive: true });
   writeFileSync('test-results/screenshots/canyon-overhead.png', png);

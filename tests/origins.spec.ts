@@ -56,7 +56,9 @@ test.afterAll(async () => {
 
 /** A host page with `body`, whose script notes the element's `ready` and `error` events. */
 function hostPage(path: string, library: string, body: string): string {
-  pages.set(path, `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>A docs page</title><link rel="icon" href="data:,">
+  pages.set(
+    path,
+    `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>A docs page</title><link rel="icon" href="data:,">
     <script type="module" src="${library}"></script></head><body><h1>A docs page</h1>${body}
     <script type="module">
       window.events = [];
@@ -64,7 +66,8 @@ function hostPage(path: string, library: string, body: string): string {
         element.addEventListener('ready', () => window.events.push('ready'));
         element.addEventListener('error', (e) => window.events.push('error: ' + e.detail.message));
       }
-    </script></body></html>`);
+    </script></body></html>`,
+  );
   return `${HOST}${path}`;
 }
 
@@ -73,26 +76,35 @@ type Element = HTMLElement & { step(n: number): Promise<void>; stats: { steps: n
 
 test('a docs page on another origin runs the element and the iframe', async ({ page }) => {
   const errors = watchErrors(page);
-  await page.goto(hostPage('/docs.html', `${SITE}/lib/octofield-scene.js`,
-    `<octofield-scene height="300px"></octofield-scene>
-     <iframe src="${SITE}/embed.html?autoplay=0" width="640" height="300" style="border:0" title="octofield scene"></iframe>`));
+  await page.goto(
+    hostPage(
+      '/docs.html',
+      `${SITE}/lib/octofield-scene.js`,
+      `<octofield-scene height="300px"></octofield-scene>
+     <iframe src="${SITE}/embed.html?autoplay=0" width="640" height="300" style="border:0" title="octofield scene"></iframe>`,
+    ),
+  );
 
   await expect.poll(() => events(page)).toEqual(['ready']);
   const element = page.locator('octofield-scene');
-  expect(await element.evaluate(async (e: Element) => {
-    await e.step(30);
-    return e.stats?.steps;
-  })).toBe(30);
+  expect(
+    await element.evaluate(async (e: Element) => {
+      await e.step(30);
+      return e.stats?.steps;
+    }),
+  ).toBe(30);
   expect(distinctColors(await element.screenshot())).toBeGreaterThan(40);
 
   const frame = page.frameLocator('iframe');
   const embed = page.frames().find((f) => f.url().startsWith(`${SITE}/embed.html`))!;
   await embed.waitForFunction(() => window.octofield !== undefined);
   await embed.evaluate(() => window.octofield.ready);
-  expect(await embed.evaluate(async () => {
-    await window.octofield.step(30);
-    return window.octofield.stats()?.steps;
-  })).toBe(30);
+  expect(
+    await embed.evaluate(async () => {
+      await window.octofield.step(30);
+      return window.octofield.stats()?.steps;
+    }),
+  ).toBe(30);
   await expect(frame.getByRole('button', { name: 'Play' })).toBeVisible();
   await expect(element.locator('.message')).toBeHidden();
 
@@ -103,16 +115,32 @@ test('a docs page on another origin runs the element and the iframe', async ({ p
 
 test('a docs page whose element cannot start, or has a bad link, says why in the box and fires error', async ({ page }) => {
   const cases: [string, string, string, RegExp][] = [
-    ['/only-the-script.html', `${HOST}/copied/octofield-scene.js`, '', /could not start: the engine's script could not be loaded from .*\/copied\/assets\/worker-.*\.js \(404 Not Found\)/],
-    ['/wasm-without-cors.html', `${ELSEWHERE}/no-cors-wasm/octofield-scene.js`, '', /could not start: the engine's WebAssembly module could not be loaded from .*\.wasm \(its server did not answer, or does not allow this page to fetch it \(CORS\)\)/],
-    ['/bad-link.html', `${SITE}/lib/octofield-scene.js`, 'scene="#s=garbage!!"', /link could not be read \(the link is garbled.*\); showing the demo/],
+    [
+      '/only-the-script.html',
+      `${HOST}/copied/octofield-scene.js`,
+      '',
+      /could not start: the engine's script could not be loaded from .*\/copied\/assets\/worker-.*\.js \(404 Not Found\)/,
+    ],
+    [
+      '/wasm-without-cors.html',
+      `${ELSEWHERE}/no-cors-wasm/octofield-scene.js`,
+      '',
+      /could not start: the engine's WebAssembly module could not be loaded from .*\.wasm \(its server did not answer, or does not allow this page to fetch it \(CORS\)\)/,
+    ],
+    [
+      '/bad-link.html',
+      `${SITE}/lib/octofield-scene.js`,
+      'scene="#s=garbage!!"',
+      /link could not be read \(the link is garbled.*\); showing the demo/,
+    ],
   ];
   for (const [path, library, attributes, why] of cases) {
     await page.goto(hostPage(path, library, `<octofield-scene ${attributes}></octofield-scene>`));
     const message = page.locator('octofield-scene').locator('.message');
     await expect(message, path).toBeVisible();
     await expect(message, path).toHaveText(why);
-    await expect.poll(async () => (await events(page)).filter((e) => e.startsWith('error')), path)
+    await expect
+      .poll(async () => (await events(page)).filter((e) => e.startsWith('error')), path)
       .toEqual([`error: ${await message.textContent()}`]);
   }
   // The bad link's element still shows the demo.
@@ -123,9 +151,9 @@ test('a docs page whose element cannot start, or has a bad link, says why in the
 async function airplaneInPicture(frame: Frame): Promise<{ left: number; top: number; right: number; bottom: number }> {
   return frame.evaluate(() => {
     const { min, max } = window.octofield.view().objects[0].bounds;
-    const corners = [0, 1, 2, 3, 4, 5, 6, 7].map((i) => window.octofield.project([
-      i & 1 ? max[0] : min[0], i & 2 ? max[1] : min[1], i & 4 ? max[2] : min[2],
-    ]));
+    const corners = [0, 1, 2, 3, 4, 5, 6, 7].map((i) =>
+      window.octofield.project([i & 1 ? max[0] : min[0], i & 2 ? max[1] : min[1], i & 4 ? max[2] : min[2]]),
+    );
     const xs = corners.map((c) => c?.[0] ?? NaN);
     const ys = corners.map((c) => c?.[1] ?? NaN);
     return { left: Math.min(...xs), top: Math.min(...ys), right: Math.max(...xs), bottom: Math.max(...ys) };
@@ -151,11 +179,16 @@ test("the canyon's embed code, pasted into a docs page, follows the airplane, an
     await window.octofield.step(200);
   });
   // Once the camera has caught up: the airplane is in the picture, and more than a speck.
-  await expect.poll(async () => {
-    const box = await airplaneInPicture(embed);
-    const inside = box.left >= 0 && box.top >= 0 && box.right <= 640 && box.bottom <= 400;
-    return inside ? Math.round(Math.max(box.right - box.left, box.bottom - box.top)) : `outside: ${JSON.stringify(box)}`;
-  }, { timeout: 10_000 }).toBeGreaterThanOrEqual(40);
+  await expect
+    .poll(
+      async () => {
+        const box = await airplaneInPicture(embed);
+        const inside = box.left >= 0 && box.top >= 0 && box.right <= 640 && box.bottom <= 400;
+        return inside ? Math.round(Math.max(box.right - box.left, box.bottom - box.top)) : `outside: ${JSON.stringify(box)}`;
+      },
+      { timeout: 10_000 },
+    )
+    .toBeGreaterThanOrEqual(40);
   mkdirSync('test-results/screenshots', { recursive: true });
   writeFileSync('test-results/screenshots/canyon-embed.png', await page.locator('iframe').screenshot());
 

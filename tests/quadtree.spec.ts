@@ -12,7 +12,9 @@ async function openFigure(page: Page, hash = ''): Promise<void> {
 
 const leaves = (page: Page) => page.evaluate(() => window.octofieldFigure.leaves());
 const cells = (page: Page) =>
-  page.locator('rect.leaf').evaluateAll((rects) => rects.map((r) => `${r.getAttribute('x')},${r.getAttribute('y')},${r.getAttribute('width')}`).sort());
+  page
+    .locator('rect.leaf')
+    .evaluateAll((rects) => rects.map((r) => `${r.getAttribute('x')},${r.getAttribute('y')},${r.getAttribute('width')}`).sort());
 
 test('Figure 1 is a 6-object quadtree of depth 4, drawn without errors', async ({ page }) => {
   const errors = watchErrors(page);
@@ -61,9 +63,7 @@ test('hovering an empty leaf outlines its parent and the segments its direction 
   await openFigure(page);
   await page.getByLabel('Parent rule for empty leaves (Figure 3)').check();
   const leaf = page.locator('rect.leaf.empty[data-depth="4"]').first();
-  const [x, y, size, averaged] = await leaf.evaluate((r) =>
-    ['x', 'y', 'width', 'data-averaged'].map((a) => Number(r.getAttribute(a))),
-  );
+  const [x, y, size, averaged] = await leaf.evaluate((r) => ['x', 'y', 'width', 'data-averaged'].map((a) => Number(r.getAttribute(a))));
   await leaf.hover();
   const parent = page.locator('rect.parent-outline');
   await expect(parent).toHaveCount(1);
@@ -117,10 +117,15 @@ test('the link carries the whole state, and a bad link gives a message and Figur
   expect(reopened.params.max_per_leaf).toBe(4);
   expect(reopened.layers).toEqual(state.layers);
   expect(reopened.vertices.length).toBe(state.vertices.length);
-  reopened.vertices.forEach((v, i) => expect(v).toBeCloseTo(state.vertices[i], 2));
+  for (const [i, v] of reopened.vertices.entries()) expect(v).toBeCloseTo(state.vertices[i], 2);
   expect(await other.evaluate(() => window.octofieldFigure.leaves())).toBe(await leaves(page));
 
-  for (const bad of ['#n=6&d=8&s=1&c=1&l=cells&v=1,2,oops', '#n=-3&d=8&s=1&c=1&l=&v=0,0,1,1', '#garbage%%%', '#n=6&d=8&s=1&c=1&l=x&v=0,0,1,1']) {
+  for (const bad of [
+    '#n=6&d=8&s=1&c=1&l=cells&v=1,2,oops',
+    '#n=-3&d=8&s=1&c=1&l=&v=0,0,1,1',
+    '#garbage%%%',
+    '#n=6&d=8&s=1&c=1&l=x&v=0,0,1,1',
+  ]) {
     const p = await context.newPage();
     await openFigure(p, bad);
     await expect(p.getByRole('alert')).toContainText('could not be read');
@@ -188,7 +193,12 @@ type Box = { x: number; y: number; size: number };
 function meets(b: Box, [x1, y1, x2, y2]: number[]): boolean {
   const [dx, dy] = [x2 - x1, y2 - y1];
   let [t0, t1] = [0, 1];
-  for (const [p, q] of [[-dx, x1 - b.x], [dx, b.x + b.size - x1], [-dy, y1 - b.y], [dy, b.y + b.size - y1]]) {
+  for (const [p, q] of [
+    [-dx, x1 - b.x],
+    [dx, b.x + b.size - x1],
+    [-dy, y1 - b.y],
+    [dy, b.y + b.size - y1],
+  ]) {
     if (p === 0) {
       if (q < -1e-9) return false;
     } else if (p < 0) t0 = Math.max(t0, q / p);
@@ -207,7 +217,12 @@ test('in Figure 3, pointing at an empty leaf shows its own parent and exactly it
   await page.getByRole('button', { name: 'Figure 3' }).click();
   // The leaves tile the surrounding square, in SVG coordinates (y down).
   const leaves = await page.locator('rect.leaf').evaluateAll((rects) =>
-    rects.map((r) => ({ x: Number(r.getAttribute('x')), y: Number(r.getAttribute('y')), size: Number(r.getAttribute('width')), empty: r.classList.contains('empty') })),
+    rects.map((r) => ({
+      x: Number(r.getAttribute('x')),
+      y: Number(r.getAttribute('y')),
+      size: Number(r.getAttribute('width')),
+      empty: r.classList.contains('empty'),
+    })),
   );
   const root = { x: Math.min(...leaves.map((l) => l.x)), y: Math.min(...leaves.map((l) => l.y)) };
   const segments = await linesOf(page, 'g.segments line');
@@ -226,7 +241,12 @@ test('in Figure 3, pointing at an empty leaf shows its own parent and exactly it
   expect(picked.length).toBeGreaterThanOrEqual(3);
 
   const layers = ['Cells by depth (Figure 1)', 'Force of each leaf (Figure 2)'];
-  for (const on of [[false, false], [true, false], [false, true], [true, true]]) {
+  for (const on of [
+    [false, false],
+    [true, false],
+    [false, true],
+    [true, true],
+  ]) {
     for (const [i, layer] of layers.entries()) await page.getByLabel(layer).setChecked(on[i]);
     for (const leaf of picked.slice(0, 3)) {
       const rect = page.locator(`rect.leaf[x="${leaf.x}"][y="${leaf.y}"]`);
@@ -235,7 +255,8 @@ test('in Figure 3, pointing at an empty leaf shows its own parent and exactly it
       const want = parentOf(leaf);
       const outline = () => page.locator('rect.parent-outline').evaluate((r) => ['x', 'y', 'width'].map((a) => Number(r.getAttribute(a))));
       // The drawing keeps three decimals.
-      await expect.poll(async () => Math.max(...(await outline()).map((v, k) => Math.abs(v - [want.x, want.y, want.size][k]))), `layers ${on}`)
+      await expect
+        .poll(async () => Math.max(...(await outline()).map((v, k) => Math.abs(v - [want.x, want.y, want.size][k]))), `layers ${on}`)
         .toBeLessThan(0.002);
       // Exactly the segments that meet the parent, up to the drawing's rounding at its edges.
       const grown = { x: want.x - 0.002, y: want.y - 0.002, size: want.size + 0.004 };
@@ -243,8 +264,14 @@ test('in Figure 3, pointing at an empty leaf shows its own parent and exactly it
       const shown = (await linesOf(page, 'g.highlight line.segment.source')).map(String);
       const surely = segments.filter((s) => meets(shrunk, s)).map(String);
       const maybe = new Set(segments.filter((s) => meets(grown, s)).map(String));
-      expect(shown.filter((s) => !maybe.has(s)), `layers ${on}: shown but outside`).toEqual([]);
-      expect(surely.filter((s) => !shown.includes(s)), `layers ${on}: inside but not shown`).toEqual([]);
+      expect(
+        shown.filter((s) => !maybe.has(s)),
+        `layers ${on}: shown but outside`,
+      ).toEqual([]);
+      expect(
+        surely.filter((s) => !shown.includes(s)),
+        `layers ${on}: inside but not shown`,
+      ).toEqual([]);
       expect(await rect.getAttribute('data-averaged')).toBe(String(shown.length));
     }
   }
@@ -265,9 +292,13 @@ test('tabbing through Figure 3 moves through every part of the figure once, each
     const times: number[] = [];
     (window as unknown as { tabs: number[] }).tabs = times;
     let start = 0;
-    window.addEventListener('keydown', (e) => {
-      if (e.key === 'Tab') start = performance.now();
-    }, true);
+    window.addEventListener(
+      'keydown',
+      (e) => {
+        if (e.key === 'Tab') start = performance.now();
+      },
+      true,
+    );
     window.addEventListener('focusin', () => {
       document.body.getBoundingClientRect();
       times.push(performance.now() - start);
@@ -279,7 +310,11 @@ test('tabbing through Figure 3 moves through every part of the figure once, each
     const [where, outline, focused] = await page.evaluate(() => {
       const e = document.activeElement as SVGElement;
       const box = (r: Element | null) => r && ['x', 'y', 'width'].map((a) => r.getAttribute(a)).join(',');
-      return [e.dataset.leaf !== undefined ? `leaf ${e.dataset.leaf}` : `vertex ${e.dataset.vertex}`, box(document.querySelector('rect.focus-outline')), box(e)];
+      return [
+        e.dataset.leaf !== undefined ? `leaf ${e.dataset.leaf}` : `vertex ${e.dataset.vertex}`,
+        box(document.querySelector('rect.focus-outline')),
+        box(e),
+      ];
     });
     seen.push(where);
     // A focused empty leaf is the one the highlight is about.
@@ -345,7 +380,15 @@ test('the figure stays in view while stepping through the build', async ({ page 
 test('a link pasted into the open page opens its figure', async ({ page }) => {
   await openFigure(page);
   await page.evaluate(() => ((window as unknown as { samePage: boolean }).samePage = true));
-  const fourLink = await page.evaluate(() => location.href.replace(/#.*/, '') + '#' + location.hash.slice(1).replace(/^n=\d+/, 'n=4').replace(/&l=[^&]*/, '&l=arrows'));
+  const fourLink = await page.evaluate(
+    () =>
+      location.href.replace(/#.*/, '') +
+      '#' +
+      location.hash
+        .slice(1)
+        .replace(/^n=\d+/, 'n=4')
+        .replace(/&l=[^&]*/, '&l=arrows'),
+  );
   const atSix = await leaves(page);
   await page.goto(fourLink);
   await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().params.max_per_leaf)).toBe(4);
@@ -388,7 +431,13 @@ test('every stop of the keyboard on the page shows its focus, changing a ring of
       const e = document.activeElement as HTMLElement;
       const r = e.getBoundingClientRect();
       const name = e.getAttribute('aria-label') ?? e.textContent?.trim() ?? '';
-      return { what: `${e.tagName.toLowerCase()} ${e.id || e.getAttribute('class') || ''} ${name.slice(0, 40)}`, x: r.x, y: r.y, width: r.width, height: r.height };
+      return {
+        what: `${e.tagName.toLowerCase()} ${e.id || e.getAttribute('class') || ''} ${name.slice(0, 40)}`,
+        x: r.x,
+        y: r.y,
+        width: r.width,
+        height: r.height,
+      };
     });
     // Past the last stop focus leaves the page (to the browser's own controls), then comes back.
     if (focused.what === first || focused.what.startsWith('body')) break;
@@ -401,7 +450,8 @@ test('every stop of the keyboard on the page shows its focus, changing a ring of
     // As many as a ring 1 px wide around it would have.
     const perimeter = 2 * (focused.width + focused.height);
     const changed = changedAtThreeToOne(on, off);
-    if (changed < perimeter) weak.push(`${focused.what}: ${changed} pixels changed by 3:1, fewer than its perimeter of ${Math.round(perimeter)}`);
+    if (changed < perimeter)
+      weak.push(`${focused.what}: ${changed} pixels changed by 3:1, fewer than its perimeter of ${Math.round(perimeter)}`);
   }
   expect(stops).toBeGreaterThan(80);
   expect(weak).toEqual([]);

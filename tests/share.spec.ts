@@ -67,7 +67,10 @@ test('a kept scene that no longer opens is set aside, not lost, and the demo run
   await page.reload();
   await page.waitForFunction(() => window.octofield !== undefined);
   await page.evaluate(() => window.octofield.ready);
-  await expectMessage(page, /Your last scene could not be opened \(.*max_per_leaf.*\), so the demo runs; it is kept .* "octofield\.scene\.refused"/);
+  await expectMessage(
+    page,
+    /Your last scene could not be opened \(.*max_per_leaf.*\), so the demo runs; it is kept .* "octofield\.scene\.refused"/,
+  );
   expect(await page.evaluate(() => localStorage.getItem('octofield.scene.refused'))).toBe(refused);
   expect(await sceneOf(page)).toEqual(demo);
 });
@@ -115,7 +118,7 @@ test('every kind of bad link says why and keeps the last good scene', async ({ p
   const json = JSON.stringify(good);
   const link = fragment(json);
   const version = `"version":${good.version}`;
-  const nested = `{${version},"terrain":` + '['.repeat(5000) + ']'.repeat(5000) + '}';
+  const nested = `{${version},"terrain":${'['.repeat(5000)}${']'.repeat(5000)}}`;
   const bad: [string, string, RegExp][] = [
     ['truncated', link.slice(0, link.length - 20), /cut short or garbled/],
     ['garbled', '#s=!!not*base64$$', /garbled/],
@@ -143,11 +146,20 @@ test('markup in a name stays text', async ({ page }) => {
   const name = '<img src=x onerror="window.hacked=1">';
   const hostile = {
     ...scene,
-    objects: [{
-      name, mesh: { kind: 'builtin', model: 'box' }, moving: false, position: [20, 6, 0], rotation: [0, 0, 0, 1],
-      scale: 4, velocity: [0, 0, 0], thrust: 0, tessellate: null,
-      tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
-    }],
+    objects: [
+      {
+        name,
+        mesh: { kind: 'builtin', model: 'box' },
+        moving: false,
+        position: [20, 6, 0],
+        rotation: [0, 0, 0, 1],
+        scale: 4,
+        velocity: [0, 0, 0],
+        thrust: 0,
+        tessellate: null,
+        tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
+      },
+    ],
   };
   await page.goto(`./${fragment(JSON.stringify(hostile))}`);
   await page.evaluate(() => window.octofield.ready);
@@ -199,10 +211,14 @@ test("a link's model never takes the place of another model of the same name", a
   // comes in under a name of its own, and opening the link again fetches nothing more.
   const linked = { ...mine, objects: [{ ...mine.objects[0], mesh: { kind: 'imported', name: 'box.glb', url: 'models/box.glb' } }] };
   const fetched: string[] = [];
-  page.on('request', (r) => { if (r.url().endsWith('.glb')) fetched.push(r.url()); });
+  page.on('request', (r) => {
+    if (r.url().endsWith('.glb')) fetched.push(r.url());
+  });
   for (const round of [1, 2]) {
     await page.evaluate((hash) => (location.hash = hash), fragment(JSON.stringify(linked)));
-    await expect.poll(async () => (await sceneOf(page))!.objects[0].mesh).toEqual({ kind: 'imported', name: 'box.glb (2)', url: 'models/box.glb' });
+    await expect
+      .poll(async () => (await sceneOf(page))!.objects[0].mesh)
+      .toEqual({ kind: 'imported', name: 'box.glb (2)', url: 'models/box.glb' });
     // The model comes in behind the scene, and its object with it.
     await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
     expect(fetched.length).toBe(1);
@@ -241,12 +257,17 @@ async function turnTheView(page: Page, from: [number, number], by: [number, numb
   await page.mouse.move(from[0] + by[0], from[1] + by[1], { steps: 8 });
   await page.mouse.up();
   let last = '';
-  await expect.poll(async () => {
-    const now = JSON.stringify((await sceneOf(page))!.camera);
-    const still = now === last;
-    last = now;
-    return still;
-  }, { intervals: [500] }).toBe(true);
+  await expect
+    .poll(
+      async () => {
+        const now = JSON.stringify((await sceneOf(page))!.camera);
+        const still = now === last;
+        last = now;
+        return still;
+      },
+      { intervals: [500] },
+    )
+    .toBe(true);
 }
 
 test('a link and an embed keep the view the author turned to, and a fixed view stays put', async ({ page, browser, context }) => {
@@ -264,7 +285,11 @@ test('a link and an embed keep the view the author turned to, and a fixed view s
   const reader = await (await browser.newContext({ viewport: page.viewportSize() })).newPage();
   await open(reader, link.replace(/^https?:\/\/[^/]+\/[^#]*/, './?paused'));
   expect((await sceneOf(reader))!.camera).toEqual(turned);
-  for (const point of [[0, 0, 0], [40, 10, -30], [-45, 5, 40]] as [number, number, number][]) {
+  for (const point of [
+    [0, 0, 0],
+    [40, 10, -30],
+    [-45, 5, 40],
+  ] as [number, number, number][]) {
     const [here, there] = await Promise.all([page, reader].map((p) => p.evaluate((at) => window.octofield.project(at), point)));
     expect(Math.hypot(here![0] - there![0], here![1] - there![1]), `${point}`).toBeLessThan(1);
   }

@@ -185,7 +185,10 @@ export class App {
   /** Starts with the scene of the link, else the one kept from last time, else the cloud demo;
    * a link pasted into the address bar of the open page later is opened too. */
   async start(): Promise<void> {
-    window.addEventListener('hashchange', () => void this.openLink().then((why) => why && this.linkRefused(why, 'the scene you had runs on')));
+    window.addEventListener(
+      'hashchange',
+      () => void this.openLink().then((why) => why && this.linkRefused(why, 'the scene you had runs on')),
+    );
     const [presets, limits] = await Promise.all([this.runtime.presets(), this.runtime.engine.limits()]);
     this.presets = presets;
     this.panel = this.makePanel(limits);
@@ -200,7 +203,9 @@ export class App {
       } catch (error) {
         setSceneAside();
         const reason = error instanceof Error ? error.message : String(error);
-        this.messages.error(`Your last scene could not be opened (${reason}), so the demo runs; it is kept in this browser's storage as "${REFUSED_KEY}".`);
+        this.messages.error(
+          `Your last scene could not be opened (${reason}), so the demo runs; it is kept in this browser's storage as "${REFUSED_KEY}".`,
+        );
       }
     }
     if (fallback === 'the demo runs') await this.runtime.load(this.presets[0][1], false, 'frame');
@@ -212,36 +217,46 @@ export class App {
   }
 
   private makePanel(limits: Awaited<ReturnType<Runtime['engine']['limits']>>): Panel {
-    const panel = new Panel(this.root.querySelector<HTMLElement>('.panel')!, this.runtime.view, this.modelOptions, {
-      view: () =>
-        void this.runtime.applyView().then(() => {
-          this.showLegend();
-          const v = this.runtime.view;
-          if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
-            this.messages.info(`This octree has too many leaves to draw (more than ${limits.maxOverlayLeaves.toLocaleString('en')}): raise N or lower the depth limit to see it.`);
-          }
-        }),
-      preset: (name) => void this.loadPreset(name),
-      addModel: () => this.root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
-      addModelUrl: () => {
-        const url = window.prompt('The address of a .glb (same site, or one that allows it):');
-        if (url) void this.addModelFromUrl(url.trim());
+    const panel = new Panel(
+      this.root.querySelector<HTMLElement>('.panel')!,
+      this.runtime.view,
+      this.modelOptions,
+      {
+        view: () =>
+          void this.runtime.applyView().then(() => {
+            this.showLegend();
+            const v = this.runtime.view;
+            if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
+              this.messages.info(
+                `This octree has too many leaves to draw (more than ${limits.maxOverlayLeaves.toLocaleString('en')}): raise N or lower the depth limit to see it.`,
+              );
+            }
+          }),
+        preset: (name) => void this.loadPreset(name),
+        addModel: () => this.root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
+        addModelUrl: () => {
+          const url = window.prompt('The address of a .glb (same site, or one that allows it):');
+          if (url) void this.addModelFromUrl(url.trim());
+        },
+        commit: (edit) => void this.commit(edit),
+        select: (selection) => this.showGizmo(selection),
+        inspect: (object) => this.inspecting.inspectObject(object),
+        mode: (mode) => {
+          this.gizmoMode = mode;
+          this.showGizmo(this.panel?.edit.selected ?? null);
+        },
+        target: () => this.runtime.groundUnderTarget(),
+        pose: () => this.runtime.pose(),
+        camera: (kind) => this.chooseCamera(kind),
+        sceneBox: () => {
+          const box = this.runtime.terrain.bounds().expandByVector(new THREE.Vector3(0, 20, 0));
+          return { min: box.min.toArray(), max: box.max.toArray() };
+        },
       },
-      commit: (edit) => void this.commit(edit),
-      select: (selection) => this.showGizmo(selection),
-      inspect: (object) => this.inspecting.inspectObject(object),
-      mode: (mode) => {
-        this.gizmoMode = mode;
-        this.showGizmo(this.panel?.edit.selected ?? null);
-      },
-      target: () => this.runtime.groundUnderTarget(),
-      pose: () => this.runtime.pose(),
-      camera: (kind) => this.chooseCamera(kind),
-      sceneBox: () => {
-        const box = this.runtime.terrain.bounds().expandByVector(new THREE.Vector3(0, 20, 0));
-        return { min: box.min.toArray(), max: box.max.toArray() };
-      },
-    }, this.presets, limits, matchMedia(NARROW).matches);
+      this.presets,
+      limits,
+      matchMedia(NARROW).matches,
+    );
     const scene = this.runtime.scene();
     if (scene) panel.show(scene, this.runtime.stats()?.tree_depth ?? 1);
     return panel;
@@ -284,14 +299,25 @@ export class App {
     this.linkModels.abort();
     const opened: Opened = await openSceneText(this.runtime, text);
     for (const note of opened.notes) this.messages.info(note);
-    const signal = (this.linkModels = new AbortController()).signal;
-    void fetchModels(this.runtime, opened.models, {
-      progress: (model, fraction, bytes, cancel) =>
-        this.progress.update(model.url, `Fetching ${objectName(model.object)}${fraction === null ? ` (${(bytes / 2 ** 20).toFixed(1)} MiB)` : ''}`, fraction, cancel),
-      done: (model) => this.progress.done(model.url),
-      arrived: (model) => this.modelArrived(model),
-      failed: (message) => this.messages.error(message),
-    }, signal);
+    this.linkModels = new AbortController();
+    const signal = this.linkModels.signal;
+    void fetchModels(
+      this.runtime,
+      opened.models,
+      {
+        progress: (model, fraction, bytes, cancel) =>
+          this.progress.update(
+            model.url,
+            `Fetching ${objectName(model.object)}${fraction === null ? ` (${(bytes / 2 ** 20).toFixed(1)} MiB)` : ''}`,
+            fraction,
+            cancel,
+          ),
+        done: (model) => this.progress.done(model.url),
+        arrived: (model) => this.modelArrived(model),
+        failed: (message) => this.messages.error(message),
+      },
+      signal,
+    );
   }
 
   /** A link's model is in the engine: the scene as it is now is built again, which gives the
@@ -628,7 +654,9 @@ export class App {
       const doneAt = performance.now();
       this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, doneAt };
       const skipped = summary.skipped.length > 0 ? ` Skipped: ${summary.skipped.join('; ')}` : '';
-      this.messages.info(`Added ${display}: ${summary.triangles.toLocaleString('en')} triangles, as ${this.modelOptions.moving ? 'a moving object' : 'an obstacle'}.${skipped}`);
+      this.messages.info(
+        `Added ${display}: ${summary.triangles.toLocaleString('en')} triangles, as ${this.modelOptions.moving ? 'a moving object' : 'an obstacle'}.${skipped}`,
+      );
     } catch (error) {
       this.messages.error(`${display} could not be added: ${error instanceof Error ? error.message : String(error)}`);
     } finally {
@@ -650,7 +678,9 @@ export class App {
       name = safeDecode(address.pathname.split('/').pop() || '') || 'model';
       const { maxImportBytes } = await this.runtime.engine.limits();
       model = await fetchModel(url, maxImportBytes, fetching.signal, (fraction, bytes) =>
-        this.progress.update(url, `Fetching ${display}${fraction === null ? ` (${(bytes / 2 ** 20).toFixed(1)} MiB)` : ''}`, fraction, () => fetching.abort()),
+        this.progress.update(url, `Fetching ${display}${fraction === null ? ` (${(bytes / 2 ** 20).toFixed(1)} MiB)` : ''}`, fraction, () =>
+          fetching.abort(),
+        ),
       );
     } catch (error) {
       this.messages.error(`${display} could not be fetched: ${error instanceof Error ? error.message : String(error)}`);

@@ -48,7 +48,10 @@ export class Inspecting {
   ) {
     const s = runtime.stage;
     // A pixel's height in world units at distance 1: the labels' size on screen.
-    this.view = new InspectorView(s.scene, () => (2 * Math.tan(THREE.MathUtils.degToRad(s.camera.fov) / 2)) / Math.max(1, s.renderer.domElement.clientHeight));
+    this.view = new InspectorView(
+      s.scene,
+      () => (2 * Math.tan(THREE.MathUtils.degToRad(s.camera.fov) / 2)) / Math.max(1, s.renderer.domElement.clientHeight),
+    );
     this.card = new InspectCard(stage, {
       close: () => this.setActive(false),
       point: (p) => this.ask({ of: 'point', point: p }),
@@ -152,7 +155,8 @@ export class Inspecting {
       }
       this.draw();
     } catch (error) {
-      if (sequence === this.sequence) this.card.say(`Could not inspect it: ${error instanceof Error ? error.message : String(error)}. Try again once the scene runs.`);
+      if (sequence === this.sequence)
+        this.card.say(`Could not inspect it: ${error instanceof Error ? error.message : String(error)}. Try again once the scene runs.`);
     } finally {
       this.inFlight = false;
     }
@@ -164,9 +168,10 @@ export class Inspecting {
     if (!a) return;
     const at = 'point' in a ? a.point : a.position;
     const reach = ARROW_REACH * this.runtime.stage.camera.position.distanceTo(new THREE.Vector3(...at));
-    const accelerations: V3[] = 'point' in a
-      ? [a.resultant, ...a.fields.map((f) => f.acceleration), ...a.trees.map((t) => t.force)]
-      : [a.resultant, a.thrust, ...a.fields.map((f) => f.acceleration), ...a.hits.map((h) => h.force)];
+    const accelerations: V3[] =
+      'point' in a
+        ? [a.resultant, ...a.fields.map((f) => f.acceleration), ...a.trees.map((t) => t.force)]
+        : [a.resultant, a.thrust, ...a.fields.map((f) => f.acceleration), ...a.hits.map((h) => h.force)];
     const scale = inspectScale(Math.max(...accelerations.map((v) => Math.hypot(...v))), reach);
     if ('point' in a) {
       this.view.showPoint(a, scale, this.card.level);
@@ -209,7 +214,10 @@ export class Inspecting {
       const halfHeight = distance * Math.tan(THREE.MathUtils.degToRad(stage.camera.fov) / 2);
       const right = new THREE.Vector3(0, 1, 0).cross(back).normalize();
       const up = back.clone().cross(right);
-      const target = point.clone().addScaledVector(right, -free.x * halfHeight * stage.camera.aspect).addScaledVector(up, -free.y * halfHeight);
+      const target = point
+        .clone()
+        .addScaledVector(right, -free.x * halfHeight * stage.camera.aspect)
+        .addScaledVector(up, -free.y * halfHeight);
       camera = { kind: 'orbit', position: target.clone().addScaledVector(back, distance).toArray(), target: target.toArray() };
       this.runtime.setCamera(camera, 'adopt');
       stage.look(camera.position, camera.target);

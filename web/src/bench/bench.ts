@@ -54,8 +54,8 @@ async function run(): Promise<BenchResult[]> {
       times[k].push(performance.now() - t);
     });
   }
-  const [step, stepUnguarded] = (['world/step 100k particles', 'world/step 100k particles, guard off'] as const).map(
-    (name, k) => summary(name, times[k]),
+  const [step, stepUnguarded] = (['world/step 100k particles', 'world/step 100k particles, guard off'] as const).map((name, k) =>
+    summary(name, times[k]),
   );
   for (const engine of engines) engine.free();
   terrain.free();

@@ -14,7 +14,10 @@ export class Gizmo {
   private selection: Selection | null = null;
   private scene: Scene | null = null;
 
-  constructor(private readonly stage: Stage, private readonly commit: (edit: Edit) => void) {
+  constructor(
+    private readonly stage: Stage,
+    private readonly commit: (edit: Edit) => void,
+  ) {
     this.controls = new TransformControls(stage.camera, stage.renderer.domElement);
     stage.scene.add(this.proxy, this.controls.getHelper());
     // Its handles light up under the pointer and follow a drag: each is a change to draw.

@@ -46,9 +46,11 @@ export function remove(scene: Scene, s: Selection, pose: Pose): Scene {
   if (s.kind === 'emitter') return { ...scene, emitters: without(scene.emitters) };
   const c = scene.camera;
   const camera: Camera =
-    (c.kind !== 'follow' && c.kind !== 'overhead') || c.object < s.index ? c
-    : c.object === s.index ? { kind: 'orbit', ...pose }
-    : { ...c, object: c.object - 1 };
+    (c.kind !== 'follow' && c.kind !== 'overhead') || c.object < s.index
+      ? c
+      : c.object === s.index
+        ? { kind: 'orbit', ...pose }
+        : { ...c, object: c.object - 1 };
   return { ...scene, objects: without(scene.objects), camera };
 }
 

@@ -96,8 +96,7 @@ export class EngineClient {
       // Handled here: the page says what happened, the console need not.
       event.preventDefault();
       if (this.started) this.restart(event.message || 'the engine worker failed');
-      else
-        void whyNotLoaded(WORKER_URL).then((why) => this.fail(`the engine's script could not be loaded from ${WORKER_URL} (${why})`));
+      else void whyNotLoaded(WORKER_URL).then((why) => this.fail(`the engine's script could not be loaded from ${WORKER_URL} (${why})`));
     };
   }
 
@@ -182,7 +181,8 @@ export class EngineClient {
       .then(
         (loaded) => this.events.restarted(loaded, reason, crashed),
         (error: unknown) => {
-          if (this.usable) this.fail(`the engine could not be started again (${error instanceof Error ? error.message : String(error)}): reload the page`);
+          if (this.usable)
+            this.fail(`the engine could not be started again (${error instanceof Error ? error.message : String(error)}): reload the page`);
         },
       );
   }

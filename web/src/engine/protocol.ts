@@ -44,10 +44,7 @@ export type Request =
   | { kind: 'explain'; id: number; question: Question };
 
 /** What the inspector asks the engine. */
-export type Question =
-  | { of: 'point'; point: [number, number, number] }
-  | { of: 'object'; index: number }
-  | { of: 'memory' };
+export type Question = { of: 'point'; point: [number, number, number] } | { of: 'object'; index: number } | { of: 'memory' };
 
 /** The engine's answer to each question. */
 export interface Answers {

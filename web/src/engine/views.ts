@@ -32,11 +32,6 @@ export function copyUints(memory: WebAssembly.Memory, ptr: number, length: numbe
 }
 
 /** Copies `length` floats at `ptr` into `target` (which must be long enough). */
-export function readFloatsInto(
-  memory: WebAssembly.Memory,
-  ptr: number,
-  length: number,
-  target: Float32Array,
-): void {
+export function readFloatsInto(memory: WebAssembly.Memory, ptr: number, length: number, target: Float32Array): void {
   target.set(new Float32Array(memory.buffer, ptr, length));
 }

@@ -1,7 +1,26 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
 // blocks the page, and everything else talks to it through messages (protocol.ts).
-import init, { Engine, Library, checkModelUrl, checkScene, leafStride, limits as coreLimits, poseStride, scenePresets } from '../../pkg/octofield.js';
-import { NOT_FETCHED, type Answers, type ImportSummary, type Limits, type ObjectData, type Question, type Request, type Response, type TerrainData } from './protocol';
+import init, {
+  Engine,
+  Library,
+  checkModelUrl,
+  checkScene,
+  leafStride,
+  limits as coreLimits,
+  poseStride,
+  scenePresets,
+} from '../../pkg/octofield.js';
+import {
+  NOT_FETCHED,
+  type Answers,
+  type ImportSummary,
+  type Limits,
+  type ObjectData,
+  type Question,
+  type Request,
+  type Response,
+  type TerrainData,
+} from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
 import { LEAF_STRIDE, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
 
@@ -40,7 +59,8 @@ const ready = init({ module_or_path: WASM_URL })
 // why rather than waiting for answers that never come.
 ready.then(
   () => scope.postMessage({ kind: 'started', id: 0, error: null, limits }),
-  (error: unknown) => scope.postMessage({ kind: 'started', id: 0, error: error instanceof Error ? error.message : String(error), limits: null }),
+  (error: unknown) =>
+    scope.postMessage({ kind: 'started', id: 0, error: error instanceof Error ? error.message : String(error), limits: null }),
 );
 
 function positions(e: Engine, target?: Float32Array): Float32Array {
@@ -98,8 +118,16 @@ function load(id: number, scene: string, fresh: boolean): void {
   for (const o of objects ?? []) if (o.positions && o.indices) transfer.push(o.positions.buffer, o.indices.buffer);
   scope.postMessage(
     {
-      kind: 'loaded', id, scene: e.sceneJson(), rebuilt, terrain, objects,
-      leftOut: JSON.parse(e.leftOut()) as string[], positions: pos, poses: poses(e), buildMs,
+      kind: 'loaded',
+      id,
+      scene: e.sceneJson(),
+      rebuilt,
+      terrain,
+      objects,
+      leftOut: JSON.parse(e.leftOut()) as string[],
+      positions: pos,
+      poses: poses(e),
+      buildMs,
     },
     transfer,
   );
@@ -133,7 +161,9 @@ async function handle(request: Request): Promise<void> {
   if (request.kind === 'import') {
     // The importer refuses more, but only after the bytes are in WASM memory: refuse first.
     if (request.file.size > limits.maxImportBytes) {
-      throw new Error(`the model is too large: ${(request.file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of ${limits.maxImportBytes / 2 ** 20} MiB`);
+      throw new Error(
+        `the model is too large: ${(request.file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of ${limits.maxImportBytes / 2 ** 20} MiB`,
+      );
     }
     const bytes = new Uint8Array(await request.file.arrayBuffer());
     const summary = JSON.parse(library.importModel(request.name, bytes)) as ImportSummary;

@@ -32,7 +32,13 @@ export interface ViewSettings {
 }
 
 export const DEFAULT_VIEW: ViewSettings = {
-  boxes: false, arrows: false, minDepth: 1, maxDepth: 20, slice: 'none', slicePosition: 1, fields: true,
+  boxes: false,
+  arrows: false,
+  minDepth: 1,
+  maxDepth: 20,
+  slice: 'none',
+  slicePosition: 1,
+  fields: true,
 };
 
 type V3 = [number, number, number];
@@ -117,7 +123,10 @@ export class Runtime {
   private fps = 60;
   private stepMs = 0;
 
-  constructor(viewport: HTMLElement, private readonly events: RuntimeEvents = {}) {
+  constructor(
+    viewport: HTMLElement,
+    private readonly events: RuntimeEvents = {},
+  ) {
     this.stage = new Stage(viewport);
     this.terrain = new TerrainView(this.stage.scene, SUN_DIRECTION);
     this.particles = new ParticleView(this.stage.scene, SUN_DIRECTION);
@@ -332,9 +341,7 @@ export class Runtime {
   /** Runs `steps` steps now (after any under way); resolves once positions and stats are back. */
   async step(steps: number, stats = true): Promise<void> {
     while (this.inFlight) await this.inFlight;
-    const request = this.engine
-      .step(steps, this.recycled, this.recycledPoses, stats)
-      .then((s) => this.accepted(s, steps));
+    const request = this.engine.step(steps, this.recycled, this.recycledPoses, stats).then((s) => this.accepted(s, steps));
     this.recycled = null;
     this.recycledPoses = null;
     this.inFlight = request;
@@ -375,7 +382,10 @@ export class Runtime {
       for (const e of entries) this.hold('out of view', !e.isIntersecting);
     });
     seen.observe(element);
-    this.disposers.push(() => document.removeEventListener('visibilitychange', tab), () => seen.disconnect());
+    this.disposers.push(
+      () => document.removeEventListener('visibilitychange', tab),
+      () => seen.disconnect(),
+    );
   }
 
   /** Stops the clock, the drawing and the engine for good; requests after this reject. */

@@ -18,8 +18,11 @@ const MODEL_SIZE = 12;
 
 /** A name for the scene (no control characters, at most 80 characters) from a file name. */
 export function objectName(fileName: string): string {
-  // eslint-disable-next-line no-control-regex
-  const clean = fileName.replace(/[\u0000-\u001f\u007f]/g, '').trim().slice(0, 60);
+  const clean = fileName
+    // biome-ignore lint/suspicious/noControlCharactersInRegex: control characters are what it removes
+    .replace(/[\u0000-\u001f\u007f]/g, '')
+    .trim()
+    .slice(0, 60);
   return clean === '' ? 'model' : clean;
 }
 

@@ -218,7 +218,12 @@ export function fragmentOf(link: string | null): string {
 /** Loads the scene a link names into `runtime`, its models fetched behind it until `signal`
  * aborts; on a bad link says why, and loads the demo. Rejects, having said why, when no scene
  * can run at all (the engine's files did not load). */
-export async function loadLinked(runtime: Runtime, link: string | null, report: (message: string) => void, signal: AbortSignal): Promise<void> {
+export async function loadLinked(
+  runtime: Runtime,
+  link: string | null,
+  report: (message: string) => void,
+  signal: AbortSignal,
+): Promise<void> {
   const demo = async () => runtime.load((await runtime.presets())[0][1], true, 'frame');
   try {
     let json: string | null = null;
@@ -237,13 +242,18 @@ export async function loadLinked(runtime: Runtime, link: string | null, report: 
       return await demo();
     }
     for (const note of opened.notes) report(note);
-    void fetchModels(runtime, opened.models, {
-      arrived: async () => {
-        const scene = runtime.scene();
-        if (scene && !signal.aborted) await runtime.load(scene).catch((e: unknown) => report(reason(e)));
+    void fetchModels(
+      runtime,
+      opened.models,
+      {
+        arrived: async () => {
+          const scene = runtime.scene();
+          if (scene && !signal.aborted) await runtime.load(scene).catch((e: unknown) => report(reason(e)));
+        },
+        failed: report,
       },
-      failed: report,
-    }, signal);
+      signal,
+    );
   } catch (error) {
     report(`The scene could not start: ${reason(error)}.`);
     throw error;

@@ -70,13 +70,13 @@ export class FigurePage {
     const refocus = active?.dataset.vertex ?? active?.dataset.leaf ?? (active?.classList.contains('probe') ? 'probe' : undefined);
     this.figureBox.innerHTML = render(model, state, view);
     if (refocus !== undefined) {
-      const selector = refocus === 'probe' ? '.probe' : active?.dataset.vertex !== undefined ? `[data-vertex="${refocus}"]` : `[data-leaf="${refocus}"]`;
+      const selector =
+        refocus === 'probe' ? '.probe' : active?.dataset.vertex !== undefined ? `[data-vertex="${refocus}"]` : `[data-leaf="${refocus}"]`;
       this.figureBox.querySelector<SVGElement>(selector)?.focus();
     }
     const empty = model.leaves.filter((l) => l.count === 0).length;
     const summary = $('#summary');
-    summary.textContent =
-      `${model.leaves.length} leaves (${empty} empty), depth ${model.depth}, ${model.segments.length} segments.`;
+    summary.textContent = `${model.leaves.length} leaves (${empty} empty), depth ${model.depth}, ${model.segments.length} segments.`;
     if (state.layers.cells) {
       const depths = [...new Set(model.leaves.map((l) => l.depth))].sort((a, b) => a - b);
       const legend = document.createElement('span');
@@ -89,9 +89,10 @@ export class FigurePage {
       summary.appendChild(legend);
     }
     const level = view.level;
-    $('#level-text').textContent = level === null
-      ? 'Showing the finished tree.'
-      : `Level ${level} of ${model.depth}: ${model.nodes.filter((n) => n.depth === level && !n.leaf).length} cells split, each held more than N = ${state.params.max_per_leaf} segments.`;
+    $('#level-text').textContent =
+      level === null
+        ? 'Showing the finished tree.'
+        : `Level ${level} of ${model.depth}: ${model.nodes.filter((n) => n.depth === level && !n.leaf).length} cells split, each held more than N = ${state.params.max_per_leaf} segments.`;
     this.showProbe();
   }
 
@@ -122,9 +123,10 @@ export class FigurePage {
       return;
     }
     const leaf = this.model.probe(probe.x, probe.y);
-    out.textContent = leaf === null
-      ? 'The probe is outside the surrounding volume: no force.'
-      : `Leaf at depth ${leaf.depth}${leaf.surface ? ', holding surface' : ', empty'}: direction (${leaf.dx.toFixed(2)}, ${leaf.dy.toFixed(2)}), magnitude ${leaf.magnitude.toFixed(1)}. The dashed line is the path of a particle released there.`;
+    out.textContent =
+      leaf === null
+        ? 'The probe is outside the surrounding volume: no force.'
+        : `Leaf at depth ${leaf.depth}${leaf.surface ? ', holding surface' : ', empty'}: direction (${leaf.dx.toFixed(2)}, ${leaf.dy.toFixed(2)}), magnitude ${leaf.magnitude.toFixed(1)}. The dashed line is the path of a particle released there.`;
   }
 
   withParams(change: Partial<TreeParams>): FigureState {

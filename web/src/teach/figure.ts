@@ -82,8 +82,17 @@ export function compute(vertices: number[], closed: boolean, params: TreeParams,
   const leaves: LeafModel[] = [];
   for (let i = 0; i < l.length; i += FIGURE_LEAF_STRIDE) {
     leaves.push({
-      x: l[i], y: l[i + 1], size: l[i + 2], depth: l[i + 3], cx: l[i + 4], cy: l[i + 5],
-      count: l[i + 6], averagedFrom: l[i + 7], dx: l[i + 8], dy: l[i + 9], magnitude: l[i + 10],
+      x: l[i],
+      y: l[i + 1],
+      size: l[i + 2],
+      depth: l[i + 3],
+      cx: l[i + 4],
+      cy: l[i + 5],
+      count: l[i + 6],
+      averagedFrom: l[i + 7],
+      dx: l[i + 8],
+      dy: l[i + 9],
+      magnitude: l[i + 10],
     });
   }
   const n = f.nodes();

@@ -53,8 +53,10 @@ function arrow(cls: string, x: number, y: number, dx: number, dy: number, length
   const head = Math.min(length * 0.45, width * 6);
   const [bx, by] = [tx - dx * head, ty - dy * head];
   const [px, py] = [-dy * head * 0.5, dx * head * 0.5];
-  return `<g class="${cls}"><line x1="${f(x)}" y1="${Y(y)}" x2="${f(bx)}" y2="${Y(by)}" stroke-width="${f(width)}"/>` +
-    `<path d="M${f(tx)} ${Y(ty)}L${f(bx + px)} ${Y(by + py)}L${f(bx - px)} ${Y(by - py)}Z" stroke="none"/></g>`;
+  return (
+    `<g class="${cls}"><line x1="${f(x)}" y1="${Y(y)}" x2="${f(bx)}" y2="${Y(by)}" stroke-width="${f(width)}"/>` +
+    `<path d="M${f(tx)} ${Y(ty)}L${f(bx + px)} ${Y(by + py)}L${f(bx - px)} ${Y(by - py)}Z" stroke="none"/></g>`
+  );
 }
 
 /** The parent cell of a leaf (the paper's Figure 3 "quadrant highlighted by bold lines"). */
@@ -81,7 +83,9 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
   // A group, not an image: its leaves, vertices and probe can be focused, and an image's parts
   // are not there for assistive technology.
   const out: string[] = [`<svg xmlns="http://www.w3.org/2000/svg" viewBox="${viewBox}" role="group" aria-labelledby="figure-title">`];
-  out.push(`<title id="figure-title">A ${state.params.max_per_leaf}-object quadtree of depth ${model.depth} around a shape of ${model.segments.length} segments</title>`);
+  out.push(
+    `<title id="figure-title">A ${state.params.max_per_leaf}-object quadtree of depth ${model.depth} around a shape of ${model.segments.length} segments</title>`,
+  );
   out.push(`<style>${STYLE}</style>`);
   const building = view.level !== null;
 
@@ -90,12 +94,18 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
   if (!building) {
     model.leaves.forEach((l, i) => {
       const fill = state.layers.cells ? `style="fill:${depthColor(l.depth)}"` : '';
-      const label = l.count === 0
-        ? `Empty leaf at depth ${l.depth}: its direction is the average normal of its parent's ${l.averagedFrom} segments`
-        : `Leaf at depth ${l.depth} holding ${l.count} segments`;
+      const label =
+        l.count === 0
+          ? `Empty leaf at depth ${l.depth}: its direction is the average normal of its parent's ${l.averagedFrom} segments`
+          : `Leaf at depth ${l.depth} holding ${l.count} segments`;
       const focusable = l.count === 0 ? 'tabindex="0"' : '';
-      out.push(rect(`leaf ${l.count === 0 ? 'empty' : 'surface'}`, l,
-        `${fill} data-leaf="${i}" data-depth="${l.depth}" data-count="${l.count}" data-averaged="${l.averagedFrom}" ${focusable} role="img" aria-label="${label}"`));
+      out.push(
+        rect(
+          `leaf ${l.count === 0 ? 'empty' : 'surface'}`,
+          l,
+          `${fill} data-leaf="${i}" data-depth="${l.depth}" data-count="${l.count}" data-averaged="${l.averagedFrom}" ${focusable} role="img" aria-label="${label}"`,
+        ),
+      );
     });
   } else {
     out.push(...steps(model, state, view.level!));
@@ -103,7 +113,7 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
   out.push('</g>');
 
   out.push('<g class="segments">');
-  model.segments.forEach((s) => out.push(segment('segment', s)));
+  for (const s of model.segments) out.push(segment('segment', s));
   out.push('</g>');
   out.push(`<g class="highlight">${renderHighlight(model, state, view)}</g>`);
 
@@ -125,14 +135,18 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
   const n = state.vertices.length / 2;
   for (let i = 0; i < n; i++) {
     const [x, y] = [state.vertices[2 * i], state.vertices[2 * i + 1]];
-    out.push(`<circle class="vertex" data-vertex="${i}" cx="${f(x)}" cy="${Y(y)}" r="${f(v.size * 0.0055)}" tabindex="0" role="button" aria-label="Vertex ${i + 1} at ${x.toFixed(2)}, ${y.toFixed(2)}: drag or use the arrow keys to move it, Delete removes it"/>`);
+    out.push(
+      `<circle class="vertex" data-vertex="${i}" cx="${f(x)}" cy="${Y(y)}" r="${f(v.size * 0.0055)}" tabindex="0" role="button" aria-label="Vertex ${i + 1} at ${x.toFixed(2)}, ${y.toFixed(2)}: drag or use the arrow keys to move it, Delete removes it"/>`,
+    );
   }
   out.push('</g>');
 
   if (view.probe) {
     const path = model.trace(view.probe.x, view.probe.y);
     out.push(`<polyline class="path" points="${path.map(([x, y]) => `${f(x)},${Y(y)}`).join(' ')}"/>`);
-    out.push(`<circle class="probe" cx="${f(view.probe.x)}" cy="${Y(view.probe.y)}" r="${f(v.size * 0.014)}" tabindex="0" role="button" aria-label="Probe: drag it, or use the arrow keys, to see the leaf under it and the path a particle released there takes"/>`);
+    out.push(
+      `<circle class="probe" cx="${f(view.probe.x)}" cy="${Y(view.probe.y)}" r="${f(v.size * 0.014)}" tabindex="0" role="button" aria-label="Probe: drag it, or use the arrow keys, to see the leaf under it and the path a particle released there takes"/>`,
+    );
   }
   out.push('</svg>');
   return out.join('');
@@ -173,12 +187,17 @@ function steps(model: FigureModel, state: FigureState, level: number): string[] 
     out.push(rect(cls, node, `data-node-depth="${node.depth}" data-count="${node.count}"`));
     if (current) {
       const verdict =
-        node.count === 0 ? 'empty'
-        : splits ? `${node.count} > ${n}: split`
-        : node.count > n ? `${node.count} > ${n}, deepest: leaf`
-        : `${node.count} ≤ ${n}: leaf`;
+        node.count === 0
+          ? 'empty'
+          : splits
+            ? `${node.count} > ${n}: split`
+            : node.count > n
+              ? `${node.count} > ${n}, deepest: leaf`
+              : `${node.count} ≤ ${n}: leaf`;
       const size = node.size * 0.09;
-      out.push(`<text class="note" x="${f(node.x + node.size / 2)}" y="${Y(node.y + node.size / 2)}" style="font-size:${f(size)}px;stroke-width:${f(size * 0.15)}px">${verdict}</text>`);
+      out.push(
+        `<text class="note" x="${f(node.x + node.size / 2)}" y="${Y(node.y + node.size / 2)}" style="font-size:${f(size)}px;stroke-width:${f(size * 0.15)}px">${verdict}</text>`,
+      );
     }
   }
   return out;

@@ -43,7 +43,9 @@ function number(params: URLSearchParams, key: string, lo: number, hi: number, in
   if (text === null) throw new LinkError(`the link has no "${key}"`);
   const value = Number(text);
   if (!Number.isFinite(value) || value < lo || value > hi || (integer && !Number.isInteger(value))) {
-    throw new LinkError(`"${key}" in the link must be ${integer ? 'a whole number' : 'a number'} from ${lo} to ${hi}, not "${text.slice(0, 20)}"`);
+    throw new LinkError(
+      `"${key}" in the link must be ${integer ? 'a whole number' : 'a number'} from ${lo} to ${hi}, not "${text.slice(0, 20)}"`,
+    );
   }
   return value;
 }

@@ -32,7 +32,8 @@ export function describe(scene: Scene, s: Selection): string {
   }
   if (s.kind === 'emitter') {
     const e = scene.emitters[s.index];
-    const where = e.shape.kind === 'ball' ? `in this ball of radius ${e.shape.radius}` : `in a layer ${e.shape.thickness} deep over the terrain`;
+    const where =
+      e.shape.kind === 'ball' ? `in this ball of radius ${e.shape.radius}` : `in a layer ${e.shape.thickness} deep over the terrain`;
     return `Emitter ${s.index + 1}: ${e.count.toLocaleString('en')} particles, placed ${where} at the start.`;
   }
   const o = scene.objects[s.index];

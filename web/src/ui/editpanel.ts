@@ -140,17 +140,25 @@ export class EditPanel {
         });
     } else if (s.kind === 'emitter') {
       const e = scene.emitters[s.index];
-      new LogSlider(this.details, 'Particles of this emitter', this.fewest, this.most, (v) => commit((latest) => edit.setCount(latest, s.index, v))).set(e.count);
+      new LogSlider(this.details, 'Particles of this emitter', this.fewest, this.most, (v) =>
+        commit((latest) => edit.setCount(latest, s.index, v)),
+      ).set(e.count);
       if (e.shape.kind === 'ball') {
         const n = { radius: e.shape.radius };
-        this.details.add(n, 'radius', 0.5, 40, 0.1).name('Radius').onFinishChange((v: number) => commit((latest) => edit.setRadius(latest, s.index, v)));
+        this.details
+          .add(n, 'radius', 0.5, 40, 0.1)
+          .name('Radius')
+          .onFinishChange((v: number) => commit((latest) => edit.setRadius(latest, s.index, v)));
       }
     } else {
       const o = scene.objects[s.index];
       const n = { moving: o.moving };
-      this.details.add(n, 'moving').name('Moving').onChange((v: boolean) => {
-        commit((latest) => ({ ...latest, objects: latest.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) }));
-      });
+      this.details
+        .add(n, 'moving')
+        .name('Moving')
+        .onChange((v: boolean) => {
+          commit((latest) => ({ ...latest, objects: latest.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) }));
+        });
       new LogSlider(this.details, 'Scale', 0.01, 100, (v) => commit((latest) => edit.setScale(latest, s.index, v)), false).set(o.scale);
       this.details.add({ inspect: () => this.on.inspect(s.index) }, 'inspect').name('Inspect its forces');
     }

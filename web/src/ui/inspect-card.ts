@@ -61,7 +61,8 @@ export class InspectCard {
   private readonly hint: HTMLElement;
 
   constructor(parent: HTMLElement, on: InspectCardHandlers) {
-    const e = (this.element = document.createElement('section'));
+    this.element = document.createElement('section');
+    const e = this.element;
     e.className = 'inspect-card';
     e.setAttribute('aria-label', 'Inspector');
     e.hidden = true;
@@ -137,11 +138,12 @@ export class InspectCard {
 
   private sayLevel(): void {
     const d = this.level;
-    this.scrubberText.textContent = d === 0 ? 'off' : `depth ${d} of ${this.scrubber.max}: the cells around the point, with their pieces against N`;
+    this.scrubberText.textContent =
+      d === 0 ? 'off' : `depth ${d} of ${this.scrubber.max}: the cells around the point, with their pieces against N`;
   }
 
   showPoint(i: Inspection, scale: InspectScale, step: number): void {
-    this.inputs.forEach((input, a) => (input.value = String(Math.round(i.point[a] * 1000) / 1000)));
+    for (const [a, input] of this.inputs.entries()) input.value = String(Math.round(i.point[a] * 1000) / 1000);
     const deepest = Math.max(0, ...i.trees.map((t) => t.levels.length));
     this.scrubber.max = String(deepest);
     if (this.level > deepest) this.scrubber.value = String(deepest);
@@ -150,7 +152,10 @@ export class InspectCard {
     this.closer.hidden = false;
     // Once something is inspected, the card keeps to its numbers.
     this.hint.hidden = true;
-    const trees = i.trees.length === 0 ? '<p>No object’s volume holds this point: only the uniform fields act here.</p>' : i.trees.map(treeText).join('');
+    const trees =
+      i.trees.length === 0
+        ? '<p>No object’s volume holds this point: only the uniform fields act here.</p>'
+        : i.trees.map(treeText).join('');
     const rows = [
       ...i.trees.map((t) => row(INSPECTOR_COLORS.tree, `${t.name}'s leaf`, t.force)),
       ...i.fields.map((f) => row(FIELD_COLORS[f.kind], FIELD_NAMES[f.kind], f.acceleration)),
@@ -164,17 +169,24 @@ export class InspectCard {
       ${forces(rows)}
       <p class="scale">Arrows to one scale: 1 unit of length is ${num(1 / scale.perUnit)} units/s².</p>
       <p>${swatch(INSPECTOR_COLORS.path)}A particle released here at rest is at ${vec(end)} after 4 s, ${num(moved)} away (its path is drawn).</p>`;
-    this.say(`Inspected ${vec(i.point)}: ${i.trees.length} ${i.trees.length === 1 ? 'tree' : 'trees'}, resultant ${num(size(i.resultant))}.`);
+    this.say(
+      `Inspected ${vec(i.point)}: ${i.trees.length} ${i.trees.length === 1 ? 'tree' : 'trees'}, resultant ${num(size(i.resultant))}.`,
+    );
   }
 
   showBody(b: BodyInspection, scale: InspectScale, step: number): void {
     this.scrubberRow.hidden = true;
     this.closer.hidden = false;
     this.hint.hidden = true;
-    const hits = b.hits.length === 0
-      ? '<p>None of its samples is in another object’s volume: no field pushes it.</p>'
-      : b.hits.map((h) => `<h3>${swatch(INSPECTOR_COLORS.samples)}${escapeHtml(h.name)}</h3>
-        <p class="hit" data-object="${escapeHtml(h.name)}"><strong>${h.samples.length}</strong> samples in its volume, in ${h.leaves.length} ${h.leaves.length === 1 ? 'leaf' : 'leaves'}; the deepest hit at <strong>depth ${h.depth}</strong> sets the magnitude (outlined): force <strong>${num(size(h.force))}</strong>.</p>`).join('');
+    const hits =
+      b.hits.length === 0
+        ? '<p>None of its samples is in another object’s volume: no field pushes it.</p>'
+        : b.hits
+            .map(
+              (h) => `<h3>${swatch(INSPECTOR_COLORS.samples)}${escapeHtml(h.name)}</h3>
+        <p class="hit" data-object="${escapeHtml(h.name)}"><strong>${h.samples.length}</strong> samples in its volume, in ${h.leaves.length} ${h.leaves.length === 1 ? 'leaf' : 'leaves'}; the deepest hit at <strong>depth ${h.depth}</strong> sets the magnitude (outlined): force <strong>${num(size(h.force))}</strong>.</p>`,
+            )
+            .join('');
     const rows = [
       ...b.hits.map((h) => row(INSPECTOR_COLORS.tree, `${h.name}'s hit test`, h.force)),
       ...b.fields.map((f) => row(FIELD_COLORS[f.kind], FIELD_NAMES[f.kind], f.acceleration)),

@@ -49,13 +49,21 @@ export class Legend {
     if (view.fields) {
       const kinds = [...new Set(scene.fields.map((f) => f.kind))] as FieldKind[];
       for (const kind of kinds) {
-        rows.push(row(`border:2px solid ${hex(FIELD_COLORS[kind])}`, `${FIELD_NAMES[kind]} field`, 'box and arrows: where it acts, which way'));
+        rows.push(
+          row(`border:2px solid ${hex(FIELD_COLORS[kind])}`, `${FIELD_NAMES[kind]} field`, 'box and arrows: where it acts, which way'),
+        );
       }
     }
     if ((view.boxes || view.arrows) && overlay) {
       const { shallow, deep, emptyFade } = OVERLAY_COLORS;
       if (view.boxes) {
-        rows.push(row(`background:linear-gradient(90deg,${css(shallow)},${css(deep)})`, `Leaf boxes by depth, 1 to ${overlay.deepest}`, 'deeper is smaller and stronger'));
+        rows.push(
+          row(
+            `background:linear-gradient(90deg,${css(shallow)},${css(deep)})`,
+            `Leaf boxes by depth, 1 to ${overlay.deepest}`,
+            'deeper is smaller and stronger',
+          ),
+        );
         const faded = shallow.clone().lerp(new THREE.Color(1, 1, 1), emptyFade);
         rows.push(row(`border:2px solid ${css(shallow)}`, 'Leaf holding surface', 'pushes ten times as hard'));
         rows.push(row(`border:2px solid ${css(faded)}`, 'Empty leaf', "its parent's direction"));

@@ -18,7 +18,8 @@ function bytes(n: number): string {
  * smaller than the tree says so. */
 function ratio(dense: number, tree: number): string {
   const r = dense / Math.max(tree, 1);
-  const times = (x: number) => (x >= 1e6 ? x.toExponential(1).replace('e+', ' × 10^') : x >= 10 ? Math.round(x).toLocaleString('en') : x.toFixed(1));
+  const times = (x: number) =>
+    x >= 1e6 ? x.toExponential(1).replace('e+', ' × 10^') : x >= 10 ? Math.round(x).toLocaleString('en') : x.toFixed(1);
   return r >= 1 ? `${times(r)}× the tree` : `1/${times(1 / r)} of the tree`;
 }
 
@@ -30,7 +31,10 @@ export class MemoryPanel {
   private stale = true;
 
   /** `ask`: the engine's figures for the running scene. */
-  constructor(parent: HTMLElement, private readonly ask: () => Promise<TreeMemory[]>) {
+  constructor(
+    parent: HTMLElement,
+    private readonly ask: () => Promise<TreeMemory[]>,
+  ) {
     this.element = document.createElement('details');
     this.element.className = 'memory';
     const summary = document.createElement('summary');
@@ -60,13 +64,16 @@ export class MemoryPanel {
   }
 
   private show(trees: TreeMemory[]): void {
-    const head = '<thead><tr><th scope="col">Tree</th><th scope="col">Octree</th><th scope="col">Dense, finest leaf</th><th scope="col">Dense, same error</th></tr></thead>';
-    const rows = trees.map((t) => `<tr data-tree="${escapeHtml(t.name)}">
+    const head =
+      '<thead><tr><th scope="col">Tree</th><th scope="col">Octree</th><th scope="col">Dense, finest leaf</th><th scope="col">Dense, same error</th></tr></thead>';
+    const rows = trees.map(
+      (t) => `<tr data-tree="${escapeHtml(t.name)}">
       <th scope="row">${escapeHtml(t.name)}</th>
       <td>${bytes(t.tree_bytes)}</td>
       <td title="cells ${cell(t.finest_cell)} wide (depth ${t.finest_depth})">${bytes(t.dense_finest_bytes)}<br><span class="note">${ratio(t.dense_finest_bytes, t.tree_bytes)}, cells ${cell(t.finest_cell)} wide</span></td>
       <td title="cells ${cell(t.same_error_cell)} wide (depth ${t.same_error_depth}), the coarsest leaf at the surface">${bytes(t.dense_same_error_bytes)}<br><span class="note">${ratio(t.dense_same_error_bytes, t.tree_bytes)}, cells ${cell(t.same_error_cell)} wide</span></td>
-    </tr>`);
+    </tr>`,
+    );
     this.table.innerHTML = `<caption>A dense grid keeps a direction and a magnitude (16 bytes) in every cell: at the finest leaf's size, or at the coarsest surface leaf's (the same worst error at the surface as the tree).</caption>${head}<tbody>${rows.join('')}</tbody>`;
   }
 }

@@ -103,5 +103,4 @@ export class Progress {
     this.closed = true;
     this.box.hidden = true;
   }
-
 }

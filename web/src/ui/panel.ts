@@ -161,7 +161,10 @@ export class Panel {
     };
     const terrain = this.gui.addFolder('Terrain');
     add(terrain, 'preset', {
-      'Valley and ridge': 'valley_ridge', Canyon: 'canyon', 'Rolling hills': 'rolling', 'Sines (benchmark)': 'sines',
+      'Valley and ridge': 'valley_ridge',
+      Canyon: 'canyon',
+      'Rolling hills': 'rolling',
+      'Sines (benchmark)': 'sines',
     }).name('Preset');
     add(terrain, 'seed').min(0).step(1).name('Seed');
     add(terrain, 'size', 20, 400, 1).name('Size');

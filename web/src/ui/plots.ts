@@ -6,7 +6,16 @@ import type uPlot from 'uplot';
 import type { ShownStats } from '../runtime/runtime';
 
 /** The columns kept per step measured, in the CSV's order. */
-const COLUMNS = ['step', 'time_s', 'min_clearance', 'mean_clearance', 'penetrations', 'crossings_prevented', 'particles', 'step_ms'] as const;
+const COLUMNS = [
+  'step',
+  'time_s',
+  'min_clearance',
+  'mean_clearance',
+  'penetrations',
+  'crossings_prevented',
+  'particles',
+  'step_ms',
+] as const;
 type Column = (typeof COLUMNS)[number];
 
 /** The most rows kept: a long run drops its oldest. */
@@ -14,8 +23,20 @@ const MAX_ROWS = 100_000;
 
 /** The charts: a title, and the columns drawn in it against time, each in its colour. */
 const CHARTS: { title: string; series: [Column, string, string][] }[] = [
-  { title: 'Clearance over the terrain', series: [['min_clearance', 'minimum', '#c0271d'], ['mean_clearance', 'mean', '#2f6fdb']] },
-  { title: 'Through the surface, per step', series: [['penetrations', 'penetrations', '#c0271d'], ['crossings_prevented', "guard's prevented crossings", '#e07b16']] },
+  {
+    title: 'Clearance over the terrain',
+    series: [
+      ['min_clearance', 'minimum', '#c0271d'],
+      ['mean_clearance', 'mean', '#2f6fdb'],
+    ],
+  },
+  {
+    title: 'Through the surface, per step',
+    series: [
+      ['penetrations', 'penetrations', '#c0271d'],
+      ['crossings_prevented', "guard's prevented crossings", '#e07b16'],
+    ],
+  },
   { title: 'Particles in the scene', series: [['particles', 'particles', '#18a5a5']] },
   { title: 'Cost of a step (ms)', series: [['step_ms', 'step time', '#5b4a8a']] },
 ];
@@ -25,7 +46,10 @@ const HEIGHT = 110;
 
 export class Plots {
   readonly element: HTMLDetailsElement;
-  private readonly rows: Record<Column, (number | null)[]> = Object.fromEntries(COLUMNS.map((c) => [c, []])) as unknown as Record<Column, (number | null)[]>;
+  private readonly rows: Record<Column, (number | null)[]> = Object.fromEntries(COLUMNS.map((c) => [c, []])) as unknown as Record<
+    Column,
+    (number | null)[]
+  >;
   private charts: uPlot[] | null = null;
   private loading: Promise<void> | null = null;
   private redrawQueued = false;
@@ -89,7 +113,7 @@ export class Plots {
   private csv(): string {
     const lines = [COLUMNS.join(',')];
     for (let i = 0; i < this.rows.step.length; i++) lines.push(COLUMNS.map((c) => this.rows[c][i] ?? '').join(','));
-    return lines.join('\n') + '\n';
+    return `${lines.join('\n')}\n`;
   }
 
   private download(): void {
@@ -113,7 +137,8 @@ export class Plots {
 
   private update(): void {
     const time = this.rows.time_s as number[];
-    CHARTS.forEach((chart, k) => this.charts?.[k].setData([time, ...chart.series.map(([c]) => this.rows[c])] as uPlot.AlignedData));
+    for (const [k, chart] of CHARTS.entries())
+      this.charts?.[k].setData([time, ...chart.series.map(([c]) => this.rows[c])] as uPlot.AlignedData);
   }
 
   /** Makes the charts the first time the panel opens (uPlot fetched then), and brings them up

@@ -90,7 +90,11 @@ function onTop<T extends THREE.Object3D>(o: T): T {
 function cellEdges(cell: CellView, color: number, opacity = 1): THREE.LineSegments {
   const p: number[] = [];
   for (const corner of EDGES) {
-    p.push(cell.min[0] + (corner & 1 ? cell.size : 0), cell.min[1] + (corner & 2 ? cell.size : 0), cell.min[2] + (corner & 4 ? cell.size : 0));
+    p.push(
+      cell.min[0] + (corner & 1 ? cell.size : 0),
+      cell.min[1] + (corner & 2 ? cell.size : 0),
+      cell.min[2] + (corner & 4 ? cell.size : 0),
+    );
   }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(p, 3));
@@ -121,7 +125,10 @@ export class InspectorView {
 
   /** `pixel`: the height of a pixel in world units at distance 1 from the camera, for labels
    * that keep their size on screen. */
-  constructor(parent: THREE.Object3D, private readonly pixel: () => number) {
+  constructor(
+    parent: THREE.Object3D,
+    private readonly pixel: () => number,
+  ) {
     parent.add(this.group);
   }
 
@@ -145,7 +152,17 @@ export class InspectorView {
    * (the scrubber), or 0 for none. */
   showPoint(i: Inspection, scale: InspectScale, level: number): void {
     this.clear();
-    const report: InspectorReport = { kind: 'point', at: i.point, leaves: [], parents: [], highlighted: [], arrows: [], path: 0, hits: [], level: null };
+    const report: InspectorReport = {
+      kind: 'point',
+      at: i.point,
+      leaves: [],
+      parents: [],
+      highlighted: [],
+      arrows: [],
+      path: 0,
+      hits: [],
+      level: null,
+    };
     const labels: string[] = [];
     let cells = 0;
     for (const t of i.trees) {
@@ -153,7 +170,11 @@ export class InspectorView {
       frame.add(cellEdges(t.leaf, INSPECTOR_COLORS.leaf), cellFaces(t.leaf, INSPECTOR_COLORS.leaf));
       report.leaves.push({ name: t.name, ...this.worldBox(frame, t.leaf), depth: t.leaf.depth, surface: t.leaf.surface });
       const corner: V3 = [t.leaf.min[0] + t.leaf.size, t.leaf.min[1], t.leaf.min[2] + t.leaf.size];
-      const leafLabel = this.label(`${t.name}'s leaf: depth ${t.leaf.depth}, ${t.leaf.count} of N = ${t.max_per_leaf}, ${t.leaf.surface ? 'surface' : 'empty'}`, INSPECTOR_COLORS.leaf, corner);
+      const leafLabel = this.label(
+        `${t.name}'s leaf: depth ${t.leaf.depth}, ${t.leaf.count} of N = ${t.max_per_leaf}, ${t.leaf.surface ? 'surface' : 'empty'}`,
+        INSPECTOR_COLORS.leaf,
+        corner,
+      );
       // Below the box's corner, out of the way of the arrows that start in it.
       leafLabel.center.set(-0.05, 1.2);
       frame.add(leafLabel);
@@ -169,7 +190,9 @@ export class InspectorView {
           const kind = c.leaf ? (c.surface ? 'surface' : 'empty') : 'split';
           frame.add(cellEdges(c, INSPECTOR_COLORS.level[kind], 0.7));
           const text = `${c.count}/${t.max_per_leaf}${c.leaf ? '' : ' split'}`;
-          frame.add(this.label(text, INSPECTOR_COLORS.level[kind], [c.min[0] + c.size / 2, c.min[1] + c.size / 2, c.min[2] + c.size / 2], 13));
+          frame.add(
+            this.label(text, INSPECTOR_COLORS.level[kind], [c.min[0] + c.size / 2, c.min[1] + c.size / 2, c.min[2] + c.size / 2], 13),
+          );
           labels.push(text);
           cells++;
         }
@@ -191,7 +214,9 @@ export class InspectorView {
       // A dot every half second, so the path reads as a speed too.
       const dots = i.path.filter((_, k) => k % PATH_DOTS_EVERY === 0).map((p) => new THREE.Vector3(...p));
       const d = new THREE.BufferGeometry().setFromPoints(dots);
-      this.group.add(onTop(new THREE.Points(d, new THREE.PointsMaterial({ color: INSPECTOR_COLORS.path, size: 5, sizeAttenuation: false }))));
+      this.group.add(
+        onTop(new THREE.Points(d, new THREE.PointsMaterial({ color: INSPECTOR_COLORS.path, size: 5, sizeAttenuation: false }))),
+      );
       const end = i.path[i.path.length - 1];
       const label = this.label('path after 4 s', INSPECTOR_COLORS.path, end, 13);
       label.center.set(1.05, 1.1);
@@ -205,7 +230,17 @@ export class InspectorView {
    * they fell in, and the forces (the hit test's per object, the fields, its engine, their sum). */
   showBody(b: BodyInspection, scale: InspectScale): void {
     this.clear();
-    const report: InspectorReport = { kind: 'object', at: b.position, leaves: [], parents: [], highlighted: [], arrows: [], path: 0, hits: [], level: null };
+    const report: InspectorReport = {
+      kind: 'object',
+      at: b.position,
+      leaves: [],
+      parents: [],
+      highlighted: [],
+      arrows: [],
+      path: 0,
+      hits: [],
+      level: null,
+    };
     for (const hit of b.hits) {
       const frame = framed(hit.world_from_local);
       for (const leaf of hit.leaves) {
@@ -214,7 +249,9 @@ export class InspectorView {
       }
       this.group.add(frame);
       const g = new THREE.BufferGeometry().setFromPoints(hit.samples.map((p) => new THREE.Vector3(...p)));
-      this.group.add(onTop(new THREE.Points(g, new THREE.PointsMaterial({ color: INSPECTOR_COLORS.samples, size: 3, sizeAttenuation: false }))));
+      this.group.add(
+        onTop(new THREE.Points(g, new THREE.PointsMaterial({ color: INSPECTOR_COLORS.samples, size: 3, sizeAttenuation: false }))),
+      );
       report.hits.push({ name: hit.name, samples: hit.samples.length, leaves: hit.leaves.length, depth: hit.depth });
       this.arrow(report, scale, `${hit.name}'s hit test`, b.position, hit.force, INSPECTOR_COLORS.tree);
     }
@@ -227,7 +264,9 @@ export class InspectorView {
   /** A box of `frame` (placed, not yet in the scene) as it is in the world. */
   private worldBox(frame: THREE.Group, cell: CellView): { min: V3; max: V3 } {
     frame.updateMatrixWorld();
-    const box = new THREE.Box3(new THREE.Vector3(...cell.min), new THREE.Vector3(...cell.min).addScalar(cell.size)).applyMatrix4(frame.matrixWorld);
+    const box = new THREE.Box3(new THREE.Vector3(...cell.min), new THREE.Vector3(...cell.min).addScalar(cell.size)).applyMatrix4(
+      frame.matrixWorld,
+    );
     return { min: box.min.toArray(), max: box.max.toArray() };
   }
 
@@ -236,7 +275,10 @@ export class InspectorView {
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(corners, 3));
     const group = new THREE.Group();
-    const fill = new THREE.Mesh(g, new THREE.MeshBasicMaterial({ color: INSPECTOR_COLORS.triangles, opacity: 0.55, side: THREE.DoubleSide }));
+    const fill = new THREE.Mesh(
+      g,
+      new THREE.MeshBasicMaterial({ color: INSPECTOR_COLORS.triangles, opacity: 0.55, side: THREE.DoubleSide }),
+    );
     group.add(fill, new THREE.LineSegments(new THREE.WireframeGeometry(g), new THREE.LineBasicMaterial({ color: 0x5d4037, opacity: 0.9 })));
     return onTop(group);
   }
@@ -266,7 +308,10 @@ export class InspectorView {
     const g = new THREE.BufferGeometry();
     const s = 0.4;
     const [x, y, z] = at;
-    g.setAttribute('position', new THREE.Float32BufferAttribute([x - s, y, z, x + s, y, z, x, y - s, z, x, y + s, z, x, y, z - s, x, y, z + s], 3));
+    g.setAttribute(
+      'position',
+      new THREE.Float32BufferAttribute([x - s, y, z, x + s, y, z, x, y - s, z, x, y + s, z, x, y, z - s, x, y, z + s], 3),
+    );
     return onTop(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: INSPECTOR_COLORS.resultant })));
   }
 

@@ -8,7 +8,10 @@ const HORIZON = new THREE.Color(0xdce8f2);
 const ZENITH = '#7aa7d8';
 
 export class Sky {
-  constructor(private readonly scene: THREE.Scene, container: HTMLElement) {
+  constructor(
+    private readonly scene: THREE.Scene,
+    container: HTMLElement,
+  ) {
     container.style.background = `linear-gradient(to bottom, ${ZENITH} 0%, #b9d2ea 45%, #${HORIZON.getHexString()} 75%)`;
     scene.fog = new THREE.Fog(HORIZON, 250, 600);
   }

@@ -190,7 +190,10 @@ export class Stage {
     const k = dt === null ? 1 : 1 - Math.exp(-dt / 0.4);
     if (mode === 'follow') {
       flat.set(1, 0, 0).applyQuaternion(object.quaternion).setY(0).normalize();
-      wanted.copy(object.position).addScaledVector(flat, -FOLLOW_BEHIND).setY(wanted.y + FOLLOW_ABOVE);
+      wanted
+        .copy(object.position)
+        .addScaledVector(flat, -FOLLOW_BEHIND)
+        .setY(wanted.y + FOLLOW_ABOVE);
       this.camera.position.lerp(wanted, k);
       wanted.copy(object.position).addScaledVector(flat, FOLLOW_AHEAD);
     } else {
@@ -209,7 +212,10 @@ export class Stage {
   private key(e: KeyboardEvent): void {
     const c = this.controls;
     const turn: Record<string, [number, number]> = {
-      ArrowLeft: [KEY_TURN, 0], ArrowRight: [-KEY_TURN, 0], ArrowUp: [0, KEY_TURN], ArrowDown: [0, -KEY_TURN],
+      ArrowLeft: [KEY_TURN, 0],
+      ArrowRight: [-KEY_TURN, 0],
+      ArrowUp: [0, KEY_TURN],
+      ArrowDown: [0, -KEY_TURN],
     };
     if (e.key in turn && !e.shiftKey) {
       const [left, up] = turn[e.key];
@@ -262,7 +268,7 @@ export class Stage {
    * time since the last frame (ms): the controls ease by the same amount a second however many
    * frames it has, as they would at 60 frames a second. */
   render(dt: number): void {
-    this.controls.dampingFactor = 1 - Math.pow(1 - DAMPING_AT_60, (dt * 60) / 1000);
+    this.controls.dampingFactor = 1 - (1 - DAMPING_AT_60) ** ((dt * 60) / 1000);
     if (this.controls.update()) this.changed = true;
     if (!this.changed) return;
     this.changed = false;

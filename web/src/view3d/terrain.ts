@@ -40,7 +40,10 @@ function grid(positions: Float32Array) {
   const spacing = positions[3] - positions[0];
   const h = (i: number, j: number) => positions[3 * (j * n + i) + 1];
   return {
-    n, x0, z0, spacing,
+    n,
+    x0,
+    z0,
+    spacing,
     /** The height at (x, z), or -Infinity off the grid. */
     at(x: number, z: number): number {
       const [u, v] = [(x - x0) / spacing, (z - z0) / spacing];
@@ -83,7 +86,8 @@ function sunlight(positions: Float32Array, sun: THREE.Vector3): Float32Array | n
       const [a, b] = [Math.min(Math.floor(u), m - 2), Math.min(Math.floor(v), m - 2)];
       const [fu, fv] = [u - a, v - b];
       const c = (p: number, q: number) => coarse[Math.max(0, q) * m + Math.max(0, p)];
-      out[j * g.n + i] = m < 2 ? 1 : (c(a, b) * (1 - fu) + c(a + 1, b) * fu) * (1 - fv) + (c(a, b + 1) * (1 - fu) + c(a + 1, b + 1) * fu) * fv;
+      out[j * g.n + i] =
+        m < 2 ? 1 : (c(a, b) * (1 - fu) + c(a + 1, b) * fu) * (1 - fv) + (c(a, b + 1) * (1 - fu) + c(a + 1, b + 1) * fu) * fv;
     }
   }
   return out;
@@ -93,7 +97,10 @@ export class TerrainView {
   readonly mesh: THREE.Mesh<THREE.BufferGeometry, THREE.MeshLambertMaterial>;
 
   /** `sun`: the direction towards the light, in world space. */
-  constructor(parent: THREE.Object3D, private readonly sun: THREE.Vector3) {
+  constructor(
+    parent: THREE.Object3D,
+    private readonly sun: THREE.Vector3,
+  ) {
     const material = new THREE.MeshLambertMaterial({ vertexColors: true });
     this.mesh = new THREE.Mesh(new THREE.BufferGeometry(), material);
     // It takes the shadows of moving objects (when the stage draws them); its own are baked in.
