@@ -3,18 +3,20 @@
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { availableParallelism } from 'node:os';
 import { ELEMENT_PAGE_BUDGET, pageWeight } from './page-weight.mjs';
 
 const PORT = 4174;
 const executablePath =
   process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 
+/** A native benchmark's median in milliseconds (medians on both sides: this machine is shared,
+ * and a mean takes every hiccup of another process in). */
 function native(group, name) {
   const file = `crate/target/criterion/${group}/${name}/new/estimates.json`;
   if (!existsSync(file)) return null;
-  // Criterion reports the slope of its linear sampling where it has one, else the mean.
-  const estimates = JSON.parse(readFileSync(file, 'utf8'));
-  return (estimates.slope ?? estimates.mean).point_estimate / 1e6;
+  return JSON.parse(readFileSync(file, 'utf8')).median.point_estimate / 1e6;
 }
 
 // Its own process group, so that stopping it stops Vite too and leaves no server behind.
@@ -78,7 +80,7 @@ try {
   });
   const page = await browser.newPage();
   await page.goto(`http://localhost:${PORT}/bench.html`);
-  const results = await page.evaluate(() => window.benchResults);
+  const report = await page.evaluate(() => window.benchResults);
 
   // The app itself: drop the 1M-triangle model and time until its field is built and drawn,
   // while a frame-clock on the page notes the longest gap between animation frames.
@@ -125,24 +127,69 @@ try {
     customElements.whenDefined('octofield-scene').then(() => document.querySelector('octofield-scene').whenReady()),
   );
   await browser.close();
-  const rows = [
-    ['octree/build 130k triangles', native('octree', 'build 130k triangles'), 120, 'native target 120 ms'],
-    ['world/step 100k particles', native('world', 'step 100k particles'), 3, 'native target 3 ms, browser 4 ms'],
-    ['world/step 100k particles, guard off', native('world', 'step 100k particles, guard off'), 3, "the paper's field alone"],
-  ];
-  console.log('\nbenchmark                      native (ms)   WASM (ms)   WASM / native   target');
-  for (const [name, nativeMs, , target] of rows) {
-    const wasm = results.find((r) => r.name === name);
-    const ratio = nativeMs && wasm ? (wasm.meanMs / nativeMs).toFixed(2) : '–';
-    const n = nativeMs ? nativeMs.toFixed(2) : '(not run)';
-    console.log(`${name.padEnd(30)} ${n.padStart(11)} ${wasm.meanMs.toFixed(2).padStart(11)} ${ratio.padStart(15)}   ${target}; WASM within 1.6x`);
+  const wasm = (name) => report.results.find((r) => r.name === name)?.medianMs ?? null;
+  const ratio = (a, b) => (a != null && b != null ? a / b : null);
+  const mib = (bytes) => bytes / (1 << 20);
+  const ms = {
+    build_native: native('octree', 'build 130k triangles'),
+    build_native_all_threads: native('octree', 'build 130k triangles, all threads'),
+    build_wasm: wasm('octree/build 130k triangles'),
+    build_bvh_wasm: wasm('three-mesh-bvh/build 130k triangles'),
+    leaf_at_native: native('octree', 'leaf_at 100k random points'),
+    leaf_at_wasm: wasm('octree/leaf_at 100k random points'),
+    step_native: native('world', 'step 100k particles'),
+    step_native_all_threads: native('world', 'step 100k particles, all threads'),
+    step_native_guard_off: native('world', 'step 100k particles, guard off'),
+    floor_native: native('world', 'integrator alone 100k particles'),
+    step_wasm: wasm('world/step 100k particles'),
+    step_wasm_guard_off: wasm('world/step 100k particles, guard off'),
+    step_wasm_threads: report.threaded?.stepMs ?? null,
+    step_wasm_one_thread_of_threaded: report.threaded?.stepOneThreadMs ?? null,
+  };
+  const figures = {
+    wasm_native_ratio: {
+      build: ratio(ms.build_wasm, ms.build_native),
+      leaf_at: ratio(ms.leaf_at_wasm, ms.leaf_at_native),
+      step: ratio(ms.step_wasm, ms.step_native),
+    },
+    threads_speedup: {
+      step_native: ratio(ms.step_native, ms.step_native_all_threads),
+      step_browser: ratio(ms.step_wasm_one_thread_of_threaded, ms.step_wasm_threads),
+      build_native: ratio(ms.build_native, ms.build_native_all_threads),
+    },
+    threads: availableParallelism(),
+    step_over_floor: ratio(ms.step_native, ms.floor_native),
+    build_over_bvh: ratio(ms.build_wasm, ms.build_bvh_wasm),
+    tree_mib: mib(report.treeBytes),
+    tree_mib_without_guard_index: mib(report.treeBytes - report.pieceIndexBytes),
+    direction_error_deg: report.directionErrorDegrees,
+    wasm_gzip_kib: gzipSync(readFileSync('web/pkg/octofield_bg.wasm'), { level: 9 }).length / 1024,
+    wasm_raw_kib: readFileSync('web/pkg/octofield_bg.wasm').length / 1024,
+    ms,
+  };
+  writeFileSync('bench.json', JSON.stringify(figures, null, 2) + '\n');
+  const f = (x, digits = 2) => (x == null ? '(not measured)' : x.toFixed(digits));
+  const w = figures.wasm_native_ratio, t = figures.threads_speedup;
+  console.log(`\nfigures of one run (bench.json), each a ratio of times measured in this run, medians:`);
+  for (const [key, value, target, detail] of [
+    ['wasm_native_ratio.build', w.build, 'at most 1.3', `WASM ${f(ms.build_wasm)} ms, native ${f(ms.build_native)} ms`],
+    ['wasm_native_ratio.leaf_at', w.leaf_at, 'at most 1.3', `WASM ${f(ms.leaf_at_wasm)} ms, native ${f(ms.leaf_at_native)} ms per 100k`],
+    ['wasm_native_ratio.step', w.step, 'at most 1.3', `WASM ${f(ms.step_wasm)} ms, native ${f(ms.step_native)} ms`],
+    ['threads_speedup.step_native', t.step_native, 'at least 1.7', `1 thread ${f(ms.step_native)} ms, ${figures.threads} threads ${f(ms.step_native_all_threads)} ms`],
+    ['threads_speedup.step_browser', t.step_browser, 'at least 1.7', report.threaded ? `1 thread ${f(ms.step_wasm_one_thread_of_threaded)} ms, ${report.threaded.threads} threads ${f(ms.step_wasm_threads)} ms` : report.threadedMissing ?? 'no threaded module'],
+    ['threads_speedup.build_native', t.build_native, 'at least 1.7', `1 thread ${f(ms.build_native)} ms, ${figures.threads} threads ${f(ms.build_native_all_threads)} ms`],
+    ['step_over_floor', figures.step_over_floor, 'at most 3', `step ${f(ms.step_native)} ms, the integrator alone ${f(ms.floor_native)} ms, native, 1 thread`],
+    ['build_over_bvh', figures.build_over_bvh, 'at most 0.5', `octree ${f(ms.build_wasm)} ms, three-mesh-bvh ${f(ms.build_bvh_wasm)} ms, both in WASM/JS`],
+    ['tree_mib', figures.tree_mib, '', `of which the guard's piece lists ${f(mib(report.pieceIndexBytes))} MiB`],
+    ['tree_mib_without_guard_index', figures.tree_mib_without_guard_index, 'at most 2', 'the field alone: slots and jump table'],
+    ['direction_error_deg', figures.direction_error_deg, 'at most 0.01', 'worst over 100,000 random directions'],
+    ['wasm_gzip_kib', figures.wasm_gzip_kib, 'under 300', `the app's module, ${f(figures.wasm_raw_kib, 0)} KiB raw`],
+  ]) {
+    console.log(`  ${key.padEnd(30)} ${f(value, typeof value === 'number' && value < 0.1 ? 4 : 2).padStart(16)}   target ${target || '-'}; ${detail}`);
   }
-  const guardRatio = (on, off) => (on && off ? (on / off).toFixed(2) : '–');
-  const wasmStep = (name) => results.find((r) => r.name === name)?.medianMs;
   console.log(
     `\nthe guard's price, the step with it on over the step with it off (target at most 1.15): ` +
-      `native ${guardRatio(native('world', 'step 100k particles'), native('world', 'step 100k particles, guard off'))}, ` +
-      `WASM ${guardRatio(wasmStep('world/step 100k particles'), wasmStep('world/step 100k particles, guard off'))} (medians, measured in turns)`,
+      `native ${f(ratio(ms.step_native, ms.step_native_guard_off))}, WASM ${f(ratio(ms.step_wasm, ms.step_wasm_guard_off))} (WASM measured in turns)`,
   );
   console.log(
     `\nthe app, dropping a 1,000,000-triangle .glb: ${((drop.importMs + drop.fieldMs) / 1000).toFixed(2)} s from the drop to its field ` +

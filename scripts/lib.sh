@@ -144,3 +144,47 @@ ensure_chromium() {
   fi
   log "no Chromium at /usr/bin/chromium and no apt-get to install it: using Playwright's own browser (if missing, set CHROMIUM_PATH or run 'npx playwright install chromium')"
 }
+
+# As install_step, for a tool the build can do without: a failure says so in one line and
+# returns 1 instead of stopping the script.
+try_install_step() {
+  local what=$1 why=$2 estimate=$3 without=$4 start=$EPOCHSECONDS
+  shift 4
+  log "installing $what, $why ($estimate, once)"
+  if "$@"; then
+    log "installed $what in $((EPOCHSECONDS - start)) s"
+  else
+    log "installing $what failed ('$*') after $((EPOCHSECONDS - start)) s: $without"
+    return 1
+  fi
+}
+
+# The folder of the npm packages, which the tests of this file point elsewhere.
+node_modules_dir() { echo "${OCTOFIELD_NODE_MODULES:-$(root_dir)/node_modules}"; }
+
+# Prints the wasm-opt to use, or nothing (after a line saying why) when there is none: the
+# build goes on without it. It is npm's binaryen, pinned in package.json, and not Debian's:
+# Debian's binaryen 108 cannot parse what rustc emits today (reference types' table.fill).
+ensure_wasm_opt() {
+  local bin want
+  bin="$(node_modules_dir)/.bin/wasm-opt"
+  [ -x "$bin" ] && { echo "$bin"; return 0; }
+  want=$(awk -F'"' '$2 == "binaryen" { print $4; exit }' "$(root_dir)/package.json")
+  if command -v npm >/dev/null 2>&1 &&
+    try_install_step "binaryen $want (wasm-opt)" "which shrinks and speeds up the WASM modules" \
+      "npm downloads it: about 10 s" "building without wasm-opt" \
+      npm install --no-audit --no-fund --no-save --prefix "$(dirname "$(node_modules_dir)")" "binaryen@$want" >&2 &&
+    [ -x "$bin" ]; then
+    echo "$bin"
+    return 0
+  fi
+  log "no wasm-opt (npm's binaryen $want is not in $(node_modules_dir)): the WASM modules are built without it"
+}
+
+# "N KiB, N KiB gzipped" for a file (gzip -9, as a static host would serve it).
+wasm_size() {
+  local raw gz
+  raw=$(wc -c <"$1")
+  gz=$(gzip -9 -c "$1" | wc -c)
+  echo "$((raw / 1024)) KiB, $((gz / 1024)) KiB gzipped"
+}

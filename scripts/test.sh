@@ -15,8 +15,9 @@ ensure_wasm_toolchain
 
 step "cargo fmt --check" "run 'cargo fmt --manifest-path $manifest' to format the Rust code"
 cargo fmt --manifest-path $manifest -- --check
-step "cargo clippy (native, the schema check with its feature, and wasm32)" "fix the lints printed above"
+step "cargo clippy (native without and with threads, the schema check with its feature, and wasm32)" "fix the lints printed above"
 cargo clippy --manifest-path $manifest --all-targets --quiet -- -D warnings
+cargo clippy --manifest-path $manifest --all-targets --features threads --quiet -- -D warnings
 cargo clippy --manifest-path $manifest --features schema --test schema --quiet -- -D warnings
 cargo clippy --manifest-path $manifest --target wasm32-unknown-unknown --lib --quiet -- -D warnings
 # The tests run the crate as it ships, without features: the `schema` feature changes the types
@@ -25,6 +26,9 @@ cargo clippy --manifest-path $manifest --target wasm32-unknown-unknown --lib --q
 # current) is built with it.
 step "cargo test" "a Rust test failed (named above); run it alone with 'cargo test --manifest-path $manifest NAME'"
 cargo test --manifest-path $manifest --quiet
+step "the step on many threads, bit-identical to one (cargo test --features threads --test threads)" \
+  "run it alone with 'cargo test --manifest-path $manifest --features threads --test threads'"
+cargo test --manifest-path $manifest --features threads --test threads --quiet
 step "the TypeScript schema (cargo test --features schema --test schema)" \
   "regenerate it: UPDATE_SCHEMA=1 cargo test --manifest-path $manifest --features schema --test schema"
 cargo test --manifest-path $manifest --features schema --test schema --quiet

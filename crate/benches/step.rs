@@ -1,8 +1,9 @@
 //! One full step of the benchmark scene (`Scene::benchmark`): 100,000 particles located in the
 //! terrain's octree, summed with the uniform fields and integrated; and, apart, the measurement
-//! of all particles against the terrain that `World::stats` makes, and the step with the guard
-//! off, to price the guard.
-//! Run with `cargo bench --bench step`.
+//! of all particles against the terrain that `World::stats` makes, the step with the guard off
+//! (the guard's price), the integrator alone over the same particles (the floor a step is
+//! measured against), and with `threads` the step on every core.
+//! Run with `cargo bench --features threads --bench step`.
 //!
 //! The world is stepped 16 times first, so the particles have been sorted along the Morton
 //! curve once, as in any running world; the in-browser benchmark (web/src/bench) does the same.
@@ -22,22 +23,63 @@ fn world(guard: bool) -> World {
     world
 }
 
+/// A pool of `threads` threads with `threads`; without it everything runs on this one.
+#[cfg(feature = "threads")]
+type Pool = rayon::ThreadPool;
+#[cfg(not(feature = "threads"))]
+struct Pool;
+
+#[cfg(feature = "threads")]
+fn pool(threads: usize) -> Pool {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build();
+    pool.expect("a thread pool")
+}
+#[cfg(not(feature = "threads"))]
+fn pool(_threads: usize) -> Pool {
+    Pool
+}
+
+/// Runs `f` on `pool`'s threads (its cost, a few microseconds, in every timing alike).
+fn on<R: Send>(pool: &Pool, f: impl FnOnce() -> R + Send) -> R {
+    #[cfg(feature = "threads")]
+    return pool.install(f);
+    #[cfg(not(feature = "threads"))]
+    {
+        let Pool = pool;
+        f()
+    }
+}
+
 fn step(c: &mut Criterion) {
     let scene = Scene::benchmark();
     let mut world = world(true);
     let mut unguarded = self::world(false);
+    let one = pool(1);
     let mut group = c.benchmark_group("world");
     group.sample_size(30);
     group.throughput(Throughput::Elements(scene.emitters[0].count as u64));
     group.bench_function("stats (measure 100k particles)", |b| {
         b.iter(|| black_box(world.stats()))
     });
-    // The guard's cost: the same step with it on (the default) and off (the paper's field
-    // alone, its crossings still counted).
-    group.bench_function("step 100k particles", |b| b.iter(|| world.step()));
-    group.bench_function("step 100k particles, guard off", |b| {
-        b.iter(|| unguarded.step())
+    // One thread each: the guard's cost, the same step with it on (the default) and off (the
+    // paper's field alone, its crossings still counted); and the floor.
+    group.bench_function("step 100k particles", |b| {
+        b.iter(|| on(&one, || world.step()))
     });
+    group.bench_function("step 100k particles, guard off", |b| {
+        b.iter(|| on(&one, || unguarded.step()))
+    });
+    // Its own world, since it moves the particles as no step would.
+    let mut floor = self::world(true);
+    group.bench_function("integrator alone 100k particles", |b| {
+        b.iter(|| on(&one, || floor.integrate_only()))
+    });
+    if cfg!(feature = "threads") {
+        let all = pool(std::thread::available_parallelism().map_or(1, |n| n.get()));
+        group.bench_function("step 100k particles, all threads", |b| {
+            b.iter(|| on(&all, || world.step()))
+        });
+    }
     group.finish();
 }
 

@@ -11,12 +11,13 @@ fn tree(c: &mut Criterion) {
     let mesh = world.terrain_mesh();
     let tree = world.terrain_tree();
     println!(
-        "benchmark tree: {} triangles, {} nodes, {} leaves, depth {}, {:.2} MiB (a dense grid at the finest leaf size: {:.0} MiB)",
+        "benchmark tree: {} triangles, {} nodes, {} leaves, depth {}, {:.2} MiB of which {:.2} MiB the guard's piece lists (a dense grid at the finest leaf size: {:.0} MiB)",
         mesh.triangle_count(),
         tree.node_count(),
         tree.leaf_count(),
         tree.depth(),
         tree.memory_bytes() as f64 / (1 << 20) as f64,
+        tree.piece_index_bytes() as f64 / (1 << 20) as f64,
         tree.dense_grid_bytes() as f64 / (1 << 20) as f64,
     );
 

@@ -128,6 +128,29 @@ run_on_machine 'step "a step of ours" "do this to fix it"; false; echo "went on"
 check "any other failure: one line naming the command, the step and what to do" \
   "[ $rc -ne 0 ] && ! grep -q 'went on' <<<\"\$out\" && grep -q \"a step of ours: 'false' failed (exit 1). do this to fix it\" <<<\"\$out\""
 
+# wasm-opt (npm's binaryen): found in node_modules, installed with npm when missing, and when it
+# cannot be had the build goes on without it.
+make_machine 1.95.0 yes "$want" yes
+modules="$machine/node_modules"
+cat >"$machine/stubs/npm" <<STUB
+#!/usr/bin/env bash
+echo "npm \$*" >> "$calls"
+[ "\$NPM_WORKS" = yes ] || { echo "npm error network (stub)" >&2; exit 1; }
+mkdir -p "$modules/.bin" && printf '#!/usr/bin/env bash\n' > "$modules/.bin/wasm-opt" && chmod +x "$modules/.bin/wasm-opt"
+STUB
+chmod +x "$machine/stubs/npm"
+binaryen=$(awk -F'"' '$2 == "binaryen" { print $4; exit }' "$root/package.json")
+run_on_machine "export OCTOFIELD_NODE_MODULES='$modules' NPM_WORKS=no; echo \"found: \$(ensure_wasm_opt)\""
+check "no wasm-opt, npm fails: says so and goes on without it (exit 0)" \
+  "[ $rc -eq 0 ] && grep -q 'installing binaryen $binaryen (wasm-opt) failed' <<<\"\$out\" && grep -q 'built without it' <<<\"\$out\" && grep -qx 'found: ' <<<\"\$out\""
+run_on_machine "export OCTOFIELD_NODE_MODULES='$modules' NPM_WORKS=yes; echo \"found: \$(ensure_wasm_opt)\""
+check "no wasm-opt: installs the pinned binaryen $binaryen with npm, says how long, and uses it" \
+  "[ $rc -eq 0 ] && grep -q 'npm install .*binaryen@$binaryen' '$calls' && grep -q 'installed binaryen $binaryen (wasm-opt) in [0-9]* s' <<<\"\$out\" && grep -qx 'found: $modules/.bin/wasm-opt' <<<\"\$out\""
+: >"$calls"
+run_on_machine "export OCTOFIELD_NODE_MODULES='$modules' NPM_WORKS=yes; echo \"found: \$(ensure_wasm_opt)\""
+check "wasm-opt present: installs nothing, says nothing" \
+  "[ $rc -eq 0 ] && ! grep -q npm '$calls' && [ \"\$out\" = 'found: $modules/.bin/wasm-opt' ]"
+
 rm -rf "$sys/tmp."* 2>/dev/null
 if [ $failures -gt 0 ]; then
   echo "$failures fresh-machine check(s) failed"

@@ -19,4 +19,4 @@ pub use polyline::Polyline;
 pub use pose::Pose;
 pub use primitive::{Primitive, Segment, Triangle};
 pub use sweep::{Entry, segment_enters};
-pub use vector::Vector;
+pub use vector::{Vector, worst_direction_error_degrees};

@@ -210,6 +210,27 @@ mod octahedral {
     }
 }
 
+/// The largest angle, in degrees, between a direction and what comes back from its 30 bits,
+/// over `samples` seeded random directions: the figure `npm run bench` reports.
+pub fn worst_direction_error_degrees(samples: usize, seed: u64) -> f32 {
+    let mut rng = crate::rng::Rng::new(seed);
+    let mut worst = 0.0f32;
+    for _ in 0..samples {
+        let v = Vec3::new(
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        )
+        .normalize_or_zero();
+        if v != Vec3::ZERO {
+            let back = Vec3::decode_unit(v.encode_unit());
+            // From the dot and cross products of the unit vectors: exact at small angles.
+            worst = worst.max(back.cross(v).length().atan2(back.dot(v)).to_degrees());
+        }
+    }
+    worst
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -228,7 +249,6 @@ mod tests {
     #[test]
     fn any_direction_survives_encoding_closely() {
         let mut rng = Rng::new(5);
-        let mut worst = 0.0f32;
         for _ in 0..100_000 {
             let v = Vec3::new(
                 rng.range(-1.0, 1.0),
@@ -242,9 +262,6 @@ mod tests {
             let bits = v.encode_unit();
             assert!(bits < 1 << 30);
             let back = Vec3::decode_unit(bits);
-            // The angle between them, from the dot and cross products of the unit vectors.
-            let angle = back.cross(v).length().atan2(back.dot(v)).to_degrees();
-            worst = worst.max(angle);
             assert!(
                 (back.length() - 1.0).abs() < 1e-6,
                 "{back}: length {}",
@@ -256,6 +273,7 @@ mod tests {
                 "{w}"
             );
         }
+        let worst = worst_direction_error_degrees(100_000, 5);
         assert!(worst < 0.01, "worst error {worst} degrees");
         println!("worst direction error {worst} degrees");
     }

@@ -345,6 +345,13 @@ impl<P: Primitive> Tree<P> {
             + self.jump.memory_bytes()
     }
 
+    /// Bytes of `memory_bytes` that are the surface leaves' piece lists (`starts` and
+    /// `pieces`), which only the exact checks read: the guard's index.
+    pub fn piece_index_bytes(&self) -> usize {
+        std::mem::size_of_val(self.starts.as_slice())
+            + std::mem::size_of_val(self.pieces.as_slice())
+    }
+
     /// Bytes a dense grid of `(direction, magnitude)` cells at the deepest leaf's size would take.
     pub fn dense_grid_bytes(&self) -> u128 {
         self.dense_grid_bytes_at(self.deepest)

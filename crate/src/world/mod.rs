@@ -129,8 +129,9 @@ struct Scratch {
     /// Per field object: its motion over the substep, and where the particle being moved was.
     motions: Vec<Motion>,
     located: Vec<Located>,
-    /// The particles of a substep that need the guard's exact check, and where they started.
-    pending: Vec<(u32, Vec3)>,
+    /// One per `CHUNK` of particles: the field's pass over it (a task of its own with
+    /// `threads`), and its particles that need the guard's exact check.
+    chunks: Vec<Chunk>,
     /// A body's triangles in world space, and in another object's frame.
     triangles: Vec<Triangle>,
     local: Vec<Triangle>,
@@ -383,6 +384,26 @@ impl World {
         self.step_with(None);
     }
 
+    /// What a step is measured against (crate/benches/step.rs): its substeps of the integrator
+    /// and the uniform fields over the same particles, with no field object looked up and no
+    /// guard. It moves the particles as no step would: for benchmarks only.
+    pub fn integrate_only(&mut self) {
+        let settings = self.scene.step;
+        let h = settings.dt / settings.substeps as f32;
+        let damping = integrate::damping(settings.drag, h);
+        let particles = &mut self.particles;
+        for _ in 0..settings.substeps {
+            for (p, v) in particles
+                .positions
+                .iter_mut()
+                .zip(&mut particles.velocities)
+            {
+                let a = self.fields.acceleration_at(*p);
+                integrate::advance(p, v, a, h, damping);
+            }
+        }
+    }
+
     /// As `step`, calling `watch` after every substep with the world as it is then and where
     /// things were before the substep: for checks that look at each substep's motion (the
     /// tests' crossing checker). Copies the positions each substep, so it is for tests.
@@ -449,8 +470,8 @@ impl World {
         }
         scratch.located.clear();
         scratch.located.resize(objects.len(), Located::OUTSIDE);
-        let (motions, located, pending) =
-            (&scratch.motions, &mut scratch.located, &mut scratch.pending);
+        let (motions, located, chunks) =
+            (&scratch.motions, &mut scratch.located, &mut scratch.chunks);
         let mover = Mover {
             objects,
             fields,
@@ -459,9 +480,9 @@ impl World {
             damping,
         };
         if guard {
-            seen.crossings += mover.run::<true>(particles, located, pending);
+            seen.crossings += mover.run::<true>(particles, located, chunks);
         } else {
-            mover.run::<false>(particles, located, pending);
+            mover.run::<false>(particles, located, chunks);
         }
     }
 
@@ -668,6 +689,20 @@ struct Mover<'a> {
     damping: f32,
 }
 
+/// Particles per chunk of the field's pass. With `threads` each chunk is one rayon task; its
+/// particles for the guard's exact check are kept apart and read in chunk order, so what a step
+/// does does not depend on the number of threads (each particle's move reads only the objects,
+/// and no float is summed across particles).
+const CHUNK: usize = 4096;
+
+/// A chunk's own scratch: where its particle was in each field object, and its particles that
+/// need the guard's exact check, with where they started.
+#[derive(Clone, Debug, Default)]
+struct Chunk {
+    located: Vec<Located>,
+    pending: Vec<(u32, Vec3)>,
+}
+
 impl Mover<'_> {
     /// Moves every particle by the fields; with `GUARD`, then checks and corrects it
     /// (`guard::particle`). Returns the crossings the guard stopped. Separate instances for
@@ -678,19 +713,16 @@ impl Mover<'_> {
         &self,
         particles: &mut Particles,
         located: &mut [Located],
-        pending: &mut Vec<(u32, Vec3)>,
+        chunks: &mut Vec<Chunk>,
     ) -> u32 {
-        pending.clear();
-        if GUARD {
-            pending.reserve(particles.len());
-        }
+        chunks.resize_with(particles.len().div_ceil(CHUNK), Chunk::default);
         if self.objects.len() == 1 {
-            self.field_pass::<GUARD, false>(particles, located, pending);
+            self.field_pass::<GUARD, false>(particles, chunks);
         } else {
-            self.field_pass::<GUARD, true>(particles, located, pending);
+            self.field_pass::<GUARD, true>(particles, chunks);
         }
         let mut crossings = 0;
-        for &(i, from) in pending.iter() {
+        for &(i, from) in chunks.iter().flat_map(|c| &c.pending) {
             for (object, at) in self.objects.iter().zip(located.iter_mut()) {
                 *at = object.located_force(from).1;
             }
@@ -701,28 +733,59 @@ impl Mover<'_> {
         crossings
     }
 
-    /// The field's pass over the particles: each one's acceleration, its move, and with
-    /// `GUARD` the inline test that nearly every particle passes (`guard::stayed`); the others
-    /// go into `pending`, with where they started, for the exact check after the pass.
-    #[inline(always)]
+    /// The field's pass over every chunk of particles, on rayon's threads with `threads`.
     fn field_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
         particles: &mut Particles,
-        located: &mut [Located],
-        pending: &mut Vec<(u32, Vec3)>,
+        chunks: &mut [Chunk],
     ) {
+        #[cfg(feature = "threads")]
+        use rayon::prelude::*;
+        let (positions, velocities) = (&mut particles.positions, &mut particles.velocities);
+        #[cfg(feature = "threads")]
+        let (positions, velocities, chunks) = (
+            positions.par_chunks_mut(CHUNK),
+            velocities.par_chunks_mut(CHUNK),
+            chunks.par_iter_mut(),
+        );
+        #[cfg(not(feature = "threads"))]
+        let (positions, velocities, chunks) = (
+            positions.chunks_mut(CHUNK),
+            velocities.chunks_mut(CHUNK),
+            chunks.iter_mut(),
+        );
+        positions.zip(velocities).zip(chunks).enumerate().for_each(
+            |(k, ((positions, velocities), chunk))| {
+                self.chunk_pass::<GUARD, OBJECTS>(k * CHUNK, positions, velocities, chunk)
+            },
+        );
+    }
+
+    /// The field's pass over one chunk, whose first particle is number `first`: each one's
+    /// acceleration, its move, and with `GUARD` the inline test that nearly every particle
+    /// passes (`guard::stayed`); the others go into the chunk's `pending`, with where they
+    /// started, for the exact check after the pass.
+    #[inline(always)]
+    fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
+        &self,
+        first: usize,
+        positions: &mut [Vec3],
+        velocities: &mut [Vec3],
+        chunk: &mut Chunk,
+    ) {
+        chunk.pending.clear();
+        chunk.located.clear();
+        chunk.located.resize(self.objects.len(), Located::OUTSIDE);
+        if GUARD {
+            chunk.pending.reserve(positions.len());
+        }
         // The terrain (always first, never moved) gets the lookup of most scenes to itself,
         // outside the loop over the other objects.
         let (terrain, others) = self.objects.split_first().expect("a world has its terrain");
-        let (terrain, others_located) = (terrain.tree(), &mut located[1..]);
+        let (terrain, others_located) = (terrain.tree(), &mut chunk.located[1..]);
         let (fields, h, damping) = (self.fields, self.h, self.damping);
         let others_moved = &self.motions[1..];
-        for (i, (p, v)) in particles
-            .positions
-            .iter_mut()
-            .zip(&mut particles.velocities)
-            .enumerate()
-        {
+        for (i, (p, v)) in positions.iter_mut().zip(velocities).enumerate() {
             let from = *p;
             let mut a = fields.acceleration_at(from);
             let mut start = Located::OUTSIDE;
@@ -750,7 +813,7 @@ impl Mover<'_> {
                 let settled = guard::stayed(terrain, &start, from, *p)
                     && (!OBJECTS || guard::settled(others, others_moved, others_located, from, *p));
                 if !settled {
-                    pending.push((i as u32, from));
+                    chunk.pending.push(((first + i) as u32, from));
                 }
             }
         }

@@ -109,6 +109,11 @@ impl Particles {
                 let code = spread(q.x as u32) | spread(q.y as u32) << 1 | spread(q.z as u32) << 2;
                 (code as u64) << 32 | i as u64
             }));
+        // Every key is distinct (it ends in the particle's number), so any sort, on any number
+        // of threads, puts them in the one same order.
+        #[cfg(feature = "threads")]
+        rayon::slice::ParallelSliceMut::par_sort_unstable(&mut self.keys[..]);
+        #[cfg(not(feature = "threads"))]
         self.keys.sort_unstable();
         for buffer in [&mut self.positions, &mut self.velocities] {
             self.spare.clear();

@@ -1,7 +1,18 @@
 // The in-browser benchmark: the same scene and the same measurements as the native criterion
 // benches (crate/benches), timed with performance.now(). `npm run bench` runs this page in
 // headless Chromium and prints its figures beside the native ones.
+import { BufferAttribute, BufferGeometry } from 'three';
+import { MeshBVH } from 'three-mesh-bvh';
 import init, { BenchTerrain, Engine, Library, benchmarkScene } from '../../pkg/octofield.js';
+
+/** What the page measures: times, and the benchmark tree's figures that are not times. */
+export interface BenchReport {
+  results: BenchResult[];
+  /** All the tree keeps, and of it the guard's piece lists (`Tree::piece_index_bytes`). */
+  treeBytes: number;
+  pieceIndexBytes: number;
+  directionErrorDegrees: number;
+}
 
 export interface BenchResult {
   name: string;
@@ -32,10 +43,37 @@ function summary(name: string, times: number[]): BenchResult {
   };
 }
 
-async function run(): Promise<BenchResult[]> {
+/** Times `fs` in turns, `warmup` rounds and then `iterations`, so that a machine whose speed
+ * drifts weighs on each alike. */
+function inTurns(names: string[], warmup: number, iterations: number, fs: (() => void)[]): BenchResult[] {
+  const times: number[][] = fs.map(() => []);
+  for (let i = 0; i < warmup + iterations; i++) {
+    fs.forEach((f, k) => {
+      const t = performance.now();
+      f();
+      if (i >= warmup) times[k].push(performance.now() - t);
+    });
+  }
+  return names.map((name, k) => summary(name, times[k]));
+}
+
+async function run(): Promise<BenchReport> {
   await init();
   const terrain = new BenchTerrain();
-  const build = measure('octree/build 130k triangles', 2, 12, () => terrain.buildTree());
+  // three-mesh-bvh's BVH (its defaults) of the same triangles beside the octree's build.
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new BufferAttribute(terrain.positions(), 3));
+  geometry.setIndex(new BufferAttribute(terrain.indices(), 1));
+  const index = geometry.index!.array.slice();
+  const [build, bvh] = inTurns(['octree/build 130k triangles', 'three-mesh-bvh/build 130k triangles'], 2, 12, [
+    () => terrain.buildTree(),
+    () => {
+      // The BVH reorders the index in place: each build starts from the mesh's own order.
+      geometry.index!.array.set(index);
+      new MeshBVH(geometry);
+    },
+  ]);
+  const leafAt = measure('octree/leaf_at 100k random points', 5, 40, () => terrain.leafAtAll());
   const unguarded = JSON.parse(benchmarkScene());
   unguarded.step.guard = false;
   const engines = [benchmarkScene(), JSON.stringify(unguarded)].map((scene) => {
@@ -58,19 +96,20 @@ async function run(): Promise<BenchResult[]> {
     (name, k) => summary(name, times[k]),
   );
   for (const engine of engines) engine.free();
+  const figures = JSON.parse(terrain.figures());
   terrain.free();
-  return [build, step, stepUnguarded];
+  return { results: [build, bvh, leafAt, step, stepUnguarded], ...figures };
 }
 
 declare global {
   interface Window {
-    benchResults: Promise<BenchResult[]>;
+    benchResults: Promise<BenchReport>;
   }
 }
 
 window.benchResults = run();
 window.benchResults.then(
-  (results) => {
+  ({ results }) => {
     const table = document.querySelector('#results')!;
     table.innerHTML = '<tr><th>benchmark</th><th>mean</th><th>median</th><th>iterations</th></tr>';
     for (const r of results) {
