@@ -9,7 +9,7 @@
 
 use super::forces::direction;
 use super::jump::JumpTable;
-use super::layout::{internal_slot, leaf_slot};
+use super::layout::{internal_slot, is_leaf, leaf_slot};
 use super::{Allowance, Cell, SurroundingVolume, Tree, TreeError, TreeParams};
 use crate::geometry::{Aabb, Primitive, Vector};
 use std::marker::PhantomData;
@@ -89,6 +89,7 @@ impl<P: Primitive> Tree<P> {
         (builder.progress)(1.0);
         let finest = 1u32 << (params.max_depth - 1);
         let (starts, pieces) = builder.pieces_in_slot_order();
+        let internal_counts = builder.internal_counts();
         Ok(Tree {
             volume,
             params: *params,
@@ -96,7 +97,7 @@ impl<P: Primitive> Tree<P> {
             cells_per_unit: finest as f32 / volume.size,
             jump: JumpTable::build(&builder.slots, P::V::DIM, builder.deepest),
             slots: builder.slots,
-            counts: builder.counts,
+            internal_counts,
             starts,
             pieces,
             piece_bounds: all,
@@ -198,6 +199,17 @@ impl<P: Primitive> Builder<'_, P> {
         self.scratch.truncate(lists_start);
         self.slots[at] = internal_slot(group);
         Ok(())
+    }
+
+    /// Each internal node's piece count, by the number of its children's group.
+    fn internal_counts(&self) -> Vec<u32> {
+        let mut counts = vec![0; (self.slots.len() - 1) / P::V::CHILDREN];
+        for (&slot, &count) in self.slots.iter().zip(&self.counts) {
+            if !is_leaf(slot) {
+                counts[slot as usize] = count;
+            }
+        }
+        counts
     }
 
     /// The surface leaves' pieces rearranged into slot order, with where each node's run

@@ -23,7 +23,7 @@ impl<P: Primitive> Tree<P> {
         NodeView {
             cell,
             bounds: self.cell_bounds(cell),
-            count: self.counts[at],
+            count: self.count(at),
             leaf: is_leaf(slot),
             surface: is_leaf(slot) && is_surface(slot),
         }

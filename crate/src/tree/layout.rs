@@ -6,8 +6,9 @@
 //! needs: a flag for whether it holds surface, and its repulsion direction, encoded in 30 bits
 //! (`Vector::encode_unit`). Its depth is known on the way down and its magnitude follows from
 //! depth and surface (`forces::magnitude`), so a query touches one slot per level and nothing
-//! else. `Tree::counts` runs parallel to `slots` with each node's piece count, which only the
-//! enumeration of leaves reads.
+//! else. `Tree::internal_counts` has each internal node's piece count, by the number of its
+//! children's group, which only the enumeration of nodes and leaves reads (a leaf's count is
+//! the length of its piece list, below).
 //!
 //! Each surface leaf also knows its pieces, for the exact checks that the field cannot give (the
 //! guard against crossings, the stats' collision counts): `Tree::pieces` lists piece indices

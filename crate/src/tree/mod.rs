@@ -26,8 +26,8 @@ use thiserror::Error;
 pub const MAX_DEPTH: u8 = 20;
 
 /// The most nodes a scene's trees may have together, the cells of their jump tables counted as
-/// nodes (with their counts and piece ranges, 192 MiB): past it the build stops with an error
-/// rather than exhausting a browser tab.
+/// nodes (with their piece ranges and the internal nodes' counts, about 136 MiB): past it the
+/// build stops with an error rather than exhausting a browser tab.
 pub const MAX_NODES: usize = 1 << 24;
 
 /// The most entries the surface leaves' piece lists (`layout`) of a scene's trees may have
@@ -220,8 +220,9 @@ pub struct Tree<P: Primitive> {
     cells_per_unit: f32,
     /// The root's slot, then groups of `CHILDREN` slots (see `layout`).
     slots: Vec<u32>,
-    /// Pieces per node, parallel to `slots`.
-    counts: Vec<u32>,
+    /// Pieces per internal node, by the number of its children's group (its slot): a leaf's
+    /// count is its run of `pieces` (none for an empty leaf), so only these are kept (`count`).
+    internal_counts: Vec<u32>,
     /// Each surface leaf's pieces: the run `pieces[starts[i]..starts[i + 1]]` for the node at
     /// position `i` (see `layout`).
     starts: Vec<u32>,
@@ -335,14 +336,24 @@ impl<P: Primitive> Tree<P> {
         self.piece_bounds
     }
 
-    /// Bytes the tree keeps: its slots, the piece counts beside them, each surface leaf's
+    /// Bytes the tree keeps: its slots, the internal nodes' piece counts, each surface leaf's
     /// pieces, and the jump table.
     pub fn memory_bytes(&self) -> usize {
         std::mem::size_of_val(self.slots.as_slice())
-            + std::mem::size_of_val(self.counts.as_slice())
+            + std::mem::size_of_val(self.internal_counts.as_slice())
             + std::mem::size_of_val(self.starts.as_slice())
             + std::mem::size_of_val(self.pieces.as_slice())
             + self.jump.memory_bytes()
+    }
+
+    /// How many pieces overlap the node at position `at` of `slots`.
+    pub(crate) fn count(&self, at: usize) -> u32 {
+        let slot = self.slots[at];
+        if layout::is_leaf(slot) {
+            self.starts[at + 1] - self.starts[at]
+        } else {
+            self.internal_counts[slot as usize]
+        }
     }
 
     /// Bytes of `memory_bytes` that are the surface leaves' piece lists (`starts` and

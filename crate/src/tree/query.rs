@@ -375,7 +375,7 @@ impl<P: Primitive> Tree<P> {
             let slot = self.slots[at];
             out.push(NodeInfo {
                 cell,
-                count: self.counts[at],
+                count: self.count(at),
                 leaf: is_leaf(slot),
             });
             if !is_leaf(slot) {
@@ -390,12 +390,12 @@ impl<P: Primitive> Tree<P> {
     /// Every leaf, depth first in child order.
     pub fn leaves(&self) -> impl Iterator<Item = LeafInfo<P::V>> + '_ {
         // (position in `slots`, cell, the parent's piece count)
-        let mut stack = vec![(0usize, Cell::ROOT, self.counts[0])];
+        let mut stack = vec![(0usize, Cell::ROOT, self.count(0))];
         std::iter::from_fn(move || {
             while let Some((at, cell, parent_count)) = stack.pop() {
                 let slot = self.slots[at];
                 if is_leaf(slot) {
-                    let count = self.counts[at];
+                    let count = self.count(at);
                     return Some(LeafInfo {
                         cell,
                         bounds: self.cell_bounds(cell),
@@ -407,7 +407,7 @@ impl<P: Primitive> Tree<P> {
                 }
                 for c in (0..P::V::CHILDREN).rev() {
                     let child = child_position(slot, P::V::CHILDREN, c);
-                    stack.push((child, cell.child(c), self.counts[at]));
+                    stack.push((child, cell.child(c), self.count(at)));
                 }
             }
             None
