@@ -53,4 +53,6 @@ step "cargo build --target wasm32-unknown-unknown --release, for size (the eleme
   "the Rust core does not compile for wasm32: see the errors above"
 CARGO_PROFILE_RELEASE_OPT_LEVEL=s cargo build --manifest-path crate/Cargo.toml --target wasm32-unknown-unknown \
   --release --lib --quiet --target-dir crate/target/compact
-package crate/target/compact/wasm32-unknown-unknown/release/octofield.wasm web/pkg-compact -Oz "the element's module"
+# wasm-opt -O1 only: -Os, -Oz and -O2 make it smaller raw but 7 % larger gzipped (265 against
+# 246 KiB), and gzipped is what a reader downloads.
+package crate/target/compact/wasm32-unknown-unknown/release/octofield.wasm web/pkg-compact -O1 "the element's module"
