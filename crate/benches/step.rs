@@ -8,6 +8,7 @@
 //! The world is stepped 16 times first, so the particles have been sorted along the Morton
 //! curve once, as in any running world; the in-browser benchmark (web/src/bench) does the same.
 
+use criterion::BatchSize::PerIteration;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use octofield::{Scene, World};
 use std::hint::black_box;
@@ -52,8 +53,8 @@ fn on<R: Send>(pool: &Pool, f: impl FnOnce() -> R + Send) -> R {
 
 fn step(c: &mut Criterion) {
     let scene = Scene::benchmark();
-    let mut world = world(true);
-    let mut unguarded = self::world(false);
+    let world = world(true);
+    let unguarded = self::world(false);
     let one = pool(1);
     let mut group = c.benchmark_group("world");
     group.sample_size(30);
@@ -61,23 +62,26 @@ fn step(c: &mut Criterion) {
     group.bench_function("stats (measure 100k particles)", |b| {
         b.iter(|| black_box(world.stats()))
     });
+    // Every step timed is the 17th from the same world (a copy made outside the timing), as in
+    // the browser: thousands of steps in a row would blow the cloud off the terrain, into free
+    // fall and, for the floor, into velocities that decay into subnormal floats.
     // One thread each: the guard's cost, the same step with it on (the default) and off (the
     // paper's field alone, its crossings still counted); and the floor.
+    let fresh = PerIteration;
     group.bench_function("step 100k particles", |b| {
-        b.iter(|| on(&one, || world.step()))
+        b.iter_batched_ref(|| world.clone(), |w| on(&one, || w.step()), fresh)
     });
     group.bench_function("step 100k particles, guard off", |b| {
-        b.iter(|| on(&one, || unguarded.step()))
+        b.iter_batched_ref(|| unguarded.clone(), |w| on(&one, || w.step()), fresh)
     });
-    // Its own world, since it moves the particles as no step would.
-    let mut floor = self::world(true);
     group.bench_function("integrator alone 100k particles", |b| {
-        b.iter(|| on(&one, || floor.integrate_only()))
+        let particles = || world.particles().clone();
+        b.iter_batched_ref(particles, |p| on(&one, || world.integrate_only(p)), fresh)
     });
     if cfg!(feature = "threads") {
         let all = pool(std::thread::available_parallelism().map_or(1, |n| n.get()));
         group.bench_function("step 100k particles, all threads", |b| {
-            b.iter(|| on(&all, || world.step()))
+            b.iter_batched_ref(|| world.clone(), |w| on(&all, || w.step()), fresh)
         });
     }
     group.finish();

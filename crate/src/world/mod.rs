@@ -384,14 +384,13 @@ impl World {
         self.step_with(None);
     }
 
-    /// What a step is measured against (crate/benches/step.rs): its substeps of the integrator
-    /// and the uniform fields over the same particles, with no field object looked up and no
-    /// guard. It moves the particles as no step would: for benchmarks only.
-    pub fn integrate_only(&mut self) {
+    /// What a step is measured against (crate/benches/step.rs): a step's substeps of the
+    /// integrator and the uniform fields over `particles` (a copy of this world's), with no
+    /// field object looked up and no guard.
+    pub fn integrate_only(&self, particles: &mut Particles) {
         let settings = self.scene.step;
         let h = settings.dt / settings.substeps as f32;
         let damping = integrate::damping(settings.drag, h);
-        let particles = &mut self.particles;
         for _ in 0..settings.substeps {
             for (p, v) in particles
                 .positions
