@@ -8,7 +8,7 @@ use super::guard::Motion;
 use super::{FieldObject, Mover, Particles, World};
 use crate::field::FieldKind;
 use crate::geometry::Pose;
-use crate::tree::{Located, NodeView, Octree};
+use crate::tree::{NodeView, Octree};
 use glam::Vec3;
 use serde::Serialize;
 
@@ -252,16 +252,15 @@ impl World {
             damping: super::integrate::damping(settings.drag, h),
         };
         let mut particle = Particles::at(point);
-        let mut located = vec![Located::OUTSIDE; self.objects.len()];
-        let mut pending = Vec::new();
+        let mut chunks = Vec::new();
         let steps = (PATH_SECONDS / settings.dt).ceil() as usize;
         let mut path = vec![point];
         for _ in 0..steps {
             for _ in 0..settings.substeps {
                 if settings.guard {
-                    mover.run::<true>(&mut particle, &mut located, &mut pending);
+                    mover.run::<true>(&mut particle, &mut chunks);
                 } else {
-                    mover.run::<false>(&mut particle, &mut located, &mut pending);
+                    mover.run::<false>(&mut particle, &mut chunks);
                 }
             }
             path.push(particle.positions[0]);

@@ -126,11 +126,10 @@ pub struct World {
 struct Scratch {
     samples: Vec<Vec3>,
     accelerations: Vec<Vec3>,
-    /// Per field object: its motion over the substep, and where the particle being moved was.
+    /// Per field object: its motion over the substep.
     motions: Vec<Motion>,
-    located: Vec<Located>,
-    /// One per `CHUNK` of particles: the field's pass over it (a task of its own with
-    /// `threads`), and its particles that need the guard's exact check.
+    /// One per `CHUNK` of particles: the substep's pass over it (a task of its own with
+    /// `threads`).
     chunks: Vec<Chunk>,
     /// A body's triangles in world space, and in another object's frame.
     triangles: Vec<Triangle>,
@@ -467,10 +466,7 @@ impl World {
             motion.moved = body.moving;
             motion.velocity = body.velocity;
         }
-        scratch.located.clear();
-        scratch.located.resize(objects.len(), Located::OUTSIDE);
-        let (motions, located, chunks) =
-            (&scratch.motions, &mut scratch.located, &mut scratch.chunks);
+        let (motions, chunks) = (&scratch.motions, &mut scratch.chunks);
         let mover = Mover {
             objects,
             fields,
@@ -479,9 +475,9 @@ impl World {
             damping,
         };
         if guard {
-            seen.crossings += mover.run::<true>(particles, located, chunks);
+            seen.crossings += mover.run::<true>(particles, chunks);
         } else {
-            mover.run::<false>(particles, located, chunks);
+            mover.run::<false>(particles, chunks);
         }
     }
 
@@ -688,18 +684,20 @@ struct Mover<'a> {
     damping: f32,
 }
 
-/// Particles per chunk of the field's pass. With `threads` each chunk is one rayon task; its
-/// particles for the guard's exact check are kept apart and read in chunk order, so what a step
-/// does does not depend on the number of threads (each particle's move reads only the objects,
-/// and no float is summed across particles).
+/// Particles per chunk of a substep's pass. With `threads` each chunk is one rayon task, its
+/// field pass and then the guard's exact checks of its particles; what a step does does not
+/// depend on the number of threads, since each particle's move reads only the objects, and
+/// nothing but integer counts is summed across particles.
 const CHUNK: usize = 4096;
 
-/// A chunk's own scratch: where its particle was in each field object, and its particles that
-/// need the guard's exact check, with where they started.
+/// A chunk's own scratch: where its particle was in each field object, its particles that need
+/// the guard's exact check (by number in the chunk, with where they started), and the crossings
+/// the guard stopped.
 #[derive(Clone, Debug, Default)]
 struct Chunk {
     located: Vec<Located>,
     pending: Vec<(u32, Vec3)>,
+    crossings: u32,
 }
 
 impl Mover<'_> {
@@ -708,31 +706,17 @@ impl Mover<'_> {
     /// the guard on and off, and for scenes with and without objects beside the terrain, so
     /// that the paper's field alone pays nothing for the guard and the common scene nothing for
     /// objects it does not have.
-    fn run<const GUARD: bool>(
-        &self,
-        particles: &mut Particles,
-        located: &mut [Located],
-        chunks: &mut Vec<Chunk>,
-    ) -> u32 {
+    fn run<const GUARD: bool>(&self, particles: &mut Particles, chunks: &mut Vec<Chunk>) -> u32 {
         chunks.resize_with(particles.len().div_ceil(CHUNK), Chunk::default);
         if self.objects.len() == 1 {
             self.field_pass::<GUARD, false>(particles, chunks);
         } else {
             self.field_pass::<GUARD, true>(particles, chunks);
         }
-        let mut crossings = 0;
-        for &(i, from) in chunks.iter().flat_map(|c| &c.pending) {
-            for (object, at) in self.objects.iter().zip(located.iter_mut()) {
-                *at = object.located_force(from).1;
-            }
-            let i = i as usize;
-            let (p, v) = (&mut particles.positions[i], &mut particles.velocities[i]);
-            crossings += guard::particle(self.objects, self.motions, located, from, p, v) as u32;
-        }
-        crossings
+        chunks.iter().map(|c| c.crossings).sum()
     }
 
-    /// The field's pass over every chunk of particles, on rayon's threads with `threads`.
+    /// Every chunk of particles, on rayon's threads with `threads`.
     fn field_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
         particles: &mut Particles,
@@ -753,21 +737,24 @@ impl Mover<'_> {
             velocities.chunks_mut(CHUNK),
             chunks.iter_mut(),
         );
-        positions.zip(velocities).zip(chunks).enumerate().for_each(
-            |(k, ((positions, velocities), chunk))| {
-                self.chunk_pass::<GUARD, OBJECTS>(k * CHUNK, positions, velocities, chunk)
-            },
-        );
+        positions
+            .zip(velocities)
+            .zip(chunks)
+            .for_each(|((positions, velocities), chunk)| {
+                self.chunk_pass::<GUARD, OBJECTS>(positions, velocities, chunk);
+                if GUARD {
+                    self.exact_checks(positions, velocities, chunk);
+                }
+            });
     }
 
-    /// The field's pass over one chunk, whose first particle is number `first`: each one's
+    /// The field's pass over one chunk: each one's
     /// acceleration, its move, and with `GUARD` the inline test that nearly every particle
     /// passes (`guard::stayed`); the others go into the chunk's `pending`, with where they
-    /// started, for the exact check after the pass.
+    /// started, for the exact check after the pass (`exact_checks`).
     #[inline(always)]
     fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
-        first: usize,
         positions: &mut [Vec3],
         velocities: &mut [Vec3],
         chunk: &mut Chunk,
@@ -812,9 +799,24 @@ impl Mover<'_> {
                 let settled = guard::stayed(terrain, &start, from, *p)
                     && (!OBJECTS || guard::settled(others, others_moved, others_located, from, *p));
                 if !settled {
-                    chunk.pending.push(((first + i) as u32, from));
+                    chunk.pending.push((i as u32, from));
                 }
             }
+        }
+    }
+
+    /// The guard's exact check and correction (`guard::particle`) of the chunk's particles that
+    /// the field's pass could not settle; counts what it stopped into `chunk.crossings`.
+    fn exact_checks(&self, positions: &mut [Vec3], velocities: &mut [Vec3], chunk: &mut Chunk) {
+        chunk.crossings = 0;
+        for &(i, from) in &chunk.pending {
+            for (object, at) in self.objects.iter().zip(chunk.located.iter_mut()) {
+                *at = object.located_force(from).1;
+            }
+            let (p, v) = (&mut positions[i as usize], &mut velocities[i as usize]);
+            let located = &chunk.located;
+            chunk.crossings +=
+                guard::particle(self.objects, self.motions, located, from, p, v) as u32;
         }
     }
 }
