@@ -3,7 +3,7 @@
 // for the point clicked, asked for separately through window.octofield.inspect.
 import { expect, test, type Page } from './guarded';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { open } from './helpers';
+import { open, setNumber } from './helpers';
 
 type V3 = [number, number, number];
 
@@ -218,4 +218,33 @@ test('the plots keep one row a step measured, and their CSV holds what stats() s
     expect(Number(row[0])).toBe(said[i].steps);
     expect(row[2] === '' ? null : Number(row[2])).toBe(said[i].min);
   });
+});
+
+test('clicking a particle inspects the point where it is', async ({ page }) => {
+  await open(page);
+  // Fewer particles, so that they stand apart on screen.
+  await setNumber(page, 'Particles', '100');
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.stats()))!.particles).toBeLessThanOrEqual(100);
+  await inspectButton(page).click();
+  // Where each particle is drawn, from the positions and the camera the page has (not from the
+  // inspector's picking); the click goes 2 pixels over the highest drawn one, in the open.
+  const drawnAt = await page.evaluate(() => {
+    const p = window.octofield.positions();
+    const at: { point: [number, number, number]; screen: [number, number] }[] = [];
+    for (let i = 0; i < p.length; i += 3) {
+      const point: [number, number, number] = [p[i], p[i + 1], p[i + 2]];
+      const screen = window.octofield.project(point);
+      if (screen) at.push({ point, screen });
+    }
+    return at;
+  });
+  const top = drawnAt.reduce((a, b) => (b.screen[1] < a.screen[1] ? b : a));
+  const click: [number, number] = [top.screen[0], top.screen[1] - 2];
+  // The rule: the particle drawn nearest to the click.
+  const away = (a: (typeof drawnAt)[number]) => Math.hypot(a.screen[0] - click[0], a.screen[1] - click[1]);
+  const expected = drawnAt.reduce((a, b) => (away(b) < away(a) ? b : a));
+  await page.mouse.click(click[0], click[1]);
+  await expect.poll(async () => (await report(page))?.kind).toBe('point');
+  const drawn = (await report(page))!;
+  for (let a = 0; a < 3; a++) expect(drawn.at[a]).toBeCloseTo(expected.point[a], 4);
 });

@@ -1,4 +1,4 @@
-// Inspect mode: a click in the 3D view (on the terrain, an object or the air) or a typed point
+// Inspect mode: a click in the 3D view (on a particle, the terrain, an object or the air) or a typed point
 // asks the engine why things move there (`explain`), and the inspector draws the answer
 // (view3d/inspector.ts) and its card lists its numbers (ui/inspect-card.ts). A moving object
 // clicked is asked about again every few frames as it flies. Nothing here is drawn or computed
@@ -15,6 +15,10 @@ type V3 = [number, number, number];
 /** How often a moving object is asked about again while the clock runs: its hit test costs
  * about a step, so not every frame. */
 const REASK_MS = 150;
+
+/** A click picks the particle drawn nearest to it within this many pixels (a particle is drawn
+ * a few pixels wide). */
+const PARTICLE_PICK_PX = 6;
 
 /** The longest arrow, as a fraction of the camera's distance to what is inspected. */
 const ARROW_REACH = 0.25;
@@ -85,8 +89,9 @@ export class Inspecting {
     return this.view.drawn;
   }
 
-  /** A click at a point of the canvas (client coordinates): the object or terrain under it, or
-   * the air at the depth of the point the camera looks at. */
+  /** A click at a point of the canvas (client coordinates): the particle drawn there (the
+   * nearest on screen within `PARTICLE_PICK_PX`, unless a surface is in front of it), else the
+   * object or terrain under it, or the air at the depth of the point the camera looks at. */
   pick(clientX: number, clientY: number): void {
     const stage = this.runtime.stage;
     const rect = stage.renderer.domElement.getBoundingClientRect();
@@ -95,6 +100,11 @@ export class Inspecting {
     const ray = new THREE.Raycaster();
     ray.setFromCamera(pointer, stage.camera);
     const hit = ray.intersectObjects([this.runtime.objects.group, this.runtime.terrain.mesh], true)[0];
+    const particle = this.particleAt(clientX - rect.left, clientY - rect.top, rect, hit?.distance ?? Infinity);
+    if (particle) {
+      this.ask({ of: 'point', point: particle.toArray() });
+      return;
+    }
     const index = hit?.object.userData.object as number | undefined;
     if (hit && index !== undefined && this.runtime.scene()?.objects[index]?.moving) {
       this.inspectObject(index);
@@ -108,6 +118,25 @@ export class Inspecting {
       point = ray.ray.at(depth / Math.max(ray.ray.direction.dot(forward), 1e-3), new THREE.Vector3());
     }
     this.ask({ of: 'point', point: point.toArray() });
+  }
+
+  /** The particle drawn nearest to a point of the canvas (`x`, `y` from its top left), within
+   * `PARTICLE_PICK_PX` and nearer to the camera than `before`, or null. */
+  private particleAt(x: number, y: number, rect: DOMRect, before: number): THREE.Vector3 | null {
+    const camera = this.runtime.stage.camera;
+    const positions = this.runtime.positions();
+    const p = new THREE.Vector3();
+    let best: THREE.Vector3 | null = null;
+    let bestSquared = PARTICLE_PICK_PX ** 2;
+    for (let i = 0; i < positions.length; i += 3) {
+      p.set(positions[i], positions[i + 1], positions[i + 2]);
+      if (p.distanceTo(camera.position) >= before) continue;
+      const s = p.clone().project(camera);
+      if (s.z < -1 || s.z > 1) continue;
+      const squared = (((s.x + 1) / 2) * rect.width - x) ** 2 + (((1 - s.y) / 2) * rect.height - y) ** 2;
+      if (squared < bestSquared) [best, bestSquared] = [new THREE.Vector3(positions[i], positions[i + 1], positions[i + 2]), squared];
+    }
+    return best;
   }
 
   /** Inspects the scene's object `index` as it flies. */
