@@ -113,6 +113,12 @@ function presetOf(scene: Scene, presets: [string, Scene][]): string {
   return presets.find(([, preset]) => JSON.stringify(preset) === text)?.[0] ?? CUSTOM;
 }
 
+/** Shows a control's value, unless the user is typing into it: a scene that comes in meanwhile
+ * (a link's model arriving, say) must not wipe what they typed before they press Enter. */
+function shown(c: Controller): void {
+  if (!c.domElement.contains(document.activeElement)) c.updateDisplay();
+}
+
 export class Panel {
   readonly gui: GUI;
   readonly edit: EditPanel;
@@ -218,7 +224,7 @@ export class Panel {
 
   /** Shows view settings changed elsewhere. */
   refresh(): void {
-    for (const c of this.gui.controllersRecursive()) c.updateDisplay();
+    for (const c of this.gui.controllersRecursive()) shown(c);
   }
 
   /** Shows what the camera does now. */
@@ -231,7 +237,7 @@ export class Panel {
   show(scene: Scene, depth: number): void {
     const values = controlsOf(scene);
     Object.assign(this.controls, values);
-    for (const c of this.controllers.values()) c.updateDisplay();
+    for (const c of this.controllers.values()) shown(c);
     this.menu.scene = presetOf(scene, this.presets);
     this.sceneMenu.updateDisplay();
     const has = (kind: UniformField['kind']) => fieldOf(scene, kind) !== undefined;
