@@ -289,10 +289,16 @@ test("a link's model comes in behind its scene, and edits made while it trickles
   await paste(page, fragment(JSON.stringify(withModel(good, `${MODELS}/slow-box.glb`))));
   await expect.poll(async () => (await sceneOf(page))!.objects.length).toBe(1);
   expect(await page.evaluate(() => window.octofield.view().objects.length)).toBe(0);
-  await setNumber(page, 'Wind x', '-3');
-  await expect.poll(async () => (await sceneOf(page))!.fields[1].acceleration[0]).toBe(-3);
+  // The user types a new wind while the model is on its way, and presses Enter only after it
+  // came in: what they typed is what the scene takes.
+  await page.getByRole('textbox', { name: 'Wind x' }).click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type('-3');
   await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length), { timeout: 10_000 }).toBe(1);
-  expect((await sceneOf(page))!.fields[1].acceleration[0]).toBe(-3);
+  await expect(page.getByRole('textbox', { name: 'Wind x' })).toHaveValue('-3');
+  await page.keyboard.press('Enter');
+  await expect.poll(async () => (await sceneOf(page))!.fields[1].acceleration[0]).toBe(-3);
+  expect((await sceneOf(page))!.objects.length).toBe(1);
 });
 
 test('an older scene that loses data in migration says what it lost', async ({ page }) => {

@@ -113,10 +113,16 @@ function presetOf(scene: Scene, presets: [string, Scene][]): string {
   return presets.find(([, preset]) => JSON.stringify(preset) === text)?.[0] ?? CUSTOM;
 }
 
-/** Shows a control's value, unless the user is typing into it: a scene that comes in meanwhile
- * (a link's model arriving, say) must not wipe what they typed before they press Enter. */
+/** Whether the user is typing into a control: a scene that comes in meanwhile (a link's model
+ * arriving, say) must not wipe what they typed before they press Enter. lil-gui writes each
+ * keystroke into its object and commits the object's value on Enter, so neither the box nor the
+ * object may take the incoming value. */
+function typing(c: Controller): boolean {
+  return c.domElement.contains(document.activeElement);
+}
+
 function shown(c: Controller): void {
-  if (!c.domElement.contains(document.activeElement)) c.updateDisplay();
+  if (!typing(c)) c.updateDisplay();
 }
 
 export class Panel {
@@ -236,8 +242,11 @@ export class Panel {
   /** Shows the scene that runs now (with `depth`, the depth its terrain's tree reached). */
   show(scene: Scene, depth: number): void {
     const values = controlsOf(scene);
-    Object.assign(this.controls, values);
-    for (const c of this.controllers.values()) shown(c);
+    for (const [key, c] of this.controllers) {
+      if (typing(c)) continue;
+      Object.assign(this.controls, { [key]: values[key] });
+      c.updateDisplay();
+    }
     this.menu.scene = presetOf(scene, this.presets);
     this.sceneMenu.updateDisplay();
     const has = (kind: UniformField['kind']) => fieldOf(scene, kind) !== undefined;
