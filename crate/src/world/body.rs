@@ -81,7 +81,7 @@ pub struct Body {
     mesh: Arc<Mesh>,
     /// Where the hit test samples the body: its triangle centroids, in its own frame (after the
     /// paper's optional tessellation, when the scene asks for it, so they cover it evenly).
-    samples: Vec<Vec3>,
+    samples_in_local: Vec<Vec3>,
     pub position: Vec3,
     pub velocity: Vec3,
     pub orientation: Quat,
@@ -138,7 +138,7 @@ impl Body {
             index,
             moving: spec.moving,
             thrust: spec.thrust,
-            samples: field_mesh.centroids().step_by(stride).collect(),
+            samples_in_local: field_mesh.centroids().step_by(stride).collect(),
             mesh: mesh.clone(),
             position: spec.position,
             velocity: if spec.moving {
@@ -167,9 +167,13 @@ impl Body {
 
     /// The hit-test points in world space, into `out`.
     pub(crate) fn samples_in_world(&self, out: &mut Vec<Vec3>) {
-        let pose = self.pose();
+        let world_from_local = self.pose();
         out.clear();
-        out.extend(self.samples.iter().map(|p| pose.transform_point(*p)));
+        out.extend(
+            self.samples_in_local
+                .iter()
+                .map(|p| world_from_local.transform_point(*p)),
+        );
     }
 
     /// The mesh's triangles in world space at `world_from_local` (the body's pose, or one it

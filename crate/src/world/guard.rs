@@ -49,12 +49,23 @@ const BISECTIONS: usize = 12;
 /// What each field object did over the substep, for the particles' swept segments.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Motion {
-    /// The pose at the start of the substep, as `local_from_world`.
-    pub before: Affine3A,
+    /// The pose at the start of the substep.
+    pub local_from_world_before: Affine3A,
     /// Whether the object moved in this substep: then the leaf of the field lookup (made at the
     /// new pose) says nothing of where the particle was relative to it at the start.
     pub moved: bool,
     pub velocity: Vec3,
+}
+
+impl Motion {
+    /// `object` held still over the substep (a moving body's is filled in once it has moved).
+    pub(crate) fn at_rest(object: &FieldObject) -> Self {
+        Self {
+            local_from_world_before: object.local_from_world(),
+            moved: false,
+            velocity: Vec3::ZERO,
+        }
+    }
 }
 
 /// What the guard saw in a step.
@@ -70,7 +81,7 @@ pub(crate) struct Seen {
 #[inline(always)]
 fn start_in_local(object: &FieldObject, motion: &Motion, from: Vec3) -> Vec3 {
     if motion.moved {
-        motion.before.transform_point3(from)
+        motion.local_from_world_before.transform_point3(from)
     } else {
         object.to_local(from)
     }
@@ -168,7 +179,8 @@ pub(crate) fn particle(
         .rev()
         .find(|(_, m)| m.moved)
         .map_or(from, |(o, m)| {
-            o.pose().transform_point(m.before.transform_point3(from))
+            o.pose()
+                .transform_point(m.local_from_world_before.transform_point3(from))
         });
     entered
 }
@@ -183,13 +195,13 @@ pub(crate) fn remove_approach(v: &mut Vec3, normal: Vec3, surface_velocity: Vec3
 }
 
 /// The normal (world) of a surface that a body's triangles (world) touch: the terrain's, or any
-/// field object's but the body's own (`own`). `local` is scratch space.
+/// field object's but the body's own (`own`). `triangles_in_local` is scratch space.
 pub(crate) fn body_contact(
     terrain: &Heightfield,
     objects: &[FieldObject],
     own: usize,
     triangles_in_world: &[Triangle],
-    local: &mut Vec<Triangle>,
+    triangles_in_local: &mut Vec<Triangle>,
 ) -> Option<Vec3> {
     if let Some(normal) = terrain.first_contact(triangles_in_world) {
         return Some(normal);
@@ -198,14 +210,8 @@ pub(crate) fn body_contact(
         if k == own {
             continue;
         }
-        let local_from_world = object.local_from_world();
-        local.clear();
-        local.extend(
-            triangles_in_world
-                .iter()
-                .map(|t| Triangle(t.0.map(|p| local_from_world.transform_point3(p)))),
-        );
-        if let Some(normal) = object.first_contact(local) {
+        object.triangles_to_local(triangles_in_world, triangles_in_local);
+        if let Some(normal) = object.first_contact(triangles_in_local) {
             return Some(object.to_world_vector(normal));
         }
     }

@@ -5,7 +5,8 @@
 //! time, off the per-step path.
 
 use super::guard::Motion;
-use super::{FieldObject, Mover, Particles, World};
+use super::mover::Mover;
+use super::{FieldObject, Particles, World, integrate};
 use crate::field::FieldKind;
 use crate::geometry::Pose;
 use crate::tree::{NodeView, Octree};
@@ -243,21 +244,13 @@ impl World {
     pub fn path_from(&self, point: Vec3) -> Vec<Vec3> {
         let settings = self.scene.step;
         let h = settings.dt / settings.substeps as f32;
-        let motions: Vec<Motion> = self
-            .objects
-            .iter()
-            .map(|o| Motion {
-                before: o.local_from_world(),
-                moved: false,
-                velocity: Vec3::ZERO,
-            })
-            .collect();
+        let motions: Vec<Motion> = self.objects.iter().map(Motion::at_rest).collect();
         let mover = Mover {
             objects: &self.objects,
             fields: &self.fields,
             motions: &motions,
             h,
-            damping: super::integrate::damping(settings.drag, h),
+            damping: integrate::damping(settings.drag, h),
         };
         let mut particle = Particles::at(point);
         let mut chunks = Vec::new();
@@ -265,11 +258,7 @@ impl World {
         let mut path = vec![point];
         for _ in 0..steps {
             for _ in 0..settings.substeps {
-                if settings.guard {
-                    mover.run::<true>(&mut particle, &mut chunks);
-                } else {
-                    mover.run::<false>(&mut particle, &mut chunks);
-                }
+                mover.run_with(settings.guard, &mut particle, &mut chunks);
             }
             path.push(particle.positions[0]);
         }
@@ -281,8 +270,8 @@ impl World {
     /// body.
     pub fn inspect_body(&self, i: usize) -> Option<BodyInspection> {
         let body = self.bodies.get(i)?;
-        let mut samples = Vec::new();
-        body.samples_in_world(&mut samples);
+        let mut samples_in_world = Vec::new();
+        body.samples_in_world(&mut samples_in_world);
         let fields = self.fields_at(body.position);
         let thrust = body.thrust();
         let mut resultant = fields.iter().map(|f| f.acceleration).sum::<Vec3>() + thrust;
@@ -291,14 +280,14 @@ impl World {
             if k == i + 1 {
                 continue;
             }
-            let hit = field.hit_test(samples.iter().copied());
+            let hit = field.hit_test(samples_in_world.iter().copied());
             if hit.hits == 0 {
                 continue;
             }
             let tree = field.tree();
             let mut inside = Vec::new();
             let mut leaves: Vec<CellView> = Vec::new();
-            for &s in &samples {
+            for &s in &samples_in_world {
                 let Some(leaf) = tree.leaf_node_at(field.to_local(s)) else {
                     continue;
                 };
@@ -362,25 +351,25 @@ fn tree_here(
     point: Vec3,
 ) -> Option<TreeHere> {
     let tree = field.tree();
-    let local = field.to_local(point);
-    let (leaf, _) = tree.locate_leaf(local)?;
-    let node = tree.leaf_node_at(local)?;
+    let point_in_local = field.to_local(point);
+    let (leaf, _) = tree.locate_leaf(point_in_local)?;
+    let node = tree.leaf_node_at(point_in_local)?;
     let parent = (!node.surface)
         .then(|| node.cell.parent().and_then(|c| tree.node(c)))
         .flatten();
     let averaged_from = tree.pieces_under(parent.map_or(node.cell, |p| p.cell));
-    let world = field.pose();
+    let world_from_local = field.pose();
     let mut triangles = Vec::new();
     for &i in averaged_from.iter().take(MAX_SHOWN_TRIANGLES) {
         for corner in field.mesh().triangle(i as usize).0 {
-            triangles.extend(world.transform_point(corner).to_array());
+            triangles.extend(world_from_local.transform_point(corner).to_array());
         }
     }
     let direction = field.to_world_vector(leaf.direction);
     Some(TreeHere {
         object,
         name: name.to_string(),
-        world_from_local: world.into(),
+        world_from_local: world_from_local.into(),
         max_per_leaf: tree.params().max_per_leaf,
         leaf: node.into(),
         parent: parent.map(CellView::from),
@@ -392,7 +381,7 @@ fn tree_here(
         triangles,
         levels: (1..=node.cell.depth)
             .map(|d| {
-                tree.nodes_around(local, d)
+                tree.nodes_around(point_in_local, d)
                     .into_iter()
                     .map(CellView::from)
                     .collect()

@@ -85,6 +85,21 @@ impl FieldObject {
         self.unmoved = world_from_local == Pose::IDENTITY;
     }
 
+    /// `triangles_in_world` in this object's frame, into `out`, for the exact contact tests.
+    pub(crate) fn triangles_to_local(
+        &self,
+        triangles_in_world: &[Triangle],
+        out: &mut Vec<Triangle>,
+    ) {
+        let local_from_world = self.local_from_world;
+        out.clear();
+        out.extend(
+            triangles_in_world
+                .iter()
+                .map(|t| Triangle(t.0.map(|p| local_from_world.transform_point3(p)))),
+        );
+    }
+
     #[inline(always)]
     pub(crate) fn to_local(&self, point_in_world: Vec3) -> Vec3 {
         if self.unmoved {
@@ -126,11 +141,11 @@ impl FieldObject {
     /// The paper's hit test of another object's triangle centroids, given in world space; the
     /// resultant direction comes back in world space.
     pub fn hit_test(&self, centroids_in_world: impl IntoIterator<Item = Vec3>) -> Hit<Vec3> {
-        let to_local = self.local_from_world;
+        let local_from_world = self.local_from_world;
         let hit = self.tree.hit_test(
             centroids_in_world
                 .into_iter()
-                .map(|p| to_local.transform_point3(p)),
+                .map(|p| local_from_world.transform_point3(p)),
         );
         Hit {
             direction: self.rotation * hit.direction,

@@ -1,0 +1,275 @@
+//! What moves things through one substep. The moving bodies go first, each by the uniform
+//! fields, its thrust and the paper's hit test of its samples against every other object
+//! (section 3: the hit leaves' average direction, with the magnitude of the deepest); then the
+//! particles, each by the fields at its position. With the guard on, both are checked exactly
+//! after the fields moved them (`guard`).
+
+use super::guard::{self, Motion};
+use super::{Body, FieldObject, Particles, World, integrate};
+use crate::field::FieldSet;
+use crate::geometry::{Heightfield, Pose, Triangle};
+use crate::tree::Located;
+use glam::Vec3;
+
+impl World {
+    /// Moves the moving bodies one substep: each one's acceleration is the uniform fields at
+    /// its position plus the paper's hit test of its samples against every other object's
+    /// octree, all from the poses at the start of the substep. Then each takes its new pose,
+    /// checked by the guard: one that would touch the terrain or another object stops at the
+    /// last free pose, and with `correct` loses its velocity into the contact.
+    pub(super) fn step_bodies(&mut self, h: f32, damping: f32, correct: bool) {
+        let scratch = &mut self.scratch;
+        let (bodies, objects) = (&mut self.bodies, &mut self.objects);
+        let samples_in_world = &mut scratch.samples_in_world;
+        accelerations(
+            bodies,
+            objects,
+            &self.fields,
+            samples_in_world,
+            &mut scratch.accelerations,
+        );
+        for (i, body) in bodies.iter_mut().enumerate() {
+            if !body.moving {
+                continue;
+            }
+            let start = body.pose();
+            let a = scratch.accelerations[i];
+            integrate::advance(&mut body.position, &mut body.velocity, a, h, damping);
+            body.orient(a, h);
+            let own = i + 1;
+            // With the guard off nothing is held back, and the stats' `intersections` say
+            // what touches.
+            if correct {
+                let contacts = &mut scratch.contacts;
+                self.seen.contacts +=
+                    held_back(body, start, own, &self.terrain, objects, contacts) as u32;
+            }
+            objects[own].set_pose(body.pose());
+        }
+    }
+}
+
+/// Each moving body's acceleration into `out`, from the poses at the start of the substep.
+fn accelerations(
+    bodies: &[Body],
+    objects: &[FieldObject],
+    fields: &FieldSet,
+    samples_in_world: &mut Vec<Vec3>,
+    out: &mut [Vec3],
+) {
+    for (i, body) in bodies.iter().enumerate() {
+        if !body.moving {
+            continue;
+        }
+        body.samples_in_world(samples_in_world);
+        let mut a = fields.acceleration_at(body.position) + body.thrust();
+        for (j, object) in objects.iter().enumerate() {
+            if j != i + 1 {
+                a += object.hit_test(samples_in_world.iter().copied()).force();
+            }
+        }
+        out[i] = a;
+    }
+}
+
+/// A body's triangles in world space, and in another object's frame: the guard's scratch for
+/// a body's contacts.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ContactScratch {
+    triangles_in_world: Vec<Triangle>,
+    triangles_in_local: Vec<Triangle>,
+}
+
+/// The guard's check of `body`'s move from `start` to its pose now (`own` its field object):
+/// on a contact the turn gives way, then the move is shortened (`guard::body_substep`). Whether
+/// the new pose touched.
+fn held_back(
+    body: &mut Body,
+    start: Pose,
+    own: usize,
+    terrain: &Heightfield,
+    objects: &[FieldObject],
+    scratch: &mut ContactScratch,
+) -> bool {
+    let end = body.pose();
+    let mut contact = |pose: Pose| {
+        body.triangles_in_world(pose, &mut scratch.triangles_in_world);
+        let in_local = &mut scratch.triangles_in_local;
+        guard::body_contact(terrain, objects, own, &scratch.triangles_in_world, in_local)
+    };
+    if contact(end).is_none() {
+        return false;
+    }
+    let scale = objects[0].tree().volume().size;
+    let scale = scale.max(end.translation.abs().max_element());
+    if let Some((pose, normal)) = guard::body_substep(start, end, scale, contact) {
+        body.position = pose.translation;
+        body.orientation = pose.rotation;
+        if let Some(normal) = normal {
+            guard::remove_approach(&mut body.velocity, normal, Vec3::ZERO);
+        }
+    }
+    true
+}
+
+/// What moves the particles through one substep.
+pub(super) struct Mover<'a> {
+    pub objects: &'a [FieldObject],
+    pub fields: &'a FieldSet,
+    pub motions: &'a [Motion],
+    pub h: f32,
+    pub damping: f32,
+}
+
+/// Particles per chunk of a substep's pass. With `threads` each chunk is one rayon task, its
+/// field pass and then the guard's exact checks of its particles; what a step does does not
+/// depend on the number of threads, since each particle's move reads only the objects, and
+/// nothing but integer counts is summed across particles.
+const CHUNK: usize = 4096;
+
+/// A chunk's own scratch: where its particle was in each field object, its particles that need
+/// the guard's exact check (by number in the chunk, with where they started), and the crossings
+/// the guard stopped.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Chunk {
+    located: Vec<Located>,
+    pending: Vec<(u32, Vec3)>,
+    crossings: u32,
+}
+
+impl Mover<'_> {
+    /// `run` with the guard on or off: the crossings it stopped, none with it off (which
+    /// checks nothing).
+    pub(super) fn run_with(
+        &self,
+        guard: bool,
+        particles: &mut Particles,
+        chunks: &mut Vec<Chunk>,
+    ) -> u32 {
+        if guard {
+            self.run::<true>(particles, chunks)
+        } else {
+            self.run::<false>(particles, chunks);
+            0
+        }
+    }
+
+    /// Moves every particle by the fields; with `GUARD`, then checks and corrects it
+    /// (`guard::particle`). Returns the crossings the guard stopped. Separate instances for
+    /// the guard on and off, and for scenes with and without objects beside the terrain, so
+    /// that the paper's field alone pays nothing for the guard and the common scene nothing for
+    /// objects it does not have.
+    fn run<const GUARD: bool>(&self, particles: &mut Particles, chunks: &mut Vec<Chunk>) -> u32 {
+        chunks.resize_with(particles.len().div_ceil(CHUNK), Chunk::default);
+        if self.objects.len() == 1 {
+            self.field_pass::<GUARD, false>(particles, chunks);
+        } else {
+            self.field_pass::<GUARD, true>(particles, chunks);
+        }
+        chunks.iter().map(|c| c.crossings).sum()
+    }
+
+    /// Every chunk of particles, on rayon's threads with `threads`.
+    fn field_pass<const GUARD: bool, const OBJECTS: bool>(
+        &self,
+        particles: &mut Particles,
+        chunks: &mut [Chunk],
+    ) {
+        #[cfg(feature = "threads")]
+        use rayon::prelude::*;
+        let (positions, velocities) = (&mut particles.positions, &mut particles.velocities);
+        #[cfg(feature = "threads")]
+        let (positions, velocities, chunks) = (
+            positions.par_chunks_mut(CHUNK),
+            velocities.par_chunks_mut(CHUNK),
+            chunks.par_iter_mut(),
+        );
+        #[cfg(not(feature = "threads"))]
+        let (positions, velocities, chunks) = (
+            positions.chunks_mut(CHUNK),
+            velocities.chunks_mut(CHUNK),
+            chunks.iter_mut(),
+        );
+        positions
+            .zip(velocities)
+            .zip(chunks)
+            .for_each(|((positions, velocities), chunk)| {
+                self.chunk_pass::<GUARD, OBJECTS>(positions, velocities, chunk);
+                if GUARD {
+                    self.exact_checks(positions, velocities, chunk);
+                }
+            });
+    }
+
+    /// The field's pass over one chunk: each one's
+    /// acceleration, its move, and with `GUARD` the inline test that nearly every particle
+    /// passes (`guard::stayed`); the others go into the chunk's `pending`, with where they
+    /// started, for the exact check after the pass (`exact_checks`).
+    #[inline(always)]
+    fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
+        &self,
+        positions: &mut [Vec3],
+        velocities: &mut [Vec3],
+        chunk: &mut Chunk,
+    ) {
+        chunk.pending.clear();
+        chunk.located.clear();
+        chunk.located.resize(self.objects.len(), Located::OUTSIDE);
+        if GUARD {
+            chunk.pending.reserve(positions.len());
+        }
+        // The terrain (always first, never moved) gets the lookup of most scenes to itself,
+        // outside the loop over the other objects.
+        let (terrain, others) = self.objects.split_first().expect("a world has its terrain");
+        let (terrain, others_located) = (terrain.tree(), &mut chunk.located[1..]);
+        let (fields, h, damping) = (self.fields, self.h, self.damping);
+        let others_moved = &self.motions[1..];
+        for (i, (p, v)) in positions.iter_mut().zip(velocities).enumerate() {
+            let from = *p;
+            let mut a = fields.acceleration_at(from);
+            let mut start = Located::OUTSIDE;
+            if GUARD {
+                if let Some((leaf, at)) = terrain.locate_leaf(from) {
+                    a += leaf.force();
+                    start = at;
+                }
+            } else if let Some(leaf) = terrain.leaf_at(from) {
+                a += leaf.force();
+            }
+            if OBJECTS {
+                for (object, at) in others.iter().zip(others_located.iter_mut()) {
+                    if GUARD {
+                        let (force, leaf) = object.located_force(from);
+                        a += force;
+                        *at = leaf;
+                    } else {
+                        a += object.force_at(from);
+                    }
+                }
+            }
+            integrate::advance(p, v, a, h, damping);
+            if GUARD {
+                let settled = guard::stayed(terrain, &start, from, *p)
+                    && (!OBJECTS || guard::settled(others, others_moved, others_located, from, *p));
+                if !settled {
+                    chunk.pending.push((i as u32, from));
+                }
+            }
+        }
+    }
+
+    /// The guard's exact check and correction (`guard::particle`) of the chunk's particles that
+    /// the field's pass could not settle; counts what it stopped into `chunk.crossings`.
+    fn exact_checks(&self, positions: &mut [Vec3], velocities: &mut [Vec3], chunk: &mut Chunk) {
+        chunk.crossings = 0;
+        for &(i, from) in &chunk.pending {
+            for (object, at) in self.objects.iter().zip(chunk.located.iter_mut()) {
+                *at = object.located_force(from).1;
+            }
+            let (p, v) = (&mut positions[i as usize], &mut velocities[i as usize]);
+            let located = &chunk.located;
+            chunk.crossings +=
+                guard::particle(self.objects, self.motions, located, from, p, v) as u32;
+        }
+    }
+}
