@@ -31,7 +31,7 @@ pub(crate) enum ParseError {
 /// Parses JSON text into a `Value`, refusing any object that gives a key twice (serde_json's own
 /// `Value` keeps the last). serde_json's nesting limit (128) bounds the recursion.
 pub(crate) fn parse_unique(text: &str) -> Result<Value, ParseError> {
-    let mut path = Vec::new();
+    let mut path = Path::default();
     let mut duplicate = None;
     let mut deserializer = serde_json::Deserializer::from_str(text);
     let parsed = Build {
@@ -47,30 +47,50 @@ pub(crate) fn parse_unique(text: &str) -> Result<Value, ParseError> {
     }
 }
 
+/// Where a value is in a JSON document, written as a message names it: `objects[2].mesh.url`.
+/// The one way a path is written, for the parser's messages here and the scene's checks.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Path(Vec<Step>);
+
+#[derive(Clone, Debug)]
 enum Step {
     Key(String),
     Index(usize),
 }
 
-/// A path as a message names it: `objects[2].mesh.url`.
-fn path_text(path: &[Step]) -> String {
-    let mut out = String::new();
-    for step in path {
-        match step {
-            Step::Key(key) if out.is_empty() => out.push_str(key),
-            Step::Key(key) => {
-                out.push('.');
-                out.push_str(key);
-            }
-            Step::Index(i) => out.push_str(&format!("[{i}]")),
-        }
+impl Path {
+    pub(crate) fn push_key(&mut self, key: impl Into<String>) {
+        self.0.push(Step::Key(key.into()));
     }
-    out
+
+    pub(crate) fn push_index(&mut self, index: usize) {
+        self.0.push(Step::Index(index));
+    }
+
+    pub(crate) fn pop(&mut self) {
+        self.0.pop();
+    }
+}
+
+impl fmt::Display for Path {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        // A key after nothing written yet (the first, or after empty keys) takes no dot.
+        let mut written = false;
+        for step in &self.0 {
+            match step {
+                Step::Key(key) if !written => f.write_str(key)?,
+                Step::Key(key) => write!(f, ".{key}")?,
+                Step::Index(index) => write!(f, "[{index}]")?,
+            }
+            written |= !matches!(step, Step::Key(key) if key.is_empty());
+        }
+        Ok(())
+    }
 }
 
 /// Builds one value and everything in it, noting where it is for the message of a duplicate.
 struct Build<'a> {
-    path: &'a mut Vec<Step>,
+    path: &'a mut Path,
     duplicate: &'a mut Option<String>,
 }
 
@@ -121,7 +141,7 @@ impl<'de> Visitor<'de> for Build<'_> {
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
         let mut items = Vec::new();
         loop {
-            self.path.push(Step::Index(items.len()));
+            self.path.push_index(items.len());
             let item = seq.next_element_seed(Build {
                 path: &mut *self.path,
                 duplicate: &mut *self.duplicate,
@@ -137,9 +157,9 @@ impl<'de> Visitor<'de> for Build<'_> {
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
         let mut object = Map::new();
         while let Some(key) = map.next_key::<String>()? {
-            self.path.push(Step::Key(key.clone()));
+            self.path.push_key(key.clone());
             if object.contains_key(&key) {
-                *self.duplicate = Some(path_text(self.path));
+                *self.duplicate = Some(self.path.to_string());
                 return Err(de::Error::custom("a key is given twice"));
             }
             let value = map.next_value_seed(Build {
@@ -185,14 +205,14 @@ pub(crate) fn deserialize<T: DeserializeOwned>(
 /// way out).
 #[derive(Default)]
 struct Trail {
-    steps: Vec<Step>,
+    steps: Path,
     failed_at: Option<String>,
 }
 
 impl Trail {
     fn fail(&mut self) {
         if self.failed_at.is_none() {
-            self.failed_at = Some(path_text(&self.steps));
+            self.failed_at = Some(self.steps.to_string());
         }
     }
 }
@@ -368,7 +388,7 @@ impl<'de> SeqAccess<'de> for Items<'_> {
         let Some(value) = self.iter.next() else {
             return Ok(None);
         };
-        self.trail.borrow_mut().steps.push(Step::Index(self.next));
+        self.trail.borrow_mut().steps.push_index(self.next);
         self.next += 1;
         let item = seed.deserialize(Strict {
             value,
@@ -405,7 +425,7 @@ impl<'de> MapAccess<'de> for Entries<'_> {
             return Ok(None);
         };
         self.value = Some(value);
-        self.trail.borrow_mut().steps.push(Step::Key(key.clone()));
+        self.trail.borrow_mut().steps.push_key(key.clone());
         let read = seed.deserialize(key.into_deserializer());
         if read.is_err() {
             let mut trail = self.trail.borrow_mut();
