@@ -35,7 +35,7 @@ test('the cloud moves downwind without entering the ground', async ({ page }) =>
 
 test('the overlay draws every leaf, and N moves the leaf count as the N-objects rule says', async ({ page }) => {
   await open(page);
-  const leaves = async () => (await page.evaluate(() => window.octofield.stats()))!.leaves;
+  const leaves = async () => (await page.evaluate(() => window.octofield.stats()))!.terrain_leaves;
   const atDefault = await leaves();
   expect((await page.evaluate(() => window.octofield.scene()))!.tree.max_per_leaf).toBe(1);
   const boxes = async () => (await page.evaluate(() => window.octofield.view())).overlayBoxes;

@@ -109,7 +109,7 @@ test('an embed asked for an overlay too large to draw says so', async ({ page })
   const dense = { ...scene, terrain: { ...scene.terrain, resolution: 513 }, tree: { ...scene.tree, max_per_leaf: 1, max_depth: 10 } };
   await page.goto(`embed.html?overlay=1&autoplay=0${fragment(JSON.stringify(dense))}`);
   await page.evaluate(() => window.octofield.ready);
-  expect((await page.evaluate(() => window.octofield.stats()))!.leaves).toBeGreaterThan(300_000);
+  expect((await page.evaluate(() => window.octofield.stats()))!.terrain_leaves).toBeGreaterThan(300_000);
   await expect(page.getByRole('alert')).toContainText('too many leaves to draw');
   expect(await page.evaluate(() => window.octofield.view().overlayBoxes)).toBe(0);
 });

@@ -14,9 +14,10 @@ use serde::{Deserialize, Serialize};
 pub struct Stats {
     pub particles: u32,
     pub steps: u64,
-    pub leaves: u32,
-    pub tree_depth: u8,
-    pub tree_bytes: u64,
+    /// The terrain's tree: its leaves, its depth and what it keeps (`Octree::memory_bytes`).
+    pub terrain_leaves: u32,
+    pub terrain_depth: u8,
+    pub terrain_tree_bytes: u64,
     #[serde(flatten)]
     pub clearance: Clearance,
     /// Particles inside an object's closed mesh (counted in `penetrations` too).
@@ -59,9 +60,9 @@ impl World {
         Stats {
             particles: self.particles.len() as u32,
             steps: self.steps,
-            leaves: tree.leaf_count() as u32,
-            tree_depth: tree.depth(),
-            tree_bytes: tree.memory_bytes() as u64,
+            terrain_leaves: tree.leaf_count() as u32,
+            terrain_depth: tree.depth(),
+            terrain_tree_bytes: tree.memory_bytes() as u64,
             clearance,
             inside_objects,
             intersections,

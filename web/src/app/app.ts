@@ -92,7 +92,7 @@ export class App {
       loaded: (scene, loaded) => {
         this.loading.close();
         root.querySelector<HTMLElement>('.panel')!.hidden = false;
-        this.panel?.show(scene, this.runtime.stats()?.tree_depth ?? 1);
+        this.panel?.show(scene, this.runtime.stats()?.terrain_depth ?? 1);
         this.emitters.update(scene.emitters);
         this.showLegend();
         this.showClock();
@@ -258,7 +258,7 @@ export class App {
       matchMedia(NARROW).matches,
     );
     const scene = this.runtime.scene();
-    if (scene) panel.show(scene, this.runtime.stats()?.tree_depth ?? 1);
+    if (scene) panel.show(scene, this.runtime.stats()?.terrain_depth ?? 1);
     return panel;
   }
 
@@ -380,7 +380,7 @@ export class App {
   private refused(error: unknown): void {
     this.messages.error(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
     const current = this.runtime.scene();
-    if (current) this.panel?.show(current, this.runtime.stats()?.tree_depth ?? 1);
+    if (current) this.panel?.show(current, this.runtime.stats()?.terrain_depth ?? 1);
   }
 
   undo(): Promise<void> {

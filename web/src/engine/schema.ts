@@ -125,7 +125,11 @@ strength: number,
  */
 surface_multiplier: number, };
 
-export type Stats = { particles: number, steps: number, leaves: number, tree_depth: number, tree_bytes: number, 
+export type Stats = { particles: number, steps: number, 
+/**
+ * The terrain's tree: its leaves, its depth and what it keeps (`Octree::memory_bytes`).
+ */
+terrain_leaves: number, terrain_depth: number, terrain_tree_bytes: number, 
 /**
  * Particles inside an object's closed mesh (counted in `penetrations` too).
  */

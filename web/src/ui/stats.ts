@@ -6,7 +6,7 @@ const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
   ['particles', 'Particles', (s) => s.particles.toLocaleString('en')],
   ['step_ms', 'Cost of a step', (s) => `${s.step_ms.toFixed(2)} ms`],
   ['fps', 'Frame rate', (s) => `${s.fps.toFixed(0)} fps`],
-  ['leaves', 'Octree leaves', (s) => `${s.leaves.toLocaleString('en')} (depth ${s.tree_depth})`],
+  ['terrain_leaves', 'Octree leaves', (s) => `${s.terrain_leaves.toLocaleString('en')} (depth ${s.terrain_depth})`],
   ['min_clearance', 'Min clearance', (s) => (s.min_clearance === null ? '–' : s.min_clearance.toFixed(2))],
   ['penetrations', 'Penetrations', (s) => atLeast(s, s.penetrations)],
   ['objects', 'Objects', (s) => String(s.objects)],
