@@ -243,8 +243,10 @@ test('an emitter is picked in the view and moved with the gizmo', async ({ page 
   await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center[0]).not.toBe(before.center[0]);
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center).toEqual(before.center);
-  // Delete it, with the key.
+  // Delete it, with the key: the ball is drawn back where it was as soon as the undone scene
+  // runs, so the click there picks it.
   await page.mouse.click(at[0], at[1]);
+  await expect(page.getByLabel('Selected')).toHaveValue(/Emitter 1/);
   await page.keyboard.press('Delete');
   await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(0);
 });

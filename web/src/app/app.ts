@@ -93,7 +93,6 @@ export class App {
         this.loading.close();
         root.querySelector<HTMLElement>('.panel')!.hidden = false;
         this.panel?.show(scene, this.runtime.stats()?.tree_depth ?? 1);
-        this.emitters.update(scene.emitters);
         this.showLegend();
         this.showClock();
         this.panel?.showCamera(this.runtime.camera().kind);
@@ -109,6 +108,7 @@ export class App {
           );
         }
       },
+      shown: (scene) => this.emitters.update(scene.emitters),
       stats: (stats: ShownStats) => {
         this.statsPanel.show(stats);
         const scene = this.runtime.scene();

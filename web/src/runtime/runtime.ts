@@ -74,6 +74,9 @@ export interface ShownStats extends Stats {
 export interface RuntimeEvents {
   /** A scene is running (first load, change, reset, or a restart after a crash). */
   loaded?(scene: Scene, loaded: Loaded): void;
+  /** A scene is drawn: what the page draws of it must follow at once, before `loaded` (which
+   * waits for the overlay and the stats), so that a click meets what `scene()` says is there. */
+  shown?(scene: Scene): void;
   stats?(stats: ShownStats): void;
   /** A step went by (after its positions were drawn). */
   stepped?(steps: number): void;
@@ -187,6 +190,7 @@ export class Runtime {
     this.recycled = this.particles.setPositions(loaded.positions);
     this.over = false;
     this.setCamera(scene.camera, first && camera === 'adopt' ? 'move' : camera);
+    this.events.shown?.(scene);
     this.stage.invalidate();
     try {
       await this.applyView();
