@@ -26,9 +26,9 @@ installHook(
     },
     setPlaying: (playing) => app.setPlaying(playing),
     get lastModel() {
-      return app.lastModel;
+      return app.intake.lastModel;
     },
-    link: () => app.link(),
+    link: () => app.session.link(),
     inspector: () => app.inspecting.report(),
   },
   ready,

@@ -1,0 +1,175 @@
+// Models the user brings: a file picked or dropped, an address typed, and the models an opened
+// link names. Each is imported into the worker under a name no scene uses yet; a picked or
+// dropped one then joins the scene as an object (an undoable edit), a link's rebuilds the scene
+// that was waiting for it.
+import type { Edit } from '../edit/operations';
+import type { Runtime } from '../runtime/runtime';
+import { objectName, placeModel, uniqueMeshName, type ModelOptions } from '../session/models';
+import { fetchModel, fetchModels, type PendingModel } from '../session/scene-source';
+import type { Messages, Progress } from '../ui/messages';
+import type { LinkedModels } from './session';
+
+/** The changes of scene a model makes, in their turn among the others (the session). */
+export interface SceneChanges {
+  commit(edit: Edit): Promise<void>;
+  rebuild(): Promise<void>;
+}
+
+/** How long the last model took to come in: read and import, then build its field. */
+export interface ModelTiming {
+  importMs: number;
+  fieldMs: number;
+  doneAt: number;
+}
+
+/** A file name from an address's last part, its percent-escapes decoded where they can be. */
+function safeDecode(part: string): string {
+  try {
+    return decodeURIComponent(part);
+  } catch {
+    return part;
+  }
+}
+
+/** What a fetch's progress says: the size so far when the server gives no length. */
+function fetchingLabel(display: string, fraction: number | null, bytes: number): string {
+  return `Fetching ${display}${fraction === null ? ` (${(bytes / 2 ** 20).toFixed(1)} MiB)` : ''}`;
+}
+
+export class Intake implements LinkedModels {
+  /** Models picked or dropped are brought in one after another, none dropped. */
+  private queue: Promise<void> = Promise.resolve();
+  private readonly onTheirWay = new Set<string>();
+  /** The fetches of the last opened link's models, which a newer scene stops. */
+  private linked = new AbortController();
+  lastModel: ModelTiming | null = null;
+
+  constructor(
+    private readonly runtime: Runtime,
+    private readonly messages: Messages,
+    private readonly progress: Progress,
+    /** The panel's choices for the next model: moving or not, tessellated, its dead space. */
+    readonly options: ModelOptions,
+    private readonly changes: SceneChanges,
+  ) {}
+
+  /** Models imported and not yet in a scene: kept when unused ones are let go. */
+  get incoming(): ReadonlySet<string> {
+    return this.onTheirWay;
+  }
+
+  /** Models come from the file picker and from files dropped anywhere on `root`. */
+  wire(root: HTMLElement, picker: HTMLInputElement): void {
+    picker.addEventListener('change', () => {
+      const files = [...(picker.files ?? [])];
+      picker.value = '';
+      for (const file of files) void this.add(file, file.name);
+    });
+    root.addEventListener('dragover', (e) => {
+      e.preventDefault();
+      root.classList.add('dropping');
+    });
+    root.addEventListener('dragleave', () => root.classList.remove('dropping'));
+    root.addEventListener('drop', (e) => {
+      e.preventDefault();
+      root.classList.remove('dropping');
+      for (const file of e.dataTransfer?.files ?? []) void this.add(file, file.name);
+    });
+  }
+
+  /** Adds a .glb or .gltf file to the scene as an object, after any picked before it (none is
+   * dropped); on any failure the scene is kept. Resolves when this one is in, or refused. */
+  add(file: Blob, fileName: string, url: string | null = null): Promise<void> {
+    const next = this.queue.then(() => this.bringIn(file, fileName, url));
+    this.queue = next;
+    return next;
+  }
+
+  private async bringIn(file: Blob, fileName: string, url: string | null): Promise<void> {
+    const current = this.runtime.scene();
+    const display = objectName(fileName);
+    if (!current) {
+      this.messages.error(`${display} could not be added: no scene is running yet.`);
+      return;
+    }
+    const meshName = uniqueMeshName(current, display, (name) => this.runtime.engine.importedFrom(name) !== undefined);
+    this.onTheirWay.add(meshName);
+    try {
+      this.progress.update('model', `Reading ${display}`, 0);
+      const start = performance.now();
+      const summary = await this.runtime.import(meshName, file, url);
+      const imported = performance.now();
+      const spec = placeModel(summary, this.runtime.groundUnderTarget(), this.options, display, url);
+      await this.changes.commit((latest) => ({ ...latest, objects: [...latest.objects, spec] }));
+      if (!this.runtime.scene()?.objects.some((o) => o.mesh.kind === 'imported' && o.mesh.name === meshName)) {
+        return;
+      }
+      const doneAt = performance.now();
+      this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, doneAt };
+      const skipped = summary.skipped.length > 0 ? ` Skipped: ${summary.skipped.join('; ')}` : '';
+      this.messages.info(
+        `Added ${display}: ${summary.triangles.toLocaleString('en')} triangles, as ${this.options.moving ? 'a moving object' : 'an obstacle'}.${skipped}`,
+      );
+    } catch (error) {
+      this.messages.error(`${display} could not be added: ${error instanceof Error ? error.message : String(error)}`);
+    } finally {
+      this.onTheirWay.delete(meshName);
+      this.progress.done('model');
+    }
+  }
+
+  /** Asks for an address, and adds the model there. */
+  askUrl(): void {
+    const url = window.prompt('The address of a .glb (same site, or one that allows it):');
+    if (url) void this.addFromUrl(url.trim());
+  }
+
+  /** A model from an address (this site, or one that allows it): a link can fetch it again.
+   * The address is checked by the rule a scene's is held to before anything is fetched. */
+  async addFromUrl(url: string): Promise<void> {
+    const display = objectName(url);
+    let model: Blob;
+    let name: string;
+    const fetching = new AbortController();
+    try {
+      await this.runtime.engine.checkUrl(url);
+      const address = new URL(url, location.href);
+      name = safeDecode(address.pathname.split('/').pop() || '') || 'model';
+      const { maxImportBytes } = await this.runtime.engine.limits();
+      model = await fetchModel(url, maxImportBytes, fetching.signal, (fraction, bytes) =>
+        this.progress.update(url, fetchingLabel(display, fraction, bytes), fraction, () => fetching.abort()),
+      );
+    } catch (error) {
+      this.messages.error(`${display} could not be fetched: ${error instanceof Error ? error.message : String(error)}`);
+      return;
+    } finally {
+      this.progress.done(url);
+    }
+    await this.add(model, name, url);
+  }
+
+  stop(): void {
+    this.linked.abort();
+  }
+
+  /** Fetches an opened link's models one after another; as each arrives the scene is built
+   * again, which gives the object that was waiting for it its body. */
+  fetch(models: PendingModel[]): void {
+    this.linked = new AbortController();
+    void fetchModels(
+      this.runtime,
+      models,
+      {
+        progress: (model, fraction, bytes, cancel) =>
+          this.progress.update(model.url, fetchingLabel(objectName(model.object), fraction, bytes), fraction, cancel),
+        done: (model) => this.progress.done(model.url),
+        arrived: (model) => {
+          this.onTheirWay.add(model.name);
+          return this.changes.rebuild().finally(() => this.onTheirWay.delete(model.name));
+        },
+        failed: (message) => this.messages.error(message),
+      },
+      this.linked.signal,
+    );
+  }
+}
