@@ -2,6 +2,7 @@
 // serious or critical violations.
 import { expect, test, type Frame, type Page } from './guarded';
 import { createRequire } from 'node:module';
+import { typePoint } from './helpers';
 
 const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
@@ -41,12 +42,7 @@ test('the app with the inspector open on a point, the plots and the memory shown
   await page.evaluate(() => window.octofield.ready);
   await page.getByRole('button', { name: 'Inspect', exact: true }).click();
   const card = page.getByRole('region', { name: 'Inspector' });
-  for (const [axis, value] of [
-    ['x', '0'],
-    ['y', '10'],
-    ['z', '0'],
-  ])
-    await card.getByLabel(axis, { exact: true }).fill(value);
+  await typePoint(card, ['0', '10', '0']);
   await card.getByRole('button', { name: 'Inspect', exact: true }).click();
   await expect(card.getByRole('status')).toContainText('Inspected (0.00, 10.0, 0.00)');
   await page.getByText('Plots over time').click();

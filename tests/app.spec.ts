@@ -1,7 +1,16 @@
 // The cloud-over-terrain demo in a real Chromium, driven through window.octofield and the UI.
 import { expect, test } from './guarded';
-import { mkdirSync, writeFileSync } from 'node:fs';
-import { distinctColors, expectMessage, gridOf, heightsAboveGround, open, setNumber, watchErrors, widthAcross } from './helpers';
+import {
+  distinctColors,
+  expectMessage,
+  gridOf,
+  heightsAboveGround,
+  keepScreenshot,
+  open,
+  setNumber,
+  watchErrors,
+  widthAcross,
+} from './helpers';
 
 test('the page loads with no console errors and draws the scene', async ({ page }) => {
   const errors = watchErrors(page);
@@ -253,9 +262,7 @@ test('a screenshot of the default view, for the README', async ({ page }) => {
   await page.evaluate(() => window.octofield.step(240));
   await page.waitForTimeout(1000);
   const png = await page.screenshot();
-  mkdirSync('test-results/screenshots', { recursive: true });
-  writeFileSync('test-results/screenshots/default-view.png', png);
-  if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/default-view.png', png);
+  keepScreenshot('default-view', png, true);
   expect(distinctColors(png)).toBeGreaterThan(50);
 });
 
@@ -271,8 +278,6 @@ test('a strip of the cloud at steps 0 to 800, for the README beside Figures 4a-4
     frames.push(await page.locator('.stage').screenshot());
   }
   const strip = gridOf(frames, 3);
-  mkdirSync('test-results/screenshots', { recursive: true });
-  writeFileSync('test-results/screenshots/cloud-strip.png', strip);
-  if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/cloud-strip.png', strip);
+  keepScreenshot('cloud-strip', strip, true);
   expect(distinctColors(strip)).toBeGreaterThan(50);
 });

@@ -2,7 +2,7 @@
 import { expect, test, type Frame, type Page } from './guarded';
 import { ELEMENT_PAGE_BUDGET, pageWeight } from '../scripts/page-weight.mjs';
 import type { Scene } from '../web/src/engine/schema';
-import { distinctColors, fragment } from './helpers';
+import { distinctColors, fragment, stillObject } from './helpers';
 
 async function frameOf(page: Page): Promise<Frame> {
   const handle = await page.locator('iframe#scene').elementHandle();
@@ -123,20 +123,7 @@ test('scene links set one after another on the element load in turn, and the las
   // The first link's model is slow to come; the second link has none and would be built first.
   const withModel: Scene = {
     ...demo,
-    objects: [
-      {
-        name: 'Box',
-        mesh: { kind: 'imported', name: 'box.glb', url: `${baseURL}models/box.glb` },
-        moving: false,
-        position: [20, 6, 0],
-        rotation: [0, 0, 0, 1],
-        scale: 4,
-        velocity: [0, 0, 0],
-        thrust: 0,
-        tessellate: null,
-        tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
-      },
-    ],
+    objects: [stillObject('Box', { kind: 'imported', name: 'box.glb', url: `${baseURL}models/box.glb` }, [20, 6, 0])],
   };
   const edited: Scene = { ...demo, tree: { ...demo.tree, max_per_leaf: 5 } };
   await page.route('**/models/box.glb', async (route) => {

@@ -1,7 +1,9 @@
 // Shared by the browser tests: open a page through its automation hook and watch its console.
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { expect, type Locator, type Page } from '@playwright/test';
 import { deflateSync, strToU8 } from 'fflate';
 import { PNG } from 'pngjs';
+import type { MeshSource, ObjectSpec } from '../web/src/engine/schema';
 
 /** Console errors and uncaught exceptions of the page, collected from before it loads. */
 export function watchErrors(page: Page): string[] {
@@ -58,6 +60,41 @@ export async function typeNumber(page: Page, label: string, value: string): Prom
 export function fragment(text: string): string {
   const bytes = deflateSync(strToU8(text), { level: 9 });
   return `#s=${Buffer.from(bytes).toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '')}`;
+}
+
+/** A still object of scale 4 with a small field of its own (N = 4, depth 6), as a scene
+ * spells it. */
+export function stillObject(name: string, mesh: MeshSource, position: [number, number, number]): ObjectSpec {
+  return {
+    name,
+    mesh,
+    moving: false,
+    position,
+    rotation: [0, 0, 0, 1],
+    scale: 4,
+    velocity: [0, 0, 0],
+    thrust: 0,
+    tessellate: null,
+    tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
+  };
+}
+
+/** Types a point into the inspector card's x, y and z fields. */
+export async function typePoint(card: Locator, [x, y, z]: [string, string, string]): Promise<void> {
+  for (const [axis, value] of [
+    ['x', x],
+    ['y', y],
+    ['z', z],
+  ])
+    await card.getByLabel(axis, { exact: true }).fill(value);
+}
+
+/** Keeps a screenshot in test-results/screenshots/ for a person to look at; with `readme`, and
+ * UPDATE_SCREENSHOTS set, also as the README's picture of that name (public/readme/). */
+export function keepScreenshot(name: string, png: Buffer, readme = false): void {
+  mkdirSync('test-results/screenshots', { recursive: true });
+  writeFileSync(`test-results/screenshots/${name}.png`, png);
+  if (readme && process.env.UPDATE_SCREENSHOTS) writeFileSync(`public/readme/${name}.png`, png);
 }
 
 /** Whether the element `locator` finds is what a pointer at its centre would hit: shown, and

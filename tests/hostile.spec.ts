@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { expect, test, type Page } from './guarded';
-import { fragment, open, setNumber } from './helpers';
+import { fragment, open, setNumber, stillObject } from './helpers';
 import { MODEL_PORT } from './ports';
 
 const MODELS = `http://localhost:${MODEL_PORT}`;
@@ -133,23 +133,7 @@ async function goodScene(page: Page) {
 
 /** An obstacle whose model is at `url`. */
 function withModel(scene: object, url: string, name = 'linked.glb') {
-  return {
-    ...scene,
-    objects: [
-      {
-        name,
-        mesh: { kind: 'imported', name, url },
-        moving: false,
-        position: [20, 4, 0],
-        rotation: [0, 0, 0, 1],
-        scale: 4,
-        velocity: [0, 0, 0],
-        thrust: 0,
-        tessellate: null,
-        tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
-      },
-    ],
-  };
+  return { ...scene, objects: [stillObject(name, { kind: 'imported', name, url }, [20, 4, 0])] };
 }
 
 test('malformed scenes of every JSON type are refused in words, ask for nothing, and the last good scene runs on', async ({ page }) => {

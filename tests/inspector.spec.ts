@@ -2,8 +2,8 @@
 // card's controls, the plots' Download CSV), its drawing checked against the engine's answer
 // for the point clicked, asked for separately through window.octofield.inspect.
 import { expect, test, type Page } from './guarded';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { open, setNumber } from './helpers';
+import { readFileSync } from 'node:fs';
+import { keepScreenshot, open, setNumber } from './helpers';
 
 type V3 = [number, number, number];
 
@@ -16,10 +16,7 @@ const num = (x: number) => (Math.abs(x) >= 100 ? x.toFixed(0) : Math.abs(x) >= 1
 
 async function shoot(page: Page, name: string, readme = false): Promise<void> {
   await page.waitForTimeout(400);
-  const png = await page.screenshot();
-  mkdirSync('test-results/screenshots', { recursive: true });
-  writeFileSync(`test-results/screenshots/${name}.png`, png);
-  if (readme && process.env.UPDATE_SCREENSHOTS) writeFileSync(`public/readme/${name}.png`, png);
+  keepScreenshot(name, await page.screenshot(), readme);
 }
 
 /** Clicks the 3D view where a world point appears, as a mouse does. */

@@ -1,8 +1,7 @@
 // The app on a phone and on a desktop: every action in reach of a finger or a pointer, nothing
 // covering anything, each working when tapped or clicked.
 import { expect, test, type Locator, type Page } from './guarded';
-import { mkdirSync, writeFileSync } from 'node:fs';
-import { centreIsItself, open, setNumber } from './helpers';
+import { centreIsItself, keepScreenshot, open, setNumber, typePoint } from './helpers';
 
 const VIEWPORTS = [
   { name: 'phone', width: 390, height: 844, touch: true },
@@ -118,16 +117,10 @@ for (const viewport of VIEWPORTS) {
       await press(inspect);
       const card = page.getByRole('region', { name: 'Inspector' });
       await expect(card).toBeInViewport();
-      for (const [axis, value] of [
-        ['x', '0'],
-        ['y', '10'],
-        ['z', '0'],
-      ])
-        await card.getByLabel(axis, { exact: true }).fill(value);
+      await typePoint(card, ['0', '10', '0']);
       await press(card.getByRole('button', { name: 'Inspect', exact: true }));
       await expect(card.getByRole('status')).toContainText('Inspected');
-      mkdirSync('test-results/screenshots', { recursive: true });
-      writeFileSync(`test-results/screenshots/inspector-${viewport.name}.png`, await page.screenshot());
+      keepScreenshot(`inspector-${viewport.name}`, await page.screenshot());
       const boxes = await page.locator('.toolbar, .hud > :visible, .panel:visible, .inspect-card').evaluateAll((elements) =>
         elements.map((e) => {
           const r = e.getBoundingClientRect();
@@ -153,10 +146,7 @@ for (const viewport of VIEWPORTS) {
       await open(page);
       if (viewport.touch) {
         await page.evaluate(() => window.octofield.step(300));
-        const png = await page.screenshot();
-        mkdirSync('test-results/screenshots', { recursive: true });
-        writeFileSync('test-results/screenshots/phone.png', png);
-        if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/phone.png', png);
+        keepScreenshot('phone', await page.screenshot(), true);
       }
       const boxes = await page.locator('.toolbar, .hud > :visible, .panel:visible').evaluateAll((elements) =>
         elements.map((e) => {

@@ -1,7 +1,7 @@
 // The airplane through the canyon, its cameras, and models the user brings, in a real Chromium.
 import { expect, test, type Page } from './guarded';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { expectMessage, open, setNumber } from './helpers';
+import { readFileSync } from 'node:fs';
+import { expectMessage, keepScreenshot, open, setNumber } from './helpers';
 
 /** Drops a file onto the page as a user dragging it from their desktop does. */
 async function drop(page: Page, fixture: string, name: string): Promise<void> {
@@ -34,10 +34,7 @@ test('the canyon preset loads and the airplane flies down the canyon', async ({ 
   expect(stats.intersections).toBe(0);
   // The follow camera has caught up with it: a picture for the README.
   await page.waitForTimeout(2500);
-  const png = await page.screenshot();
-  mkdirSync('test-results/screenshots', { recursive: true });
-  writeFileSync('test-results/screenshots/canyon.png', png);
-  if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/canyon.png', png);
+  keepScreenshot('canyon', await page.screenshot(), true);
 });
 
 test('a dropped .glb becomes an obstacle the cloud flows around', async ({ page }) => {
@@ -141,10 +138,7 @@ test('the flight cameras: follow, overhead as in Figure 5, and Reset puts the ca
       return Math.hypot(camera.position[0] - at[0], camera.position[2] - at[2]) < 2 && camera.position[1] - at[1] > 40;
     })
     .toBe(true);
-  const png = await page.screenshot();
-  mkdirSync('test-results/screenshots', { recursive: true });
-  writeFileSync('test-results/screenshots/canyon-overhead.png', png);
-  if (process.env.UPDATE_SCREENSHOTS) writeFileSync('public/readme/canyon-overhead.png', png);
+  keepScreenshot('canyon-overhead', await page.screenshot(), true);
 
   // Orbiting by hand, the user turns and pans the airplane out of the picture...
   await page.getByLabel('Camera').selectOption({ label: 'Orbit (drag to turn)' });

@@ -1,9 +1,9 @@
 // A docs page on another origin, as docs are really hosted: the built site (the library, the
 // embed page) on one port, host pages on another, served here by a server of the test's own.
 import { expect, test, type Frame, type Page } from './guarded';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
-import { distinctColors, watchErrors } from './helpers';
+import { distinctColors, keepScreenshot, watchErrors } from './helpers';
 import { HOST_PORT, SITE_PORT } from './ports';
 
 /** Where the site is, and the other origin the host pages come from (another host name and
@@ -108,8 +108,7 @@ test('a docs page on another origin runs the element and the iframe', async ({ p
   await expect(frame.getByRole('button', { name: 'Play' })).toBeVisible();
   await expect(element.locator('.message')).toBeHidden();
 
-  mkdirSync('test-results/screenshots', { recursive: true });
-  writeFileSync('test-results/screenshots/two-origins.png', await page.screenshot({ fullPage: true }));
+  keepScreenshot('two-origins', await page.screenshot({ fullPage: true }));
   expect(errors).toEqual([]);
 });
 
@@ -189,8 +188,7 @@ test("the canyon's embed code, pasted into a docs page, follows the airplane, an
       { timeout: 10_000 },
     )
     .toBeGreaterThanOrEqual(40);
-  mkdirSync('test-results/screenshots', { recursive: true });
-  writeFileSync('test-results/screenshots/canyon-embed.png', await page.locator('iframe').screenshot());
+  keepScreenshot('canyon-embed', await page.locator('iframe').screenshot());
 
   // Its link out opens the app behind the airplane too.
   const open = await embed.getByRole('link', { name: /octofield/ }).getAttribute('href');

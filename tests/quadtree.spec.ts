@@ -1,8 +1,8 @@
 // The teaching view: the paper's Figures 1-3 live, driven as a teacher would.
 import { expect, test, type Page } from './guarded';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { watchErrors } from './helpers';
+import { keepScreenshot, watchErrors } from './helpers';
 
 async function openFigure(page: Page, hash = ''): Promise<void> {
   await page.goto(`quadtree.html${hash}`);
@@ -157,12 +157,9 @@ test('Export SVG gives a valid SVG with one element per leaf', async ({ page }) 
 test('screenshots of the three figures, for the README and for comparing with the paper', async ({ page }) => {
   await page.setViewportSize({ width: 1280, height: 860 });
   await openFigure(page);
-  mkdirSync('test-results/screenshots', { recursive: true });
   for (const name of ['figure1', 'figure2', 'figure3']) {
     await page.locator(`[data-preset=${name}]`).click();
-    const png = await page.screenshot();
-    writeFileSync(`test-results/screenshots/quadtree-${name}.png`, png);
-    if (process.env.UPDATE_SCREENSHOTS && name === 'figure3') writeFileSync('public/readme/quadtree-figure3.png', png);
+    keepScreenshot(`quadtree-${name}`, await page.screenshot(), name === 'figure3');
   }
   await expect(page.locator('rect.parent-outline')).toHaveCount(1);
 });
@@ -320,8 +317,7 @@ test('tabbing through Figure 3 moves through every part of the figure once, each
     // A focused empty leaf is the one the highlight is about.
     if (where.startsWith('leaf')) expect(outline).toBe(focused);
     if (where.startsWith('leaf') && seen.filter((w) => w.startsWith('leaf')).length === 5) {
-      mkdirSync('test-results/screenshots', { recursive: true });
-      writeFileSync('test-results/screenshots/quadtree-figure3-focused-leaf.png', await page.locator('#figure').screenshot());
+      keepScreenshot('quadtree-figure3-focused-leaf', await page.locator('#figure').screenshot());
     }
   }
   expect(new Set(seen).size).toBe(stops);

@@ -1,6 +1,6 @@
 // Sharing a scene by link, keeping it across reloads, and refusing hostile links.
 import { expect, test, type Page } from './guarded';
-import { expectMessage, fragment, open, setNumber } from './helpers';
+import { expectMessage, fragment, open, setNumber, stillObject } from './helpers';
 
 const sceneOf = (page: Page) => page.evaluate(() => window.octofield.scene());
 const positionsAfter = (page: Page, steps: number) =>
@@ -144,23 +144,7 @@ test('markup in a name stays text', async ({ page }) => {
   await open(page);
   const scene = (await sceneOf(page))!;
   const name = '<img src=x onerror="window.hacked=1">';
-  const hostile = {
-    ...scene,
-    objects: [
-      {
-        name,
-        mesh: { kind: 'builtin', model: 'box' },
-        moving: false,
-        position: [20, 6, 0],
-        rotation: [0, 0, 0, 1],
-        scale: 4,
-        velocity: [0, 0, 0],
-        thrust: 0,
-        tessellate: null,
-        tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
-      },
-    ],
-  };
+  const hostile = { ...scene, objects: [stillObject(name, { kind: 'builtin', model: 'box' }, [20, 6, 0])] };
   await page.goto(`./${fragment(JSON.stringify(hostile))}`);
   await page.evaluate(() => window.octofield.ready);
   expect((await sceneOf(page))!.objects[0].name).toBe(name);
