@@ -65,6 +65,11 @@ export interface InspectorReport {
   level: { depth: number; cells: number; labels: string[] } | null;
 }
 
+/** A report of nothing drawn yet at `at`, which the drawing fills in as it goes. */
+function emptyReport(kind: InspectorReport['kind'], at: V3): InspectorReport {
+  return { kind, at, leaves: [], parents: [], highlighted: [], arrows: [], path: 0, hits: [], level: null };
+}
+
 /** A dot on the released particle's path every this many steps (half a second at 1/60 s). */
 const PATH_DOTS_EVERY = 30;
 
@@ -152,17 +157,7 @@ export class InspectorView {
    * (the scrubber), or 0 for none. */
   showPoint(i: Inspection, scale: InspectScale, level: number): void {
     this.clear();
-    const report: InspectorReport = {
-      kind: 'point',
-      at: i.point,
-      leaves: [],
-      parents: [],
-      highlighted: [],
-      arrows: [],
-      path: 0,
-      hits: [],
-      level: null,
-    };
+    const report = emptyReport('point', i.point);
     const labels: string[] = [];
     let cells = 0;
     for (const t of i.trees) {
@@ -230,17 +225,7 @@ export class InspectorView {
    * they fell in, and the forces (the hit test's per object, the fields, its engine, their sum). */
   showBody(b: BodyInspection, scale: InspectScale): void {
     this.clear();
-    const report: InspectorReport = {
-      kind: 'object',
-      at: b.position,
-      leaves: [],
-      parents: [],
-      highlighted: [],
-      arrows: [],
-      path: 0,
-      hits: [],
-      level: null,
-    };
+    const report = emptyReport('object', b.position);
     for (const hit of b.hits) {
       const frame = framed(hit.world_from_local);
       for (const leaf of hit.leaves) {
