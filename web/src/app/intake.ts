@@ -4,6 +4,7 @@
 // that was waiting for it.
 import type { Edit } from '../edit/operations';
 import type { Runtime } from '../runtime/runtime';
+import type { ModelTiming } from '../session/hook';
 import { objectName, placeModel, uniqueMeshName, type ModelOptions } from '../session/models';
 import { fetchModel, fetchModels, type PendingModel } from '../session/scene-source';
 import type { Messages, Progress } from '../ui/messages';
@@ -13,13 +14,6 @@ import type { LinkedModels } from './session';
 export interface SceneChanges {
   commit(edit: Edit): Promise<void>;
   rebuild(): Promise<void>;
-}
-
-/** How long the last model took to come in: read and import, then build its field. */
-export interface ModelTiming {
-  importMs: number;
-  fieldMs: number;
-  doneAt: number;
 }
 
 /** A file name from an address's last part, its percent-escapes decoded where they can be. */
@@ -42,13 +36,14 @@ export class Intake implements LinkedModels {
   private readonly onTheirWay = new Set<string>();
   /** The fetches of the last opened link's models, which a newer scene stops. */
   private linked = new AbortController();
+  /** How long the last model took to come in, for the hook. */
   lastModel: ModelTiming | null = null;
 
   constructor(
     private readonly runtime: Runtime,
     private readonly messages: Messages,
     private readonly progress: Progress,
-    /** The panel's choices for the next model: moving or not, tessellated, its dead space. */
+    /** The panel's choices for the next model: moving or an obstacle, and its tessellation. */
     readonly options: ModelOptions,
     private readonly changes: SceneChanges,
   ) {}

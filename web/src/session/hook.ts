@@ -5,6 +5,14 @@ import type { BodyInspection, Inspection, Scene, TreeMemory } from '../engine/sc
 import type { Runtime, ShownStats } from '../runtime/runtime';
 import type { InspectorReport } from '../view3d/inspector';
 
+/** How long a model added took: its import, then building its field (milliseconds), and when
+ * it was done (`performance.now()`). */
+export interface ModelTiming {
+  importMs: number;
+  fieldMs: number;
+  doneAt: number;
+}
+
 export interface OctofieldHook {
   /** Resolves when the first scene is running. */
   ready: Promise<void>;
@@ -21,9 +29,8 @@ export interface OctofieldHook {
   step(n: number): Promise<void>;
   play(): void;
   pause(): void;
-  /** How long the last model added took: its import, then building its field (milliseconds),
-   * and when it was done (`performance.now()`). */
-  lastModel(): { importMs: number; fieldMs: number; doneAt: number } | null;
+  /** How long the last model added took. */
+  lastModel(): ModelTiming | null;
   /** The link that opens the running scene (the app only; the embed has none). */
   link(): string;
   /** Where a world point appears in the page, in CSS pixels from its top left, or null when
@@ -82,7 +89,7 @@ export interface Hosted {
   /** Loads a scene afresh, seen from its camera; a refusal rejects (the app also shows it). */
   load(scene: Scene): Promise<void>;
   setPlaying(playing: boolean): void;
-  lastModel?: { importMs: number; fieldMs: number; doneAt: number } | null;
+  lastModel?: ModelTiming | null;
   link?(): string;
   inspector?(): InspectorReport | null;
 }
