@@ -13,9 +13,10 @@ export default defineConfig({
   expect: { timeout: 15_000 },
   fullyParallel: false,
   workers: 1,
-  // One retry, reported as flaky: hostile.spec's "edits made while it trickles in" loses an edit
-  // about one run in three on this machine (a race between a link's arriving model and an edit,
-  // not yet found; see the closing note). A test that fails twice still fails the suite.
+  // One retry, reported as flaky (the list says so by name), so that one slow moment of a busy
+  // machine does not fail the suite: on a 2-core machine under load a test's timing bound can be
+  // missed once. A test that fails twice still fails the suite. Races found this way are fixed
+  // (a typed value lost to an arriving model, a click before the ball was drawn anew).
   retries: 1,
   reporter: [['list']],
   use: {
