@@ -1,6 +1,6 @@
 // Sharing a scene by link, keeping it across reloads, and refusing hostile links.
 import { expect, test, type Page } from './guarded';
-import { expectMessage, fragment, open, setNumber } from './helpers';
+import { expectMessage, fragment, open, setNumber, stillObject } from './helpers';
 
 const sceneOf = (page: Page) => page.evaluate(() => window.octofield.scene());
 const positionsAfter = (page: Page, steps: number) =>
@@ -144,23 +144,7 @@ test('markup in a name stays text', async ({ page }) => {
   await open(page);
   const scene = (await sceneOf(page))!;
   const name = '<img src=x onerror="window.hacked=1">';
-  const hostile = {
-    ...scene,
-    objects: [
-      {
-        name,
-        mesh: { kind: 'builtin', model: 'box' },
-        moving: false,
-        position: [20, 6, 0],
-        rotation: [0, 0, 0, 1],
-        scale: 4,
-        velocity: [0, 0, 0],
-        thrust: 0,
-        tessellate: null,
-        tree: { max_per_leaf: 4, max_depth: 6, dead_space: 3, strength: 4, surface_multiplier: 10 },
-      },
-    ],
-  };
+  const hostile = { ...scene, objects: [stillObject(name, { kind: 'builtin', model: 'box' }, [20, 6, 0])] };
   await page.goto(`./${fragment(JSON.stringify(hostile))}`);
   await page.evaluate(() => window.octofield.ready);
   expect((await sceneOf(page))!.objects[0].name).toBe(name);
@@ -243,8 +227,10 @@ test('an emitter is picked in the view and moved with the gizmo', async ({ page 
   await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center[0]).not.toBe(before.center[0]);
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center).toEqual(before.center);
-  // Delete it, with the key.
+  // Delete it, with the key: the ball is drawn back where it was as soon as the undone scene
+  // runs, so the click there picks it.
   await page.mouse.click(at[0], at[1]);
+  await expect(page.getByLabel('Selected')).toHaveValue(/Emitter 1/);
   await page.keyboard.press('Delete');
   await expect.poll(async () => (await sceneOf(page))!.emitters.length).toBe(0);
 });
