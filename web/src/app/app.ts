@@ -249,7 +249,7 @@ export class App {
 
   /** The panel shows `scene`'s values, its depth filter reaching as deep as the tree is. */
   private showScene(scene: Scene | null): void {
-    if (scene) this.panel?.show(scene, this.runtime.stats()?.tree_depth ?? 1);
+    if (scene) this.panel?.show(scene, this.runtime.stats()?.terrain_depth ?? 1);
   }
 
   private showLegend(): void {
