@@ -128,12 +128,13 @@ pub(super) struct Mover<'a> {
 const CHUNK: usize = 4096;
 
 /// A chunk's own scratch: where its particle was in each field object, its particles that need
-/// the guard's exact check (by number in the chunk, with where they started), and the crossings
+/// the guard's exact check (by number in the chunk, with where they started and the terrain's
+/// leaf there), and the crossings
 /// the guard stopped.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Chunk {
     located: Vec<Located>,
-    pending: Vec<(u32, Vec3)>,
+    pending: Vec<(u32, Vec3, Located)>,
     crossings: u32,
 }
 
@@ -252,7 +253,7 @@ impl Mover<'_> {
                 let settled = guard::stayed(terrain, &start, from, *p)
                     && (!OBJECTS || guard::settled(others, others_moved, others_located, from, *p));
                 if !settled {
-                    chunk.pending.push((i as u32, from));
+                    chunk.pending.push((i as u32, from, start));
                 }
             }
         }
@@ -262,8 +263,10 @@ impl Mover<'_> {
     /// the field's pass could not settle; counts what it stopped into `chunk.crossings`.
     fn exact_checks(&self, positions: &mut [Vec3], velocities: &mut [Vec3], chunk: &mut Chunk) {
         chunk.crossings = 0;
-        for &(i, from) in &chunk.pending {
-            for (object, at) in self.objects.iter().zip(chunk.located.iter_mut()) {
+        for &(i, from, start) in &chunk.pending {
+            // The terrain's leaf came with the pass; the other objects' were not kept.
+            chunk.located[0] = start;
+            for (object, at) in self.objects.iter().zip(chunk.located.iter_mut()).skip(1) {
                 *at = object.located_force(from).1;
             }
             let (p, v) = (&mut positions[i as usize], &mut velocities[i as usize]);
