@@ -1,10 +1,6 @@
 import { defineConfig } from '@playwright/test';
-import { existsSync } from 'node:fs';
+import { chromiumArgs, executablePath } from './scripts/chromium.mjs';
 import { SITE_PORT as port } from './tests/ports';
-
-// Playwright's own browser download may be unreachable: use $CHROMIUM_PATH, else Debian's
-// Chromium when it is there, else Playwright's (for machines with internet).
-const executablePath = process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 
 export default defineConfig({
   testDir: 'tests',
@@ -24,16 +20,7 @@ export default defineConfig({
     viewport: { width: 1280, height: 800 },
     launchOptions: {
       executablePath,
-      args: [
-        '--no-sandbox',
-        '--disable-gpu',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-        '--no-first-run',
-        '--use-angle=swiftshader',
-        '--enable-unsafe-swiftshader',
-      ],
+      args: chromiumArgs,
     },
   },
   // The production build, served as the static files it is. Vite 8 refuses a second preview of

@@ -1,6 +1,7 @@
 // Runs web/bench.html (the built site in dist/) in headless Chromium and prints its figures
 // beside the native criterion figures of the same run (crate/target/criterion), with targets.
 import { chromium } from '@playwright/test';
+import { executablePath } from './chromium.mjs';
 import { spawn } from 'node:child_process';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
@@ -8,7 +9,6 @@ import { availableParallelism } from 'node:os';
 import { ELEMENT_PAGE_BUDGET, pageWeight } from './page-weight.mjs';
 
 const PORT = 4174;
-const executablePath = process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 
 /** A native benchmark's median in milliseconds (medians on both sides: this machine is shared,
  * and a mean takes every hiccup of another process in). */

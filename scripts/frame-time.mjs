@@ -8,7 +8,7 @@
 // picture a frame while the cloud moves, so that is the cost of drawing it. The builds take
 // turns, several rounds, so that a machine that slows down or speeds up is fair to each.
 import { chromium } from 'playwright';
-import { existsSync } from 'node:fs';
+import { chromiumArgs, executablePath } from './chromium.mjs';
 
 const urls = process.argv.slice(2);
 if (urls.length === 0) {
@@ -19,19 +19,9 @@ const ROUNDS = Number(process.env.ROUNDS || 3);
 const WARM_UP_MS = 1500;
 const MEASURE_MS = 6000;
 
-const executablePath = process.env.CHROMIUM_PATH || (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 const browser = await chromium.launch({
   executablePath,
-  args: [
-    '--no-sandbox',
-    '--disable-gpu',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-    '--no-first-run',
-    '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader',
-  ],
+  args: chromiumArgs,
 });
 
 /** Milliseconds between animation frames while the default scene plays, from fresh storage. */

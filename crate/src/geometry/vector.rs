@@ -73,35 +73,42 @@ fn dequantize(q: u32, steps: u32) -> f32 {
     (q as i32 - steps as i32) as f32 * (1.0 / steps as f32)
 }
 
+/// The part of `Vector` that is glam's own for both dimensions: the same delegation, written once.
+macro_rules! glam_delegates {
+    ($v:ident, $dim:literal) => {
+        const DIM: usize = $dim;
+        const ZERO: Self = $v::ZERO;
+        const UP: Self = $v::Y;
+        fn splat(v: f32) -> Self {
+            $v::splat(v)
+        }
+        fn axis(self, i: usize) -> f32 {
+            self[i]
+        }
+        fn with_axis(mut self, i: usize, v: f32) -> Self {
+            self[i] = v;
+            self
+        }
+        fn min_by_axis(self, o: Self) -> Self {
+            self.min(o)
+        }
+        fn max_by_axis(self, o: Self) -> Self {
+            self.max(o)
+        }
+        fn length(self) -> f32 {
+            $v::length(self)
+        }
+        fn is_finite(self) -> bool {
+            $v::is_finite(self)
+        }
+        fn normalize_or_zero(self) -> Self {
+            $v::normalize_or_zero(self)
+        }
+    };
+}
+
 impl Vector for Vec2 {
-    const DIM: usize = 2;
-    const ZERO: Self = Vec2::ZERO;
-    const UP: Self = Vec2::Y;
-    fn splat(v: f32) -> Self {
-        Vec2::splat(v)
-    }
-    fn axis(self, i: usize) -> f32 {
-        self[i]
-    }
-    fn with_axis(mut self, i: usize, v: f32) -> Self {
-        self[i] = v;
-        self
-    }
-    fn min_by_axis(self, o: Self) -> Self {
-        self.min(o)
-    }
-    fn max_by_axis(self, o: Self) -> Self {
-        self.max(o)
-    }
-    fn length(self) -> f32 {
-        Vec2::length(self)
-    }
-    fn is_finite(self) -> bool {
-        Vec2::is_finite(self)
-    }
-    fn normalize_or_zero(self) -> Self {
-        Vec2::normalize_or_zero(self)
-    }
+    glam_delegates!(Vec2, 2);
 }
 
 impl Vector for Vec3 {
@@ -116,34 +123,7 @@ impl Vector for Vec3 {
         octahedral::decode(code)
     }
 
-    const DIM: usize = 3;
-    const ZERO: Self = Vec3::ZERO;
-    const UP: Self = Vec3::Y;
-    fn splat(v: f32) -> Self {
-        Vec3::splat(v)
-    }
-    fn axis(self, i: usize) -> f32 {
-        self[i]
-    }
-    fn with_axis(mut self, i: usize, v: f32) -> Self {
-        self[i] = v;
-        self
-    }
-    fn min_by_axis(self, o: Self) -> Self {
-        self.min(o)
-    }
-    fn max_by_axis(self, o: Self) -> Self {
-        self.max(o)
-    }
-    fn length(self) -> f32 {
-        Vec3::length(self)
-    }
-    fn is_finite(self) -> bool {
-        Vec3::is_finite(self)
-    }
-    fn normalize_or_zero(self) -> Self {
-        Vec3::normalize_or_zero(self)
-    }
+    glam_delegates!(Vec3, 3);
 }
 
 /// The octahedral encoding of unit vectors (Meyer et al., "On Floating-Point Normal Vectors",
