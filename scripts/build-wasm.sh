@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Builds the core for the browser, one step after another: cargo for wasm32 with SIMD128, then
-# wasm-bindgen (--target web) into web/pkg/, then wasm-opt (npm's binaryen; skipped with a line
-# when it cannot be had), and the same for the element's module built for size (web/pkg-compact/).
-# Both are generated, not committed. The wasm-bindgen CLI is pinned to the crate's version in
-# Cargo.lock (ensure_wasm_bindgen in lib.sh), since the two must match exactly.
+# Builds the core for the browser, one step after another: cargo for wasm32 with SIMD128 (the
+# binding crate, octofield-wasm in crate/wasm/, over the core), then wasm-bindgen (--target web)
+# into web/pkg/, then wasm-opt (npm's binaryen; skipped with a line when it cannot be had), and the
+# same for the element's module built for size (web/pkg-compact/). Both are generated, not
+# committed. The wasm-bindgen CLI is pinned to the binding crate's version in Cargo.lock
+# (ensure_wasm_bindgen in lib.sh), since the two must match exactly.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 cd "$(root_dir)"
@@ -19,7 +20,8 @@ WASM_FEATURES=(--enable-simd --enable-bulk-memory --enable-nontrapping-float-to-
   --enable-mutable-globals --enable-reference-types --enable-multivalue)
 
 # wasm-bindgen, then wasm-opt at `level`, then the module's size: $1 the cargo output, $2 the
-# package folder, $3 wasm-opt's level, $4 what the module is.
+# package folder, $3 wasm-opt's level, $4 what the module is. The output is named `octofield`
+# (octofield.js, octofield_bg.wasm), which the web side imports, whatever cargo named the module.
 package() {
   local built=$1 out=$2 level=$3 what=$4
   step "wasm-bindgen --target web ($what)" \
@@ -43,16 +45,19 @@ package() {
   log "$wasm: $(wasm_size "$wasm")"
 }
 
-step "cargo build --target wasm32-unknown-unknown --release (SIMD128)" "the Rust core does not compile for wasm32: see the errors above"
-cargo build --manifest-path crate/Cargo.toml --target wasm32-unknown-unknown --release --lib --quiet
-package crate/target/wasm32-unknown-unknown/release/octofield.wasm web/pkg -O3 "the app's module"
+# The binding crate's cdylib, with the core in it (crate/wasm/Cargo.toml).
+binding=octofield-wasm module=octofield_wasm.wasm
+step "cargo build -p $binding --target wasm32-unknown-unknown --release (SIMD128)" \
+  "the Rust crates (the core, or its binding in crate/wasm) do not compile for wasm32: see the errors above"
+cargo build --manifest-path crate/Cargo.toml -p $binding --target wasm32-unknown-unknown --release --lib --quiet
+package crate/target/wasm32-unknown-unknown/release/$module web/pkg -O3 "the app's module"
 # The <octofield-scene> library's module (web/pkg-compact/): the same code built for size, since
 # every reader of a docs page downloads it: 30 KiB less gzipped, for steps about 1.5 times as
 # long as the app's, which the small scenes of a docs page can spare.
-step "cargo build --target wasm32-unknown-unknown --release, for size (the element's module)" \
-  "the Rust core does not compile for wasm32: see the errors above"
-CARGO_PROFILE_RELEASE_OPT_LEVEL=s cargo build --manifest-path crate/Cargo.toml --target wasm32-unknown-unknown \
+step "cargo build -p $binding --target wasm32-unknown-unknown --release, for size (the element's module)" \
+  "the Rust crates (the core, or its binding in crate/wasm) do not compile for wasm32: see the errors above"
+CARGO_PROFILE_RELEASE_OPT_LEVEL=s cargo build --manifest-path crate/Cargo.toml -p $binding --target wasm32-unknown-unknown \
   --release --lib --quiet --target-dir crate/target/compact
 # wasm-opt -O1 only: -Os, -Oz and -O2 make it smaller raw but 7 % larger gzipped (265 against
 # 246 KiB), and gzipped is what a reader downloads.
-package crate/target/compact/wasm32-unknown-unknown/release/octofield.wasm web/pkg-compact -O1 "the element's module"
+package crate/target/compact/wasm32-unknown-unknown/release/$module web/pkg-compact -O1 "the element's module"

@@ -7,6 +7,9 @@
 //! `world`, which a `scene` describes completely. The 2D quadtree over a polyline is the same
 //! tree, for the paper's teaching figures (`figures`). A model from a file becomes a mesh
 //! through `import` (glTF).
+//!
+//! Plain Rust, for any target: the binding to JavaScript is a crate of its own over this one
+//! (`octofield-wasm`, crate/wasm), and wasm-bindgen is nowhere in this crate's dependencies.
 
 pub mod field;
 pub mod figures;
@@ -16,8 +19,6 @@ mod json;
 pub mod rng;
 pub mod scene;
 pub mod tree;
-#[cfg(target_arch = "wasm32")]
-mod wasm;
 pub mod world;
 
 pub use field::{FieldKind, UniformField};

@@ -2,12 +2,12 @@
 //! (tens of leaves) and rebuilt on every drag of a vertex, so results come back as copied arrays
 //! rather than views into memory.
 
-use crate::figures::figure1;
-use crate::geometry::{Polyline, Vector};
-use crate::tree::{Cell, MAX_DEPTH, SurroundingVolume};
-use crate::world::trace;
-use crate::{Quadtree, TreeParams};
 use glam::Vec2;
+use octofield::figures::figure1;
+use octofield::geometry::{Polyline, Vector};
+use octofield::tree::{Cell, MAX_DEPTH, SurroundingVolume};
+use octofield::world::trace;
+use octofield::{Quadtree, TreeParams};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -155,7 +155,7 @@ impl Figure {
 
     /// `x0 y0 x1 y1 nx ny` per segment (zero-length segments were dropped).
     pub fn segments(&self) -> Vec<f32> {
-        use crate::geometry::Primitive;
+        use octofield::geometry::Primitive;
         let mut out = Vec::with_capacity(self.polyline.segments().len() * 6);
         for s in self.polyline.segments() {
             let n = s.normal();

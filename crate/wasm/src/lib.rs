@@ -1,4 +1,4 @@
-//! The adapter to JavaScript, and the only module that knows wasm-bindgen (like rapier.js over
+//! The binding to JavaScript, and the only crate that knows wasm-bindgen (like rapier.js over
 //! rapier): the running world here, the teaching view's quadtree in `figure`, the benchmark's
 //! terrain in `bench`. Errors become `JsError`s with the core's message; bulk data (particle positions,
 //! the octree's leaves, the terrain mesh) is read by JavaScript through typed-array views into
@@ -11,11 +11,11 @@
 mod bench;
 mod figure;
 
-use crate::geometry::Vector;
-use crate::import;
-use crate::world::MeshLibrary;
-use crate::{Mesh, Octree, Scene, World};
 use glam::Vec3;
+use octofield::geometry::Vector;
+use octofield::import;
+use octofield::world::MeshLibrary;
+use octofield::{Mesh, Octree, Scene, World};
 use serde::Serialize;
 use std::sync::Arc;
 use wasm_bindgen::prelude::*;
@@ -47,8 +47,8 @@ pub fn limits() -> String {
     serde_json::to_string(&Limits {
         max_overlay_leaves: MAX_OVERLAY_LEAVES,
         max_import_bytes: import::limits::MAX_INPUT_BYTES,
-        max_particles: crate::scene::limits::MAX_PARTICLES,
-        max_depth: crate::tree::MAX_DEPTH,
+        max_particles: octofield::scene::limits::MAX_PARTICLES,
+        max_depth: octofield::tree::MAX_DEPTH,
     })
     .expect("limits always serialise")
 }
@@ -126,8 +126,8 @@ pub fn check_scene(scene_json: &str) -> Result<String, JsError> {
 /// scene's `mesh.url` is held to.
 #[wasm_bindgen(js_name = checkModelUrl)]
 pub fn check_model_url(url: &str) -> Result<(), JsError> {
-    crate::scene::check_model_url(url).map_err(|e| match e {
-        crate::SceneError::Field { message, .. } => JsError::new(&message),
+    octofield::scene::check_model_url(url).map_err(|e| match e {
+        octofield::SceneError::Field { message, .. } => JsError::new(&message),
         other => other.into(),
     })
 }

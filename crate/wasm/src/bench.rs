@@ -1,5 +1,5 @@
-use crate::{Mesh, Octree, Scene, World};
 use glam::Vec3;
+use octofield::{Mesh, Octree, Scene, World};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -78,7 +78,7 @@ impl BenchTerrain {
         serde_json::to_string(&Figures {
             tree_bytes: self.tree.memory_bytes(),
             piece_index_bytes: self.tree.piece_index_bytes(),
-            direction_error_degrees: crate::geometry::worst_direction_error_degrees(100_000, 5),
+            direction_error_degrees: octofield::geometry::worst_direction_error_degrees(100_000, 5),
         })
         .expect("figures always serialise")
     }
