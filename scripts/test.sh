@@ -13,25 +13,37 @@ bash tests/setup/fresh-machine.sh
 ensure_node
 ensure_wasm_toolchain
 
-step "cargo fmt --check" "run 'cargo fmt --manifest-path $manifest' to format the Rust code"
-cargo fmt --manifest-path $manifest -- --check
-step "cargo clippy (native without and with threads, the schema check with its feature, and wasm32)" "fix the lints printed above"
-cargo clippy --manifest-path $manifest --all-targets --quiet -- -D warnings
-cargo clippy --manifest-path $manifest --all-targets --features threads --quiet -- -D warnings
-cargo clippy --manifest-path $manifest --features schema --test schema --quiet -- -D warnings
-cargo clippy --manifest-path $manifest --target wasm32-unknown-unknown --lib --quiet -- -D warnings
-# The tests run the crate as it ships, without features: the `schema` feature changes the types
+step "cargo fmt --check (the workspace: the core and crate/wasm)" "run 'cargo fmt --manifest-path $manifest --all' to format the Rust code"
+cargo fmt --manifest-path $manifest --all -- --check
+# The core knows nothing of the browser, and the compiler holds it to that: wasm-bindgen and
+# js-sys belong to the binding crate (crate/wasm) alone. Asked for the host and for wasm32 (where
+# a target's own dependency would hide), with every feature of the core.
+step "the core's dependencies, native and wasm32 (cargo tree -p octofield -e normal)" \
+  "see cargo's message above"
+host=$(rustc -vV | sed -n 's/^host: //p')
+for target in "$host" wasm32-unknown-unknown; do
+  tree=$(cargo tree --manifest-path $manifest -p octofield -e normal --all-features --target "$target" \
+    --prefix none --format '{p}')
+  found=$(grep -oE '^(wasm-bindgen|js-sys|web-sys)[a-z-]* ' <<<"$tree" | sort -u | tr -d '\n' || true)
+  [ -z "$found" ] || fail "the core (package octofield) depends on ${found% } for $target: only the binding crate, crate/wasm, may use wasm-bindgen or js-sys ('cargo tree --manifest-path $manifest -p octofield -e normal --target $target -i NAME' says through what)"
+done
+step "cargo clippy (the workspace natively, the core with threads, the schema check with its feature, and wasm32)" "fix the lints printed above"
+cargo clippy --manifest-path $manifest --workspace --all-targets --quiet -- -D warnings
+cargo clippy --manifest-path $manifest -p octofield --all-targets --features threads --quiet -- -D warnings
+cargo clippy --manifest-path $manifest -p octofield --features schema --test schema --quiet -- -D warnings
+cargo clippy --manifest-path $manifest --workspace --target wasm32-unknown-unknown --lib --quiet -- -D warnings
+# The tests run the crates as they ship, without features: the `schema` feature changes the types
 # (ts-rs cannot read `deny_unknown_fields` on tagged enums, so it is off there), and only the
 # schema check (tests/schema.rs: the TypeScript types are generated from the Rust ones and
 # current) is built with it.
-step "cargo test" "a Rust test failed (named above); run it alone with 'cargo test --manifest-path $manifest NAME'"
-cargo test --manifest-path $manifest --quiet
-step "the step on many threads, bit-identical to one (cargo test --features threads --test threads)" \
-  "run it alone with 'cargo test --manifest-path $manifest --features threads --test threads'"
-cargo test --manifest-path $manifest --features threads --test threads --quiet
-step "the TypeScript schema (cargo test --features schema --test schema)" \
-  "regenerate it: UPDATE_SCHEMA=1 cargo test --manifest-path $manifest --features schema --test schema"
-cargo test --manifest-path $manifest --features schema --test schema --quiet
+step "cargo test (the workspace)" "a Rust test failed (named above); run it alone with 'cargo test --manifest-path $manifest --workspace NAME'"
+cargo test --manifest-path $manifest --workspace --quiet
+step "the step on many threads, bit-identical to one (cargo test -p octofield --features threads --test threads)" \
+  "run it alone with 'cargo test --manifest-path $manifest -p octofield --features threads --test threads'"
+cargo test --manifest-path $manifest -p octofield --features threads --test threads --quiet
+step "the TypeScript schema (cargo test -p octofield --features schema --test schema)" \
+  "regenerate it: UPDATE_SCHEMA=1 cargo test --manifest-path $manifest -p octofield --features schema --test schema"
+cargo test --manifest-path $manifest -p octofield --features schema --test schema --quiet
 
 bash scripts/build-web.sh
 step "tsc --noEmit" "fix the TypeScript errors printed above"
