@@ -55,14 +55,16 @@ install_step() {
   log "installed $what in $((EPOCHSECONDS - start)) s"
 }
 
-# The wasm-bindgen CLI must be exactly the version of the wasm-bindgen crate in Cargo.lock:
-# the generated JS glue and the WASM module's custom section are checked against each other.
+# The wasm-bindgen CLI must be exactly the version of the wasm-bindgen crate in Cargo.lock (the
+# workspace's one lock, crate/Cargo.lock; the binding crate, crate/wasm, pins it with `=`): the
+# generated JS glue and the WASM module's custom section are checked against each other.
 wasm_bindgen_version() {
   awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' \
     "$(root_dir)/crate/Cargo.lock"
 }
 
-# The oldest Rust the crate builds with: `rust-version` in crate/Cargo.toml, written once there.
+# The oldest Rust the crates build with: `rust-version` in crate/Cargo.toml ([workspace.package],
+# which both crates inherit), written once there.
 rust_version_required() {
   awk -F'"' '/^rust-version *=/ { print $2; exit }' "$(root_dir)/crate/Cargo.toml"
 }
