@@ -7,7 +7,7 @@ import type { BodyInspection, Inspection, Rebuilt, Scene, Stats, TreeMemory } fr
  * headers. */
 export const NOT_FETCHED = 'its server did not answer, or does not allow this page to fetch it (CORS)';
 
-/** The core's limits that the page needs (crate/src/wasm: `limits()`), read from the module so
+/** The core's limits that the page needs (crate/wasm: `limits()`), read from the module so
  * that each is written once. */
 export interface Limits {
   /** The most leaves the overlay is given; a larger tree is not drawn. */

@@ -1,14 +1,14 @@
 // Typed-array views into the WASM module's memory. Each is made fresh for one read and never
 // kept: memory growth detaches every earlier view of `memory.buffer`, and particle positions
-// move to a new buffer whenever the core re-sorts them (crate/src/wasm/mod.rs says when
+// move to a new buffer whenever the core re-sorts them (crate/wasm/src/lib.rs says when
 // each pointer stays valid).
 
 /** Floats per leaf in `Engine.leavesPtr()`: min.xyz, size, depth, count, direction.xyz, magnitude.
- * Keep in sync with LEAF_STRIDE in crate/src/wasm/mod.rs; the worker checks it at start-up. */
+ * Keep in sync with LEAF_STRIDE in crate/wasm/src/lib.rs; the worker checks it at start-up. */
 export const LEAF_STRIDE = 10;
 
 /** Floats per object pose: position.xyz, rotation.xyzw. Keep in sync with POSE_STRIDE in
- * crate/src/wasm/mod.rs; the worker checks it at start-up. */
+ * crate/wasm/src/lib.rs; the worker checks it at start-up. */
 export const POSE_STRIDE = 7;
 
 /** Where a leaf's numbers are among its LEAF_STRIDE floats (the size follows min.xyz, and the

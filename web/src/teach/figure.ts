@@ -3,7 +3,7 @@
 import init, { Figure, figurePreset, figureStrides } from '../../pkg/octofield.js';
 import type { TreeParams } from '../engine/schema';
 
-/** Floats per leaf from `Figure.leaves()`; keep in sync with crate/src/wasm/figure.rs. */
+/** Floats per leaf from `Figure.leaves()`; keep in sync with crate/wasm/src/figure.rs. */
 export const FIGURE_LEAF_STRIDE = 11;
 /** Floats per node from `Figure.nodes()`. */
 export const FIGURE_NODE_STRIDE = 6;
