@@ -73,32 +73,42 @@ fn dequantize(q: u32, steps: u32) -> f32 {
     (q as i32 - steps as i32) as f32 * (1.0 / steps as f32)
 }
 
+// The one-line methods are `#[inline]` so that they inline across crates too: the binding
+// (crate/wasm) instantiates the tree's generic queries, which call them, in its own crate.
 impl Vector for Vec2 {
     const DIM: usize = 2;
     const ZERO: Self = Vec2::ZERO;
     const UP: Self = Vec2::Y;
+    #[inline]
     fn splat(v: f32) -> Self {
         Vec2::splat(v)
     }
+    #[inline]
     fn axis(self, i: usize) -> f32 {
         self[i]
     }
+    #[inline]
     fn with_axis(mut self, i: usize, v: f32) -> Self {
         self[i] = v;
         self
     }
+    #[inline]
     fn min_by_axis(self, o: Self) -> Self {
         self.min(o)
     }
+    #[inline]
     fn max_by_axis(self, o: Self) -> Self {
         self.max(o)
     }
+    #[inline]
     fn length(self) -> f32 {
         Vec2::length(self)
     }
+    #[inline]
     fn is_finite(self) -> bool {
         Vec2::is_finite(self)
     }
+    #[inline]
     fn normalize_or_zero(self) -> Self {
         Vec2::normalize_or_zero(self)
     }
@@ -119,28 +129,36 @@ impl Vector for Vec3 {
     const DIM: usize = 3;
     const ZERO: Self = Vec3::ZERO;
     const UP: Self = Vec3::Y;
+    #[inline]
     fn splat(v: f32) -> Self {
         Vec3::splat(v)
     }
+    #[inline]
     fn axis(self, i: usize) -> f32 {
         self[i]
     }
+    #[inline]
     fn with_axis(mut self, i: usize, v: f32) -> Self {
         self[i] = v;
         self
     }
+    #[inline]
     fn min_by_axis(self, o: Self) -> Self {
         self.min(o)
     }
+    #[inline]
     fn max_by_axis(self, o: Self) -> Self {
         self.max(o)
     }
+    #[inline]
     fn length(self) -> f32 {
         Vec3::length(self)
     }
+    #[inline]
     fn is_finite(self) -> bool {
         Vec3::is_finite(self)
     }
+    #[inline]
     fn normalize_or_zero(self) -> Self {
         Vec3::normalize_or_zero(self)
     }
