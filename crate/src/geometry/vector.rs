@@ -74,33 +74,42 @@ fn dequantize(q: u32, steps: u32) -> f32 {
 }
 
 /// The part of `Vector` that is glam's own for both dimensions: the same delegation, written once.
+/// Inlined by hint: the binding crate's benchmark loop calls them across the crate boundary.
 macro_rules! glam_delegates {
     ($v:ident, $dim:literal) => {
         const DIM: usize = $dim;
         const ZERO: Self = $v::ZERO;
         const UP: Self = $v::Y;
+        #[inline]
         fn splat(v: f32) -> Self {
             $v::splat(v)
         }
+        #[inline]
         fn axis(self, i: usize) -> f32 {
             self[i]
         }
+        #[inline]
         fn with_axis(mut self, i: usize, v: f32) -> Self {
             self[i] = v;
             self
         }
+        #[inline]
         fn min_by_axis(self, o: Self) -> Self {
             self.min(o)
         }
+        #[inline]
         fn max_by_axis(self, o: Self) -> Self {
             self.max(o)
         }
+        #[inline]
         fn length(self) -> f32 {
             $v::length(self)
         }
+        #[inline]
         fn is_finite(self) -> bool {
             $v::is_finite(self)
         }
+        #[inline]
         fn normalize_or_zero(self) -> Self {
             $v::normalize_or_zero(self)
         }
