@@ -4,9 +4,9 @@
 //! the octree's leaves, the terrain mesh) is read by JavaScript through typed-array views into
 //! this module's memory, at the pointers and lengths below. A view is valid until the next call
 //! that can allocate or move the data: `step` (particles are re-sorted in place of a spare
-//! buffer every few steps) for positions, and nothing for the leaves and the terrain, which are
-//! built once per `Engine` (the leaves when the overlay first asks). Memory growth detaches every view, so JavaScript checks
-//! `memory.buffer` before each read (web/src/engine/views.ts).
+//! buffer every few steps) for positions, and the next `load` that rebuilds them for the leaves
+//! and the terrain (the leaves are made when the overlay first asks). Memory growth detaches
+//! every view, so JavaScript checks `memory.buffer` before each read (web/src/engine/views.ts).
 
 mod bench;
 mod figure;
