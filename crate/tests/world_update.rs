@@ -191,3 +191,53 @@ fn an_object_left_out_is_built_when_its_mesh_arrives() {
     assert_eq!(world.bodies()[0].id, plane.id);
     assert_eq!(world.bodies()[0].position, plane.position);
 }
+
+/// The progress a build reports: never back, never past 1, and 1 at the end, whatever the
+/// update builds (the terrain's field, one object of several, an object whose mesh arrived).
+fn reports(build: impl FnOnce(&mut dyn FnMut(f32))) -> Vec<f32> {
+    let mut seen = Vec::new();
+    build(&mut |f| seen.push(f));
+    seen
+}
+
+fn assert_runs_to_the_end(seen: &[f32], what: &str) {
+    assert!(!seen.is_empty(), "{what}: no progress at all");
+    assert!(
+        seen.windows(2).all(|w| w[1] >= w[0]) && seen.iter().all(|f| (0.0..=1.0).contains(f)),
+        "{what}: {seen:?}"
+    );
+    let last = *seen.last().unwrap();
+    assert!((last - 1.0).abs() < 1e-4, "{what}: ends at {last}");
+}
+
+#[test]
+fn a_build_reports_its_progress_to_the_end_whatever_it_rebuilds() {
+    let mut scene = small();
+    let plane = |name: &str, x: f32| {
+        ObjectSpec::airplane(name, Vec3::new(x, 30.0, 0.0), Vec3::new(4.0, 0.0, 0.0))
+    };
+    let mut linked = plane("linked", 30.0);
+    linked.mesh = MeshSource::Imported {
+        name: "linked.glb".into(),
+        url: Some("models/linked.glb".into()),
+    };
+    scene.objects = vec![plane("one", -30.0), plane("two", 0.0), linked];
+    let mut world = None;
+    let seen =
+        reports(|p| world = Some(World::from_scene_with(&scene, Default::default(), p).unwrap()));
+    assert_runs_to_the_end(&seen, "the whole scene, one object left out");
+    let mut world = world.unwrap();
+
+    // Only the second airplane changes: the first is kept, the third still has no mesh.
+    scene.objects[1].position.z = 5.0;
+    let seen = reports(|p| assert!(world.update(&scene, p).unwrap().objects));
+    assert_runs_to_the_end(&seen, "one object of three");
+
+    world.add_mesh("linked.glb", Model::Box.mesh());
+    let seen = reports(|p| assert!(world.update(&scene, p).unwrap().objects));
+    assert_runs_to_the_end(&seen, "the object whose mesh arrived");
+
+    scene.tree.max_per_leaf += 1;
+    let seen = reports(|p| assert!(world.update(&scene, p).unwrap().field));
+    assert_runs_to_the_end(&seen, "the terrain's field alone");
+}

@@ -72,18 +72,13 @@ impl World {
         let terrain = scene.terrain.heightfield();
         let terrain_mesh = Arc::new(terrain.mesh()?);
         let meshes = resolve(&scene.objects, &library);
-        let weights = std::iter::once(terrain_mesh.triangle_count()).chain(triangles(&meshes));
+        let sources = sources(&scene.objects, meshes, Vec::new());
+        let weights = std::iter::once(terrain_mesh.triangle_count()).chain(weights(&sources));
         let mut progress = Weighted::new(weights, progress);
         let mut budget = Budget::default();
         let tree = terrain_tree(&terrain_mesh, &scene.tree, &mut budget, &mut progress)?;
         let particles = emit(scene, &terrain)?;
-        let built = build_objects(
-            &scene.objects,
-            meshes,
-            Vec::new(),
-            &mut budget,
-            &mut progress,
-        )?;
+        let built = build_objects(&scene.objects, sources, &mut budget, &mut progress)?;
         let terrain_field = FieldObject::new(tree, terrain_mesh.clone(), Pose::IDENTITY);
         Ok(Self {
             scene: scene.clone(),
@@ -132,17 +127,15 @@ impl World {
     fn plan(&self, scene: &Scene, progress: &mut dyn FnMut(f32)) -> Result<Plan, WorldError> {
         let tree_changed = scene.tree != self.scene.tree;
         let objects_changed = scene.objects != self.scene.objects || self.arrived(scene);
-        let meshes = if objects_changed {
-            resolve(&scene.objects, &self.library)
+        let sources = if objects_changed {
+            let meshes = resolve(&scene.objects, &self.library);
+            sources(&scene.objects, meshes, self.kept())
         } else {
             Vec::new()
         };
-        let terrain_weight = if tree_changed {
-            self.terrain_mesh.triangle_count()
-        } else {
-            0
-        };
-        let weights = std::iter::once(terrain_weight).chain(triangles(&meshes));
+        // One weight per build that will run, in the order they run.
+        let terrain_weight = tree_changed.then(|| self.terrain_mesh.triangle_count());
+        let weights = terrain_weight.into_iter().chain(weights(&sources));
         let mut progress = Weighted::new(weights, progress);
         let mut budget = Budget::default();
         let tree = if tree_changed {
@@ -153,8 +146,7 @@ impl World {
             None
         };
         let objects = if objects_changed {
-            let kept = self.kept();
-            let built = build_objects(&scene.objects, meshes, kept, &mut budget, &mut progress)?;
+            let built = build_objects(&scene.objects, sources, &mut budget, &mut progress)?;
             Some(built)
         } else {
             for field in &self.objects[1..] {
@@ -239,30 +231,57 @@ fn resolve(specs: &[ObjectSpec], library: &MeshLibrary) -> Vec<Option<Arc<Mesh>>
     specs.iter().map(|spec| library.resolve(spec)).collect()
 }
 
-/// The triangle counts of the meshes that are there: the weights of their builds' progress.
-fn triangles(meshes: &[Option<Arc<Mesh>>]) -> impl Iterator<Item = usize> + '_ {
-    meshes.iter().flatten().map(|m| m.triangle_count())
+/// Where each object of a scene comes from: kept from the running world (the first running
+/// object of the same spec), built from its mesh, or left out for want of one. Decided before
+/// anything is built, so that the progress is weighed by the builds that will run.
+enum Source {
+    Kept(Box<(Body, FieldObject)>),
+    Built(Arc<Mesh>),
+    LeftOut,
+}
+
+fn sources(specs: &[ObjectSpec], meshes: Vec<Option<Arc<Mesh>>>, kept: Vec<Kept>) -> Vec<Source> {
+    let mut kept: Vec<Option<Kept>> = kept.into_iter().map(Some).collect();
+    specs
+        .iter()
+        .zip(meshes)
+        .map(|(spec, mesh)| {
+            let same = kept
+                .iter_mut()
+                .find(|k| k.as_ref().is_some_and(|(s, _, _)| s == spec))
+                .and_then(Option::take);
+            match (same, mesh) {
+                (Some((_, body, field)), _) => Source::Kept(Box::new((body, field))),
+                (None, Some(mesh)) => Source::Built(mesh),
+                (None, None) => Source::LeftOut,
+            }
+        })
+        .collect()
+}
+
+/// The triangle counts of the objects to build: the weights of their builds' progress.
+fn weights(sources: &[Source]) -> impl Iterator<Item = usize> + '_ {
+    sources.iter().filter_map(|source| match source {
+        Source::Built(mesh) => Some(mesh.triangle_count()),
+        Source::Kept(..) | Source::LeftOut => None,
+    })
 }
 
 fn build_objects(
     specs: &[ObjectSpec],
-    meshes: Vec<Option<Arc<Mesh>>>,
-    kept: Vec<Kept>,
+    sources: Vec<Source>,
     budget: &mut Budget,
     progress: &mut Weighted,
 ) -> Result<Built, WorldError> {
-    let mut kept: Vec<Option<Kept>> = kept.into_iter().map(Some).collect();
     let mut built = Built::default();
-    for (index, (spec, mesh)) in specs.iter().zip(meshes).enumerate() {
-        let mut report = progress.next();
-        let same = kept
-            .iter_mut()
-            .find(|k| k.as_ref().is_some_and(|(s, _, _)| s == spec))
-            .and_then(Option::take);
-        let (body, field) = match (same, mesh) {
-            (Some((_, body, field)), _) => keep(index, spec, body, field, budget)?,
-            (None, Some(mesh)) => Body::build(index, spec, &mesh, budget, &mut report)?,
-            (None, None) => {
+    for (index, (spec, source)) in specs.iter().zip(sources).enumerate() {
+        let (body, field) = match source {
+            Source::Kept(kept) => {
+                let (body, field) = *kept;
+                keep(index, spec, body, field, budget)?
+            }
+            Source::Built(mesh) => Body::build(index, spec, &mesh, budget, &mut progress.next())?,
+            Source::LeftOut => {
                 built.left_out.push(spec.name.clone());
                 continue;
             }
@@ -291,7 +310,8 @@ fn keep(
     Ok((body, field))
 }
 
-/// Progress over several builds, each weighed by its triangle count.
+/// Progress over several builds, each weighed by its triangle count: `next` once per build, in
+/// the order of `weights`.
 struct Weighted<'a> {
     weights: Vec<f32>,
     done: f32,
