@@ -267,7 +267,7 @@ impl Mover<'_> {
             // The terrain's leaf came with the pass; the other objects' were not kept.
             chunk.located[0] = start;
             for (object, at) in self.objects.iter().zip(chunk.located.iter_mut()).skip(1) {
-                *at = object.located_force(from).1;
+                *at = object.located(from);
             }
             let (p, v) = (&mut positions[i as usize], &mut velocities[i as usize]);
             let located = &chunk.located;

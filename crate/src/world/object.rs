@@ -138,6 +138,14 @@ impl FieldObject {
         }
     }
 
+    /// Where in the tree a world point is, without its force (the guard's exact check, after
+    /// the field's pass).
+    pub(crate) fn located(&self, point_in_world: Vec3) -> Located {
+        self.tree
+            .locate_leaf(self.to_local(point_in_world))
+            .map_or(Located::OUTSIDE, |(_, at)| at)
+    }
+
     /// The paper's hit test of another object's triangle centroids, given in world space; the
     /// resultant direction comes back in world space.
     pub fn hit_test(&self, centroids_in_world: impl IntoIterator<Item = Vec3>) -> Hit<Vec3> {
