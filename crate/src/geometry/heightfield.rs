@@ -1,5 +1,6 @@
+use super::truncate;
 use super::{GeometryError, Mesh, Primitive, Triangle, triangles_intersect};
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec3A};
 
 /// A terrain: heights on a square grid of `resolution x resolution` vertices in the xz plane,
 /// y up. Its mesh has two triangles per grid cell, split along the diagonal from the cell's
@@ -14,6 +15,64 @@ pub struct Heightfield {
     per_unit: f32,
     resolution: usize,
     heights: Vec<f32>,
+    ceilings: Ceilings,
+}
+
+/// What the guard asks of the terrain for every particle in every substep (`clear_above`), kept
+/// beside the heights: per grid cell, the highest vertex of the 3 x 3 cells around it (one `f32`
+/// a cell, so as much memory again as the heights). A segment that starts in a cell, moves less
+/// than a cell along x and along z, and stays above that cell's ceiling cannot meet the surface:
+/// every terrain triangle it could reach lies in those nine cells, below their highest vertex.
+#[derive(Clone, Debug, PartialEq)]
+struct Ceilings {
+    /// The grid's (x, 0, z) corner and cells per unit, as vectors for one subtraction and one
+    /// product per particle.
+    origin: Vec3A,
+    per_unit: Vec3A,
+    /// Less than a cell along x and z, by the rounding of a cell coordinate (`slack`); no limit
+    /// along y.
+    reach: Vec3A,
+    /// Cells per side.
+    cells: u32,
+    /// Row after row, x fastest, as the heights.
+    tops: Vec<f32>,
+}
+
+impl Ceilings {
+    fn new(origin: Vec2, spacing: f32, resolution: usize, heights: &[f32]) -> Self {
+        let (n, cells) = (resolution, resolution - 1);
+        // The highest vertex of the window of vertices `i - 1 ..= i + 2` (clipped to the grid)
+        // around each cell `i` of a line of `n` vertices read by `at`.
+        let window = |i: usize, at: &dyn Fn(usize) -> f32| {
+            (i.saturating_sub(1)..=(i + 2).min(n - 1))
+                .map(at)
+                .fold(f32::NEG_INFINITY, f32::max)
+        };
+        let mut rows = vec![0.0; n * cells];
+        for j in 0..n {
+            for i in 0..cells {
+                rows[j * cells + i] = window(i, &|a| heights[j * n + a]);
+            }
+        }
+        let mut tops = vec![0.0; cells * cells];
+        for j in 0..cells {
+            for i in 0..cells {
+                tops[j * cells + i] = window(j, &|b| rows[b * cells + i]);
+            }
+        }
+        // How far a computed cell coordinate (or a vertex's place) can be from the true one, in
+        // cells: a few roundings of the largest coordinate on the grid.
+        let size = spacing * cells as f32;
+        let slack = 8.0 * f32::EPSILON * (origin.abs().max_element() + size) / spacing;
+        let reach = spacing * (1.0 - 2.0 * slack);
+        Self {
+            origin: Vec3A::new(origin.x, 0.0, origin.y),
+            per_unit: Vec3A::splat(1.0 / spacing),
+            reach: Vec3A::new(reach, f32::INFINITY, reach),
+            cells: cells as u32,
+            tops,
+        }
+    }
 }
 
 impl Heightfield {
@@ -35,12 +94,14 @@ impl Heightfield {
                 heights.push(height(x, z));
             }
         }
+        let ceilings = Ceilings::new(origin, spacing, resolution, &heights);
         Self {
             origin,
             spacing,
             per_unit: 1.0 / spacing,
             resolution,
             heights,
+            ceilings,
         }
     }
 
@@ -82,6 +143,29 @@ impl Heightfield {
         } else {
             below_diagonal
         })
+    }
+
+    /// Whether the segment from `from` to `to` surely keeps off the surface: it moves less than a
+    /// grid cell along x and z and stays above the highest vertex of the cells it can reach
+    /// (`Ceilings`). False where that is not sure (near the surface, off the grid, a long move,
+    /// NaN), which says nothing: the guard then asks the terrain's field exactly. The guard's
+    /// test for the terrain, made for every particle in every substep, so a few instructions.
+    #[inline(always)]
+    pub fn clear_above(&self, from: Vec3, to: Vec3) -> bool {
+        let c = &self.ceilings;
+        let (a, b) = (Vec3A::from(from), Vec3A::from(to));
+        let near = (b - a).abs().cmplt(c.reach).all();
+        let cell = (a - c.origin) * c.per_unit;
+        let (i, j) = (truncate(cell.x) as u32, truncate(cell.z) as u32);
+        if !(near & (i < c.cells) & (j < c.cells)) {
+            return false;
+        }
+        // SAFETY: i and j are below `cells`, and `tops` has `cells * cells` entries.
+        let top = unsafe { *c.tops.get_unchecked((j * c.cells + i) as usize) };
+        // The lower end, as one `minss`: a NaN at `to` (where a NaN at `from` also goes) is kept,
+        // and fails the test.
+        let lower = if from.y < to.y { from.y } else { to.y };
+        lower > top
     }
 
     /// Whether any of these triangles (in world space) reaches the terrain: crosses or touches
@@ -205,5 +289,91 @@ mod tests {
         // Wholly under the surface counts: a vertex is below it.
         let buried = Triangle([v(1.4, 0.5, 0.5), v(1.6, 0.5, 0.5), v(1.5, 0.8, 0.5)]);
         assert!(hf.touches(&[buried]));
+    }
+
+    #[test]
+    fn clear_above_takes_the_highest_vertex_around_and_a_move_of_less_than_a_cell() {
+        // The cell of side 2 with heights 0, 1, 2, 4 (as above): its ceiling is 4, the top
+        // corner, though the surface under (0.5, 0.5) is only at 0.5.
+        let corners = |x: f32, z: f32| match (x > 1.0, z > 1.0) {
+            (false, false) => 0.0,
+            (true, false) => 1.0,
+            (false, true) => 2.0,
+            (true, true) => 4.0,
+        };
+        let hf = Heightfield::from_fn(Vec2::ZERO, 2.0, 2, corners);
+        let v = Vec3::new;
+        assert!(hf.clear_above(v(0.5, 4.1, 0.5), v(1.5, 4.2, 1.5)));
+        // Above the surface all the way, but not above 4: not sure, so not settled.
+        assert!(!hf.clear_above(v(0.5, 3.9, 0.5), v(0.6, 3.9, 0.6)));
+        assert!(!hf.clear_above(v(0.5, 4.1, 0.5), v(0.6, 3.9, 0.6)));
+        // A move of a cell or more along x or z, however high.
+        assert!(!hf.clear_above(v(0.5, 9.0, 0.5), v(2.5, 9.0, 0.5)));
+        assert!(!hf.clear_above(v(0.5, 9.0, 0.5), v(0.5, 9.0, 2.5)));
+        // Off the grid, and NaN.
+        assert!(!hf.clear_above(v(-5.0, 9.0, 0.5), v(-5.0, 9.0, 0.6)));
+        assert!(!hf.clear_above(v(f32::NAN, 9.0, 0.5), v(0.5, 9.0, 0.5)));
+        assert!(!hf.clear_above(v(0.5, 9.0, 0.5), v(0.5, f32::NAN, 0.5)));
+    }
+
+    #[test]
+    fn a_segment_clear_above_meets_no_terrain_triangle() {
+        // A bumpy 9 x 9 grid off the origin, and segments in and around it, up to one and a half
+        // cells long: every one that `clear_above` settles is checked against every triangle of
+        // the mesh, exactly and in f64, independently of the ceilings.
+        let mut rng = crate::rng::Rng::new(7);
+        let heights: Vec<f32> = (0..81).map(|_| rng.range(0.0, 3.0)).collect();
+        let origin = Vec2::new(-3.0, 2.0);
+        let hf = Heightfield::from_fn(origin, 8.0, 9, |x, z| {
+            heights[((z - origin.y).round() as usize) * 9 + (x - origin.x).round() as usize]
+        });
+        let mesh = hf.mesh().unwrap();
+        let triangles: Vec<Triangle> = mesh.triangles().collect();
+        let (mut settled, mut meeting) = (0, 0);
+        for _ in 0..20_000 {
+            let from = Vec3::new(
+                rng.range(origin.x - 1.5, origin.x + 9.5),
+                rng.range(-1.0, 5.0),
+                rng.range(origin.y - 1.5, origin.y + 9.5),
+            );
+            let to = from
+                + Vec3::new(
+                    rng.range(-1.5, 1.5),
+                    rng.range(-1.0, 1.0),
+                    rng.range(-1.5, 1.5),
+                );
+            let meets = triangles
+                .iter()
+                .any(|t| segment_meets_triangle(from, to, t));
+            meeting += meets as usize;
+            if hf.clear_above(from, to) {
+                settled += 1;
+                assert!(!meets, "{from} to {to} meets the terrain, yet was settled");
+            }
+        }
+        // Both kinds are there, so the check above could fail.
+        assert!(
+            settled > 1_000 && meeting > 1_000,
+            "settled {settled}, meeting {meeting}"
+        );
+    }
+
+    /// Whether the closed segment `p`-`q` touches triangle `t`, in f64 (Moller and Trumbore).
+    fn segment_meets_triangle(p: Vec3, q: Vec3, t: &Triangle) -> bool {
+        let f = |v: Vec3| v.as_dvec3();
+        let (p, d) = (f(p), f(q) - f(p));
+        let [a, b, c] = t.0.map(f);
+        let (e1, e2) = (b - a, c - a);
+        let h = d.cross(e2);
+        let det = e1.dot(h);
+        if det.abs() < 1e-12 {
+            return false;
+        }
+        let s = p - a;
+        let u = s.dot(h) / det;
+        let k = s.cross(e1);
+        let w = d.dot(k) / det;
+        let t = e2.dot(k) / det;
+        (0.0..=1.0).contains(&u) && w >= 0.0 && u + w <= 1.0 && (0.0..=1.0).contains(&t)
     }
 }

@@ -19,4 +19,5 @@ pub use polyline::Polyline;
 pub use pose::Pose;
 pub use primitive::{Primitive, Segment, Triangle};
 pub use sweep::{Entry, segment_enters};
+pub(crate) use vector::truncate;
 pub use vector::{Vector, worst_direction_error_degrees};

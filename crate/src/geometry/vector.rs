@@ -220,6 +220,25 @@ pub fn worst_direction_error_degrees(samples: usize, seed: u64) -> f32 {
     worst
 }
 
+/// A cell coordinate from its real value, in one instruction: without the fix-ups of a saturating
+/// `as` on x86_64, where a value out of range (or NaN) gives `i32::MIN`, which no cell has, so it
+/// cannot match; elsewhere `as` saturates, as WebAssembly's own conversion does (NaN gives 0).
+/// Truncation towards zero puts a point a fraction of a cell outside the low face in cell 0,
+/// which is harmless where it is used (no piece lies outside the grid).
+#[inline(always)]
+pub(crate) fn truncate(t: f32) -> i32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_cvttss_si32, _mm_set_ss};
+        // SAFETY: SSE is part of every x86_64 target.
+        unsafe { _mm_cvttss_si32(_mm_set_ss(t)) }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        t as i32
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

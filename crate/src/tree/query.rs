@@ -3,7 +3,7 @@
 use super::forces::magnitude;
 use super::layout::{child_position, direction_bits, is_leaf, is_surface};
 use super::{Cell, Tree};
-use crate::geometry::{Aabb, Primitive, Vector};
+use crate::geometry::{Aabb, Primitive, Vector, truncate};
 use std::ops::ControlFlow;
 
 /// The leaf a point falls in, with its force.
@@ -215,7 +215,7 @@ impl<P: Primitive> Tree<P> {
         let mut differ = 0u32;
         for a in 0..P::V::DIM {
             let t = (point.axis(a) - self.volume.min.axis(a)) * self.cells_per_unit;
-            differ |= truncate(t) ^ located.coords[a];
+            differ |= truncate(t) as u32 ^ located.coords[a];
         }
         differ >> shift == 0
     }
@@ -412,24 +412,5 @@ impl<P: Primitive> Tree<P> {
             }
             None
         })
-    }
-}
-
-/// A cell coordinate from its real value, branch-free and without the fix-ups of a saturating
-/// `as`: a point outside the volume (or NaN) gives a number no cell of it has, so it cannot
-/// match. Truncation towards zero puts a point a fraction of a cell outside the low face in
-/// cell 0, which is harmless where it is used (an empty leaf has no piece there).
-#[inline(always)]
-fn truncate(t: f32) -> u32 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::{_mm_cvtsi128_si32, _mm_cvttps_epi32, _mm_set_ss};
-        // SAFETY: SSE and SSE2 are part of every x86_64 target. Out of range and NaN give
-        // i32::MIN.
-        unsafe { _mm_cvtsi128_si32(_mm_cvttps_epi32(_mm_set_ss(t))) as u32 }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        t as i32 as u32
     }
 }

@@ -13,9 +13,12 @@
 //!   normal if it was nearer than that already, and loses the part
 //!   of its velocity (relative to the object) that goes into it. Crossings out of a solid are
 //!   allowed, so a particle that starts inside a closed object is pushed out by the field and
-//!   never held in. Most particles never get that far: one whose segment stays inside the empty
-//!   leaf it started in cannot meet the surface, which the leaf lookup of the field already
-//!   tells (`Octree::in_same_leaf`).
+//!   never held in. Most particles never get that far, settled by a test of a few instructions
+//!   made inline in the field's pass: over the terrain, a segment that moves less than a grid cell
+//!   and stays above the highest vertex of the cells around it cannot meet it
+//!   (`Heightfield::clear_above`; the benchmark's blanket, which rests on the terrain, is nearly
+//!   all settled so); past another object, one that stays inside the empty leaf it started in
+//!   (`Octree::in_same_leaf`) or whose box misses the object's pieces.
 //! - **Moving objects.** A body's new pose is checked exactly against the terrain and every
 //!   other object's surface; on a contact the turn gives way first (attitude is outside the
 //!   collision scheme, as the paper says), then the move is shortened by bisection to the last

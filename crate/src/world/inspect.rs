@@ -246,6 +246,7 @@ impl World {
         let h = settings.dt / settings.substeps as f32;
         let motions: Vec<Motion> = self.objects.iter().map(Motion::at_rest).collect();
         let mover = Mover {
+            ground: &self.terrain,
             objects: &self.objects,
             fields: &self.fields,
             motions: &motions,

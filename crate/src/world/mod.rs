@@ -224,6 +224,7 @@ impl World {
             motion.velocity = body.velocity;
         }
         let mover = Mover {
+            ground: &self.terrain,
             objects: &self.objects,
             fields: &self.fields,
             motions: &self.scratch.motions,

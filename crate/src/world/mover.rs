@@ -114,6 +114,8 @@ fn held_back(
 
 /// What moves the particles through one substep.
 pub(super) struct Mover<'a> {
+    /// The terrain's heights, for the guard's test of the terrain (`Heightfield::clear_above`).
+    pub ground: &'a Heightfield,
     pub objects: &'a [FieldObject],
     pub fields: &'a FieldSet,
     pub motions: &'a [Motion],
@@ -134,7 +136,7 @@ const CHUNK: usize = 4096;
 #[derive(Clone, Debug, Default)]
 pub(super) struct Chunk {
     located: Vec<Located>,
-    pending: Vec<(u32, Vec3, Located)>,
+    pending: Vec<(u32, Vec3)>,
     crossings: u32,
 }
 
@@ -202,10 +204,11 @@ impl Mover<'_> {
             });
     }
 
-    /// The field's pass over one chunk: each one's
-    /// acceleration, its move, and with `GUARD` the inline test that nearly every particle
-    /// passes (`guard::stayed`); the others go into the chunk's `pending`, with where they
-    /// started, for the exact check after the pass (`exact_checks`).
+    /// The field's pass over one chunk: each one's acceleration, its move, and with `GUARD` the
+    /// inline tests that nearly every particle passes: over the terrain, its segment kept above
+    /// the highest vertex around (`Heightfield::clear_above`) or missing the terrain's pieces;
+    /// past every other object (`guard::settled`). The others go into the chunk's `pending`,
+    /// with where they started, for the exact check after the pass (`exact_checks`).
     #[inline(always)]
     fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
@@ -228,13 +231,7 @@ impl Mover<'_> {
         for (i, (p, v)) in positions.iter_mut().zip(velocities).enumerate() {
             let from = *p;
             let mut a = fields.acceleration_at(from);
-            let mut start = Located::OUTSIDE;
-            if GUARD {
-                if let Some((leaf, at)) = terrain.locate_leaf(from) {
-                    a += leaf.force();
-                    start = at;
-                }
-            } else if let Some(leaf) = terrain.leaf_at(from) {
+            if let Some(leaf) = terrain.leaf_at(from) {
                 a += leaf.force();
             }
             if OBJECTS {
@@ -250,10 +247,12 @@ impl Mover<'_> {
             }
             integrate::advance(p, v, a, h, damping);
             if GUARD {
-                let settled = guard::stayed(terrain, &start, from, *p)
+                let over_terrain =
+                    self.ground.clear_above(from, *p) || guard::misses(terrain, from, *p);
+                let settled = over_terrain
                     && (!OBJECTS || guard::settled(others, others_moved, others_located, from, *p));
                 if !settled {
-                    chunk.pending.push((i as u32, from, start));
+                    chunk.pending.push((i as u32, from));
                 }
             }
         }
@@ -263,10 +262,8 @@ impl Mover<'_> {
     /// the field's pass could not settle; counts what it stopped into `chunk.crossings`.
     fn exact_checks(&self, positions: &mut [Vec3], velocities: &mut [Vec3], chunk: &mut Chunk) {
         chunk.crossings = 0;
-        for &(i, from, start) in &chunk.pending {
-            // The terrain's leaf came with the pass; the other objects' were not kept.
-            chunk.located[0] = start;
-            for (object, at) in self.objects.iter().zip(chunk.located.iter_mut()).skip(1) {
+        for &(i, from) in &chunk.pending {
+            for (object, at) in self.objects.iter().zip(chunk.located.iter_mut()) {
                 *at = object.located(from);
             }
             let (p, v) = (&mut positions[i as usize], &mut velocities[i as usize]);
