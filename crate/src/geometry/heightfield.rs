@@ -20,7 +20,8 @@ pub struct Heightfield {
 
 /// What the guard asks of the terrain for every particle in every substep (`clear_above`), kept
 /// beside the heights: per grid cell, the highest vertex of the 3 x 3 cells around it (one `f32`
-/// a cell, so as much memory again as the heights). A segment that starts in a cell, moves less
+/// a cell, so as much memory again as the heights, up to four times that where the side is
+/// rounded up to a power of two). A segment that starts in a cell, moves less
 /// than a cell along x and along z, and stays above that cell's ceiling cannot meet the surface:
 /// every terrain triangle it could reach lies in those nine cells, below their highest vertex.
 #[derive(Clone, Debug, PartialEq)]
@@ -32,8 +33,11 @@ struct Ceilings {
     /// Less than a cell along x and z, by the rounding of a cell coordinate (`slack`); no limit
     /// along y.
     reach: Vec3A,
-    /// Cells per side.
+    /// The grid's cells per side rounded up to a power of two, `1 << bits`, so that one compare
+    /// bounds both cell coordinates and a shift makes the index; the cells past the grid's are
+    /// never clear (infinitely high).
     cells: u32,
+    bits: u32,
     /// Row after row, x fastest, as the heights.
     tops: Vec<f32>,
 }
@@ -54,10 +58,11 @@ impl Ceilings {
                 rows[j * cells + i] = window(i, &|a| heights[j * n + a]);
             }
         }
-        let mut tops = vec![0.0; cells * cells];
+        let bits = cells.next_power_of_two().trailing_zeros();
+        let mut tops = vec![f32::INFINITY; 1 << (2 * bits)];
         for j in 0..cells {
             for i in 0..cells {
-                tops[j * cells + i] = window(j, &|b| rows[b * cells + i]);
+                tops[j << bits | i] = window(j, &|b| rows[b * cells + i]);
             }
         }
         // How far a computed cell coordinate (or a vertex's place) can be from the true one, in
@@ -69,7 +74,8 @@ impl Ceilings {
             origin: Vec3A::new(origin.x, 0.0, origin.y),
             per_unit: Vec3A::splat(1.0 / spacing),
             reach: Vec3A::new(reach, f32::INFINITY, reach),
-            cells: cells as u32,
+            cells: 1 << bits,
+            bits,
             tops,
         }
     }
@@ -157,11 +163,12 @@ impl Heightfield {
         let near = (b - a).abs().cmplt(c.reach).all();
         let cell = (a - c.origin) * c.per_unit;
         let (i, j) = (truncate(cell.x) as u32, truncate(cell.z) as u32);
-        if !(near & (i < c.cells) & (j < c.cells)) {
+        if !(near & ((i | j) < c.cells)) {
             return false;
         }
-        // SAFETY: i and j are below `cells`, and `tops` has `cells * cells` entries.
-        let top = unsafe { *c.tops.get_unchecked((j * c.cells + i) as usize) };
+        // SAFETY: i and j are below `cells`, a power of two, and `tops` has `cells * cells`
+        // entries.
+        let top = unsafe { *c.tops.get_unchecked((j << c.bits | i) as usize) };
         // The lower end, as one `minss`: a NaN at `to` (where a NaN at `from` also goes) is kept,
         // and fails the test.
         let lower = if from.y < to.y { from.y } else { to.y };
