@@ -18,6 +18,17 @@ function libraryFromSource(): Plugin {
   };
 }
 
+/** Cross-origin isolation from both of Vite's servers (dev and preview): a page served with
+ * COOP and COEP may share memory with its workers, so the engine runs the threaded module
+ * (engine/worker.ts). Every file is same-origin or sent with CORS, which COEP allows; CORP
+ * `cross-origin` lets a docs page of another origin, isolated itself, still load the library.
+ * A static host without these headers gets the single-threaded module (README, Threads). */
+const ISOLATION = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+  'Cross-Origin-Resource-Policy': 'cross-origin',
+};
+
 // A static site: relative base, so `dist/` works from any path with no server code.
 export default defineConfig({
   root: 'web',
@@ -35,6 +46,6 @@ export default defineConfig({
     },
   },
   worker: { format: 'es' },
-  server: { port: 5173 },
-  preview: { port: 4173, strictPort: true },
+  server: { port: 5173, headers: ISOLATION },
+  preview: { port: 4173, strictPort: true, headers: ISOLATION },
 });

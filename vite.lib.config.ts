@@ -9,12 +9,19 @@ import { fileURLToPath } from 'node:url';
 // NOTE: built as an app with a script entry, not in Vite's library mode: library mode inlines
 // every asset, which put the 760 kB WASM module into the worker as base64 (1 MB), and leaves
 // the code unminified.
-/** The element's engine runs the module built for size (scripts/build-wasm.sh), not the app's. */
+/** The element's engine runs the module built for size (scripts/build-wasm.sh), not the app's,
+ * on one thread: the threaded module is left out of the library, since a docs page is seldom
+ * cross-origin isolated, and a cross-origin library could not start its threads' workers there. */
+const THREADED_GLUE = "import.meta.glob<ThreadedModule>('../../pkg-threads/octofield.js')";
 const compactEngine: Plugin = {
   name: 'octofield-compact-engine',
   enforce: 'pre',
   transform(code, id) {
-    return id.endsWith('/engine/worker.ts') ? code.replaceAll('../../pkg/', '../../pkg-compact/') : null;
+    if (!id.endsWith('/engine/worker.ts')) return null;
+    if (!code.includes(THREADED_GLUE)) throw new Error(`vite.lib.config.ts: engine/worker.ts no longer has ${THREADED_GLUE}`);
+    return code
+      .replaceAll('../../pkg/', '../../pkg-compact/')
+      .replace(THREADED_GLUE, '({} as Record<string, () => Promise<ThreadedModule>>)');
   },
 };
 

@@ -127,6 +127,46 @@ ensure_wasm_toolchain() {
   ensure_wasm_bindgen
 }
 
+# The nightly Rust that builds the threaded module (web/pkg-threads/, scripts/build-wasm.sh):
+# WebAssembly threads need std built again with atomics (-Z build-std), which only nightly does,
+# and wasm-bindgen-rayon is tested against fixed nightlies, so this one is pinned (the nightly of
+# 2026-05-20: rustc 1.97.0-nightly e50aa6fba). OCTOFIELD_NIGHTLY names another, or `none` to build
+# without it (the tests name
+# one that does not exist, to see the build go on without it).
+nightly_toolchain() { echo "${OCTOFIELD_NIGHTLY:-nightly-2026-05-20}"; }
+
+# The pinned nightly with rust-src (which -Z build-std compiles), installed with rustup when
+# missing. The threaded module is optional: when either cannot be had, this says so in one line
+# and returns 1, and the build goes on with the single-threaded module alone.
+ensure_nightly() {
+  local toolchain installed
+  toolchain=$(nightly_toolchain)
+  [ "$toolchain" != none ] || {
+    log "OCTOFIELD_NIGHTLY=none: the threaded module is skipped (the pages run one thread)"
+    return 1
+  }
+  command -v rustup >/dev/null 2>&1 || {
+    log "no rustup to install Rust $toolchain: the threaded module is skipped (the pages run one thread)"
+    return 1
+  }
+  installed=$(probe rustup toolchain list)
+  if ! grep -q "^$toolchain-" <<<"$installed"; then
+    try_install_step "Rust $toolchain (rustup's minimal profile, with rust-src)" "which builds the threaded WASM module" \
+      "rustup downloads it: about 20 s to a minute" "the threaded module is skipped (the pages run one thread)" \
+      rustup toolchain install "$toolchain" --profile minimal --component rust-src >&2 || return 1
+    installed=$(probe rustup toolchain list)
+    grep -q "^$toolchain-" <<<"$installed" || {
+      log "rustup installed $toolchain but does not list it: the threaded module is skipped (the pages run one thread)"
+      return 1
+    }
+  fi
+  installed=$(probe rustup component list --toolchain "$toolchain" --installed)
+  grep -q '^rust-src' <<<"$installed" && return 0
+  try_install_step "rust-src for $toolchain" "which -Z build-std compiles for the threaded module" \
+    "rustup downloads it: about 10 s" "the threaded module is skipped (the pages run one thread)" \
+    rustup component add rust-src --toolchain "$toolchain" >&2 || return 1
+}
+
 # The Chromium that Playwright drives: $CHROMIUM_PATH, else Debian's /usr/bin/chromium, which
 # this installs when it can (as root, or with sudo), since Playwright's own download may be
 # unreachable.
@@ -164,6 +204,9 @@ try_install_step() {
 # The folder of the npm packages, which the tests of this file point elsewhere.
 node_modules_dir() { echo "${OCTOFIELD_NODE_MODULES:-$(root_dir)/node_modules}"; }
 
+# The binaryen (wasm-opt) pinned in package.json.
+binaryen_version() { awk -F'"' '$2 == "binaryen" { print $4; exit }' "$(root_dir)/package.json"; }
+
 # Prints the wasm-opt to use, or nothing (after a line saying why) when there is none: the
 # build goes on without it. It is npm's binaryen, pinned in package.json, and not Debian's:
 # Debian's binaryen 108 cannot parse what rustc emits today (reference types' table.fill).
@@ -171,7 +214,7 @@ ensure_wasm_opt() {
   local bin want
   bin="$(node_modules_dir)/.bin/wasm-opt"
   [ -x "$bin" ] && { echo "$bin"; return 0; }
-  want=$(awk -F'"' '$2 == "binaryen" { print $4; exit }' "$(root_dir)/package.json")
+  want=$(binaryen_version)
   if command -v npm >/dev/null 2>&1 &&
     try_install_step "binaryen $want (wasm-opt)" "which shrinks and speeds up the WASM modules" \
       "npm downloads it: about 10 s" "building without wasm-opt" \

@@ -27,9 +27,12 @@ for target in "$host" wasm32-unknown-unknown; do
   found=$(grep -oE '^(wasm-bindgen|js-sys|web-sys)[a-z-]* ' <<<"$tree" | sort -u | tr -d '\n' || true)
   [ -z "$found" ] || fail "the core (package octofield) depends on ${found% } for $target: only the binding crate, crate/wasm, may use wasm-bindgen or js-sys ('cargo tree --manifest-path $manifest -p octofield -e normal --target $target -i NAME' says through what)"
 done
-step "cargo clippy (the workspace natively, the core with threads, the schema check with its feature, and wasm32)" "fix the lints printed above"
+step "cargo clippy (the workspace natively, the core and the binding with threads, the schema check with its feature, and wasm32)" "fix the lints printed above"
 cargo clippy --manifest-path $manifest --workspace --all-targets --quiet -- -D warnings
 cargo clippy --manifest-path $manifest -p octofield --all-targets --features threads --quiet -- -D warnings
+# The threaded module's binding, natively: its code is the binding's with `threads`, which lints
+# the same here as for wasm32, without the nightly and std built again.
+cargo clippy --manifest-path $manifest -p octofield-wasm --lib --features threads --quiet -- -D warnings
 cargo clippy --manifest-path $manifest -p octofield --features schema --test schema --quiet -- -D warnings
 cargo clippy --manifest-path $manifest --workspace --target wasm32-unknown-unknown --lib --quiet -- -D warnings
 # The tests run the crates as they ship, without features: the `schema` feature changes the types

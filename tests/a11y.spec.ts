@@ -1,35 +1,7 @@
 // Every page a person opens, checked by axe-core (run from node_modules, nothing fetched): no
 // serious or critical violations.
-import { expect, test, type Frame, type Page } from './guarded';
-import { createRequire } from 'node:module';
-import { typePoint } from './helpers';
-
-const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
-
-/** axe's serious and critical violations in `frame`, each as its rule and the elements. */
-async function violations(frame: Page | Frame): Promise<string[]> {
-  await frame.addScriptTag({ path: AXE });
-  const found = await frame.evaluate(async () => {
-    const axe = (
-      window as unknown as {
-        axe: {
-          run(
-            context: Document,
-            options: object,
-          ): Promise<{ violations: { id: string; impact: string; help: string; nodes: { target: string[] }[] }[] }>;
-        };
-      }
-    ).axe;
-    const result = await axe.run(document, { resultTypes: ['violations'] });
-    return result.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, targets: v.nodes.map((n) => n.target.join(' ')) }));
-  });
-  return found
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map(
-      (v) =>
-        `${v.id} (${v.impact}: ${v.help}): ${v.targets.slice(0, 5).join(', ')}${v.targets.length > 5 ? ` and ${v.targets.length - 5} more` : ''}`,
-    );
-}
+import { expect, test } from './guarded';
+import { typePoint, violations } from './helpers';
 
 test('the app has no serious or critical accessibility violations', async ({ page }) => {
   await page.goto('./?paused');

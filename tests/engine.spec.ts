@@ -28,6 +28,15 @@ async function crashOn(worker: Worker, kind: string): Promise<void> {
 
 const message = (page: Page) => page.getByRole('alert');
 
+/** Calls `each` with every engine worker the page starts: the client's `blob:` module
+ * (engine/client.ts), not the workers of the threaded module's pool, which an isolated page
+ * starts beside it (wasm-bindgen-rayon's workerHelpers). */
+function onEngineWorker(page: Page, each: (worker: Worker) => void): void {
+  page.on('worker', (w) => {
+    if (w.url().startsWith('blob:')) each(w);
+  });
+}
+
 /** The cloud demo with N = 1 and depth 20: millions of nodes and many seconds of building
  * before the node budget refuses it. */
 function slowScene(good: Scene): Scene {
@@ -36,7 +45,7 @@ function slowScene(good: Scene): Scene {
 
 test('a worker that keeps stopping is restarted twice within a minute, then the page says it cannot run', async ({ page }) => {
   const workers: Worker[] = [];
-  page.on('worker', (w) => workers.push(w));
+  onEngineWorker(page, (w) => workers.push(w));
   await open(page);
   const stepOnce = () =>
     page.evaluate(() =>
@@ -68,7 +77,7 @@ test('a worker that stops before any scene ran is not restarted, and the page sa
     await route.continue();
   });
   const workers: Worker[] = [];
-  page.on('worker', (w) => {
+  onEngineWorker(page, (w) => {
     workers.push(w);
     void crashOn(w, 'load');
   });

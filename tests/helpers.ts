@@ -1,6 +1,7 @@
 // Shared by the browser tests: open a page through its automation hook and watch its console.
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { expect, type Locator, type Page } from '@playwright/test';
+import { createRequire } from 'node:module';
+import { expect, type Frame, type Locator, type Page } from '@playwright/test';
 import { deflateSync, strToU8 } from 'fflate';
 import { PNG } from 'pngjs';
 import type { MeshSource, ObjectSpec } from '../web/src/engine/schema';
@@ -192,4 +193,32 @@ export function gridOf(frames: Buffer[], columns: number): Buffer {
     }
   });
   return PNG.sync.write(out);
+}
+
+const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
+
+/** axe-core's serious and critical violations in `frame` (axe run from node_modules, nothing
+ * fetched), each as its rule and the elements. */
+export async function violations(frame: Page | Frame): Promise<string[]> {
+  await frame.addScriptTag({ path: AXE });
+  const found = await frame.evaluate(async () => {
+    const axe = (
+      window as unknown as {
+        axe: {
+          run(
+            context: Document,
+            options: object,
+          ): Promise<{ violations: { id: string; impact: string; help: string; nodes: { target: string[] }[] }[] }>;
+        };
+      }
+    ).axe;
+    const result = await axe.run(document, { resultTypes: ['violations'] });
+    return result.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, targets: v.nodes.map((n) => n.target.join(' ')) }));
+  });
+  return found
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map(
+      (v) =>
+        `${v.id} (${v.impact}: ${v.help}): ${v.targets.slice(0, 5).join(', ')}${v.targets.length > 5 ? ` and ${v.targets.length - 5} more` : ''}`,
+    );
 }

@@ -151,6 +151,46 @@ run_on_machine "export OCTOFIELD_NODE_MODULES='$modules' NPM_WORKS=yes; echo \"f
 check "wasm-opt present: installs nothing, says nothing" \
   "[ $rc -eq 0 ] && ! grep -q npm '$calls' && [ \"\$out\" = 'found: $modules/.bin/wasm-opt' ]"
 
+# The pinned nightly of the threaded module: installed with rustup when missing, and when it
+# cannot be had the build goes on with the single-threaded module (ensure_nightly returns 1).
+nightly=$(cd "$root" && bash -c 'source scripts/lib.sh; nightly_toolchain')
+nightly_machine() {
+  local listed=$1 src=$2 install_works=$3
+  make_machine 1.95.0 yes "$want" yes
+  cat >"$machine/stubs/rustup" <<STUB
+#!/usr/bin/env bash
+echo "rustup \$*" >> "$calls"
+case "\$*" in
+  "target list --installed") echo wasm32-unknown-unknown ;;
+  "toolchain list") echo "stable-x86_64-unknown-linux-gnu (default)"; [ "$listed" = yes ] && echo "$nightly-x86_64-unknown-linux-gnu" ;;
+  "component list --toolchain $nightly --installed") [ "$src" = yes ] && echo rust-src; echo rustc-x86_64-unknown-linux-gnu ;;
+  toolchain\ install*|component\ add*) [ "$install_works" = yes ] || { echo "error: could not download (stub)" >&2; exit 1; } ;;
+esac
+exit 0
+STUB
+  chmod +x "$machine/stubs/rustup"
+}
+nightly_machine no no no
+run_on_machine 'ensure_nightly && echo threaded || echo skipped'
+check "no $nightly, rustup cannot get it: one line that the threaded module is skipped, and goes on (exit 0)" \
+  "[ $rc -eq 0 ] && grep -qx skipped <<<\"\$out\" && grep -q 'installing Rust $nightly .*failed.*the threaded module is skipped' <<<\"\$out\" && grep -q 'rustup toolchain install $nightly --profile minimal --component rust-src' '$calls'"
+nightly_machine no no yes
+run_on_machine 'ensure_nightly && echo threaded || echo skipped'
+check "no $nightly: installs it with rustup, says what and how long, and gives up when rustup still does not list it" \
+  "[ $rc -eq 0 ] && grep -q 'installing Rust $nightly .*minute' <<<\"\$out\" && grep -q 'installed Rust $nightly .* in [0-9]* s' <<<\"\$out\" && grep -qx skipped <<<\"\$out\""
+nightly_machine yes no yes
+run_on_machine 'ensure_nightly && echo threaded || echo skipped'
+check "$nightly without rust-src: adds it and builds threaded" \
+  "[ $rc -eq 0 ] && grep -qx threaded <<<\"\$out\" && grep -q 'rustup component add rust-src --toolchain $nightly' '$calls'"
+nightly_machine yes yes yes
+run_on_machine 'ensure_nightly && echo threaded || echo skipped'
+check "$nightly with rust-src present: installs nothing, says nothing" \
+  "[ $rc -eq 0 ] && [ \"\$out\" = threaded ] && ! grep -q 'toolchain install\\|component add' '$calls'"
+: >"$calls"
+run_on_machine 'OCTOFIELD_NIGHTLY=none; ensure_nightly && echo threaded || echo skipped'
+check "OCTOFIELD_NIGHTLY=none: skips the threaded module in one line, asks rustup nothing" \
+  "[ $rc -eq 0 ] && grep -q 'OCTOFIELD_NIGHTLY=none: the threaded module is skipped' <<<\"\$out\" && grep -qx skipped <<<\"\$out\" && [ ! -s '$calls' ]"
+
 rm -rf "$sys/tmp."* 2>/dev/null
 if [ $failures -gt 0 ]; then
   echo "$failures fresh-machine check(s) failed"

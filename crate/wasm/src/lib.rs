@@ -11,6 +11,12 @@
 mod bench;
 mod figure;
 
+/// The threaded module's one extra export, `initThreadPool(n)` (wasm-bindgen-rayon): starts rayon's
+/// pool on `n` Web Workers over this module's shared memory; the engine worker awaits it once,
+/// before anything else runs, and every step after it spreads its particles over the pool.
+#[cfg(feature = "threads")]
+pub use wasm_bindgen_rayon::init_thread_pool;
+
 use glam::Vec3;
 use octofield::geometry::Vector;
 use octofield::import;

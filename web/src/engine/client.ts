@@ -1,6 +1,15 @@
 // The page's handle on the engine worker: requests become promises, and a worker whose module
 // trapped is replaced and given back the last scene that loaded (a few times, not forever).
-import { NOT_FETCHED, type Answers, type ImportSummary, type Limits, type Question, type Request, type Response } from './protocol';
+import {
+  NOT_FETCHED,
+  type Answers,
+  type EngineInfo,
+  type ImportSummary,
+  type Limits,
+  type Question,
+  type Request,
+  type Response,
+} from './protocol';
 import type { Scene, Stats } from './schema';
 import workerScript from './worker.ts?worker&url';
 
@@ -77,6 +86,8 @@ export class EngineClient {
   /** Why the engine cannot run here (its files could not be loaded, or it kept stopping), once
    * that is known: every request then fails with it, and no worker is started again. */
   private broken: string | null = null;
+  /** Which module the running worker runs, once it has started. */
+  private engineInfo: EngineInfo | null = null;
   private limitsKnown: Promise<Limits>;
   private gotLimits!: (limits: Limits) => void;
   /** Every model imported, with the address it came from (null: a file), so that a replaced
@@ -105,6 +116,11 @@ export class EngineClient {
     return this.broken === null && !this.stopped;
   }
 
+  /** Which module runs the engine and on how many threads, once it has started (null before). */
+  info(): EngineInfo | null {
+    return this.engineInfo;
+  }
+
   /** The core's limits, once its module has started. */
   limits(): Promise<Limits> {
     return this.limitsKnown;
@@ -128,6 +144,7 @@ export class EngineClient {
   private receive(message: Response): void {
     if (message.kind === 'started') {
       this.started = true;
+      this.engineInfo = message.engine;
       if (message.error !== null) this.fail(message.error);
       else if (message.limits) this.gotLimits(message.limits);
       return;

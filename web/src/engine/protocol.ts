@@ -20,6 +20,15 @@ export interface Limits {
   maxDepth: number;
 }
 
+/** Which of the two modules runs the engine (engine/worker.ts), and on how many threads. */
+export interface EngineInfo {
+  /** Threads a step spreads over: the threaded module's pool (one per core), else 1. */
+  threads: number;
+  /** Why the single-threaded module runs (null: the threaded one does): the page is not
+   * cross-origin isolated, the build has no threaded module, or its threads did not start. */
+  reason: string | null;
+}
+
 export type Request =
   /** Parse and validate a scene's text (`Scene::parse`) without building it. */
   | { kind: 'check'; id: number; scene: string }
@@ -81,9 +90,9 @@ export interface ImportSummary {
 }
 
 export type Response =
-  /** Once, when the worker's module has started (`error` null, with its limits) or could not
-   * (why). */
-  | { kind: 'started'; id: 0; error: string | null; limits: Limits | null }
+  /** Once, when the worker's module has started (`error` null, with its limits and which module
+   * it is) or could not (why). */
+  | { kind: 'started'; id: 0; error: string | null; limits: Limits | null; engine: EngineInfo | null }
   | { kind: 'progress'; id: number; fraction: number }
   /** A scene the core accepts, as this version writes it, and what migrating it dropped. */
   | { kind: 'checked'; id: number; scene: string; dropped: string[] }

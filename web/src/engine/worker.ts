@@ -1,18 +1,14 @@
 // The one owner of the WASM module: it runs in this worker, so building a large field never
-// blocks the page, and everything else talks to it through messages (protocol.ts).
-import init, {
-  Engine,
-  Library,
-  checkModelUrl,
-  checkScene,
-  leafStride,
-  limits as coreLimits,
-  poseStride,
-  scenePresets,
-} from '../../pkg/octofield.js';
+// blocks the page, and everything else talks to it through messages (protocol.ts). It runs one
+// of two builds of the same binding (scripts/build-wasm.sh): the threaded module
+// (web/pkg-threads/, rayon's pool on Web Workers over shared memory) where this page may share
+// memory, that is where it is cross-origin isolated, else the single-threaded one (web/pkg/).
+import * as single from '../../pkg/octofield.js';
+import type { Engine, Library } from '../../pkg/octofield.js';
 import {
   NOT_FETCHED,
   type Answers,
+  type EngineInfo,
   type ImportSummary,
   type Limits,
   type ObjectData,
@@ -27,9 +23,24 @@ import { LEAF_STRIDE, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from 
 interface WorkerScope {
   postMessage(message: Response, transfer?: Transferable[]): void;
   onmessage: ((event: MessageEvent<Request>) => void) | null;
+  /** Whether this worker may share memory with others (its page is cross-origin isolated). */
+  crossOriginIsolated: boolean;
+  navigator: { hardwareConcurrency: number };
 }
 const scope = self as unknown as WorkerScope;
 
+/** What both modules export: the same binding, built twice. */
+type Module = typeof single;
+/** The threaded module adds rayon's start (wasm-bindgen-rayon's `initThreadPool`). */
+type ThreadedModule = Module & { initThreadPool(threads: number): Promise<void> };
+
+/** The threaded module's glue, when this build has one: scripts/build-wasm.sh skips it where the
+ * pinned nightly cannot be had, and the <octofield-scene> library is built without it
+ * (vite.lib.config.ts replaces this line). Only its loader is bundled here: an isolated page
+ * fetches it, no other. */
+const threadedGlue = import.meta.glob<ThreadedModule>('../../pkg-threads/octofield.js')['../../pkg-threads/octofield.js'];
+
+let wasm: Module = single;
 let memory: WebAssembly.Memory;
 let engine: Engine | null = null;
 /** Imported meshes, kept across engines: a link's models come in before its scene is built. */
@@ -37,30 +48,61 @@ let library: Library;
 /** The bodies (by `Body::id`) whose meshes the page has: the last load's. */
 let meshesSent = new Set<number>();
 let limits: Limits;
+let info: EngineInfo;
 
 /** The WASM module, beside this script wherever it was loaded from (fetched with CORS when
- * that is another origin than the page's). */
+ * that is another origin than the page's). The threaded one's glue finds its own, beside it. */
 const WASM_URL = new URL('../../pkg/octofield_bg.wasm', import.meta.url);
 
-const ready = init({ module_or_path: WASM_URL })
-  .catch((error: unknown) => {
-    const why = error instanceof TypeError ? NOT_FETCHED : error instanceof Error ? error.message : String(error);
-    throw new Error(`the engine's WebAssembly module could not be loaded from ${WASM_URL.href} (${why})`);
-  })
-  .then((exports) => {
+/** The threaded module started on every core, or why not (then the single-threaded one runs). */
+async function startThreaded(): Promise<{ module: ThreadedModule; exports: { memory: WebAssembly.Memory }; threads: number } | string> {
+  if (!scope.crossOriginIsolated) return 'page not cross-origin isolated';
+  if (!threadedGlue) return 'no threaded module in this build';
+  try {
+    const module = await threadedGlue();
+    const exports = await module.default();
+    const threads = Math.max(1, scope.navigator.hardwareConcurrency || 1);
+    await module.initThreadPool(threads);
+    return { module, exports, threads };
+  } catch (error: unknown) {
+    return `threads did not start: ${error instanceof Error ? error.message : String(error)}`;
+  }
+}
+
+async function start(): Promise<void> {
+  const threaded = await startThreaded();
+  if (typeof threaded === 'string') {
+    const exports = await single.default({ module_or_path: WASM_URL }).catch((error: unknown) => {
+      const why = error instanceof TypeError ? NOT_FETCHED : error instanceof Error ? error.message : String(error);
+      throw new Error(`the engine's WebAssembly module could not be loaded from ${WASM_URL.href} (${why})`);
+    });
     memory = exports.memory;
-    library = new Library();
-    limits = JSON.parse(coreLimits()) as Limits;
-    if (leafStride() !== LEAF_STRIDE || poseStride() !== POSE_STRIDE) {
-      throw new Error(`layout mismatch: WASM says ${leafStride()}/${poseStride()}, views.ts says ${LEAF_STRIDE}/${POSE_STRIDE}`);
-    }
-  });
+    info = { threads: 1, reason: threaded };
+  } else {
+    wasm = threaded.module;
+    memory = threaded.exports.memory;
+    info = { threads: threaded.threads, reason: null };
+  }
+  library = new wasm.Library();
+  limits = JSON.parse(wasm.limits()) as Limits;
+  if (wasm.leafStride() !== LEAF_STRIDE || wasm.poseStride() !== POSE_STRIDE) {
+    throw new Error(`layout mismatch: WASM says ${wasm.leafStride()}/${wasm.poseStride()}, views.ts says ${LEAF_STRIDE}/${POSE_STRIDE}`);
+  }
+}
+
+const ready = start();
 // The page learns that this script ran, and whether the module could start: if not, it says
 // why rather than waiting for answers that never come.
 ready.then(
-  () => scope.postMessage({ kind: 'started', id: 0, error: null, limits }),
+  () => scope.postMessage({ kind: 'started', id: 0, error: null, limits, engine: info }),
   (error: unknown) =>
-    scope.postMessage({ kind: 'started', id: 0, error: error instanceof Error ? error.message : String(error), limits: null }),
+    scope.postMessage({
+      kind: 'started',
+      id: 0,
+      error: error instanceof Error ? error.message : String(error),
+      limits: null,
+      engine: null,
+    }),
 );
 
 function positions(e: Engine, target?: Float32Array): Float32Array {
@@ -86,7 +128,7 @@ function load(id: number, scene: string, fresh: boolean): void {
   const start = performance.now();
   let rebuilt: Rebuilt;
   if (engine === null) {
-    engine = new Engine(scene, progress, library);
+    engine = new wasm.Engine(scene, progress, library);
     rebuilt = { terrain: true, field: true, particles: true, objects: true };
   } else if (fresh) {
     engine.reset(scene, progress, library);
@@ -135,12 +177,12 @@ function load(id: number, scene: string, fresh: boolean): void {
 
 async function handle(request: Request): Promise<void> {
   if (request.kind === 'check') {
-    const checked = JSON.parse(checkScene(request.scene)) as { scene: string; dropped: string[] };
+    const checked = JSON.parse(wasm.checkScene(request.scene)) as { scene: string; dropped: string[] };
     scope.postMessage({ kind: 'checked', id: request.id, ...checked });
     return;
   }
   if (request.kind === 'checkUrl') {
-    checkModelUrl(request.url);
+    wasm.checkModelUrl(request.url);
     scope.postMessage({ kind: 'urlChecked', id: request.id });
     return;
   }
@@ -155,7 +197,7 @@ async function handle(request: Request): Promise<void> {
     return;
   }
   if (request.kind === 'presets') {
-    scope.postMessage({ kind: 'presets', id: request.id, presets: JSON.parse(scenePresets()) as [string, Scene][] });
+    scope.postMessage({ kind: 'presets', id: request.id, presets: JSON.parse(wasm.scenePresets()) as [string, Scene][] });
     return;
   }
   if (request.kind === 'import') {

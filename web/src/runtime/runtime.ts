@@ -3,7 +3,7 @@
 // wrap one. State flows one way: a Scene goes to the engine; what comes back is drawn.
 import * as THREE from 'three';
 import { EngineClient, type Loaded, type Stepped } from '../engine/client';
-import type { Answers, ImportSummary, Question } from '../engine/protocol';
+import type { Answers, EngineInfo, ImportSummary, Question } from '../engine/protocol';
 import type { Camera, Scene, Stats } from '../engine/schema';
 import { FieldView } from '../view3d/fields';
 import { ObjectsView } from '../view3d/objects';
@@ -69,6 +69,8 @@ export interface ShownStats extends Stats {
   step_ms: number;
   /** Frames drawn per second. */
   fps: number;
+  /** Which module runs the engine, on how many threads (null until it has started). */
+  engine: EngineInfo | null;
 }
 
 export interface RuntimeEvents {
@@ -322,7 +324,7 @@ export class Runtime {
   }
 
   private setStats(stats: Stats): void {
-    this.latest = { ...stats, step_ms: this.stepMs, fps: this.fps };
+    this.latest = { ...stats, step_ms: this.stepMs, fps: this.fps, engine: this.engine.info() };
     const over = this.isOver(stats);
     if (over && !this.over) {
       this.over = true;

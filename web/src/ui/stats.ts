@@ -1,5 +1,6 @@
 // The stats panel: what the engine measured, and the page's own timings. The step count and
 // the simulated time are the timeline's (timeline.ts).
+import type { EngineInfo } from '../engine/protocol';
 import type { ShownStats } from '../runtime/runtime';
 
 const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
@@ -12,7 +13,15 @@ const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
   ['objects', 'Objects', (s) => String(s.objects)],
   ['intersections', 'Intersections', (s) => atLeast(s, s.intersections)],
   ['guard', 'Guard', guardText],
+  ['engine', 'Engine', (s) => engineText(s.engine)],
 ];
+
+/** Which module runs the step: "WASM, 2 threads", or "WASM, 1 thread (why)". */
+export function engineText(engine: EngineInfo | null): string {
+  if (engine === null) return 'WASM';
+  const threads = `WASM, ${engine.threads} ${engine.threads === 1 ? 'thread' : 'threads'}`;
+  return engine.reason === null ? threads : `${threads} (${engine.reason})`;
+}
 
 /** A count of the exact checks, which on a scene too large to check in full within their work
  * budget count what they looked at. */
@@ -69,5 +78,9 @@ export class StatsPanel {
     this.cells.get('guard')!.title = stats.guard
       ? `Since the start, the exact guard stopped ${stats.crossings_prevented_total} particle moves that the field alone would have let into a surface, and shortened ${stats.contacts_prevented_total} moves of objects that would have touched.`
       : "The guard is off: only the paper's field avoids collisions, and Penetrations counts what it lets through.";
+    this.cells.get('engine')!.title =
+      stats.engine?.reason === null
+        ? 'The threaded WebAssembly module: each step spreads its particles over one thread per core.'
+        : 'The single-threaded WebAssembly module. The threaded one runs only where the page is cross-origin isolated (served with COOP and COEP headers).';
   }
 }

@@ -1,0 +1,153 @@
+// The engine's two modules (engine/worker.ts): the threaded one where the page is cross-origin
+// isolated (vite preview sends COOP and COEP, vite.config.ts), the single-threaded one where it
+// is not (the built site from a static host without those headers, under a folder; an iframe on
+// a docs page of another origin), and the same bits from both. The Engine row of the stats
+// panel says which runs.
+import { expect, test, type Frame, type Page } from './guarded';
+import { readFile } from 'node:fs/promises';
+import { createServer, type Server } from 'node:http';
+import { extname, normalize } from 'node:path';
+import { violations } from './helpers';
+import { PLAIN_PORT, SITE_PORT } from './ports';
+
+const SITE = `http://localhost:${SITE_PORT}`;
+/** The built site (dist/) as a static host without isolation headers serves it, from a folder. */
+const PLAIN = `http://127.0.0.1:${PLAIN_PORT}`;
+const FOLDER = '/docs/octofield/';
+/** Steps of the cloud demo compared between the modules: as many as the core's own test of
+ * threads (crate/tests/threads.rs). */
+const STEPS = 600;
+
+const TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.wasm': 'application/wasm',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+  '.json': 'application/json',
+  '.glb': 'model/gltf-binary',
+};
+
+/** Host pages of the plain origin, by path. */
+const pages = new Map<string, string>();
+let server: Server;
+
+test.beforeAll(async () => {
+  // Plain static files, no headers but the type: what most hosts send.
+  server = createServer(async (request, response) => {
+    const path = new URL(request.url ?? '/', PLAIN).pathname;
+    const page = pages.get(path);
+    if (page !== undefined) {
+      response.writeHead(200, { 'content-type': TYPES['.html'] }).end(page);
+      return;
+    }
+    const inside = path.startsWith(FOLDER) ? normalize(path.slice(FOLDER.length) || 'index.html') : null;
+    if (inside === null || inside.startsWith('..')) {
+      response.writeHead(404).end('not here');
+      return;
+    }
+    try {
+      const body = await readFile(`dist/${inside.endsWith('/') ? `${inside}index.html` : inside}`);
+      response.writeHead(200, { 'content-type': TYPES[extname(inside)] ?? 'application/octet-stream' }).end(body);
+    } catch {
+      response.writeHead(404).end('not here');
+    }
+  });
+  await new Promise<void>((resolve) => server.listen(PLAIN_PORT, resolve));
+});
+
+test.afterAll(async () => {
+  await new Promise((resolve) => server.close(resolve));
+});
+
+/** The app at `url`, paused, once its first scene runs. */
+async function openApp(page: Page, url: string): Promise<void> {
+  await page.goto(url);
+  await page.waitForFunction(() => window.octofield !== undefined);
+  await page.evaluate(() => window.octofield.ready);
+}
+
+/** The Engine row of the stats panel, opened as a reader opens it. */
+async function engineRow(page: Page): Promise<string> {
+  const stats = page.locator('.stats-box');
+  await expect(stats).toBeVisible();
+  const summary = stats.locator('summary');
+  const box = await summary.boundingBox();
+  await page.mouse.click(box!.x + 20, box!.y + box!.height / 2);
+  const row = page.getByRole('table', { name: 'Simulation statistics' }).getByRole('row', { name: /^Engine/ });
+  await expect(row).toBeVisible();
+  return (await row.getByRole('cell').textContent()) ?? '';
+}
+
+/** The cloud's positions after `STEPS` steps from its start, as the bits of each float. */
+async function cloudBits(frame: Page | Frame): Promise<number[]> {
+  return frame.evaluate(async (steps) => {
+    await window.octofield.step(steps);
+    if (window.octofield.stats()?.steps !== steps) throw new Error(`stepped to ${window.octofield.stats()?.steps}, not ${steps}`);
+    return Array.from(new Uint32Array(window.octofield.positions().buffer));
+  }, STEPS);
+}
+
+test('an isolated page runs the threaded module, with the bits of the single-threaded one', async ({ page, browser }) => {
+  await openApp(page, `${SITE}/?paused`);
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  expect(await page.evaluate(() => crossOriginIsolated)).toBe(true);
+  expect(await page.evaluate(() => window.octofield.stats()?.engine)).toEqual({ threads: cores, reason: null });
+  // One thread per core: on a machine of one core the threaded module runs one thread too.
+  expect(await engineRow(page)).toBe(`WASM, ${cores} ${cores === 1 ? 'thread' : 'threads'}`);
+  expect(cores, 'this test needs a machine of more than one core to see threads').toBeGreaterThan(1);
+  expect(await violations(page)).toEqual([]);
+  const threaded = await cloudBits(page);
+
+  const plain = await browser.newPage();
+  await openApp(plain, `${PLAIN}${FOLDER}?paused`);
+  expect(await plain.evaluate(() => crossOriginIsolated)).toBe(false);
+  expect(await plain.evaluate(() => window.octofield.stats()?.engine)).toEqual({ threads: 1, reason: 'page not cross-origin isolated' });
+  expect(await engineRow(plain)).toBe('WASM, 1 thread (page not cross-origin isolated)');
+  expect(await violations(plain)).toEqual([]);
+  const single = await cloudBits(plain);
+
+  expect(threaded.length).toBe(3 * 10_000);
+  // Compared whole, but reported by the first particle that differs (a diff of 30,000 numbers
+  // says nothing).
+  const first = threaded.findIndex((bits, i) => bits !== single[i]);
+  expect(first, `the first float that differs is #${first} (particle ${Math.floor(first / 3)})`).toBe(-1);
+  await plain.close();
+});
+
+test('a docs page on another origin runs one thread in its iframe, and the library has no threaded module', async ({ page }) => {
+  pages.set(
+    '/docs.html',
+    `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>A docs page</title><link rel="icon" href="data:,"></head>
+    <body><h1>A docs page</h1>
+    <iframe src="${SITE}/embed.html?autoplay=0" width="640" height="300" style="border:0" title="octofield scene"></iframe></body></html>`,
+  );
+  await page.goto(`${PLAIN}/docs.html`);
+  const isEmbed = (f: Frame) => f.url().startsWith(`${SITE}/embed.html`);
+  await expect.poll(() => page.frames().some(isEmbed)).toBe(true);
+  const embed = page.frames().find(isEmbed)!;
+  await embed.waitForFunction(() => window.octofield !== undefined);
+  await embed.evaluate(() => window.octofield.ready);
+  // The embed page itself is served with COOP and COEP, but a page inside another origin's
+  // page that is not isolated cannot be.
+  expect(await embed.evaluate(() => crossOriginIsolated)).toBe(false);
+  expect(await embed.evaluate(() => window.octofield.stats()?.engine)).toEqual({ threads: 1, reason: 'page not cross-origin isolated' });
+
+  // The element's library is built without the threaded module (vite.lib.config.ts), so even
+  // on an isolated page (the site's own example) it runs one thread, and says why.
+  await page.goto(`${SITE}/examples/element.html`);
+  expect(await page.evaluate(() => crossOriginIsolated)).toBe(true);
+  const engine = await page.evaluate(async () => {
+    await customElements.whenDefined('octofield-scene');
+    const element = document.querySelector('octofield-scene') as HTMLElement & {
+      whenReady(): Promise<void>;
+      step(n: number): Promise<void>;
+      stats: { engine: unknown } | null;
+    };
+    await element.whenReady();
+    await element.step(1);
+    return element.stats?.engine;
+  });
+  expect(engine).toEqual({ threads: 1, reason: 'no threaded module in this build' });
+});
