@@ -8,12 +8,16 @@ import { gzipSync } from 'node:zlib';
 import { availableParallelism } from 'node:os';
 import { ELEMENT_PAGE_BUDGET, pageWeight } from './page-weight.mjs';
 
-const PORT = 4174;
+/** The preview server's port (OCTOFIELD_BENCH_PORT, for two checkouts at once). It sends COOP
+ * and COEP (vite.config.ts), so the page can time the threaded module too. */
+const PORT = Number(process.env.OCTOFIELD_BENCH_PORT || 4174);
+/** Cargo's output folder, where criterion writes: CARGO_TARGET_DIR's when set, as cargo does. */
+const TARGET = process.env.CARGO_TARGET_DIR || 'crate/target';
 
 /** A native benchmark's median in milliseconds (medians on both sides: this machine is shared,
  * and a mean takes every hiccup of another process in). */
 function native(group, name) {
-  const file = `crate/target/criterion/${group}/${name}/new/estimates.json`;
+  const file = `${TARGET}/criterion/${group}/${name}/new/estimates.json`;
   if (!existsSync(file)) return null;
   return JSON.parse(readFileSync(file, 'utf8')).median.point_estimate / 1e6;
 }

@@ -4,6 +4,7 @@
 import { BufferAttribute, BufferGeometry } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
 import init, { BenchTerrain, Engine, Library, benchmarkScene } from '../../pkg/octofield.js';
+import type { BenchAnswer, BenchRequest } from './threaded';
 
 /** What the page measures: times, and the benchmark tree's figures that are not times. */
 export interface BenchReport {
@@ -12,6 +13,10 @@ export interface BenchReport {
   treeBytes: number;
   pieceIndexBytes: number;
   directionErrorDegrees: number;
+  /** The step in the threaded module, on every core and on one thread of the same module
+   * (medians, timed in turns); null when it could not run here, `threadedMissing` saying why. */
+  threaded: { threads: number; stepMs: number; stepOneThreadMs: number } | null;
+  threadedMissing: string | null;
 }
 
 export interface BenchResult {
@@ -57,6 +62,49 @@ function inTurns(names: string[], warmup: number, iterations: number, fs: (() =>
   return names.map((name, k) => summary(name, times[k]));
 }
 
+/** A worker of threaded.ts, started on `threads` threads. */
+async function threadedWorker(threads: number): Promise<{ ask(request: BenchRequest): Promise<BenchAnswer>; stop(): void }> {
+  const worker = new Worker(new URL('./threaded.ts', import.meta.url), { type: 'module' });
+  const ask = (request: BenchRequest) =>
+    new Promise<BenchAnswer>((resolve, reject) => {
+      worker.onmessage = (event: MessageEvent<BenchAnswer>) => resolve(event.data);
+      worker.onerror = (event) => reject(new Error(event.message || 'the benchmark worker failed'));
+      worker.postMessage(request);
+    });
+  const started = await ask({ kind: 'start', threads });
+  if (started.kind === 'failed') {
+    worker.terminate();
+    throw new Error(started.message);
+  }
+  return { ask, stop: () => worker.terminate() };
+}
+
+/** The step of the benchmark world in the threaded module on every core and on one thread, in
+ * turns: what `threads_speedup.step_browser` is made of. */
+async function threadedStep(): Promise<Pick<BenchReport, 'threaded' | 'threadedMissing'>> {
+  if (!crossOriginIsolated) return { threaded: null, threadedMissing: 'page not cross-origin isolated' };
+  const threads = navigator.hardwareConcurrency || 1;
+  try {
+    const workers = [await threadedWorker(threads), await threadedWorker(1)];
+    const times: [number[], number[]] = [[], []];
+    for (let i = 0; i < 30; i++) {
+      for (const [k, w] of workers.entries()) {
+        const answer = await w.ask({ kind: 'step' });
+        if (answer.kind !== 'stepped') throw new Error(answer.kind === 'failed' ? answer.message : 'no answer');
+        times[k].push(answer.ms);
+      }
+    }
+    for (const w of workers) w.stop();
+    const [all, one] = times.map((t, k) => summary(k === 0 ? 'threaded step' : 'threaded step, one thread', t).medianMs);
+    return { threaded: { threads, stepMs: all, stepOneThreadMs: one }, threadedMissing: null };
+  } catch (error: unknown) {
+    return {
+      threaded: null,
+      threadedMissing: `the threaded module did not run: ${error instanceof Error ? error.message : String(error)}`,
+    };
+  }
+}
+
 async function run(): Promise<BenchReport> {
   await init();
   const terrain = new BenchTerrain();
@@ -98,7 +146,7 @@ async function run(): Promise<BenchReport> {
   for (const engine of engines) engine.free();
   const figures = JSON.parse(terrain.figures());
   terrain.free();
-  return { results: [build, bvh, leafAt, step, stepUnguarded], ...figures };
+  return { results: [build, bvh, leafAt, step, stepUnguarded], ...figures, ...(await threadedStep()) };
 }
 
 declare global {
