@@ -14,6 +14,9 @@ const SITE = `http://localhost:${SITE_PORT}`;
 /** The built site (dist/) as a static host without isolation headers serves it, from a folder. */
 const PLAIN = `http://127.0.0.1:${PLAIN_PORT}`;
 const FOLDER = '/docs/octofield/';
+/** The same, from a host that sends COOP and COEP but lost one file: the threaded module's
+ * worker script (wasm-bindgen-rayon's workerHelpers), which every thread of its pool runs. */
+const BROKEN_POOL = '/isolated/octofield/';
 /** Steps of the cloud demo compared between the modules: as many as the core's own test of
  * threads (crate/tests/threads.rs). */
 const STEPS = 600;
@@ -42,14 +45,19 @@ test.beforeAll(async () => {
       response.writeHead(200, { 'content-type': TYPES['.html'] }).end(page);
       return;
     }
-    const inside = path.startsWith(FOLDER) ? normalize(path.slice(FOLDER.length) || 'index.html') : null;
-    if (inside === null || inside.startsWith('..')) {
+    const folder = [FOLDER, BROKEN_POOL].find((f) => path.startsWith(f));
+    const inside = folder ? normalize(path.slice(folder.length) || 'index.html') : null;
+    // The broken host: isolated, but without the pool's worker script.
+    const broken = folder === BROKEN_POOL;
+    if (inside === null || inside.startsWith('..') || (broken && inside.includes('workerHelpers'))) {
       response.writeHead(404).end('not here');
       return;
     }
     try {
       const body = await readFile(`dist/${inside.endsWith('/') ? `${inside}index.html` : inside}`);
-      response.writeHead(200, { 'content-type': TYPES[extname(inside)] ?? 'application/octet-stream' }).end(body);
+      const headers: Record<string, string> = { 'content-type': TYPES[extname(inside)] ?? 'application/octet-stream' };
+      if (broken) Object.assign(headers, { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' });
+      response.writeHead(200, headers).end(body);
     } catch {
       response.writeHead(404).end('not here');
     }
@@ -150,4 +158,16 @@ test('a docs page on another origin runs one thread in its iframe, and the libra
     return element.stats?.engine;
   });
   expect(engine).toEqual({ threads: 1, reason: 'no threaded module in this build' });
+});
+
+test("an isolated page whose pool's workers never start runs one thread, and says why", async ({ page }) => {
+  // The pool waits for workers that never answer, and the engine gives up on it after 15 s.
+  await openApp(page, `${PLAIN}${BROKEN_POOL}?paused`);
+  expect(await page.evaluate(() => crossOriginIsolated)).toBe(true);
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  const why = `threads did not start: its ${cores} workers did not answer within 15 s`;
+  expect(await page.evaluate(() => window.octofield.stats()?.engine)).toEqual({ threads: 1, reason: why });
+  expect(await engineRow(page)).toBe(`WASM, 1 thread (${why})`);
+  await page.evaluate(() => window.octofield.step(10));
+  expect(await page.evaluate(() => window.octofield.stats()?.steps)).toBe(10);
 });

@@ -54,6 +54,10 @@ let info: EngineInfo;
  * that is another origin than the page's). The threaded one's glue finds its own, beside it. */
 const WASM_URL = new URL('../../pkg/octofield_bg.wasm', import.meta.url);
 
+/** How long the threaded module's pool may take to start before the single-threaded module
+ * runs instead: its workers fetch a small script and instantiate the already compiled module. */
+const POOL_TIMEOUT_MS = 15_000;
+
 /** The threaded module started on every core, or why not (then the single-threaded one runs). */
 async function startThreaded(): Promise<{ module: ThreadedModule; exports: { memory: WebAssembly.Memory }; threads: number } | string> {
   if (!scope.crossOriginIsolated) return 'page not cross-origin isolated';
@@ -62,7 +66,16 @@ async function startThreaded(): Promise<{ module: ThreadedModule; exports: { mem
     const module = await threadedGlue();
     const exports = await module.default();
     const threads = Math.max(1, scope.navigator.hardwareConcurrency || 1);
-    await module.initThreadPool(threads);
+    // A pool's worker whose script never loads never answers (wasm-bindgen-rayon waits for each
+    // one): after a while the engine starts on one thread instead of never.
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const late = new Promise<never>((_, reject) => {
+      timer = setTimeout(
+        () => reject(new Error(`its ${threads} workers did not answer within ${POOL_TIMEOUT_MS / 1000} s`)),
+        POOL_TIMEOUT_MS,
+      );
+    });
+    await Promise.race([module.initThreadPool(threads), late]).finally(() => clearTimeout(timer));
     return { module, exports, threads };
   } catch (error: unknown) {
     return `threads did not start: ${error instanceof Error ? error.message : String(error)}`;
