@@ -260,16 +260,21 @@ mod tests {
     use super::*;
     use crate::geometry::Primitive;
 
-    #[test]
-    fn height_is_exact_on_the_mesh_triangles() {
-        // Heights 0, 1, 2, 4 at the corners of one cell of side 2.
+    /// One cell of side 2 with heights 0, 1, 2 and 4 at its corners (x, z) = (0, 0), (2, 0),
+    /// (0, 2) and (2, 2).
+    fn one_cell() -> Heightfield {
         let corners = |x: f32, z: f32| match (x > 1.0, z > 1.0) {
             (false, false) => 0.0,
             (true, false) => 1.0,
             (false, true) => 2.0,
             (true, true) => 4.0,
         };
-        let hf = Heightfield::from_fn(Vec2::ZERO, 2.0, 2, corners);
+        Heightfield::from_fn(Vec2::ZERO, 2.0, 2, corners)
+    }
+
+    #[test]
+    fn height_is_exact_on_the_mesh_triangles() {
+        let hf = one_cell();
         assert_eq!(hf.height_at(0.0, 0.0), Some(0.0));
         assert_eq!(hf.height_at(2.0, 2.0), Some(4.0));
         // On the diagonal both triangles agree: half way from 0 to 4.
@@ -302,13 +307,7 @@ mod tests {
     fn clear_above_takes_the_highest_vertex_around_and_a_move_of_less_than_a_cell() {
         // The cell of side 2 with heights 0, 1, 2, 4 (as above): its ceiling is 4, the top
         // corner, though the surface under (0.5, 0.5) is only at 0.5.
-        let corners = |x: f32, z: f32| match (x > 1.0, z > 1.0) {
-            (false, false) => 0.0,
-            (true, false) => 1.0,
-            (false, true) => 2.0,
-            (true, true) => 4.0,
-        };
-        let hf = Heightfield::from_fn(Vec2::ZERO, 2.0, 2, corners);
+        let hf = one_cell();
         let v = Vec3::new;
         assert!(hf.clear_above(v(0.5, 4.1, 0.5), v(1.5, 4.2, 1.5)));
         // Above the surface all the way, but not above 4: not sure, so not settled.
