@@ -1,4 +1,3 @@
-use super::truncate;
 use super::{GeometryError, Mesh, Primitive, Triangle, triangles_intersect};
 use glam::{Vec2, Vec3, Vec3A};
 
@@ -18,6 +17,10 @@ pub struct Heightfield {
     ceilings: Ceilings,
 }
 
+/// 2^23, where an `f32`'s units are its mantissa's lowest bit: added to a value in [0, 2^23) it
+/// rounds it to the nearest integer and leaves that integer in the low bits.
+const ROUNDING: f32 = 8_388_608.0;
+
 /// What the guard asks of the terrain for every particle in every substep (`clear_above`), kept
 /// beside the heights: per grid cell, the highest vertex of the 3 x 3 cells around it (one `f32`
 /// a cell, so as much memory again as the heights, up to four times that where the side is
@@ -26,9 +29,18 @@ pub struct Heightfield {
 /// every terrain triangle it could reach lies in those nine cells, below their highest vertex.
 #[derive(Clone, Debug, PartialEq)]
 struct Ceilings {
-    /// The grid's (x, 0, z) corner and cells per unit, as vectors for one subtraction and one
-    /// product per particle.
-    origin: Vec3A,
+    grid: CeilingGrid,
+    /// Row after row, x fastest, as the heights.
+    tops: Vec<f32>,
+}
+
+/// Where a point's cell of the ceilings is, and how far it may move.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct CeilingGrid {
+    /// The grid's (x, 0, z) corner moved in by half a cell, and cells per unit, as vectors for
+    /// one subtraction and one product per particle: a point's cell coordinate less a half,
+    /// which rounded to the nearest integer (`ROUNDING`) is the cell it lies in.
+    half_in: Vec3A,
     per_unit: Vec3A,
     /// Less than a cell along x and z, by the rounding of a cell coordinate (`slack`); no limit
     /// along y.
@@ -38,8 +50,15 @@ struct Ceilings {
     /// never clear (infinitely high).
     cells: u32,
     bits: u32,
-    /// Row after row, x fastest, as the heights.
-    tops: Vec<f32>,
+}
+
+/// The terrain's test of a particle's segment (`clear_above`), by value: a loop over the
+/// particles keeps it in registers instead of reading the terrain again for each (it cannot
+/// know that writing its results leaves the terrain as it was).
+#[derive(Clone, Copy, Debug)]
+pub struct Clearance<'a> {
+    grid: CeilingGrid,
+    tops: &'a [f32],
 }
 
 impl Ceilings {
@@ -70,14 +89,42 @@ impl Ceilings {
         let size = spacing * cells as f32;
         let slack = 8.0 * f32::EPSILON * (origin.abs().max_element() + size) / spacing;
         let reach = spacing * (1.0 - 2.0 * slack);
-        Self {
-            origin: Vec3A::new(origin.x, 0.0, origin.y),
+        let grid = CeilingGrid {
+            half_in: Vec3A::new(origin.x, 0.0, origin.y) + 0.5 * spacing,
             per_unit: Vec3A::splat(1.0 / spacing),
             reach: Vec3A::new(reach, f32::INFINITY, reach),
             cells: 1 << bits,
             bits,
-            tops,
+        };
+        Self { grid, tops }
+    }
+}
+
+impl Clearance<'_> {
+    /// Whether the segment from `from` to `to` surely keeps off the surface: it moves less than a
+    /// grid cell along x and z and stays above the highest vertex of the cells it can reach
+    /// (`Ceilings`). False where that is not sure (near the surface, off the grid, a long move,
+    /// NaN), which says nothing: the guard then asks the terrain's field exactly. The guard's
+    /// test for the terrain, made for every particle in every substep, so a few instructions.
+    #[inline(always)]
+    pub fn clear_above(&self, from: Vec3, to: Vec3) -> bool {
+        let c = &self.grid;
+        let (a, b) = (Vec3A::from(from), Vec3A::from(to));
+        let near = (b - a).abs().cmplt(c.reach).all();
+        // The cells by the float's own rounding, no conversion: a value in [0, 2^23) plus 2^23
+        // keeps its nearest integer in the low bits. Anything below the grid (or NaN, or past
+        // 2^23) leaves bits that are no cell: too large as an unsigned number.
+        let rounded = (a - c.half_in) * c.per_unit + ROUNDING;
+        let cell = |t: f32| t.to_bits().wrapping_sub(ROUNDING.to_bits());
+        let (i, j) = (cell(rounded.x), cell(rounded.z));
+        if !(near & ((i | j) < c.cells)) {
+            return false;
         }
+        // SAFETY: i and j are below `cells`, a power of two, and `tops` has `cells * cells`
+        // entries.
+        let top = unsafe { *self.tops.get_unchecked((j << c.bits | i) as usize) };
+        // Both ends above, without a branch; a NaN fails.
+        (from.y > top) & (to.y > top)
     }
 }
 
@@ -151,28 +198,12 @@ impl Heightfield {
         })
     }
 
-    /// Whether the segment from `from` to `to` surely keeps off the surface: it moves less than a
-    /// grid cell along x and z and stays above the highest vertex of the cells it can reach
-    /// (`Ceilings`). False where that is not sure (near the surface, off the grid, a long move,
-    /// NaN), which says nothing: the guard then asks the terrain's field exactly. The guard's
-    /// test for the terrain, made for every particle in every substep, so a few instructions.
-    #[inline(always)]
-    pub fn clear_above(&self, from: Vec3, to: Vec3) -> bool {
-        let c = &self.ceilings;
-        let (a, b) = (Vec3A::from(from), Vec3A::from(to));
-        let near = (b - a).abs().cmplt(c.reach).all();
-        let cell = (a - c.origin) * c.per_unit;
-        let (i, j) = (truncate(cell.x) as u32, truncate(cell.z) as u32);
-        if !(near & ((i | j) < c.cells)) {
-            return false;
+    /// The guard's test of the terrain (`Clearance::clear_above`).
+    pub fn clearance(&self) -> Clearance<'_> {
+        Clearance {
+            grid: self.ceilings.grid,
+            tops: &self.ceilings.tops,
         }
-        // SAFETY: i and j are below `cells`, a power of two, and `tops` has `cells * cells`
-        // entries.
-        let top = unsafe { *c.tops.get_unchecked((j << c.bits | i) as usize) };
-        // The lower end, as one `minss`: a NaN at `to` (where a NaN at `from` also goes) is kept,
-        // and fails the test.
-        let lower = if from.y < to.y { from.y } else { to.y };
-        lower > top
     }
 
     /// Whether any of these triangles (in world space) reaches the terrain: crosses or touches
@@ -309,17 +340,41 @@ mod tests {
         // corner, though the surface under (0.5, 0.5) is only at 0.5.
         let hf = one_cell();
         let v = Vec3::new;
-        assert!(hf.clear_above(v(0.5, 4.1, 0.5), v(1.5, 4.2, 1.5)));
+        assert!(
+            hf.clearance()
+                .clear_above(v(0.5, 4.1, 0.5), v(1.5, 4.2, 1.5))
+        );
         // Above the surface all the way, but not above 4: not sure, so not settled.
-        assert!(!hf.clear_above(v(0.5, 3.9, 0.5), v(0.6, 3.9, 0.6)));
-        assert!(!hf.clear_above(v(0.5, 4.1, 0.5), v(0.6, 3.9, 0.6)));
+        assert!(
+            !hf.clearance()
+                .clear_above(v(0.5, 3.9, 0.5), v(0.6, 3.9, 0.6))
+        );
+        assert!(
+            !hf.clearance()
+                .clear_above(v(0.5, 4.1, 0.5), v(0.6, 3.9, 0.6))
+        );
         // A move of a cell or more along x or z, however high.
-        assert!(!hf.clear_above(v(0.5, 9.0, 0.5), v(2.5, 9.0, 0.5)));
-        assert!(!hf.clear_above(v(0.5, 9.0, 0.5), v(0.5, 9.0, 2.5)));
+        assert!(
+            !hf.clearance()
+                .clear_above(v(0.5, 9.0, 0.5), v(2.5, 9.0, 0.5))
+        );
+        assert!(
+            !hf.clearance()
+                .clear_above(v(0.5, 9.0, 0.5), v(0.5, 9.0, 2.5))
+        );
         // Off the grid, and NaN.
-        assert!(!hf.clear_above(v(-5.0, 9.0, 0.5), v(-5.0, 9.0, 0.6)));
-        assert!(!hf.clear_above(v(f32::NAN, 9.0, 0.5), v(0.5, 9.0, 0.5)));
-        assert!(!hf.clear_above(v(0.5, 9.0, 0.5), v(0.5, f32::NAN, 0.5)));
+        assert!(
+            !hf.clearance()
+                .clear_above(v(-5.0, 9.0, 0.5), v(-5.0, 9.0, 0.6))
+        );
+        assert!(
+            !hf.clearance()
+                .clear_above(v(f32::NAN, 9.0, 0.5), v(0.5, 9.0, 0.5))
+        );
+        assert!(
+            !hf.clearance()
+                .clear_above(v(0.5, 9.0, 0.5), v(0.5, f32::NAN, 0.5))
+        );
     }
 
     #[test]
@@ -352,7 +407,7 @@ mod tests {
                 .iter()
                 .any(|t| segment_meets_triangle(from, to, t));
             meeting += meets as usize;
-            if hf.clear_above(from, to) {
+            if hf.clearance().clear_above(from, to) {
                 settled += 1;
                 assert!(!meets, "{from} to {to} meets the terrain, yet was settled");
             }

@@ -12,7 +12,7 @@ mod sweep;
 mod vector;
 
 pub use aabb::Aabb;
-pub use heightfield::Heightfield;
+pub use heightfield::{Clearance, Heightfield};
 pub use intersect::{mesh_contains, meshes_intersect, ray_hits, triangles_intersect};
 pub use mesh::{GeometryError, Mesh};
 pub use polyline::Polyline;

@@ -16,7 +16,7 @@
 //!   never held in. Most particles never get that far, settled by a test of a few instructions
 //!   made inline in the field's pass: over the terrain, a segment that moves less than a grid cell
 //!   and stays above the highest vertex of the cells around it cannot meet it
-//!   (`Heightfield::clear_above`; the benchmark's blanket, which rests on the terrain, is nearly
+//!   (`Clearance::clear_above`; the benchmark's blanket, which rests on the terrain, is nearly
 //!   all settled so); past another object, one that stays inside the empty leaf it started in
 //!   (`Octree::in_same_leaf`) or whose box misses the object's pieces.
 //! - **Moving objects.** A body's new pose is checked exactly against the terrain and every

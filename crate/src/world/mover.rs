@@ -114,7 +114,7 @@ fn held_back(
 
 /// What moves the particles through one substep.
 pub(super) struct Mover<'a> {
-    /// The terrain's heights, for the guard's test of the terrain (`Heightfield::clear_above`).
+    /// The terrain's heights, for the guard's test of the terrain (`Clearance::clear_above`).
     pub ground: &'a Heightfield,
     pub objects: &'a [FieldObject],
     pub fields: &'a FieldSet,
@@ -129,14 +129,16 @@ pub(super) struct Mover<'a> {
 /// nothing but integer counts is summed across particles.
 const CHUNK: usize = 4096;
 
-/// A chunk's own scratch: where its particle was in each field object, its particles that need
-/// the guard's exact check (by number in the chunk, with where they started and the terrain's
-/// leaf there), and the crossings
-/// the guard stopped.
+/// A chunk's own scratch for the guard: where its particles started, where each started in
+/// every object but the terrain (`others` a particle, one after another), its particles that
+/// need the exact check (by number in the chunk), where one of those started in every object,
+/// and the crossings the guard stopped.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Chunk {
+    starts: Vec<Vec3>,
     located: Vec<Located>,
-    pending: Vec<(u32, Vec3)>,
+    pending: Vec<u32>,
+    here: Vec<Located>,
     crossings: u32,
 }
 
@@ -199,16 +201,14 @@ impl Mover<'_> {
             .for_each(|((positions, velocities), chunk)| {
                 self.chunk_pass::<GUARD, OBJECTS>(positions, velocities, chunk);
                 if GUARD {
+                    self.settle::<OBJECTS>(positions, chunk);
                     self.exact_checks(positions, velocities, chunk);
                 }
             });
     }
 
-    /// The field's pass over one chunk: each one's acceleration, its move, and with `GUARD` the
-    /// inline tests that nearly every particle passes: over the terrain, its segment kept above
-    /// the highest vertex around (`Heightfield::clear_above`) or missing the terrain's pieces;
-    /// past every other object (`guard::settled`). The others go into the chunk's `pending`,
-    /// with where they started, for the exact check after the pass (`exact_checks`).
+    /// The field's pass over one chunk: each one's acceleration and its move; with `GUARD`,
+    /// where it started in each object but the terrain, for `settle`.
     #[inline(always)]
     fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
@@ -216,45 +216,80 @@ impl Mover<'_> {
         velocities: &mut [Vec3],
         chunk: &mut Chunk,
     ) {
-        chunk.pending.clear();
-        chunk.located.clear();
-        chunk.located.resize(self.objects.len(), Located::OUTSIDE);
-        if GUARD {
-            chunk.pending.reserve(positions.len());
-        }
         // The terrain (always first, never moved) gets the lookup of most scenes to itself,
         // outside the loop over the other objects.
         let (terrain, others) = self.objects.split_first().expect("a world has its terrain");
-        let (terrain, others_located) = (terrain.tree(), &mut chunk.located[1..]);
+        let terrain = terrain.tree();
+        if GUARD && OBJECTS {
+            chunk.located.clear();
+            chunk
+                .located
+                .resize(positions.len() * others.len(), Located::OUTSIDE);
+        }
+        if GUARD {
+            chunk.starts.resize(positions.len(), Vec3::ZERO);
+        }
         let (fields, h, damping) = (self.fields, self.h, self.damping);
-        let others_moved = &self.motions[1..];
         for (i, (p, v)) in positions.iter_mut().zip(velocities).enumerate() {
             let from = *p;
+            if GUARD {
+                // SAFETY: `starts` was given as many entries as `positions` has.
+                unsafe { *chunk.starts.get_unchecked_mut(i) = from };
+            }
             let mut a = fields.acceleration_at(from);
             if let Some(leaf) = terrain.leaf_at(from) {
                 a += leaf.force();
             }
             if OBJECTS {
-                for (object, at) in others.iter().zip(others_located.iter_mut()) {
+                for (k, object) in others.iter().enumerate() {
                     if GUARD {
                         let (force, leaf) = object.located_force(from);
                         a += force;
-                        *at = leaf;
+                        chunk.located[i * others.len() + k] = leaf;
                     } else {
                         a += object.force_at(from);
                     }
                 }
             }
             integrate::advance(p, v, a, h, damping);
-            if GUARD {
-                let over_terrain =
-                    self.ground.clear_above(from, *p) || guard::misses(terrain, from, *p);
-                let settled = over_terrain
-                    && (!OBJECTS || guard::settled(others, others_moved, others_located, from, *p));
-                if !settled {
-                    chunk.pending.push((i as u32, from));
+        }
+    }
+
+    /// The guard's inline tests, after the field's pass, that nearly every particle passes:
+    /// over the terrain, its segment kept above the highest vertex around
+    /// (`Clearance::clear_above`) or missing the terrain's pieces; past every other object
+    /// (`guard::settled`). The others go into the chunk's `pending`, for the exact check
+    /// (`exact_checks`). Apart from the field's pass, so that its loop is as short as the
+    /// paper's field alone makes it.
+    #[inline(never)]
+    fn settle<const OBJECTS: bool>(&self, positions: &[Vec3], chunk: &mut Chunk) {
+        let (terrain, others) = self.objects.split_first().expect("a world has its terrain");
+        let (terrain, others_moved) = (terrain.tree(), &self.motions[1..]);
+        let ground = self.ground.clearance();
+        chunk.pending.clear();
+        let ends = chunk.starts.iter().zip(positions).enumerate();
+        if OBJECTS {
+            for (i, (&from, &to)) in ends {
+                let over_terrain = ground.clear_above(from, to) || guard::misses(terrain, from, to);
+                let n = others.len();
+                let located = &chunk.located[i * n..(i + 1) * n];
+                if !(over_terrain && guard::settled(others, others_moved, located, from, to)) {
+                    chunk.pending.push(i as u32);
                 }
             }
+        } else {
+            // The terrain's ceiling alone in the loop over every particle, the rest for the few
+            // it leaves.
+            for (i, (&from, &to)) in ends {
+                if !ground.clear_above(from, to) {
+                    chunk.pending.push(i as u32);
+                }
+            }
+            let starts = &chunk.starts;
+            chunk.pending.retain(|&i| {
+                let i = i as usize;
+                !guard::misses(terrain, starts[i], positions[i])
+            });
         }
     }
 
@@ -262,14 +297,15 @@ impl Mover<'_> {
     /// the field's pass could not settle; counts what it stopped into `chunk.crossings`.
     fn exact_checks(&self, positions: &mut [Vec3], velocities: &mut [Vec3], chunk: &mut Chunk) {
         chunk.crossings = 0;
-        for &(i, from) in &chunk.pending {
-            for (object, at) in self.objects.iter().zip(chunk.located.iter_mut()) {
-                *at = object.located(from);
-            }
+        for &i in &chunk.pending {
+            let from = chunk.starts[i as usize];
+            chunk.here.clear();
+            chunk
+                .here
+                .extend(self.objects.iter().map(|object| object.located(from)));
             let (p, v) = (&mut positions[i as usize], &mut velocities[i as usize]);
-            let located = &chunk.located;
             chunk.crossings +=
-                guard::particle(self.objects, self.motions, located, from, p, v) as u32;
+                guard::particle(self.objects, self.motions, &chunk.here, from, p, v) as u32;
         }
     }
 }
