@@ -17,9 +17,10 @@ pub struct Heightfield {
     ceilings: Ceilings,
 }
 
-/// 2^23, where an `f32`'s units are its mantissa's lowest bit: added to a value in [0, 2^23) it
-/// rounds it to the nearest integer and leaves that integer in the low bits.
-const ROUNDING: f32 = 8_388_608.0;
+/// 1.5 x 2^23: added to a value in [-2^22, 2^22), the sum lies in [2^23, 2^24), where an `f32`'s
+/// units are its mantissa's lowest bit, so the value is rounded to the nearest integer, and the
+/// sum's bits less this constant's are that integer.
+const ROUNDING: f32 = 12_582_912.0;
 
 /// What the guard asks of the terrain for every particle in every substep (`clear_above`), kept
 /// beside the heights: per grid cell, the highest vertex of the 3 x 3 cells around it (one `f32`
@@ -111,9 +112,9 @@ impl Clearance<'_> {
         let c = &self.grid;
         let (a, b) = (Vec3A::from(from), Vec3A::from(to));
         let near = (b - a).abs().cmplt(c.reach).all();
-        // The cells by the float's own rounding, no conversion: a value in [0, 2^23) plus 2^23
-        // keeps its nearest integer in the low bits. Anything below the grid (or NaN, or past
-        // 2^23) leaves bits that are no cell: too large as an unsigned number.
+        // The cells by the float's own rounding (`ROUNDING`), no conversion. Anything below the
+        // grid (or NaN, or far off) leaves bits that are no cell: too large as an unsigned
+        // number.
         let rounded = (a - c.half_in) * c.per_unit + ROUNDING;
         let cell = |t: f32| t.to_bits().wrapping_sub(ROUNDING.to_bits());
         let (i, j) = (cell(rounded.x), cell(rounded.z));
@@ -339,42 +340,24 @@ mod tests {
         // The cell of side 2 with heights 0, 1, 2, 4 (as above): its ceiling is 4, the top
         // corner, though the surface under (0.5, 0.5) is only at 0.5.
         let hf = one_cell();
+        let clear = |from, to| hf.clearance().clear_above(from, to);
         let v = Vec3::new;
-        assert!(
-            hf.clearance()
-                .clear_above(v(0.5, 4.1, 0.5), v(1.5, 4.2, 1.5))
-        );
+        assert!(clear(v(0.5, 4.1, 0.5), v(1.5, 4.2, 1.5)));
         // Above the surface all the way, but not above 4: not sure, so not settled.
-        assert!(
-            !hf.clearance()
-                .clear_above(v(0.5, 3.9, 0.5), v(0.6, 3.9, 0.6))
-        );
-        assert!(
-            !hf.clearance()
-                .clear_above(v(0.5, 4.1, 0.5), v(0.6, 3.9, 0.6))
-        );
+        assert!(!clear(v(0.5, 3.9, 0.5), v(0.6, 3.9, 0.6)));
+        assert!(!clear(v(0.5, 4.1, 0.5), v(0.6, 3.9, 0.6)));
         // A move of a cell or more along x or z, however high.
-        assert!(
-            !hf.clearance()
-                .clear_above(v(0.5, 9.0, 0.5), v(2.5, 9.0, 0.5))
-        );
-        assert!(
-            !hf.clearance()
-                .clear_above(v(0.5, 9.0, 0.5), v(0.5, 9.0, 2.5))
-        );
-        // Off the grid, and NaN.
-        assert!(
-            !hf.clearance()
-                .clear_above(v(-5.0, 9.0, 0.5), v(-5.0, 9.0, 0.6))
-        );
-        assert!(
-            !hf.clearance()
-                .clear_above(v(f32::NAN, 9.0, 0.5), v(0.5, 9.0, 0.5))
-        );
-        assert!(
-            !hf.clearance()
-                .clear_above(v(0.5, 9.0, 0.5), v(0.5, f32::NAN, 0.5))
-        );
+        assert!(!clear(v(0.5, 9.0, 0.5), v(2.5, 9.0, 0.5)));
+        assert!(!clear(v(0.5, 9.0, 0.5), v(0.5, 9.0, 2.5)));
+        // On the grid's edges; off the grid, and NaN.
+        assert!(clear(v(0.0, 9.0, 0.0), v(0.1, 9.0, 0.1)));
+        assert!(clear(v(2.0, 9.0, 2.0), v(1.9, 9.0, 1.9)));
+        assert!(!clear(v(-0.1, 9.0, 0.5), v(0.0, 9.0, 0.5)));
+        assert!(!clear(v(2.1, 9.0, 0.5), v(2.0, 9.0, 0.5)));
+        assert!(!clear(v(-5.0, 9.0, 0.5), v(-5.0, 9.0, 0.6)));
+        assert!(!clear(v(f32::NAN, 9.0, 0.5), v(0.5, 9.0, 0.5)));
+        assert!(!clear(v(0.5, 9.0, 0.5), v(0.5, f32::NAN, 0.5)));
+        assert!(!clear(v(0.5, 9.0, 0.5), v(f32::NAN, 9.0, 0.5)));
     }
 
     #[test]
@@ -392,10 +375,18 @@ mod tests {
         let triangles: Vec<Triangle> = mesh.triangles().collect();
         let (mut settled, mut meeting) = (0, 0);
         for _ in 0..20_000 {
-            let from = Vec3::new(
+            // A quarter of the starts on a grid line along x or z, where a cell's number is
+            // decided by a rounding.
+            let (x, z) = (
                 rng.range(origin.x - 1.5, origin.x + 9.5),
-                rng.range(-1.0, 5.0),
                 rng.range(origin.y - 1.5, origin.y + 9.5),
+            );
+            let (snap_x, snap_z) = (rng.range(0.0, 1.0) < 0.25, rng.range(0.0, 1.0) < 0.25);
+            let on_line = |t: f32, o: f32, snap: bool| if snap { (t - o).round() + o } else { t };
+            let from = Vec3::new(
+                on_line(x, origin.x, snap_x),
+                rng.range(-1.0, 5.0),
+                on_line(z, origin.y, snap_z),
             );
             let to = from
                 + Vec3::new(

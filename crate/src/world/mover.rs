@@ -255,42 +255,33 @@ impl Mover<'_> {
         }
     }
 
-    /// The guard's inline tests, after the field's pass, that nearly every particle passes:
+    /// The guard's quick tests, after the field's pass, that nearly every particle passes:
     /// over the terrain, its segment kept above the highest vertex around
     /// (`Clearance::clear_above`) or missing the terrain's pieces; past every other object
     /// (`guard::settled`). The others go into the chunk's `pending`, for the exact check
-    /// (`exact_checks`). Apart from the field's pass, so that its loop is as short as the
-    /// paper's field alone makes it.
-    #[inline(never)]
+    /// (`exact_checks`). A loop of its own after the field's, so that the field's loop stays as
+    /// short as the paper's field alone makes it, and this one holds little but the terrain's
+    /// test; the box of the terrain's pieces is asked only for the few that test leaves.
     fn settle<const OBJECTS: bool>(&self, positions: &[Vec3], chunk: &mut Chunk) {
         let (terrain, others) = self.objects.split_first().expect("a world has its terrain");
         let (terrain, others_moved) = (terrain.tree(), &self.motions[1..]);
         let ground = self.ground.clearance();
-        chunk.pending.clear();
-        let ends = chunk.starts.iter().zip(positions).enumerate();
-        if OBJECTS {
-            for (i, (&from, &to)) in ends {
-                let over_terrain = ground.clear_above(from, to) || guard::misses(terrain, from, to);
-                let n = others.len();
-                let located = &chunk.located[i * n..(i + 1) * n];
-                if !(over_terrain && guard::settled(others, others_moved, located, from, to)) {
-                    chunk.pending.push(i as u32);
-                }
+        let located = |i: usize| &chunk.located[i * others.len()..(i + 1) * others.len()];
+        let past_others = |i: usize, from: Vec3, to: Vec3| {
+            !OBJECTS || guard::settled(others, others_moved, located(i), from, to)
+        };
+        let mut pending = std::mem::take(&mut chunk.pending);
+        pending.clear();
+        for (i, (&from, &to)) in chunk.starts.iter().zip(positions).enumerate() {
+            if !(ground.clear_above(from, to) && past_others(i, from, to)) {
+                pending.push(i as u32);
             }
-        } else {
-            // The terrain's ceiling alone in the loop over every particle, the rest for the few
-            // it leaves.
-            for (i, (&from, &to)) in ends {
-                if !ground.clear_above(from, to) {
-                    chunk.pending.push(i as u32);
-                }
-            }
-            let starts = &chunk.starts;
-            chunk.pending.retain(|&i| {
-                let i = i as usize;
-                !guard::misses(terrain, starts[i], positions[i])
-            });
         }
+        pending.retain(|&i| {
+            let (i, from, to) = (i as usize, chunk.starts[i as usize], positions[i as usize]);
+            !(guard::misses(terrain, from, to) && past_others(i, from, to))
+        });
+        chunk.pending = pending;
     }
 
     /// The guard's exact check and correction (`guard::particle`) of the chunk's particles that
