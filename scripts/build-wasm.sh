@@ -75,8 +75,9 @@ package "$target/wasm32-unknown-unknown/release/$module" web/pkg -O3 "the app's 
 # long as the app's, which the small scenes of a docs page can spare.
 step "cargo build -p $binding --target wasm32-unknown-unknown --release, for size (the element's module)" \
   "the Rust crates (the core, or its binding in crate/wasm) do not compile for wasm32: see the errors above"
+# Without the app's own pages (the teaching figures, the bench terrain: the binding's `pages`).
 CARGO_PROFILE_RELEASE_OPT_LEVEL=s cargo build --manifest-path crate/Cargo.toml -p $binding --target wasm32-unknown-unknown \
-  --release --lib --quiet --target-dir "$target/compact"
+  --release --lib --quiet --target-dir "$target/compact" --no-default-features
 # wasm-opt -O1 only: -Os, -Oz and -O2 make it smaller raw but 7 % larger gzipped (265 against
 # 246 KiB), and gzipped is what a reader downloads.
 package "$target/compact/wasm32-unknown-unknown/release/$module" web/pkg-compact -O1 "the element's module"

@@ -35,15 +35,17 @@ cargo clippy --manifest-path $manifest -p octofield --all-targets --features thr
 cargo clippy --manifest-path $manifest -p octofield-wasm --lib --features threads --quiet -- -D warnings
 cargo clippy --manifest-path $manifest -p octofield --features schema --test schema --quiet -- -D warnings
 cargo clippy --manifest-path $manifest --workspace --target wasm32-unknown-unknown --lib --quiet -- -D warnings
+# The element's binding, without the app's own pages (scripts/build-wasm.sh).
+cargo clippy --manifest-path $manifest -p octofield-wasm --target wasm32-unknown-unknown --lib --no-default-features --quiet -- -D warnings
 # The tests run the crates as they ship, without features: the `schema` feature changes the types
 # (ts-rs cannot read `deny_unknown_fields` on tagged enums, so it is off there), and only the
 # schema check (tests/schema.rs: the TypeScript types are generated from the Rust ones and
 # current) is built with it.
 step "cargo test (the workspace)" "a Rust test failed (named above); run it alone with 'cargo test --manifest-path $manifest --workspace NAME'"
 cargo test --manifest-path $manifest --workspace --quiet
-step "the step on many threads, bit-identical to one (cargo test -p octofield --features threads --test threads)" \
-  "run it alone with 'cargo test --manifest-path $manifest -p octofield --features threads --test threads'"
-cargo test --manifest-path $manifest -p octofield --features threads --test threads --quiet
+step "the step and the build on many threads, bit-identical to one (cargo test -p octofield --features threads --lib --test threads)" \
+  "run it alone with 'cargo test --manifest-path $manifest -p octofield --features threads --lib --test threads'"
+cargo test --manifest-path $manifest -p octofield --features threads --lib --test threads --quiet
 step "the TypeScript schema (cargo test -p octofield --features schema --test schema)" \
   "regenerate it: UPDATE_SCHEMA=1 cargo test --manifest-path $manifest -p octofield --features schema --test schema"
 cargo test --manifest-path $manifest -p octofield --features schema --test schema --quiet

@@ -1,6 +1,7 @@
 //! The binding to JavaScript, and the only crate that knows wasm-bindgen (like rapier.js over
-//! rapier): the running world here, the teaching view's quadtree in `figure`, the benchmark's
-//! terrain in `bench`. Errors become `JsError`s with the core's message; bulk data (particle positions,
+//! rapier): the running world here; with the `pages` feature (which the element's module goes
+//! without) the teaching view's quadtree in `figure` and the benchmark's terrain in `bench`.
+//! Errors become `JsError`s with the core's message; bulk data (particle positions,
 //! the octree's leaves, the terrain mesh) is read by JavaScript through typed-array views into
 //! this module's memory, at the pointers and lengths below. A view is valid until the next call
 //! that can allocate or move the data: `step` (particles are re-sorted in place of a spare
@@ -8,7 +9,9 @@
 //! and the terrain (the leaves are made when the overlay first asks). Memory growth detaches
 //! every view, so JavaScript checks `memory.buffer` before each read (web/src/engine/views.ts).
 
+#[cfg(feature = "pages")]
 mod bench;
+#[cfg(feature = "pages")]
 mod figure;
 
 /// The threaded module's one extra export, `initThreadPool(n)` (wasm-bindgen-rayon): starts rayon's
