@@ -11,7 +11,10 @@
 use criterion::BatchSize::PerIteration;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use octofield::{Scene, World};
+use pools::{on, pool};
 use std::hint::black_box;
+
+mod pools;
 
 /// The benchmark world with the guard on or off, stepped 16 times.
 fn world(guard: bool) -> World {
@@ -22,33 +25,6 @@ fn world(guard: bool) -> World {
         world.step();
     }
     world
-}
-
-/// A pool of `threads` threads with `threads`; without it everything runs on this one.
-#[cfg(feature = "threads")]
-type Pool = rayon::ThreadPool;
-#[cfg(not(feature = "threads"))]
-struct Pool;
-
-#[cfg(feature = "threads")]
-fn pool(threads: usize) -> Pool {
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build();
-    pool.expect("a thread pool")
-}
-#[cfg(not(feature = "threads"))]
-fn pool(_threads: usize) -> Pool {
-    Pool
-}
-
-/// Runs `f` on `pool`'s threads (its cost, a few microseconds, in every timing alike).
-fn on<R: Send>(pool: &Pool, f: impl FnOnce() -> R + Send) -> R {
-    #[cfg(feature = "threads")]
-    return pool.install(f);
-    #[cfg(not(feature = "threads"))]
-    {
-        let Pool = pool;
-        f()
-    }
 }
 
 fn step(c: &mut Criterion) {

@@ -1,9 +1,14 @@
-//! The octree's build and point location on the benchmark scene (`Scene::benchmark`).
-//! Run with `cargo bench --bench tree`; it also prints the tree's memory beside a dense grid's.
+//! The octree's build and point location on the benchmark scene (`Scene::benchmark`), one
+//! thread each, and with `threads` the build on every core. Run with
+//! `cargo bench --features threads --bench tree`; it also prints the tree's memory beside a
+//! dense grid's.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use octofield::{Octree, Scene, World};
+use pools::{on, pool};
 use std::hint::black_box;
+
+mod pools;
 
 fn tree(c: &mut Criterion) {
     let scene = Scene::benchmark();
@@ -23,9 +28,15 @@ fn tree(c: &mut Criterion) {
 
     let mut group = c.benchmark_group("octree");
     group.sample_size(20);
-    group.bench_function("build 130k triangles", |b| {
-        b.iter(|| Octree::build(black_box(mesh), &scene.tree).unwrap())
-    });
+    let build = || Octree::build(black_box(mesh), &scene.tree).unwrap();
+    let one = pool(1);
+    group.bench_function("build 130k triangles", |b| b.iter(|| on(&one, build)));
+    if cfg!(feature = "threads") {
+        let all = pool(std::thread::available_parallelism().map_or(1, |n| n.get()));
+        group.bench_function("build 130k triangles, all threads", |b| {
+            b.iter(|| on(&all, build))
+        });
+    }
     let points = world.particles().positions();
     group.throughput(Throughput::Elements(points.len() as u64));
     group.bench_function("leaf_at 100k random points", |b| {

@@ -15,6 +15,9 @@ use crate::geometry::{Aabb, Primitive, Vector};
 use std::marker::PhantomData;
 use std::ops::Range;
 
+#[cfg(feature = "threads")]
+mod spread;
+
 impl<P: Primitive> Tree<P> {
     /// Builds the tree around pieces that `Mesh` or `Polyline` validated (finite, nonzero size),
     /// within `allowance` (and `Allowance::MAX`), calling `progress` with the fraction of the
@@ -36,6 +39,26 @@ impl<P: Primitive> Tree<P> {
         volume: Option<SurroundingVolume<P::V>>,
         allowance: Allowance,
         progress: &mut dyn FnMut(f32),
+    ) -> Result<Self, TreeError> {
+        Self::build_spread_above(
+            primitives,
+            params,
+            volume,
+            allowance,
+            progress,
+            SPREAD_DEPTH,
+        )
+    }
+
+    /// As `from_primitives_in`, with the nodes nearer the root than `spread_depth` building
+    /// their children side by side (with `threads`; `spread`).
+    fn build_spread_above(
+        primitives: &[P],
+        params: &TreeParams,
+        volume: Option<SurroundingVolume<P::V>>,
+        allowance: Allowance,
+        progress: &mut dyn FnMut(f32),
+        spread_depth: u8,
     ) -> Result<Self, TreeError> {
         params.validate()?;
         let bounds: Vec<Aabb<P::V>> = primitives.iter().map(|p| p.bounds()).collect();
@@ -63,28 +86,20 @@ impl<P: Primitive> Tree<P> {
         if inside.is_empty() {
             return Err(TreeError::NoPieces);
         }
-        let mut builder = Builder {
+        let normals: Vec<P::V> = primitives.iter().map(|p| p.normal()).collect();
+        let shared = Shared {
             primitives,
-            normals: primitives.iter().map(|p| p.normal()).collect(),
-            bounds,
+            normals: &normals,
+            bounds: &bounds,
             params: *params,
             allowance: Allowance {
                 nodes: allowance.nodes.min(Allowance::MAX.nodes),
                 pieces: allowance.pieces.min(Allowance::MAX.pieces),
             },
             volume,
-            counts: vec![inside.len() as u32],
-            scratch: inside,
-            masks: Vec::new(),
-            slots: vec![0],
-            leaf_pieces: Vec::new(),
-            leaf_starts: vec![NOT_SURFACE],
-            leaf_count: 0,
-            deepest: 1,
-            done: 0.0,
-            next_report: 0.01,
-            progress,
+            spread_depth,
         };
+        let mut builder = Builder::new(shared, inside, progress);
         builder.node(0, 0..builder.counts[0] as usize, Cell::ROOT)?;
         (builder.progress)(1.0);
         let finest = 1u32 << (params.max_depth - 1);
@@ -109,13 +124,21 @@ impl<P: Primitive> Tree<P> {
     }
 }
 
-struct Builder<'a, P: Primitive> {
+/// What every builder of one tree reads: the pieces, what was worked out of them once, and the
+/// tree's settings.
+#[derive(Clone, Copy)]
+pub(super) struct Shared<'a, P: Primitive> {
     primitives: &'a [P],
-    normals: Vec<P::V>,
-    bounds: Vec<Aabb<P::V>>,
+    normals: &'a [P::V],
+    bounds: &'a [Aabb<P::V>],
     params: TreeParams,
     allowance: Allowance,
     volume: SurroundingVolume<P::V>,
+    spread_depth: u8,
+}
+
+pub(super) struct Builder<'a, P: Primitive> {
+    shared: Shared<'a, P>,
     /// Piece indices: the root's list, then each open node's children's lists behind it.
     scratch: Vec<u32>,
     /// Per piece of the node being split, the children it overlaps (bit `c` = child `c`).
@@ -134,10 +157,32 @@ struct Builder<'a, P: Primitive> {
     progress: &'a mut dyn FnMut(f32),
 }
 
-impl<P: Primitive> Builder<'_, P> {
+impl<'a, P: Primitive> Builder<'a, P> {
+    /// A builder of the subtree whose root (slot 0) holds `items`, to be built by `node`.
+    pub(super) fn new(
+        shared: Shared<'a, P>,
+        items: Vec<u32>,
+        progress: &'a mut dyn FnMut(f32),
+    ) -> Self {
+        Self {
+            shared,
+            counts: vec![items.len() as u32],
+            scratch: items,
+            masks: Vec::new(),
+            slots: vec![0],
+            leaf_pieces: Vec::new(),
+            leaf_starts: vec![NOT_SURFACE],
+            leaf_count: 0,
+            deepest: 1,
+            done: 0.0,
+            next_report: 0.01,
+            progress,
+        }
+    }
+
     fn cell_box(&self, cell: Cell) -> (P::V, P::V) {
-        let side = self.volume.size / (1u32 << (cell.depth - 1)) as f32;
-        let mut min = self.volume.min;
+        let side = self.shared.volume.size / (1u32 << (cell.depth - 1)) as f32;
+        let mut min = self.shared.volume.min;
         for a in 0..P::V::DIM {
             min = min.with_axis(a, min.axis(a) + cell.coords[a] as f32 * side);
         }
@@ -149,10 +194,12 @@ impl<P: Primitive> Builder<'_, P> {
     /// children are built in turn.
     fn node(&mut self, at: usize, items: Range<usize>, cell: Cell) -> Result<(), TreeError> {
         let (center, half) = self.cell_box(cell);
-        if items.len() <= self.params.max_per_leaf as usize || cell.depth >= self.params.max_depth {
-            if self.leaf_pieces.len() + items.len() > self.allowance.pieces {
+        if items.len() <= self.shared.params.max_per_leaf as usize
+            || cell.depth >= self.shared.params.max_depth
+        {
+            if self.leaf_pieces.len() + items.len() > self.shared.allowance.pieces {
                 return Err(TreeError::TooManyPieces {
-                    limit: self.allowance.pieces,
+                    limit: self.shared.allowance.pieces,
                 });
             }
             self.finish_leaf(cell);
@@ -163,9 +210,9 @@ impl<P: Primitive> Builder<'_, P> {
             return Ok(());
         }
         let children = P::V::CHILDREN;
-        if self.slots.len() + children > self.allowance.nodes {
+        if self.slots.len() + children > self.shared.allowance.nodes {
             return Err(TreeError::TooManyNodes {
-                limit: self.allowance.nodes,
+                limit: self.shared.allowance.nodes,
             });
         }
         let group = (self.slots.len() - 1) / children;
@@ -183,6 +230,11 @@ impl<P: Primitive> Builder<'_, P> {
         let lists = self.partition(items.clone(), center, half);
         // The empty children share one direction: the average over this node's pieces.
         let mut shared = None;
+        // With `threads`, the first levels of a large tree build their children side by side.
+        let spread = cfg!(feature = "threads")
+            && cell.depth < self.shared.spread_depth
+            && items.len() >= SPREAD_PIECES;
+        let mut spread_children = Vec::new();
         for (c, list) in lists.into_iter().enumerate().take(children) {
             let child = cell.child(c);
             self.counts[first + c] = list.len() as u32;
@@ -192,9 +244,15 @@ impl<P: Primitive> Builder<'_, P> {
                 });
                 self.finish_leaf(child);
                 self.slots[first + c] = leaf_slot(bits, false);
+            } else if spread {
+                spread_children.push((first + c, list, child));
             } else {
                 self.node(first + c, list, child)?;
             }
+        }
+        #[cfg(feature = "threads")]
+        if spread {
+            self.build_spread(spread_children)?;
         }
         self.scratch.truncate(lists_start);
         self.slots[at] = internal_slot(group);
@@ -235,12 +293,12 @@ impl<P: Primitive> Builder<'_, P> {
         let pieces = &self.scratch[items];
         let mut normal_sum = P::V::default();
         for &i in pieces {
-            normal_sum += self.normals[i as usize];
+            normal_sum += self.shared.normals[i as usize];
         }
         let centroid = || {
             let mut sum = P::V::default();
             for &i in pieces {
-                sum += self.primitives[i as usize].centroid();
+                sum += self.shared.primitives[i as usize].centroid();
             }
             sum * (1.0 / pieces.len() as f32)
         };
@@ -262,7 +320,7 @@ impl<P: Primitive> Builder<'_, P> {
         self.masks.clear();
         for k in items.clone() {
             let i = self.scratch[k] as usize;
-            let b = &self.bounds[i];
+            let b = &self.shared.bounds[i];
             // Which children the piece's bounds reach, from where they lie against the mid planes.
             let mut mask = all;
             // Branch-free: float compares on terrain data mispredict.
@@ -275,7 +333,7 @@ impl<P: Primitive> Builder<'_, P> {
             // inside the cell lies in that child. Only pieces that straddle need a closer look:
             // a child holding one of the piece's corners overlaps it; the rest get the exact test.
             if !mask.is_power_of_two() {
-                let p = &self.primitives[i];
+                let p = &self.shared.primitives[i];
                 let mut m = mask & !corner_children(p.corners(), mid, half);
                 while m != 0 {
                     let c = m.trailing_zeros() as usize;
@@ -326,6 +384,11 @@ impl<P: Primitive> Builder<'_, P> {
         }
     }
 }
+
+/// Nodes nearer the root than this depth, with at least `SPREAD_PIECES` pieces, build their
+/// children side by side with `threads` (up to 8 x 8 subtrees at once, `spread`); none without.
+const SPREAD_DEPTH: u8 = if cfg!(feature = "threads") { 3 } else { 0 };
+const SPREAD_PIECES: usize = 4096;
 
 /// Nodes made between progress reports that the volume done alone would not send.
 const PROGRESS_EVERY_NODES: usize = 1 << 16;

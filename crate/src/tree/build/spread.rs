@@ -1,0 +1,213 @@
+//! The build on every core (`threads`): the first levels of a large tree hand their children's
+//! subtrees to rayon, each built by a builder of its own as the single-threaded build would
+//! build it, then put behind their parent in child order, so that the tree is the same, slot for
+//! slot, on any number of threads. The thread that asked for the tree keeps reporting progress
+//! (a page's callback can only be called there) until they are done.
+
+use super::{Builder, NOT_SURFACE};
+use crate::geometry::{Primitive, Vector};
+use crate::tree::layout::is_leaf;
+use crate::tree::{Cell, TreeError};
+use std::ops::Range;
+
+/// One child's subtree as its own builder left it: its root at slot 0, its groups numbered from
+/// 0, its surface leaves' runs from 0 of its own piece list.
+struct Subtree {
+    slots: Vec<u32>,
+    counts: Vec<u32>,
+    leaf_starts: Vec<u32>,
+    leaf_pieces: Vec<u32>,
+    leaf_count: usize,
+    deepest: u8,
+    done: f64,
+}
+
+impl<P: Primitive> Builder<'_, P> {
+    /// Builds the subtrees of these children (their slot, list of pieces in `scratch`, and
+    /// cell) side by side, and puts each behind this builder's slots, in order.
+    pub(super) fn build_spread(
+        &mut self,
+        children: Vec<(usize, Range<usize>, Cell)>,
+    ) -> Result<(), TreeError> {
+        use std::sync::OnceLock;
+        use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+        /// Progress in fixed point: a subtree's share of the volume in units of 2^-40.
+        const UNIT: f64 = (1u64 << 40) as f64;
+        let jobs: Vec<(usize, Vec<u32>, Cell)> = children
+            .into_iter()
+            .map(|(at, list, cell)| (at, self.scratch[list].to_vec(), cell))
+            .collect();
+        let results: Vec<OnceLock<Result<Subtree, TreeError>>> =
+            jobs.iter().map(|_| OnceLock::new()).collect();
+        let (done, left) = (AtomicU64::new(0), AtomicUsize::new(jobs.len()));
+        let shared = self.shared;
+        let base = self.done;
+        let progress = &mut self.progress;
+        rayon::in_place_scope(|scope| {
+            for ((_, items, cell), result) in jobs.iter().zip(&results) {
+                let (done, left) = (&done, &left);
+                scope.spawn(move |_| {
+                    let mut reported = 0.0;
+                    let mut report = |now: f32| {
+                        let now = f64::from(now);
+                        done.fetch_add(((now - reported) * UNIT) as u64, Ordering::Relaxed);
+                        reported = now;
+                    };
+                    let mut builder = Builder::new(shared, items.clone(), &mut report);
+                    let built = builder
+                        .node(0, 0..items.len(), *cell)
+                        .map(|()| builder.into_subtree());
+                    let _ = result.set(built);
+                    left.fetch_sub(1, Ordering::Release);
+                });
+            }
+            // Here, on the asking thread, while they work: a report a hundredth of the volume
+            // apart, and one now and then whatever the volume, as the single-threaded build
+            // says it is still at work; between looks, the thread helps if it is one of the
+            // pool's, else it waits a millisecond.
+            let (mut last, mut looks) = (base, 0u32);
+            while left.load(Ordering::Acquire) > 0 {
+                let now = base + done.load(Ordering::Relaxed) as f64 / UNIT;
+                looks += 1;
+                if now >= last + 0.01 || looks % 100 == 0 {
+                    (progress)(now as f32);
+                    last = now;
+                }
+                if !matches!(rayon::yield_now(), Some(rayon::Yield::Executed)) {
+                    std::thread::sleep(std::time::Duration::from_millis(1));
+                }
+            }
+        });
+        for ((at, _, _), result) in jobs.iter().zip(results) {
+            let subtree = result.into_inner().expect("every job set its result")?;
+            self.splice(*at, subtree)?;
+        }
+        Ok(())
+    }
+
+    fn into_subtree(self) -> Subtree {
+        Subtree {
+            slots: self.slots,
+            counts: self.counts,
+            leaf_starts: self.leaf_starts,
+            leaf_pieces: self.leaf_pieces,
+            leaf_count: self.leaf_count,
+            deepest: self.deepest,
+            done: self.done,
+        }
+    }
+
+    /// Puts `subtree` at slot `at` (its root) and behind the slots made so far (the rest), as
+    /// the single-threaded build would have made it there: its groups renumbered after this
+    /// builder's, its leaves' runs after this builder's pieces; then the tree's allowance, over
+    /// the whole (each subtree had all of it).
+    fn splice(&mut self, at: usize, subtree: Subtree) -> Result<(), TreeError> {
+        let groups = ((self.slots.len() - 1) / P::V::CHILDREN) as u32;
+        let pieces = self.leaf_pieces.len() as u32;
+        let slot = |s: u32| if is_leaf(s) { s } else { s + groups };
+        let start = |s: u32| if s == NOT_SURFACE { s } else { s + pieces };
+        self.slots[at] = slot(subtree.slots[0]);
+        self.slots
+            .extend(subtree.slots[1..].iter().map(|&s| slot(s)));
+        self.counts.extend_from_slice(&subtree.counts[1..]);
+        self.leaf_starts[at] = start(subtree.leaf_starts[0]);
+        self.leaf_starts
+            .extend(subtree.leaf_starts[1..].iter().map(|&s| start(s)));
+        self.leaf_pieces.extend_from_slice(&subtree.leaf_pieces);
+        self.leaf_count += subtree.leaf_count;
+        self.deepest = self.deepest.max(subtree.deepest);
+        self.done += subtree.done;
+        let limits = self.shared.allowance;
+        if self.slots.len() > limits.nodes {
+            return Err(TreeError::TooManyNodes {
+                limit: limits.nodes,
+            });
+        }
+        if self.leaf_pieces.len() > limits.pieces {
+            return Err(TreeError::TooManyPieces {
+                limit: limits.pieces,
+            });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::geometry::Triangle;
+    use crate::tree::{Allowance, Octree};
+    use crate::{Scene, World};
+
+    /// The benchmark's terrain (130,000 triangles) spread over threads, or (`spread_depth` 0)
+    /// built as without `threads`, with the progress it reported: on a pool of `threads` if
+    /// given (the asking thread then one of the pool's), else from this thread on rayon's
+    /// global pool (as the app's worker asks).
+    fn terrain_tree(threads: Option<usize>, spread_depth: u8) -> (Octree, Vec<f32>) {
+        let scene = Scene::benchmark();
+        let world = World::from_scene(&scene).expect("the benchmark builds");
+        let triangles: Vec<Triangle> = world.terrain_mesh().triangles().collect();
+        let mut reports = Vec::new();
+        let mut build = || {
+            Octree::build_spread_above(
+                &triangles,
+                &scene.tree,
+                None,
+                Allowance::MAX,
+                &mut |done| reports.push(done),
+                spread_depth,
+            )
+            .expect("the terrain's tree builds")
+        };
+        let tree = match threads {
+            Some(n) => {
+                let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build();
+                pool.expect("a pool").install(build)
+            }
+            None => build(),
+        };
+        (tree, reports)
+    }
+
+    /// Progress that goes from 0 to 1 without going back.
+    fn check(reports: &[f32]) {
+        assert!(reports.windows(2).all(|w| w[0] <= w[1]), "{reports:?}");
+        assert!(
+            reports.iter().all(|r| (0.0..=1.0).contains(r)),
+            "{reports:?}"
+        );
+        assert_eq!(reports.last(), Some(&1.0));
+    }
+
+    #[test]
+    fn a_tree_built_on_many_threads_is_the_single_threaded_one_slot_for_slot() {
+        let (one, _) = terrain_tree(Some(1), 0);
+        assert!(one.leaf_count > 10_000, "a tree worth spreading");
+        for threads in [1, 2, 3, 8] {
+            let (many, reports) = terrain_tree(Some(threads), super::super::SPREAD_DEPTH);
+            check(&reports);
+            assert!(one.slots == many.slots, "slots differ on {threads} threads");
+            let counts = one.internal_counts == many.internal_counts;
+            assert!(counts, "counts differ on {threads} threads");
+            let starts = one.starts == many.starts;
+            assert!(starts, "leaves' runs differ on {threads} threads");
+            let pieces = one.pieces == many.pieces;
+            assert!(pieces, "pieces differ on {threads} threads");
+            assert_eq!(one.leaf_count, many.leaf_count);
+            assert_eq!(one.deepest, many.deepest);
+        }
+    }
+
+    #[test]
+    fn a_tree_spread_over_threads_reports_its_progress_while_it_builds() {
+        // Asked from outside the pool, as the app's worker asks: the asking thread reports while
+        // the pool builds, so a progress bar moves on (the single-threaded build: about 70
+        // reports here), not only at the end.
+        let (_, spread) = terrain_tree(None, super::super::SPREAD_DEPTH);
+        check(&spread);
+        let between = spread.iter().filter(|&&r| r > 0.0 && r < 1.0).count();
+        assert!(
+            between >= 10,
+            "{between} reports between 0 and 1: {spread:?}"
+        );
+    }
+}
