@@ -127,7 +127,7 @@ impl<P: Primitive> Tree<P> {
 /// What every builder of one tree reads: the pieces, what was worked out of them once, and the
 /// tree's settings.
 #[derive(Clone, Copy)]
-pub(super) struct Shared<'a, P: Primitive> {
+struct Shared<'a, P: Primitive> {
     primitives: &'a [P],
     normals: &'a [P::V],
     bounds: &'a [Aabb<P::V>],
@@ -137,7 +137,7 @@ pub(super) struct Shared<'a, P: Primitive> {
     spread_depth: u8,
 }
 
-pub(super) struct Builder<'a, P: Primitive> {
+struct Builder<'a, P: Primitive> {
     shared: Shared<'a, P>,
     /// Piece indices: the root's list, then each open node's children's lists behind it.
     scratch: Vec<u32>,
@@ -159,11 +159,7 @@ pub(super) struct Builder<'a, P: Primitive> {
 
 impl<'a, P: Primitive> Builder<'a, P> {
     /// A builder of the subtree whose root (slot 0) holds `items`, to be built by `node`.
-    pub(super) fn new(
-        shared: Shared<'a, P>,
-        items: Vec<u32>,
-        progress: &'a mut dyn FnMut(f32),
-    ) -> Self {
+    fn new(shared: Shared<'a, P>, items: Vec<u32>, progress: &'a mut dyn FnMut(f32)) -> Self {
         Self {
             shared,
             counts: vec![items.len() as u32],

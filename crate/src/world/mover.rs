@@ -285,7 +285,7 @@ impl Mover<'_> {
     }
 
     /// The guard's exact check and correction (`guard::particle`) of the chunk's particles that
-    /// the field's pass could not settle; counts what it stopped into `chunk.crossings`.
+    /// `settle` left; counts what it stopped into `chunk.crossings`.
     fn exact_checks(&self, positions: &mut [Vec3], velocities: &mut [Vec3], chunk: &mut Chunk) {
         chunk.crossings = 0;
         for &i in &chunk.pending {
