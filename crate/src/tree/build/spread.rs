@@ -33,9 +33,11 @@ impl<P: Primitive> Builder<'_, P> {
         use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
         /// Progress in fixed point: a subtree's share of the volume in units of 2^-40.
         const UNIT: f64 = (1u64 << 40) as f64;
-        let jobs: Vec<(usize, Vec<u32>, Cell)> = children
+        let places: Vec<usize> = children.iter().map(|&(at, _, _)| at).collect();
+        // Each job owns its list of pieces, which its builder takes as its scratch.
+        let jobs: Vec<(Vec<u32>, Cell)> = children
             .into_iter()
-            .map(|(at, list, cell)| (at, self.scratch[list].to_vec(), cell))
+            .map(|(_, list, cell)| (self.scratch[list].to_vec(), cell))
             .collect();
         let results: Vec<OnceLock<Result<Subtree, TreeError>>> =
             jobs.iter().map(|_| OnceLock::new()).collect();
@@ -44,7 +46,7 @@ impl<P: Primitive> Builder<'_, P> {
         let base = self.done;
         let progress = &mut self.progress;
         rayon::in_place_scope(|scope| {
-            for ((_, items, cell), result) in jobs.iter().zip(&results) {
+            for ((items, cell), result) in jobs.into_iter().zip(&results) {
                 let (done, left) = (&done, &left);
                 scope.spawn(move |_| {
                     let mut reported = 0.0;
@@ -53,9 +55,10 @@ impl<P: Primitive> Builder<'_, P> {
                         done.fetch_add(((now - reported) * UNIT) as u64, Ordering::Relaxed);
                         reported = now;
                     };
-                    let mut builder = Builder::new(shared, items.clone(), &mut report);
+                    let count = items.len();
+                    let mut builder = Builder::new(shared, items, &mut report);
                     let built = builder
-                        .node(0, 0..items.len(), *cell)
+                        .node(0, 0..count, cell)
                         .map(|()| builder.into_subtree());
                     let _ = result.set(built);
                     left.fetch_sub(1, Ordering::Release);
@@ -78,9 +81,9 @@ impl<P: Primitive> Builder<'_, P> {
                 }
             }
         });
-        for ((at, _, _), result) in jobs.iter().zip(results) {
+        for (at, result) in places.into_iter().zip(results) {
             let subtree = result.into_inner().expect("every job set its result")?;
-            self.splice(*at, subtree)?;
+            self.splice(at, subtree)?;
         }
         Ok(())
     }
