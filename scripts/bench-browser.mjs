@@ -173,7 +173,6 @@ try {
     step_over_floor: ratio(ms.step_native, ms.floor_native),
     build_over_bvh: ratio(ms.build_wasm, ms.build_bvh_wasm),
     tree_mib: mib(report.treeBytes),
-    tree_mib_without_guard_index: mib(report.treeBytes - report.pieceIndexBytes),
     direction_error_deg: report.directionErrorDegrees,
     wasm_gzip_kib: gzipSync(readFileSync('web/pkg/octofield_bg.wasm'), { level: 9 }).length / 1024,
     wasm_raw_kib: readFileSync('web/pkg/octofield_bg.wasm').length / 1024,
@@ -220,8 +219,12 @@ try {
       'at most 0.5',
       `octree ${f(ms.build_wasm)} ms, three-mesh-bvh ${f(ms.build_bvh_wasm)} ms, both in WASM/JS`,
     ],
-    ['tree_mib', figures.tree_mib, '', `of which the guard's piece lists ${f(mib(report.pieceIndexBytes))} MiB`],
-    ['tree_mib_without_guard_index', figures.tree_mib_without_guard_index, 'at most 2', 'the field alone: slots and jump table'],
+    [
+      'tree_mib',
+      figures.tree_mib,
+      'at most 2',
+      `slots, jump table and, ${f(mib(report.pieceIndexBytes))} MiB of it, the leaves' piece counts (the guard asks the heightfield, so the terrain keeps no lists)`,
+    ],
     ['direction_error_deg', figures.direction_error_deg, 'at most 0.01', 'worst over 100,000 random directions'],
     ['wasm_gzip_kib', figures.wasm_gzip_kib, 'under 300', `the app's module, ${f(figures.wasm_raw_kib, 0)} KiB raw`],
   ]) {

@@ -182,11 +182,13 @@ test("an airplane selected in the canyon shows its hit test, and a force from de
   await page.locator('.memory summary').click();
   await expect(page.locator('.memory-table tbody th')).toHaveText(['Terrain', 'Airplane']);
   const memory = await page.evaluate(() => window.octofield.memory());
-  const mib = (n: number) => `${(n / 2 ** 20).toFixed(1)} MiB`;
-  expect(memory[0].tree_bytes).toBeGreaterThan(2 ** 20);
-  expect(memory[0].tree_bytes).toBeLessThan(100 * 2 ** 20);
+  // At least a slot of four bytes per leaf; the canyon's terrain keeps some hundreds of KiB
+  // (no piece lists: its heightfield answers the guard), shown in whole KiB.
+  const leaves = await page.evaluate(() => window.octofield.stats()!.terrain_leaves);
+  expect(memory[0].tree_bytes).toBeGreaterThan(Math.max(4 * leaves, 100 * 1024));
+  expect(memory[0].tree_bytes).toBeLessThan(2 ** 20);
   const terrain = page.locator('.memory-table tbody tr').first();
-  await expect(terrain).toContainText(mib(memory[0].tree_bytes));
+  await expect(terrain).toContainText(`${Math.round(memory[0].tree_bytes / 1024)} KiB`);
   await expect(terrain).toContainText(`${Math.round(memory[0].dense_finest_bytes / memory[0].tree_bytes)}× the tree`);
 });
 

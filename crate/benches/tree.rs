@@ -4,6 +4,7 @@
 //! dense grid's.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use octofield::tree::Allowance;
 use octofield::{Octree, Scene, World};
 use pools::{on, pool};
 use std::hint::black_box;
@@ -16,7 +17,7 @@ fn tree(c: &mut Criterion) {
     let mesh = world.terrain_mesh();
     let tree = world.terrain_tree();
     println!(
-        "benchmark tree: {} triangles, {} nodes, {} leaves, depth {}, {:.2} MiB of which {:.2} MiB the guard's piece lists (a dense grid at the finest leaf size: {:.0} MiB)",
+        "benchmark tree: {} triangles, {} nodes, {} leaves, depth {}, {:.2} MiB of which {:.2} MiB its leaves' piece counts (a dense grid at the finest leaf size: {:.0} MiB)",
         mesh.triangle_count(),
         tree.node_count(),
         tree.leaf_count(),
@@ -28,9 +29,18 @@ fn tree(c: &mut Criterion) {
 
     let mut group = c.benchmark_group("octree");
     group.sample_size(20);
-    let build = || Octree::build(black_box(mesh), &scene.tree).unwrap();
+    // As the world builds a terrain's tree: its leaves' counts only (its heightfield answers
+    // the exact questions); an object's tree lists its leaves' pieces too.
+    let build = || {
+        Octree::build_counted_within(black_box(mesh), &scene.tree, Allowance::MAX, &mut |_| {})
+            .unwrap()
+    };
+    let listed = || Octree::build(black_box(mesh), &scene.tree).unwrap();
     let one = pool(1);
     group.bench_function("build 130k triangles", |b| b.iter(|| on(&one, build)));
+    group.bench_function("build 130k triangles, listing pieces", |b| {
+        b.iter(|| on(&one, listed))
+    });
     if cfg!(feature = "threads") {
         let all = pool(std::thread::available_parallelism().map_or(1, |n| n.get()));
         group.bench_function("build 130k triangles, all threads", |b| {

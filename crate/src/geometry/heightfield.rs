@@ -1,4 +1,5 @@
-use super::{GeometryError, Mesh, Primitive, Triangle, triangles_intersect};
+use super::sweep::EDGE_SLACK;
+use super::{Entry, GeometryError, Mesh, Primitive, Triangle, segment_enters, triangles_intersect};
 use glam::{Vec2, Vec3, Vec3A};
 
 /// A terrain: heights on a square grid of `resolution x resolution` vertices in the xz plane,
@@ -14,6 +15,9 @@ pub struct Heightfield {
     per_unit: f32,
     resolution: usize,
     heights: Vec<f32>,
+    /// At least the longest edge of any of the mesh's triangles: how far past a cell the edge
+    /// slack of `segment_enters` reaches.
+    longest_edge: f32,
     ceilings: Ceilings,
 }
 
@@ -149,11 +153,17 @@ impl Heightfield {
             }
         }
         let ceilings = Ceilings::new(origin, spacing, resolution, &heights);
+        let (low, high) = heights
+            .iter()
+            .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), &y| {
+                (l.min(y), h.max(y))
+            });
         Self {
             origin,
             spacing,
             per_unit: 1.0 / spacing,
             resolution,
+            longest_edge: 1.5 * spacing + (high - low),
             heights,
             ceilings,
         }
@@ -250,6 +260,70 @@ impl Heightfield {
             }
         }
         None
+    }
+
+    /// Where the segment `from -> to` first enters the surface through a triangle's front side
+    /// (`segment_enters`, counting `slack` past the edges), among the triangles of the grid cells
+    /// under it: the guard's exact check of the terrain, which needs no lists of the terrain
+    /// tree's leaves (it keeps none). Column by column of the grid, the part of the segment over
+    /// the column (widened by the edges' reach) names the cells to look at, and a cell whose
+    /// highest corner is below that part is passed over; so a long move costs its length in
+    /// cells, not the square of it.
+    pub fn first_entry(&self, from: Vec3, to: Vec3, slack: f32) -> Option<Entry> {
+        if !(from.is_finite() && to.is_finite()) {
+            return None;
+        }
+        // The part of a triangle's plane `segment_enters` takes as its own lies within this of
+        // the triangle; it also covers the rounding of the parts' ends, which `slack` (for a
+        // frame of this size) is many times over.
+        let reach = slack + EDGE_SLACK * self.longest_edge;
+        let last = (self.resolution - 2) as f32;
+        let cell = |v: f32, o: f32| ((v - o) * self.per_unit).floor();
+        let d = to - from;
+        let i0 = cell(from.x.min(to.x) - reach, self.origin.x).max(0.0);
+        let i1 = cell(from.x.max(to.x) + reach, self.origin.x).min(last);
+        // Both ends are finite, so are the cells: off the grid, the range is empty.
+        if i0 > i1 {
+            return None;
+        }
+        let mut first: Option<Entry> = None;
+        for i in i0 as usize..=i1 as usize {
+            let x0 = self.origin.x + i as f32 * self.spacing - reach;
+            let x1 = x0 + self.spacing + 2.0 * reach;
+            let (t0, t1) = if d.x == 0.0 {
+                (0.0, 1.0)
+            } else {
+                let (a, b) = ((x0 - from.x) / d.x, (x1 - from.x) / d.x);
+                (a.min(b).max(0.0), a.max(b).min(1.0))
+            };
+            if t0 > t1 {
+                continue;
+            }
+            let (p, q) = (from + d * t0, from + d * t1);
+            let j0 = cell(p.z.min(q.z) - reach, self.origin.y).max(0.0);
+            let j1 = cell(p.z.max(q.z) + reach, self.origin.y).min(last);
+            if j0 > j1 {
+                continue;
+            }
+            let low = p.y.min(q.y) - reach;
+            for j in j0 as usize..=j1 as usize {
+                let top = [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)]
+                    .map(|(a, c)| self.h(a, c))
+                    .into_iter()
+                    .fold(f32::NEG_INFINITY, f32::max);
+                if low > top {
+                    continue;
+                }
+                for t in &self.cell_triangles(i, j) {
+                    if let Some(e) = segment_enters(t, from, to, slack)
+                        && first.is_none_or(|f| e.at < f.at)
+                    {
+                        first = Some(e);
+                    }
+                }
+            }
+        }
+        first
     }
 
     /// The two triangles of grid cell (i, j), as `mesh` makes them.
@@ -408,6 +482,66 @@ mod tests {
             settled > 1_000 && meeting > 1_000,
             "settled {settled}, meeting {meeting}"
         );
+    }
+
+    #[test]
+    fn first_entry_finds_the_earliest_entry_of_any_triangle() {
+        // The bumpy grid of the test above, and segments from short to twelve cells long (some
+        // straight down, some along a grid line, some ending on one, some off the grid): the walk over the cells
+        // under a segment must find what a search of every triangle finds, and every segment
+        // from above the surface to below it (by `height_at`, independently) must enter.
+        let mut rng = crate::rng::Rng::new(11);
+        let heights: Vec<f32> = (0..81).map(|_| rng.range(0.0, 3.0)).collect();
+        let origin = Vec2::new(-3.0, 2.0);
+        let hf = Heightfield::from_fn(origin, 8.0, 9, |x, z| {
+            heights[((z - origin.y).round() as usize) * 9 + (x - origin.x).round() as usize]
+        });
+        let triangles: Vec<Triangle> = hf.mesh().unwrap().triangles().collect();
+        let slack = 40.0 * f32::EPSILON * 8.0;
+        let (mut entering, mut through) = (0, 0);
+        for n in 0..20_000 {
+            let from = Vec3::new(
+                rng.range(origin.x - 1.0, origin.x + 9.0),
+                rng.range(-1.0, 5.0),
+                rng.range(origin.y - 1.0, origin.y + 9.0),
+            );
+            let reach = [0.5, 2.0, 12.0][n % 3];
+            let mut to = from
+                + Vec3::new(
+                    rng.range(-reach, reach),
+                    rng.range(-4.0, 2.0),
+                    rng.range(-reach, reach),
+                );
+            // Some ends on grid lines, where the triangle that is met is decided by rounding.
+            let line = |t: f32, o: f32| (t - o).round() + o;
+            match n % 10 {
+                0 => to = Vec3::new(from.x, to.y, from.z),
+                1 => to.z = from.z,
+                2 => to = Vec3::new(line(from.x, origin.x), to.y, line(from.z, origin.y)),
+                3 => to.z = line(to.z, origin.y),
+                4 => to.x = line(to.x, origin.x),
+                _ => {}
+            }
+            let every = triangles
+                .iter()
+                .filter_map(|t| segment_enters(t, from, to, slack))
+                .map(|e| e.at)
+                .reduce(f32::min);
+            let walked = hf.first_entry(from, to, slack);
+            assert_eq!(walked.map(|e| e.at), every, "{from} to {to}");
+            entering += walked.is_some() as usize;
+            let above = |p: Vec3| hf.height_at(p.x, p.z).map(|h| p.y > h);
+            if above(from) == Some(true) && above(to) == Some(false) {
+                through += 1;
+                assert!(
+                    walked.is_some(),
+                    "{from} to {to} goes under, yet enters nothing"
+                );
+            }
+        }
+        assert!(entering > 2_000 && through > 1_000, "{entering}, {through}");
+        let nan = Vec3::new(0.0, f32::NAN, 4.0);
+        assert_eq!(hf.first_entry(Vec3::new(0.0, 5.0, 4.0), nan, slack), None);
     }
 
     /// Whether the closed segment `p`-`q` touches triangle `t`, in f64 (Moller and Trumbore).

@@ -8,7 +8,7 @@ use glam::Vec3;
 /// How far outside its edges a triangle still counts as hit, as a fraction of its longest edge:
 /// a segment through an edge or vertex that two triangles share enters at least one of them,
 /// however the rounding falls. The caller adds the slack its own frame needs (`segment_enters`).
-const EDGE_SLACK: f32 = 1e-5;
+pub(crate) const EDGE_SLACK: f32 = 1e-5;
 
 /// How far behind its plane a start still counts as in front, relative to the coordinates'
 /// magnitude: a point the rounding of its last move left a hair behind the surface is still

@@ -10,6 +10,7 @@
 use super::forces::direction;
 use super::jump::JumpTable;
 use super::layout::{internal_slot, is_leaf, leaf_slot};
+use super::runs::Runs;
 use super::{Allowance, Cell, SurroundingVolume, Tree, TreeError, TreeParams};
 use crate::geometry::{Aabb, Primitive, Vector};
 use std::marker::PhantomData;
@@ -26,9 +27,10 @@ impl<P: Primitive> Tree<P> {
         primitives: &[P],
         params: &TreeParams,
         allowance: Allowance,
+        lists: Lists,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
-        Self::from_primitives_in(primitives, params, None, allowance, progress)
+        Self::from_primitives_in(primitives, params, None, allowance, lists, progress)
     }
 
     /// As `from_primitives`, in `volume` if given (pieces outside it are left out), else in the
@@ -38,6 +40,7 @@ impl<P: Primitive> Tree<P> {
         params: &TreeParams,
         volume: Option<SurroundingVolume<P::V>>,
         allowance: Allowance,
+        lists: Lists,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
         Self::build_spread_above(
@@ -45,6 +48,7 @@ impl<P: Primitive> Tree<P> {
             params,
             volume,
             allowance,
+            lists,
             progress,
             SPREAD_DEPTH,
         )
@@ -57,6 +61,7 @@ impl<P: Primitive> Tree<P> {
         params: &TreeParams,
         volume: Option<SurroundingVolume<P::V>>,
         allowance: Allowance,
+        lists: Lists,
         progress: &mut dyn FnMut(f32),
         spread_depth: u8,
     ) -> Result<Self, TreeError> {
@@ -98,12 +103,19 @@ impl<P: Primitive> Tree<P> {
             },
             volume,
             spread_depth,
+            lists,
         };
         let mut builder = Builder::new(shared, inside, progress);
         builder.node(0, 0..builder.counts[0] as usize, Cell::ROOT)?;
         (builder.progress)(1.0);
         let finest = 1u32 << (params.max_depth - 1);
-        let (starts, pieces) = builder.pieces_in_slot_order();
+        let runs = match lists {
+            Lists::Kept => {
+                let (starts, pieces) = builder.pieces_in_slot_order();
+                Runs::Listed { starts, pieces }
+            }
+            Lists::CountsOnly => Runs::counted(&builder.slots, &builder.counts),
+        };
         let internal_counts = builder.internal_counts();
         Ok(Tree {
             volume,
@@ -113,8 +125,7 @@ impl<P: Primitive> Tree<P> {
             jump: JumpTable::build(&builder.slots, P::V::DIM, builder.deepest),
             slots: builder.slots,
             internal_counts,
-            starts,
-            pieces,
+            runs,
             piece_bounds: all,
             leaf_count: builder.leaf_count,
             deepest: builder.deepest,
@@ -135,6 +146,16 @@ struct Shared<'a, P: Primitive> {
     allowance: Allowance,
     volume: SurroundingVolume<P::V>,
     spread_depth: u8,
+    lists: Lists,
+}
+
+/// Whether a tree's surface leaves list their pieces (`runs`): every tree's do but the
+/// terrain's, whose exact questions its heightfield answers, so that it keeps only each leaf's
+/// count and its build neither copies nor reorders the lists.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Lists {
+    Kept,
+    CountsOnly,
 }
 
 struct Builder<'a, P: Primitive> {
@@ -193,15 +214,17 @@ impl<'a, P: Primitive> Builder<'a, P> {
         if items.len() <= self.shared.params.max_per_leaf as usize
             || cell.depth >= self.shared.params.max_depth
         {
-            if self.leaf_pieces.len() + items.len() > self.shared.allowance.pieces {
-                return Err(TreeError::TooManyPieces {
-                    limit: self.shared.allowance.pieces,
-                });
+            if self.shared.lists == Lists::Kept {
+                if self.leaf_pieces.len() + items.len() > self.shared.allowance.pieces {
+                    return Err(TreeError::TooManyPieces {
+                        limit: self.shared.allowance.pieces,
+                    });
+                }
+                self.leaf_starts[at] = self.leaf_pieces.len() as u32;
+                self.leaf_pieces
+                    .extend_from_slice(&self.scratch[items.clone()]);
             }
             self.finish_leaf(cell);
-            self.leaf_starts[at] = self.leaf_pieces.len() as u32;
-            self.leaf_pieces
-                .extend_from_slice(&self.scratch[items.clone()]);
             self.slots[at] = leaf_slot(self.direction(items, center, half).encode_unit(), true);
             return Ok(());
         }

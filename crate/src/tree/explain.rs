@@ -68,9 +68,7 @@ impl<P: Primitive> Tree<P> {
         while let Some(at) = stack.pop() {
             let slot = self.slots[at];
             if is_leaf(slot) {
-                pieces.extend_from_slice(
-                    &self.pieces[self.starts[at] as usize..self.starts[at + 1] as usize],
-                );
+                pieces.extend_from_slice(self.runs.run(at));
             } else {
                 stack.extend((0..P::V::CHILDREN).map(|c| child_position(slot, P::V::CHILDREN, c)));
             }

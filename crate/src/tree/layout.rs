@@ -11,12 +11,15 @@
 //! the length of its piece list, below).
 //!
 //! Each surface leaf also knows its pieces, for the exact checks that the field cannot give (the
-//! guard against crossings, the stats' collision counts): `Tree::pieces` lists piece indices
+//! guard against crossings, the stats' collision counts): `pieces` lists piece indices
 //! (into the mesh or polyline the tree was built from) leaf after leaf in slot order, and
-//! `Tree::starts`, one longer than `slots`, says where each node's run begins, so the pieces of
+//! `starts`, one longer than `slots`, says where each node's run begins, so the pieces of
 //! the node at position `i` are `pieces[starts[i]..starts[i + 1]]`: empty for internal nodes and
 //! empty leaves. A piece that overlaps several leaves is listed in each (as three-mesh-bvh keeps
-//! a leaf as a range of one primitive list, but without reordering the mesh).
+//! a leaf as a range of one primitive list, but without reordering the mesh). Both live in
+//! `Tree::runs` (`runs.rs`), which a tree whose exact questions something else answers (the
+//! terrain's: its heightfield) does without, keeping each leaf's count in a byte
+//! (`Octree::build_counted_within`).
 //!
 //! ```text
 //! bit 31      30         29..0

@@ -11,13 +11,16 @@ mod forces;
 mod jump;
 mod layout;
 mod query;
+mod runs;
 
+use build::Lists;
 pub use explain::NodeView;
 pub use query::{Hit, Leaf, LeafInfo, Located, NodeInfo};
 
 use crate::geometry::{Aabb, Mesh, Polyline, Primitive, Segment, Triangle, Vector};
 use glam::Vec2;
 use serde::{Deserialize, Serialize};
+use std::borrow::Borrow;
 use std::marker::PhantomData;
 use thiserror::Error;
 
@@ -221,12 +224,10 @@ pub struct Tree<P: Primitive> {
     /// The root's slot, then groups of `CHILDREN` slots (see `layout`).
     slots: Vec<u32>,
     /// Pieces per internal node, by the number of its children's group (its slot): a leaf's
-    /// count is its run of `pieces` (none for an empty leaf), so only these are kept (`count`).
+    /// count is its run's (none for an empty leaf), so only these are kept (`count`).
     internal_counts: Vec<u32>,
-    /// Each surface leaf's pieces: the run `pieces[starts[i]..starts[i + 1]]` for the node at
-    /// position `i` (see `layout`).
-    starts: Vec<u32>,
-    pieces: Vec<u32>,
+    /// Each surface leaf's pieces, or only their counts (`runs`, `layout`).
+    runs: runs::Runs,
     /// The bounds of the pieces themselves: the volume less the dead space.
     piece_bounds: Aabb<P::V>,
     jump: jump::JumpTable,
@@ -266,13 +267,30 @@ impl Octree {
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
         let triangles: Vec<Triangle> = mesh.triangles().collect();
-        Self::from_primitives(&triangles, params, allowance, progress)
+        Self::from_primitives(&triangles, params, allowance, Lists::Kept, progress)
+    }
+
+    /// As `build_within`, keeping of each surface leaf only how many pieces it holds, not which
+    /// (`lists_pieces` is false, and the queries of pieces find none): for a mesh whose exact
+    /// questions something else answers. The terrain's are its heightfield's
+    /// (`Heightfield::first_entry`, `first_contact`, `height_at`), and the lists were most of
+    /// its tree's memory (3.4 of 4.8 MiB on the benchmark terrain); its build skips copying and
+    /// reordering them too. Such a tree takes nothing of the allowance's pieces.
+    pub fn build_counted_within(
+        mesh: &Mesh,
+        params: &TreeParams,
+        allowance: Allowance,
+        progress: &mut dyn FnMut(f32),
+    ) -> Result<Self, TreeError> {
+        let triangles: Vec<Triangle> = mesh.triangles().collect();
+        Self::from_primitives(&triangles, params, allowance, Lists::CountsOnly, progress)
     }
 }
 
 impl Quadtree {
     pub fn build(polyline: &Polyline, params: &TreeParams) -> Result<Self, TreeError> {
-        Self::from_primitives(polyline.segments(), params, Allowance::MAX, &mut |_| {})
+        let segments = polyline.segments();
+        Self::from_primitives(segments, params, Allowance::MAX, Lists::Kept, &mut |_| {})
     }
 
     /// The tree in a given square rather than the one around the polyline: the teaching view
@@ -288,6 +306,7 @@ impl Quadtree {
             params,
             Some(volume),
             Allowance::MAX,
+            Lists::Kept,
             &mut |_| {},
         )
     }
@@ -326,9 +345,16 @@ impl<P: Primitive> Tree<P> {
         self.primitive_count
     }
 
-    /// How many entries the surface leaves' piece lists have (a piece once per leaf it is in).
+    /// How many entries the surface leaves' piece lists have (a piece once per leaf it is in);
+    /// none in a tree that only counts them (`build_counted_within`).
     pub fn piece_entries(&self) -> usize {
-        self.pieces.len()
+        self.runs.entries()
+    }
+
+    /// Whether the surface leaves list their pieces, for the exact checks (`pieces_at`,
+    /// `for_each_surface_leaf_in`, `pieces_under`): every tree as built does.
+    pub fn lists_pieces(&self) -> bool {
+        self.runs.is_listed()
     }
 
     /// The bounds of the pieces the tree was built around, in its own frame.
@@ -337,12 +363,11 @@ impl<P: Primitive> Tree<P> {
     }
 
     /// Bytes the tree keeps: its slots, the internal nodes' piece counts, each surface leaf's
-    /// pieces, and the jump table.
+    /// pieces (or counts), and the jump table.
     pub fn memory_bytes(&self) -> usize {
         std::mem::size_of_val(self.slots.as_slice())
             + std::mem::size_of_val(self.internal_counts.as_slice())
-            + std::mem::size_of_val(self.starts.as_slice())
-            + std::mem::size_of_val(self.pieces.as_slice())
+            + self.runs.memory_bytes()
             + self.jump.memory_bytes()
     }
 
@@ -350,17 +375,16 @@ impl<P: Primitive> Tree<P> {
     pub(crate) fn count(&self, at: usize) -> u32 {
         let slot = self.slots[at];
         if layout::is_leaf(slot) {
-            self.starts[at + 1] - self.starts[at]
+            self.runs.count(at)
         } else {
             self.internal_counts[slot as usize]
         }
     }
 
-    /// Bytes of `memory_bytes` that are the surface leaves' piece lists (`starts` and
-    /// `pieces`), which only the exact checks read: the guard's index.
+    /// Bytes of `memory_bytes` that are the surface leaves' piece lists or counts (`runs`):
+    /// the guard's index, or what is left of it.
     pub fn piece_index_bytes(&self) -> usize {
-        std::mem::size_of_val(self.starts.as_slice())
-            + std::mem::size_of_val(self.pieces.as_slice())
+        self.runs.memory_bytes()
     }
 
     /// Bytes a dense grid of `(direction, magnitude)` cells at the deepest leaf's size would take.
@@ -383,12 +407,20 @@ impl<P: Primitive> Tree<P> {
     }
 
     /// The pieces that overlap a cell, by brute force over `primitives` (the ones the tree was
-    /// built from). For the teaching view, which shows which segments gave a cell its direction.
-    pub fn pieces_in(&self, cell: Cell, primitives: &[P]) -> Vec<usize> {
+    /// built from). For the teaching view, which shows which segments gave a cell its direction,
+    /// and the inspector over a tree that keeps no lists (`build_counted_within`).
+    pub fn pieces_in<Q: Borrow<P>>(
+        &self,
+        cell: Cell,
+        primitives: impl IntoIterator<Item = Q>,
+    ) -> Vec<usize> {
         let b = self.cell_bounds(cell);
         let (center, half) = (b.center(), b.size() * 0.5);
-        (0..primitives.len())
-            .filter(|&i| primitives[i].overlaps_box(center, half))
+        primitives
+            .into_iter()
+            .enumerate()
+            .filter(|(_, p)| p.borrow().overlaps_box(center, half))
+            .map(|(i, _)| i)
             .collect()
     }
 }

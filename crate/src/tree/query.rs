@@ -242,8 +242,7 @@ impl<P: Primitive> Tree<P> {
         if located.at == UNPLACED {
             return self.leaf_pieces(self.cell_of(located));
         }
-        let at = located.at as usize;
-        &self.pieces[self.starts[at] as usize..self.starts[at + 1] as usize]
+        self.runs.run(located.at as usize)
     }
 
     /// Calls `visit` with the pieces of every surface leaf whose closed cell overlaps `bounds`
@@ -310,11 +309,11 @@ impl<P: Primitive> Tree<P> {
         }
         let slot = self.slots[at];
         if is_leaf(slot) {
-            let run = self.starts[at] as usize..self.starts[at + 1] as usize;
+            let run = self.runs.run(at);
             return if run.is_empty() {
                 ControlFlow::Continue(())
             } else {
-                visit(&self.pieces[run])
+                visit(run)
             };
         }
         for c in 0..P::V::CHILDREN {
@@ -330,7 +329,7 @@ impl<P: Primitive> Tree<P> {
         if here != cell || !is_leaf(self.slots[at]) {
             return &[];
         }
-        &self.pieces[self.starts[at] as usize..self.starts[at + 1] as usize]
+        self.runs.run(at)
     }
 
     /// The paper's octree hit test: each point (an approaching object's triangle centroids, in

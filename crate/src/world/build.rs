@@ -217,7 +217,8 @@ fn terrain_tree(
     budget: &mut Budget,
     progress: &mut Weighted,
 ) -> Result<Octree, WorldError> {
-    let tree = Octree::build_within(mesh, params, budget.trees, &mut progress.next())?;
+    // Its exact questions are the heightfield's, so its leaves need no lists.
+    let tree = Octree::build_counted_within(mesh, params, budget.trees, &mut progress.next())?;
     budget.charge(&tree)?;
     Ok(tree)
 }

@@ -28,7 +28,7 @@
 //! misses the stats' penetration count shows.
 
 use super::FieldObject;
-use crate::geometry::{Heightfield, Pose, Triangle};
+use crate::geometry::{Entry, Heightfield, Pose, Triangle};
 use crate::tree::{Located, Octree};
 use glam::{Affine3A, Vec3};
 
@@ -135,11 +135,14 @@ pub(crate) fn settled(
 }
 
 /// Checks one particle's substep from `from` (in world space) to `*p`, after the field moved it,
-/// against every object, and stops it in front of the first surface it enters. `located[k]` is
-/// where `from` fell in object `k`'s tree. Whether it entered a surface.
+/// against the terrain (by its heightfield `ground`, since the terrain's tree keeps no lists of
+/// its leaves' triangles) and every other object, and stops it in front of the first surface it
+/// enters. `located[k]` is where `from` fell in the tree of object `k + 1`. Whether it entered a
+/// surface.
 #[cold]
 #[inline(never)]
 pub(crate) fn particle(
+    ground: &Heightfield,
     objects: &[FieldObject],
     motions: &[Motion],
     located: &[Located],
@@ -147,10 +150,16 @@ pub(crate) fn particle(
     p: &mut Vec3,
     v: &mut Vec3,
 ) -> bool {
+    let (terrain, others) = objects.split_first().expect("a world has its terrain");
     let mut entered = false;
     for _ in 0..PASSES {
         let mut corrected = false;
-        for ((object, motion), start) in objects.iter().zip(motions).zip(located) {
+        // The terrain never moves, and its frame is the world's.
+        if let Some(entry) = ground.first_entry(from, *p, terrain.edge_slack()) {
+            stop(terrain, &motions[0], entry, from, (from, *p), p, v);
+            corrected = true;
+        }
+        for ((object, motion), start) in others.iter().zip(&motions[1..]).zip(located) {
             let from_local = start_in_local(object, motion, from);
             let to_local = object.to_local(*p);
             // The leaf of `from` was found at the object's pose now: of use only if it has not
@@ -160,16 +169,12 @@ pub(crate) fn particle(
             } else {
                 object.first_entry(from_local, to_local)
             };
-            let Some(entry) = entry else {
-                continue;
-            };
-            entered = true;
-            let scale = object.tree().volume().size.max(from.abs().max_element());
-            let stop = entry.stop(from_local, to_local, MARGIN * scale);
-            *p = object.pose().transform_point(stop);
-            remove_approach(v, object.to_world_vector(entry.normal), motion.velocity);
-            corrected = true;
+            if let Some(entry) = entry {
+                stop(object, motion, entry, from, (from_local, to_local), p, v);
+                corrected = true;
+            }
         }
+        entered |= corrected;
         if !corrected {
             return entered;
         }
@@ -186,6 +191,24 @@ pub(crate) fn particle(
                 .transform_point(m.local_from_world_before.transform_point3(from))
         });
     entered
+}
+
+/// Puts a particle that entered `object`'s surface (`entry`, on its way `segment` in the
+/// object's frame from `from` in the world) back `MARGIN` in front of it, and takes its
+/// velocity into the surface away.
+fn stop(
+    object: &FieldObject,
+    motion: &Motion,
+    entry: Entry,
+    from: Vec3,
+    (from_local, to_local): (Vec3, Vec3),
+    p: &mut Vec3,
+    v: &mut Vec3,
+) {
+    let scale = object.tree().volume().size.max(from.abs().max_element());
+    let stop = entry.stop(from_local, to_local, MARGIN * scale);
+    *p = object.pose().transform_point(stop);
+    remove_approach(v, object.to_world_vector(entry.normal), motion.velocity);
 }
 
 /// Takes out of `v` the part that moves into a surface with unit normal `normal` (pointing out

@@ -9,7 +9,7 @@ use super::mover::Mover;
 use super::{FieldObject, Particles, World, integrate};
 use crate::field::FieldKind;
 use crate::geometry::Pose;
-use crate::tree::{NodeView, Octree};
+use crate::tree::{Cell, NodeView, Octree};
 use glam::Vec3;
 use serde::Serialize;
 
@@ -344,6 +344,18 @@ impl World {
     }
 }
 
+/// The pieces whose normals gave `cell` its direction: from the leaves' lists, or for a tree
+/// that keeps none (the terrain's, `Octree::build_counted_within`) by brute force over its
+/// mesh, about a millisecond for the benchmark's 130,050 triangles.
+fn pieces_under(field: &FieldObject, cell: Cell) -> Vec<u32> {
+    let tree = field.tree();
+    if tree.lists_pieces() {
+        return tree.pieces_under(cell);
+    }
+    let pieces = tree.pieces_in(cell, field.mesh().triangles());
+    pieces.into_iter().map(|i| i as u32).collect()
+}
+
 /// One object's tree at a world point, if its volume holds it.
 fn tree_here(
     object: Option<u32>,
@@ -358,7 +370,7 @@ fn tree_here(
     let parent = (!node.surface)
         .then(|| node.cell.parent().and_then(|c| tree.node(c)))
         .flatten();
-    let averaged_from = tree.pieces_under(parent.map_or(node.cell, |p| p.cell));
+    let averaged_from = pieces_under(field, parent.map_or(node.cell, |p| p.cell));
     let world_from_local = field.pose();
     let mut triangles = Vec::new();
     for &i in averaged_from.iter().take(MAX_SHOWN_TRIANGLES) {

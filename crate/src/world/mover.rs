@@ -293,10 +293,11 @@ impl Mover<'_> {
             chunk.here.clear();
             chunk
                 .here
-                .extend(self.objects.iter().map(|object| object.located(from)));
+                .extend(self.objects[1..].iter().map(|object| object.located(from)));
             let (p, v) = (&mut positions[i as usize], &mut velocities[i as usize]);
+            let (ground, objects, motions) = (self.ground, self.objects, self.motions);
             chunk.crossings +=
-                guard::particle(self.objects, self.motions, &chunk.here, from, p, v) as u32;
+                guard::particle(ground, objects, motions, &chunk.here, from, p, v) as u32;
         }
     }
 }

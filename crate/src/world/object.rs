@@ -211,7 +211,7 @@ impl FieldObject {
     /// How far past a triangle's edge a segment in this object's frame still enters it: the
     /// rounding of a point carried from the world into the frame, forty times over (`f32` keeps
     /// about seven digits of the larger of the frame's offset and the object's size).
-    fn edge_slack(&self) -> f32 {
+    pub(crate) fn edge_slack(&self) -> f32 {
         let reach = self.world_from_local.translation.abs().max_element() + self.tree.volume().size;
         40.0 * f32::EPSILON * reach
     }

@@ -1,4 +1,5 @@
 use glam::Vec3;
+use octofield::tree::Allowance;
 use octofield::{Mesh, Octree, Scene, World};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -18,7 +19,8 @@ pub struct BenchTerrain {
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct Figures {
-    /// All the tree keeps, and of it the surface leaves' piece lists that the guard needs.
+    /// All the tree keeps, and of it what it keeps of its leaves' pieces: only their counts,
+    /// since the terrain's heightfield answers the guard (`Octree::without_piece_lists`).
     tree_bytes: usize,
     piece_index_bytes: usize,
     direction_error_degrees: f32,
@@ -57,10 +59,17 @@ impl BenchTerrain {
         self.mesh.indices().iter().flatten().copied().collect()
     }
 
-    /// Builds the octree and returns its leaf count.
+    /// Builds the octree as the world builds a terrain's (its leaves' counts, no lists) and
+    /// returns its leaf count.
     #[wasm_bindgen(js_name = buildTree)]
     pub fn build_tree(&self) -> Result<usize, JsError> {
-        Ok(Octree::build(&self.mesh, &self.scene.tree)?.leaf_count())
+        let tree = Octree::build_counted_within(
+            &self.mesh,
+            &self.scene.tree,
+            Allowance::MAX,
+            &mut |_| {},
+        )?;
+        Ok(tree.leaf_count())
     }
 
     /// Looks up every point's leaf, as the native `leaf_at` benchmark; returns how many were

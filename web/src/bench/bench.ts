@@ -9,7 +9,7 @@ import type { BenchAnswer, BenchRequest } from './threaded';
 /** What the page measures: times, and the benchmark tree's figures that are not times. */
 export interface BenchReport {
   results: BenchResult[];
-  /** All the tree keeps, and of it the guard's piece lists (`Tree::piece_index_bytes`). */
+  /** All the terrain's tree keeps, and of it its leaves' piece counts (`Tree::piece_index_bytes`). */
   treeBytes: number;
   pieceIndexBytes: number;
   directionErrorDegrees: number;

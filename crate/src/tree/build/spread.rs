@@ -137,15 +137,16 @@ impl<P: Primitive> Builder<'_, P> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::Lists;
     use crate::geometry::Triangle;
     use crate::tree::{Allowance, Octree};
     use crate::{Scene, World};
 
     /// The benchmark's terrain (130,000 triangles) spread over threads, or (`spread_depth` 0)
-    /// built as without `threads`, with the progress it reported: on a pool of `threads` if
+    /// built as without `threads`, keeping its `lists` or not, with the progress it reported: on a pool of `threads` if
     /// given (the asking thread then one of the pool's), else from this thread on rayon's
     /// global pool (as the app's worker asks).
-    fn terrain_tree(threads: Option<usize>, spread_depth: u8) -> (Octree, Vec<f32>) {
+    fn terrain_tree(threads: Option<usize>, spread_depth: u8, lists: Lists) -> (Octree, Vec<f32>) {
         let scene = Scene::benchmark();
         let world = World::from_scene(&scene).expect("the benchmark builds");
         let triangles: Vec<Triangle> = world.terrain_mesh().triangles().collect();
@@ -156,6 +157,7 @@ mod tests {
                 &scene.tree,
                 None,
                 Allowance::MAX,
+                lists,
                 &mut |done| reports.push(done),
                 spread_depth,
             )
@@ -183,18 +185,22 @@ mod tests {
 
     #[test]
     fn a_tree_built_on_many_threads_is_the_single_threaded_one_slot_for_slot() {
-        let (one, _) = terrain_tree(Some(1), 0);
+        for lists in [Lists::Kept, Lists::CountsOnly] {
+            same_on_threads(lists);
+        }
+    }
+
+    fn same_on_threads(lists: Lists) {
+        let (one, _) = terrain_tree(Some(1), 0, lists);
         assert!(one.leaf_count > 10_000, "a tree worth spreading");
         for threads in [1, 2, 3, 8] {
-            let (many, reports) = terrain_tree(Some(threads), super::super::SPREAD_DEPTH);
+            let (many, reports) = terrain_tree(Some(threads), super::super::SPREAD_DEPTH, lists);
             check(&reports);
             assert!(one.slots == many.slots, "slots differ on {threads} threads");
             let counts = one.internal_counts == many.internal_counts;
             assert!(counts, "counts differ on {threads} threads");
-            let starts = one.starts == many.starts;
-            assert!(starts, "leaves' runs differ on {threads} threads");
-            let pieces = one.pieces == many.pieces;
-            assert!(pieces, "pieces differ on {threads} threads");
+            let runs = one.runs == many.runs;
+            assert!(runs, "leaves' runs or pieces differ on {threads} threads");
             assert_eq!(one.leaf_count, many.leaf_count);
             assert_eq!(one.deepest, many.deepest);
         }
@@ -205,7 +211,7 @@ mod tests {
         // Asked from outside the pool, as the app's worker asks: the asking thread reports while
         // the pool builds, so a progress bar moves on (the single-threaded build: about 70
         // reports here), not only at the end.
-        let (_, spread) = terrain_tree(None, super::super::SPREAD_DEPTH);
+        let (_, spread) = terrain_tree(None, super::super::SPREAD_DEPTH, Lists::Kept);
         check(&spread);
         let between = spread.iter().filter(|&&r| r > 0.0 && r < 1.0).count();
         assert!(
