@@ -130,6 +130,7 @@ impl<P: Primitive> Tree<P> {
             leaf_count: builder.leaf_count,
             deepest: builder.deepest,
             primitive_count: primitives.len(),
+            id: super::NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             _primitive: PhantomData,
         })
     }

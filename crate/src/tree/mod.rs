@@ -15,7 +15,7 @@ mod runs;
 
 use build::Lists;
 pub use explain::NodeView;
-pub use query::{Hit, Leaf, LeafInfo, Located, NodeInfo};
+pub use query::{Hit, KnownLeaf, Leaf, LeafInfo, LeafKeeper, Located, NodeInfo};
 
 use crate::geometry::{Aabb, Mesh, Polyline, Primitive, Segment, Triangle, Vector};
 use glam::Vec2;
@@ -234,8 +234,14 @@ pub struct Tree<P: Primitive> {
     leaf_count: usize,
     deepest: u8,
     primitive_count: usize,
+    /// This build, unique in the process (a copy keeps it): what a particle's `KnownLeaf` was
+    /// found in.
+    id: u64,
     _primitive: PhantomData<P>,
 }
+
+/// Where tree ids come from: one sequence for the process, so no two builds share an id.
+static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 /// The octree around a triangle mesh.
 pub type Octree = Tree<Triangle>;
@@ -315,6 +321,11 @@ impl Quadtree {
 impl<P: Primitive> Tree<P> {
     pub fn volume(&self) -> &SurroundingVolume<P::V> {
         &self.volume
+    }
+
+    /// This build of the tree: every build has its own, copies share it.
+    pub fn id(&self) -> u64 {
+        self.id
     }
 
     pub fn params(&self) -> &TreeParams {

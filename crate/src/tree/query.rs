@@ -120,15 +120,78 @@ impl Default for Located {
 
 const UNPLACED: u32 = u32::MAX;
 
-impl<P: Primitive> Tree<P> {
-    /// The cell coordinates at `max_depth` of a point in the tree's own frame, or `None` outside
-    /// the surrounding volume (or for a NaN point).
+/// A particle's leaf, kept from one step to the next: its force and its cell, as the range of
+/// finest-cell coordinates it covers. Most particles are in the same leaf after a step as
+/// before it (92 % of the benchmark's), and those find their force by two compares a axis of
+/// the point's unrounded cell coordinates with that range, instead of rounding them and
+/// descending (`LeafKeeper::keep`); it also tells the guard that a particle stayed in one empty
+/// leaf, which it cannot have left through a surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KnownLeaf<V> {
+    force: V,
+    /// The cell's first finest coordinates and its side, in finest cells: integers below 2^19,
+    /// so `lo + side` is exact. NaN outside the volume, where no point is in the range.
+    lo: V,
+    side: f32,
+    flags: u32,
+}
+
+const INSIDE: u32 = 1;
+const SURFACE: u32 = 2;
+
+impl<V: Vector> KnownLeaf<V> {
+    fn outside() -> Self {
+        Self {
+            force: V::ZERO,
+            lo: V::splat(f32::NAN),
+            side: f32::NAN,
+            flags: 0,
+        }
+    }
+
+    /// Whether the point was inside the surrounding volume (else there is no force).
     #[inline(always)]
-    pub(super) fn finest_coords(&self, point: P::V) -> Option<[u32; 3]> {
+    pub fn is_inside(&self) -> bool {
+        self.flags & INSIDE != 0
+    }
+
+    /// The leaf's force, as `Leaf::force` gives it.
+    #[inline(always)]
+    pub fn force(&self) -> V {
+        self.force
+    }
+
+    /// Whether the leaf holds pieces of the object.
+    #[inline(always)]
+    pub fn surface(&self) -> bool {
+        self.flags & SURFACE != 0
+    }
+}
+
+/// The finest cells of a tree, by value.
+#[derive(Clone, Copy, Debug)]
+struct Grid<V> {
+    min: V,
+    cells_per_unit: f32,
+    /// Cells per axis at `max_depth`.
+    finest: u32,
+}
+
+impl<V: Vector> Grid<V> {
+    /// A point's coordinates in finest cells, unrounded.
+    #[inline(always)]
+    fn unrounded(&self, point: V) -> V {
+        (point - self.min) * self.cells_per_unit
+    }
+
+    /// The cell coordinates of a point, or `None` outside the grid (or for a NaN point).
+    #[inline(always)]
+    fn coords(&self, point: V) -> Option<[u32; 3]> {
         let mut c = [0u32; 3];
         let limit = self.finest as f32;
-        for (a, c) in c.iter_mut().enumerate().take(P::V::DIM) {
-            let t = (point.axis(a) - self.volume.min.axis(a)) * self.cells_per_unit;
+        let t = self.unrounded(point);
+        for (a, c) in c.iter_mut().enumerate().take(V::DIM) {
+            let t = t.axis(a);
             if !(t >= 0.0 && t <= limit) {
                 return None;
             }
@@ -136,6 +199,61 @@ impl<P: Primitive> Tree<P> {
             *c = (t as u32).min(self.finest - 1);
         }
         Some(c)
+    }
+}
+
+/// What keeps particles' leaves from step to step, for a loop over many: what its compare
+/// reads copied out of the tree, so that the loop holds them in registers instead of reading
+/// the tree again for each particle (it cannot know that its writes leave the tree as it was).
+#[derive(Clone, Copy, Debug)]
+pub struct LeafKeeper<'a, P: Primitive> {
+    grid: Grid<P::V>,
+    tree: &'a Tree<P>,
+}
+
+impl<P: Primitive> LeafKeeper<'_, P> {
+    /// Whether `point` lies in the leaf `known` (found in this tree, as `Tree::known_leaf`
+    /// finds it), or outside the volume as `known` was; if not, `known` becomes the leaf at
+    /// `point`, by a descent. Exactly as `known_leaf(point)` would find it: a point whose
+    /// unrounded coordinates `t` are in `lo <= t < lo + side` on every axis rounds into the
+    /// leaf's cell (a point on the far face of the volume, which belongs to the last cell, is
+    /// found by the descent).
+    #[inline(always)]
+    pub fn keep(&self, known: &mut KnownLeaf<P::V>, point: P::V) -> bool {
+        let t = self.grid.unrounded(point);
+        let mut inside = true;
+        for a in 0..P::V::DIM {
+            let (t, lo) = (t.axis(a), known.lo.axis(a));
+            inside &= (t >= lo) & (t < lo + known.side);
+        }
+        if inside {
+            return true;
+        }
+        let Some(c) = self.grid.coords(point) else {
+            let stayed = !known.is_inside();
+            *known = KnownLeaf::outside();
+            return stayed;
+        };
+        *known = self.tree.known_at(c);
+        false
+    }
+}
+
+impl<P: Primitive> Tree<P> {
+    /// The cell coordinates at `max_depth` of a point in the tree's own frame, or `None` outside
+    /// the surrounding volume (or for a NaN point).
+    #[inline(always)]
+    pub(super) fn finest_coords(&self, point: P::V) -> Option<[u32; 3]> {
+        self.grid().coords(point)
+    }
+
+    #[inline(always)]
+    fn grid(&self) -> Grid<P::V> {
+        Grid {
+            min: self.volume.min,
+            cells_per_unit: self.cells_per_unit,
+            finest: self.finest,
+        }
     }
 
     /// Descends along the bits of the point's integer cell coordinates, one level per step with
@@ -202,6 +320,40 @@ impl<P: Primitive> Tree<P> {
                 surface,
             },
         ))
+    }
+
+    /// The leaf at `point` as a particle keeps it from step to step (`LeafKeeper::keep`).
+    #[inline]
+    pub fn known_leaf(&self, point: P::V) -> KnownLeaf<P::V> {
+        match self.finest_coords(point) {
+            Some(c) => self.known_at(c),
+            None => KnownLeaf::outside(),
+        }
+    }
+
+    #[inline(never)]
+    fn known_at(&self, c: [u32; 3]) -> KnownLeaf<P::V> {
+        let (slot, depth, _) = self.descend(&c);
+        let leaf = self.leaf_from_slot(slot, depth);
+        let shift = (self.params.max_depth - depth) as u32;
+        let mut lo = P::V::ZERO;
+        for (a, c) in c.iter().enumerate().take(P::V::DIM) {
+            lo = lo.with_axis(a, (c >> shift << shift) as f32);
+        }
+        KnownLeaf {
+            force: leaf.force(),
+            lo,
+            side: (1u32 << shift) as f32,
+            flags: INSIDE | if leaf.surface { SURFACE } else { 0 },
+        }
+    }
+
+    /// What keeps particles' leaves from step to step (`LeafKeeper::keep`).
+    pub fn leaf_keeper(&self) -> LeafKeeper<'_, P> {
+        LeafKeeper {
+            grid: self.grid(),
+            tree: self,
+        }
     }
 
     /// Whether `point` lies in the leaf of `located` (a place in this tree): then a segment

@@ -14,7 +14,9 @@
 //!   of its velocity (relative to the object) that goes into it. Crossings out of a solid are
 //!   allowed, so a particle that starts inside a closed object is pushed out by the field and
 //!   never held in. Most particles never get that far, settled by a test of a few instructions
-//!   made right after the field's pass over their chunk: over the terrain, a segment that moves less than a grid cell
+//!   made right after the field's pass over their chunk: over the terrain, one that stayed in
+//!   one empty leaf of its tree (which the step keeps for every particle, `KnownLeaf`), or a
+//!   segment that moves less than a grid cell
 //!   and stays above the highest vertex of the cells around it cannot meet it
 //!   (`Clearance::clear_above`; the benchmark's blanket, which rests on the terrain, is nearly
 //!   all settled so); past another object, one that stays inside the empty leaf it started in

@@ -170,12 +170,9 @@ impl World {
         let settings = self.scene.step;
         let h = settings.dt / settings.substeps as f32;
         let damping = integrate::damping(settings.drag, h);
+        let (positions, velocities) = particles.positions_to_move();
         for _ in 0..settings.substeps {
-            for (p, v) in particles
-                .positions
-                .iter_mut()
-                .zip(&mut particles.velocities)
-            {
+            for (p, v) in positions.iter_mut().zip(velocities.iter_mut()) {
                 let a = self.fields.acceleration_at(*p);
                 integrate::advance(p, v, a, h, damping);
             }

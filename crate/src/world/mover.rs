@@ -8,7 +8,7 @@ use super::guard::{self, Motion};
 use super::{Body, FieldObject, Particles, World, integrate};
 use crate::field::FieldSet;
 use crate::geometry::{Heightfield, Pose, Triangle};
-use crate::tree::Located;
+use crate::tree::{KnownLeaf, Located};
 use glam::Vec3;
 
 impl World {
@@ -129,15 +129,16 @@ pub(super) struct Mover<'a> {
 /// nothing but integer counts is summed across particles.
 const CHUNK: usize = 4096;
 
-/// A chunk's own scratch for the guard: where its particles started, where each started in
-/// every object but the terrain (`others` a particle, one after another), its particles that
-/// need the exact check (by number in the chunk), where one of those started in every object,
-/// and the crossings the guard stopped.
+/// A chunk's own scratch for the guard: where its particles started (in a scene with objects
+/// beside the terrain), where each started in every object but the terrain (`others` a
+/// particle, one after another), its particles that need a closer look, each with where it
+/// started (by number in the chunk), where one of those started in every object, and the
+/// crossings the guard stopped.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Chunk {
     starts: Vec<Vec3>,
     located: Vec<Located>,
-    pending: Vec<u32>,
+    pending: Vec<(u32, Vec3)>,
     here: Vec<Located>,
     crossings: u32,
 }
@@ -166,6 +167,7 @@ impl Mover<'_> {
     /// objects it does not have.
     fn run<const GUARD: bool>(&self, particles: &mut Particles, chunks: &mut Vec<Chunk>) -> u32 {
         chunks.resize_with(particles.len().div_ceil(CHUNK), Chunk::default);
+        particles.know_leaves(self.objects[0].tree());
         if self.objects.len() == 1 {
             self.field_pass::<GUARD, false>(particles, chunks);
         } else {
@@ -182,63 +184,77 @@ impl Mover<'_> {
     ) {
         #[cfg(feature = "threads")]
         use rayon::prelude::*;
-        let (positions, velocities) = (&mut particles.positions, &mut particles.velocities);
+        let Particles {
+            positions,
+            velocities,
+            leaves,
+            ..
+        } = particles;
         #[cfg(feature = "threads")]
-        let (positions, velocities, chunks) = (
+        let (positions, velocities, leaves, chunks) = (
             positions.par_chunks_mut(CHUNK),
             velocities.par_chunks_mut(CHUNK),
+            leaves.par_chunks_mut(CHUNK),
             chunks.par_iter_mut(),
         );
         #[cfg(not(feature = "threads"))]
-        let (positions, velocities, chunks) = (
+        let (positions, velocities, leaves, chunks) = (
             positions.chunks_mut(CHUNK),
             velocities.chunks_mut(CHUNK),
+            leaves.chunks_mut(CHUNK),
             chunks.iter_mut(),
         );
-        positions
-            .zip(velocities)
-            .zip(chunks)
-            .for_each(|((positions, velocities), chunk)| {
-                self.chunk_pass::<GUARD, OBJECTS>(positions, velocities, chunk);
+        positions.zip(velocities).zip(leaves).zip(chunks).for_each(
+            |(((positions, velocities), leaves), chunk)| {
+                self.chunk_pass::<GUARD, OBJECTS>(positions, velocities, leaves, chunk);
                 if GUARD {
                     self.settle::<OBJECTS>(positions, chunk);
-                    self.exact_checks(positions, velocities, chunk);
+                    self.exact_checks(positions, velocities, leaves, chunk);
                 }
-            });
+            },
+        );
     }
 
-    /// The field's pass over one chunk: each one's acceleration and its move; with `GUARD`,
-    /// where it started in each object but the terrain, for `settle`.
+    /// The field's pass over one chunk: each one's acceleration and its move, and its leaf of
+    /// the terrain's tree kept for the next (`LeafKeeper::keep`: the force at the start is the
+    /// one kept, which the last step found where the particle is now). With `GUARD`, in a scene
+    /// with objects, where each started in each object but the terrain, for `settle`; in a
+    /// scene of the terrain alone, the terrain's quick tests right here: a particle that stayed
+    /// in one empty leaf cannot have crossed it (92 % of the benchmark's), one that kept above
+    /// the highest vertex around neither (`Clearance::clear_above`, asked only of the rest), and
+    /// only what is left goes into `pending`.
     #[inline(always)]
     fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
         positions: &mut [Vec3],
         velocities: &mut [Vec3],
+        leaves: &mut [KnownLeaf<Vec3>],
         chunk: &mut Chunk,
     ) {
         // The terrain (always first, never moved) gets the lookup of most scenes to itself,
         // outside the loop over the other objects.
         let (terrain, others) = self.objects.split_first().expect("a world has its terrain");
-        let terrain = terrain.tree();
+        let terrain = terrain.tree().leaf_keeper();
         if GUARD && OBJECTS {
             chunk.located.clear();
             chunk
                 .located
                 .resize(positions.len() * others.len(), Located::OUTSIDE);
-        }
-        if GUARD {
             chunk.starts.resize(positions.len(), Vec3::ZERO);
         }
+        chunk.pending.clear();
+        let ground = self.ground.clearance();
         let (fields, h, damping) = (self.fields, self.h, self.damping);
-        for (i, (p, v)) in positions.iter_mut().zip(velocities).enumerate() {
+        let particles = positions.iter_mut().zip(velocities).zip(leaves);
+        for (i, ((p, v), known)) in particles.enumerate() {
             let from = *p;
-            if GUARD {
+            if GUARD && OBJECTS {
                 // SAFETY: `starts` was given as many entries as `positions` has.
                 unsafe { *chunk.starts.get_unchecked_mut(i) = from };
             }
             let mut a = fields.acceleration_at(from);
-            if let Some(leaf) = terrain.leaf_at(from) {
-                a += leaf.force();
+            if known.is_inside() {
+                a += known.force();
             }
             if OBJECTS {
                 for (k, object) in others.iter().enumerate() {
@@ -252,16 +268,21 @@ impl Mover<'_> {
                 }
             }
             integrate::advance(p, v, a, h, damping);
+            let stayed = terrain.keep(known, *p);
+            // The terrain's quick tests: it stayed in one empty leaf, or above the surface.
+            let clear = || stayed && known.is_inside() && !known.surface();
+            if GUARD && !OBJECTS && !(clear() || ground.clear_above(from, *p)) {
+                chunk.pending.push((i as u32, from));
+            }
         }
     }
 
-    /// The guard's quick tests, after the field's pass, that nearly every particle passes:
-    /// over the terrain, its segment kept above the highest vertex around
-    /// (`Clearance::clear_above`) or missing the terrain's pieces; past every other object
-    /// (`guard::settled`). The others go into the chunk's `pending`, for the exact check
-    /// (`exact_checks`). A loop of its own after the field's, so that the field's loop stays as
-    /// short as the paper's field alone makes it, and this one holds little but the terrain's
-    /// test; the box of the terrain's pieces is asked only for the few that test leaves.
+    /// The guard's quick tests, after the field's pass: in a scene with objects, for every
+    /// particle, over the terrain its segment kept above the highest vertex around
+    /// (`Clearance::clear_above`) and past every other object (`guard::settled`); then, for
+    /// those left, whether its box misses the terrain's pieces. The others stay in the chunk's
+    /// `pending`, for the exact check (`exact_checks`). With objects, a loop of its own after the
+    /// field's, so that the field's loop stays short.
     fn settle<const OBJECTS: bool>(&self, positions: &[Vec3], chunk: &mut Chunk) {
         let (terrain, others) = self.objects.split_first().expect("a world has its terrain");
         let (terrain, others_moved) = (terrain.tree(), &self.motions[1..]);
@@ -271,33 +292,133 @@ impl Mover<'_> {
             !OBJECTS || guard::settled(others, others_moved, located(i), from, to)
         };
         let mut pending = std::mem::take(&mut chunk.pending);
-        pending.clear();
-        for (i, (&from, &to)) in chunk.starts.iter().zip(positions).enumerate() {
-            if !(ground.clear_above(from, to) && past_others(i, from, to)) {
-                pending.push(i as u32);
+        if OBJECTS {
+            for (i, (&from, &to)) in chunk.starts.iter().zip(positions).enumerate() {
+                if !(ground.clear_above(from, to) && past_others(i, from, to)) {
+                    pending.push((i as u32, from));
+                }
             }
         }
-        pending.retain(|&i| {
-            let (i, from, to) = (i as usize, chunk.starts[i as usize], positions[i as usize]);
+        pending.retain(|&(i, from)| {
+            let (i, to) = (i as usize, positions[i as usize]);
             !(guard::misses(terrain, from, to) && past_others(i, from, to))
         });
         chunk.pending = pending;
     }
 
     /// The guard's exact check and correction (`guard::particle`) of the chunk's particles that
-    /// `settle` left; counts what it stopped into `chunk.crossings`.
-    fn exact_checks(&self, positions: &mut [Vec3], velocities: &mut [Vec3], chunk: &mut Chunk) {
+    /// `settle` left; counts what it stopped into `chunk.crossings`. A particle it moved has its
+    /// leaf of the terrain found again.
+    fn exact_checks(
+        &self,
+        positions: &mut [Vec3],
+        velocities: &mut [Vec3],
+        leaves: &mut [KnownLeaf<Vec3>],
+        chunk: &mut Chunk,
+    ) {
         chunk.crossings = 0;
-        for &i in &chunk.pending {
-            let from = chunk.starts[i as usize];
+        let (ground, objects, motions) = (self.ground, self.objects, self.motions);
+        for &(i, from) in &chunk.pending {
             chunk.here.clear();
             chunk
                 .here
-                .extend(self.objects[1..].iter().map(|object| object.located(from)));
+                .extend(objects[1..].iter().map(|object| object.located(from)));
             let (p, v) = (&mut positions[i as usize], &mut velocities[i as usize]);
-            let (ground, objects, motions) = (self.ground, self.objects, self.motions);
-            chunk.crossings +=
-                guard::particle(ground, objects, motions, &chunk.here, from, p, v) as u32;
+            let entered = guard::particle(ground, objects, motions, &chunk.here, from, p, v);
+            if entered {
+                leaves[i as usize] = objects[0].tree().known_leaf(*p);
+            }
+            chunk.crossings += entered as u32;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{FieldKind, Scene, World};
+
+    /// Whether every particle's kept leaf (`Particles::leaves`) is the leaf that `leaf_at`
+    /// finds at its position: inside the volume or not, the same force to the bit, the same
+    /// surface flag.
+    fn leaves_hold(world: &World) -> Result<(), String> {
+        let (tree, particles) = (world.terrain_tree(), world.particles());
+        assert_eq!(particles.leaves.len(), particles.len());
+        for (i, (p, known)) in particles
+            .positions()
+            .iter()
+            .zip(&particles.leaves)
+            .enumerate()
+        {
+            let leaf = tree.leaf_at(*p);
+            let same = match leaf {
+                Some(leaf) => {
+                    known.is_inside()
+                        && known.force().to_array().map(f32::to_bits)
+                            == leaf.force().to_array().map(f32::to_bits)
+                        && known.surface() == leaf.surface
+                }
+                None => !known.is_inside(),
+            };
+            if !same {
+                return Err(format!(
+                    "particle {i} at {p}: kept {known:?}, found {leaf:?}"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn every_particles_kept_leaf_is_the_leaf_at_where_it_is() {
+        // The cloud blown at -32 over terrain 20, where the guard stops hundreds of crossings
+        // (so it moves particles the field moved), for 40 steps (two re-sorts along the Morton
+        // curve); then the tree's parameters change (the terrain's tree is built again, the
+        // particles are kept), and it goes on to step 400; then a copy steps on. Checked after
+        // every step; and after a step that sends them all into the ground.
+        let mut scene = Scene::default();
+        scene.terrain.seed = 20;
+        for f in &mut scene.fields {
+            if f.kind == FieldKind::Wind {
+                f.acceleration.x = -32.0;
+            }
+        }
+        let mut world = World::from_scene(&scene).expect("builds");
+        let mut changed = 0;
+        for step in 0..400 {
+            if step == 40 {
+                let before = world.terrain_tree().id();
+                scene.tree.max_per_leaf += 2;
+                world.update(&scene, &mut |_| {}).expect("updates");
+                assert_ne!(world.terrain_tree().id(), before, "a new tree");
+            }
+            let before: Vec<_> = world.particles().leaves.clone();
+            world.step();
+            changed += before
+                .iter()
+                .zip(&world.particles().leaves)
+                .filter(|(a, b)| a != b)
+                .count();
+            leaves_hold(&world).unwrap_or_else(|e| panic!("after step {step}: {e}"));
+        }
+        assert!(
+            world.stats().crossings_prevented_total > 0,
+            "the guard moved some"
+        );
+        assert!(changed > 1000, "particles changed leaves {changed} times");
+        let mut copy = world.clone();
+        copy.step();
+        leaves_hold(&copy).unwrap();
+        // The cloud fired into the ground at 500 units/s: the guard puts each particle back far
+        // from where the field's pass left it (and found its leaf), above the surface.
+        let mut fired = World::from_scene(&Scene::default()).expect("builds");
+        fired.step();
+        fired
+            .particles
+            .velocities
+            .fill(glam::Vec3::new(0.0, -500.0, 0.0));
+        fired.step();
+        let stopped = fired.stats().crossings_prevented;
+        assert!(stopped > 1000, "{stopped} stopped");
+        leaves_hold(&fired).unwrap();
     }
 }

@@ -2,6 +2,7 @@ use crate::geometry::Aabb;
 use crate::geometry::Heightfield;
 use crate::rng::Rng;
 use crate::scene::{Emitter, EmitterShape};
+use crate::tree::{KnownLeaf, Octree};
 use glam::Vec3;
 
 /// Particles as structure-of-arrays: one flat buffer per attribute, so positions can be handed
@@ -10,9 +11,15 @@ use glam::Vec3;
 pub struct Particles {
     pub(crate) positions: Vec<Vec3>,
     pub(crate) velocities: Vec<Vec3>,
+    /// Each particle's leaf of the terrain's tree (the one whose id is `leaves_of`, 0 for
+    /// none), kept by the step from one to the next (`LeafKeeper::keep`); found anew for
+    /// another tree (`know_leaves`), and for a particle that the guard moved.
+    pub(crate) leaves: Vec<KnownLeaf<Vec3>>,
+    leaves_of: u64,
     /// Reused by `sort_along_morton` so that stepping never allocates.
     keys: Vec<u64>,
     spare: Vec<Vec3>,
+    spare_leaves: Vec<KnownLeaf<Vec3>>,
 }
 
 impl Particles {
@@ -69,6 +76,7 @@ impl Particles {
             keys: Vec::with_capacity(n),
             spare: Vec::with_capacity(n),
             positions,
+            ..Self::default()
         })
     }
 
@@ -97,6 +105,24 @@ impl Particles {
         &self.velocities
     }
 
+    /// Makes `leaves` each particle's leaf of `tree`, unless they already are.
+    pub(crate) fn know_leaves(&mut self, tree: &Octree) {
+        if self.leaves_of == tree.id() && self.leaves.len() == self.positions.len() {
+            return;
+        }
+        self.leaves.clear();
+        self.leaves
+            .extend(self.positions.iter().map(|p| tree.known_leaf(*p)));
+        self.leaves_of = tree.id();
+    }
+
+    /// The positions, to be moved by something that does not keep `leaves`: they are found
+    /// anew at the next step.
+    pub(crate) fn positions_to_move(&mut self) -> (&mut [Vec3], &mut [Vec3]) {
+        self.leaves_of = 0;
+        (&mut self.positions, &mut self.velocities)
+    }
+
     /// Reorders the particles along a Morton (Z-order) curve over `bounds`, so that particles
     /// that are near in space are near in memory and the tree lookups of one step walk the same
     /// few nodes in turn. Deterministic: ties keep their current order.
@@ -116,15 +142,19 @@ impl Particles {
         #[cfg(not(feature = "threads"))]
         self.keys.sort_unstable();
         for buffer in [&mut self.positions, &mut self.velocities] {
-            self.spare.clear();
-            self.spare.extend(
-                self.keys
-                    .iter()
-                    .map(|k| buffer[(*k & 0xFFFF_FFFF) as usize]),
-            );
-            std::mem::swap(buffer, &mut self.spare);
+            permute(buffer, &self.keys, &mut self.spare);
+        }
+        if self.leaves.len() == self.positions.len() {
+            permute(&mut self.leaves, &self.keys, &mut self.spare_leaves);
         }
     }
+}
+
+/// `buffer` in the order of the particle numbers in the low bits of `keys`, by way of `spare`.
+fn permute<T: Copy>(buffer: &mut Vec<T>, keys: &[u64], spare: &mut Vec<T>) {
+    spare.clear();
+    spare.extend(keys.iter().map(|k| buffer[(*k & 0xFFFF_FFFF) as usize]));
+    std::mem::swap(buffer, spare);
 }
 
 /// Spreads the low 10 bits of `v` to every third bit.
