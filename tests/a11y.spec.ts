@@ -1,6 +1,6 @@
 // Every page a person opens, checked by axe-core (run from node_modules, nothing fetched): no
-// serious or critical violations.
-import { expect, test } from './guarded';
+// serious or critical violations; and the example pages a docs writer copies ask the site for nothing it lacks.
+import { expect, type Page, test } from './guarded';
 import { typePoint, violations } from './helpers';
 
 test('the app has no serious or critical accessibility violations', async ({ page }) => {
@@ -42,14 +42,30 @@ test('the embed page has none', async ({ page }) => {
   expect(await violations(page)).toEqual([]);
 });
 
-test('the two example pages have none, with what they embed', async ({ page }) => {
+/** What the site answers when a browser asks for the page's icon: its `<link rel="icon">`, or
+ * `/favicon.ico` for a page without one (headless Chromium asks for neither, so it is fetched here). */
+async function iconStatus(page: Page): Promise<number> {
+  const href = await page.evaluate(
+    () => document.querySelector<HTMLLinkElement>('link[rel~="icon"]')?.href ?? new URL('/favicon.ico', location.href).href,
+  );
+  return (await page.request.get(href)).status();
+}
+
+test('the two example pages have none, with what they embed, and ask for nothing the site lacks', async ({ page }) => {
+  const missing: string[] = [];
+  page.on('response', (response) => {
+    if (response.status() >= 400) missing.push(`${response.status()} ${response.url()}`);
+  });
   await page.goto('examples/element.html');
   await expect(page.locator('#log')).toHaveText('The scene is running.');
   expect(await violations(page), 'element.html').toEqual([]);
+  expect(await iconStatus(page), "element.html's icon").toBe(200);
   await page.goto('examples/iframe.html');
   const frame = page.frames().find((f) => f.url().includes('embed.html'))!;
   await frame.waitForFunction(() => window.octofield !== undefined);
   await frame.evaluate(() => window.octofield.ready);
   expect(await violations(page), 'iframe.html').toEqual([]);
   expect(await violations(frame), 'its frame').toEqual([]);
+  expect(await iconStatus(page), "iframe.html's icon").toBe(200);
+  expect(missing).toEqual([]);
 });
