@@ -22,6 +22,12 @@ function native(group, name) {
   return JSON.parse(readFileSync(file, 'utf8')).median.point_estimate / 1e6;
 }
 
+/** The native step's figures timed in turns (crate/benches/turns.rs writes them), or null. */
+function turns() {
+  const file = `${TARGET}/turns.json`;
+  return existsSync(file) ? JSON.parse(readFileSync(file, 'utf8')) : null;
+}
+
 // Its own process group, so that stopping it stops Vite too and leaves no server behind.
 /** A GLB of a UV sphere of `rows x columns x 2` triangles (radius 5), to time a large import. */
 function sphereGlb(rows, columns) {
@@ -158,6 +164,7 @@ try {
     step_wasm_threads: report.threaded?.stepMs ?? null,
     step_wasm_one_thread_of_threaded: report.threaded?.stepOneThreadMs ?? null,
   };
+  const inTurns = turns();
   const figures = {
     wasm_native_ratio: {
       build: ratio(ms.build_wasm, ms.build_native),
@@ -171,8 +178,16 @@ try {
     },
     threads: availableParallelism(),
     step_over_floor: ratio(ms.step_native, ms.floor_native),
+    // The step's ratios natively in turns (crate/benches/turns.rs): on the first step of a copy,
+    // and on a running world.
+    turns: inTurns,
     build_over_bvh: ratio(ms.build_wasm, ms.build_bvh_wasm),
     tree_mib: mib(report.treeBytes),
+    guard_price: {
+      native_in_turns: inTurns?.first?.guard_price ?? null,
+      native_criterion: ratio(ms.step_native, ms.step_native_guard_off),
+      wasm: ratio(ms.step_wasm, ms.step_wasm_guard_off),
+    },
     direction_error_deg: report.directionErrorDegrees,
     wasm_gzip_kib: gzipSync(readFileSync('web/pkg/octofield_bg.wasm'), { level: 9 }).length / 1024,
     wasm_raw_kib: readFileSync('web/pkg/octofield_bg.wasm').length / 1024,
@@ -232,10 +247,22 @@ try {
       `  ${key.padEnd(30)} ${f(value, typeof value === 'number' && value < 0.1 ? 4 : 2).padStart(16)}   target ${target || '-'}; ${detail}`,
     );
   }
+  const g = figures.guard_price;
   console.log(
     `\nthe guard's price, the step with it on over the step with it off (target at most 1.15): ` +
-      `native ${f(ratio(ms.step_native, ms.step_native_guard_off))}, WASM ${f(ratio(ms.step_wasm, ms.step_wasm_guard_off))} (WASM measured in turns)`,
+      `native ${f(g.native_in_turns)} in turns (criterion's, its cases minutes apart: ${f(g.native_criterion)}), WASM ${f(g.wasm)} (in turns)`,
   );
+  for (const [label, t] of Object.entries({
+    'the first step of a copy': figures.turns?.first,
+    'a running world': figures.turns?.running,
+  })) {
+    if (!t) continue;
+    console.log(
+      `natively in turns, ${label}: the guard's price ${f(t.guard_price)} (${f(t.on)} / ${f(t.off)} ms), ` +
+        `over the integrator alone ${f(t.step_over_floor)} (${f(t.floor)} ms), 1 / ${figures.turns.threads} threads ` +
+        `${f(t.threads_speedup)} (${f(t.on_all_threads)} ms)`,
+    );
+  }
   console.log(
     `\nthe app, dropping a 1,000,000-triangle .glb: ${((drop.importMs + drop.fieldMs) / 1000).toFixed(2)} s from the drop to its field ` +
       `built and the object in the scene (reading and importing ${(drop.importMs / 1000).toFixed(2)} s, the field ` +

@@ -9,7 +9,7 @@ cd "$(root_dir)"
 ensure_node
 ensure_rust
 step "cargo bench (native, release)" "a benchmark failed to build or run: see above"
-cargo bench --manifest-path crate/Cargo.toml -p octofield --features threads --bench tree --bench step
+cargo bench --manifest-path crate/Cargo.toml -p octofield --features threads --bench tree --bench step --bench turns
 # The whole matrix of collision-free runs (npm test runs a smaller one): its table says how
 # often the guard had to stop what the paper's field let through.
 step "collision-free over every preset, 30 canyons and 30 terrains x 3 winds (release, about 6 minutes)" \

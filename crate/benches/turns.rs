@@ -1,0 +1,117 @@
+//! The step's ratios timed in turns: in each round, every case once, one after another, so that
+//! a machine whose speed drifts by 2-3x within minutes (criterion measures its cases minutes
+//! apart) slows all of them alike. Cases: the benchmark world's step with the guard on and off
+//! on one thread, with it on over every core (with `threads`), and the integrator alone (the
+//! floor); each on the first step of a copy of the 16-step world (as criterion and the browser
+//! time it) and on a running world (a copy that has stepped `WARM` times on the same pool, as the
+//! app steps it).
+//! Prints the medians and ratios and writes them to `turns.json` in cargo's target folder, for
+//! `npm run bench` (scripts/bench-browser.mjs). Run with `cargo bench --features threads --bench
+//! turns`.
+
+use octofield::{Scene, World};
+use pools::{Pool, on, pool};
+use std::time::Instant;
+
+mod pools;
+
+const ROUNDS: usize = 100;
+
+/// Steps a running world's copy takes before the one timed. On the development machine (a
+/// virtual machine) a copy's steps got cheaper for several steps after it was made, 1.75 ms for
+/// the first, 1.05 after one and 0.87 after six, on one thread; eight stay clear of the Morton
+/// re-sort at step 32.
+const WARM: usize = 8;
+
+/// The benchmark world with the guard on or off, stepped 16 times.
+fn world(guard: bool) -> World {
+    let mut scene = Scene::benchmark();
+    scene.step.guard = guard;
+    let mut world = World::from_scene(&scene).expect("the benchmark scene builds");
+    for _ in 0..16 {
+        world.step();
+    }
+    world
+}
+
+/// Milliseconds `f` took.
+fn timed(f: impl FnOnce()) -> f64 {
+    let start = Instant::now();
+    f();
+    start.elapsed().as_secs_f64() * 1e3
+}
+
+fn median(mut times: Vec<f64>) -> f64 {
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+/// One step of a copy of `world` on `pool`, after `warm` steps of the copy on the same pool.
+fn step(world: &World, pool: &Pool, warm: usize) -> f64 {
+    let mut copy = world.clone();
+    for _ in 0..warm {
+        on(pool, || copy.step());
+    }
+    timed(|| on(pool, || copy.step()))
+}
+
+/// The integrator alone over a copy of `world`'s particles, after `warm` passes.
+fn floor(world: &World, pool: &Pool, warm: usize) -> f64 {
+    let mut particles = world.particles().clone();
+    for _ in 0..warm {
+        on(pool, || world.integrate_only(&mut particles));
+    }
+    timed(|| on(pool, || world.integrate_only(&mut particles)))
+}
+
+fn main() {
+    let (guarded, unguarded) = (world(true), world(false));
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let (one, all) = (pool(1), pool(threads));
+    let threaded = cfg!(feature = "threads");
+    let names = ["on", "off", "on_all_threads", "floor"];
+    let mut json = Vec::new();
+    for (label, warm) in [("first", 0), ("running", WARM)] {
+        let mut times: [Vec<f64>; 4] = Default::default();
+        for _ in 0..ROUNDS {
+            times[0].push(step(&guarded, &one, warm));
+            times[1].push(step(&unguarded, &one, warm));
+            if threaded {
+                times[2].push(step(&guarded, &all, warm));
+            }
+            times[3].push(floor(&guarded, &one, warm));
+        }
+        let [on, off, on_all, floor] = times.map(|t| (!t.is_empty()).then(|| median(t)));
+        let (on, off, floor) = (on.unwrap(), off.unwrap(), floor.unwrap());
+        let speedup = on_all.map(|all| on / all);
+        println!(
+            "{label:>8} step: guard on {on:.3} ms, off {off:.3} ms (price {:.3}); integrator alone \
+             {floor:.3} ms (step over it {:.2}); {threads} threads {} ({} x)",
+            on / off,
+            on / floor,
+            on_all.map_or("not built".into(), |t| format!("{t:.3} ms")),
+            speedup.map_or("-".into(), |s| format!("{s:.2}")),
+        );
+        let ms = [Some(on), Some(off), on_all, Some(floor)];
+        let ms: Vec<String> = names
+            .iter()
+            .zip(ms)
+            .map(|(n, t)| format!("\"{n}\": {}", t.map_or("null".into(), |t| t.to_string())))
+            .collect();
+        json.push(format!(
+            "\"{label}\": {{ {}, \"guard_price\": {}, \"step_over_floor\": {}, \"threads_speedup\": {} }}",
+            ms.join(", "),
+            on / off,
+            on / floor,
+            speedup.map_or("null".into(), |s| s.to_string()),
+        ));
+    }
+    let target = std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into());
+    let file = std::path::Path::new(&target).join("turns.json");
+    let text = format!(
+        "{{ \"rounds\": {ROUNDS}, \"threads\": {threads}, {} }}\n",
+        json.join(", ")
+    );
+    std::fs::write(&file, text).unwrap_or_else(|e| panic!("writing {}: {e}", file.display()));
+    println!("written to {}", file.display());
+}
