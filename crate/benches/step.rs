@@ -10,27 +10,17 @@
 
 use criterion::BatchSize::PerIteration;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use octofield::{Scene, World};
+use octofield::Scene;
 use pools::{on, pool};
 use std::hint::black_box;
 
 mod pools;
-
-/// The benchmark world with the guard on or off, stepped 16 times.
-fn world(guard: bool) -> World {
-    let mut scene = Scene::benchmark();
-    scene.step.guard = guard;
-    let mut world = World::from_scene(&scene).expect("the benchmark scene builds");
-    for _ in 0..16 {
-        world.step();
-    }
-    world
-}
+mod worlds;
 
 fn step(c: &mut Criterion) {
     let scene = Scene::benchmark();
-    let world = world(true);
-    let unguarded = self::world(false);
+    let world = worlds::benchmark(true);
+    let unguarded = worlds::benchmark(false);
     let one = pool(1);
     let mut group = c.benchmark_group("world");
     group.sample_size(30);

@@ -4,7 +4,7 @@
 //! dense grid's.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use octofield::tree::Allowance;
+use octofield::tree::{Allowance, Lists};
 use octofield::{Octree, Scene, World};
 use pools::{on, pool};
 use std::hint::black_box;
@@ -32,8 +32,8 @@ fn tree(c: &mut Criterion) {
     // As the world builds a terrain's tree: its leaves' counts only (its heightfield answers
     // the exact questions); an object's tree lists its leaves' pieces too.
     let build = || {
-        Octree::build_counted_within(black_box(mesh), &scene.tree, Allowance::MAX, &mut |_| {})
-            .unwrap()
+        let (tree, counts) = (&scene.tree, Lists::CountsOnly);
+        Octree::build_within(black_box(mesh), tree, Allowance::MAX, counts, &mut |_| {}).unwrap()
     };
     let listed = || Octree::build(black_box(mesh), &scene.tree).unwrap();
     let one = pool(1);

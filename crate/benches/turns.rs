@@ -9,11 +9,12 @@
 //! `npm run bench` (scripts/bench-browser.mjs). Run with `cargo bench --features threads --bench
 //! turns`.
 
-use octofield::{Scene, World};
+use octofield::World;
 use pools::{Pool, on, pool};
 use std::time::Instant;
 
 mod pools;
+mod worlds;
 
 const ROUNDS: usize = 100;
 
@@ -22,17 +23,6 @@ const ROUNDS: usize = 100;
 /// the first, 1.05 after one and 0.87 after six, on one thread; eight stay clear of the Morton
 /// re-sort at step 32.
 const WARM: usize = 8;
-
-/// The benchmark world with the guard on or off, stepped 16 times.
-fn world(guard: bool) -> World {
-    let mut scene = Scene::benchmark();
-    scene.step.guard = guard;
-    let mut world = World::from_scene(&scene).expect("the benchmark scene builds");
-    for _ in 0..16 {
-        world.step();
-    }
-    world
-}
 
 /// Milliseconds `f` took.
 fn timed(f: impl FnOnce()) -> f64 {
@@ -65,7 +55,7 @@ fn floor(world: &World, pool: &Pool, warm: usize) -> f64 {
 }
 
 fn main() {
-    let (guarded, unguarded) = (world(true), world(false));
+    let (guarded, unguarded) = (worlds::benchmark(true), worlds::benchmark(false));
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let (one, all) = (pool(1), pool(threads));
     let threaded = cfg!(feature = "threads");

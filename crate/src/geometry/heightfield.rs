@@ -434,17 +434,24 @@ mod tests {
         assert!(!clear(v(0.5, 9.0, 0.5), v(f32::NAN, 9.0, 0.5)));
     }
 
+    /// A bumpy 9 x 9 grid of spacing 1 off the origin (heights from 0 to 3 drawn from `rng`),
+    /// and its corner.
+    fn bumpy(rng: &mut crate::rng::Rng) -> (Heightfield, Vec2) {
+        let heights: Vec<f32> = (0..81).map(|_| rng.range(0.0, 3.0)).collect();
+        let origin = Vec2::new(-3.0, 2.0);
+        let hf = Heightfield::from_fn(origin, 8.0, 9, |x, z| {
+            heights[((z - origin.y).round() as usize) * 9 + (x - origin.x).round() as usize]
+        });
+        (hf, origin)
+    }
+
     #[test]
     fn a_segment_clear_above_meets_no_terrain_triangle() {
         // A bumpy 9 x 9 grid off the origin, and segments in and around it, up to one and a half
         // cells long: every one that `clear_above` settles is checked against every triangle of
         // the mesh, exactly and in f64, independently of the ceilings.
         let mut rng = crate::rng::Rng::new(7);
-        let heights: Vec<f32> = (0..81).map(|_| rng.range(0.0, 3.0)).collect();
-        let origin = Vec2::new(-3.0, 2.0);
-        let hf = Heightfield::from_fn(origin, 8.0, 9, |x, z| {
-            heights[((z - origin.y).round() as usize) * 9 + (x - origin.x).round() as usize]
-        });
+        let (hf, origin) = bumpy(&mut rng);
         let mesh = hf.mesh().unwrap();
         let triangles: Vec<Triangle> = mesh.triangles().collect();
         let (mut settled, mut meeting) = (0, 0);
@@ -491,11 +498,7 @@ mod tests {
         // under a segment must find what a search of every triangle finds, and every segment
         // from above the surface to below it (by `height_at`, independently) must enter.
         let mut rng = crate::rng::Rng::new(11);
-        let heights: Vec<f32> = (0..81).map(|_| rng.range(0.0, 3.0)).collect();
-        let origin = Vec2::new(-3.0, 2.0);
-        let hf = Heightfield::from_fn(origin, 8.0, 9, |x, z| {
-            heights[((z - origin.y).round() as usize) * 9 + (x - origin.x).round() as usize]
-        });
+        let (hf, origin) = bumpy(&mut rng);
         let triangles: Vec<Triangle> = hf.mesh().unwrap().triangles().collect();
         let slack = 40.0 * f32::EPSILON * 8.0;
         let (mut entering, mut through) = (0, 0);

@@ -151,10 +151,13 @@ struct Shared<'a, P: Primitive> {
 }
 
 /// Whether a tree's surface leaves list their pieces (`runs`): every tree's do but the
-/// terrain's, whose exact questions its heightfield answers, so that it keeps only each leaf's
-/// count and its build neither copies nor reorders the lists.
+/// terrain's, whose exact questions its heightfield answers (`Heightfield::first_entry`,
+/// `first_contact`, `height_at`), so that it keeps only each leaf's count and its build neither
+/// copies nor reorders the lists (they were 3.4 of the 4.8 MiB of the benchmark terrain's tree).
+/// A tree of counts has `lists_pieces` false, its queries of pieces find none, and it takes
+/// nothing of the allowance's pieces.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Lists {
+pub enum Lists {
     Kept,
     CountsOnly,
 }

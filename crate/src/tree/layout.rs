@@ -19,7 +19,7 @@
 //! a leaf as a range of one primitive list, but without reordering the mesh). Both live in
 //! `Tree::runs` (`runs.rs`), which a tree whose exact questions something else answers (the
 //! terrain's: its heightfield) does without, keeping each leaf's count in a byte
-//! (`Octree::build_counted_within`).
+//! (`Lists::CountsOnly`).
 //!
 //! ```text
 //! bit 31      30         29..0

@@ -13,7 +13,7 @@ mod layout;
 mod query;
 mod runs;
 
-use build::Lists;
+pub use build::Lists;
 pub use explain::NodeView;
 pub use query::{Hit, KnownLeaf, Leaf, LeafInfo, LeafKeeper, Located, NodeInfo};
 
@@ -260,36 +260,21 @@ impl Octree {
         params: &TreeParams,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
-        Self::build_within(mesh, params, Allowance::MAX, progress)
+        Self::build_within(mesh, params, Allowance::MAX, Lists::Kept, progress)
     }
 
     /// As `build_with_progress`, refusing to make more nodes or piece entries than `allowance`
     /// (at most `Allowance::MAX`): a scene's trees share one allowance, so that no scene can
-    /// exhaust memory.
+    /// exhaust memory. `lists` says whether its surface leaves list their pieces.
     pub fn build_within(
         mesh: &Mesh,
         params: &TreeParams,
         allowance: Allowance,
+        lists: Lists,
         progress: &mut dyn FnMut(f32),
     ) -> Result<Self, TreeError> {
         let triangles: Vec<Triangle> = mesh.triangles().collect();
-        Self::from_primitives(&triangles, params, allowance, Lists::Kept, progress)
-    }
-
-    /// As `build_within`, keeping of each surface leaf only how many pieces it holds, not which
-    /// (`lists_pieces` is false, and the queries of pieces find none): for a mesh whose exact
-    /// questions something else answers. The terrain's are its heightfield's
-    /// (`Heightfield::first_entry`, `first_contact`, `height_at`), and the lists were most of
-    /// its tree's memory (3.4 of 4.8 MiB on the benchmark terrain); its build skips copying and
-    /// reordering them too. Such a tree takes nothing of the allowance's pieces.
-    pub fn build_counted_within(
-        mesh: &Mesh,
-        params: &TreeParams,
-        allowance: Allowance,
-        progress: &mut dyn FnMut(f32),
-    ) -> Result<Self, TreeError> {
-        let triangles: Vec<Triangle> = mesh.triangles().collect();
-        Self::from_primitives(&triangles, params, allowance, Lists::CountsOnly, progress)
+        Self::from_primitives(&triangles, params, allowance, lists, progress)
     }
 }
 
@@ -357,7 +342,7 @@ impl<P: Primitive> Tree<P> {
     }
 
     /// How many entries the surface leaves' piece lists have (a piece once per leaf it is in);
-    /// none in a tree that only counts them (`build_counted_within`).
+    /// none in a tree that only counts them (`Lists::CountsOnly`).
     pub fn piece_entries(&self) -> usize {
         self.runs.entries()
     }
@@ -419,7 +404,7 @@ impl<P: Primitive> Tree<P> {
 
     /// The pieces that overlap a cell, by brute force over `primitives` (the ones the tree was
     /// built from). For the teaching view, which shows which segments gave a cell its direction,
-    /// and the inspector over a tree that keeps no lists (`build_counted_within`).
+    /// and the inspector over a tree that keeps no lists (`Lists::CountsOnly`).
     pub fn pieces_in<Q: Borrow<P>>(
         &self,
         cell: Cell,

@@ -127,7 +127,7 @@ mod tests {
         // The benchmark's terrain, both ways, as the world builds it and (leaves of hundreds of
         // pieces at max depth 4) shallow: the same slots, and every node's count the length of
         // the listing tree's run, for about a byte a node instead of the lists.
-        use crate::tree::{Allowance, Octree};
+        use crate::tree::{Allowance, Lists, Octree};
         let world = crate::World::from_scene(&crate::Scene::benchmark()).expect("builds");
         let mesh = world.terrain_mesh();
         let shallow = TreeParams {
@@ -136,7 +136,8 @@ mod tests {
         };
         for params in [world.scene().tree, shallow] {
             let listed = Octree::build(mesh, &params).expect("builds");
-            let counted = Octree::build_counted_within(mesh, &params, Allowance::MAX, &mut |_| {})
+            let counts = Lists::CountsOnly;
+            let counted = Octree::build_within(mesh, &params, Allowance::MAX, counts, &mut |_| {})
                 .expect("builds");
             assert!(listed.lists_pieces() && !counted.lists_pieces());
             assert_eq!(listed.slots, counted.slots);

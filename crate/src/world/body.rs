@@ -7,7 +7,7 @@ use super::FieldObject;
 use crate::geometry::{GeometryError, Mesh, Pose, Triangle};
 use crate::scene::ObjectSpec;
 use crate::scene::limits::MAX_TRIANGLES;
-use crate::tree::{Allowance, MAX_NODES, MAX_PIECES, Octree, TreeError};
+use crate::tree::{Allowance, Lists, MAX_NODES, MAX_PIECES, Octree, TreeError};
 use glam::{Quat, Vec3};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -125,7 +125,8 @@ impl Body {
             name: spec.name.clone(),
             source,
         };
-        let tree = Octree::build_within(&field_mesh, &spec.tree, budget.trees, progress)
+        let lists = Lists::Kept;
+        let tree = Octree::build_within(&field_mesh, &spec.tree, budget.trees, lists, progress)
             .map_err(tree_error)?;
         budget.charge(&tree).map_err(tree_error)?;
         let pose = Pose::new(spec.rotation, spec.position);

@@ -9,7 +9,7 @@ use super::{Body, BodyError, FieldObject, MeshLibrary, Particles, Scratch, World
 use crate::field::FieldSet;
 use crate::geometry::{Heightfield, Mesh, Pose};
 use crate::scene::{ObjectSpec, Scene};
-use crate::tree::{Octree, TreeParams};
+use crate::tree::{Lists, Octree, TreeParams};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -218,7 +218,8 @@ fn terrain_tree(
     progress: &mut Weighted,
 ) -> Result<Octree, WorldError> {
     // Its exact questions are the heightfield's, so its leaves need no lists.
-    let tree = Octree::build_counted_within(mesh, params, budget.trees, &mut progress.next())?;
+    let (trees, counts) = (budget.trees, Lists::CountsOnly);
+    let tree = Octree::build_within(mesh, params, trees, counts, &mut progress.next())?;
     budget.charge(&tree)?;
     Ok(tree)
 }

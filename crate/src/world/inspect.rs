@@ -345,7 +345,7 @@ impl World {
 }
 
 /// The pieces whose normals gave `cell` its direction: from the leaves' lists, or for a tree
-/// that keeps none (the terrain's, `Octree::build_counted_within`) by brute force over its
+/// that keeps none (the terrain's, `Lists::CountsOnly`) by brute force over its
 /// mesh, about a millisecond for the benchmark's 130,050 triangles.
 fn pieces_under(field: &FieldObject, cell: Cell) -> Vec<u32> {
     let tree = field.tree();

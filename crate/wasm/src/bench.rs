@@ -1,5 +1,5 @@
 use glam::Vec3;
-use octofield::tree::Allowance;
+use octofield::tree::{Allowance, Lists};
 use octofield::{Mesh, Octree, Scene, World};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -63,10 +63,12 @@ impl BenchTerrain {
     /// returns its leaf count.
     #[wasm_bindgen(js_name = buildTree)]
     pub fn build_tree(&self) -> Result<usize, JsError> {
-        let tree = Octree::build_counted_within(
+        let counts = Lists::CountsOnly;
+        let tree = Octree::build_within(
             &self.mesh,
             &self.scene.tree,
             Allowance::MAX,
+            counts,
             &mut |_| {},
         )?;
         Ok(tree.leaf_count())
