@@ -122,8 +122,8 @@ const UNPLACED: u32 = u32::MAX;
 
 /// A particle's leaf, kept from one step to the next: its force and its cell, as the range of
 /// finest-cell coordinates it covers. Most particles are in the same leaf after a step as
-/// before it (92 % of the benchmark's), and those find their force by two compares a axis of
-/// the point's unrounded cell coordinates with that range, instead of rounding them and
+/// before it (over 90 % of the benchmark's), and those find their force by two compares an axis
+/// of the point's unrounded cell coordinates with that range, instead of rounding them and
 /// descending (`LeafKeeper::keep`); it also tells the guard that a particle stayed in one empty
 /// leaf, which it cannot have left through a surface.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -220,9 +220,9 @@ impl Mover<'_> {
     /// one kept, which the last step found where the particle is now). With `GUARD`, in a scene
     /// with objects, where each started in each object but the terrain, for `settle`; in a
     /// scene of the terrain alone, the terrain's quick tests right here: a particle that stayed
-    /// in one empty leaf cannot have crossed it (92 % of the benchmark's), one that kept above
-    /// the highest vertex around neither (`Clearance::clear_above`, asked only of the rest), and
-    /// only what is left goes into `pending`.
+    /// in one empty leaf cannot have crossed it (over 90 % of the benchmark's), one that kept
+    /// above the highest vertex around neither (`Clearance::clear_above`, asked only of the
+    /// rest), and only what is left goes into `pending`.
     #[inline(always)]
     fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
