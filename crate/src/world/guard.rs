@@ -16,11 +16,10 @@
 //!   never held in. Most particles never get that far, settled by a test of a few instructions
 //!   made right after the field's pass over their chunk: over the terrain, one that stayed in
 //!   one empty leaf of its tree (which the step keeps for every particle, `KnownLeaf`), or a
-//!   segment that moves less than a grid cell
-//!   and stays above the highest vertex of the cells around it cannot meet it
-//!   (`Clearance::clear_above`; the benchmark's blanket, which rests on the terrain, is nearly
-//!   all settled so); past another object, one that stays inside the empty leaf it started in
-//!   (`Octree::in_same_leaf`) or whose box misses the object's pieces.
+//!   segment that moves less than a grid cell and stays above the highest vertex of the cells
+//!   around it cannot meet it (`Clearance::clear_above`; the benchmark's blanket, which rests on
+//!   the terrain, is nearly all settled so); past another object, one that stays inside the
+//!   empty leaf it started in (`Octree::in_same_leaf`) or whose box misses the object's pieces.
 //! - **Moving objects.** A body's new pose is checked exactly against the terrain and every
 //!   other object's surface; on a contact the turn gives way first (attitude is outside the
 //!   collision scheme, as the paper says), then the move is shortened by bisection to the last
@@ -195,9 +194,9 @@ pub(crate) fn particle(
     entered
 }
 
-/// Puts a particle that entered `object`'s surface (`entry`, on its way `segment` in the
-/// object's frame from `from` in the world) back `MARGIN` in front of it, and takes its
-/// velocity into the surface away.
+/// Puts a particle that entered `object`'s surface (`entry`, on its way from `from_local` to
+/// `to_local` in the object's frame; `from` is where it started in the world) back `MARGIN` in
+/// front of it, and takes its velocity into the surface away.
 fn stop(
     object: &FieldObject,
     motion: &Motion,
