@@ -220,9 +220,12 @@ impl Mover<'_> {
     /// one kept, which the last step found where the particle is now). With `GUARD`, in a scene
     /// with objects, where each started in each object but the terrain, for `settle`; in a
     /// scene of the terrain alone, the terrain's quick tests right here: a particle that stayed
-    /// in one empty leaf cannot have crossed it (over 90 % of the benchmark's), one that kept
-    /// above the highest vertex around neither (`Clearance::clear_above`, asked only of the
-    /// rest), and only what is left goes into `pending`.
+    /// in one empty leaf cannot have crossed it (over 90 % of the benchmark's), and of the rest,
+    /// which go into `pending`, one that kept above the highest vertex around neither
+    /// (`Clearance::clear_above`). That test waits for the end of the loop, over the few in
+    /// `pending`: in the loop, its table and constants took registers the loop needs, and the
+    /// guarded step of the benchmark took 0.76 ms instead of 0.71 (medians of 50 running steps,
+    /// one process each, in turns; 0.645 with the guard off).
     #[inline(always)]
     fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
@@ -243,7 +246,6 @@ impl Mover<'_> {
             chunk.starts.resize(positions.len(), Vec3::ZERO);
         }
         chunk.pending.clear();
-        let ground = self.ground.clearance();
         let (fields, h, damping) = (self.fields, self.h, self.damping);
         let particles = positions.iter_mut().zip(velocities).zip(leaves);
         for (i, ((p, v), known)) in particles.enumerate() {
@@ -269,11 +271,18 @@ impl Mover<'_> {
             }
             integrate::advance(p, v, a, h, damping);
             let stayed = terrain.keep(known, *p);
-            // The terrain's quick tests: it stayed in one empty leaf, or above the surface.
-            let clear = || stayed && known.is_inside() && !known.surface();
-            if GUARD && !OBJECTS && !(clear() || ground.clear_above(from, *p)) {
+            // The terrain's first quick test: it stayed in one empty leaf.
+            let clear = stayed && known.is_inside() && !known.surface();
+            if GUARD && !OBJECTS && !clear {
                 chunk.pending.push((i as u32, from));
             }
+        }
+        if GUARD && !OBJECTS {
+            let ground = self.ground.clearance();
+            let positions = &*positions;
+            chunk
+                .pending
+                .retain(|&(i, from)| !ground.clear_above(from, positions[i as usize]));
         }
     }
 
