@@ -15,7 +15,7 @@ mod runs;
 
 pub use build::Lists;
 pub use explain::NodeView;
-pub use query::{Hit, KnownLeaf, Leaf, LeafInfo, LeafKeeper, Located, NodeInfo};
+pub use query::{Descent, Hit, KnownLeaf, Leaf, LeafInfo, LeafKeeper, Located, NodeInfo};
 
 use crate::geometry::{Aabb, Mesh, Polyline, Primitive, Segment, Triangle, Vector};
 use glam::Vec2;

@@ -124,7 +124,7 @@ const UNPLACED: u32 = u32::MAX;
 /// finest-cell coordinates it covers. Most particles are in the same leaf after a step as
 /// before it (over 90 % of the benchmark's), and those find their force by two compares an axis
 /// of the point's unrounded cell coordinates with that range, instead of rounding them and
-/// descending (`LeafKeeper::keep`); it also tells the guard that a particle stayed in one empty
+/// descending (`LeafKeeper::holds`); it also tells the guard that a particle stayed in one empty
 /// leaf, which it cannot have left through a surface.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct KnownLeaf<V> {
@@ -213,30 +213,78 @@ pub struct LeafKeeper<'a, P: Primitive> {
 
 impl<P: Primitive> LeafKeeper<'_, P> {
     /// Whether `point` lies in the leaf `known` (found in this tree, as `Tree::known_leaf`
-    /// finds it), or outside the volume as `known` was; if not, `known` becomes the leaf at
-    /// `point`, by a descent. Exactly as `known_leaf(point)` would find it: a point whose
+    /// finds it): exactly when `known_leaf(point)` would find that leaf, since a point whose
     /// unrounded coordinates `t` are in `lo <= t < lo + side` on every axis rounds into the
-    /// leaf's cell (a point on the far face of the volume, which belongs to the last cell, is
-    /// found by the descent).
+    /// leaf's cell. Never for a point on the far face of the volume (which belongs to the last
+    /// cell), nor for `known` outside the volume: `find_all` finds those.
     #[inline(always)]
-    pub fn keep(&self, known: &mut KnownLeaf<P::V>, point: P::V) -> bool {
+    pub fn holds(&self, known: &KnownLeaf<P::V>, point: P::V) -> bool {
         let t = self.grid.unrounded(point);
         let mut inside = true;
         for a in 0..P::V::DIM {
             let (t, lo) = (t.axis(a), known.lo.axis(a));
             inside &= (t >= lo) & (t < lo + known.side);
         }
-        if inside {
-            return true;
-        }
-        let Some(c) = self.grid.coords(point) else {
-            let stayed = !known.is_inside();
-            *known = KnownLeaf::outside();
-            return stayed;
-        };
-        *known = self.tree.known_at(c);
-        false
+        inside
     }
+
+    /// Makes `leaves[i]` the leaf at `points[i]` for every `i` in `which`, as `known_leaf`
+    /// finds it, by descents made side by side: each round takes every descent still under way
+    /// one level down, so that their loads from memory overlap, where a descent alone waits
+    /// for each level's load before it can ask for the next (on the benchmark, the ~3,300
+    /// particles a step that leave their leaf took a quarter of the step, descending one by
+    /// one). `under_way` is scratch.
+    pub fn find_all(
+        &self,
+        which: &[u32],
+        points: &[P::V],
+        leaves: &mut [KnownLeaf<P::V>],
+        under_way: &mut Vec<Descent>,
+    ) {
+        let tree = self.tree;
+        let max_depth = tree.params.max_depth;
+        under_way.clear();
+        for &i in which {
+            match self.grid.coords(points[i as usize]) {
+                Some(c) => {
+                    let (slot, depth) = tree.jump.start(&c, P::V::DIM, max_depth);
+                    under_way.push(Descent {
+                        c,
+                        slot,
+                        depth,
+                        particle: i,
+                    });
+                }
+                None => leaves[i as usize] = KnownLeaf::outside(),
+            }
+        }
+        while !under_way.is_empty() {
+            under_way.retain_mut(|d| {
+                if is_leaf(d.slot) {
+                    leaves[d.particle as usize] = tree.known_from(&d.c, d.slot, d.depth);
+                    return false;
+                }
+                let shift = (max_depth - d.depth - 1) as u32;
+                let mut child = 0;
+                for (a, c) in d.c.iter().enumerate().take(P::V::DIM) {
+                    child |= ((c >> shift) & 1) << a;
+                }
+                d.slot = tree.slots[child_position(d.slot, P::V::CHILDREN, child as usize)];
+                d.depth += 1;
+                true
+            });
+        }
+    }
+}
+
+/// A descent under way in `LeafKeeper::find_all`: the point's finest coordinates, the slot and
+/// depth reached, and whose leaf it is.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Descent {
+    c: [u32; 3],
+    slot: u32,
+    depth: u8,
+    particle: u32,
 }
 
 impl<P: Primitive> Tree<P> {
@@ -322,7 +370,7 @@ impl<P: Primitive> Tree<P> {
         ))
     }
 
-    /// The leaf at `point` as a particle keeps it from step to step (`LeafKeeper::keep`).
+    /// The leaf at `point` as a particle keeps it from step to step (`LeafKeeper`).
     #[inline]
     pub fn known_leaf(&self, point: P::V) -> KnownLeaf<P::V> {
         match self.finest_coords(point) {
@@ -334,6 +382,11 @@ impl<P: Primitive> Tree<P> {
     #[inline(never)]
     fn known_at(&self, c: [u32; 3]) -> KnownLeaf<P::V> {
         let (slot, depth, _) = self.descend(&c);
+        self.known_from(&c, slot, depth)
+    }
+
+    /// The kept leaf of the leaf with slot `slot` at `depth` over the finest cell `c`.
+    fn known_from(&self, c: &[u32; 3], slot: u32, depth: u8) -> KnownLeaf<P::V> {
         let leaf = self.leaf_from_slot(slot, depth);
         let shift = (self.params.max_depth - depth) as u32;
         let mut lo = P::V::ZERO;
@@ -348,7 +401,7 @@ impl<P: Primitive> Tree<P> {
         }
     }
 
-    /// What keeps particles' leaves from step to step (`LeafKeeper::keep`).
+    /// What keeps particles' leaves from step to step (`LeafKeeper`).
     pub fn leaf_keeper(&self) -> LeafKeeper<'_, P> {
         LeafKeeper {
             grid: self.grid(),

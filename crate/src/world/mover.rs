@@ -8,7 +8,7 @@ use super::guard::{self, Motion};
 use super::{Body, FieldObject, Particles, World, integrate};
 use crate::field::FieldSet;
 use crate::geometry::{Heightfield, Pose, Triangle};
-use crate::tree::{KnownLeaf, Located};
+use crate::tree::{Descent, KnownLeaf, Located};
 use glam::Vec3;
 
 impl World {
@@ -138,6 +138,8 @@ const CHUNK: usize = 4096;
 pub(super) struct Chunk {
     starts: Vec<Vec3>,
     located: Vec<Located>,
+    moved: Vec<u32>,
+    under_way: Vec<Descent>,
     pending: Vec<(u32, Vec3)>,
     here: Vec<Located>,
     crossings: u32,
@@ -216,8 +218,10 @@ impl Mover<'_> {
     }
 
     /// The field's pass over one chunk: each one's acceleration and its move, and its leaf of
-    /// the terrain's tree kept for the next (`LeafKeeper::keep`: the force at the start is the
-    /// one kept, which the last step found where the particle is now). With `GUARD`, in a scene
+    /// the terrain's tree kept for the next (`LeafKeeper`: the force at the start is the one
+    /// kept, which the last step found where the particle is now; a particle the leaf no longer
+    /// holds has its new one found after the loop, side by side with the others, by
+    /// `LeafKeeper::find_all`). With `GUARD`, in a scene
     /// with objects, where each started in each object but the terrain, for `settle`; in a
     /// scene of the terrain alone, the terrain's quick tests right here: a particle that stayed
     /// in one empty leaf cannot have crossed it (over 90 % of the benchmark's), and of the rest,
@@ -246,8 +250,9 @@ impl Mover<'_> {
             chunk.starts.resize(positions.len(), Vec3::ZERO);
         }
         chunk.pending.clear();
+        chunk.moved.clear();
         let (fields, h, damping) = (self.fields, self.h, self.damping);
-        let particles = positions.iter_mut().zip(velocities).zip(leaves);
+        let particles = positions.iter_mut().zip(velocities).zip(leaves.iter());
         for (i, ((p, v), known)) in particles.enumerate() {
             let from = *p;
             if GUARD && OBJECTS {
@@ -270,13 +275,17 @@ impl Mover<'_> {
                 }
             }
             integrate::advance(p, v, a, h, damping);
-            let stayed = terrain.keep(known, *p);
+            let held = terrain.holds(known, *p);
+            if !held {
+                chunk.moved.push(i as u32);
+            }
             // The terrain's first quick test: it stayed in one empty leaf.
-            let clear = stayed && known.is_inside() && !known.surface();
+            let clear = held && known.is_inside() && !known.surface();
             if GUARD && !OBJECTS && !clear {
                 chunk.pending.push((i as u32, from));
             }
         }
+        terrain.find_all(&chunk.moved, positions, leaves, &mut chunk.under_way);
         if GUARD && !OBJECTS {
             let ground = self.ground.clearance();
             let positions = &*positions;

@@ -12,7 +12,7 @@ pub struct Particles {
     pub(crate) positions: Vec<Vec3>,
     pub(crate) velocities: Vec<Vec3>,
     /// Each particle's leaf of the terrain's tree (the one whose id is `leaves_of`, 0 for
-    /// none), kept by the step from one to the next (`LeafKeeper::keep`); found anew for
+    /// none), kept by the step from one to the next (`LeafKeeper`); found anew for
     /// another tree (`know_leaves`), and for a particle that the guard moved.
     pub(crate) leaves: Vec<KnownLeaf<Vec3>>,
     leaves_of: u64,
