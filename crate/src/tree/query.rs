@@ -265,11 +265,7 @@ impl<P: Primitive> LeafKeeper<'_, P> {
                     return false;
                 }
                 let shift = (max_depth - d.depth - 1) as u32;
-                let mut child = 0;
-                for (a, c) in d.c.iter().enumerate().take(P::V::DIM) {
-                    child |= ((c >> shift) & 1) << a;
-                }
-                d.slot = tree.slots[child_position(d.slot, P::V::CHILDREN, child as usize)];
+                d.slot = tree.slots[tree.child_toward(d.slot, &d.c, shift) as usize];
                 d.depth += 1;
                 true
             });
@@ -323,15 +319,22 @@ impl<P: Primitive> Tree<P> {
         let mut at = UNPLACED;
         while !is_leaf(slot) {
             shift -= 1;
-            let mut child = 0;
-            for (a, c) in c.iter().enumerate().take(P::V::DIM) {
-                child |= ((c >> shift) & 1) << a;
-            }
-            at = child_position(slot, P::V::CHILDREN, child as usize) as u32;
+            at = self.child_toward(slot, c, shift);
             slot = self.slots[at as usize];
             depth += 1;
         }
         (slot, depth, at)
+    }
+
+    /// Where in `slots` the child of the internal node `slot` lies that holds the finest cell
+    /// `c`, the child's level `shift` levels above the finest: one bit of each coordinate.
+    #[inline(always)]
+    fn child_toward(&self, slot: u32, c: &[u32; 3], shift: u32) -> u32 {
+        let mut child = 0;
+        for (a, c) in c.iter().enumerate().take(P::V::DIM) {
+            child |= ((c >> shift) & 1) << a;
+        }
+        child_position(slot, P::V::CHILDREN, child as usize) as u32
     }
 
     fn leaf_from_slot(&self, slot: u32, depth: u8) -> Leaf<P::V> {
