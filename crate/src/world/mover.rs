@@ -223,13 +223,12 @@ impl Mover<'_> {
     /// holds has its new one found after the loop, side by side with the others, by
     /// `LeafKeeper::find_all`). With `GUARD`, in a scene
     /// with objects, where each started in each object but the terrain, for `settle`; in a
-    /// scene of the terrain alone, the terrain's quick tests right here: a particle that stayed
-    /// in one empty leaf cannot have crossed it (over 90 % of the benchmark's), and of the rest,
-    /// which go into `pending`, one that kept above the highest vertex around neither
-    /// (`Clearance::clear_above`). That test waits for the end of the loop, over the few in
-    /// `pending`: in the loop, its table and constants took registers the loop needs, and the
-    /// guarded step of the benchmark took 0.76 ms instead of 0.71 (medians of 50 running steps,
-    /// one process each, in turns; 0.645 with the guard off).
+    /// scene of the terrain alone, the terrain's first quick test right here: a particle that
+    /// stayed in one empty leaf cannot have crossed it (over 90 % of the benchmark's); the rest
+    /// go into `pending`, for `settle`. The next test (`Clearance::clear_above`) waits for
+    /// `settle`, over those few: in the loop, its table and constants took registers the loop
+    /// needs, and the guarded step of the benchmark took 0.76 ms instead of 0.71 (medians of 50
+    /// running steps, one process each, in turns; 0.645 with the guard off).
     #[inline(always)]
     fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
@@ -286,19 +285,13 @@ impl Mover<'_> {
             }
         }
         terrain.find_all(&chunk.moved, positions, leaves, &mut chunk.under_way);
-        if GUARD && !OBJECTS {
-            let ground = self.ground.clearance();
-            let positions = &*positions;
-            chunk
-                .pending
-                .retain(|&(i, from)| !ground.clear_above(from, positions[i as usize]));
-        }
     }
 
-    /// The guard's quick tests, after the field's pass: in a scene with objects, for every
-    /// particle, over the terrain its segment kept above the highest vertex around
-    /// (`Clearance::clear_above`) and past every other object (`guard::settled`); then, for
-    /// those left, whether its box misses the terrain's pieces. The others stay in the chunk's
+    /// The guard's quick tests, after the field's pass: over the terrain, whether a particle's
+    /// segment kept above the highest vertex around (`Clearance::clear_above`; in a scene with
+    /// objects for every particle, else for those the pass left in `pending`), and past every
+    /// other object (`guard::settled`); then, for those left, whether its box misses the
+    /// terrain's pieces. The others stay in the chunk's
     /// `pending`, for the exact check (`exact_checks`). With objects, a loop of its own after the
     /// field's, so that the field's loop stays short.
     fn settle<const OBJECTS: bool>(&self, positions: &[Vec3], chunk: &mut Chunk) {
@@ -319,7 +312,9 @@ impl Mover<'_> {
         }
         pending.retain(|&(i, from)| {
             let (i, to) = (i as usize, positions[i as usize]);
-            !(guard::misses(terrain, from, to) && past_others(i, from, to))
+            // With objects, what is here already failed `clear_above` or another object's test.
+            let above = !OBJECTS && ground.clear_above(from, to);
+            !(above || guard::misses(terrain, from, to) && past_others(i, from, to))
         });
         chunk.pending = pending;
     }
