@@ -6,7 +6,7 @@
 //! reaches this module has been checked finite by `Mesh`/`Polyline`.
 
 use super::{Aabb, Vector};
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec3A, Vec3Swizzles};
 
 /// What the tree needs of a primitive.
 pub trait Primitive: Copy + Send + Sync {
@@ -85,37 +85,48 @@ impl Primitive for Triangle {
     }
 
     /// The separating-axis test of Akenine-Möller ("Fast 3D Triangle-Box Overlap Testing", 2001):
-    /// the three box axes, the triangle's plane, and the nine edge-by-axis cross products.
+    /// the three box axes, the triangle's plane, and the nine edge-by-axis cross products. The
+    /// three axes of one edge `e` are tested at once, in SIMD lanes: a vertex's projections on
+    /// `x × e`, `y × e` and `z × e` are the components of `e × v`, each the same product and
+    /// difference as the axis's own dot product, so the test decides as one axis at a time would.
     fn overlaps_box(&self, center: Vec3, half: Vec3) -> bool {
-        let v = [self.0[0] - center, self.0[1] - center, self.0[2] - center];
-        for i in 0..3 {
-            if lo3(v[0][i], v[1][i], v[2][i]) > half[i] || hi3(v[0][i], v[1][i], v[2][i]) < -half[i]
-            {
-                return false;
-            }
-        }
-        let edges = [v[1] - v[0], v[2] - v[1], v[0] - v[2]];
-        let n = edges[0].cross(edges[1]);
-        if n.dot(v[0]).abs() > half.dot(n.abs()) {
+        let c = Vec3A::from(center);
+        let v = self.0.map(|p| Vec3A::from(p) - c);
+        let h = Vec3A::from(half);
+        let (lo, hi) = (lo3a(v[0], v[1], v[2]), hi3a(v[0], v[1], v[2]));
+        if (lo.cmpgt(h) | hi.cmplt(-h)).any() {
             return false;
         }
+        let edges = [v[1] - v[0], v[2] - v[1], v[0] - v[2]];
+        let n = Vec3::from(edges[0].cross(edges[1]));
+        if n.dot(Vec3::from(v[0])).abs() > half.dot(n.abs()) {
+            return false;
+        }
+        // Per lane, the radius `half · |axis|` of the box on that edge's axis.
+        let (h_yxx, h_zzy) = (h.yxx(), h.zzy());
         for e in edges {
-            // The axis unit_i x e for i = x, y, z, written out so no zero components are multiplied.
-            let axes = [
-                Vec3::new(0.0, -e.z, e.y),
-                Vec3::new(e.z, 0.0, -e.x),
-                Vec3::new(-e.y, e.x, 0.0),
-            ];
-            for a in axes {
-                let (p0, p1, p2) = (a.dot(v[0]), a.dot(v[1]), a.dot(v[2]));
-                let r = half.dot(a.abs());
-                if lo3(p0, p1, p2) > r || hi3(p0, p1, p2) < -r {
-                    return false;
-                }
+            let p = v.map(|v| e.cross(v));
+            let a = e.abs();
+            let r = h_yxx * a.zzy() + h_zzy * a.yxx();
+            if (lo3a(p[0], p[1], p[2]).cmpgt(r) | hi3a(p[0], p[1], p[2]).cmplt(-r)).any() {
+                return false;
             }
         }
         true
     }
+}
+
+/// `lo3` and `hi3` lane by lane, as compare-and-select.
+#[inline(always)]
+fn lo3a(a: Vec3A, b: Vec3A, c: Vec3A) -> Vec3A {
+    let ab = Vec3A::select(a.cmplt(b), a, b);
+    Vec3A::select(ab.cmplt(c), ab, c)
+}
+
+#[inline(always)]
+fn hi3a(a: Vec3A, b: Vec3A, c: Vec3A) -> Vec3A {
+    let ab = Vec3A::select(a.cmpgt(b), a, b);
+    Vec3A::select(ab.cmpgt(c), ab, c)
 }
 
 impl Segment {

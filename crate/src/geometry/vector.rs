@@ -142,7 +142,7 @@ impl Vector for Vec3 {
 /// within 0.006° (of the best of the four codes around it, chosen when encoding), and decoding
 /// normalises, so the length is 1 to rounding, as the paper's "normalized" direction asks.
 mod octahedral {
-    use glam::{Vec2, Vec3};
+    use glam::{Vec2, Vec3, Vec4};
 
     /// Steps of a component: codes `0..=2 * STEPS` fit in 15 bits, with -1, 0 and 1 exact.
     const STEPS: u32 = (1 << 14) - 1;
@@ -178,18 +178,31 @@ mod octahedral {
 
     pub(super) fn encode(v: Vec3) -> u32 {
         let f = fold(v) * STEPS as f32 + Vec2::splat(STEPS as f32);
-        // Of the four codes around the point, the one that decodes closest to `v`.
-        let (u0, w0) = (f.x.floor().max(0.0) as u32, f.y.floor().max(0.0) as u32);
-        let mut best = (f32::MAX, 0);
-        for (u, w) in [(u0, w0), (u0 + 1, w0), (u0, w0 + 1), (u0 + 1, w0 + 1)] {
-            let (u, w) = (u.min(2 * STEPS), w.min(2 * STEPS));
-            // The sine of the angle: its cosine is 1 to within f32's precision at these angles.
-            let off = unfold(component(u), component(w)).cross(v).length();
-            if off < best.0 {
-                best = (off, u | w << BITS);
+        // `as` truncates, which is the floor here: the fold's components lie in [-1, 1].
+        let (u0, w0) = (f.x as u32, f.y as u32);
+        // Of the four codes around the point, the one that decodes closest to `v`: the four
+        // decoded side by side in SIMD lanes, each lane with `unfold`'s operations in its order,
+        // so that each candidate is exactly what `decode` gives for it.
+        let top = 2 * STEPS;
+        let us = [u0, u0 + 1, u0, u0 + 1].map(|u| u.min(top));
+        let ws = [w0, w0, w0 + 1, w0 + 1].map(|w| w.min(top));
+        let (u, w) = (Vec4::from(us.map(component)), Vec4::from(ws.map(component)));
+        let z = Vec4::ONE - u.abs() - w.abs();
+        let t = (-z).max(Vec4::ZERO);
+        let toward = |c: Vec4| c - Vec4::select(c.cmpge(Vec4::ZERO), t, -t);
+        let (x, y) = (toward(u), toward(w));
+        let r = (x * x + y * y + z * z).sqrt().recip();
+        let (x, y, z) = (x * r, y * r, z * r);
+        let (cx, cy, cz) = (y * v.z - z * v.y, z * v.x - x * v.z, x * v.y - y * v.x);
+        // The sine of the angle: its cosine is 1 to within f32's precision at these angles.
+        let off = (cx * cx + cy * cy + cz * cz).sqrt().to_array();
+        let mut best = 0;
+        for k in 1..4 {
+            if off[k] < off[best] {
+                best = k;
             }
         }
-        best.1
+        us[best] | ws[best] << BITS
     }
 
     #[inline(always)]
@@ -284,5 +297,43 @@ mod tests {
         let worst = worst_direction_error_degrees(100_000, 5);
         assert!(worst < 0.01, "worst error {worst} degrees");
         println!("worst direction error {worst} degrees");
+    }
+
+    /// The angle between `v` and what `code` decodes to, in f64 so that its rounding is not
+    /// the encoder's.
+    fn angle(v: Vec3, code: u32) -> f64 {
+        let (a, b) = (v.as_dvec3(), Vec3::decode_unit(code).as_dvec3());
+        a.cross(b).length().atan2(a.dot(b))
+    }
+
+    #[test]
+    fn a_direction_gets_the_nearest_of_the_codes_beside_its_own() {
+        let mut rng = Rng::new(9);
+        let mask = (1 << 15) - 1;
+        for _ in 0..200_000 {
+            let v = Vec3::new(
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+            )
+            .normalize_or_zero();
+            if v == Vec3::ZERO {
+                continue;
+            }
+            let code = v.encode_unit();
+            let (u, w) = (code & mask, code >> 15);
+            let chosen = angle(v, code);
+            for (du, dw) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+                let (nu, nw) = (u as i32 + du, w as i32 + dw);
+                if (0..=2 * ((1 << 14) - 1)).contains(&nu)
+                    && (0..=2 * ((1 << 14) - 1)).contains(&nw)
+                {
+                    let other = angle(v, nu as u32 | (nw as u32) << 15);
+                    // Within f32's precision of the sine the encoder compares (1e-7 radians,
+                    // against codes 1e-4 apart).
+                    assert!(chosen <= other + 1e-7, "{v}: {chosen} against {other}");
+                }
+            }
+        }
     }
 }
