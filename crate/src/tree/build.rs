@@ -340,10 +340,13 @@ impl<'a, P: Primitive> Builder<'a, P> {
         let children = P::V::CHILDREN;
         let child_half = half * 0.5;
         let all = (1u32 << children) - 1;
-        self.masks.clear();
-        for k in items.clone() {
-            let i = self.scratch[k] as usize;
-            let b = &self.shared.bounds[i];
+        let shared = self.shared;
+        // Out of `self` while it is filled, so that its length stays in a register.
+        let mut masks = std::mem::take(&mut self.masks);
+        masks.clear();
+        masks.extend(self.scratch[items.clone()].iter().map(|&i| {
+            let i = i as usize;
+            let b = &shared.bounds[i];
             // Which children the piece's bounds reach, from where they lie against the mid planes.
             let mut mask = all;
             // Branch-free: float compares on terrain data mispredict.
@@ -356,7 +359,7 @@ impl<'a, P: Primitive> Builder<'a, P> {
             // inside the cell lies in that child. Only pieces that straddle need a closer look:
             // a child holding one of the piece's corners overlaps it; the rest get the exact test.
             if !mask.is_power_of_two() {
-                let p = &self.shared.primitives[i];
+                let p = &shared.primitives[i];
                 let mut m = mask & !corner_children(p.corners(), mid, half);
                 while m != 0 {
                     let c = m.trailing_zeros() as usize;
@@ -366,32 +369,35 @@ impl<'a, P: Primitive> Builder<'a, P> {
                     }
                 }
             }
-            self.masks.push(mask as u8);
-        }
+            mask as u8
+        }));
         let mut counts = [0usize; 8];
-        for &m in &self.masks {
+        for &m in &masks {
             for (c, count) in counts.iter_mut().enumerate().take(children) {
                 *count += (m >> c & 1) as usize;
             }
         }
+        let base = self.scratch.len();
         let mut lists: [Range<usize>; 8] = Default::default();
-        let mut at = self.scratch.len();
+        let mut at = 0;
         for c in 0..children {
-            lists[c] = at..at + counts[c];
+            lists[c] = base + at..base + at + counts[c];
             at += counts[c];
         }
-        self.scratch.resize(at, 0);
-        let mut cursor: [usize; 8] = std::array::from_fn(|c| lists[c].start);
-        for (k, &m) in items.zip(&self.masks) {
-            let piece = self.scratch[k];
+        self.scratch.resize(base + at, 0);
+        // The lists lie behind `items`: the one is read while the other is written.
+        let (read, write) = self.scratch.split_at_mut(base);
+        let mut cursor: [usize; 8] = std::array::from_fn(|c| lists[c].start - base);
+        for (&piece, &m) in read[items].iter().zip(&masks) {
             let mut m = m;
             while m != 0 {
                 let c = m.trailing_zeros() as usize;
                 m &= m - 1;
-                self.scratch[cursor[c]] = piece;
+                write[cursor[c]] = piece;
                 cursor[c] += 1;
             }
         }
+        self.masks = masks;
         lists
     }
 
