@@ -266,7 +266,8 @@ try {
   console.log(
     `\nthe app, dropping a 1,000,000-triangle .glb: ${((drop.importMs + drop.fieldMs) / 1000).toFixed(2)} s from the drop to its field ` +
       `built and the object in the scene (reading and importing ${(drop.importMs / 1000).toFixed(2)} s, the field ` +
-      `${(drop.fieldMs / 1000).toFixed(2)} s; target under 2 s); meanwhile the page's thread was never busy for more ` +
+      `${(drop.fieldMs / 1000).toFixed(2)} s, of which the worker's build of the scene with it ${(drop.buildMs / 1000).toFixed(2)} s; ` +
+      `target under 2 s); meanwhile the page's thread was never busy for more ` +
       `than ${drop.longestTask.toFixed(0)} ms at a time, the longest gap between drawn frames (a software renderer ` +
       `sharing two cores with the build) was ${drop.longest.toFixed(0)} ms; progress shown: ${drop.sawProgress}`,
   );

@@ -100,7 +100,7 @@ export class Intake implements LinkedModels {
         return;
       }
       const doneAt = performance.now();
-      this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, doneAt };
+      this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, buildMs: this.runtime.lastBuildMs, doneAt };
       const skipped = summary.skipped.length > 0 ? ` Skipped: ${summary.skipped.join('; ')}` : '';
       this.messages.info(
         `Added ${display}: ${summary.triangles.toLocaleString('en')} triangles, as ${this.options.moving ? 'a moving object' : 'an obstacle'}.${skipped}`,

@@ -103,6 +103,9 @@ export class Runtime {
   readonly view: ViewSettings = { ...DEFAULT_VIEW };
 
   private current: Scene | null = null;
+  /** How long the worker took to build the last scene it loaded, in milliseconds (its own
+   * clock: not the page's time to show it). */
+  lastBuildMs = 0;
   private volume = new THREE.Box3();
   private latest: ShownStats | null = null;
   private recycled: Float32Array | null = null;
@@ -158,6 +161,7 @@ export class Runtime {
       const loaded = await this.engine.load(JSON.stringify(scene), fresh, (f) => {
         if (performance.now() - started > 100) this.events.progress?.(f);
       });
+      this.lastBuildMs = loaded.buildMs;
       await this.accept(loaded, camera);
     } finally {
       this.events.progress?.(null);

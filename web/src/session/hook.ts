@@ -9,7 +9,10 @@ import type { InspectorReport } from '../view3d/inspector';
  * it was done (`performance.now()`). */
 export interface ModelTiming {
   importMs: number;
+  /** From the model imported until its object is in the scene, on the page's clock. */
   fieldMs: number;
+  /** Of `fieldMs`, the worker's build of the scene with the object (its field among it). */
+  buildMs: number;
   doneAt: number;
 }
 
