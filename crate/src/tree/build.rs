@@ -379,15 +379,17 @@ impl<'a, P: Primitive> Builder<'a, P> {
         }
         let base = self.scratch.len();
         let mut lists: [Range<usize>; 8] = Default::default();
+        // Where each child's list starts behind `base`.
+        let mut cursor = [0usize; 8];
         let mut at = 0;
         for c in 0..children {
+            cursor[c] = at;
             lists[c] = base + at..base + at + counts[c];
             at += counts[c];
         }
         self.scratch.resize(base + at, 0);
         // The lists lie behind `items`: the one is read while the other is written.
         let (read, write) = self.scratch.split_at_mut(base);
-        let mut cursor: [usize; 8] = std::array::from_fn(|c| lists[c].start - base);
         for (&piece, &m) in read[items].iter().zip(&masks) {
             let mut m = m;
             while m != 0 {
