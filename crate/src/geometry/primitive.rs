@@ -98,14 +98,14 @@ impl Primitive for Triangle {
             return false;
         }
         let edges = [v[1] - v[0], v[2] - v[1], v[0] - v[2]];
-        let n = Vec3::from(edges[0].cross(edges[1]));
+        let n = Vec3::from(cross(edges[0], edges[1]));
         if n.dot(Vec3::from(v[0])).abs() > half.dot(n.abs()) {
             return false;
         }
         // Per lane, the radius `half · |axis|` of the box on that edge's axis.
         let (h_yxx, h_zzy) = (h.yxx(), h.zzy());
         for e in edges {
-            let p = v.map(|v| e.cross(v));
+            let p = v.map(|v| cross(e, v));
             let a = e.abs();
             let r = h_yxx * a.zzy() + h_zzy * a.yxx();
             if (lo3a(p[0], p[1], p[2]).cmpgt(r) | hi3a(p[0], p[1], p[2]).cmplt(-r)).any() {
@@ -114,6 +114,14 @@ impl Primitive for Triangle {
         }
         true
     }
+}
+
+/// `a × b` with a product and a difference a lane, as `Vec3::cross` computes it: glam's
+/// `Vec3A::cross` fuses them where the target has FMA (and on aarch64), which would let the
+/// test decide otherwise on one machine than on another, or than in WebAssembly.
+#[inline(always)]
+fn cross(a: Vec3A, b: Vec3A) -> Vec3A {
+    a.yzx() * b.zxy() - a.zxy() * b.yzx()
 }
 
 /// `lo3` and `hi3` lane by lane, as compare-and-select.

@@ -67,8 +67,7 @@ impl<P: Primitive> Builder<'_, P> {
             // Here, on the asking thread, while they work: a report a hundredth of the volume
             // apart, and one now and then whatever the volume, as the single-threaded build
             // says it is still at work; between looks, the thread helps if it is one of the
-            // pool's (it only yields when there is nothing left to take: a millisecond's sleep
-            // there idled a core at the end of every subtree spread), else it waits a millisecond.
+            // pool's, else it waits a millisecond.
             let (mut last, mut looks) = (base, 0u32);
             while left.load(Ordering::Acquire) > 0 {
                 let now = base + done.load(Ordering::Relaxed) as f64 / UNIT;
@@ -77,12 +76,8 @@ impl<P: Primitive> Builder<'_, P> {
                     (progress)(now as f32);
                     last = now;
                 }
-                match rayon::yield_now() {
-                    Some(rayon::Yield::Executed) => {}
-                    // One of the pool's, with nothing to take: the pool's other threads have all
-                    // the work, so this core is idle anyway until they finish.
-                    Some(rayon::Yield::Idle) => std::thread::yield_now(),
-                    None => std::thread::sleep(std::time::Duration::from_millis(1)),
+                if !matches!(rayon::yield_now(), Some(rayon::Yield::Executed)) {
+                    std::thread::sleep(std::time::Duration::from_millis(1));
                 }
             }
         });
