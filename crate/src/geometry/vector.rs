@@ -145,8 +145,8 @@ mod octahedral {
     use glam::{Vec2, Vec3, Vec4};
 
     /// Steps of a component: codes `0..=2 * STEPS` fit in 15 bits, with -1, 0 and 1 exact.
-    const STEPS: u32 = (1 << 14) - 1;
-    const BITS: u32 = 15;
+    pub(super) const STEPS: u32 = (1 << 14) - 1;
+    pub(super) const BITS: u32 = 15;
 
     fn sign(v: f32) -> f32 {
         if v >= 0.0 { 1.0 } else { -1.0 }
@@ -309,7 +309,8 @@ mod tests {
     #[test]
     fn a_direction_gets_the_nearest_of_the_codes_beside_its_own() {
         let mut rng = Rng::new(9);
-        let mask = (1 << 15) - 1;
+        use octahedral::{BITS, STEPS};
+        let mask = (1 << BITS) - 1;
         for _ in 0..200_000 {
             let v = Vec3::new(
                 rng.range(-1.0, 1.0),
@@ -321,14 +322,13 @@ mod tests {
                 continue;
             }
             let code = v.encode_unit();
-            let (u, w) = (code & mask, code >> 15);
+            let (u, w) = (code & mask, code >> BITS);
             let chosen = angle(v, code);
             for (du, dw) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
                 let (nu, nw) = (u as i32 + du, w as i32 + dw);
-                if (0..=2 * ((1 << 14) - 1)).contains(&nu)
-                    && (0..=2 * ((1 << 14) - 1)).contains(&nw)
-                {
-                    let other = angle(v, nu as u32 | (nw as u32) << 15);
+                let codes = 0..=2 * STEPS as i32;
+                if codes.contains(&nu) && codes.contains(&nw) {
+                    let other = angle(v, nu as u32 | (nw as u32) << BITS);
                     // Within f32's precision of the sine the encoder compares (1e-7 radians,
                     // against codes 1e-4 apart).
                     assert!(chosen <= other + 1e-7, "{v}: {chosen} against {other}");
