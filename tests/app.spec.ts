@@ -22,6 +22,26 @@ test('the page loads with no console errors and draws the scene', async ({ page 
   expect(errors).toEqual([]);
 });
 
+test('the first screen says how to turn the view until the reader has, then not again', async ({ page }) => {
+  await open(page);
+  const hint = page.locator('.timeline .hint');
+  await expect(hint).toHaveText('Drag to turn the view, scroll to zoom');
+  await expect(hint).toBeInViewport();
+  const camera = () => page.evaluate(() => window.octofield.view().camera.position);
+  const before = await camera();
+  // A drag across the view, with the mouse, as a reader would.
+  const box = (await page.locator('.viewport canvas').boundingBox())!;
+  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.6);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.35, box.y + box.height * 0.6, { steps: 8 });
+  await page.mouse.up();
+  await expect.poll(camera).not.toEqual(before);
+  await expect(hint).toBeHidden();
+  await open(page);
+  await expect(page.locator('.timeline .clock')).toBeVisible();
+  await expect(hint).toBeHidden();
+});
+
 test('the cloud moves downwind without entering the ground', async ({ page }) => {
   await open(page);
   const before = (await page.evaluate(() => window.octofield.stats()))!;

@@ -101,6 +101,51 @@ test('the element takes a scene link, and a bad one gives the demo and a message
   await expect.poll(async () => ((await sceneOf()) as { tree: { max_per_leaf: number } }).tree.max_per_leaf).toBe(demo.tree.max_per_leaf);
 });
 
+test('the element with controls: its button pauses and plays, and replays the scene once the cloud has left', async ({ page }) => {
+  // The demo in a gale that lifts the cloud off the terrain within a few seconds.
+  await page.goto('?paused');
+  await page.evaluate(() => window.octofield.ready);
+  const demo = (await page.evaluate(() => window.octofield.scene()))!;
+  const gale: Scene = { ...demo, fields: [...demo.fields, { kind: 'wind', acceleration: [-600, 600, 0], region: null }] };
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  const element = page.locator('octofield-scene');
+  await element.evaluate((e) => {
+    const w = window as unknown as { ended: number };
+    w.ended = 0;
+    e.addEventListener('ended', () => w.ended++);
+  });
+  const ended = () => page.evaluate(() => (window as unknown as { ended: number }).ended);
+  const stats = () => element.evaluate((e) => (e as unknown as { stats: { over_terrain: number; steps: number } }).stats);
+  await element.evaluate((e, link) => e.setAttribute('scene', link), fragment(JSON.stringify(gale)));
+  await expect.poll(() => element.evaluate((e) => (e as unknown as { scene: Scene }).scene.fields.length)).toBe(gale.fields.length);
+  const button = element.getByRole('button');
+  await expect(button).toHaveText('Pause');
+  // Pressed as a reader would: the clock holds, then runs again.
+  const box = (await button.boundingBox())!;
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(button).toHaveText('Play');
+  const held = await elementSteps(page);
+  await page.waitForTimeout(1000);
+  expect(await elementSteps(page)).toBe(held);
+  await button.focus();
+  await page.keyboard.press('Enter');
+  await expect(button).toHaveText(/Pause|Replay/);
+  await expect.poll(ended, { timeout: 60_000 }).toBe(1);
+  await expect(button).toHaveText('Replay');
+  expect((await stats()).over_terrain).toBe(0);
+  const over = await elementSteps(page);
+  await page.keyboard.press('Enter');
+  // From the first step again, the cloud back over the terrain, and running.
+  await expect.poll(async () => (await stats()).over_terrain).toBeGreaterThan(0);
+  const again = await elementSteps(page);
+  expect(again).toBeLessThan(over);
+  await expect.poll(() => elementSteps(page)).toBeGreaterThan(again);
+  // It ends again, and says so again.
+  await expect.poll(ended, { timeout: 60_000 }).toBe(2);
+  await expect(button).toHaveText('Replay');
+});
+
 test('an embed asked for an overlay too large to draw says so', async ({ page }) => {
   await page.goto('./?paused');
   await page.evaluate(() => window.octofield.ready);

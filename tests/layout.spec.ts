@@ -69,6 +69,14 @@ for (const viewport of VIEWPORTS) {
       await setNumber(page, 'Wind x', '-5');
       await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.fields[1].acceleration[0]).toBe(-5);
       if (viewport.touch) await press(button('Controls'));
+      // On a phone the toolbar is two rows, the less used actions behind More.
+      if (viewport.touch) {
+        const rows = (await page.getByRole('toolbar').boundingBox())!.height;
+        expect(rows, 'the toolbar is more than two rows high').toBeLessThan(2 * 48);
+        await expect(button('Undo')).toBeHidden();
+        await press(button('More'));
+        await expect(button('More')).toHaveAttribute('aria-expanded', 'true');
+      }
       await press(button('Undo'));
       await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.fields[1].acceleration[0]).toBe(-12);
       await press(button('Redo'));

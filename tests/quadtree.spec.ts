@@ -55,8 +55,37 @@ test('N moves the leaf count the way the N-objects rule says', async ({ page }) 
   await expect.poll(() => leaves(page)).toBeLessThan(at6);
   await n.fill('0');
   await n.press('Enter');
-  await expect(page.getByRole('alert')).toContainText('max_per_leaf');
+  // In the page's words, not the core's parameter name, and clear of the link back to the app.
+  const alert = page.getByRole('alert');
+  await expect(alert).toHaveText('N (the most segments a leaf holds) must be a whole number from 1 to 1000, so it stays at 12.');
   await expect(n).toHaveValue('12');
+  const [a, back] = [(await alert.boundingBox())!, (await page.locator('header a').boundingBox())!];
+  expect(a.y > back.y + back.height || a.y + a.height < back.y, 'the message covers the back link').toBe(true);
+  await n.fill('2.5');
+  await n.press('Enter');
+  await expect(alert).toContainText('must be a whole number');
+  await expect(n).toHaveValue('12');
+});
+
+test('the button of the figure shown says so, and Figure 1 is a few Tabs from the top', async ({ page }) => {
+  await openFigure(page);
+  const pressed = () =>
+    page.locator('[data-preset]').evaluateAll((buttons) => buttons.map((b) => `${b.textContent}: ${b.getAttribute('aria-pressed')}`));
+  expect(await pressed()).toEqual(['Figure 1: true', 'Figure 2: false', 'Figure 3: false']);
+  await page.getByRole('button', { name: 'Figure 2' }).click();
+  expect(await pressed()).toEqual(['Figure 1: false', 'Figure 2: true', 'Figure 3: false']);
+  await page.getByLabel('Parent rule for empty leaves (Figure 3)').check();
+  expect(await pressed()).toEqual(['Figure 1: false', 'Figure 2: false', 'Figure 3: true']);
+  // Figure 1's empty leaves are not tab stops (focus shows an empty leaf's parent, a Figure 3
+  // layer): from the top, the skip link, the back link, the shape's vertices, then Figure 1.
+  await openFigure(page);
+  const vertices = (await page.evaluate(() => window.octofieldFigure.state().vertices)).length / 2;
+  let tabs = 0;
+  while (tabs < 200 && !(await page.getByRole('button', { name: 'Figure 1' }).evaluate((b) => b === document.activeElement))) {
+    await page.keyboard.press('Tab');
+    tabs++;
+  }
+  expect(tabs).toBe(2 + vertices + 1);
 });
 
 test('hovering an empty leaf outlines its parent and the segments its direction came from', async ({ page }) => {

@@ -129,6 +129,9 @@ test('every kind of bad link says why and keeps the last good scene', async ({ p
     ['with a __proto__ key', fragment(json.replace(version, `"__proto__":{"polluted":1},${version}`)), /unknown field `__proto__`/],
     ['that unpacks to a gigabyte', fragment(' '.repeat(5_000_000)), /more than a scene can be/],
     ['that is not a scene', fragment('[1, 2, 3]'), /a scene is a JSON object \{\.\.\.\}, not a list/],
+    // Not a scene link at all: said, not dropped without a word.
+    ['with another fragment', '#x=1', /its part after # \("x=1"\) is not a scene: a scene's link has #s=/],
+    ['with a fragment made up', `#scene=${'garbage'.repeat(10)}`, /\("scene=garbagegarbage[a-z]*…"\) is not a scene/],
   ];
   for (const [what, hash, reason] of bad) {
     await page.goto(`./${hash}`);

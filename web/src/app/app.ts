@@ -22,6 +22,7 @@ import { Inspecting } from './inspecting';
 import { Intake } from './intake';
 import { Picking } from './picking';
 import { Session } from './session';
+import { ViewHint } from './view-hint';
 
 /** Below this width the panel is a drawer and the statistics start folded (style.css). */
 const NARROW = '(max-width: 759px)';
@@ -41,6 +42,7 @@ export class App {
   private readonly memory: MemoryPanel;
   readonly inspecting: Inspecting;
   private readonly tooltip: Tooltip;
+  private readonly viewHint: ViewHint;
   private panel: Panel | null = null;
   private readonly gizmo: Gizmo;
   private gizmoMode: GizmoMode = 'translate';
@@ -67,6 +69,7 @@ export class App {
         this.showScene(scene);
         this.showLegend();
         this.clock.show();
+        this.viewHint.show();
         this.panel?.showCamera(this.runtime.camera().kind);
         this.session.keep();
         this.memory.invalidate();
@@ -112,6 +115,7 @@ export class App {
     this.emitters = new EmitterView(this.runtime.stage.scene);
     const buttons = { play: this.button('play'), step: this.button('step'), reset: this.button('reset') };
     this.clock = new Clock(this.runtime, timeline, buttons, () => this.session.restart());
+    this.viewHint = new ViewHint(timeline, this.runtime.stage.controls);
     this.intake = new Intake(
       this.runtime,
       this.messages,
@@ -165,6 +169,7 @@ export class App {
       this.runtime.setCamera({ kind, object });
     }
     this.showFieldsFor(kind);
+    this.viewHint.show();
     this.panel?.refresh();
   }
 
@@ -273,7 +278,8 @@ export class App {
   }
 
   /** The panel as a drawer on narrow screens: the Controls button opens and closes it, under
-   * the toolbar whatever height its wrapping gives it. */
+   * the toolbar whatever height its wrapping gives it; More shows the toolbar's other actions
+   * there (style.css hides them behind it). */
   private wireDrawer(): void {
     const toggle = this.button('controls');
     const toolbar = this.root.querySelector<HTMLElement>('.toolbar')!;
@@ -282,6 +288,8 @@ export class App {
       toggle.setAttribute('aria-expanded', String(open));
     };
     toggle.addEventListener('click', () => set(!this.root.classList.contains('drawer-open')));
+    const more = this.button('more');
+    more.addEventListener('click', () => more.setAttribute('aria-expanded', String(toolbar.classList.toggle('more-open'))));
     new ResizeObserver(() => this.root.style.setProperty('--toolbar-height', `${toolbar.offsetHeight}px`)).observe(toolbar);
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.root.classList.contains('drawer-open')) set(false);

@@ -1,32 +1,41 @@
 // <octofield-scene>: a running scene for any page, built as a library (vite.lib.config.ts).
 //
 //   <script type="module" src=".../lib/octofield-scene.js"></script>
-//   <octofield-scene scene="https://.../#s=..." autoplay overlay height="360px"></octofield-scene>
+//   <octofield-scene scene="https://.../#s=..." autoplay controls overlay height="360px"></octofield-scene>
 //
 // Attributes: `scene` (a scene link or its `#s=...` fragment; the cloud demo without one),
-// `autoplay` (present: runs, unless the reader prefers reduced motion), `overlay` (present: the
-// octree is drawn), `height` (any CSS length; 360px by default). Events: `ready` once the scene
-// runs (detail: the scene), `step` after each batch of steps (detail: steps, stats), `error`
-// when it cannot start or cannot show the scene asked for (detail: { message }, which its box
-// shows too). Methods: `play()`, `pause()`, `step(n)`, and the `scene` and `stats` properties.
+// `autoplay` (present: runs, unless the reader prefers reduced motion), `controls` (present: a
+// Play/Pause button in the corner, Replay once the scene is over, as embed.html has), `overlay`
+// (present: the octree is drawn), `height` (any CSS length; 360px by default). Events: `ready`
+// once the scene runs (detail: the scene), `step` after each batch of steps (detail: steps,
+// stats), `ended` when everything that moves has left the terrain, `error` when it cannot start
+// or cannot show the scene asked for (detail: { message }, which its box shows too). Methods:
+// `play()`, `pause()`, `replay()` (from the first step again), `step(n)`, and the `scene` and
+// `stats` properties.
 // The clock holds while the element is out of view or its tab is hidden. A new `scene` waits for
 // the load under way; of several set meanwhile, only the last is loaded.
 import type { Scene } from '../engine/schema';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
+import { PlayButton } from './play-button';
 
 const STYLE = `
   :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }
   .viewport { position: absolute; inset: 0; }
   .viewport canvas { display: block; width: 100%; height: 100%; }
   .message { position: absolute; inset: 8px 8px auto 8px; margin: 0; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; }
+  .play { position: absolute; right: 8px; bottom: 8px; font: 12px system-ui, sans-serif; padding: 3px 8px; border-radius: 5px; border: 1px solid #9fb0c2; background: rgba(255, 255, 255, 0.9); color: #1d2733; cursor: pointer; }
+  .play:focus-visible { outline: 2px solid #2f6fdb; }
   [hidden] { display: none !important; }
 `;
 
 export class OctofieldScene extends HTMLElement {
-  static observedAttributes = ['scene', 'autoplay', 'overlay', 'height'];
+  static observedAttributes = ['scene', 'autoplay', 'controls', 'overlay', 'height'];
   private runtime: Runtime | null = null;
   private message: HTMLElement | null = null;
+  /** Shown with `controls`; it is what `play()`, `pause()` and `replay()` go through, too. */
+  private button: HTMLButtonElement | null = null;
+  private playButton: PlayButton | null = null;
   private ready: Promise<void> | null = null;
   /** The load under way (or the last one), which the next waits for. */
   private loading: Promise<unknown> = Promise.resolve();
@@ -39,13 +48,15 @@ export class OctofieldScene extends HTMLElement {
     if (this.runtime) return;
     // Moved in the page, it comes back: its shadow root stays, emptied when it left.
     const shadow = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
-    shadow.innerHTML = `<style>${STYLE}</style><div class="viewport"></div><p class="message" role="alert" hidden></p>`;
+    shadow.innerHTML = `<style>${STYLE}</style><div class="viewport"></div><button class="play" hidden></button><p class="message" role="alert" hidden></p>`;
     this.message = shadow.querySelector('.message');
+    this.button = shadow.querySelector<HTMLButtonElement>('.play');
     let announced = false;
     try {
       this.runtime = new Runtime(shadow.querySelector<HTMLElement>('.viewport')!, {
         loaded: (scene, loaded) => {
           const runtime = this.runtime!;
+          this.playButton?.show();
           void noticesOf(runtime, scene, loaded).then((notices) => {
             if (notices.length > 0 && this.runtime === runtime) this.say(notices.join(' '));
           });
@@ -55,7 +66,12 @@ export class OctofieldScene extends HTMLElement {
         // Before a scene ran, the load that fails says why itself.
         failed: (why) => announced && this.fail(`The scene stopped: ${why}.`),
         stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
+        ended: () => {
+          this.playButton?.show();
+          this.dispatchEvent(new CustomEvent('ended'));
+        },
       });
+      this.playButton = new PlayButton(this.button!, this.runtime, (text) => this.fail(text));
     } catch (error) {
       // No WebGL, most likely: a box that says so, not a blank one.
       this.fail(`The scene could not start: ${error instanceof Error ? error.message : String(error)}`);
@@ -74,6 +90,7 @@ export class OctofieldScene extends HTMLElement {
     this.models.abort();
     this.runtime?.dispose();
     this.runtime = null;
+    this.playButton = null;
     this.shadowRoot?.replaceChildren();
   }
 
@@ -89,8 +106,9 @@ export class OctofieldScene extends HTMLElement {
     if (name === 'height') this.style.setProperty('--octofield-height', this.getAttribute('height') || '360px');
     if (name === 'autoplay') {
       const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
-      r.setPlaying(this.hasAttribute('autoplay') && !reduced);
+      this.playButton!.setPlaying(this.hasAttribute('autoplay') && !reduced);
     }
+    if (name === 'controls') this.button!.hidden = !this.hasAttribute('controls');
     if (name === 'overlay') {
       r.view.boxes = this.hasAttribute('overlay');
       r.applyView();
@@ -132,11 +150,16 @@ export class OctofieldScene extends HTMLElement {
   }
 
   play(): void {
-    this.runtime?.setPlaying(true);
+    this.playButton?.setPlaying(true);
   }
 
   pause(): void {
-    this.runtime?.setPlaying(false);
+    this.playButton?.setPlaying(false);
+  }
+
+  /** The scene from its first step again, playing; resolves once it runs. */
+  replay(): Promise<void> {
+    return this.playButton?.replay() ?? Promise.resolve();
   }
 
   step(n: number): Promise<void> {

@@ -35,8 +35,9 @@ export function encodeScene(scene: Scene): string {
   return `#s=${toBase64Url(deflateSync(strToU8(JSON.stringify(scene)), { level: 9 }))}`;
 }
 
-/** The scene JSON text in a fragment, or `null` when the fragment holds no scene. A fragment
- * that a mail client or chat percent-encoded (`#s%3D...`) is read as the link it was. */
+/** The scene JSON text in a fragment, or `null` when there is no fragment. A fragment
+ * that a mail client or chat percent-encoded (`#s%3D...`) is read as the link it was; any other
+ * fragment is not a scene link, and says so rather than being dropped without a word. */
 export function decodeFragment(fragment: string): string | null {
   let text = fragment.startsWith('#') ? fragment.slice(1) : fragment;
   if (/^s%3d/i.test(text)) {
@@ -46,8 +47,12 @@ export function decodeFragment(fragment: string): string | null {
       throw new LinkError('the link is garbled: its percent-encoding is broken');
     }
   }
+  if (text === '') return null;
   const match = /^s=(.*)$/s.exec(text);
-  if (!match) return null;
+  if (!match) {
+    const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text;
+    throw new LinkError(`its part after # ("${shown}") is not a scene: a scene's link has #s= and the scene after it`);
+  }
   const data = match[1];
   if (data.length > MAX_LINK_CHARS) throw new LinkError(`the link is too long for a scene (${data.length} characters)`);
   const deflated = fromBase64Url(data);

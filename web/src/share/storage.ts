@@ -31,3 +31,22 @@ export function setSceneAside(): void {
     // Nothing to set aside.
   }
 }
+
+/** Set once the reader has turned the view (`ViewHint`): the hint of how to is not shown again. */
+const TURNED_KEY = 'octofield.viewTurned';
+
+export function hasTurnedView(): boolean {
+  try {
+    return localStorage.getItem(TURNED_KEY) !== null;
+  } catch {
+    return false;
+  }
+}
+
+export function rememberTurnedView(): void {
+  try {
+    localStorage.setItem(TURNED_KEY, '1');
+  } catch {
+    // Not kept: the hint comes back on the next visit.
+  }
+}

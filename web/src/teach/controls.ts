@@ -3,7 +3,7 @@
 import type { TreeParams } from '../engine/schema';
 import { $, message, type FigurePage } from './figure-page';
 import { defaultFocus } from './render';
-import { LAYERS, presetState, type PresetName } from './state';
+import { LAYERS, LIMITS, presetState, type PresetName } from './state';
 
 function download(name: string, blob: Blob): void {
   const a = document.createElement('a');
@@ -41,13 +41,23 @@ export function wireControls(page: FigurePage): void {
       }
     });
   }
-  const numberInput = (id: string, key: keyof TreeParams) =>
+  // Each field's range, said in the page's own words (the link's limits, `LIMITS`), before the
+  // core would refuse it by its parameter's name.
+  const numberInput = (id: string, key: keyof TreeParams, name: string, lo: number, hi: number, whole: boolean) =>
     $<HTMLInputElement>(id).addEventListener('change', (e) => {
-      page.update(page.withParams({ [key]: Number((e.target as HTMLInputElement).value) }));
+      const input = e.target as HTMLInputElement;
+      const value = input.value.trim() === '' ? Number.NaN : Number(input.value);
+      if (!(value >= lo && value <= hi) || (whole && !Number.isInteger(value))) {
+        const kind = whole ? 'a whole number' : 'a number';
+        message(`${name} must be ${kind} from ${lo} to ${hi}, so it stays at ${page.state.params[key]}.`);
+        page.showControls();
+        return;
+      }
+      page.update(page.withParams({ [key]: value }));
     });
-  numberInput('#n', 'max_per_leaf');
-  numberInput('#depth', 'max_depth');
-  numberInput('#dead', 'dead_space');
+  numberInput('#n', 'max_per_leaf', 'N (the most segments a leaf holds)', 1, LIMITS.maxPerLeaf, true);
+  numberInput('#depth', 'max_depth', 'Max depth', 1, LIMITS.maxDepth, true);
+  numberInput('#dead', 'dead_space', 'Dead space', 0, LIMITS.deadSpace, false);
   $<HTMLInputElement>('#closed').addEventListener('change', (e) => {
     page.update({ ...page.state, closed: (e.target as HTMLInputElement).checked });
   });

@@ -103,7 +103,8 @@ export class FigurePage {
     if (layer) layer.innerHTML = renderHighlight(this.model, this.state, this.view);
   }
 
-  private showControls(): void {
+  /** The controls as the state is: what a refused edit typed goes back to what applies. */
+  showControls(): void {
     const state = this.state;
     $<HTMLInputElement>('#n').value = String(state.params.max_per_leaf);
     $<HTMLInputElement>('#depth').value = String(state.params.max_depth);
@@ -113,6 +114,9 @@ export class FigurePage {
     $<HTMLInputElement>('#probe').checked = this.view.probe !== null;
     const shown = (['figure3', 'figure2', 'figure1'] as const).find((p) => state.layers[LAYER_OF[p]]) ?? 'figure1';
     $('#explain').textContent = EXPLAIN[shown];
+    for (const button of document.querySelectorAll<HTMLButtonElement>('[data-preset]')) {
+      button.setAttribute('aria-pressed', String(button.dataset.preset === shown));
+    }
   }
 
   private showProbe(): void {

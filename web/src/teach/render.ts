@@ -98,7 +98,9 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
         l.count === 0
           ? `Empty leaf at depth ${l.depth}: its direction is the average normal of its parent's ${l.averagedFrom} segments`
           : `Leaf at depth ${l.depth} holding ${l.count} segments`;
-      const focusable = l.count === 0 ? 'tabindex="0"' : '';
+      // Focus shows an empty leaf's parent, which only Figure 3's layer draws: without it the
+      // leaves are not tab stops, and the keyboard reaches the controls in a few Tabs.
+      const focusable = l.count === 0 && state.layers.parent ? 'tabindex="0"' : '';
       out.push(
         rect(
           `leaf ${l.count === 0 ? 'empty' : 'surface'}`,

@@ -161,6 +161,8 @@ export class Panel {
       .onChange((name: string) => {
         if (name !== CUSTOM) on.preset(name);
       });
+    // Its names are long: the menu takes the row's whole width beside its label (style.css).
+    this.sceneMenu.domElement.classList.add('scene-menu');
     // The first preset's values until `show` puts the running scene's in; the page shows the
     // panel only once a scene runs, so no value that is not the running scene's is on screen.
     const values = controlsOf(presets[0][1]);

@@ -8,6 +8,7 @@ export class Timeline {
   private readonly course: HTMLElement;
   private readonly bar: HTMLProgressElement;
   private readonly percent: HTMLElement;
+  private readonly tip: HTMLElement;
 
   constructor(parent: HTMLElement) {
     this.element = document.createElement('div');
@@ -26,7 +27,10 @@ export class Timeline {
     this.bar.max = 1;
     this.percent = document.createElement('span');
     this.course.append('Course', this.bar, this.percent);
-    this.element.append(this.clock, this.state, this.course);
+    this.tip = document.createElement('span');
+    this.tip.className = 'hint';
+    this.tip.hidden = true;
+    this.element.append(this.clock, this.state, this.course, this.tip);
     parent.appendChild(this.element);
   }
 
@@ -40,6 +44,12 @@ export class Timeline {
   /** What the clock is doing, in words ('' while it simply runs). */
   say(text: string): void {
     this.state.textContent = text;
+  }
+
+  /** A line of how to use the view (`ViewHint`); null hides it. */
+  hint(text: string | null): void {
+    this.tip.hidden = text === null;
+    this.tip.textContent = text ?? '';
   }
 
   /** The followed object's progress along the course, 0 to 1; null hides the bar. */

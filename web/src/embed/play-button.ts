@@ -1,0 +1,49 @@
+// The one button an embedded scene has (embed.html, <octofield-scene controls>): Play and
+// Pause, and Replay once everything that moves has left the terrain (`Runtime.ended`), which
+// starts the scene again from its first step with the camera where it started, as the app's
+// Replay does.
+import type { Runtime } from '../runtime/runtime';
+
+export class PlayButton {
+  constructor(
+    private readonly button: HTMLButtonElement,
+    private readonly runtime: Runtime,
+    /** Says why a replay could not load (the engine stopped, say). */
+    private readonly report: (message: string) => void,
+  ) {
+    button.type = 'button';
+    button.addEventListener('click', () => void this.press());
+    this.show();
+  }
+
+  /** What a click does: Replay when the scene is over, else Play or Pause. */
+  async press(): Promise<void> {
+    if (this.runtime.ended) await this.replay();
+    else this.setPlaying(!this.runtime.isPlaying);
+  }
+
+  setPlaying(playing: boolean): void {
+    this.runtime.setPlaying(playing);
+    this.show();
+  }
+
+  /** The running scene again from its first step, playing. */
+  async replay(): Promise<void> {
+    const scene = this.runtime.scene();
+    if (!scene) return;
+    try {
+      await this.runtime.load(scene, true);
+      this.runtime.resetCamera();
+      this.setPlaying(true);
+    } catch (error) {
+      this.report(`The scene could not start again: ${error instanceof Error ? error.message : String(error)}.`);
+    }
+  }
+
+  /** The label for what a click would do now; called when the scene ends, too. */
+  show(): void {
+    const label = this.runtime.ended ? 'Replay' : this.runtime.isPlaying ? 'Pause' : 'Play';
+    this.button.textContent = label;
+    this.button.title = this.runtime.ended ? 'Everything has left the terrain: see it again from the start' : '';
+  }
+}
