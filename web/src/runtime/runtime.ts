@@ -103,9 +103,7 @@ export class Runtime {
   readonly view: ViewSettings = { ...DEFAULT_VIEW };
 
   private current: Scene | null = null;
-  /** How long the worker took to build the last scene it loaded, in milliseconds (its own
-   * clock: not the page's time to show it). */
-  lastBuildMs = 0;
+  private builtInMs = 0;
   private volume = new THREE.Box3();
   private latest: ShownStats | null = null;
   private recycled: Float32Array | null = null;
@@ -161,7 +159,7 @@ export class Runtime {
       const loaded = await this.engine.load(JSON.stringify(scene), fresh, (f) => {
         if (performance.now() - started > 100) this.events.progress?.(f);
       });
-      this.lastBuildMs = loaded.buildMs;
+      this.builtInMs = loaded.buildMs;
       await this.accept(loaded, camera);
     } finally {
       this.events.progress?.(null);
@@ -280,6 +278,12 @@ export class Runtime {
     if (stats.particles === 0 && moving.length === 0) return false;
     const outside = (p: THREE.Vector3) => p.x < box.min.x || p.x > box.max.x || p.z < box.min.z || p.z > box.max.z;
     return stats.over_terrain === 0 && moving.every((m) => outside(m.position));
+  }
+
+  /** How long the worker took to build the last scene it loaded, in milliseconds (its own
+   * clock: not the page's time to show it). */
+  get lastBuildMs(): number {
+    return this.builtInMs;
   }
 
   /** Whether the scene is over: see `isOver`. */
