@@ -9,6 +9,7 @@ import type { BodyInspection, Camera, Inspection } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
 import { InspectCard } from '../ui/inspect-card';
 import { InspectorView, inspectScale, type InspectorReport } from '../view3d/inspector';
+import { reasonOf } from '../engine/reason';
 
 type V3 = [number, number, number];
 
@@ -184,8 +185,7 @@ export class Inspecting {
       }
       this.draw();
     } catch (error) {
-      if (sequence === this.sequence)
-        this.card.say(`Could not inspect it: ${error instanceof Error ? error.message : String(error)}. Try again once the scene runs.`);
+      if (sequence === this.sequence) this.card.say(`Could not inspect it: ${reasonOf(error)}. Try again once the scene runs.`);
     } finally {
       this.inFlight = false;
     }

@@ -9,6 +9,7 @@ import { objectName, placeModel, uniqueMeshName, type ModelOptions } from '../se
 import { fetchModel, fetchModels, type PendingModel } from '../session/scene-source';
 import type { Messages, Progress } from '../ui/messages';
 import type { LinkedModels } from './session';
+import { reasonOf } from '../engine/reason';
 
 /** The changes of scene a model makes, in their turn among the others (the session). */
 export interface SceneChanges {
@@ -106,7 +107,7 @@ export class Intake implements LinkedModels {
         `Added ${display}: ${summary.triangles.toLocaleString('en')} triangles, as ${this.options.moving ? 'a moving object' : 'an obstacle'}.${skipped}`,
       );
     } catch (error) {
-      this.messages.error(`${display} could not be added: ${error instanceof Error ? error.message : String(error)}`);
+      this.messages.error(`${display} could not be added: ${reasonOf(error)}`);
     } finally {
       this.onTheirWay.delete(meshName);
       this.progress.done('model');
@@ -135,7 +136,7 @@ export class Intake implements LinkedModels {
         this.progress.update(url, fetchingLabel(display, fraction, bytes), fraction, () => fetching.abort()),
       );
     } catch (error) {
-      this.messages.error(`${display} could not be fetched: ${error instanceof Error ? error.message : String(error)}`);
+      this.messages.error(`${display} could not be fetched: ${reasonOf(error)}`);
       return;
     } finally {
       this.progress.done(url);

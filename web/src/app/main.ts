@@ -1,6 +1,7 @@
 import '../ui/style.css';
 import { App } from './app';
 import { installHook } from '../session/hook';
+import { reasonOf } from '../engine/reason';
 
 const root = document.querySelector<HTMLElement>('#app')!;
 const app = new App(root);
@@ -20,7 +21,7 @@ installHook(
       try {
         await app.runtime.load(scene, true, 'move');
       } catch (error) {
-        app.messages.error(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
+        app.messages.error(`Not applied: ${reasonOf(error)}`);
         throw error;
       }
     },
@@ -35,5 +36,5 @@ installHook(
 );
 // An engine that cannot run has said so (EngineClient's `failed`); anything else is said here.
 ready.catch((e: unknown) => {
-  if (app.runtime.engine.usable) app.messages.error(`The demo could not start: ${e instanceof Error ? e.message : String(e)}`);
+  if (app.runtime.engine.usable) app.messages.error(`The demo could not start: ${reasonOf(e)}`);
 });

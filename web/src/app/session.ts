@@ -9,6 +9,7 @@ import { openSceneText, type PendingModel } from '../session/scene-source';
 import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { REFUSED_KEY, savedScene, saveScene, setSceneAside } from '../share/storage';
 import type { Messages } from '../ui/messages';
+import { reasonOf } from '../engine/reason';
 
 /** A new scene (a link, a preset) cancels a build that has run this long rather than wait for
  * it: a field of millions of nodes can take many seconds before the budget refuses it. */
@@ -75,7 +76,7 @@ export class Session {
         fallback = 'your last scene runs';
       } catch (error) {
         setSceneAside();
-        const reason = error instanceof Error ? error.message : String(error);
+        const reason = reasonOf(error);
         this.host.messages.error(
           `Your last scene could not be opened (${reason}), so the demo runs; it is kept in this browser's storage as "${REFUSED_KEY}".`,
         );
@@ -134,7 +135,7 @@ export class Session {
         this.afterHistory();
         return null;
       } catch (error) {
-        return error instanceof Error ? error.message : String(error);
+        return reasonOf(error);
       }
     });
   }
@@ -225,7 +226,7 @@ export class Session {
   }
 
   private refused(error: unknown): void {
-    this.host.messages.error(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
+    this.host.messages.error(`Not applied: ${reasonOf(error)}`);
     this.host.reshow();
   }
 

@@ -5,6 +5,7 @@ import { BufferAttribute, BufferGeometry } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
 import init, { BenchTerrain, Engine, Library, benchmarkScene } from '../../pkg/octofield.js';
 import type { BenchAnswer, BenchRequest } from './threaded';
+import { reasonOf } from '../engine/reason';
 
 /** What the page measures: times, and the benchmark tree's figures that are not times. */
 export interface BenchReport {
@@ -100,7 +101,7 @@ async function threadedStep(): Promise<Pick<BenchReport, 'threaded' | 'threadedM
   } catch (error: unknown) {
     return {
       threaded: null,
-      threadedMissing: `the threaded module did not run: ${error instanceof Error ? error.message : String(error)}`,
+      threadedMissing: `the threaded module did not run: ${reasonOf(error)}`,
     };
   }
 }

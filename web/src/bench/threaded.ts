@@ -4,6 +4,7 @@
 // steps it 16 times (the Morton re-sort, as natively), then answers every `step` with the time
 // of one step.
 import type * as Wasm from '../../pkg/octofield.js';
+import { reasonOf } from '../engine/reason';
 
 type ThreadedModule = typeof Wasm & { initThreadPool(threads: number): Promise<void> };
 
@@ -36,7 +37,7 @@ scope.onmessage = (event) => {
   if (request.kind === 'start') {
     start(request.threads).then(
       () => scope.postMessage({ kind: 'started' }),
-      (error: unknown) => scope.postMessage({ kind: 'failed', message: error instanceof Error ? error.message : String(error) }),
+      (error: unknown) => scope.postMessage({ kind: 'failed', message: reasonOf(error) }),
     );
     return;
   }

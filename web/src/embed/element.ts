@@ -18,6 +18,7 @@ import type { Scene } from '../engine/schema';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
 import { PlayButton } from './play-button';
+import { reasonOf } from '../engine/reason';
 
 const STYLE = `
   :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }
@@ -74,7 +75,7 @@ export class OctofieldScene extends HTMLElement {
       this.playButton = new PlayButton(this.button!, this.runtime, (text) => this.fail(text));
     } catch (error) {
       // No WebGL, most likely: a box that says so, not a blank one.
-      this.fail(`The scene could not start: ${error instanceof Error ? error.message : String(error)}`);
+      this.fail(`The scene could not start: ${reasonOf(error)}`);
       this.ready = Promise.reject(error);
       this.ready.catch(() => undefined);
       return;

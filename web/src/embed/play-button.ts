@@ -3,6 +3,7 @@
 // starts the scene again from its first step with the camera where it started, as the app's
 // Replay does.
 import type { Runtime } from '../runtime/runtime';
+import { reasonOf } from '../engine/reason';
 
 export class PlayButton {
   constructor(
@@ -36,7 +37,7 @@ export class PlayButton {
       this.runtime.resetCamera();
       this.setPlaying(true);
     } catch (error) {
-      this.report(`The scene could not start again: ${error instanceof Error ? error.message : String(error)}.`);
+      this.report(`The scene could not start again: ${reasonOf(error)}.`);
     }
   }
 

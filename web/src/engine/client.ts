@@ -12,6 +12,7 @@ import {
 } from './protocol';
 import type { Scene, Stats } from './schema';
 import workerScript from './worker.ts?worker&url';
+import { reasonOf } from './reason';
 
 /** Where the worker's script is: beside this module, wherever it was loaded from. */
 const WORKER_URL = new URL(workerScript, import.meta.url).href;
@@ -198,8 +199,7 @@ export class EngineClient {
       .then(
         (loaded) => this.events.restarted(loaded, reason, crashed),
         (error: unknown) => {
-          if (this.usable)
-            this.fail(`the engine could not be started again (${error instanceof Error ? error.message : String(error)}): reload the page`);
+          if (this.usable) this.fail(`the engine could not be started again (${reasonOf(error)}): reload the page`);
         },
       );
   }

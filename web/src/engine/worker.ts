@@ -19,6 +19,7 @@ import {
 } from './protocol';
 import type { Rebuilt, Scene, Stats } from './schema';
 import { LEAF_STRIDE, POSE_STRIDE, copyFloats, copyUints, readFloatsInto } from './views';
+import { reasonOf } from './reason';
 
 interface WorkerScope {
   postMessage(message: Response, transfer?: Transferable[]): void;
@@ -78,7 +79,7 @@ async function startThreaded(): Promise<{ module: ThreadedModule; exports: { mem
     await Promise.race([module.initThreadPool(threads), late]).finally(() => clearTimeout(timer));
     return { module, exports, threads };
   } catch (error: unknown) {
-    return `threads did not start: ${error instanceof Error ? error.message : String(error)}`;
+    return `threads did not start: ${reasonOf(error)}`;
   }
 }
 
@@ -86,7 +87,7 @@ async function start(): Promise<void> {
   const threaded = await startThreaded();
   if (typeof threaded === 'string') {
     const exports = await single.default({ module_or_path: WASM_URL }).catch((error: unknown) => {
-      const why = error instanceof TypeError ? NOT_FETCHED : error instanceof Error ? error.message : String(error);
+      const why = error instanceof TypeError ? NOT_FETCHED : reasonOf(error);
       throw new Error(`the engine's WebAssembly module could not be loaded from ${WASM_URL.href} (${why})`);
     });
     memory = exports.memory;
@@ -112,7 +113,7 @@ ready.then(
     scope.postMessage({
       kind: 'started',
       id: 0,
-      error: error instanceof Error ? error.message : String(error),
+      error: reasonOf(error),
       limits: null,
       engine: null,
     }),
@@ -267,7 +268,7 @@ scope.onmessage = (event) => {
     .catch((error: unknown) => {
       // A trap (a Rust panic) leaves the module unusable: the page replaces this worker.
       const fatal = error instanceof WebAssembly.RuntimeError;
-      const message = error instanceof Error ? error.message : String(error);
+      const message = reasonOf(error);
       scope.postMessage({ kind: 'failed', id: request.id, message, fatal });
     });
 };

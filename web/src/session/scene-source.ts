@@ -9,6 +9,7 @@ import type { ObjectSpec, Scene } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
 import { decodeFragment } from '../share/link';
 import { uniqueMeshName } from './models';
+import { reasonOf } from '../engine/reason';
 
 /** A scene may fetch this many models; the others are left out, with a message. */
 const MAX_FETCHED_MODELS = 16;
@@ -32,8 +33,6 @@ export interface Opened {
   /** What to tell the reader now: what migrating it dropped, models over the limit. */
   notes: string[];
 }
-
-const reason = (error: unknown) => String(error instanceof Error ? error.message : error);
 
 /** Why a fetch of a model failed, in words. */
 class FetchError extends Error {}
@@ -90,7 +89,7 @@ export async function fetchModel(
     if (stop.signal.aborted) {
       throw new FetchError(stop.signal.reason === 'stalled' ? `timed out: nothing arrived for ${STALL_MS / 1000} s` : 'cancelled');
     }
-    throw new FetchError(error instanceof TypeError ? NOT_FETCHED : reason(error));
+    throw new FetchError(error instanceof TypeError ? NOT_FETCHED : reasonOf(error));
   } finally {
     clearTimeout(stall);
     signal?.removeEventListener('abort', cancel);
@@ -180,7 +179,7 @@ export async function fetchModels(runtime: Runtime, models: PendingModel[], even
     } catch (error) {
       events.done?.(model);
       if (signal.aborted) return;
-      events.failed(`The model of "${model.object}" could not be had from ${model.url.slice(0, 200)}: ${reason(error)}; it is left out.`);
+      events.failed(`The model of "${model.object}" could not be had from ${model.url.slice(0, 200)}: ${reasonOf(error)}; it is left out.`);
     } finally {
       signal.removeEventListener('abort', abort);
     }
@@ -230,7 +229,7 @@ export async function loadLinked(
     try {
       json = decodeFragment(fragmentOf(link));
     } catch (error) {
-      report(`The scene's link could not be read (${reason(error)}); showing the demo.`);
+      report(`The scene's link could not be read (${reasonOf(error)}); showing the demo.`);
     }
     if (json === null) return await demo();
     let opened: Opened;
@@ -238,7 +237,7 @@ export async function loadLinked(
       opened = await openSceneText(runtime, json);
     } catch (error) {
       if (!runtime.engine.usable) throw error;
-      report(`The scene's link could not be opened (${reason(error)}); showing the demo.`);
+      report(`The scene's link could not be opened (${reasonOf(error)}); showing the demo.`);
       return await demo();
     }
     for (const note of opened.notes) report(note);
@@ -248,14 +247,14 @@ export async function loadLinked(
       {
         arrived: async () => {
           const scene = runtime.scene();
-          if (scene && !signal.aborted) await runtime.load(scene).catch((e: unknown) => report(reason(e)));
+          if (scene && !signal.aborted) await runtime.load(scene).catch((e: unknown) => report(reasonOf(e)));
         },
         failed: report,
       },
       signal,
     );
   } catch (error) {
-    report(`The scene could not start: ${reason(error)}.`);
+    report(`The scene could not start: ${reasonOf(error)}.`);
     throw error;
   }
 }

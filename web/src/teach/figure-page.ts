@@ -5,6 +5,7 @@ import type { TreeParams } from '../engine/schema';
 import { compute, type Cell, type FigureModel, type Preset } from './figure';
 import { depthColor, render, renderHighlight, type ViewState } from './render';
 import { encode, LAYERS, type FigureState, type Layer, type PresetName } from './state';
+import { reasonOf } from '../engine/reason';
 
 const EXPLAIN: Record<PresetName, string> = {
   figure1:
@@ -51,7 +52,7 @@ export class FigurePage {
     try {
       this.model = compute(next.vertices, next.closed, next.params, square);
     } catch (error) {
-      message(`Not applied: ${error instanceof Error ? error.message : String(error)}`);
+      message(`Not applied: ${reasonOf(error)}`);
       this.showControls();
       return false;
     }

@@ -7,6 +7,7 @@ import { FigurePage, message } from './figure-page';
 import { wireKeyboard } from './keyboard';
 import { wirePointer } from './pointer';
 import { decode, LinkError, presetState, type FigureState } from './state';
+import { reasonOf } from '../engine/reason';
 
 declare global {
   interface Window {
@@ -59,7 +60,7 @@ async function start(): Promise<void> {
 /** The page's start; a module that cannot load leaves a message, not a blank page, and no
  * rejection that nobody handles (`ready` hands it on to whoever asks). */
 const ready = start();
-ready.catch((error: unknown) => message(`The figure could not start: ${error instanceof Error ? error.message : String(error)}.`));
+ready.catch((error: unknown) => message(`The figure could not start: ${reasonOf(error)}.`));
 
 window.octofieldFigure = {
   ready,
