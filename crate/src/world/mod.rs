@@ -19,6 +19,8 @@ mod metrics;
 mod mover;
 mod object;
 mod particles;
+#[cfg(feature = "threads")]
+mod share_out;
 mod stats;
 
 pub use body::{Body, BodyError};
@@ -158,7 +160,8 @@ impl World {
         &self.particles
     }
 
-    /// Advances one step of `scene.step.dt` seconds. Allocates nothing.
+    /// Advances one step of `scene.step.dt` seconds. Allocates nothing but, with `threads`, a
+    /// substep's task for each other core (`share_out`).
     pub fn step(&mut self) {
         self.step_with(None);
     }

@@ -123,8 +123,8 @@ pub(super) struct Mover<'a> {
     pub damping: f32,
 }
 
-/// Particles per chunk of a substep's pass. With `threads` each chunk is one rayon task, its
-/// field pass and then the guard's exact checks of its particles; what a step does does not
+/// Particles per chunk of a substep's pass. With `threads` each chunk is taken by one thread
+/// (`share_out`), its field pass and then the guard's exact checks of its particles; what a step does does not
 /// depend on the number of threads, since each particle's move reads only the objects, and
 /// nothing but integer counts is summed across particles.
 const CHUNK: usize = 4096;
@@ -178,14 +178,12 @@ impl Mover<'_> {
         chunks.iter().map(|c| c.crossings).sum()
     }
 
-    /// Every chunk of particles, on rayon's threads with `threads`.
+    /// Every chunk of particles, on every core with `threads` (`share_out`).
     fn field_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
         particles: &mut Particles,
         chunks: &mut [Chunk],
     ) {
-        #[cfg(feature = "threads")]
-        use rayon::prelude::*;
         let Particles {
             positions,
             velocities,
@@ -193,28 +191,52 @@ impl Mover<'_> {
             ..
         } = particles;
         #[cfg(feature = "threads")]
-        let (positions, velocities, leaves, chunks) = (
-            positions.par_chunks_mut(CHUNK),
-            velocities.par_chunks_mut(CHUNK),
-            leaves.par_chunks_mut(CHUNK),
-            chunks.par_iter_mut(),
-        );
+        {
+            use super::share_out::{Chunks, each_chunk};
+            let count = chunks.len();
+            let (positions, velocities) = (
+                Chunks::new(positions, CHUNK),
+                Chunks::new(velocities, CHUNK),
+            );
+            let (leaves, chunks) = (Chunks::new(leaves, CHUNK), Chunks::new(chunks, 1));
+            each_chunk(count, |i| {
+                // SAFETY: `each_chunk` gives each chunk's number once.
+                let (p, v, l, c) = unsafe {
+                    (
+                        positions.get(i),
+                        velocities.get(i),
+                        leaves.get(i),
+                        chunks.get(i),
+                    )
+                };
+                self.move_chunk::<GUARD, OBJECTS>(p, v, l, &mut c[0]);
+            });
+        }
         #[cfg(not(feature = "threads"))]
-        let (positions, velocities, leaves, chunks) = (
-            positions.chunks_mut(CHUNK),
-            velocities.chunks_mut(CHUNK),
-            leaves.chunks_mut(CHUNK),
-            chunks.iter_mut(),
-        );
-        positions.zip(velocities).zip(leaves).zip(chunks).for_each(
-            |(((positions, velocities), leaves), chunk)| {
-                self.chunk_pass::<GUARD, OBJECTS>(positions, velocities, leaves, chunk);
-                if GUARD {
-                    self.settle::<OBJECTS>(positions, chunk);
-                    self.exact_checks(positions, velocities, leaves, chunk);
-                }
-            },
-        );
+        for (((p, v), l), c) in positions
+            .chunks_mut(CHUNK)
+            .zip(velocities.chunks_mut(CHUNK))
+            .zip(leaves.chunks_mut(CHUNK))
+            .zip(chunks)
+        {
+            self.move_chunk::<GUARD, OBJECTS>(p, v, l, c);
+        }
+    }
+
+    /// One chunk's substep: the field's pass, then with `GUARD` the guard's tests.
+    #[inline(always)]
+    fn move_chunk<const GUARD: bool, const OBJECTS: bool>(
+        &self,
+        positions: &mut [Vec3],
+        velocities: &mut [Vec3],
+        leaves: &mut [KnownLeaf<Vec3>],
+        chunk: &mut Chunk,
+    ) {
+        self.chunk_pass::<GUARD, OBJECTS>(positions, velocities, leaves, chunk);
+        if GUARD {
+            self.settle::<OBJECTS>(positions, chunk);
+            self.exact_checks(positions, velocities, leaves, chunk);
+        }
     }
 
     /// The field's pass over one chunk: each one's acceleration and its move, and its leaf of
