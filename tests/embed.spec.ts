@@ -34,6 +34,35 @@ test('a page with an iframe shows a running scene, which holds still out of view
   await expect.poll(() => frameSteps(frame)).toBeGreaterThan(held);
 });
 
+test('on a phone the iframe fits the page, its play button in reach, and the embed code fits too', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const page = await context.newPage();
+  await page.goto('examples/iframe.html');
+  const frame = await frameOf(page);
+  const box = (await page.locator('iframe#scene').boundingBox())!;
+  expect(box.x).toBeGreaterThanOrEqual(8);
+  expect(box.x + box.width).toBeLessThanOrEqual(390 - 8);
+  // Its shape kept: 640 x 360.
+  expect(box.width / box.height).toBeCloseTo(640 / 360, 1);
+  const pause = frame.getByRole('button', { name: 'Pause' });
+  await expect(pause).toBeInViewport();
+  await pause.tap();
+  await expect(frame.getByRole('button', { name: 'Play' })).toBeVisible();
+  // The app's embed code, copied on the phone and pasted into a page as narrow, fits it the same way.
+  await page.goto('./?paused');
+  await page.evaluate(() => window.octofield.ready);
+  await page.getByRole('button', { name: 'More' }).tap();
+  await page.getByRole('button', { name: 'Copy embed code' }).tap();
+  await expect(page.getByRole('alert')).toHaveText('Embed code copied.');
+  const code = await page.evaluate(() => navigator.clipboard.readText());
+  await page.setContent(`<!doctype html><meta name="viewport" content="width=device-width"><body style="margin:0">${code}</body>`);
+  const pasted = (await page.locator('iframe').boundingBox())!;
+  expect(pasted.width).toBeLessThanOrEqual(390);
+  expect(pasted.width / pasted.height).toBeCloseTo(640 / 400, 1);
+  await context.close();
+});
+
 test('the embed does not start by itself for a reader who prefers reduced motion', async ({ page }) => {
   await page.emulateMedia({ reducedMotion: 'reduce' });
   await page.goto('examples/iframe.html');
@@ -133,6 +162,7 @@ test('the element with controls: its button pauses and plays, and replays the sc
   await expect(button).toHaveText(/Pause|Replay/);
   await expect.poll(ended, { timeout: 60_000 }).toBe(1);
   await expect(button).toHaveText('Replay');
+  await expect(page.locator('#log')).toHaveText('Everything has left the terrain: Replay shows it again.');
   expect((await stats()).over_terrain).toBe(0);
   const over = await elementSteps(page);
   await page.keyboard.press('Enter');

@@ -364,9 +364,13 @@ test('the skip link takes the keyboard past the figure to its controls', async (
   const skip = page.getByRole('link', { name: 'Skip the figure, to its controls' });
   await expect(skip).toBeFocused();
   await expect(skip).toBeInViewport();
+  const address = page.url();
   await page.keyboard.press('Enter');
   await page.keyboard.press('Tab');
   await expect(page.getByRole('button', { name: 'Figure 1' })).toBeFocused();
+  // The address still holds the figure (for Copy link), and nothing was refused.
+  expect(page.url()).toBe(address);
+  await expect(page.getByRole('alert')).toBeHidden();
 });
 
 test('a dragged vertex stays under the pointer, and the square is fitted to the shape when it is let go', async ({ page }) => {

@@ -102,7 +102,7 @@ export class Session {
   embedCode(): string {
     const scene = this.runtime.scene();
     const page = new URL('embed.html', location.href);
-    return `<iframe src="${page.href}${scene ? encodeScene(scene) : ''}" width="640" height="400" style="border:0" loading="lazy" title="octofield scene"></iframe>`;
+    return `<iframe src="${page.href}${scene ? encodeScene(scene) : ''}" width="640" height="400" style="border:0;max-width:100%;height:auto;aspect-ratio:640/400" loading="lazy" title="octofield scene"></iframe>`;
   }
 
   private linkRefused(why: string, instead: string): void {

@@ -30,6 +30,13 @@ function exportPng(page: FigurePage): void {
 
 export function wireControls(page: FigurePage): void {
   const { view } = page;
+  // The skip link moves the focus without touching the address, which holds the figure.
+  $<HTMLAnchorElement>('.skip').addEventListener('click', (e) => {
+    e.preventDefault();
+    const controls = $<HTMLElement>('#controls');
+    controls.focus();
+    controls.scrollIntoView({ block: 'start' });
+  });
   for (const button of document.querySelectorAll<HTMLButtonElement>('[data-preset]')) {
     button.addEventListener('click', () => {
       const name = button.dataset.preset as PresetName;

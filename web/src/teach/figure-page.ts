@@ -61,8 +61,13 @@ export class FigurePage {
     if (this.view.level !== null) this.view.level = Math.min(this.view.level, this.model.depth);
     this.draw();
     this.showControls();
-    history.replaceState(null, '', encode(this.state));
+    this.keepInAddress();
     return true;
+  }
+
+  /** The state into the URL's fragment, where Copy link and a reload find it. */
+  keepInAddress(): void {
+    history.replaceState(null, '', encode(this.state));
   }
 
   draw(): void {

@@ -49,6 +49,12 @@ async function start(): Promise<void> {
   // A link pasted into the address bar of the open page: the figure it holds. (The page's own
   // changes to the fragment replace it, which fires nothing.)
   window.addEventListener('hashchange', () => {
+    // An anchor of the page's own (the skip link's, followed without its script): the figure's
+    // state goes back into the address, for Copy link.
+    if (location.hash.length > 1 && document.getElementById(decodeURIComponent(location.hash.slice(1)))) {
+      started.keepInAddress();
+      return;
+    }
     const next = linked(defaults, true);
     if (next) {
       started.view.level = null;
