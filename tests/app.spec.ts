@@ -8,6 +8,7 @@ import {
   keepScreenshot,
   open,
   setNumber,
+  typeNumber,
   watchErrors,
   widthAcross,
 } from './helpers';
@@ -40,6 +41,29 @@ test('the first screen says how to turn the view until the reader has, then not 
   await open(page);
   await expect(page.locator('.timeline .clock')).toBeVisible();
   await expect(hint).toBeHidden();
+});
+
+test('a number typed into the panel out of its range, or not a number, is said with the range, not changed silently', async ({ page }) => {
+  await open(page);
+  const wind = async () => (await page.evaluate(() => window.octofield.scene()))!.fields[1].acceleration[0];
+  await typeNumber(page, 'Wind x', '9999');
+  await expectMessage(page, /^Wind x takes a number from -30 to 30: 9999 became 30\.$/);
+  await expect.poll(wind).toBe(30);
+  await typeNumber(page, 'Wind x', 'abc');
+  await expectMessage(page, /^“abc” is not a number for Wind x, which takes a number from -30 to 30: it stays at 30\.$/);
+  expect(await wind()).toBe(30);
+  // A log slider's text says so too.
+  const particles = page.getByRole('textbox', { name: 'Particles', exact: true });
+  await particles.click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type('1e9');
+  await page.keyboard.press('Enter');
+  await expectMessage(page, /^Particles takes a number from 100 to [\d,]+: 1e9 became \d+\.$/);
+  // A number in range says nothing.
+  await page.getByRole('alert').evaluate((e) => ((e as HTMLElement).hidden = true));
+  await typeNumber(page, 'Wind x', '-7');
+  await expect.poll(wind).toBe(-7);
+  await expect(page.getByRole('alert')).toBeHidden();
 });
 
 test('the cloud moves downwind without entering the ground', async ({ page }) => {

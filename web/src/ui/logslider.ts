@@ -3,6 +3,7 @@
 // would put the default at the very start of its track. Typing a number works as well; the
 // value is committed when the slider is let go or the number is entered.
 import type GUI from 'lil-gui';
+import { sayIfRefused } from './refused';
 
 /** Slider positions across the track. */
 const TRACK = 1000;
@@ -62,14 +63,16 @@ export class LogSlider {
       if (e.key === 'Enter') this.text.blur();
     });
     this.text.addEventListener('change', () => {
-      const typed = Number(this.text.value.replace(/[,_\s]/g, ''));
-      if (!Number.isFinite(typed)) {
+      const text = this.text.value;
+      const typed = text.trim() === '' ? Number.NaN : Number(text.replace(/[,_\s]/g, ''));
+      if (Number.isFinite(typed)) {
+        const clamped = Math.min(Math.max(typed, this.lo), this.hi);
+        this.set(this.integer ? Math.round(clamped) : clamped);
+      } else {
         this.set(this.value);
-        return;
       }
-      const clamped = Math.min(Math.max(typed, this.lo), this.hi);
-      this.set(this.integer ? Math.round(clamped) : clamped);
-      commit(this.value);
+      sayIfRefused(this.row, label, text, typed, this.lo, this.hi, this.value);
+      if (Number.isFinite(typed)) commit(this.value);
     });
   }
 

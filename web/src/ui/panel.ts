@@ -3,13 +3,14 @@
 // the scene that is still running, so the panel never disagrees with what runs. View controls
 // change only how things are drawn. A control shows only in scenes it applies to, and the
 // Scene menu names the running scene, or says it is one of the user's own.
-import GUI, { type Controller } from 'lil-gui';
+import GUI, { type Controller, NumberController } from 'lil-gui';
 import type { Limits } from '../engine/protocol';
 import type { Camera, Scene, TerrainPreset, UniformField } from '../engine/schema';
 import type { ModelOptions } from '../session/models';
 import type { ViewSettings } from '../runtime/runtime';
 import { EditPanel, type EditHandlers } from './editpanel';
 import { LogSlider } from './logslider';
+import { REFUSED, sayIfRefused } from './refused';
 
 export interface PanelHandlers extends EditHandlers {
   view: (view: ViewSettings) => void;
@@ -20,6 +21,8 @@ export interface PanelHandlers extends EditHandlers {
   /** The camera menu: ride behind or above a moving object, or stay where the camera is,
    * turnable or fixed. */
   camera: (kind: Camera['kind']) => void;
+  /** A field did not take a typed number as typed: why, and what it holds now (`refused.ts`). */
+  say: (text: string) => void;
 }
 
 /** The Scene menu: the engine's presets by name, and what an edited scene is called. */
@@ -155,6 +158,7 @@ export class Panel {
     compact: boolean,
   ) {
     this.gui = new GUI({ container, title: 'octofield' });
+    this.sayRefusals(on.say);
     this.sceneMenu = this.gui
       .add(this.menu, 'scene', { ...PRESETS, 'Custom (your edits)': CUSTOM })
       .name('Scene')
@@ -274,5 +278,23 @@ export class Panel {
     this.depth = deepest;
     for (const c of this.depths) c.updateDisplay();
     this.edit.show(scene);
+  }
+
+  /** Says when a number field did not take what was typed: lil-gui's fields, as the typing
+   * leaves them (a capturing blur comes before their own, which shows the value they keep), and
+   * the log sliders, which send `REFUSED` themselves. */
+  private sayRefusals(say: (text: string) => void): void {
+    const root = this.gui.domElement;
+    root.addEventListener(REFUSED, (e) => say((e as CustomEvent<string>).detail));
+    root.addEventListener(
+      'blur',
+      (e) => {
+        const c = this.gui.controllersRecursive().find((c) => c instanceof NumberController && c.$input === e.target);
+        if (!(c instanceof NumberController)) return;
+        const text = c.$input.value;
+        sayIfRefused(c.$input, c.$name.textContent ?? '', text, Number.parseFloat(text), c._min, c._max, c.getValue());
+      },
+      true,
+    );
   }
 }

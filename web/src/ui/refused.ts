@@ -1,0 +1,40 @@
+// What a number field says when it did not take what was typed as typed: not a number (the
+// field keeps its value), or out of its range (the field took the nearest end). The panel's
+// fields (lil-gui's and the log sliders) all say it this way, through the messages, instead of
+// changing the number without a word.
+
+/** The event a field sends (bubbling, `detail` the text) when it refused a typed number. */
+export const REFUSED = 'octofield-refused';
+
+function range(lo: number | undefined, hi: number | undefined): string {
+  if (lo !== undefined && hi !== undefined) return `from ${lo} to ${hi}`;
+  if (lo !== undefined) return `of at least ${lo}`;
+  return hi !== undefined ? `of at most ${hi}` : '';
+}
+
+/** The message for `typed` (read as `parsed`) in the field `name` of range `lo..hi`, which now
+ * holds `now`; null when it was taken as typed. */
+export function refusedNumber(
+  name: string,
+  typed: string,
+  parsed: number,
+  lo: number | undefined,
+  hi: number | undefined,
+  now: number,
+): string | null {
+  const text = typed.trim();
+  if (!Number.isFinite(parsed)) {
+    const what = text === '' ? 'Nothing was typed' : `“${text.slice(0, 24)}” is not a number`;
+    return `${what} for ${name}, which takes a number ${range(lo, hi)}: it stays at ${now}.`.replace(' :', ':');
+  }
+  if ((lo !== undefined && parsed < lo) || (hi !== undefined && parsed > hi)) {
+    return `${name} takes a number ${range(lo, hi)}: ${text} became ${now}.`;
+  }
+  return null;
+}
+
+/** Sends `REFUSED` from `field` when `refusedNumber` has something to say. */
+export function sayIfRefused(field: Element, ...args: Parameters<typeof refusedNumber>): void {
+  const text = refusedNumber(...args);
+  if (text !== null) field.dispatchEvent(new CustomEvent<string>(REFUSED, { detail: text, bubbles: true }));
+}
