@@ -125,6 +125,13 @@ for (const viewport of VIEWPORTS) {
       await press(inspect);
       const card = page.getByRole('region', { name: 'Inspector' });
       await expect(card).toBeInViewport();
+      // An empty field says what it wants, not the browser's "Please fill out this field".
+      await typePoint(card, ['', '10', '0']);
+      await press(card.getByRole('button', { name: 'Inspect', exact: true }));
+      const x = card.getByLabel('x', { exact: true });
+      expect(await x.evaluate((i) => (i as HTMLInputElement).validationMessage)).toBe(
+        "Type a number for x: the point's x in the scene's units.",
+      );
       await typePoint(card, ['0', '10', '0']);
       await press(card.getByRole('button', { name: 'Inspect', exact: true }));
       await expect(card.getByRole('status')).toContainText('Inspected');

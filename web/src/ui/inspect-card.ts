@@ -86,6 +86,15 @@ export class InspectCard {
     this.body = q('.inspect-body');
     this.status = q('.status');
     this.inputs = [...e.querySelectorAll<HTMLInputElement>('.typed input')];
+    // The browser's own word for an empty or unreadable field is "Please fill out this field":
+    // each says what it wants instead.
+    for (const [a, input] of this.inputs.entries()) {
+      const axis = 'xyz'[a];
+      input.addEventListener('invalid', () =>
+        input.setCustomValidity(`Type a number for ${axis}: the point's ${axis} in the scene's units.`),
+      );
+      input.addEventListener('input', () => input.setCustomValidity(''));
+    }
     this.scrubber = q('.scrubber input');
     this.scrubberText = q('.scrubber .level-note');
     this.scrubberRow = q('.scrubber');
