@@ -164,7 +164,11 @@ test('the element with controls: its button pauses and plays, and replays the sc
   await expect(button).toHaveText('Replay');
   await expect(page.locator('#log')).toHaveText('Everything has left the terrain: Replay shows it again.');
   expect((await stats()).over_terrain).toBe(0);
+  // The clock stopped: nothing is left to watch.
+  await page.waitForTimeout(500);
   const over = await elementSteps(page);
+  await page.waitForTimeout(1000);
+  expect(await elementSteps(page)).toBe(over);
   await page.keyboard.press('Enter');
   // From the first step again, the cloud back over the terrain, and running.
   await expect.poll(async () => (await stats()).over_terrain).toBeGreaterThan(0);

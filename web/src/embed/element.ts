@@ -68,7 +68,7 @@ export class OctofieldScene extends HTMLElement {
         failed: (why) => announced && this.fail(`The scene stopped: ${why}.`),
         stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
         ended: () => {
-          this.playButton?.show();
+          this.playButton?.ended();
           this.dispatchEvent(new CustomEvent('ended'));
         },
       });

@@ -27,7 +27,7 @@ const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
   },
   // Before a scene ran, the load that fails says why itself.
   failed: (why) => runtime.scene() !== null && say(`The scene stopped: ${why}.`),
-  ended: () => play.show(),
+  ended: () => play.ended(),
 });
 runtime.view.boxes = params.get('overlay') === '1';
 runtime.view.fields = false;

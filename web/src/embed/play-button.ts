@@ -41,7 +41,13 @@ export class PlayButton {
     }
   }
 
-  /** The label for what a click would do now; called when the scene ends, too. */
+  /** Everything has left the terrain: the clock stops, as the app's does (nothing is left to
+   * watch, and a page should not spend its reader's battery on it), and Play becomes Replay. */
+  ended(): void {
+    this.setPlaying(false);
+  }
+
+  /** The label for what a click would do now. */
   show(): void {
     const label = this.runtime.ended ? 'Replay' : this.runtime.isPlaying ? 'Pause' : 'Play';
     this.button.textContent = label;
