@@ -371,6 +371,16 @@ test('the skip link takes the keyboard past the figure to its controls', async (
   // The address still holds the figure (for Copy link), and nothing was refused.
   expect(page.url()).toBe(address);
   await expect(page.getByRole('alert')).toBeHidden();
+  // Followed as a plain anchor (without the page's handler), it is not read as a figure link
+  // either: the figure goes back into the address.
+  const errors = watchErrors(page);
+  await page.evaluate(() => (location.hash = '#controls'));
+  await expect.poll(() => page.url()).toBe(address);
+  await expect(page.getByRole('alert')).toBeHidden();
+  // A damaged link pasted into the open page says why, and breaks nothing.
+  await page.evaluate(() => (location.hash = '#garbage%%%'));
+  await expect(page.getByRole('alert')).toContainText('This link could not be read');
+  expect(errors).toEqual([]);
 });
 
 test('a dragged vertex stays under the pointer, and the square is fitted to the shape when it is let go', async ({ page }) => {

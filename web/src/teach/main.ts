@@ -51,7 +51,7 @@ async function start(): Promise<void> {
   window.addEventListener('hashchange', () => {
     // An anchor of the page's own (the skip link's, followed without its script): the figure's
     // state goes back into the address, for Copy link.
-    if (location.hash.length > 1 && document.getElementById(decodeURIComponent(location.hash.slice(1)))) {
+    if (location.hash.length > 1 && document.getElementById(location.hash.slice(1))) {
       started.keepInAddress();
       return;
     }
