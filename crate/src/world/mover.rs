@@ -124,9 +124,9 @@ pub(super) struct Mover<'a> {
 }
 
 /// Particles per chunk of a substep's pass. With `threads` each chunk is taken by one thread
-/// (`share_out`), its field pass and then the guard's exact checks of its particles; what a step does does not
-/// depend on the number of threads, since each particle's move reads only the objects, and
-/// nothing but integer counts is summed across particles.
+/// (`share_out`), its field pass and then the guard's exact checks of its particles; what a
+/// step does does not depend on the number of threads, since each particle's move reads only
+/// the objects, and nothing but integer counts is summed across particles.
 const CHUNK: usize = 4096;
 
 /// A chunk's own scratch for the guard: where its particles started (in a scene with objects

@@ -1,12 +1,12 @@
 //! A substep's chunks of particles handed out on every core (`threads`), the thread that steps
 //! the world among those that take them. rayon's parallel iterators, asked from a thread outside
 //! the pool (the browser's engine worker is one), put the whole pass on the pool and put the
-//! asking thread to sleep until it is done: a substep of the benchmark (0.6 ms on two threads)
-//! then waited for two threads to wake, one of the pool's and then the asking one, each of them
-//! a wait of the order of 0.1 ms in a browser. Here the asking thread starts on the chunks at
+//! asking thread to sleep until it is done: each substep waited for two threads to wake, one of
+//! the pool's and then the asking one. Here the asking thread starts on the chunks at
 //! once, the pool's threads join it as they wake, and each takes the next chunk not yet taken;
 //! the asking thread waits for the last chunks of the others without sleeping, as those take
-//! less time than being woken would.
+//! less time than being woken would. In the browser's threaded module the benchmark's step on
+//! two threads went from a median of 1.3 ms to 0.78 (seven bench-page runs of each, in turns).
 //!
 //! Which thread moves which chunk does not change what a step does: each chunk's particles read
 //! only the objects, and what is summed across chunks is integer counts (`mover::CHUNK`).
@@ -15,9 +15,11 @@ use std::marker::PhantomData;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The most times the asking thread looks for the others' last chunks to be done before it
-/// leaves the waiting to rayon (which may put it to sleep): a chunk takes tens of microseconds,
-/// and this many looks take longer than that on any machine (a look is a load and, on x86, a
-/// pause), so it gives up only on a thread that was taken off its core.
+/// leaves the waiting to rayon (which may put it to sleep). A chunk takes tens of microseconds;
+/// natively a look is a load and a pause instruction, so this many outlast a chunk, but in
+/// WebAssembly a look is a load alone (no pause), and a helper still at work after some
+/// microseconds is waited for by rayon. Not tuned: a bound, so that a helper taken off its core
+/// is not waited for busily.
 const MOST_LOOKS: u32 = 10_000;
 
 /// Calls `work(i)` once for each `i` in `0..count`, on this thread and on as many of rayon's
