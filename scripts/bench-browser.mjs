@@ -1,16 +1,21 @@
-// Runs web/bench.html (the built site in dist/) in headless Chromium and prints its figures
-// beside the native criterion figures of the same run (crate/target/criterion), with targets.
+// Runs web/bench.html (the built site in dist/) in headless Chromium, then asks it and the native
+// side (crate/benches/side_by_side.rs) for the same blocks of work in turns, and prints every
+// figure with its target beside the native ones timed in turns (crate/benches/turns.rs) and
+// criterion's (crate/target/criterion), for reference.
 import { chromium } from '@playwright/test';
 import { executablePath } from './chromium.mjs';
 import { spawn } from 'node:child_process';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { availableParallelism } from 'node:os';
+import { createInterface } from 'node:readline';
 import { ELEMENT_PAGE_BUDGET, pageWeight } from './page-weight.mjs';
 
 /** The preview server's port (OCTOFIELD_BENCH_PORT, for two checkouts at once). It sends COOP
  * and COEP (vite.config.ts), so the page can time the threaded module too. */
 const PORT = Number(process.env.OCTOFIELD_BENCH_PORT || 4174);
+/** Rounds of the side-by-side of native and WebAssembly, about two seconds each. */
+const SIDE_BY_SIDE_ROUNDS = 12;
 /** Cargo's output folder, where criterion writes: CARGO_TARGET_DIR's when set, as cargo does. */
 const TARGET = process.env.CARGO_TARGET_DIR || 'crate/target';
 
@@ -26,6 +31,71 @@ function native(group, name) {
 function turns() {
   const file = `${TARGET}/turns.json`;
   return existsSync(file) ? JSON.parse(readFileSync(file, 'utf8')) : null;
+}
+
+/** The native side of the side-by-side (crate/benches/side_by_side.rs, built by cargo if need
+ * be): `block(work)` resolves to the milliseconds of one block of `work`, on one thread. */
+function nativeSide() {
+  const args = ['bench', '--manifest-path', 'crate/Cargo.toml', '-p', 'octofield', '--features', 'threads'];
+  const child = spawn('cargo', [...args, '--bench', 'side_by_side', '--', '--serve'], { stdio: ['pipe', 'pipe', 'inherit'] });
+  const answers = [];
+  createInterface({ input: child.stdout }).on('line', (line) => answers.shift()?.(line));
+  const exited = new Promise((_, reject) =>
+    child.on('exit', (code) => reject(new Error(`the native side (cargo bench --bench side_by_side) stopped with code ${code}`))),
+  );
+  exited.catch(() => {});
+  return {
+    block: (work) =>
+      Promise.race([
+        exited,
+        new Promise((resolve, reject) => {
+          answers.push((line) => {
+            const answer = JSON.parse(line);
+            if (Array.isArray(answer)) resolve(answer);
+            else reject(new Error(`the native side: ${answer.error}`));
+          });
+          child.stdin.write(`${work}\n`);
+        }),
+      ]),
+    stop: () => child.stdin.end(),
+  };
+}
+
+const median = (times) => [...times].sort((a, b) => a - b)[Math.floor(times.length / 2)];
+
+/** Blocks of each work natively and in the page, in turns, `rounds` times (which side goes first
+ * alternating): per work, the medians of each side's times, and the median over rounds of the
+ * ratio of the two sides' block medians (a pair of blocks a few hundred milliseconds apart, so
+ * that the machine's drift weighs on both alike); also, per side, the median over rounds of
+ * `step` over `step_guard_off` (the guard's price). */
+async function sideBySide(page, works, rounds) {
+  const native = nativeSide();
+  const sides = { native: native.block, wasm: (work) => page.evaluate((w) => window.benchBlock(w), work) };
+  const times = Object.fromEntries(works.map((w) => [w, { native: [], wasm: [] }]));
+  const blocks = Object.fromEntries(works.map((w) => [w, { native: [], wasm: [] }]));
+  try {
+    for (let round = 0; round < rounds; round++) {
+      for (const work of works) {
+        const order = round % 2 ? ['wasm', 'native'] : ['native', 'wasm'];
+        for (const side of order) {
+          const ms = await sides[side](work);
+          times[work][side].push(...ms);
+          blocks[work][side].push(median(ms));
+        }
+      }
+    }
+  } finally {
+    native.stop();
+  }
+  const paired = (a, b) => median(a.map((x, i) => x / b[i]));
+  const result = {};
+  for (const work of works) {
+    const { native: n, wasm: w } = blocks[work];
+    result[work] = { native: median(times[work].native), wasm: median(times[work].wasm), ratio: paired(w, n) };
+  }
+  const price = (side) => paired(blocks.step[side], blocks.step_guard_off[side]);
+  result.guard_price = { native: price('native'), wasm: price('wasm') };
+  return result;
 }
 
 // Its own process group, so that stopping it stops Vite too and leaves no server behind.
@@ -100,6 +170,7 @@ try {
   const page = await browser.newPage();
   await page.goto(`http://localhost:${PORT}/bench.html`);
   const report = await page.evaluate(() => window.benchResults);
+  const side = await sideBySide(page, ['build', 'leaf_at', 'step', 'step_guard_off'], SIDE_BY_SIDE_ROUNDS);
 
   // The app itself: drop the 1M-triangle model and time until its field is built and drawn,
   // while a frame-clock on the page notes the longest gap between animation frames.
@@ -148,45 +219,60 @@ try {
   const wasm = (name) => report.results.find((r) => r.name === name)?.medianMs ?? null;
   const ratio = (a, b) => (a != null && b != null ? a / b : null);
   const mib = (bytes) => bytes / (1 << 20);
+  const inTurns = turns();
+  const running = inTurns?.running;
   const ms = {
-    build_native: native('octree', 'build 130k triangles'),
-    build_native_all_threads: native('octree', 'build 130k triangles, all threads'),
-    build_wasm: wasm('octree/build 130k triangles'),
+    // Native and WASM side by side (the blocks of octofield::bench), one thread each.
+    build_native: side.build.native,
+    build_wasm: side.build.wasm,
+    leaf_at_native: side.leaf_at.native,
+    leaf_at_wasm: side.leaf_at.wasm,
+    step_native: side.step.native,
+    step_native_guard_off: side.step_guard_off.native,
+    step_wasm: side.step.wasm,
+    step_wasm_guard_off: side.step_guard_off.wasm,
+    // Natively in turns (crate/benches/turns.rs): a running world, and the build.
+    step_native_in_turns: running?.on ?? null,
+    step_native_all_threads: running?.on_all_threads ?? null,
+    floor_native: running?.floor ?? null,
+    build_native_in_turns: inTurns?.build?.one ?? null,
+    build_native_all_threads: inTurns?.build?.all_threads ?? null,
+    // In the page, in turns: the octree's build beside three-mesh-bvh's, and the threaded module.
+    build_wasm_beside_bvh: wasm('octree/build 130k triangles'),
     build_bvh_wasm: wasm('three-mesh-bvh/build 130k triangles'),
-    leaf_at_native: native('octree', 'leaf_at 100k random points'),
-    leaf_at_wasm: wasm('octree/leaf_at 100k random points'),
-    step_native: native('world', 'step 100k particles'),
-    step_native_all_threads: native('world', 'step 100k particles, all threads'),
-    step_native_guard_off: native('world', 'step 100k particles, guard off'),
-    floor_native: native('world', 'integrator alone 100k particles'),
-    step_wasm: wasm('world/step 100k particles'),
-    step_wasm_guard_off: wasm('world/step 100k particles, guard off'),
     step_wasm_threads: report.threaded?.stepMs ?? null,
     step_wasm_one_thread_of_threaded: report.threaded?.stepOneThreadMs ?? null,
+    // Criterion's, for reference: its cases minutes apart, and its step a copy's first.
+    criterion: {
+      build: native('octree', 'build 130k triangles'),
+      leaf_at: native('octree', 'leaf_at 100k random points'),
+      step: native('world', 'step 100k particles'),
+      step_guard_off: native('world', 'step 100k particles, guard off'),
+      step_all_threads: native('world', 'step 100k particles, all threads'),
+      floor: native('world', 'integrator alone 100k particles'),
+    },
   };
-  const inTurns = turns();
   const figures = {
     wasm_native_ratio: {
-      build: ratio(ms.build_wasm, ms.build_native),
-      leaf_at: ratio(ms.leaf_at_wasm, ms.leaf_at_native),
-      step: ratio(ms.step_wasm, ms.step_native),
+      build: side.build.ratio,
+      leaf_at: side.leaf_at.ratio,
+      step: side.step.ratio,
     },
     threads_speedup: {
-      step_native: ratio(ms.step_native, ms.step_native_all_threads),
+      step_native: running?.threads_speedup ?? null,
       step_browser: ratio(ms.step_wasm_one_thread_of_threaded, ms.step_wasm_threads),
-      build_native: ratio(ms.build_native, ms.build_native_all_threads),
+      build_native: inTurns?.build?.threads_speedup ?? null,
     },
     threads: availableParallelism(),
-    step_over_floor: ratio(ms.step_native, ms.floor_native),
-    // The step's ratios natively in turns (crate/benches/turns.rs): on the first step of a copy,
-    // and on a running world.
+    step_over_floor: running?.step_over_floor ?? null,
+    // The step's figures natively in turns: a running world, and the first step of a copy.
     turns: inTurns,
-    build_over_bvh: ratio(ms.build_wasm, ms.build_bvh_wasm),
+    build_over_bvh: ratio(ms.build_wasm_beside_bvh, ms.build_bvh_wasm),
     tree_mib: mib(report.treeBytes),
     guard_price: {
-      native_in_turns: inTurns?.first?.guard_price ?? null,
-      native_criterion: ratio(ms.step_native, ms.step_native_guard_off),
-      wasm: ratio(ms.step_wasm, ms.step_wasm_guard_off),
+      native_in_turns: running?.guard_price ?? null,
+      native_side_by_side: side.guard_price.native,
+      wasm: side.guard_price.wasm,
     },
     direction_error_deg: report.directionErrorDegrees,
     wasm_gzip_kib: gzipSync(readFileSync('web/pkg/octofield_bg.wasm'), { level: 9 }).length / 1024,
@@ -197,7 +283,10 @@ try {
   const f = (x, digits = 2) => (x == null ? '(not measured)' : x.toFixed(digits));
   const w = figures.wasm_native_ratio,
     t = figures.threads_speedup;
-  console.log(`\nfigures of one run (bench.json), each a ratio of times measured in this run, medians:`);
+  console.log(
+    `\nfigures of one run (bench.json), each a ratio of times measured in this run, medians; native and WASM ` +
+      `side by side (${SIDE_BY_SIDE_ROUNDS} rounds of blocks in turns, the median of their ratios), the steps of a running world:`,
+  );
   for (const [key, value, target, detail] of [
     ['wasm_native_ratio.build', w.build, 'at most 1.3', `WASM ${f(ms.build_wasm)} ms, native ${f(ms.build_native)} ms`],
     ['wasm_native_ratio.leaf_at', w.leaf_at, 'at most 1.3', `WASM ${f(ms.leaf_at_wasm)} ms, native ${f(ms.leaf_at_native)} ms per 100k`],
@@ -206,7 +295,7 @@ try {
       'threads_speedup.step_native',
       t.step_native,
       'at least 1.7',
-      `1 thread ${f(ms.step_native)} ms, ${figures.threads} threads ${f(ms.step_native_all_threads)} ms`,
+      `1 thread ${f(ms.step_native_in_turns)} ms, ${figures.threads} threads ${f(ms.step_native_all_threads)} ms, in turns`,
     ],
     [
       'threads_speedup.step_browser',
@@ -220,19 +309,19 @@ try {
       'threads_speedup.build_native',
       t.build_native,
       'at least 1.7',
-      `1 thread ${f(ms.build_native)} ms, ${figures.threads} threads ${f(ms.build_native_all_threads)} ms`,
+      `1 thread ${f(ms.build_native_in_turns)} ms, ${figures.threads} threads ${f(ms.build_native_all_threads)} ms, in turns`,
     ],
     [
       'step_over_floor',
       figures.step_over_floor,
       'at most 3',
-      `step ${f(ms.step_native)} ms, the integrator alone ${f(ms.floor_native)} ms, native, 1 thread`,
+      `step ${f(ms.step_native_in_turns)} ms, the integrator alone ${f(ms.floor_native)} ms, native, 1 thread, in turns`,
     ],
     [
       'build_over_bvh',
       figures.build_over_bvh,
       'at most 0.5',
-      `octree ${f(ms.build_wasm)} ms, three-mesh-bvh ${f(ms.build_bvh_wasm)} ms, both in WASM/JS`,
+      `octree ${f(ms.build_wasm_beside_bvh)} ms, three-mesh-bvh ${f(ms.build_bvh_wasm)} ms, both in the page, in turns`,
     ],
     [
       'tree_mib',
@@ -250,11 +339,12 @@ try {
   const g = figures.guard_price;
   console.log(
     `\nthe guard's price, the step with it on over the step with it off (target at most 1.15): ` +
-      `native ${f(g.native_in_turns)} in turns (criterion's, its cases minutes apart: ${f(g.native_criterion)}), WASM ${f(g.wasm)} (in turns)`,
+      `native ${f(g.native_in_turns)} in turns (${f(g.native_side_by_side)} in the side-by-side's blocks), WASM ${f(g.wasm)} ` +
+      `(${f(ms.step_wasm)} / ${f(ms.step_wasm_guard_off)} ms, side by side)`,
   );
   for (const [label, t] of Object.entries({
-    'the first step of a copy': figures.turns?.first,
     'a running world': figures.turns?.running,
+    'the first step of a copy': figures.turns?.first,
   })) {
     if (!t) continue;
     console.log(

@@ -4,6 +4,7 @@
 //! dense grid's.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use octofield::bench::Bench;
 use octofield::tree::{Allowance, Lists};
 use octofield::{Octree, Scene, World};
 use pools::{on, pool};
@@ -47,14 +48,11 @@ fn tree(c: &mut Criterion) {
             b.iter(|| on(&all, build))
         });
     }
-    let points = world.particles().positions();
-    group.throughput(Throughput::Elements(points.len() as u64));
+    // The same work as the bench page's (`octofield::bench`): each leaf's force is used.
+    let bench = Bench::new().expect("the benchmark scene builds");
+    group.throughput(Throughput::Elements(world.particles().len() as u64));
     group.bench_function("leaf_at 100k random points", |b| {
-        b.iter(|| {
-            for p in points {
-                black_box(tree.leaf_at(*p));
-            }
-        })
+        b.iter(|| black_box(bench.leaf_at_pass()))
     });
     group.finish();
 }

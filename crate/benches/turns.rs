@@ -2,14 +2,16 @@
 //! a machine whose speed drifts by 2-3x within minutes (criterion measures its cases minutes
 //! apart) slows all of them alike. Cases: the benchmark world's step with the guard on and off
 //! on one thread, with it on over every core (with `threads`), and the integrator alone (the
-//! floor); each on the first step of a copy of the 16-step world (as criterion and the browser
-//! time it) and on a running world (a copy that has stepped `WARM` times on the same pool, as the
-//! app steps it).
+//! floor); each on a running world (a copy that has stepped `WARM` times on the same pool, as
+//! the app steps it: the figures `npm run bench` judges by) and on the first step of a copy of
+//! the 16-step world (as criterion times it). Then the terrain's tree built on one thread and on
+//! every core, in turns.
 //! Prints the medians and ratios and writes them to `turns.json` in cargo's target folder, for
 //! `npm run bench` (scripts/bench-browser.mjs). Run with `cargo bench --features threads --bench
 //! turns`.
 
 use octofield::World;
+use octofield::bench::Bench;
 use pools::{Pool, on, pool};
 use std::time::Instant;
 
@@ -17,6 +19,8 @@ mod pools;
 mod worlds;
 
 const ROUNDS: usize = 100;
+/// Rounds of the build, each about 70 ms a thread.
+const BUILD_ROUNDS: usize = 20;
 
 /// Steps a running world's copy takes before the one timed. On the development machine (a
 /// virtual machine) a copy's steps got cheaper for several steps after it was made, 1.75 ms for
@@ -52,6 +56,27 @@ fn floor(world: &World, pool: &Pool, warm: usize) -> f64 {
         on(pool, || world.integrate_only(&mut particles));
     }
     timed(|| on(pool, || world.integrate_only(&mut particles)))
+}
+
+/// The terrain's tree built on one thread and on every core, in turns (`BUILD_ROUNDS` each);
+/// printed, and its part of turns.json.
+fn build_in_turns(one: &Pool, all: &Pool, threads: usize) -> String {
+    let bench = Bench::new().expect("the benchmark scene builds");
+    let mut times: [Vec<f64>; 2] = Default::default();
+    for _ in 0..BUILD_ROUNDS {
+        for (t, pool) in times.iter_mut().zip([one, all]) {
+            t.push(timed(|| _ = on(pool, || bench.build())));
+        }
+    }
+    let [one, all] = times.map(median);
+    println!(
+        "   build: 1 thread {one:.1} ms, {threads} threads {all:.1} ms ({:.2} x)",
+        one / all
+    );
+    format!(
+        "\"build\": {{ \"one\": {one}, \"all_threads\": {all}, \"threads_speedup\": {} }}",
+        one / all
+    )
 }
 
 fn main() {
@@ -95,6 +120,9 @@ fn main() {
             on / floor,
             speedup.map_or("null".into(), |s| s.to_string()),
         ));
+    }
+    if threaded {
+        json.push(build_in_turns(&one, &all, threads));
     }
     let target = std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into());
     let file = std::path::Path::new(&target).join("turns.json");

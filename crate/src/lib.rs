@@ -11,6 +11,7 @@
 //! Plain Rust, for any target: the binding to JavaScript is a crate of its own over this one
 //! (`octofield-wasm`, crate/wasm), and wasm-bindgen is nowhere in this crate's dependencies.
 
+pub mod bench;
 pub mod field;
 pub mod figures;
 pub mod geometry;

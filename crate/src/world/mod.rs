@@ -48,7 +48,7 @@ use thiserror::Error;
 
 /// Particles are re-sorted along a Morton curve this often (in steps), which keeps the tree
 /// lookups of a step close together in memory as the cloud moves.
-const MORTON_EVERY: u64 = 16;
+pub(crate) const MORTON_EVERY: u64 = 16;
 
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum WorldError {

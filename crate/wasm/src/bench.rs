@@ -1,18 +1,13 @@
-use glam::Vec3;
-use octofield::tree::{Allowance, Lists};
-use octofield::{Mesh, Octree, Scene, World};
+use octofield::bench::{Bench, Work};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// For the in-browser benchmark (web/bench.html): the benchmark scene's terrain mesh, so the
-/// octree build can be timed apart from making the mesh, its tree, and the points the native
-/// `leaf_at` benchmark looks up (the benchmark world's particles as emitted).
+/// For the in-browser benchmark (web/bench.html): the core's benchmark work (`octofield::bench`),
+/// the same blocks the native side times, and the terrain's mesh for the BVH built beside the
+/// octree.
 #[wasm_bindgen]
 pub struct BenchTerrain {
-    mesh: Mesh,
-    scene: Scene,
-    tree: Octree,
-    points: Vec<Vec3>,
+    bench: Bench,
 }
 
 /// The figures of the benchmark tree that are not times (`BenchTerrain::figures`).
@@ -30,65 +25,45 @@ struct Figures {
 impl BenchTerrain {
     #[wasm_bindgen(constructor)]
     pub fn new() -> Result<BenchTerrain, JsError> {
-        let scene = Scene::benchmark();
-        let world = World::from_scene(&scene)?;
         Ok(BenchTerrain {
-            mesh: world.terrain_mesh().clone(),
-            tree: world.terrain_tree().clone(),
-            points: world.particles().positions().to_vec(),
-            scene,
+            bench: Bench::new()?,
         })
-    }
-
-    #[wasm_bindgen(js_name = triangleCount)]
-    pub fn triangle_count(&self) -> usize {
-        self.mesh.triangle_count()
     }
 
     /// The mesh's vertices, `x y z` each, and its triangles' vertex indices: for the BVH that
     /// the benchmark builds beside the octree.
     pub fn positions(&self) -> Vec<f32> {
-        self.mesh
-            .positions()
-            .iter()
-            .flat_map(|p| p.to_array())
-            .collect()
+        let positions = self.bench.mesh().positions().iter();
+        positions.flat_map(|p| p.to_array()).collect()
     }
 
     pub fn indices(&self) -> Vec<u32> {
-        self.mesh.indices().iter().flatten().copied().collect()
+        self.bench.mesh().indices().iter().flatten().copied().collect()
     }
 
-    /// Builds the octree as the world builds a terrain's (its leaves' counts, no lists) and
-    /// returns its leaf count.
+    /// Builds the octree as the world builds a terrain's and returns its leaf count.
     #[wasm_bindgen(js_name = buildTree)]
-    pub fn build_tree(&self) -> Result<usize, JsError> {
-        let counts = Lists::CountsOnly;
-        let tree = Octree::build_within(
-            &self.mesh,
-            &self.scene.tree,
-            Allowance::MAX,
-            counts,
-            &mut |_| {},
-        )?;
-        Ok(tree.leaf_count())
+    pub fn build_tree(&self) -> usize {
+        self.bench.build()
     }
 
-    /// Looks up every point's leaf, as the native `leaf_at` benchmark; returns how many were
-    /// inside the volume, so that the work cannot be left out.
-    #[wasm_bindgen(js_name = leafAtAll)]
-    pub fn leaf_at_all(&self) -> usize {
-        self.points
-            .iter()
-            .filter(|p| self.tree.leaf_at(**p).is_some())
-            .count()
+    /// The milliseconds of each piece of one block of the work named `work` (`Work::named`),
+    /// by the clock `now` (`() => performance.now()`).
+    pub fn time(&self, work: &str, now: &js_sys::Function) -> Result<Vec<f64>, JsError> {
+        let work = Work::named(work).ok_or_else(|| JsError::new(&format!("no work {work:?}")))?;
+        let mut now = || {
+            let t = now.call0(&JsValue::NULL).ok().and_then(|t| t.as_f64());
+            t.unwrap_or(f64::NAN)
+        };
+        Ok(self.bench.time(work, &mut now))
     }
 
     /// `Figures` as JSON.
     pub fn figures(&self) -> String {
+        let tree = self.bench.tree();
         serde_json::to_string(&Figures {
-            tree_bytes: self.tree.memory_bytes(),
-            piece_index_bytes: self.tree.piece_index_bytes(),
+            tree_bytes: tree.memory_bytes(),
+            piece_index_bytes: tree.piece_index_bytes(),
             direction_error_degrees: octofield::geometry::worst_direction_error_degrees(100_000, 5),
         })
         .expect("figures always serialise")

@@ -1,9 +1,11 @@
-// The in-browser benchmark: the same scene and the same measurements as the native criterion
-// benches (crate/benches), timed with performance.now(). `npm run bench` runs this page in
-// headless Chromium and prints its figures beside the native ones.
+// The in-browser benchmark: the same scene and the same work as the native benches
+// (crate/benches), timed with performance.now(). `npm run bench` runs this page in headless
+// Chromium: it reads the page's own figures (the build beside three-mesh-bvh's, the threaded
+// step), then asks for blocks of the core's benchmark work in turns with the native side
+// (`benchBlock`), and prints all beside the native figures.
 import { BufferAttribute, BufferGeometry } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
-import init, { BenchTerrain, Engine, Library, benchmarkScene } from '../../pkg/octofield.js';
+import init, { BenchTerrain } from '../../pkg/octofield.js';
 import type { BenchAnswer, BenchRequest } from './threaded';
 import { reasonOf } from '../engine/reason';
 
@@ -26,17 +28,6 @@ export interface BenchResult {
   meanMs: number;
   medianMs: number;
   iterations: number;
-}
-
-function measure(name: string, warmup: number, iterations: number, f: () => void): BenchResult {
-  for (let i = 0; i < warmup; i++) f();
-  const times: number[] = [];
-  for (let i = 0; i < iterations; i++) {
-    const t = performance.now();
-    f();
-    times.push(performance.now() - t);
-  }
-  return summary(name, times);
 }
 
 function summary(name: string, times: number[]): BenchResult {
@@ -106,57 +97,43 @@ async function threadedStep(): Promise<Pick<BenchReport, 'threaded' | 'threadedM
   }
 }
 
+/** The module and the benchmark's work (`octofield::bench`), made once for the page. */
+const terrain: Promise<BenchTerrain> = init().then(() => new BenchTerrain());
+
 async function run(): Promise<BenchReport> {
-  await init();
-  const terrain = new BenchTerrain();
+  const bench = await terrain;
   // three-mesh-bvh's BVH (its defaults) of the same triangles beside the octree's build.
   const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new BufferAttribute(terrain.positions(), 3));
-  geometry.setIndex(new BufferAttribute(terrain.indices(), 1));
+  geometry.setAttribute('position', new BufferAttribute(bench.positions(), 3));
+  geometry.setIndex(new BufferAttribute(bench.indices(), 1));
   const index = geometry.index!.array.slice();
   const [build, bvh] = inTurns(['octree/build 130k triangles', 'three-mesh-bvh/build 130k triangles'], 2, 12, [
-    () => terrain.buildTree(),
+    () => bench.buildTree(),
     () => {
       // The BVH reorders the index in place: each build starts from the mesh's own order.
       geometry.index!.array.set(index);
       new MeshBVH(geometry);
     },
   ]);
-  const leafAt = measure('octree/leaf_at 100k random points', 5, 40, () => terrain.leafAtAll());
-  const unguarded = JSON.parse(benchmarkScene());
-  unguarded.step.guard = false;
-  const engines = [benchmarkScene(), JSON.stringify(unguarded)].map((scene) => {
-    const engine = new Engine(scene, () => undefined, new Library());
-    // As natively: the particles have been re-sorted along the Morton curve once (16 steps).
-    engine.step(16);
-    return engine;
-  });
-  // The guard's price: the step with it on and off, in turns, so that a machine whose speed
-  // drifts weighs on both alike.
-  const times: [number[], number[]] = [[], []];
-  for (let i = 0; i < 30; i++) {
-    engines.forEach((engine, k) => {
-      const t = performance.now();
-      engine.step(1);
-      times[k].push(performance.now() - t);
-    });
-  }
-  const [step, stepUnguarded] = (['world/step 100k particles', 'world/step 100k particles, guard off'] as const).map((name, k) =>
-    summary(name, times[k]),
-  );
-  for (const engine of engines) engine.free();
-  const figures = JSON.parse(terrain.figures());
-  terrain.free();
-  return { results: [build, bvh, leafAt, step, stepUnguarded], ...figures, ...(await threadedStep()) };
+  const figures = JSON.parse(bench.figures());
+  return { results: [build, bvh], ...figures, ...(await threadedStep()) };
+}
+
+/** One block of the work named `work` (`octofield::bench::Work`): its pieces' milliseconds.
+ * scripts/bench-browser.mjs asks for these in turns with the same blocks natively. */
+async function block(work: string): Promise<number[]> {
+  return Array.from((await terrain).time(work, () => performance.now()));
 }
 
 declare global {
   interface Window {
     benchResults: Promise<BenchReport>;
+    benchBlock: typeof block;
   }
 }
 
 window.benchResults = run();
+window.benchBlock = block;
 window.benchResults.then(
   ({ results }) => {
     const table = document.querySelector('#results')!;
