@@ -104,7 +104,11 @@ impl JumpTable {
         }
         let [start, mask] = self.coarse[coarse];
         let at = start as usize + (local & mask as usize);
-        (self.slots[at], self.depths[at])
+        debug_assert!(at < self.slots.len());
+        // SAFETY: `build` pushed `mask + 1` cells of each block from its `start` on, into
+        // `slots` and `depths` alike, and nothing changes them after. Unchecked, as the hot
+        // path of every lookup (`Tree::child_slot`).
+        unsafe { (*self.slots.get_unchecked(at), *self.depths.get_unchecked(at)) }
     }
 
     /// The table's cells as if it were dense, which a scene's node allowance counts as nodes
