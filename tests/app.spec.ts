@@ -139,7 +139,7 @@ test('a broken parameter shows a message and the previous scene keeps running', 
   await setNumber(page, 'N (max per leaf)', '0');
   await expect(page.getByRole('textbox', { name: 'N (max per leaf)' })).toHaveValue('1');
   // A field's numbers have no range in the panel: the core refuses what is out of its own.
-  await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Wind field 2 (everywhere)' });
+  await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Wind field 2: 12.0 units/s² towards −x, everywhere' });
   await setNumber(page, 'Acceleration x', '1000000');
   await expectMessage(page, /fields\[1\]\.acceleration.*10000/);
   await expect(page.getByRole('textbox', { name: 'Acceleration x' })).toHaveValue('-12');
@@ -160,6 +160,21 @@ test('a broken parameter shows a message and the previous scene keeps running', 
   const steps = (await page.evaluate(() => window.octofield.stats()))!.steps;
   await page.evaluate(() => window.octofield.play());
   await expect.poll(async () => (await page.evaluate(() => window.octofield.stats()))!.steps).toBeGreaterThan(steps);
+});
+
+test("the Selected menu says what each field pushes, so that a scene's many fields can be told apart", async ({ page }) => {
+  await open(page);
+  const menu = page.getByLabel('Selected', { exact: true });
+  // The default scene: gravity of 9.8 down and a wind of 12 towards -x, both everywhere.
+  await expect(menu.locator('option')).toContainText([
+    '(nothing selected)',
+    'Gravity field 1: 9.8 units/s² down, everywhere',
+    'Wind field 2: 12.0 units/s² towards −x, everywhere',
+  ]);
+  // A wind turned half towards +z: |(-12, 0, 12)| = 16.97, along (-0.71, 0, 0.71).
+  await menu.selectOption({ label: 'Wind field 2: 12.0 units/s² towards −x, everywhere' });
+  await typeNumber(page, 'Acceleration z', '12');
+  await expect(menu).toHaveValue('Wind field 2: 17.0 units/s² along (−0.71, 0.00, 0.71), everywhere');
 });
 
 test('Step runs a visible half second, and the timeline says so', async ({ page }) => {

@@ -99,10 +99,37 @@ export function setScale(scene: Scene, index: number, scale: number): Scene {
 }
 
 /** A short, human label for an item, for the selection menu. */
+const AXES: [number, string][] = [
+  [0, 'x'],
+  [1, 'up'],
+  [2, 'z'],
+];
+
+/** A direction in words: along an axis when it is one ("towards −x", "down"), else its
+ * components. */
+function towards(a: [number, number, number]): string {
+  const length = Math.hypot(...a);
+  for (const [i, name] of AXES) {
+    if (Math.abs(Math.abs(a[i]) - length) < 1e-6 * Math.max(length, 1)) {
+      if (i === 1) return a[i] > 0 ? 'up' : 'down';
+      return `towards ${a[i] > 0 ? '+' : '−'}${name}`;
+    }
+  }
+  const unit = a.map((c) => (c / length).toFixed(2).replace('-', '−')).join(', ');
+  return `along (${unit})`;
+}
+
+/** A field's push in words: its strength and direction ("9.8 units/s² down"). In the menu's
+ * labels too, so that the fields of a scene can be told apart there: the canyon's forty drive
+ * boxes differ only in where they push. */
+export function push(acceleration: [number, number, number]): string {
+  return `${Math.hypot(...acceleration).toFixed(1)} units/s² ${towards(acceleration)}`;
+}
+
 export function label(scene: Scene, s: Selection): string {
   if (s.kind === 'field') {
     const f = scene.fields[s.index];
-    return `${f.kind[0].toUpperCase()}${f.kind.slice(1)} field ${s.index + 1}${f.region ? '' : ' (everywhere)'}`;
+    return `${f.kind[0].toUpperCase()}${f.kind.slice(1)} field ${s.index + 1}: ${push(f.acceleration)}${f.region ? '' : ', everywhere'}`;
   }
   if (s.kind === 'emitter') return `Emitter ${s.index + 1} (${scene.emitters[s.index].count} particles)`;
   return `${scene.objects[s.index].name} (object ${s.index + 1})`;
