@@ -31,6 +31,8 @@ fn main() {
             }
             None => format!("{{\"error\": \"no work {:?}\"}}", line.trim()),
         };
-        writeln!(out, "{answer}").and_then(|()| out.flush()).expect("stdout");
+        writeln!(out, "{answer}")
+            .and_then(|()| out.flush())
+            .expect("stdout");
     }
 }

@@ -113,7 +113,9 @@ impl Bench {
                 for _ in 0..STEPS_BEFORE {
                     world.step();
                 }
-                (0..STEPS_TIMED).map(|_| timed(&mut || world.step())).collect()
+                (0..STEPS_TIMED)
+                    .map(|_| timed(&mut || world.step()))
+                    .collect()
             }
         }
     }

@@ -162,13 +162,17 @@ mod octahedral {
         }
     }
 
+    /// The lower half's points move towards the axes by `t = max(-z, 0)`, taken towards the
+    /// sign of each component. Written as `(|z| - z) / 2` and `copysign`, which give those
+    /// very floats (`|z| - z` is 0 or `-2z`, exactly; `u` is never -0, `component` makes +0),
+    /// because WebAssembly's `f32.max` and a float `select` become branches in V8's code,
+    /// taken one way or the other by the direction at hand: with them `leaf_at` took 9 % longer
+    /// in WebAssembly (side by side, in turns).
     #[inline(always)]
     fn unfold(u: f32, w: f32) -> Vec3 {
         let z = 1.0 - u.abs() - w.abs();
-        let t = (-z).max(0.0);
-        // Branch-free: the lower half's points move towards the axes by `t`.
-        let x = u - if u >= 0.0 { t } else { -t };
-        let y = w - if w >= 0.0 { t } else { -t };
+        let t = 0.5 * (z.abs() - z);
+        let (x, y) = (u - t.copysign(u), w - t.copysign(w));
         Vec3::new(x, y, z).normalize()
     }
 
@@ -181,8 +185,9 @@ mod octahedral {
         // `as` truncates, which is the floor here: the fold's components lie in [-1, 1].
         let (u0, w0) = (f.x as u32, f.y as u32);
         // Of the four codes around the point, the one that decodes closest to `v`: the four
-        // decoded side by side in SIMD lanes, each lane with `unfold`'s operations in its order,
-        // so that each candidate is exactly what `decode` gives for it.
+        // decoded side by side in SIMD lanes, each lane with `unfold`'s arithmetic in its order
+        // (its max and select give the floats that `unfold`'s abs and copysign give), so that
+        // each candidate is exactly what `decode` gives for it.
         let top = 2 * STEPS;
         let us = [u0, u0 + 1, u0, u0 + 1].map(|u| u.min(top));
         let ws = [w0, w0, w0 + 1, w0 + 1].map(|w| w.min(top));

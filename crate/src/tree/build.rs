@@ -7,7 +7,7 @@
 //! scratch list of piece indices: a node's children get their lists appended behind it, and the
 //! list shrinks back when the node is done, so nothing is allocated per node.
 
-use super::forces::direction;
+use super::forces::{Magnitudes, direction};
 use super::jump::JumpTable;
 use super::layout::{internal_slot, is_leaf, leaf_slot};
 use super::runs::Runs;
@@ -120,6 +120,7 @@ impl<P: Primitive> Tree<P> {
         Ok(Tree {
             volume,
             params: *params,
+            magnitudes: Magnitudes::new(params),
             finest,
             cells_per_unit: finest as f32 / volume.size,
             jump: JumpTable::build(&builder.slots, P::V::DIM, builder.deepest),

@@ -15,7 +15,7 @@
 //!    in, so the force still points away from the object;
 //! 2. if that too is (nearly) zero, "up": +y in both dimensions.
 
-use super::TreeParams;
+use super::{MAX_DEPTH, TreeParams};
 use crate::geometry::Vector;
 
 /// An average normal shorter than this has cancelled: the normals disagree too much to point
@@ -53,5 +53,26 @@ pub(crate) fn magnitude(params: &TreeParams, depth: u8, surface: bool) -> f32 {
         m * params.surface_multiplier
     } else {
         m
+    }
+}
+
+/// Every magnitude a leaf of a tree with these parameters can have, by depth and surface:
+/// `magnitude`'s, looked up, so that a lookup takes the surface multiplier without a branch.
+/// Picking between two floats is a branch in V8's code for WebAssembly, taken by whichever
+/// kind of leaf a point is in: with it `leaf_at` took 3 % longer in WebAssembly (side by side,
+/// in turns).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Magnitudes([f32; 2 * (MAX_DEPTH as usize + 1)]);
+
+impl Magnitudes {
+    pub(crate) fn new(params: &TreeParams) -> Self {
+        Self(std::array::from_fn(|i| {
+            magnitude(params, (i / 2) as u8, i % 2 == 1)
+        }))
+    }
+
+    #[inline(always)]
+    pub(crate) fn get(&self, depth: u8, surface: bool) -> f32 {
+        self.0[(depth as usize) << 1 | surface as usize]
     }
 }

@@ -108,7 +108,12 @@ impl JumpTable {
         // SAFETY: `build` pushed `mask + 1` cells of each block from its `start` on, into
         // `slots` and `depths` alike, and nothing changes them after. Unchecked, as the hot
         // path of every lookup (`Tree::child_slot`).
-        unsafe { (*self.slots.get_unchecked(at), *self.depths.get_unchecked(at)) }
+        unsafe {
+            (
+                *self.slots.get_unchecked(at),
+                *self.depths.get_unchecked(at),
+            )
+        }
     }
 
     /// The table's cells as if it were dense, which a scene's node allowance counts as nodes

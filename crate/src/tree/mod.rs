@@ -218,6 +218,8 @@ impl Cell {
 pub struct Tree<P: Primitive> {
     volume: SurroundingVolume<P::V>,
     params: TreeParams,
+    /// Its leaves' magnitudes, from `params`.
+    magnitudes: forces::Magnitudes,
     /// Cells per axis at `max_depth`, and how many of them fit in one unit of length.
     finest: u32,
     cells_per_unit: f32,

@@ -1,6 +1,5 @@
 //! Finding the leaf at a point, and the paper's octree hit test (section 3).
 
-use super::forces::magnitude;
 use super::layout::{child_position, direction_bits, is_leaf, is_surface};
 use super::{Cell, Tree};
 use crate::geometry::{Aabb, Primitive, Vector, truncate};
@@ -359,7 +358,7 @@ impl<P: Primitive> Tree<P> {
             depth,
             surface,
             direction: P::V::decode_unit(direction_bits(slot)),
-            magnitude: magnitude(&self.params, depth, surface),
+            magnitude: self.magnitudes.get(depth, surface),
         }
     }
 
@@ -582,7 +581,7 @@ impl<P: Primitive> Tree<P> {
         }
         Hit {
             direction: (sum * (1.0 / hits as f32)).normalize_or_zero(),
-            magnitude: magnitude(&self.params, depth, surface),
+            magnitude: self.magnitudes.get(depth, surface),
             hits,
             depth,
             surface,
@@ -625,7 +624,7 @@ impl<P: Primitive> Tree<P> {
                         count,
                         averaged_from: if count > 0 { count } else { parent_count },
                         direction: P::V::decode_unit(direction_bits(slot)),
-                        magnitude: magnitude(&self.params, cell.depth, is_surface(slot)),
+                        magnitude: self.magnitudes.get(cell.depth, is_surface(slot)),
                     });
                 }
                 for c in (0..P::V::CHILDREN).rev() {

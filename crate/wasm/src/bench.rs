@@ -38,7 +38,13 @@ impl BenchTerrain {
     }
 
     pub fn indices(&self) -> Vec<u32> {
-        self.bench.mesh().indices().iter().flatten().copied().collect()
+        self.bench
+            .mesh()
+            .indices()
+            .iter()
+            .flatten()
+            .copied()
+            .collect()
     }
 
     /// Builds the octree as the world builds a terrain's and returns its leaf count.
