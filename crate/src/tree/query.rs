@@ -2,7 +2,8 @@
 
 use super::layout::{child_position, direction_bits, is_leaf, is_surface};
 use super::{Cell, Tree};
-use crate::geometry::{Aabb, Primitive, Vector, truncate};
+use crate::geometry::{Aabb, Primitive, Triangle, Vector, truncate};
+use glam::{Vec3, Vec3A};
 use std::ops::ControlFlow;
 
 /// The leaf a point falls in, with its force.
@@ -123,7 +124,7 @@ const UNPLACED: u32 = u32::MAX;
 /// finest-cell coordinates it covers. Most particles are in the same leaf after a step as
 /// before it (over 90 % of the benchmark's), and those find their force by two compares an axis
 /// of the point's unrounded cell coordinates with that range, instead of rounding them and
-/// descending (`LeafKeeper::holds`); it also tells the guard that a particle stayed in one empty
+/// descending (`LeafKeeper::holds_lanes`); it also tells the guard that a particle stayed in one empty
 /// leaf, which it cannot have left through a surface.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct KnownLeaf<V> {
@@ -211,22 +212,6 @@ pub struct LeafKeeper<'a, P: Primitive> {
 }
 
 impl<P: Primitive> LeafKeeper<'_, P> {
-    /// Whether `point` lies in the leaf `known` (found in this tree, as `Tree::known_leaf`
-    /// finds it): exactly when `known_leaf(point)` would find that leaf, since a point whose
-    /// unrounded coordinates `t` are in `lo <= t < lo + side` on every axis rounds into the
-    /// leaf's cell. Never for a point on the far face of the volume (which belongs to the last
-    /// cell), nor for `known` outside the volume: `find_all` finds those.
-    #[inline(always)]
-    pub fn holds(&self, known: &KnownLeaf<P::V>, point: P::V) -> bool {
-        let t = self.grid.unrounded(point);
-        let mut inside = true;
-        for a in 0..P::V::DIM {
-            let (t, lo) = (t.axis(a), known.lo.axis(a));
-            inside &= (t >= lo) & (t < lo + known.side);
-        }
-        inside
-    }
-
     /// Makes `leaves[i]` the leaf at `points[i]` for every `i` in `which`, as `known_leaf`
     /// finds it, by descents made side by side: each round takes every descent still under way
     /// one level down, so that their loads from memory overlap, where a descent alone waits
@@ -270,6 +255,22 @@ impl<P: Primitive> LeafKeeper<'_, P> {
                 true
             });
         }
+    }
+}
+
+impl LeafKeeper<'_, Triangle> {
+    /// Whether `point` (in SIMD lanes, as `integrate::advance_particle` gives it) lies in the
+    /// leaf `known` (found in this tree, as `Tree::known_leaf` finds it): exactly when
+    /// `known_leaf(point)` would find that leaf, since a point whose unrounded coordinates `t`
+    /// are in `lo <= t < lo + side` on every axis rounds into the leaf's cell. Never for a point
+    /// on the far face of the volume (which belongs to the last cell), nor for `known` outside
+    /// the volume: `find_all` finds those. The three axes at once, where V8's code for
+    /// WebAssembly made a compare and a branch of each of the six.
+    #[inline(always)]
+    pub fn holds_lanes(&self, known: &KnownLeaf<Vec3>, point: Vec3A) -> bool {
+        let t = (point - Vec3A::from(self.grid.min)) * self.grid.cells_per_unit;
+        let lo = Vec3A::from(known.lo);
+        (t.cmpge(lo) & t.cmplt(lo + Vec3A::splat(known.side))).all()
     }
 }
 

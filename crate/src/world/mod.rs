@@ -177,7 +177,7 @@ impl World {
         for _ in 0..settings.substeps {
             for (p, v) in positions.iter_mut().zip(velocities.iter_mut()) {
                 let a = self.fields.acceleration_at(*p);
-                integrate::advance(p, v, a, h, damping);
+                integrate::advance_particle(p, v, a, h, damping);
             }
         }
     }

@@ -295,8 +295,8 @@ impl Mover<'_> {
                     }
                 }
             }
-            integrate::advance(p, v, a, h, damping);
-            let held = terrain.holds(known, *p);
+            let to = integrate::advance_particle(p, v, a, h, damping);
+            let held = terrain.holds_lanes(known, to);
             if !held {
                 chunk.moved.push(i as u32);
             }
