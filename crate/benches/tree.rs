@@ -5,8 +5,7 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use octofield::bench::Bench;
-use octofield::tree::{Allowance, Lists};
-use octofield::{Octree, Scene, World};
+use octofield::{Octree, Scene};
 use pools::{on, pool};
 use std::hint::black_box;
 
@@ -14,9 +13,9 @@ mod pools;
 
 fn tree(c: &mut Criterion) {
     let scene = Scene::benchmark();
-    let world = World::from_scene(&scene).expect("the benchmark scene builds");
-    let mesh = world.terrain_mesh();
-    let tree = world.terrain_tree();
+    // The same work as the bench page's and the side by side's (`octofield::bench`).
+    let bench = Bench::new().expect("the benchmark scene builds");
+    let (mesh, tree) = (bench.mesh(), bench.tree());
     println!(
         "benchmark tree: {} triangles, {} nodes, {} leaves, depth {}, {:.2} MiB of which {:.2} MiB its leaves' piece counts (a dense grid at the finest leaf size: {:.0} MiB)",
         mesh.triangle_count(),
@@ -32,10 +31,7 @@ fn tree(c: &mut Criterion) {
     group.sample_size(20);
     // As the world builds a terrain's tree: its leaves' counts only (its heightfield answers
     // the exact questions); an object's tree lists its leaves' pieces too.
-    let build = || {
-        let (tree, counts) = (&scene.tree, Lists::CountsOnly);
-        Octree::build_within(black_box(mesh), tree, Allowance::MAX, counts, &mut |_| {}).unwrap()
-    };
+    let build = || bench.build();
     let listed = || Octree::build(black_box(mesh), &scene.tree).unwrap();
     let one = pool(1);
     group.bench_function("build 130k triangles", |b| b.iter(|| on(&one, build)));
@@ -48,9 +44,8 @@ fn tree(c: &mut Criterion) {
             b.iter(|| on(&all, build))
         });
     }
-    // The same work as the bench page's (`octofield::bench`): each leaf's force is used.
-    let bench = Bench::new().expect("the benchmark scene builds");
-    group.throughput(Throughput::Elements(world.particles().len() as u64));
+    // Each leaf's force is used.
+    group.throughput(Throughput::Elements(scene.emitters[0].count as u64));
     group.bench_function("leaf_at 100k random points", |b| {
         b.iter(|| black_box(bench.leaf_at_pass()))
     });
