@@ -242,6 +242,7 @@ try {
     build_bvh_wasm: wasm('three-mesh-bvh/build 130k triangles'),
     step_wasm_threads: report.threaded?.stepMs ?? null,
     step_wasm_one_thread_of_threaded: report.threaded?.stepOneThreadMs ?? null,
+    step_wasm_unthreaded_beside_threads: report.threaded?.stepUnthreadedMs ?? null,
     // Criterion's, for reference: its cases minutes apart, and its step a copy's first.
     criterion: {
       build: native('octree', 'build 130k triangles'),
@@ -260,7 +261,7 @@ try {
     },
     threads_speedup: {
       step_native: running?.threads_speedup ?? null,
-      step_browser: ratio(ms.step_wasm_one_thread_of_threaded, ms.step_wasm_threads),
+      step_browser: report.threaded?.speedup ?? null,
       build_native: inTurns?.build?.threads_speedup ?? null,
     },
     threads: availableParallelism(),
@@ -302,7 +303,8 @@ try {
       t.step_browser,
       'at least 1.7',
       report.threaded
-        ? `1 thread ${f(ms.step_wasm_one_thread_of_threaded)} ms, ${report.threaded.threads} threads ${f(ms.step_wasm_threads)} ms`
+        ? `1 thread ${f(ms.step_wasm_one_thread_of_threaded)} ms, ${report.threaded.threads} threads ${f(ms.step_wasm_threads)} ms ` +
+          `(the single-threaded module ${f(ms.step_wasm_unthreaded_beside_threads)} ms), in turns`
         : (report.threadedMissing ?? 'no threaded module'),
     ],
     [

@@ -16,9 +16,17 @@ export interface BenchReport {
   treeBytes: number;
   pieceIndexBytes: number;
   directionErrorDegrees: number;
-  /** The step in the threaded module, on every core and on one thread of the same module
-   * (medians, timed in turns); null when it could not run here, `threadedMissing` saying why. */
-  threaded: { threads: number; stepMs: number; stepOneThreadMs: number } | null;
+  /** The benchmark's step in the threaded module, on every core and on one thread of the same
+   * module, and in the single-threaded module (medians of block medians, timed in turns), and
+   * the median of the rounds' ratios of one thread to every core; null when it could not run
+   * here, `threadedMissing` saying why. */
+  threaded: {
+    threads: number;
+    stepMs: number;
+    stepOneThreadMs: number;
+    stepUnthreadedMs: number;
+    speedup: number;
+  } | null;
   threadedMissing: string | null;
 }
 
@@ -71,24 +79,45 @@ async function threadedWorker(threads: number): Promise<{ ask(request: BenchRequ
   return { ask, stop: () => worker.terminate() };
 }
 
-/** The step of the benchmark world in the threaded module on every core and on one thread, in
- * turns: what `threads_speedup.step_browser` is made of. */
-async function threadedStep(): Promise<Pick<BenchReport, 'threaded' | 'threadedMissing'>> {
+/** Rounds of the threaded step's blocks, each side's first in turn. */
+const THREADED_ROUNDS = 12;
+
+const median = (times: number[]): number => [...times].sort((a, b) => a - b)[Math.floor(times.length / 2)];
+
+/** The benchmark's step (`Work::Step`) in the threaded module on every core and on one thread,
+ * and in this page's single-threaded module, in blocks, in turns (the side that goes first
+ * alternating): what `threads_speedup.step_browser` is made of, the median over rounds of the
+ * ratio of a round's one-thread and every-core block medians. */
+async function threadedStep(bench: BenchTerrain): Promise<Pick<BenchReport, 'threaded' | 'threadedMissing'>> {
   if (!crossOriginIsolated) return { threaded: null, threadedMissing: 'page not cross-origin isolated' };
   const threads = navigator.hardwareConcurrency || 1;
   try {
     const workers = [await threadedWorker(threads), await threadedWorker(1)];
-    const times: [number[], number[]] = [[], []];
-    for (let i = 0; i < 30; i++) {
-      for (const [k, w] of workers.entries()) {
+    const sides: (() => Promise<number[]>)[] = [
+      ...workers.map((w) => async () => {
         const answer = await w.ask({ kind: 'step' });
         if (answer.kind !== 'stepped') throw new Error(answer.kind === 'failed' ? answer.message : 'no answer');
-        times[k].push(answer.ms);
+        return answer.ms;
+      }),
+      async () => Array.from(bench.time('step', () => performance.now())),
+    ];
+    const blocks: number[][] = sides.map(() => []);
+    const ratios: number[] = [];
+    for (let round = 0; round < THREADED_ROUNDS; round++) {
+      const order = round % 2 ? [2, 1, 0] : [0, 1, 2];
+      const medians: number[] = [];
+      for (const k of order) {
+        medians[k] = median(await sides[k]());
+        blocks[k].push(medians[k]);
       }
+      ratios.push(medians[1] / medians[0]);
     }
     for (const w of workers) w.stop();
-    const [all, one] = times.map((t, k) => summary(k === 0 ? 'threaded step' : 'threaded step, one thread', t).medianMs);
-    return { threaded: { threads, stepMs: all, stepOneThreadMs: one }, threadedMissing: null };
+    const [all, one, unthreaded] = blocks.map(median);
+    return {
+      threaded: { threads, stepMs: all, stepOneThreadMs: one, stepUnthreadedMs: unthreaded, speedup: median(ratios) },
+      threadedMissing: null,
+    };
   } catch (error: unknown) {
     return {
       threaded: null,
@@ -116,7 +145,7 @@ async function run(): Promise<BenchReport> {
     },
   ]);
   const figures = JSON.parse(bench.figures());
-  return { results: [build, bvh], ...figures, ...(await threadedStep()) };
+  return { results: [build, bvh], ...figures, ...(await threadedStep(bench)) };
 }
 
 /** One block of the work named `work` (`octofield::bench::Work`): its pieces' milliseconds.
