@@ -34,6 +34,26 @@ for (const viewport of VIEWPORTS) {
       await (viewport.touch ? target.tap() : target.click());
     };
 
+    test("the Selected menu shows the chosen field's whole label, on as many lines as it takes", async ({ page }) => {
+      await open(page);
+      if (viewport.touch) await press(page.getByRole('toolbar').getByRole('button', { name: 'Controls', exact: true }));
+      const folder = page.locator('.panel button.lil-title', { hasText: 'Edit the scene' });
+      if ((await folder.getAttribute('aria-expanded')) === 'false') await press(folder);
+      const label = 'Wind field 2: 12.0 units/s² towards −x, everywhere';
+      const menu = page.getByLabel('Selected', { exact: true });
+      await menu.selectOption({ label });
+      const shown = page.locator('.panel .lil-controller', { has: menu }).locator('.lil-display');
+      await expect(shown).toHaveText(label);
+      // None of it is cut off: the box holds all of its text.
+      const cut = await shown.evaluate((e) => e.scrollWidth > e.clientWidth + 1 || e.scrollHeight > e.clientHeight + 1);
+      expect(cut, 'the chosen label is cut off').toBe(false);
+      // The menu opens from anywhere on the text: the select covers it all, within the panel.
+      const [text, select, panel] = [await shown.boundingBox(), await menu.boundingBox(), await page.locator('.panel').boundingBox()];
+      expect(select!.height).toBeGreaterThanOrEqual(text!.height - 1);
+      expect(select!.x + select!.width).toBeLessThanOrEqual(panel!.x + panel!.width + 1);
+      keepScreenshot(`selected-menu-${viewport.name}`, await page.locator('.panel .lil-controller', { has: menu }).screenshot());
+    });
+
     test('every toolbar action is in view, uncovered, and works', async ({ page, context }) => {
       await context.grantPermissions(['clipboard-read', 'clipboard-write']);
       await open(page);

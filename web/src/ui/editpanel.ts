@@ -40,6 +40,8 @@ export class EditPanel {
     private readonly most: number,
   ) {
     this.picker = folder.add(this.state, 'picked', [NONE]).name('Selected');
+    // Its labels are long: the chosen one wraps rather than being cut (style.css).
+    this.picker.domElement.classList.add('wrapping-menu');
     folder
       .add(this.state, 'mode', { Move: 'translate', Rotate: 'rotate', Resize: 'scale' })
       .name('Gizmo')
