@@ -4,7 +4,9 @@
 // a docs page of another origin), and the same bits from both. The Engine row of the stats
 // panel says which runs.
 import { expect, test, type Frame, type Page } from './guarded';
+import { execFile } from 'node:child_process';
 import { readFile } from 'node:fs/promises';
+import { promisify } from 'node:util';
 import { createServer, type Server } from 'node:http';
 import { extname, normalize } from 'node:path';
 import { violations } from './helpers';
@@ -88,6 +90,22 @@ async function engineRow(page: Page): Promise<string> {
   return (await row.getByRole('cell').textContent()) ?? '';
 }
 
+/** The same, natively: the core's example `cloud_bits` (crate/examples/cloud_bits.rs), built
+ * by cargo if need be (`cargo test` builds it first in `npm test`). */
+async function nativeCloudBits(): Promise<number[]> {
+  const args = ['run', '--quiet', '--manifest-path', 'crate/Cargo.toml', '-p', 'octofield', '--example', 'cloud_bits', '--', `${STEPS}`];
+  const { stdout } = await promisify(execFile)(process.env.CARGO ?? 'cargo', args, { maxBuffer: 1 << 24 });
+  return JSON.parse(stdout);
+}
+
+/** The index of the first float that differs between two lists of bits, or -1; and what the
+ * two floats are there, to say so. */
+function firstDifference(a: number[], b: number[]): { at: number; says: string } {
+  const at = a.length === b.length ? a.findIndex((bits, i) => bits !== b[i]) : Math.min(a.length, b.length);
+  const float = (bits: number | undefined) => (bits === undefined ? 'nothing' : new Float32Array(new Uint32Array([bits]).buffer)[0]);
+  return { at, says: `float #${at} (particle ${Math.floor(at / 3)}): ${float(a[at])} against ${float(b[at])}` };
+}
+
 /** The cloud's positions after `STEPS` steps from its start, as the bits of each float. */
 async function cloudBits(frame: Page | Frame): Promise<number[]> {
   return frame.evaluate(async (steps) => {
@@ -97,7 +115,10 @@ async function cloudBits(frame: Page | Frame): Promise<number[]> {
   }, STEPS);
 }
 
-test('an isolated page runs the threaded module, with the bits of the single-threaded one', async ({ page, browser }) => {
+test('an isolated page runs the threaded module, with the bits of the single-threaded one and of native code', async ({
+  page,
+  browser,
+}) => {
   await openApp(page, `${SITE}/?paused`);
   const cores = await page.evaluate(() => navigator.hardwareConcurrency);
   expect(await page.evaluate(() => crossOriginIsolated)).toBe(true);
@@ -119,8 +140,11 @@ test('an isolated page runs the threaded module, with the bits of the single-thr
   expect(threaded.length).toBe(3 * 10_000);
   // Compared whole, but reported by the first particle that differs (a diff of 30,000 numbers
   // says nothing).
-  const first = threaded.findIndex((bits, i) => bits !== single[i]);
-  expect(first, `the first float that differs is #${first} (particle ${Math.floor(first / 3)})`).toBe(-1);
+  const modules = firstDifference(threaded, single);
+  expect(modules.at, `the threaded module against the single-threaded one: ${modules.says}`).toBe(-1);
+  // And natively: the same code, the same IEEE 754 floats, so the same bits.
+  const native = firstDifference(await nativeCloudBits(), single);
+  expect(native.at, `native against WebAssembly: ${native.says}`).toBe(-1);
   await plain.close();
 });
 
