@@ -66,7 +66,10 @@ impl<P: Primitive> Tree<P> {
         spread_depth: u8,
     ) -> Result<Self, TreeError> {
         params.validate()?;
-        let bounds: Vec<Aabb<P::V>> = primitives.iter().map(|p| p.bounds()).collect();
+        let (bounds, normals): (Vec<Aabb<P::V>>, Vec<P::V>) = both(
+            || primitives.iter().map(|p| p.bounds()).collect(),
+            || primitives.iter().map(|p| p.normal()).collect(),
+        );
         let all = bounds
             .iter()
             .copied()
@@ -91,7 +94,6 @@ impl<P: Primitive> Tree<P> {
         if inside.is_empty() {
             return Err(TreeError::NoPieces);
         }
-        let normals: Vec<P::V> = primitives.iter().map(|p| p.normal()).collect();
         let shared = Shared {
             primitives,
             normals: &normals,
@@ -109,21 +111,28 @@ impl<P: Primitive> Tree<P> {
         builder.node(0, 0..builder.counts[0] as usize, Cell::ROOT)?;
         (builder.progress)(1.0);
         let finest = 1u32 << (params.max_depth - 1);
-        let runs = match lists {
-            Lists::Kept => {
-                let (starts, pieces) = builder.pieces_in_slot_order();
-                Runs::Listed { starts, pieces }
-            }
-            Lists::CountsOnly => Runs::counted(&builder.slots, &builder.counts),
+        let listed = match lists {
+            Lists::Kept => Some(builder.pieces_in_slot_order()),
+            Lists::CountsOnly => None,
         };
-        let internal_counts = builder.internal_counts();
+        let (slots, counts) = (&builder.slots, &builder.counts);
+        let (jump, (runs, internal_counts)) = both(
+            || JumpTable::build(slots, P::V::DIM, builder.deepest),
+            || {
+                let runs = match listed {
+                    Some((starts, pieces)) => Runs::Listed { starts, pieces },
+                    None => Runs::counted(slots, counts),
+                };
+                (runs, internal_counts(slots, counts, P::V::CHILDREN))
+            },
+        );
         Ok(Tree {
             volume,
             params: *params,
             magnitudes: Magnitudes::new(params),
             finest,
             cells_per_unit: finest as f32 / volume.size,
-            jump: JumpTable::build(&builder.slots, P::V::DIM, builder.deepest),
+            jump,
             slots: builder.slots,
             internal_counts,
             runs,
@@ -283,17 +292,6 @@ impl<'a, P: Primitive> Builder<'a, P> {
         Ok(())
     }
 
-    /// Each internal node's piece count, by the number of its children's group.
-    fn internal_counts(&self) -> Vec<u32> {
-        let mut counts = vec![0; (self.slots.len() - 1) / P::V::CHILDREN];
-        for (&slot, &count) in self.slots.iter().zip(&self.counts) {
-            if !is_leaf(slot) {
-                counts[slot as usize] = count;
-            }
-        }
-        counts
-    }
-
     /// The surface leaves' pieces rearranged into slot order, with where each node's run
     /// starts (`layout`): one pass, and the lists of the build let go.
     fn pieces_in_slot_order(&mut self) -> (Vec<u32>, Vec<u32>) {
@@ -415,6 +413,27 @@ impl<'a, P: Primitive> Builder<'a, P> {
             self.next_report = self.done + 0.01;
         }
     }
+}
+
+/// Each internal node's piece count, by the number of its children's group (of `children`).
+fn internal_counts(slots: &[u32], counts: &[u32], children: usize) -> Vec<u32> {
+    let mut internal = vec![0; (slots.len() - 1) / children];
+    for (&slot, &count) in slots.iter().zip(counts) {
+        if !is_leaf(slot) {
+            internal[slot as usize] = count;
+        }
+    }
+    internal
+}
+
+/// `a` and `b`, side by side with `threads`: the build's steps before and after its nodes (the
+/// pieces' bounds and normals; the jump table, the counts), about 5 % of the benchmark terrain's
+/// build on one thread, which would otherwise keep every core but one waiting.
+fn both<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+    #[cfg(feature = "threads")]
+    return rayon::join(a, b);
+    #[cfg(not(feature = "threads"))]
+    (a(), b())
 }
 
 /// Nodes nearer the root than this depth, with at least `SPREAD_PIECES` pieces, build their

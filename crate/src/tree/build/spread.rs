@@ -65,19 +65,31 @@ impl<P: Primitive> Builder<'_, P> {
                 });
             }
             // Here, on the asking thread, while they work: a report a hundredth of the volume
-            // apart, and one now and then whatever the volume, as the single-threaded build
-            // says it is still at work; between looks, the thread helps if it is one of the
-            // pool's, else it waits a millisecond.
+            // apart, and one every hundred looks whatever the volume, as the single-threaded
+            // build says it is still at work; between looks, the thread helps if it is one of
+            // the pool's, else it waits a millisecond. One of the pool's with nothing to help
+            // with (the last subtrees are being built on other threads) looks again at once,
+            // without counting it: a millisecond's sleep there left a core idle at the end of
+            // every spread, and the benchmark terrain's build on 2 threads took 1.56 times less
+            // than on one instead of 1.75 (its blocks in turns, three runs of each).
             let (mut last, mut looks) = (base, 0u32);
             while left.load(Ordering::Acquire) > 0 {
+                let looked = match rayon::yield_now() {
+                    Some(rayon::Yield::Executed) => true,
+                    Some(rayon::Yield::Idle) => {
+                        std::thread::yield_now();
+                        false
+                    }
+                    None => {
+                        std::thread::sleep(std::time::Duration::from_millis(1));
+                        true
+                    }
+                };
+                looks += looked as u32;
                 let now = base + done.load(Ordering::Relaxed) as f64 / UNIT;
-                looks += 1;
-                if now >= last + 0.01 || looks % 100 == 0 {
+                if now >= last + 0.01 || looked && looks % 100 == 0 {
                     (progress)(now as f32);
                     last = now;
-                }
-                if !matches!(rayon::yield_now(), Some(rayon::Yield::Executed)) {
-                    std::thread::sleep(std::time::Duration::from_millis(1));
                 }
             }
         });
