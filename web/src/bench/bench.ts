@@ -38,12 +38,13 @@ export interface BenchResult {
   iterations: number;
 }
 
+const median = (times: number[]): number => [...times].sort((a, b) => a - b)[Math.floor(times.length / 2)];
+
 function summary(name: string, times: number[]): BenchResult {
-  const sorted = [...times].sort((a, b) => a - b);
   return {
     name,
     meanMs: times.reduce((a, b) => a + b, 0) / times.length,
-    medianMs: sorted[Math.floor(sorted.length / 2)],
+    medianMs: median(times),
     iterations: times.length,
   };
 }
@@ -81,8 +82,6 @@ async function threadedWorker(threads: number): Promise<{ ask(request: BenchRequ
 
 /** Rounds of the threaded step's blocks, each side's first in turn. */
 const THREADED_ROUNDS = 12;
-
-const median = (times: number[]): number => [...times].sort((a, b) => a - b)[Math.floor(times.length / 2)];
 
 /** The benchmark's step (`Work::Step`) in the threaded module on every core and on one thread,
  * and in this page's single-threaded module, in blocks, in turns (the side that goes first

@@ -70,8 +70,9 @@ impl<P: Primitive> Builder<'_, P> {
             // the pool's, else it waits a millisecond. One of the pool's with nothing to help
             // with (the last subtrees are being built on other threads) looks again at once,
             // without counting it: a millisecond's sleep there left a core idle at the end of
-            // every spread, and the benchmark terrain's build on 2 threads took 1.56 times less
-            // than on one instead of 1.75 (its blocks in turns, three runs of each).
+            // every spread. With this and `both` (build.rs), two threads built the benchmark
+            // terrain 1.70 times as fast as one, from 1.60 (medians of 8 alternating runs of the
+            // old and new code, 16 builds each).
             let (mut last, mut looks) = (base, 0u32);
             while left.load(Ordering::Acquire) > 0 {
                 let looked = match rayon::yield_now() {
