@@ -68,8 +68,33 @@ impl FieldSet {
 
     #[inline]
     pub fn acceleration_at(&self, p: Vec3) -> Vec3 {
+        self.by_value().acceleration_at(p)
+    }
+
+    /// The fields by value, for a loop over many particles.
+    pub fn by_value(&self) -> Fields<'_> {
+        Fields {
+            everywhere: self.everywhere,
+            boxed: &self.boxed,
+        }
+    }
+}
+
+/// A `FieldSet` by value: a loop over the particles keeps the sum of the fields that act
+/// everywhere, and where the boxed ones are, in registers, instead of reading them again for
+/// each particle (it cannot know that its writes leave the set as it was; LLVM's code for the
+/// step read them four times a particle).
+#[derive(Clone, Copy, Debug)]
+pub struct Fields<'a> {
+    everywhere: Vec3,
+    boxed: &'a [(Aabb<Vec3>, Vec3)],
+}
+
+impl Fields<'_> {
+    #[inline(always)]
+    pub fn acceleration_at(&self, p: Vec3) -> Vec3 {
         let mut a = self.everywhere;
-        for (b, acc) in &self.boxed {
+        for (b, acc) in self.boxed {
             if b.contains(p) {
                 a += *acc;
             }

@@ -174,9 +174,10 @@ impl World {
         let h = settings.dt / settings.substeps as f32;
         let damping = integrate::damping(settings.drag, h);
         let (positions, velocities) = particles.positions_to_move();
+        let fields = self.fields.by_value();
         for _ in 0..settings.substeps {
             for (p, v) in positions.iter_mut().zip(velocities.iter_mut()) {
-                let a = self.fields.acceleration_at(*p);
+                let a = fields.acceleration_at(*p);
                 integrate::advance_particle(p, v, a, h, damping);
             }
         }

@@ -324,7 +324,7 @@ impl Mover<'_> {
         let mut moved = Picking::start(&mut chunk.moved, n);
         let room = if GUARD && !OBJECTS { n } else { 0 };
         let mut pending = Picking::start(&mut chunk.pending, room);
-        let (fields, h, damping) = (self.fields, self.h, self.damping);
+        let (fields, h, damping) = (self.fields.by_value(), self.h, self.damping);
         let particles = positions.iter_mut().zip(velocities).zip(leaves.iter());
         for (i, ((p, v), known)) in particles.enumerate() {
             let from = *p;
