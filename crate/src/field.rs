@@ -72,7 +72,7 @@ impl FieldSet {
     }
 
     /// The fields by value, for a loop over many particles.
-    pub fn by_value(&self) -> Fields<'_> {
+    pub(crate) fn by_value(&self) -> Fields<'_> {
         Fields {
             everywhere: self.everywhere,
             boxed: &self.boxed,
@@ -85,14 +85,14 @@ impl FieldSet {
 /// each particle (it cannot know that its writes leave the set as it was; LLVM's code for the
 /// step read them four times a particle).
 #[derive(Clone, Copy, Debug)]
-pub struct Fields<'a> {
+pub(crate) struct Fields<'a> {
     everywhere: Vec3,
     boxed: &'a [(Aabb<Vec3>, Vec3)],
 }
 
 impl Fields<'_> {
     #[inline(always)]
-    pub fn acceleration_at(&self, p: Vec3) -> Vec3 {
+    pub(crate) fn acceleration_at(&self, p: Vec3) -> Vec3 {
         let mut a = self.everywhere;
         for (b, acc) in self.boxed {
             if b.contains(p) {
