@@ -2,7 +2,7 @@
 //! terrain's octree, summed with the uniform fields and integrated; and, apart, the measurement
 //! of all particles against the terrain that `World::stats` makes, the step with the guard off
 //! (the guard's price), the integrator alone over the same particles (the floor a step is
-//! measured against), and with `threads` the step on every core.
+//! measured against), and with `threads` the step on every core (asked from outside the pool).
 //! Run with `cargo bench --features threads --bench step`.
 //!
 //! The world is stepped 16 times first, so the particles have been sorted along the Morton
@@ -44,10 +44,11 @@ fn step(c: &mut Criterion) {
         let particles = || world.particles().clone();
         b.iter_batched_ref(particles, |p| on(&one, || world.integrate_only(p)), fresh)
     });
+    // Asked from this thread, outside every pool, as an app steps a world: rayon's global
+    // pool, a thread a core (turns.rs, `Asker::Outside`, says why not `install`).
     if cfg!(feature = "threads") {
-        let all = pool(std::thread::available_parallelism().map_or(1, |n| n.get()));
         group.bench_function("step 100k particles, all threads", |b| {
-            b.iter_batched_ref(|| world.clone(), |w| on(&all, || w.step()), fresh)
+            b.iter_batched_ref(|| world.clone(), |w| w.step(), fresh)
         });
     }
     group.finish();

@@ -1,11 +1,11 @@
 //! The step's ratios timed in turns: in each round, every case once, one after another, so that
 //! a machine whose speed drifts by 2-3x within minutes (criterion measures its cases minutes
 //! apart) slows all of them alike. Cases: the benchmark world's step with the guard on and off
-//! on one thread, with it on over every core (with `threads`), and the integrator alone (the
-//! floor); each on a running world (a copy that has stepped `WARM` times on the same pool, as
-//! the app steps it: the figures `npm run bench` judges by) and on the first step of a copy of
-//! the 16-step world (as criterion times it). Then the terrain's tree built on one thread and on
-//! every core, in turns.
+//! on one thread, with it on over every core (with `threads`, asked from outside the pool, as an
+//! app asks it: `Asker`), and the integrator alone (the floor); each on a running world (a copy
+//! that has stepped `WARM` times, as the app steps it: the figures `npm run bench` judges by)
+//! and on the first step of a copy of the 16-step world (as criterion times it). Then the
+//! terrain's tree built on one thread and on every core, in turns.
 //! Prints the medians and ratios and writes them to `turns.json` in cargo's target folder, for
 //! `npm run bench` (scripts/bench-browser.mjs). Run with `cargo bench --features threads --bench
 //! turns`.
@@ -40,22 +40,52 @@ fn median(mut times: Vec<f64>) -> f64 {
     times[times.len() / 2]
 }
 
-/// One step of a copy of `world` on `pool`, after `warm` steps of the copy on the same pool.
-fn step(world: &World, pool: &Pool, warm: usize) -> f64 {
-    let mut copy = world.clone();
-    for _ in 0..warm {
-        on(pool, || copy.step());
-    }
-    timed(|| on(pool, || copy.step()))
+/// Where a timing's steps are asked from.
+enum Asker<'a> {
+    /// One of `pool`'s threads (`install`).
+    On(&'a Pool),
+    /// This thread, outside every pool, as an app's own thread steps a world (the browser's
+    /// engine worker is one): the step's share-out takes rayon's global pool, a thread a core,
+    /// this thread in the place of one of them (`world::share_out`). Asked on a pool's thread of
+    /// a pool of two instead, the step on two threads of the development machine (Linux 6.18 on
+    /// two vCPUs) was mostly no faster than on one: in about 7 processes of 10 the kernel kept
+    /// the pool's two threads on one core, each woken helper placed on its waker's busy core,
+    /// where from outside it was 1.7-2.1x in every process.
+    Outside,
 }
 
-/// The integrator alone over a copy of `world`'s particles, after `warm` passes.
-fn floor(world: &World, pool: &Pool, warm: usize) -> f64 {
-    let mut particles = world.particles().clone();
-    for _ in 0..warm {
-        on(pool, || world.integrate_only(&mut particles));
+impl Asker<'_> {
+    fn run<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
+        match self {
+            Asker::On(pool) => on(pool, f),
+            Asker::Outside => f(),
+        }
     }
-    timed(|| on(pool, || world.integrate_only(&mut particles)))
+}
+
+/// One step of a copy of `world` asked by `asker`, after `warm` steps of the copy asked alike.
+/// Timed on the thread that asks it, so that `install`'s hand-off to a pool's thread and back
+/// (10-30 µs on the development machine, at a running world's step) is left out.
+fn step(world: &World, asker: Asker, warm: usize) -> f64 {
+    asker.run(|| {
+        let mut copy = world.clone();
+        for _ in 0..warm {
+            copy.step();
+        }
+        timed(|| copy.step())
+    })
+}
+
+/// The integrator alone over a copy of `world`'s particles, after `warm` passes, on one of
+/// `pool`'s threads (timed there, as `step`).
+fn floor(world: &World, pool: &Pool, warm: usize) -> f64 {
+    on(pool, || {
+        let mut particles = world.particles().clone();
+        for _ in 0..warm {
+            world.integrate_only(&mut particles);
+        }
+        timed(|| world.integrate_only(&mut particles))
+    })
 }
 
 /// The terrain's tree built on one thread and on every core, in turns (`BUILD_ROUNDS` each);
@@ -89,10 +119,10 @@ fn main() {
     for (label, warm) in [("first", 0), ("running", WARM)] {
         let mut times: [Vec<f64>; 4] = Default::default();
         for _ in 0..ROUNDS {
-            times[0].push(step(&guarded, &one, warm));
-            times[1].push(step(&unguarded, &one, warm));
+            times[0].push(step(&guarded, Asker::On(&one), warm));
+            times[1].push(step(&unguarded, Asker::On(&one), warm));
             if threaded {
-                times[2].push(step(&guarded, &all, warm));
+                times[2].push(step(&guarded, Asker::Outside, warm));
             }
             times[3].push(floor(&guarded, &one, warm));
         }
