@@ -47,7 +47,9 @@ impl From<Region> for Aabb<Vec3> {
 }
 
 /// The uniform fields of a scene, arranged for the per-particle loop: the ones that act
-/// everywhere are summed once, only boxed ones are tested per point.
+/// everywhere are summed once, only boxed ones are tested per point. The sum starts at +0, so
+/// no component of an acceleration it gives is -0 (a sum is -0 only when both terms are): the
+/// particles' pass adds a kept leaf's force of +0 to it unconditionally (`Mover::chunk_pass`).
 #[derive(Clone, Debug, Default)]
 pub struct FieldSet {
     everywhere: Vec3,
@@ -135,5 +137,33 @@ mod tests {
             set.acceleration_at(Vec3::splat(11.0)),
             Vec3::new(0.0, -9.8, 0.0)
         );
+    }
+
+    #[test]
+    fn no_component_of_an_acceleration_is_negative_zero() {
+        // Fields of -0 everywhere and in a box: their sums are +0, so adding +0 to one (the
+        // force outside an object's volume) gives the same bits.
+        let minus_zero = Vec3::splat(-0.0);
+        let everywhere = UniformField {
+            kind: FieldKind::Gravity,
+            acceleration: minus_zero,
+            region: None,
+        };
+        let boxed = UniformField {
+            region: Some(Region {
+                min: Vec3::ZERO,
+                max: Vec3::ONE,
+            }),
+            ..everywhere
+        };
+        for fields in [&[][..], &[everywhere], &[everywhere, boxed], &[boxed]] {
+            let set = FieldSet::new(fields);
+            for p in [Vec3::splat(0.5), Vec3::splat(2.0)] {
+                let a = set.acceleration_at(p);
+                let bits = a.to_array().map(f32::to_bits);
+                assert_eq!(bits, [0; 3], "{} fields at {p}", fields.len());
+                assert_eq!((a + Vec3::ZERO).to_array().map(f32::to_bits), bits);
+            }
+        }
     }
 }

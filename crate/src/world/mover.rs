@@ -5,6 +5,7 @@
 //! after the fields moved them (`guard`).
 
 use super::guard::{self, Motion};
+use super::particles::{WORD, mark_unempty};
 use super::{Body, FieldObject, Particles, World, integrate};
 use crate::field::FieldSet;
 use crate::geometry::{Heightfield, Pose, Triangle};
@@ -128,6 +129,10 @@ pub(super) struct Mover<'a> {
 /// step does does not depend on the number of threads, since each particle's move reads only
 /// the objects, and nothing but integer counts is summed across particles.
 const CHUNK: usize = 4096;
+const _: () = assert!(
+    CHUNK.is_multiple_of(WORD),
+    "a chunk is whole words of `Particles::unempty`"
+);
 
 /// A chunk's own scratch for the guard: where its particles started (in a scene with objects
 /// beside the terrain), where each started in every object but the terrain (`others` a
@@ -145,14 +150,13 @@ pub(super) struct Chunk {
     crossings: u32,
 }
 
-/// A list that the field's pass fills, a particle at a time, with room made for every particle
-/// of the chunk before the pass (20 bytes a particle for the two lists, kept from step to step):
-/// adding one is a store and a count kept in a register. With `Vec::push` in the loop (its
-/// capacity check, and a call to grow that never came), V8's code for the loop kept the lists
-/// in memory: the guard's price in WebAssembly was 1.14-1.18 (the benchmark's step with it over
-/// without, side by side in turns, four runs) and is 1.07-1.09 with this, and the WebAssembly
-/// step over the native one went from 1.21-1.26 to 1.12; natively the same within the machine's
-/// drift (the guard's price 1.09-1.11 before, 1.11 after, in turns), and the same bits.
+/// A list that the field's pass fills, after each word of particles, with room made for every
+/// particle of the chunk before the pass (20 bytes a particle for the two lists, kept from step
+/// to step): adding one is a store and a count kept in a register. With `Vec::push` in the loop
+/// over the particles (its capacity check, and a call to grow that never came), V8's code for
+/// the loop kept the lists in memory: the guard's price in WebAssembly was 1.14-1.18 (the
+/// benchmark's step with it over without, side by side in turns, four runs) and was 1.07-1.09
+/// with this (stop 28), the same bits.
 struct Picking<T> {
     list: Vec<T>,
     /// Where the next entry goes, and how many fit.
@@ -192,6 +196,15 @@ impl<T: Copy> Picking<T> {
         // SAFETY: the first `len` entries of the buffer were written by `pick`.
         unsafe { picked.set_len(self.len) };
         *list = picked;
+    }
+}
+
+/// `f(j)` for each bit `j` set in `bits`, lowest first.
+#[inline(always)]
+fn each_bit(mut bits: u64, mut f: impl FnMut(usize)) {
+    while bits != 0 {
+        f(bits.trailing_zeros() as usize);
+        bits &= bits - 1;
     }
 }
 
@@ -238,6 +251,7 @@ impl Mover<'_> {
             positions,
             velocities,
             leaves,
+            unempty,
             ..
         } = particles;
         #[cfg(feature = "threads")]
@@ -249,27 +263,30 @@ impl Mover<'_> {
                 Chunks::new(velocities, CHUNK),
             );
             let (leaves, chunks) = (Chunks::new(leaves, CHUNK), Chunks::new(chunks, 1));
+            let unempty = Chunks::new(unempty, CHUNK / WORD);
             each_chunk(count, |i| {
                 // SAFETY: `each_chunk` gives each chunk's number once.
-                let (p, v, l, c) = unsafe {
+                let (p, v, l, u, c) = unsafe {
                     (
                         positions.get(i),
                         velocities.get(i),
                         leaves.get(i),
+                        unempty.get(i),
                         chunks.get(i),
                     )
                 };
-                self.move_chunk::<GUARD, OBJECTS>(p, v, l, &mut c[0]);
+                self.move_chunk::<GUARD, OBJECTS>(p, v, l, u, &mut c[0]);
             });
         }
         #[cfg(not(feature = "threads"))]
-        for (((p, v), l), c) in positions
+        for ((((p, v), l), u), c) in positions
             .chunks_mut(CHUNK)
             .zip(velocities.chunks_mut(CHUNK))
             .zip(leaves.chunks_mut(CHUNK))
+            .zip(unempty.chunks_mut(CHUNK / WORD))
             .zip(chunks)
         {
-            self.move_chunk::<GUARD, OBJECTS>(p, v, l, c);
+            self.move_chunk::<GUARD, OBJECTS>(p, v, l, u, c);
         }
     }
 
@@ -280,12 +297,13 @@ impl Mover<'_> {
         positions: &mut [Vec3],
         velocities: &mut [Vec3],
         leaves: &mut [KnownLeaf<Vec3>],
+        unempty: &mut [u64],
         chunk: &mut Chunk,
     ) {
-        self.chunk_pass::<GUARD, OBJECTS>(positions, velocities, leaves, chunk);
+        self.chunk_pass::<GUARD, OBJECTS>(positions, velocities, leaves, unempty, chunk);
         if GUARD {
             self.settle::<OBJECTS>(positions, chunk);
-            self.exact_checks(positions, velocities, leaves, chunk);
+            self.exact_checks(positions, velocities, leaves, unempty, chunk);
         }
     }
 
@@ -293,20 +311,31 @@ impl Mover<'_> {
     /// the terrain's tree kept for the next (`LeafKeeper`: the force at the start is the one
     /// kept, which the last step found where the particle is now; a particle the leaf no longer
     /// holds has its new one found after the loop, side by side with the others, by
-    /// `LeafKeeper::find_all`). With `GUARD`, in a scene
-    /// with objects, where each started in each object but the terrain, for `settle`; in a
-    /// scene of the terrain alone, the terrain's first quick test right here: a particle that
-    /// stayed in one empty leaf cannot have crossed it (over 90 % of the benchmark's); the rest
-    /// go into `pending`, for `settle`. The next test (`Clearance::clear_above`) waits for
-    /// `settle`, over those few: in the loop, its table and constants took registers the loop
-    /// needs, and the guarded step of the benchmark took 0.76 ms instead of 0.71 (medians of 50
-    /// running steps, one process each, in turns; 0.645 with the guard off).
+    /// `LeafKeeper::find_all`). With `GUARD`, in a scene with objects, where each started in
+    /// each object but the terrain, for `settle`; in a scene of the terrain alone, the
+    /// terrain's first quick test right here: a particle that stayed in one empty leaf cannot
+    /// have crossed it (over 90 % of the benchmark's); the rest go into `pending`, for `settle`.
+    /// The next test (`Clearance::clear_above`) waits for `settle`, over those few: in the loop,
+    /// its table and constants took registers the loop needs.
+    ///
+    /// The loop over the particles has no branch on what it finds (stop 29). It goes a word
+    /// (`WORD`, 64) of particles at a time, noting in a bit of `left` each that its leaf no
+    /// longer holds, and lists them after the word's loop; the guard's are those and the ones
+    /// whose leaf at the start was not empty, whose bits `Particles::unempty` keeps. With a
+    /// branch on the leaf's compare, which comes late in a particle's work, each of the few
+    /// particles that took the other way (about 3 % left their leaf, 4 % were the guard's)
+    /// threw away the work begun on the next ones: on the benchmark's running world, natively
+    /// in turns, the step took 0.31-0.33 ms with the guard on (0.28-0.29 off) and takes
+    /// 0.29 (0.26-0.27), of which the kept leaf's compare reading its cell's corner and side in
+    /// one load (`KnownLeaf`) gave 0.015; in WebAssembly, side by side, 0.38 (0.34) and 0.33
+    /// (0.29). The same bits.
     #[inline(always)]
     fn chunk_pass<const GUARD: bool, const OBJECTS: bool>(
         &self,
         positions: &mut [Vec3],
         velocities: &mut [Vec3],
         leaves: &mut [KnownLeaf<Vec3>],
+        unempty: &mut [u64],
         chunk: &mut Chunk,
     ) {
         // The terrain (always first, never moved) gets the lookup of most scenes to itself,
@@ -325,42 +354,58 @@ impl Mover<'_> {
         let room = if GUARD && !OBJECTS { n } else { 0 };
         let mut pending = Picking::start(&mut chunk.pending, room);
         let (fields, h, damping) = (self.fields.by_value(), self.h, self.damping);
-        let particles = positions.iter_mut().zip(velocities).zip(leaves.iter());
-        for (i, ((p, v), known)) in particles.enumerate() {
-            let from = *p;
-            if GUARD && OBJECTS {
-                // SAFETY: `starts` was given as many entries as `positions` has.
-                unsafe { *chunk.starts.get_unchecked_mut(i) = from };
-            }
-            let mut a = fields.acceleration_at(from);
-            if known.is_inside() {
-                a += known.force();
-            }
-            if OBJECTS {
-                for (k, object) in others.iter().enumerate() {
-                    if GUARD {
-                        let (force, leaf) = object.located_force(from);
-                        a += force;
-                        chunk.located[i * others.len() + k] = leaf;
-                    } else {
-                        a += object.force_at(from);
+        let mut starts = [Vec3::ZERO; WORD];
+        let words = positions
+            .chunks_mut(WORD)
+            .zip(velocities.chunks_mut(WORD))
+            .zip(leaves.chunks(WORD));
+        for (w, ((positions, velocities), leaves)) in words.enumerate() {
+            let base = w * WORD;
+            let mut left = 0u64;
+            let particles = positions.iter_mut().zip(velocities).zip(leaves);
+            for (j, ((p, v), known)) in particles.enumerate() {
+                let (i, from) = (base + j, *p);
+                if GUARD && OBJECTS {
+                    // SAFETY: `starts` was given as many entries as `positions` has.
+                    unsafe { *chunk.starts.get_unchecked_mut(i) = from };
+                }
+                if GUARD && !OBJECTS {
+                    starts[j] = from;
+                }
+                // Outside the volume the kept force is +0: added, it leaves the fields' sum as it
+                // was, since a sum of accelerations from +0 is never -0 (`FieldSet`).
+                let mut a = fields.acceleration_at(from) + known.force();
+                if OBJECTS {
+                    for (k, object) in others.iter().enumerate() {
+                        if GUARD {
+                            let (force, leaf) = object.located_force(from);
+                            a += force;
+                            chunk.located[i * others.len() + k] = leaf;
+                        } else {
+                            a += object.force_at(from);
+                        }
                     }
                 }
+                let to = integrate::advance_particle(p, v, a, h, damping);
+                let held = terrain.holds_lanes(known, to);
+                // Shifted in from the top, so that no shift waits for `j`.
+                left = left >> 1 | (!held as u64) << 63;
             }
-            let to = integrate::advance_particle(p, v, a, h, damping);
-            let held = terrain.holds_lanes(known, to);
-            if !held {
-                moved.pick(i as u32);
-            }
-            // The terrain's first quick test: it stayed in one empty leaf.
-            let clear = held && known.is_inside() && !known.surface();
-            if GUARD && !OBJECTS && !clear {
-                pending.pick((i as u32, from));
+            // Particle `j`'s bit at bit `j`.
+            left >>= (WORD - positions.len()) as u32;
+            each_bit(left, |j| moved.pick((base + j) as u32));
+            if GUARD && !OBJECTS {
+                // The terrain's first quick test: one that stayed in one empty leaf is clear.
+                let unclear = left | unempty[w];
+                each_bit(unclear, |j| pending.pick(((base + j) as u32, starts[j])));
             }
         }
         moved.end(&mut chunk.moved);
         pending.end(&mut chunk.pending);
         terrain.find_all(&chunk.moved, positions, leaves, &mut chunk.under_way);
+        for &i in &chunk.moved {
+            mark_unempty(unempty, i as usize, &leaves[i as usize]);
+        }
     }
 
     /// The guard's quick tests, after the field's pass: over the terrain, whether a particle's
@@ -403,6 +448,7 @@ impl Mover<'_> {
         positions: &mut [Vec3],
         velocities: &mut [Vec3],
         leaves: &mut [KnownLeaf<Vec3>],
+        unempty: &mut [u64],
         chunk: &mut Chunk,
     ) {
         chunk.crossings = 0;
@@ -415,7 +461,9 @@ impl Mover<'_> {
             let (p, v) = (&mut positions[i as usize], &mut velocities[i as usize]);
             let entered = guard::particle(ground, objects, motions, &chunk.here, from, p, v);
             if entered {
-                leaves[i as usize] = objects[0].tree().known_leaf(*p);
+                let i = i as usize;
+                leaves[i] = objects[0].tree().known_leaf(*p);
+                mark_unempty(unempty, i, &leaves[i]);
             }
             chunk.crossings += entered as u32;
         }
@@ -452,6 +500,12 @@ mod tests {
                 return Err(format!(
                     "particle {i} at {p}: kept {known:?}, found {leaf:?}"
                 ));
+            }
+            // Its bit: set unless the leaf is inside and holds no pieces.
+            let bit = particles.unempty[i / 64] >> (i % 64) & 1 == 1;
+            let unempty = leaf.is_none_or(|leaf| leaf.surface);
+            if bit != unempty {
+                return Err(format!("particle {i} at {p}: bit {bit} for {leaf:?}"));
             }
         }
         Ok(())

@@ -15,6 +15,11 @@ pub struct Particles {
     /// none), kept by the step from one to the next (`LeafKeeper`); found anew for
     /// another tree (`know_leaves`), and for a particle that the guard moved.
     pub(crate) leaves: Vec<KnownLeaf<Vec3>>,
+    /// Bit `j` of word `w` is set when the kept leaf of particle `WORD * w + j` is not an
+    /// empty one inside the volume (`KnownLeaf::empty`), where the guard must look at the
+    /// particle's move whether it left the leaf or not (`Mover::chunk_pass`). Kept with
+    /// `leaves`, so that the step's loop over the particles need not test each one's leaf.
+    pub(crate) unempty: Vec<u64>,
     leaves_of: u64,
     /// Reused by `sort_along_morton` so that stepping never allocates.
     keys: Vec<u64>,
@@ -115,6 +120,16 @@ impl Particles {
         self.leaves
             .extend(self.positions.iter().map(|p| tree.known_leaf(*p)));
         self.leaves_of = tree.id();
+        self.mark_all_unempty();
+    }
+
+    /// Makes `unempty` the bits of `leaves`.
+    fn mark_all_unempty(&mut self) {
+        self.unempty.clear();
+        self.unempty.extend(self.leaves.chunks(WORD).map(|word| {
+            let bits = word.iter().enumerate();
+            bits.fold(0, |bits, (j, known)| bits | (!known.empty() as u64) << j)
+        }));
     }
 
     /// The positions, to be moved by something that does not keep `leaves`: they are found
@@ -142,8 +157,24 @@ impl Particles {
         }
         if self.leaves.len() == self.positions.len() {
             permute(&mut self.leaves, &self.keys, &mut self.spare_leaves);
+            self.mark_all_unempty();
         }
     }
+}
+
+/// Particles a word of `Particles::unempty`.
+pub(crate) const WORD: usize = 64;
+
+/// Sets particle `i`'s bit in `unempty` (a chunk's words, `i` its number in the chunk) for
+/// its kept leaf `known`.
+#[inline]
+pub(crate) fn mark_unempty(unempty: &mut [u64], i: usize, known: &KnownLeaf<Vec3>) {
+    let (word, bit) = (&mut unempty[i / WORD], 1 << (i % WORD));
+    *word = if known.empty() {
+        *word & !bit
+    } else {
+        *word | bit
+    };
 }
 
 /// Sorts `keys` (a code in the high 32 bits, the particle's number in the low, made in number
