@@ -1,4 +1,5 @@
 // Sharing a scene by link, keeping it across reloads, and refusing hostile links.
+import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from './guarded';
 import { expectMessage, fragment, open, setNumber, stillObject } from './helpers';
 
@@ -214,6 +215,27 @@ test("a link's model never takes the place of another model of the same name", a
       await expect.poll(async () => (await sceneOf(page))!.objects[0].mesh).toEqual(mine.objects[0].mesh);
     }
   }
+});
+
+test("a link's model of a name as long as names may be, taken by another model, comes in under one as long", async ({ page }) => {
+  await open(page);
+  // A file whose name is 80 characters, the core's most for a name: the object and its model
+  // are named by it whole.
+  const long = `${'b'.repeat(76)}.glb`;
+  const box = readFileSync('tests/fixtures/box.glb');
+  await page.locator('input[type=file]').setInputFiles({ name: long, mimeType: 'model/gltf-binary', buffer: box });
+  await expectMessage(page, /Added b+\.glb/);
+  const mine = (await sceneOf(page))!;
+  expect(mine.objects[0].mesh).toEqual({ kind: 'imported', name: long, url: null });
+  expect(mine.objects[0].name).toBe(long);
+  // A link names its model the same, from an address: its own name is the 76 first characters
+  // and " (2)", 80 in all, and the scene opens with it.
+  const linked = { ...mine, objects: [{ ...mine.objects[0], mesh: { kind: 'imported', name: long, url: 'models/box.glb' } }] };
+  await page.evaluate((hash) => (location.hash = hash), fragment(JSON.stringify(linked)));
+  await expect
+    .poll(async () => (await sceneOf(page))!.objects[0].mesh)
+    .toEqual({ kind: 'imported', name: `${'b'.repeat(76)} (2)`, url: 'models/box.glb' });
+  await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
 });
 
 test('an emitter is picked in the view and moved with the gizmo', async ({ page }) => {

@@ -45,7 +45,8 @@ fn step(c: &mut Criterion) {
         b.iter_batched_ref(particles, |p| on(&one, || world.integrate_only(p)), fresh)
     });
     // Asked from this thread, outside every pool, as an app steps a world: rayon's global
-    // pool, a thread a core (turns.rs, `Asker::Outside`, says why not `install`).
+    // pool, a thread a core (turns.rs, `Asker::Outside`, says why not `install`); so without
+    // the one-thread cases' hand-off to their pool (`pools::on`).
     if cfg!(feature = "threads") {
         group.bench_function("step 100k particles, all threads", |b| {
             b.iter_batched_ref(|| world.clone(), |w| w.step(), fresh)

@@ -16,7 +16,9 @@ pub fn pool(_threads: usize) -> Pool {
     Pool
 }
 
-/// Runs `f` on `pool`'s threads (its cost, a few microseconds, in every timing alike).
+/// Runs `f` on `pool`'s threads. Its hand-off to the pool and back took 10-30 µs on the
+/// development machine: criterion's one-thread cases (step.rs) include it, and `turns.rs`, whose
+/// figures `npm run bench` judges by, times inside `f` instead.
 pub fn on<R: Send>(pool: &Pool, f: impl FnOnce() -> R + Send) -> R {
     #[cfg(feature = "threads")]
     return pool.install(f);

@@ -254,6 +254,11 @@ impl Mover<'_> {
             unempty,
             ..
         } = particles;
+        debug_assert_eq!(
+            unempty.len(),
+            leaves.len().div_ceil(WORD),
+            "a bit a kept leaf"
+        );
         #[cfg(feature = "threads")]
         {
             use super::share_out::{Chunks, each_chunk};
@@ -366,7 +371,7 @@ impl Mover<'_> {
             for (j, ((p, v), known)) in particles.enumerate() {
                 let (i, from) = (base + j, *p);
                 if GUARD && OBJECTS {
-                    // SAFETY: `starts` was given as many entries as `positions` has.
+                    // SAFETY: `starts` was given an entry for each of the chunk's `n` particles.
                     unsafe { *chunk.starts.get_unchecked_mut(i) = from };
                 }
                 if GUARD && !OBJECTS {

@@ -48,6 +48,7 @@ struct Limits {
     max_import_bytes: usize,
     max_particles: u32,
     max_depth: u8,
+    max_name: usize,
 }
 
 /// `Limits` as JSON.
@@ -58,6 +59,7 @@ pub fn limits() -> String {
         max_import_bytes: import::limits::MAX_INPUT_BYTES,
         max_particles: octofield::scene::limits::MAX_PARTICLES,
         max_depth: octofield::tree::MAX_DEPTH,
+        max_name: octofield::scene::limits::MAX_NAME,
     })
     .expect("limits always serialise")
 }

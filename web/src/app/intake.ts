@@ -5,7 +5,7 @@
 import type { Edit } from '../edit/operations';
 import type { Runtime } from '../runtime/runtime';
 import type { ModelTiming } from '../session/hook';
-import { objectName, placeModel, uniqueMeshName, type ModelOptions } from '../session/models';
+import { nameLabel, objectName, placeModel, uniqueMeshName, type ModelOptions } from '../session/models';
 import { fetchModel, fetchModels, type PendingModel } from '../session/scene-source';
 import type { Messages, Progress } from '../ui/messages';
 import type { LinkedModels } from './session';
@@ -82,13 +82,17 @@ export class Intake implements LinkedModels {
   }
 
   private async bringIn(file: Blob, fileName: string, url: string | null): Promise<void> {
-    const current = this.runtime.scene();
-    const display = objectName(fileName);
-    if (!current) {
-      this.messages.error(`${display} could not be added: no scene is running yet.`);
+    const running = this.runtime.scene();
+    if (!running) {
+      this.messages.error(`${nameLabel(fileName)} could not be added: no scene is running yet.`);
       return;
     }
-    const meshName = uniqueMeshName(current, display, (name) => this.runtime.engine.importedFrom(name) !== undefined);
+    // A scene runs, so the engine has started and told its limits.
+    const { maxName } = await this.runtime.engine.limits();
+    const current = this.runtime.scene() ?? running;
+    const display = objectName(fileName, maxName);
+    const imported = (name: string) => this.runtime.engine.importedFrom(name) !== undefined;
+    const meshName = uniqueMeshName(current, display, imported, maxName);
     this.onTheirWay.add(meshName);
     try {
       this.progress.update('model', `Reading ${display}`, 0);
@@ -123,7 +127,7 @@ export class Intake implements LinkedModels {
   /** A model from an address (this site, or one that allows it): a link can fetch it again.
    * The address is checked by the rule a scene's is held to before anything is fetched. */
   async addFromUrl(url: string): Promise<void> {
-    const display = objectName(url);
+    const display = nameLabel(url);
     let model: Blob;
     let name: string;
     const fetching = new AbortController();
@@ -157,7 +161,7 @@ export class Intake implements LinkedModels {
       models,
       {
         progress: (model, fraction, bytes, cancel) =>
-          this.progress.update(model.url, fetchingLabel(objectName(model.object), fraction, bytes), fraction, cancel),
+          this.progress.update(model.url, fetchingLabel(nameLabel(model.object), fraction, bytes), fraction, cancel),
         done: (model) => this.progress.done(model.url),
         arrived: (model) => {
           this.onTheirWay.add(model.name);

@@ -18,6 +18,8 @@ export interface Limits {
   maxParticles: number;
   /** The deepest tree. */
   maxDepth: number;
+  /** The longest name of an object or an imported model, in characters (code points). */
+  maxName: number;
 }
 
 /** Which of the two modules runs the engine (engine/worker.ts), and on how many threads. */

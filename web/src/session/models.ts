@@ -16,22 +16,45 @@ export interface ModelOptions {
 /** The longest side an imported model is scaled to, in scene units. */
 const MODEL_SIZE = 12;
 
-/** A name for the scene (no control characters, at most 80 characters) from a file name. */
-export function objectName(fileName: string): string {
-  const clean = fileName
-    // biome-ignore lint/suspicious/noControlCharactersInRegex: control characters are what it removes
-    .replace(/[\u0000-\u001f\u007f]/g, '')
-    .trim()
-    .slice(0, 60);
+/** `text` without control characters (the core's: C0, DEL and C1) or spaces at its ends, for
+ * a message or a label. */
+export function cleanName(text: string): string {
+  // biome-ignore lint/suspicious/noControlCharactersInRegex: control characters are what it removes
+  return text.replace(/[\u0000-\u001f\u007f-\u009f]/g, '').trim();
+}
+
+/** The most characters of a name shown in a message or a progress label. */
+const LABEL_LENGTH = 60;
+
+/** `text` as a message or a progress label names it: `cleanName`, cut short with an ellipsis. */
+export function nameLabel(text: string): string {
+  const clean = cleanName(text);
+  const short = firstCharacters(clean, LABEL_LENGTH);
+  return short === '' ? 'model' : short.length < clean.length ? `${short}…` : short;
+}
+
+/** The first `count` characters (code points, as the core counts them) of `text`. */
+function firstCharacters(text: string, count: number): string {
+  return Array.from(text).slice(0, count).join('');
+}
+
+/** A name for the scene from a file name: `cleanName`, at most `maxName` characters (the core's
+ * `Limits`). */
+export function objectName(fileName: string, maxName: number): string {
+  const clean = firstCharacters(cleanName(fileName), maxName).trim();
   return clean === '' ? 'model' : clean;
 }
 
 /** A name no other imported mesh has, in the scene or imported before in this session (the
- * history may bring back an object that names an earlier one). */
-export function uniqueMeshName(scene: Scene, base: string, imported: (name: string) => boolean): string {
+ * history may bring back an object that names an earlier one): `base`, or `base (2)` and on,
+ * `base` cut short so that the name keeps within `maxName` characters. */
+export function uniqueMeshName(scene: Scene, base: string, imported: (name: string) => boolean, maxName: number): string {
   const taken = new Set(scene.objects.map((o) => (o.mesh.kind === 'imported' ? o.mesh.name : '')));
-  let name = base;
-  for (let i = 2; taken.has(name) || imported(name); i++) name = `${base} (${i})`;
+  let name = firstCharacters(base, maxName);
+  for (let i = 2; taken.has(name) || imported(name); i++) {
+    const suffix = ` (${i})`;
+    name = `${firstCharacters(base, maxName - suffix.length)}${suffix}`;
+  }
   return name;
 }
 

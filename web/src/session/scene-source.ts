@@ -102,7 +102,7 @@ export async function fetchModel(
  * name it will have here: a model already imported from the same address is used again, under
  * whatever name it has; one whose name another model of this session has (a file dropped here,
  * another address) comes in under a name of its own. At most `MAX_FETCHED_MODELS`. */
-function planModels(runtime: Runtime, scene: Scene): Opened {
+function planModels(runtime: Runtime, scene: Scene, maxName: number): Opened {
   const engine = runtime.engine;
   /** The name each model of this scene (by its name in the scene) has in the engine. */
   const names = new Map<string, string>();
@@ -123,7 +123,8 @@ function planModels(runtime: Runtime, scene: Scene): Opened {
       names.set(mesh.name, mesh.name);
       continue;
     }
-    const name = here === undefined ? mesh.name : uniqueMeshName(scene, mesh.name, (n) => engine.importedFrom(n) !== undefined);
+    const imported = (n: string) => engine.importedFrom(n) !== undefined;
+    const name = here === undefined ? mesh.name : uniqueMeshName(scene, mesh.name, imported, maxName);
     names.set(mesh.name, name);
     models.push({ name, url, object: o.name });
   }
@@ -141,7 +142,9 @@ function planModels(runtime: Runtime, scene: Scene): Opened {
  * to fetch (`fetchModels`). Rejects with the core's reason. */
 export async function openSceneText(runtime: Runtime, text: string): Promise<Opened> {
   const checked = await runtime.engine.check(text);
-  const opened = planModels(runtime, JSON.parse(checked.scene) as Scene);
+  // Checked, so the engine has started and told its limits.
+  const { maxName } = await runtime.engine.limits();
+  const opened = planModels(runtime, JSON.parse(checked.scene) as Scene, maxName);
   await runtime.load(opened.scene, true, 'move');
   const dropped = checked.dropped.length > 0 ? [`This older scene was brought up to date without ${checked.dropped.join(' and ')}.`] : [];
   return { ...opened, scene: runtime.scene() ?? opened.scene, notes: [...dropped, ...opened.notes] };
