@@ -150,55 +150,6 @@ pub(super) struct Chunk {
     crossings: u32,
 }
 
-/// A list that the field's pass fills, after each word of particles, with room made for every
-/// particle of the chunk before the pass (20 bytes a particle for the two lists, kept from step
-/// to step): adding one is a store and a count kept in a register. With `Vec::push` in the loop
-/// over the particles (its capacity check, and a call to grow that never came), V8's code for
-/// the loop kept the lists in memory: the guard's price in WebAssembly was 1.14-1.18 (the
-/// benchmark's step with it over without, side by side in turns, four runs) and was 1.07-1.09
-/// with this (stop 28), the same bits.
-struct Picking<T> {
-    list: Vec<T>,
-    /// Where the next entry goes, and how many fit.
-    spare: *mut T,
-    room: usize,
-    len: usize,
-}
-
-impl<T: Copy> Picking<T> {
-    /// Takes `list`, emptied, with room for `room` entries.
-    fn start(list: &mut Vec<T>, room: usize) -> Self {
-        let mut list = std::mem::take(list);
-        list.clear();
-        list.reserve(room);
-        Self {
-            spare: list.as_mut_ptr(),
-            room: list.capacity(),
-            len: 0,
-            list,
-        }
-    }
-
-    /// Adds `entry`, if there is room for it (there is, for one entry a particle).
-    #[inline(always)]
-    fn pick(&mut self, entry: T) {
-        if self.len < self.room {
-            // SAFETY: `spare` is the list's buffer, of `room` entries, which nothing else
-            // touches while it is picked into.
-            unsafe { self.spare.add(self.len).write(entry) };
-            self.len += 1;
-        }
-    }
-
-    /// Gives `list` back with what was picked.
-    fn end(self, list: &mut Vec<T>) {
-        let mut picked = self.list;
-        // SAFETY: the first `len` entries of the buffer were written by `pick`.
-        unsafe { picked.set_len(self.len) };
-        *list = picked;
-    }
-}
-
 /// `f(j)` for each bit `j` set in `bits`, lowest first.
 #[inline(always)]
 fn each_bit(mut bits: u64, mut f: impl FnMut(usize)) {
@@ -354,10 +305,9 @@ impl Mover<'_> {
                 .resize(positions.len() * others.len(), Located::OUTSIDE);
             chunk.starts.resize(positions.len(), Vec3::ZERO);
         }
-        let n = positions.len();
-        let mut moved = Picking::start(&mut chunk.moved, n);
-        let room = if GUARD && !OBJECTS { n } else { 0 };
-        let mut pending = Picking::start(&mut chunk.pending, room);
+        let (moved, pending) = (&mut chunk.moved, &mut chunk.pending);
+        moved.clear();
+        pending.clear();
         let (fields, h, damping) = (self.fields.by_value(), self.h, self.damping);
         let mut starts = [Vec3::ZERO; WORD];
         let words = positions
@@ -398,15 +348,13 @@ impl Mover<'_> {
             }
             // Particle `j`'s bit at bit `j`.
             left >>= (WORD - positions.len()) as u32;
-            each_bit(left, |j| moved.pick((base + j) as u32));
+            each_bit(left, |j| moved.push((base + j) as u32));
             if GUARD && !OBJECTS {
                 // The terrain's first quick test: one that stayed in one empty leaf is clear.
                 let unclear = left | unempty[w];
-                each_bit(unclear, |j| pending.pick(((base + j) as u32, starts[j])));
+                each_bit(unclear, |j| pending.push(((base + j) as u32, starts[j])));
             }
         }
-        moved.end(&mut chunk.moved);
-        pending.end(&mut chunk.pending);
         terrain.find_all(&chunk.moved, positions, leaves, &mut chunk.under_way);
         for &i in &chunk.moved {
             mark_unempty(unempty, i as usize, &leaves[i as usize]);
@@ -477,6 +425,7 @@ impl Mover<'_> {
 
 #[cfg(test)]
 mod tests {
+    use super::WORD;
     use crate::{FieldKind, Scene, World};
 
     /// Whether every particle's kept leaf (`Particles::leaves`) is the leaf that `leaf_at`
@@ -507,7 +456,7 @@ mod tests {
                 ));
             }
             // Its bit: set unless the leaf is inside and holds no pieces.
-            let bit = particles.unempty[i / 64] >> (i % 64) & 1 == 1;
+            let bit = particles.unempty[i / WORD] >> (i % WORD) & 1 == 1;
             let unempty = leaf.is_none_or(|leaf| leaf.surface);
             if bit != unempty {
                 return Err(format!("particle {i} at {p}: bit {bit} for {leaf:?}"));
