@@ -3,7 +3,8 @@
 import { expect, test, type Frame, type Page } from './guarded';
 import { readFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
-import { distinctColors, keepScreenshot, watchErrors } from './helpers';
+import { distinctColors, fragment, keepScreenshot, stillObject, watchErrors } from './helpers';
+import type { Scene } from '../web/src/engine/schema';
 import { HOST_PORT, SITE_PORT } from './ports';
 
 /** Where the site is, and the other origin the host pages come from (another host name and
@@ -13,24 +14,31 @@ const HOST = `http://127.0.0.1:${HOST_PORT}`;
 /** The test's server under another name: a third origin, for a library hosted apart from both. */
 const ELSEWHERE = `http://localhost:${HOST_PORT}`;
 
-/** The host pages, by path, that the server answers with. */
+/** The host pages, by path, that the server answers with, and the Content Security Policy it
+ * sends with each that has one. */
 const pages = new Map<string, string>();
+const policies = new Map<string, string>();
 let server: Server;
 
 /** The library's own files as a careless host might publish them: `copied/` has only the
  * script (its worker and WASM module left behind), `no-cors-wasm/` all of them with CORS but
- * the WASM module without (which matters when it is fetched from another origin). */
-function libraryFile(path: string): { body: Buffer; cors: boolean } | null {
+ * the WASM module without (which matters when it is fetched from another origin); and as a
+ * slow network brings them, `slow/`: all of them, the WASM module `SLOW_WASM_MS` late. */
+function libraryFile(path: string): { body: Buffer; cors: boolean; delay: number } | null {
   const copied = /^\/copied\/(octofield-scene\.js)$/.exec(path);
   const partial = /^\/no-cors-wasm\/((?:assets\/)?[\w.-]+)$/.exec(path);
-  const file = copied?.[1] ?? partial?.[1];
+  const slow = /^\/slow\/((?:assets\/)?[\w.-]+)$/.exec(path);
+  const file = copied?.[1] ?? partial?.[1] ?? slow?.[1];
   if (!file) return null;
+  const wasm = file.endsWith('.wasm');
   try {
-    return { body: readFileSync(`dist/lib/${file}`), cors: !file.endsWith('.wasm') };
+    return { body: readFileSync(`dist/lib/${file}`), cors: slow !== null || !wasm, delay: slow && wasm ? SLOW_WASM_MS : 0 };
   } catch {
     return null;
   }
 }
+
+const SLOW_WASM_MS = 3000;
 
 const TYPES: Record<string, string> = { js: 'text/javascript', wasm: 'application/wasm', html: 'text/html; charset=utf-8' };
 
@@ -38,14 +46,16 @@ test.beforeAll(async () => {
   server = createServer((request, response) => {
     const path = new URL(request.url ?? '/', HOST).pathname;
     const page = pages.get(path);
-    const file = page === undefined ? libraryFile(path) : { body: Buffer.from(page), cors: false };
+    const file = page === undefined ? libraryFile(path) : { body: Buffer.from(page), cors: false, delay: 0 };
     if (!file) {
       response.writeHead(404).end('not here');
       return;
     }
     const headers: Record<string, string> = { 'content-type': TYPES[path.split('.').pop() ?? ''] ?? TYPES.html };
     if (file.cors) headers['access-control-allow-origin'] = '*';
-    response.writeHead(200, headers).end(file.body);
+    const policy = policies.get(path);
+    if (policy) headers['content-security-policy'] = policy;
+    setTimeout(() => response.writeHead(200, headers).end(file.body), file.delay);
   });
   await new Promise<void>((resolve) => server.listen(HOST_PORT, resolve));
 });
@@ -54,13 +64,15 @@ test.afterAll(async () => {
   await new Promise((resolve) => server.close(resolve));
 });
 
-/** A host page with `body`, whose script notes the element's `ready` and `error` events. */
-function hostPage(path: string, library: string, body: string): string {
+/** A host page with `body`, whose script (allowed by a nonce where the page has a `policy`)
+ * notes the element's `ready` and `error` events. */
+function hostPage(path: string, library: string, body: string, policy?: string): string {
+  if (policy) policies.set(path, policy);
   pages.set(
     path,
     `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>A docs page</title><link rel="icon" href="data:,">
     <script type="module" src="${library}"></script></head><body><h1>A docs page</h1>${body}
-    <script type="module">
+    <script type="module" nonce="docs">
       window.events = [];
       for (const element of document.querySelectorAll('octofield-scene')) {
         element.addEventListener('ready', () => window.events.push('ready'));
@@ -132,6 +144,13 @@ test('a docs page whose element cannot start, or has a bad link, says why in the
       'scene="#s=garbage!!"',
       /link could not be read \(the link is garbled.*\); showing the demo/,
     ],
+    [
+      // The address of a page, pasted where the scene's link should be.
+      '/no-scene-link.html',
+      `${SITE}/lib/octofield-scene.js`,
+      `scene="${SITE}/docs/guide.html"`,
+      /link \(http:.*\/docs\/guide\.html\) has no scene in it: a scene's link ends in #s= .*; showing the demo/,
+    ],
   ];
   for (const [path, library, attributes, why] of cases) {
     await page.goto(hostPage(path, library, `<octofield-scene ${attributes}></octofield-scene>`));
@@ -197,4 +216,162 @@ test("the canyon's embed code, pasted into a docs page, follows the airplane, an
   await app.evaluate(() => window.octofield.ready);
   expect((await app.evaluate(() => window.octofield.scene()))!.camera).toEqual({ kind: 'follow', object: 0 });
   await expect(app.getByLabel('Camera').locator('option:checked')).toHaveText('Follow the airplane');
+});
+
+/** A docs page where the element sits between long passages of text, as in a tutorial. */
+function longPage(path: string, attributes = ''): string {
+  const text = (words: string) => `<div style="height: 1500px">${words}</div>`;
+  return hostPage(
+    path,
+    `${SITE}/lib/octofield-scene.js`,
+    `${text('Before.')}<octofield-scene ${attributes}></octofield-scene>${text('After.')}`,
+  );
+}
+
+type Pose = { position: number[]; target: number[] };
+const cameraOf = (page: Page) =>
+  page.locator('octofield-scene').evaluate((e) => (e as unknown as { scene: { camera: Pose } }).scene.camera);
+const distance = ({ position, target }: Pose) => Math.hypot(...position.map((p, i) => p - target[i]));
+const scrolled = (page: Page) => page.evaluate(() => window.scrollY);
+
+/** The element in the middle of the window, and the middle of it. */
+async function centred(page: Page): Promise<{ x: number; y: number }> {
+  const element = page.locator('octofield-scene');
+  await element.evaluate((e) => e.scrollIntoView({ block: 'center' }));
+  const box = (await element.boundingBox())!;
+  return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+}
+
+test('the wheel over the element scrolls the docs page on, and zooms the scene only with Ctrl', async ({ page }) => {
+  await page.goto(longPage('/long.html'));
+  await expect.poll(() => events(page)).toEqual(['ready']);
+  const middle = await centred(page);
+  await page.mouse.move(middle.x, middle.y);
+  const [top, before] = [await scrolled(page), await cameraOf(page)];
+  // One notch: the page moves on and the element is still under the pointer.
+  await page.mouse.wheel(0, 100);
+  await expect.poll(() => scrolled(page)).toBeGreaterThanOrEqual(top + 90);
+  await expect(page.locator('octofield-scene').getByText('Ctrl and scroll to zoom the scene')).toHaveCSS('opacity', '1');
+  // Time for the orbit controls' easing, had they taken the wheel.
+  await page.waitForTimeout(600);
+  expect(await cameraOf(page)).toEqual(before);
+
+  const at = await scrolled(page);
+  await page.keyboard.down('Control');
+  await page.mouse.wheel(0, -100);
+  await page.keyboard.up('Control');
+  // A notch's zoom: about 5 % nearer.
+  await expect.poll(async () => distance(await cameraOf(page))).toBeLessThan(distance(before) * 0.98);
+  expect(await scrolled(page)).toBe(at);
+});
+
+test('the wheel over the embed in its iframe scrolls the docs page on too', async ({ page }) => {
+  const text = (words: string) => `<div style="height: 1500px">${words}</div>`;
+  const frameTag = `<iframe src="${SITE}/embed.html?autoplay=0" width="640" height="360" style="border:0" title="octofield scene"></iframe>`;
+  await page.goto(hostPage('/long-iframe.html', `${SITE}/lib/octofield-scene.js`, `${text('Before.')}${frameTag}${text('After.')}`));
+  const embed = page.frames().find((f) => f.url().startsWith(`${SITE}/embed.html`))!;
+  await embed.waitForFunction(() => window.octofield !== undefined);
+  await embed.evaluate(() => window.octofield.ready);
+  const iframe = page.locator('iframe');
+  await iframe.evaluate((e) => e.scrollIntoView({ block: 'center' }));
+  const box = (await iframe.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  const [top, before] = [await scrolled(page), await embed.evaluate(() => window.octofield.scene()!.camera)];
+  await page.mouse.wheel(0, 100);
+  await expect.poll(() => scrolled(page)).toBeGreaterThanOrEqual(top + 90);
+  await page.waitForTimeout(600);
+  expect(await embed.evaluate(() => window.octofield.scene()!.camera)).toEqual(before);
+});
+
+test('on a phone, one finger over the element scrolls the docs page, and two fingers move the scene', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await page.goto(longPage('/long-phone.html'));
+  await expect.poll(() => events(page)).toEqual(['ready']);
+  const cdp = await context.newCDPSession(page);
+  /** A gesture of the fingers starting at `from`, each moved by `by` in ten steps. */
+  const gesture = async (from: [number, number][], by: [number, number][]) => {
+    const at = (k: number) => from.map(([x, y], id) => ({ x: x + (by[id][0] * k) / 10, y: y + (by[id][1] * k) / 10, id }));
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
+    for (let k = 1; k <= 10; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(k) });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  };
+  let middle = await centred(page);
+  const [top, before] = [await scrolled(page), await cameraOf(page)];
+  await gesture([[middle.x, middle.y + 100]], [[0, -200]]);
+  await expect.poll(() => scrolled(page)).toBeGreaterThan(top + 100);
+  await expect(page.locator('octofield-scene').getByText('Use two fingers to move the scene')).toHaveCSS('opacity', '1');
+  await page.waitForTimeout(600);
+  expect(await cameraOf(page)).toEqual(before);
+
+  // Two fingers apart: the scene comes nearer, and the page stays.
+  middle = await centred(page);
+  const at = await scrolled(page);
+  await gesture(
+    [
+      [middle.x - 30, middle.y],
+      [middle.x + 30, middle.y],
+    ],
+    [
+      [-80, 0],
+      [80, 0],
+    ],
+  );
+  await expect.poll(async () => distance(await cameraOf(page))).toBeLessThan(distance(before) * 0.9);
+  expect(await scrolled(page)).toBe(at);
+  await context.close();
+});
+
+test("a docs page with a strict Content Security Policy, the README's, runs the element", async ({ page }) => {
+  const violations: string[] = [];
+  page.on('console', (m) => {
+    if (/Content Security Policy/i.test(m.text())) violations.push(m.text());
+  });
+  // No inline style or script but the page's own (by its nonce); the library's host for its
+  // scripts, its worker and its WASM module, which it may compile.
+  const policy = `default-src 'none'; script-src ${SITE} 'nonce-docs' 'wasm-unsafe-eval'; worker-src blob: ${SITE}; connect-src ${SITE}; img-src data:`;
+  await page.goto(
+    hostPage('/strict.html', `${SITE}/lib/octofield-scene.js`, '<octofield-scene height="300px" controls></octofield-scene>', policy),
+  );
+  await expect.poll(() => events(page)).toEqual(['ready']);
+  const element = page.locator('octofield-scene');
+  // Its stylesheet applies: its height, its button in the corner, the loading line gone.
+  expect((await element.boundingBox())!.height).toBe(300);
+  await expect(element.getByRole('button', { name: 'Play' })).toHaveCSS('position', 'absolute');
+  await expect(element.getByText('Loading the scene…')).toBeHidden();
+  expect(distinctColors(await element.screenshot())).toBeGreaterThan(40);
+  expect(violations).toEqual([]);
+});
+
+test('on a slow network the element says it is loading, and offers Play only once the scene runs', async ({ page }) => {
+  await page.goto(hostPage('/slow.html', `${HOST}/slow/octofield-scene.js`, '<octofield-scene controls></octofield-scene>'));
+  const element = page.locator('octofield-scene');
+  // The WASM module is on its way.
+  await expect(element.getByRole('status')).toHaveText('Loading the scene…');
+  await expect(element.getByRole('button')).toBeHidden();
+  await expect.poll(() => events(page), { timeout: 30_000 }).toEqual(['ready']);
+  await expect(element.getByRole('status')).toBeHidden();
+  await expect(element.getByRole('button', { name: 'Play' })).toBeVisible();
+});
+
+test("a whole link's relative model address is the app's, on a docs page elsewhere; a file's model is said to be left out", async ({
+  page,
+}) => {
+  await page.goto(hostPage('/models.html', `${SITE}/lib/octofield-scene.js`, '<octofield-scene></octofield-scene>'));
+  await expect.poll(() => events(page)).toEqual(['ready']);
+  const element = page.locator('octofield-scene');
+  const demo = await element.evaluate((e) => (e as unknown as { scene: Scene }).scene);
+  // As the app keeps a model added by a relative address: as typed.
+  const box: Scene = { ...demo, objects: [stillObject('Box', { kind: 'imported', name: 'box.glb', url: 'models/box.glb' }, [20, 6, 0])] };
+  const asked = page.waitForResponse(`${SITE}/models/box.glb`);
+  await element.evaluate((e, link) => e.setAttribute('scene', link), `${SITE}/${fragment(JSON.stringify(box))}`);
+  expect((await asked).status()).toBe(200);
+  const objects = () => element.evaluate((e) => (e as unknown as { stats: { objects: number } | null }).stats?.objects);
+  await expect.poll(objects).toBe(1);
+  expect(await events(page)).toEqual(['ready']);
+
+  const file: Scene = { ...demo, objects: [stillObject('Mine', { kind: 'imported', name: 'mine.glb', url: null }, [20, 6, 0])] };
+  await element.evaluate((e, link) => e.setAttribute('scene', link), `${SITE}/${fragment(JSON.stringify(file))}`);
+  await expect.poll(() => events(page)).toEqual(['ready', 'error: Left out: Mine (a model from a file cannot travel in a link).']);
+  await expect(element.getByRole('alert')).toHaveText('Left out: Mine (a model from a file cannot travel in a link).');
 });

@@ -19,6 +19,7 @@ import { Runtime, type ShownStats } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
 import { PlayButton } from './play-button';
 import { reasonOf } from '../engine/reason';
+import { sharePageScrolling } from '../view3d/page-gestures';
 
 const STYLE = `
   :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }
@@ -27,8 +28,20 @@ const STYLE = `
   .message { position: absolute; inset: 8px 8px auto 8px; margin: 0; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; }
   .play { position: absolute; right: 8px; bottom: 8px; font: 12px system-ui, sans-serif; padding: 3px 8px; border-radius: 5px; border: 1px solid #9fb0c2; background: rgba(255, 255, 255, 0.9); color: #1d2733; cursor: pointer; }
   .play:focus-visible { outline: 2px solid #2f6fdb; }
+  .status { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); margin: 0; color: #2c3a48; font: 14px system-ui, sans-serif; }
   [hidden] { display: none !important; }
 `;
+
+/** The element's stylesheet, made once and adopted by each element's shadow root: a docs page's
+ * Content Security Policy that allows no inline styles blocks a <style> element, not this. */
+let sheet: CSSStyleSheet | null = null;
+function styleSheet(): CSSStyleSheet {
+  if (!sheet) {
+    sheet = new CSSStyleSheet();
+    sheet.replaceSync(STYLE);
+  }
+  return sheet;
+}
 
 export class OctofieldScene extends HTMLElement {
   static observedAttributes = ['scene', 'autoplay', 'controls', 'overlay', 'height'];
@@ -49,23 +62,32 @@ export class OctofieldScene extends HTMLElement {
     if (this.runtime) return;
     // Moved in the page, it comes back: its shadow root stays, emptied when it left.
     const shadow = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
-    shadow.innerHTML = `<style>${STYLE}</style><div class="viewport"></div><button class="play" hidden></button><p class="message" role="alert" hidden></p>`;
+    shadow.adoptedStyleSheets = [styleSheet()];
+    shadow.innerHTML = `<div class="viewport"></div><p class="status" role="status">Loading the scene…</p><button class="play" hidden></button><p class="message" role="alert" hidden></p>`;
     this.message = shadow.querySelector('.message');
     this.button = shadow.querySelector<HTMLButtonElement>('.play');
+    const status = shadow.querySelector<HTMLElement>('.status')!;
     let announced = false;
     try {
       this.runtime = new Runtime(shadow.querySelector<HTMLElement>('.viewport')!, {
         loaded: (scene, loaded) => {
           const runtime = this.runtime!;
+          status.hidden = true;
+          this.button!.hidden = !this.hasAttribute('controls');
           this.playButton?.show();
+          // Each is something it was given that it cannot show: a model from a file, an
+          // overlay too large to draw.
           void noticesOf(runtime, scene, loaded).then((notices) => {
-            if (notices.length > 0 && this.runtime === runtime) this.say(notices.join(' '));
+            if (notices.length > 0 && this.runtime === runtime) this.fail(notices.join(' '));
           });
           if (!announced) this.dispatchEvent(new CustomEvent<Scene>('ready', { detail: scene }));
           announced = true;
         },
         // Before a scene ran, the load that fails says why itself.
         failed: (why) => announced && this.fail(`The scene stopped: ${why}.`),
+        progress: (fraction) => {
+          if (!announced && fraction !== null) status.textContent = `Building the scene… ${Math.round(fraction * 100)} %`;
+        },
         stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
         ended: () => {
           this.playButton?.ended();
@@ -75,15 +97,18 @@ export class OctofieldScene extends HTMLElement {
       this.playButton = new PlayButton(this.button!, this.runtime, (text) => this.fail(text));
     } catch (error) {
       // No WebGL, most likely: a box that says so, not a blank one.
+      status.hidden = true;
       this.fail(`The scene could not start: ${reasonOf(error)}`);
       this.ready = Promise.reject(error);
       this.ready.catch(() => undefined);
       return;
     }
     this.runtime.view.fields = false;
+    sharePageScrolling(this.runtime.stage);
     this.runtime.holdWhenUnseen(this);
     for (const name of OctofieldScene.observedAttributes) this.apply(name);
     this.ready = this.loadScene();
+    this.ready.catch(() => (status.hidden = true));
   }
 
   /** Removed from the page: its engine, drawing and clock stop for good. */
@@ -109,7 +134,8 @@ export class OctofieldScene extends HTMLElement {
       const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
       this.playButton!.setPlaying(this.hasAttribute('autoplay') && !reduced);
     }
-    if (name === 'controls') this.button!.hidden = !this.hasAttribute('controls');
+    // Shown once a scene runs (before, there is nothing to play or pause).
+    if (name === 'controls') this.button!.hidden = !this.hasAttribute('controls') || !r.scene();
     if (name === 'overlay') {
       r.view.boxes = this.hasAttribute('overlay');
       r.applyView();

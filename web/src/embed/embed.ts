@@ -7,11 +7,14 @@ import { installHook } from '../session/hook';
 import { Runtime } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
 import { PlayButton } from './play-button';
+import { sharePageScrolling } from '../view3d/page-gestures';
 
 const params = new URLSearchParams(location.search);
 const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
 const root = document.querySelector<HTMLElement>('#embed')!;
 const message = root.querySelector<HTMLElement>('.embed-message')!;
+const status = root.querySelector<HTMLElement>('.embed-status')!;
+const playButton = root.querySelector<HTMLButtonElement>('[data-action=play]')!;
 
 function say(text: string): void {
   message.textContent = text;
@@ -20,6 +23,8 @@ function say(text: string): void {
 
 const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
   loaded: (scene, loaded) => {
+    status.hidden = true;
+    playButton.hidden = false;
     play.show();
     void noticesOf(runtime, scene, loaded).then((notices) => {
       if (notices.length > 0) say(notices.join(' '));
@@ -27,13 +32,17 @@ const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
   },
   // Before a scene ran, the load that fails says why itself.
   failed: (why) => runtime.scene() !== null && say(`The scene stopped: ${why}.`),
+  progress: (fraction) => {
+    if (runtime.scene() === null && fraction !== null) status.textContent = `Building the scene… ${Math.round(fraction * 100)} %`;
+  },
   ended: () => play.ended(),
 });
 runtime.view.boxes = params.get('overlay') === '1';
 runtime.view.fields = false;
+sharePageScrolling(runtime.stage);
 runtime.holdWhenUnseen(root);
 
-const play = new PlayButton(root.querySelector<HTMLButtonElement>('[data-action=play]')!, runtime, say);
+const play = new PlayButton(playButton, runtime, say);
 play.setPlaying(params.get('autoplay') !== '0' && !reducedMotion);
 
 const open = root.querySelector<HTMLAnchorElement>('[data-action=open]')!;
@@ -41,5 +50,5 @@ open.href = new URL(`./${location.hash}`, location.href).href;
 
 const ready = loadLinked(runtime, location.hash, say, new AbortController().signal);
 // A scene that cannot start has said why in the frame; the hook's `ready` rejects with it.
-ready.catch(() => undefined);
+ready.catch(() => (status.hidden = true));
 installHook({ runtime, load: (scene) => runtime.load(scene, true, 'move'), setPlaying: (p) => play.setPlaying(p) }, ready);

@@ -46,7 +46,10 @@ function startWorker(): Worker {
 async function whyNotLoaded(url: string): Promise<string> {
   try {
     const response = await fetch(url, { credentials: 'omit' });
-    return response.ok ? 'it did not run' : `${response.status} ${response.statusText}`.trim();
+    // Fetched, yet it did not run in the worker: a page's Content Security Policy, most likely.
+    return response.ok
+      ? 'it is there, but did not run: a Content Security Policy of this page may block it, and must allow it in worker-src, with blob:'
+      : `${response.status} ${response.statusText}`.trim();
   } catch {
     return NOT_FETCHED;
   }

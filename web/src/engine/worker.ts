@@ -87,7 +87,13 @@ async function start(): Promise<void> {
   const threaded = await startThreaded();
   if (typeof threaded === 'string') {
     const exports = await single.default({ module_or_path: WASM_URL }).catch((error: unknown) => {
-      const why = error instanceof TypeError ? NOT_FETCHED : reasonOf(error);
+      const csp = /unsafe-eval|Content Security Policy/i.test(reasonOf(error));
+      const why =
+        error instanceof TypeError
+          ? NOT_FETCHED
+          : csp
+            ? `this page's Content Security Policy refused to compile it: its script-src must allow 'wasm-unsafe-eval'`
+            : reasonOf(error);
       throw new Error(`the engine's WebAssembly module could not be loaded from ${WASM_URL.href} (${why})`);
     });
     memory = exports.memory;

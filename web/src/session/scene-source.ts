@@ -41,12 +41,14 @@ class FetchError extends Error {}
  * fraction (null when the server gives no length) and the bytes so far; refused past `maxBytes`
  * (so that a server which gives no length cannot fill the page), after `STALL_MS` with nothing
  * arriving, and when `signal` aborts. The address must have passed `EngineClient.checkUrl` or
- * the scene check. */
+ * the scene check. A relative address is one from `base`: the page's, or the link's that
+ * named it (a scene of the app's, shown on another site). */
 export async function fetchModel(
   url: string,
   maxBytes: number,
   signal?: AbortSignal,
   progress?: (fraction: number | null, bytes: number) => void,
+  base: string = location.href,
 ): Promise<Blob> {
   const stop = new AbortController();
   const cancel = () => stop.abort('cancelled');
@@ -61,7 +63,7 @@ export async function fetchModel(
   const tooLarge = (detail: string) => new FetchError(`too large: ${detail}`);
   try {
     waiting();
-    const response = await fetch(new URL(url, location.href), { credentials: 'omit', signal: stop.signal });
+    const response = await fetch(new URL(url, base), { credentials: 'omit', signal: stop.signal });
     if (!response.ok) {
       const status = `${response.status} ${response.statusText}`.trim();
       throw new FetchError(response.status === 404 ? `not found (${status})` : `the server refused it (${status})`);
@@ -162,9 +164,15 @@ export interface ModelEvents {
   failed(message: string): void;
 }
 
-/** Fetches and imports a scene's models one after another, until `signal` aborts (a newer scene
- * was opened); never rejects. */
-export async function fetchModels(runtime: Runtime, models: PendingModel[], events: ModelEvents, signal: AbortSignal): Promise<void> {
+/** Fetches and imports a scene's models one after another (relative addresses from `base`),
+ * until `signal` aborts (a newer scene was opened); never rejects. */
+export async function fetchModels(
+  runtime: Runtime,
+  models: PendingModel[],
+  events: ModelEvents,
+  signal: AbortSignal,
+  base: string = location.href,
+): Promise<void> {
   const { maxImportBytes } = await runtime.engine.limits();
   for (const model of models) {
     if (signal.aborted) return;
@@ -172,8 +180,12 @@ export async function fetchModels(runtime: Runtime, models: PendingModel[], even
     const abort = () => one.abort();
     signal.addEventListener('abort', abort);
     try {
-      const file = await fetchModel(model.url, maxImportBytes, one.signal, (fraction, bytes) =>
-        events.progress?.(model, fraction, bytes, () => one.abort()),
+      const file = await fetchModel(
+        model.url,
+        maxImportBytes,
+        one.signal,
+        (fraction, bytes) => events.progress?.(model, fraction, bytes, () => one.abort()),
+        base,
       );
       events.done?.(model);
       if (signal.aborted) return;
@@ -217,9 +229,21 @@ export function fragmentOf(link: string | null): string {
   return hash >= 0 ? link.slice(hash) : link.startsWith('s=') ? `#${link}` : '';
 }
 
+/** Where a link was made: a whole link of the app's, whose scene's relative model addresses
+ * are the app's; else (a fragment alone) this page. */
+function linkBase(link: string): string {
+  try {
+    const url = new URL(link);
+    if (url.protocol === 'http:' || url.protocol === 'https:') return url.href;
+  } catch {
+    // Not a whole link.
+  }
+  return location.href;
+}
+
 /** Loads the scene a link names into `runtime`, its models fetched behind it until `signal`
- * aborts; on a bad link says why, and loads the demo. Rejects, having said why, when no scene
- * can run at all (the engine's files did not load). */
+ * aborts; on a bad link, or a link with no scene in it, says why, and loads the demo. Rejects,
+ * having said why, when no scene can run at all (the engine's files did not load). */
 export async function loadLinked(
   runtime: Runtime,
   link: string | null,
@@ -229,8 +253,15 @@ export async function loadLinked(
   const demo = async () => runtime.load((await runtime.presets())[0][1], true, 'frame');
   try {
     let json: string | null = null;
+    const given = link?.trim() ?? '';
     try {
-      json = decodeFragment(fragmentOf(link));
+      json = decodeFragment(fragmentOf(given));
+      if (json === null && given !== '' && given !== '#') {
+        const shown = given.length > 80 ? `${given.slice(0, 80)}…` : given;
+        report(
+          `The scene's link (${shown}) has no scene in it: a scene's link ends in #s= and the scene, as Copy link gives it; showing the demo.`,
+        );
+      }
     } catch (error) {
       report(`The scene's link could not be read (${reasonOf(error)}); showing the demo.`);
     }
@@ -255,6 +286,7 @@ export async function loadLinked(
         failed: report,
       },
       signal,
+      linkBase(given),
     );
   } catch (error) {
     report(`The scene could not start: ${reasonOf(error)}.`);

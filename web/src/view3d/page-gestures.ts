@@ -1,0 +1,83 @@
+// A scene that is part of a longer page (embed.html in a docs page's iframe, <octofield-scene>):
+// the page's reader scrolls past it, so the wheel and one finger scroll the page, as over any
+// picture; the wheel with Ctrl (⌘ on a Mac, and a trackpad's pinch, which comes as Ctrl and the
+// wheel) zooms the scene, and two fingers turn and zoom it. A hint over the scene says so when
+// a reader seems to try, as embedded maps do. The app, which is the whole page, keeps every
+// gesture for its scene.
+import { TOUCH } from 'three';
+import type { Stage } from './stage';
+
+/** How long the hint stays after the gesture that showed it. */
+const HINT_MS = 1500;
+
+const MAC = /Mac|iPhone|iPad/.test(navigator.userAgent);
+const WHEEL_HINT = `${MAC ? '⌘' : 'Ctrl'} and scroll to zoom the scene`;
+const TOUCH_HINT = 'Use two fingers to move the scene';
+
+export function sharePageScrolling(stage: Stage): void {
+  const { container, controls } = stage;
+  const canvas = stage.renderer.domElement;
+  controls.touches = { ONE: null, TWO: TOUCH.DOLLY_ROTATE };
+  // The browser pans the page for one finger; two fingers are the scene's (`touchmove`).
+  canvas.style.touchAction = 'pan-x pan-y';
+  canvas.setAttribute(
+    'aria-label',
+    `3D view. Drag, or use the arrow keys, to orbit; Shift and the arrow keys to pan; ${MAC ? '⌘' : 'Ctrl'} and the wheel, two fingers, or + and − to zoom.`,
+  );
+  const hint = hintIn(container);
+  let hide = 0;
+  const show = (text: string) => {
+    hint.textContent = text;
+    hint.style.opacity = '1';
+    clearTimeout(hide);
+    hide = window.setTimeout(() => (hint.style.opacity = '0'), HINT_MS);
+  };
+  // Before the orbit controls' own listener on the canvas, which would zoom and keep the page
+  // from scrolling.
+  container.addEventListener(
+    'wheel',
+    (e) => {
+      if (e.ctrlKey || e.metaKey) return;
+      e.stopPropagation();
+      show(WHEEL_HINT);
+    },
+    { capture: true, passive: true },
+  );
+  container.addEventListener(
+    'touchmove',
+    (e) => {
+      if (e.touches.length >= 2) {
+        // Not the page's to pan: the orbit controls turn and zoom the scene.
+        if (e.cancelable) e.preventDefault();
+      } else {
+        show(TOUCH_HINT);
+      }
+    },
+    { passive: false },
+  );
+}
+
+/** The hint's box, over the middle of the scene, styled here (through the style object, which a
+ * docs page's Content Security Policy allows, as it may not allow a stylesheet of ours). */
+function hintIn(container: HTMLElement): HTMLElement {
+  const hint = document.createElement('div');
+  hint.setAttribute('aria-hidden', 'true');
+  Object.assign(hint.style, {
+    position: 'absolute',
+    left: '50%',
+    top: '50%',
+    transform: 'translate(-50%, -50%)',
+    maxWidth: '80%',
+    padding: '8px 14px',
+    borderRadius: '6px',
+    background: 'rgba(20, 28, 38, 0.82)',
+    color: '#fff',
+    font: '14px system-ui, sans-serif',
+    textAlign: 'center',
+    pointerEvents: 'none',
+    opacity: '0',
+    transition: 'opacity 0.2s',
+  });
+  container.appendChild(hint);
+  return hint;
+}
