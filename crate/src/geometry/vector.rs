@@ -34,6 +34,9 @@ pub trait Vector:
     fn length(self) -> f32;
     fn is_finite(self) -> bool;
     fn normalize_or_zero(self) -> Self;
+    /// Bit `a` set where `self.axis(a) < o.axis(a)`: one compare of all axes at once, so that
+    /// the tree's build places a piece against a cell's mid planes without a branch per axis.
+    fn lt_bits(self, o: Self) -> u32;
     /// A unit vector in 30 bits, so a tree leaf can hold its direction inline. This default,
     /// the 2D one, keeps each component in fixed point, 15 bits each (within 1/16383, 0 and ±1
     /// exact); `Vec3` maps the sphere onto an octahedron instead (`octahedral`).
@@ -117,6 +120,11 @@ macro_rules! glam_delegates {
 }
 
 impl Vector for Vec2 {
+    #[inline(always)]
+    fn lt_bits(self, o: Self) -> u32 {
+        self.cmplt(o).bitmask()
+    }
+
     glam_delegates!(Vec2, 2);
 }
 
@@ -130,6 +138,14 @@ impl Vector for Vec3 {
     #[inline(always)]
     fn decode_unit(code: u32) -> Self {
         octahedral::decode(code)
+    }
+
+    /// In SIMD lanes (`Vec3A`): glam's `Vec3` compares axis by axis.
+    #[inline(always)]
+    fn lt_bits(self, o: Self) -> u32 {
+        glam::Vec3A::from(self)
+            .cmplt(glam::Vec3A::from(o))
+            .bitmask()
     }
 
     glam_delegates!(Vec3, 3);
@@ -200,13 +216,13 @@ mod octahedral {
         let (x, y, z) = (x * r, y * r, z * r);
         let (cx, cy, cz) = (y * v.z - z * v.y, z * v.x - x * v.z, x * v.y - y * v.x);
         // The sine of the angle: its cosine is 1 to within f32's precision at these angles.
-        let off = (cx * cx + cy * cy + cz * cz).sqrt().to_array();
-        let mut best = 0;
-        for k in 1..4 {
-            if off[k] < off[best] {
-                best = k;
-            }
-        }
+        // The first of the closest, without a branch on which (a build encodes a direction
+        // per leaf, and which is closest is a coin toss).
+        let off = (cx * cx + cy * cy + cz * cz).sqrt();
+        let best = off
+            .cmpeq(Vec4::splat(off.min_element()))
+            .bitmask()
+            .trailing_zeros() as usize;
         us[best] | ws[best] << BITS
     }
 
