@@ -465,6 +465,10 @@ impl<'de> MapAccess<'de> for Entries<'_> {
 /// not the text \"eight\"", and no Rust type name (`struct TerrainSpec`, `Vec3`) is left in it.
 /// Messages of other forms (a missing or unknown field, an unknown variant) are kept as they are.
 pub(crate) fn plain(message: &str) -> String {
+    shown(&worded(message))
+}
+
+fn worded(message: &str) -> String {
     let (head, rest) = message.split_once(", expected ").unwrap_or((message, ""));
     // serde_json adds where the error is, for errors read from text.
     let (expected, place) = match rest.rfind(" at line ") {
@@ -481,6 +485,57 @@ pub(crate) fn plain(message: &str) -> String {
         return message.to_owned();
     };
     format!("must be {}, not {found}{place}", expectation(expected))
+}
+
+/// A quoted value (between backticks or double quotes) keeps this many characters in a message.
+const QUOTED: usize = 60;
+/// And a whole message this many.
+const MESSAGE: usize = 600;
+
+/// A message that quotes text from outside (a link's values, a file's names), made safe to show:
+/// characters that would reorder the message's own words or hide in it (controls, bidirectional
+/// overrides and isolates, zero-width and other invisible format characters) written as
+/// `\u{…}`, so that a link cannot make its message read backwards or say what it likes; a
+/// quoted value longer than `QUOTED` characters and a message longer than `MESSAGE` cut short.
+pub(crate) fn shown(message: &str) -> String {
+    let mut out = String::new();
+    let (mut quote, mut quoted, mut written) = (None, 0, 0);
+    for c in message.chars() {
+        if written == MESSAGE {
+            out.push('…');
+            break;
+        }
+        match quote {
+            Some(q) if c == q => quote = None,
+            None if c == '`' || c == '"' => (quote, quoted) = (Some(c), 0),
+            Some(_) => {
+                quoted += 1;
+                if quoted == QUOTED + 1 {
+                    out.push('…');
+                    written += 1;
+                }
+                if quoted > QUOTED {
+                    continue;
+                }
+            }
+            None => {}
+        }
+        if hides(c) {
+            out.push_str(&format!("\\u{{{:x}}}", c as u32));
+        } else {
+            out.push(c);
+        }
+        written += 1;
+    }
+    out
+}
+
+/// Whether a character reorders or hides text around it rather than showing itself.
+fn hides(c: char) -> bool {
+    c.is_control()
+        || matches!(c as u32,
+            0x061C | 0x180E | 0x200B..=0x200F | 0x202A..=0x202E | 0x2060..=0x2064
+                | 0x2066..=0x2069 | 0xFEFF | 0xFFF9..=0xFFFB)
 }
 
 /// serde's `Unexpected`, as a message says it.
@@ -583,5 +638,28 @@ mod tests {
         ] {
             assert_eq!(plain(serde), plain_words);
         }
+    }
+
+    #[test]
+    fn a_quoted_value_cannot_reorder_its_message_or_run_on() {
+        // A right-to-left override and a NUL in a preset's name, as a hostile link gives them.
+        let text = r#"{"version": 1, "terrain": {"preset": "\ud83d\udca5\u0000\u202e"}}"#;
+        let message = crate::Scene::from_json(text).unwrap_err().to_string();
+        assert!(message.contains("💥\\u{0}\\u{202e}`"), "{message}");
+        assert!(
+            !message.contains('\u{202e}') && !message.contains('\0'),
+            "{message}"
+        );
+        // A value of 50,000 characters: 60 of them, and the message's own words after it.
+        let long = "x".repeat(50_000);
+        let message = shown(&format!("unknown variant `{long}`, expected `cloud`"));
+        assert_eq!(
+            message,
+            format!("unknown variant `{}…`, expected `cloud`", "x".repeat(60))
+        );
+        // Words, not a quote, run on to the message's limit.
+        let words = shown(&"word ".repeat(1000));
+        assert_eq!(words.chars().count(), MESSAGE + 1);
+        assert!(words.ends_with('…'));
     }
 }

@@ -134,10 +134,12 @@ pub enum SceneError {
 }
 
 impl SceneError {
+    /// A field's error: its path (the keys of the text as written) and message made safe to
+    /// show (`json::shown`).
     fn field(path: impl Into<String>, message: impl Into<String>) -> Self {
         Self::Field {
-            path: path.into(),
-            message: message.into(),
+            path: json::shown(&path.into()),
+            message: json::shown(&message.into()),
         }
     }
 }

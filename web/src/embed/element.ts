@@ -18,14 +18,14 @@ import type { Scene } from '../engine/schema';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
 import { PlayButton } from './play-button';
-import { reasonOf } from '../engine/reason';
+import { readable, reasonOf } from '../engine/reason';
 import { sharePageScrolling } from '../view3d/page-gestures';
 
 const STYLE = `
   :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }
   .viewport { position: absolute; inset: 0; }
   .viewport canvas { display: block; width: 100%; height: 100%; }
-  .message { position: absolute; inset: 8px 8px auto 8px; margin: 0; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; }
+  .message { position: absolute; inset: 8px 8px auto 8px; margin: 0; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; overflow-wrap: anywhere; }
   .play { position: absolute; right: 8px; bottom: 8px; font: 12px system-ui, sans-serif; padding: 3px 8px; border-radius: 5px; border: 1px solid #9fb0c2; background: rgba(255, 255, 255, 0.9); color: #1d2733; cursor: pointer; }
   .play:focus-visible { outline: 2px solid #2f6fdb; }
   .status { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); margin: 0; color: #2c3a48; font: 14px system-ui, sans-serif; }
@@ -143,7 +143,7 @@ export class OctofieldScene extends HTMLElement {
   }
 
   private say(text: string): void {
-    this.message!.textContent = text;
+    this.message!.textContent = readable(text);
     this.message!.hidden = false;
   }
 

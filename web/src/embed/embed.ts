@@ -7,6 +7,7 @@ import { installHook } from '../session/hook';
 import { Runtime } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
 import { PlayButton } from './play-button';
+import { readable } from '../engine/reason';
 import { sharePageScrolling } from '../view3d/page-gestures';
 
 const params = new URLSearchParams(location.search);
@@ -17,7 +18,7 @@ const status = root.querySelector<HTMLElement>('.embed-status')!;
 const playButton = root.querySelector<HTMLButtonElement>('[data-action=play]')!;
 
 function say(text: string): void {
-  message.textContent = text;
+  message.textContent = readable(text);
   message.hidden = false;
 }
 

@@ -3,3 +3,14 @@
 export function reasonOf(error: unknown): string {
   return error instanceof Error ? error.message : String(error);
 }
+
+/** Characters that reorder or hide the text around them (controls, bidirectional overrides and
+ * isolates, zero-width and other invisible format characters): the core's own list
+ * (`json::hides`), for text of outside's that a message quotes from elsewhere (a file's name). */
+const HIDING = /[\p{Cc}\u061C\u180E\u200B-\u200F\u202A-\u202E\u2060-\u2064\u2066-\u2069\uFEFF\uFFF9-\uFFFB]/gu;
+
+/** A message as it may be shown: a character that would reorder its words or hide in it written
+ * as `\u{…}`, as the core writes it, so that no file or link can make a message say otherwise. */
+export function readable(message: string): string {
+  return message.replace(HIDING, (c) => (c === '\n' || c === '\t' ? c : `\\u{${c.codePointAt(0)!.toString(16)}}`));
+}

@@ -5,7 +5,7 @@ import type { TreeParams } from '../engine/schema';
 import { compute, type Cell, type FigureModel, type Preset } from './figure';
 import { depthColor, render, renderHighlight, type ViewState } from './render';
 import { encode, LAYERS, type FigureState, type Layer, type PresetName } from './state';
-import { reasonOf } from '../engine/reason';
+import { readable, reasonOf } from '../engine/reason';
 
 const EXPLAIN: Record<PresetName, string> = {
   figure1:
@@ -31,7 +31,7 @@ export const $ = <T extends Element>(selector: string) => document.querySelector
 /** Says `text` where the page shows messages, for ten seconds. */
 export function message(text: string): void {
   const box = $<HTMLElement>('#message');
-  box.textContent = text;
+  box.textContent = readable(text);
   box.hidden = false;
   window.clearTimeout(Number(box.dataset.timer));
   box.dataset.timer = String(window.setTimeout(() => (box.hidden = true), 10_000));

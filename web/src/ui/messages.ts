@@ -1,4 +1,5 @@
 // One place that tells the user what went wrong (or what happened), once.
+import { readable } from '../engine/reason';
 export class Messages {
   private readonly box: HTMLElement;
   private timer = 0;
@@ -23,7 +24,7 @@ export class Messages {
   private show(text: string, kind: 'error' | 'info'): void {
     // Emptied first, so that the same message said again is announced again.
     this.box.textContent = '';
-    this.box.textContent = text;
+    this.box.textContent = readable(text);
     this.box.dataset.kind = kind;
     this.box.hidden = false;
     window.clearTimeout(this.timer);
