@@ -59,11 +59,40 @@ test('a number typed into the panel out of its range, or not a number, is said w
   await page.keyboard.type('1e9');
   await page.keyboard.press('Enter');
   await expectMessage(page, /^Particles takes a number from 100 to [\d,]+: 1e9 became \d+\.$/);
-  // A number in range says nothing.
-  await page.getByRole('alert').evaluate((e) => ((e as HTMLElement).hidden = true));
+  // A number in range says nothing, and takes away what was said of that field, at once (the
+  // message would otherwise stay for 6 s): it is out of date.
+  await typeNumber(page, 'Wind x', 'abc');
+  await expectMessage(page, /^“abc” is not a number for Wind x/);
+  await particles.click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type('2000');
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('alert'), "another field's number leaves it").toBeVisible();
   await typeNumber(page, 'Wind x', '-7');
   await expect.poll(wind).toBe(-7);
-  await expect(page.getByRole('alert')).toBeHidden();
+  await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
+});
+
+test('the preset opened and reset, or turned by the reader, is still the preset in the Scene menu', async ({ page }) => {
+  await open(page);
+  const menu = page.getByLabel('Scene').locator('option:checked');
+  await expect(menu).toHaveText('Cloud over terrain (Figure 4)');
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect.poll(() => page.evaluate(() => window.octofield.stats()?.steps)).toBe(0);
+  await expect(menu).toHaveText('Cloud over terrain (Figure 4)');
+  // Dragged round with the mouse: the view turns, the scene is the same.
+  const box = (await page.locator('canvas').first().boundingBox())!;
+  const before = (await page.evaluate(() => window.octofield.scene()))!.camera;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2, { steps: 8 });
+  await page.mouse.up();
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.camera).not.toEqual(before);
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect(menu).toHaveText('Cloud over terrain (Figure 4)');
+  // An edit makes it the reader's own.
+  await typeNumber(page, 'Wind x', '-5');
+  await expect(menu).toHaveText('Custom (your edits)');
 });
 
 test('the cloud moves downwind without entering the ground', async ({ page }) => {

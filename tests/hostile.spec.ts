@@ -227,6 +227,12 @@ test('the same bad link pasted twice is refused twice, and a percent-encoded lin
     await said(page, /scene field `step`: must be an object/);
   }
   expect(await sceneOf(page)).toEqual(good);
+  // The next link that opens takes the refusal away at once (it would stay 12 s): it is out of date.
+  await paste(page, bad);
+  await expect(page.getByRole('alert')).toBeVisible();
+  await paste(page, fragment(JSON.stringify({ ...good, tree: { ...good.tree, max_per_leaf: 6 } })));
+  await expect.poll(async () => (await sceneOf(page))!.tree.max_per_leaf).toBe(6);
+  await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
   // A chat or mail client that percent-encoded the fragment: `#s%3D...`.
   const other = { ...good, tree: { ...good.tree, max_per_leaf: 7 } };
   await paste(page, fragment(JSON.stringify(other)).replace('#s=', '#s%3D'));

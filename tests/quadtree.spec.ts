@@ -163,6 +163,22 @@ test('the link carries the whole state, and a bad link gives a message and Figur
   }
 });
 
+test("a refused number's message goes once the field takes one", async ({ page }) => {
+  await openFigure(page);
+  const depth = page.getByLabel('Max depth');
+  await depth.click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type('20');
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('alert')).toContainText('Max depth must be a whole number from 1 to');
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type('5');
+  await page.keyboard.press('Enter');
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().params.max_depth)).toBe(5);
+  // At once: it would otherwise stay ten seconds, saying the depth stays at what it was.
+  await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
+});
+
 test('Export SVG gives a valid SVG with one element per leaf', async ({ page }) => {
   await openFigure(page);
   const download = page.waitForEvent('download');

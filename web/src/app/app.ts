@@ -201,7 +201,7 @@ export class App {
         preset: (name) => void this.loadPreset(name),
         addModel: () => this.root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
         addModelUrl: () => this.intake.askUrl(),
-        say: (text) => this.messages.info(text),
+        say: ({ name, text }) => (text === null ? this.messages.settled(`field:${name}`) : this.messages.info(text, `field:${name}`)),
         commit: (edit) => void this.session.commit(edit),
         select: (selection) => this.showGizmo(selection),
         inspect: (object) => this.inspecting.inspectObject(object),

@@ -106,7 +106,7 @@ export class Session {
   }
 
   private linkRefused(why: string, instead: string): void {
-    this.host.messages.error(`This link could not be opened: ${why}. Instead, ${instead}.`);
+    this.host.messages.error(`This link could not be opened: ${why}. Instead, ${instead}.`, 'link');
   }
 
   /** Opens the scene in the URL's fragment, if there is one, as an undoable step. The fragment
@@ -133,6 +133,7 @@ export class Session {
         await this.open(linked);
         if (before) this.history.push(before);
         this.afterHistory();
+        this.host.messages.settled('link');
         return null;
       } catch (error) {
         return reasonOf(error);
@@ -185,6 +186,7 @@ export class Session {
         await this.runtime.load(after, fresh, camera);
         this.history.push(before);
         this.afterHistory();
+        this.host.messages.settled('edit');
       } catch (error) {
         this.refused(error);
       }
@@ -226,7 +228,7 @@ export class Session {
   }
 
   private refused(error: unknown): void {
-    this.host.messages.error(`Not applied: ${reasonOf(error)}`);
+    this.host.messages.error(`Not applied: ${reasonOf(error)}`, 'edit');
     this.host.reshow();
   }
 

@@ -1,7 +1,7 @@
 // The teaching view's controls: the paper's figures as presets, the tree's parameters, the
 // layers, the probe, edit or draw, the step-through of the build, and the link and exports.
 import type { TreeParams } from '../engine/schema';
-import { $, message, type FigurePage } from './figure-page';
+import { $, message, settled, type FigurePage } from './figure-page';
 import { defaultFocus } from './render';
 import { LAYERS, LIMITS, presetState, type PresetName } from './state';
 
@@ -56,10 +56,11 @@ export function wireControls(page: FigurePage): void {
       const value = input.value.trim() === '' ? Number.NaN : Number(input.value);
       if (!(value >= lo && value <= hi) || (whole && !Number.isInteger(value))) {
         const kind = whole ? 'a whole number' : 'a number';
-        message(`${name} must be ${kind} from ${lo} to ${hi}, so it stays at ${page.state.params[key]}.`);
+        message(`${name} must be ${kind} from ${lo} to ${hi}, so it stays at ${page.state.params[key]}.`, key);
         page.showControls();
         return;
       }
+      settled(key);
       page.update(page.withParams({ [key]: value }));
     });
   numberInput('#n', 'max_per_leaf', 'N (the most segments a leaf holds)', 1, LIMITS.maxPerLeaf, true);

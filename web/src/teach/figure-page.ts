@@ -28,13 +28,21 @@ const LAYER_OF: Record<PresetName, Layer> = { figure1: 'cells', figure2: 'arrows
 
 export const $ = <T extends Element>(selector: string) => document.querySelector<T>(selector)!;
 
-/** Says `text` where the page shows messages, for ten seconds. */
-export function message(text: string): void {
+/** Says `text` where the page shows messages, for ten seconds; `about`, a field's name, lets
+ * `settled` take it away once that field has taken a value. */
+export function message(text: string, about = ''): void {
   const box = $<HTMLElement>('#message');
   box.textContent = readable(text);
+  box.dataset.about = about;
   box.hidden = false;
   window.clearTimeout(Number(box.dataset.timer));
   box.dataset.timer = String(window.setTimeout(() => (box.hidden = true), 10_000));
+}
+
+/** The field `about` took a value: a message about it is out of date. */
+export function settled(about: string): void {
+  const box = $<HTMLElement>('#message');
+  if (box.dataset.about === about) box.hidden = true;
 }
 
 export class FigurePage {

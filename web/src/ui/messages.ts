@@ -1,8 +1,15 @@
 // One place that tells the user what went wrong (or what happened), once.
 import { readable } from '../engine/reason';
+
+/** What a message is about, so that the next good outcome of the same kind takes it away: "this
+ * link could not be opened" is wrong once the next link opens, and "“1e400” is not a number for
+ * Wind x" once Wind x has taken a number. */
+export type About = 'link' | 'edit' | `field:${string}`;
+
 export class Messages {
   private readonly box: HTMLElement;
   private timer = 0;
+  private about: About | null = null;
 
   constructor(parent: HTMLElement) {
     this.box = document.createElement('div');
@@ -13,15 +20,21 @@ export class Messages {
     this.box.addEventListener('click', () => this.clear());
   }
 
-  error(text: string): void {
-    this.show(text, 'error');
+  error(text: string, about?: About): void {
+    this.show(text, 'error', about);
   }
 
-  info(text: string): void {
-    this.show(text, 'info');
+  info(text: string, about?: About): void {
+    this.show(text, 'info', about);
   }
 
-  private show(text: string, kind: 'error' | 'info'): void {
+  /** What `about` is about went well this time: a message about it is out of date. */
+  settled(about: About): void {
+    if (this.about === about) this.clear();
+  }
+
+  private show(text: string, kind: 'error' | 'info', about: About | undefined): void {
+    this.about = about ?? null;
     // Emptied first, so that the same message said again is announced again.
     this.box.textContent = '';
     this.box.textContent = readable(text);
@@ -33,6 +46,7 @@ export class Messages {
 
   clear(): void {
     this.box.hidden = true;
+    this.about = null;
   }
 }
 

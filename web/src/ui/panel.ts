@@ -10,7 +10,7 @@ import type { ModelOptions } from '../session/models';
 import type { ViewSettings } from '../runtime/runtime';
 import { EditPanel, type EditHandlers } from './editpanel';
 import { LogSlider } from './logslider';
-import { REFUSED, sayIfRefused } from './refused';
+import { REFUSED, type Refusal, sayIfRefused } from './refused';
 
 export interface PanelHandlers extends EditHandlers {
   view: (view: ViewSettings) => void;
@@ -21,8 +21,9 @@ export interface PanelHandlers extends EditHandlers {
   /** The camera menu: ride behind or above a moving object, or stay where the camera is,
    * turnable or fixed. */
   camera: (kind: Camera['kind']) => void;
-  /** A field did not take a typed number as typed: why, and what it holds now (`refused.ts`). */
-  say: (text: string) => void;
+  /** A field was left after typing: why it did not take the number as typed, and what it holds
+   * now, or (text null) that it did (`refused.ts`). */
+  say: (refusal: Refusal) => void;
 }
 
 /** The Scene menu: the engine's presets by name, and what an edited scene is called. */
@@ -110,10 +111,16 @@ const SETTERS: { [K in keyof SceneControls]: (s: Scene, value: SceneControls[K])
   guard: (s, guard) => ({ ...s, step: { ...s.step, guard } }),
 };
 
-/** The name of the preset `scene` is, unchanged, or `CUSTOM`. */
+/** The name of the preset `scene` is, unchanged, or `CUSTOM`. Where an orbiting or fixed camera
+ * stands is the reader's view, not an edit: a preset is framed to fit the page when it opens,
+ * and turning the view leaves it the preset it was. */
 function presetOf(scene: Scene, presets: [string, Scene][]): string {
-  const text = JSON.stringify(scene);
-  return presets.find(([, preset]) => JSON.stringify(preset) === text)?.[0] ?? CUSTOM;
+  const content = (s: Scene) => {
+    const c = s.camera;
+    return JSON.stringify({ ...s, camera: c.kind === 'orbit' || c.kind === 'fixed' ? { kind: c.kind } : c });
+  };
+  const text = content(scene);
+  return presets.find(([, preset]) => content(preset) === text)?.[0] ?? CUSTOM;
 }
 
 /** Whether the user is typing into a control: a scene that comes in meanwhile (a link's model
@@ -283,9 +290,9 @@ export class Panel {
   /** Says when a number field did not take what was typed: lil-gui's fields, as the typing
    * leaves them (a capturing blur comes before their own, which shows the value they keep), and
    * the log sliders, which send `REFUSED` themselves. */
-  private sayRefusals(say: (text: string) => void): void {
+  private sayRefusals(say: (refusal: Refusal) => void): void {
     const root = this.gui.domElement;
-    root.addEventListener(REFUSED, (e) => say((e as CustomEvent<string>).detail));
+    root.addEventListener(REFUSED, (e) => say((e as CustomEvent<Refusal>).detail));
     root.addEventListener(
       'blur',
       (e) => {

@@ -3,8 +3,14 @@
 // fields (lil-gui's and the log sliders) all say it this way, through the messages, instead of
 // changing the number without a word.
 
-/** The event a field sends (bubbling, `detail` the text) when it refused a typed number. */
+/** The event a field sends (bubbling) when it was left after typing: `detail` has its name and
+ * why it did not take the number as typed, or null when it did. */
 export const REFUSED = 'octofield-refused';
+
+export interface Refusal {
+  name: string;
+  text: string | null;
+}
 
 function range(lo: number | undefined, hi: number | undefined): string {
   if (lo !== undefined && hi !== undefined) return `from ${lo} to ${hi}`;
@@ -33,8 +39,8 @@ export function refusedNumber(
   return null;
 }
 
-/** Sends `REFUSED` from `field` when `refusedNumber` has something to say. */
+/** Sends `REFUSED` from `field`, with what `refusedNumber` has to say. */
 export function sayIfRefused(field: Element, ...args: Parameters<typeof refusedNumber>): void {
-  const text = refusedNumber(...args);
-  if (text !== null) field.dispatchEvent(new CustomEvent<string>(REFUSED, { detail: text, bubbles: true }));
+  const detail: Refusal = { name: args[0], text: refusedNumber(...args) };
+  field.dispatchEvent(new CustomEvent<Refusal>(REFUSED, { detail, bubbles: true }));
 }
