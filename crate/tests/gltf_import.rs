@@ -9,6 +9,7 @@ use common::glb::{
     unit_cube,
 };
 use glam::Vec3;
+use octofield::geometry::Primitive;
 use octofield::import::limits::{MAX_JSON_CONTAINERS, MAX_TRIANGLES};
 use octofield::import::{Import, ImportError, load};
 use serde_json::{Value, json};
@@ -903,4 +904,30 @@ fn the_committed_fixtures_are_current() {
     assert_eq!(cube.mesh.triangle_count(), 12);
     assert_outward(&cube, [0.0; 3]);
     refused(load(&on_disk("broken.glb")));
+}
+
+#[test]
+fn a_model_in_huge_or_tiny_units_keeps_its_triangle_and_its_shape() {
+    // One triangle (0,0,0) (s,0,0) (0,s,0): its cross product overflows f32 at s = 1e30 and
+    // underflows at 1e-30, where it would read as having no size.
+    for s in [1e30f32, 1e-30] {
+        let mut g = Gltf::new();
+        let positions = g.positions(&[[0., 0., 0.], [s, 0., 0.], [0., s, 0.]]);
+        let mesh = g.mesh("tri", vec![primitive(positions, None, None)]);
+        let node = g.node(json!({ "mesh": mesh }));
+        g.scene(&[node]);
+        let import = load(&g.glb()).unwrap_or_else(|e| panic!("at {s}: {e}"));
+        assert_eq!(import.mesh.triangle_count(), 1, "at {s}");
+        let p = import.mesh.positions();
+        // Scaled by a power of two into 2^-20..=2^20: the same right isosceles triangle.
+        let side = p[1].x;
+        assert!(
+            (2f32.powi(-20)..=2f32.powi(20)).contains(&side),
+            "at {s}: {side}"
+        );
+        assert_eq!(p[2], Vec3::new(0., side, 0.), "at {s}");
+        assert_eq!(p[0], Vec3::ZERO, "at {s}");
+        let normal = import.mesh.triangles().next().unwrap().normal();
+        assert!((normal - Vec3::Z).length() < 1e-6, "at {s}: {normal}");
+    }
 }

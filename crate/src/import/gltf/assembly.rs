@@ -205,9 +205,42 @@ pub(super) fn assemble(
             primitives += 1;
         }
     }
+    within_reach(&mut positions);
     Ok(Import {
         mesh: Mesh::new(positions, triangles)?,
         primitives,
         skipped: notes.into_messages(),
     })
+}
+
+/// A model's size, its largest extent, is brought within `2^-REACH..=2^REACH` by a power of two
+/// (exact: the shape is the same to the bit), for one drawn in metres of space or in nanometres:
+/// a triangle's cross product, its area and normal, overflows `f32` at extents near `1e19` and
+/// underflows near `1e-19`, so that its triangles would read as having no size and its field no
+/// direction. The page scales every model to the scene anyway (`session/models.ts`); models
+/// within reach, all others, are left as they are.
+const REACH: i32 = 20;
+
+fn within_reach(positions: &mut [Vec3]) {
+    let (lo, hi) = positions.iter().fold(
+        (glam::DVec3::splat(f64::MAX), glam::DVec3::splat(f64::MIN)),
+        |(lo, hi), p| (lo.min(p.as_dvec3()), hi.max(p.as_dvec3())),
+    );
+    let extent = (hi - lo).max_element();
+    if !(extent > 0.0 && extent.is_finite()) {
+        return;
+    }
+    let power = extent.log2();
+    let by = if power > REACH as f64 {
+        REACH - power.ceil() as i32
+    } else if power < -REACH as f64 {
+        -REACH - power.floor() as i32
+    } else {
+        return;
+    };
+    // In f64, where a factor past f32's (a subnormal model's) is still a number.
+    let scale = 2f64.powi(by);
+    for p in positions {
+        *p = (p.as_dvec3() * scale).as_vec3();
+    }
 }
