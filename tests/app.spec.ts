@@ -8,6 +8,7 @@ import {
   keepScreenshot,
   open,
   setNumber,
+  focusRings,
   typeNumber,
   watchErrors,
   widthAcross,
@@ -71,6 +72,15 @@ test('a number typed into the panel out of its range, or not a number, is said w
   await typeNumber(page, 'Wind x', '-7');
   await expect.poll(wind).toBe(-7);
   await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
+});
+
+test('every stop of the keyboard in the app shows its focus, changing a ring of pixels by 3:1 or more', async ({ page }) => {
+  await open(page);
+  // Every folder of the panel open, so that its controls are stops too.
+  for (const title of await page.locator('.lil-gui .lil-closed > .lil-title').all()) await title.click();
+  const { stops, weak } = await focusRings(page);
+  expect(stops).toBeGreaterThan(30);
+  expect(weak).toEqual([]);
 });
 
 test('the preset opened and reset, or turned by the reader, is still the preset in the Scene menu', async ({ page }) => {

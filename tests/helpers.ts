@@ -222,3 +222,58 @@ export async function violations(frame: Page | Frame): Promise<string[]> {
         `${v.id} (${v.impact}: ${v.help}): ${v.targets.slice(0, 5).join(', ')}${v.targets.length > 5 ? ` and ${v.targets.length - 5} more` : ''}`,
     );
 }
+
+/** The relative luminance of an sRGB colour (WCAG 2). */
+function luminance(r: number, g: number, b: number): number {
+  const linear = (c: number) => (c / 255 <= 0.04045 ? c / 255 / 12.92 : ((c / 255 + 0.055) / 1.055) ** 2.4);
+  return 0.2126 * linear(r) + 0.7152 * linear(g) + 0.0722 * linear(b);
+}
+
+/** How many pixels differ between two same-sized PNGs by a contrast ratio of at least 3:1. */
+function changedAtThreeToOne(a: Buffer, b: Buffer): number {
+  const [x, y] = [PNG.sync.read(a), PNG.sync.read(b)];
+  let count = 0;
+  for (let i = 0; i < x.data.length; i += 4) {
+    const [l1, l2] = [luminance(x.data[i], x.data[i + 1], x.data[i + 2]), luminance(y.data[i], y.data[i + 1], y.data[i + 2])];
+    if ((Math.max(l1, l2) + 0.05) / (Math.min(l1, l2) + 0.05) >= 3) count++;
+  }
+  return count;
+}
+
+/** Tabs through the page's every stop, once round, and says how many there were and which show
+ * their focus weakly: fewer pixels change by 3:1 (WCAG's non-text contrast) in the element and
+ * 4 px around it, focused against not, than a ring 1 px wide around it would have. */
+export async function focusRings(page: Page): Promise<{ stops: number; weak: string[] }> {
+  const weak: string[] = [];
+  let stops = 0;
+  for (let first: string | null = null; stops < 300; stops++) {
+    await page.keyboard.press('Tab');
+    const focused = await page.evaluate(() => {
+      const e = document.activeElement as HTMLElement;
+      // A control drawn by another (lil-gui's menus: a transparent select over its shown value)
+      // is seen where that is.
+      const shown = getComputedStyle(e).opacity === '0' && e.nextElementSibling ? e.nextElementSibling : e;
+      const r = shown.getBoundingClientRect();
+      const name = e.getAttribute('aria-label') ?? e.textContent?.trim() ?? '';
+      return {
+        what: `${e.tagName.toLowerCase()} ${e.id || e.getAttribute('class') || ''} ${name.slice(0, 40)}`,
+        x: r.x,
+        y: r.y,
+        width: r.width,
+        height: r.height,
+      };
+    });
+    // Past the last stop focus leaves the page (to the browser's own controls), then comes back.
+    if (focused.what === first || focused.what.startsWith('body')) break;
+    first ??= focused.what;
+    const clip = { x: Math.max(0, focused.x - 4), y: Math.max(0, focused.y - 4), width: focused.width + 8, height: focused.height + 8 };
+    const on = await page.screenshot({ clip });
+    await page.evaluate(() => (document.activeElement as HTMLElement).blur());
+    const off = await page.screenshot({ clip });
+    const perimeter = 2 * (focused.width + focused.height);
+    const changed = changedAtThreeToOne(on, off);
+    if (changed < perimeter)
+      weak.push(`${focused.what}: ${changed} pixels changed by 3:1, fewer than its perimeter of ${Math.round(perimeter)}`);
+  }
+  return { stops, weak };
+}

@@ -1,8 +1,7 @@
 // The teaching view: the paper's Figures 1-3 live, driven as a teacher would.
 import { expect, test, type Page } from './guarded';
 import { readFileSync } from 'node:fs';
-import { PNG } from 'pngjs';
-import { keepScreenshot, watchErrors } from './helpers';
+import { focusRings, keepScreenshot, watchErrors } from './helpers';
 
 async function openFigure(page: Page, hash = ''): Promise<void> {
   await page.goto(`quadtree.html${hash}`);
@@ -459,55 +458,9 @@ test('a link pasted into the open page opens its figure', async ({ page }) => {
   expect(await page.evaluate(() => window.octofieldFigure.state().params.max_per_leaf)).toBe(4);
 });
 
-/** The relative luminance of an sRGB colour (WCAG 2). */
-function luminance(r: number, g: number, b: number): number {
-  const linear = (c: number) => (c / 255 <= 0.04045 ? c / 255 / 12.92 : ((c / 255 + 0.055) / 1.055) ** 2.4);
-  return 0.2126 * linear(r) + 0.7152 * linear(g) + 0.0722 * linear(b);
-}
-
-/** How many pixels differ between two same-sized PNGs by a contrast ratio of at least 3:1. */
-function changedAtThreeToOne(a: Buffer, b: Buffer): number {
-  const [x, y] = [PNG.sync.read(a), PNG.sync.read(b)];
-  let count = 0;
-  for (let i = 0; i < x.data.length; i += 4) {
-    const [l1, l2] = [luminance(x.data[i], x.data[i + 1], x.data[i + 2]), luminance(y.data[i], y.data[i + 1], y.data[i + 2])];
-    if ((Math.max(l1, l2) + 0.05) / (Math.min(l1, l2) + 0.05) >= 3) count++;
-  }
-  return count;
-}
-
 test('every stop of the keyboard on the page shows its focus, changing a ring of pixels by 3:1 or more', async ({ page }) => {
   await openFigure(page);
-  const weak: string[] = [];
-  let stops = 0;
-  for (let first: string | null = null; stops < 200; stops++) {
-    await page.keyboard.press('Tab');
-    const focused = await page.evaluate(() => {
-      const e = document.activeElement as HTMLElement;
-      const r = e.getBoundingClientRect();
-      const name = e.getAttribute('aria-label') ?? e.textContent?.trim() ?? '';
-      return {
-        what: `${e.tagName.toLowerCase()} ${e.id || e.getAttribute('class') || ''} ${name.slice(0, 40)}`,
-        x: r.x,
-        y: r.y,
-        width: r.width,
-        height: r.height,
-      };
-    });
-    // Past the last stop focus leaves the page (to the browser's own controls), then comes back.
-    if (focused.what === first || focused.what.startsWith('body')) break;
-    first ??= focused.what;
-    // The element and 4 px around it, where a ring would be.
-    const clip = { x: Math.max(0, focused.x - 4), y: Math.max(0, focused.y - 4), width: focused.width + 8, height: focused.height + 8 };
-    const on = await page.screenshot({ clip });
-    await page.evaluate(() => (document.activeElement as HTMLElement).blur());
-    const off = await page.screenshot({ clip });
-    // As many as a ring 1 px wide around it would have.
-    const perimeter = 2 * (focused.width + focused.height);
-    const changed = changedAtThreeToOne(on, off);
-    if (changed < perimeter)
-      weak.push(`${focused.what}: ${changed} pixels changed by 3:1, fewer than its perimeter of ${Math.round(perimeter)}`);
-  }
+  const { stops, weak } = await focusRings(page);
   expect(stops).toBeGreaterThan(80);
   expect(weak).toEqual([]);
 });
