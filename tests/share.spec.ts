@@ -189,6 +189,17 @@ test('a model added from a link rides along in the scene link', async ({ page, b
   await expect.poll(() => fresh.evaluate(() => window.octofield.view().objects.map((o) => o.index))).toEqual([1]);
 });
 
+test('copying the link of a scene with a model from a file tells its author the model stays behind', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await open(page);
+  await page.locator('input[type=file]').setInputFiles('tests/fixtures/box.glb');
+  await expectMessage(page, /Added box\.glb/);
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  await expectMessage(page, /^Link copied\. It leaves out box\.glb: a model added from a file cannot travel in a link/);
+  await page.getByRole('button', { name: 'Copy embed code' }).click();
+  await expectMessage(page, /^Embed code copied\. It leaves out box\.glb/);
+});
+
 test("a link's model never takes the place of another model of the same name", async ({ page }) => {
   await open(page);
   await page.locator('input[type=file]').setInputFiles('tests/fixtures/box.glb');

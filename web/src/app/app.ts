@@ -268,10 +268,19 @@ export class App {
     on('inspect', () => this.inspecting.setActive(!this.inspecting.active));
     on('undo', () => void this.session.undo());
     on('redo', () => void this.session.redo());
+    // A model added from a file is not in the link: its author hears so now, not only whoever
+    // opens it.
+    const fromFiles = () => {
+      const objects = this.runtime.scene()?.objects ?? [];
+      const names = objects.filter((o) => o.mesh.kind === 'imported' && o.mesh.url === null).map((o) => o.name);
+      return names.length === 0
+        ? ''
+        : ` It leaves out ${names.join(', ')}: a model added from a file cannot travel in a link (add it from an address to share it).`;
+    };
     const copy = (text: string, what: string) =>
       navigator.clipboard.writeText(text).then(
-        () => this.messages.info(`${what} copied.`),
-        () => this.messages.info(`Copy this ${what.toLowerCase()}: ${text}`),
+        () => this.messages.info(`${what} copied.${fromFiles()}`),
+        () => this.messages.info(`Copy this ${what.toLowerCase()}: ${text}${fromFiles()}`),
       );
     on('link', () => void copy(this.session.link(), 'Link'));
     on('embed', () => void copy(this.session.embedCode(), 'Embed code'));
