@@ -22,9 +22,13 @@ pub enum GeometryError {
     NotTriples { len: usize },
     #[error("{len} coordinates is not a whole number of vertices")]
     NotPoints { len: usize },
-    #[error(
-        "the object has no triangle or segment of nonzero size ({dropped} degenerate ones were dropped)"
-    )]
+    /// No piece has any size: `dropped` of them had none (zero-area triangles, zero-length
+    /// segments), and were dropped.
+    #[error("{}", match dropped {
+        0 => "the object has no triangles or segments".to_string(),
+        1 => "the object's one triangle or segment has no size".to_string(),
+        n => format!("none of the object's {n} triangles or segments has any size"),
+    })]
     NoPieces { dropped: usize },
     #[error("tessellation would make {would_be} triangles, more than the limit of {limit}")]
     TooManyTriangles { would_be: u64, limit: u64 },
@@ -272,6 +276,24 @@ mod tests {
         assert_eq!(
             Mesh::from_flat(&[0., 0., 0.], &[]),
             Err(GeometryError::NoPieces { dropped: 0 })
+        );
+    }
+
+    #[test]
+    fn an_object_of_no_size_says_how_many_pieces_it_had_in_words() {
+        let no_size = |indices: &[u32]| {
+            Mesh::from_flat(&[0., 0., 0.], indices)
+                .unwrap_err()
+                .to_string()
+        };
+        assert_eq!(no_size(&[]), "the object has no triangles or segments");
+        assert_eq!(
+            no_size(&[0, 0, 0]),
+            "the object's one triangle or segment has no size"
+        );
+        assert_eq!(
+            no_size(&[0, 0, 0, 0, 0, 0]),
+            "none of the object's 2 triangles or segments has any size"
         );
     }
 

@@ -9,7 +9,7 @@ import { nameLabel, objectName, placeModel, uniqueMeshName, type ModelOptions } 
 import { fetchModel, fetchModels, type PendingModel } from '../session/scene-source';
 import type { Messages, Progress } from '../ui/messages';
 import type { LinkedModels } from './session';
-import { reasonOf } from '../engine/reason';
+import { counted, reasonOf } from '../engine/reason';
 
 /** The changes of scene a model makes, in their turn among the others (the session). */
 export interface SceneChanges {
@@ -108,7 +108,7 @@ export class Intake implements LinkedModels {
       this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, buildMs: this.runtime.lastBuildMs, doneAt };
       const skipped = summary.skipped.length > 0 ? ` Skipped: ${summary.skipped.join('; ')}` : '';
       this.messages.info(
-        `Added ${display}: ${summary.triangles.toLocaleString('en')} triangles, as ${this.options.moving ? 'a moving object' : 'an obstacle'}.${skipped}`,
+        `Added ${display}: ${counted(summary.triangles, 'triangle')}, as ${this.options.moving ? 'a moving object' : 'an obstacle'}.${skipped}`,
       );
     } catch (error) {
       this.messages.error(`${display} could not be added: ${reasonOf(error)}`);

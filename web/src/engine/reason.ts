@@ -14,3 +14,8 @@ const HIDING = /[\p{Cc}\u061C\u180E\u200B-\u200F\u202A-\u202E\u2060-\u2064\u2066
 export function readable(message: string): string {
   return message.replace(HIDING, (c) => (c === '\n' || c === '\t' ? c : `\\u{${c.codePointAt(0)!.toString(16)}}`));
 }
+
+/** `n` things in words: "1 triangle", "130,050 triangles". */
+export function counted(n: number, one: string, many = `${one}s`): string {
+  return `${n.toLocaleString('en')} ${n === 1 ? one : many}`;
+}

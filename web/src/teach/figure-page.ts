@@ -5,7 +5,7 @@ import type { TreeParams } from '../engine/schema';
 import { compute, type Cell, type FigureModel, type Preset } from './figure';
 import { depthColor, render, renderHighlight, type ViewState } from './render';
 import { encode, LAYERS, type FigureState, type Layer, type PresetName } from './state';
-import { readable, reasonOf } from '../engine/reason';
+import { counted, readable, reasonOf } from '../engine/reason';
 
 const EXPLAIN: Record<PresetName, string> = {
   figure1:
@@ -103,10 +103,14 @@ export class FigurePage {
       summary.appendChild(legend);
     }
     const level = view.level;
+    const split = level === null ? 0 : model.nodes.filter((n) => n.depth === level && !n.leaf).length;
+    const n = `N = ${state.params.max_per_leaf} segments`;
     $('#level-text').textContent =
       level === null
         ? 'Showing the finished tree.'
-        : `Level ${level} of ${model.depth}: ${model.nodes.filter((n) => n.depth === level && !n.leaf).length} cells split, each held more than N = ${state.params.max_per_leaf} segments.`;
+        : split === 0
+          ? `Level ${level} of ${model.depth}: no cell split, as none held more than ${n}.`
+          : `Level ${level} of ${model.depth}: ${counted(split, 'cell')} split, as ${split === 1 ? 'it' : 'each'} held more than ${n}.`;
     this.showProbe();
   }
 
