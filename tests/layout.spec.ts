@@ -152,6 +152,17 @@ for (const viewport of VIEWPORTS) {
       expect(await x.evaluate((i) => (i as HTMLInputElement).validationMessage)).toBe(
         "Type a number for x: the point's x in the scene's units.",
       );
+      // A number too large for the scene says how large one may be (1e308 was refused as "not
+      // three finite numbers").
+      await typePoint(card, ['1e308', '10', '0']);
+      await press(card.getByRole('button', { name: 'Inspect', exact: true }));
+      expect(await x.evaluate((i) => (i as HTMLInputElement).validationMessage)).toBe(
+        "Type a number for x from -1,000,000 to 1,000,000: the point's x in the scene's units.",
+      );
+      // One far out, in no object's volume: its scale is a number, not 0.00.
+      await typePoint(card, ['-99999', '10', '0']);
+      await press(card.getByRole('button', { name: 'Inspect', exact: true }));
+      await expect(card.getByText(/^Arrows to one scale/)).toHaveText(/1 unit of length is (?!0\.00 )[\d.e+-]+ units\/s²/);
       await typePoint(card, ['0', '10', '0']);
       await press(card.getByRole('button', { name: 'Inspect', exact: true }));
       await expect(card.getByRole('status')).toContainText('Inspected');

@@ -157,6 +157,7 @@ test('the link carries the whole state, and a bad link gives a message and Figur
     const p = await context.newPage();
     await openFigure(p, bad);
     await expect(p.getByRole('alert')).toContainText('could not be read');
+    if (bad === '#garbage%%%') await expect(p.getByRole('alert')).toContainText("not a figure's link");
     expect(await p.evaluate(() => window.octofieldFigure.depth())).toBe(4);
     await p.close();
   }

@@ -543,9 +543,15 @@ fn unexpected(found: &str) -> String {
     let literal = |s: &str| s.trim_matches('`').to_owned();
     if let Some(text) = found.strip_prefix("string ") {
         format!("the text {text}")
+    } else if let Some(n) = found.strip_prefix("floating point ") {
+        // serde writes a float out in full: 1e30 as 31 digits.
+        let n = literal(n);
+        match n.parse::<f64>() {
+            Ok(x) if x != 0.0 && !(1e-4..1e15).contains(&x.abs()) => format!("{x:e}"),
+            _ => n,
+        }
     } else if let Some(n) = found
         .strip_prefix("integer ")
-        .or_else(|| found.strip_prefix("floating point "))
         .or_else(|| found.strip_prefix("boolean "))
     {
         literal(n)
@@ -635,6 +641,14 @@ mod tests {
                 "must be a list of 3 numbers, not an object {...}",
             ),
             ("missing field `kind`", "missing field `kind`"),
+            (
+                "invalid type: floating point `1000000000000000000000000000000`, expected u32",
+                "must be a whole number from 0 to 4294967295, not 1e30",
+            ),
+            (
+                "invalid type: floating point `2.5`, expected u32",
+                "must be a whole number from 0 to 4294967295, not 2.5",
+            ),
         ] {
             assert_eq!(plain(serde), plain_words);
         }

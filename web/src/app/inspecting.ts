@@ -185,7 +185,7 @@ export class Inspecting {
       }
       this.draw();
     } catch (error) {
-      if (sequence === this.sequence) this.card.say(`Could not inspect it: ${reasonOf(error)}. Try again once the scene runs.`);
+      if (sequence === this.sequence) this.card.say(`Could not inspect it: ${reasonOf(error)}.`);
     } finally {
       this.inFlight = false;
     }

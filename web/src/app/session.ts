@@ -114,6 +114,7 @@ export class Session {
    * is not opened again by a reload, and the same link pasted again is a new one. Resolves with
    * null when it opened, '' when there was no link, else why it could not be opened. */
   private async openLink(): Promise<string | null> {
+    const asked = performance.now();
     const hash = location.hash;
     if (hash.length <= 1) return '';
     history.replaceState(null, '', location.pathname + location.search);
@@ -133,7 +134,7 @@ export class Session {
         await this.open(linked);
         if (before) this.history.push(before);
         this.afterHistory();
-        this.host.messages.settled('link');
+        this.host.messages.settled('link', asked);
         return null;
       } catch (error) {
         return reasonOf(error);
@@ -176,6 +177,7 @@ export class Session {
    * what differs; the camera stays where it is unless `camera` says to put it where the new
    * scene's is. */
   commit(edit: Scene | Edit, fresh = false, camera: CameraOnLoad = 'adopt'): Promise<void> {
+    const asked = performance.now();
     return this.serialized(async () => {
       const before = this.runtime.scene();
       if (!before) return;
@@ -186,7 +188,7 @@ export class Session {
         await this.runtime.load(after, fresh, camera);
         this.history.push(before);
         this.afterHistory();
-        this.host.messages.settled('edit');
+        this.host.messages.settled('edit', asked);
       } catch (error) {
         this.refused(error);
       }

@@ -53,6 +53,8 @@ function number(params: URLSearchParams, key: string, lo: number, hi: number, in
 /** Reads a state from a URL fragment made by `encode`; throws a LinkError saying what is wrong. */
 export function decode(fragment: string, defaults: FigureState): FigureState {
   const params = new URLSearchParams(fragment.replace(/^#/, ''));
+  // Not one of this page's links at all (its figure's links carry the shape as `v=`).
+  if (!params.has('v')) throw new LinkError("it is not a figure's link: a figure's link, as Copy link gives it, has its shape after v=");
   const raw = (params.get('v') ?? '').split(',');
   if (raw.length > 2 * LIMITS.vertices) throw new LinkError(`the link has more than ${LIMITS.vertices} vertices`);
   const vertices = raw.map(Number);

@@ -20,7 +20,18 @@ export interface InspectCardHandlers {
   closer(): void;
 }
 
-const num = (x: number) => (Math.abs(x) >= 100 ? x.toFixed(0) : Math.abs(x) >= 10 ? x.toFixed(1) : x.toFixed(2));
+/** How far from the origin a typed point may be, in the scene's units: far past any scene (its
+ * terrain is at most a few hundred across), and within what the core's 32-bit floats hold (1e308
+ * became infinite there, and the core refused it as not a number). */
+const REACH = 1_000_000;
+
+/** A number as the card writes it: to two decimals, fewer for large ones, and to two significant
+ * digits below 0.01 (a scale for a far point is small, and "0.00" would say it is none). */
+const num = (x: number) => {
+  const a = Math.abs(x);
+  if (a !== 0 && a < 0.01) return x.toPrecision(2);
+  return a >= 100 ? x.toFixed(0) : a >= 10 ? x.toFixed(1) : x.toFixed(2);
+};
 const vec = (v: V3) => `(${v.map(num).join(', ')})`;
 const size = (v: V3) => Math.hypot(v[0], v[1], v[2]);
 const hex = (n: number) => `#${n.toString(16).padStart(6, '0')}`;
@@ -70,9 +81,9 @@ export class InspectCard {
       <header><h2>Inspector</h2><button type="button" class="close" aria-label="Close the inspector">Close</button></header>
       <p class="hint">Click the terrain, an object or the air in the 3D view to see every force there and why; click a moving object to see its hit test as it flies. Or type a point:</p>
       <form class="typed">
-        <label>x <input type="number" step="any" required></label>
-        <label>y <input type="number" step="any" required></label>
-        <label>z <input type="number" step="any" required></label>
+        <label>x <input type="number" step="any" min="${-REACH}" max="${REACH}" required></label>
+        <label>y <input type="number" step="any" min="${-REACH}" max="${REACH}" required></label>
+        <label>z <input type="number" step="any" min="${-REACH}" max="${REACH}" required></label>
         <button type="submit">Inspect</button>
       </form>
       <p class="status" role="status"></p>
@@ -91,7 +102,11 @@ export class InspectCard {
     for (const [a, input] of this.inputs.entries()) {
       const axis = 'xyz'[a];
       input.addEventListener('invalid', () =>
-        input.setCustomValidity(`Type a number for ${axis}: the point's ${axis} in the scene's units.`),
+        input.setCustomValidity(
+          input.validity.rangeOverflow || input.validity.rangeUnderflow
+            ? `Type a number for ${axis} from ${(-REACH).toLocaleString('en')} to ${REACH.toLocaleString('en')}: the point's ${axis} in the scene's units.`
+            : `Type a number for ${axis}: the point's ${axis} in the scene's units.`,
+        ),
       );
       input.addEventListener('input', () => input.setCustomValidity(''));
     }

@@ -10,6 +10,8 @@ export class Messages {
   private readonly box: HTMLElement;
   private timer = 0;
   private about: About | null = null;
+  /** When the message shown was said (`performance.now()`). */
+  private said = 0;
 
   constructor(parent: HTMLElement) {
     this.box = document.createElement('div');
@@ -28,13 +30,16 @@ export class Messages {
     this.show(text, 'info', about);
   }
 
-  /** What `about` is about went well this time: a message about it is out of date. */
-  settled(about: About): void {
-    if (this.about === about) this.clear();
+  /** What `about` is about, asked for at `since`, went well: a message about it said before
+   * then is out of date. One said since is about something else that happened meanwhile (the
+   * link before, given up for this one) and stays. */
+  settled(about: About, since = performance.now()): void {
+    if (this.about === about && this.said <= since) this.clear();
   }
 
   private show(text: string, kind: 'error' | 'info', about: About | undefined): void {
     this.about = about ?? null;
+    this.said = performance.now();
     // Emptied first, so that the same message said again is announced again.
     this.box.textContent = '';
     this.box.textContent = readable(text);
