@@ -52,6 +52,9 @@ test('a number typed into the panel out of its range, or not a number, is said w
   await expect.poll(wind).toBe(30);
   await typeNumber(page, 'Wind x', 'abc');
   await expectMessage(page, /^“abc” is not a number for Wind x, which takes a number from -30 to 30: it stays at 30\.$/);
+  // The seed's range is the core's (32 bits): the field takes only what the scene can hold.
+  await typeNumber(page, 'Seed', '1e20');
+  await expectMessage(page, /^Seed takes a number from 0 to 4294967295: 1e20 became 4294967295\.$/);
   expect(await wind()).toBe(30);
   // A log slider's text says so too.
   const particles = page.getByRole('textbox', { name: 'Particles', exact: true });

@@ -114,11 +114,14 @@ test('the step-through goes level by level to the finished tree', async ({ page 
   await openFigure(page);
   const next = page.getByRole('button', { name: 'Level ▶' });
   await next.click();
-  await expect(page.locator('#level-text')).toContainText('Level 1 of 4');
+  await expect(page.locator('#level-text')).toHaveText('Level 1 of 4: 1 cell split, as it held more than N = 6 segments.');
   await expect(page.locator('text.note')).toHaveText(['64 > 6: split']);
+  // Nothing comes before the first level.
+  await expect(page.getByRole('button', { name: '◀ Level' })).toHaveAttribute('aria-disabled', 'true');
   for (let level = 2; level <= 4; level++) {
     await next.click();
     await expect(page.locator('#level-text')).toContainText(`Level ${level} of 4`);
+    await expect(page.getByRole('button', { name: '◀ Level' })).toHaveAttribute('aria-disabled', 'false');
   }
   // At the last level every cell drawn at that depth is a leaf: nothing more to split.
   await expect(page.locator('text.note', { hasText: 'split' })).toHaveCount(0);

@@ -103,6 +103,8 @@ export class FigurePage {
       summary.appendChild(legend);
     }
     const level = view.level;
+    // At the first level there is none before it.
+    $('#level-prev').setAttribute('aria-disabled', String(level === 1));
     const split = level === null ? 0 : model.nodes.filter((n) => n.depth === level && !n.leaf).length;
     const n = `N = ${state.params.max_per_leaf} segments`;
     $('#level-text').textContent =

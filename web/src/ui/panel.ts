@@ -191,7 +191,12 @@ export class Panel {
       'Rolling hills': 'rolling',
       'Sines (benchmark)': 'sines',
     }).name('Preset');
-    add(terrain, 'seed').min(0).step(1).name('Seed');
+    // The core's seed is 32 bits: past that it refused what the field had taken.
+    add(terrain, 'seed')
+      .min(0)
+      .max(2 ** 32 - 1)
+      .step(1)
+      .name('Seed');
     add(terrain, 'size', 20, 400, 1).name('Size');
     this.resolution = new LogSlider(terrain, 'Resolution', 9, 513, (resolution) =>
       on.commit((s) => ({ ...s, terrain: { ...s.terrain, resolution } })),

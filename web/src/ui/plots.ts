@@ -4,6 +4,7 @@
 // when the panel is first opened, so the page does not carry it until then.
 import type uPlot from 'uplot';
 import type { ShownStats } from '../runtime/runtime';
+import { counted } from '../engine/reason';
 
 /** The columns kept per step measured, in the CSV's order. */
 const COLUMNS = [
@@ -43,6 +44,9 @@ const CHARTS: { title: string; series: [Column, string, string][] }[] = [
 
 const WIDTH = 300;
 const HEIGHT = 110;
+
+/** How the plots write their values: 10K, 1.5M, 0.25. */
+const SHORT = new Intl.NumberFormat('en', { notation: 'compact', maximumFractionDigits: 2 });
 
 export class Plots {
   readonly element: HTMLDetailsElement;
@@ -126,7 +130,7 @@ export class Plots {
   }
 
   private queueRedraw(): void {
-    this.count.textContent = `${this.rows.step.length.toLocaleString('en')} steps measured`;
+    this.count.textContent = `${counted(this.rows.step.length, 'step')} measured`;
     if (this.redrawQueued || !this.element.open || !this.charts) return;
     this.redrawQueued = true;
     requestAnimationFrame(() => {
@@ -157,7 +161,11 @@ export class Plots {
             width: WIDTH,
             height: HEIGHT,
             scales: { x: { time: false } },
-            axes: [{ label: 'time (s)', labelSize: 16, size: 30 }, { size: 44 }],
+            // Short numbers up the side ("10K"): "10,000" did not fit the axis' 44 px.
+            axes: [
+              { label: 'time (s)', labelSize: 16, size: 30 },
+              { size: 44, values: (_, ticks) => ticks.map((t) => SHORT.format(t)) },
+            ],
             series: [{ label: 'time (s)' }, ...chart.series.map(([, label, stroke]) => ({ label, stroke, width: 1.5, spanGaps: false }))],
             legend: { show: true },
             cursor: { drag: { x: false, y: false } },
