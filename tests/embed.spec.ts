@@ -2,7 +2,7 @@
 import { expect, test, type Frame, type Page } from './guarded';
 import { ELEMENT_PAGE_BUDGET, pageWeight } from '../scripts/page-weight.mjs';
 import type { Scene } from '../web/src/engine/schema';
-import { distinctColors, fragment, stillObject } from './helpers';
+import { distinctColors, focusRings, fragment, stillObject } from './helpers';
 
 async function frameOf(page: Page): Promise<Frame> {
   const handle = await page.locator('iframe#scene').elementHandle();
@@ -239,4 +239,18 @@ test(`a page with one element costs at most ${ELEMENT_PAGE_BUDGET / 1024} KiB gz
     ]),
   );
   expect(total).toBeLessThanOrEqual(ELEMENT_PAGE_BUDGET);
+});
+
+test('every stop of the keyboard in the embed page and the element shows its focus, by 3:1 or more', async ({ page }) => {
+  await page.goto('embed.html?autoplay=0');
+  await page.waitForFunction(() => window.octofield !== undefined);
+  await page.evaluate(() => window.octofield.ready);
+  const embed = await focusRings(page);
+  expect(embed.stops).toBeGreaterThanOrEqual(3);
+  expect(embed.weak).toEqual([]);
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  const element = await focusRings(page);
+  expect(element.stops).toBeGreaterThanOrEqual(1);
+  expect(element.weak).toEqual([]);
 });

@@ -25,6 +25,7 @@ const STYLE = `
   :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }
   .viewport { position: absolute; inset: 0; }
   .viewport canvas { display: block; width: 100%; height: 100%; }
+  .viewport canvas:focus-visible { outline: 3px solid #2f6fdb; outline-offset: -3px; }
   .message { position: absolute; inset: 8px 8px auto 8px; margin: 0; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; overflow-wrap: anywhere; }
   .play { position: absolute; right: 8px; bottom: 8px; font: 12px system-ui, sans-serif; padding: 3px 8px; border-radius: 5px; border: 1px solid #9fb0c2; background: rgba(255, 255, 255, 0.9); color: #1d2733; cursor: pointer; }
   .play:focus-visible { outline: 2px solid #2f6fdb; }
