@@ -188,6 +188,17 @@ for (const viewport of VIEWPORTS) {
       await expect(inspect).toHaveAttribute('aria-pressed', 'false');
     });
 
+    test('with every card of the HUD open and scrolled to its end, the timeline stays in sight', async ({ page }) => {
+      await open(page);
+      const closed = page.locator('.hud details:not([open]) > summary');
+      while ((await closed.count()) > 0) await press(closed.first());
+      const hud = page.locator('.hud');
+      await hud.evaluate((e) => e.scrollTo(0, e.scrollHeight));
+      expect(await hud.evaluate((e) => e.scrollTop), 'the cards overflow the HUD, which scrolls').toBeGreaterThan(0);
+      await expect(page.locator('.timeline .clock')).toBeInViewport();
+      expect(await centreIsItself(page.locator('.timeline .clock')), 'the clock is covered').toBe(true);
+    });
+
     test('the timeline, legend and statistics cover none of the controls', async ({ page }) => {
       await open(page);
       if (viewport.touch) {
