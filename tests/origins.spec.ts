@@ -248,9 +248,16 @@ test('the wheel over the element scrolls the docs page on, and zooms the scene o
   const middle = await centred(page);
   await page.mouse.move(middle.x, middle.y);
   const [top, before] = [await scrolled(page), await cameraOf(page)];
+  // The docs page's own listeners hear the wheel over the element too.
+  await page.evaluate(() => {
+    const counted = window as unknown as { wheels: number };
+    counted.wheels = 0;
+    document.addEventListener('wheel', () => counted.wheels++, { passive: true });
+  });
   // One notch: the page moves on and the element is still under the pointer.
   await page.mouse.wheel(0, 100);
   await expect.poll(() => scrolled(page)).toBeGreaterThanOrEqual(top + 90);
+  expect(await page.evaluate(() => (window as unknown as { wheels: number }).wheels)).toBe(1);
   await expect(page.locator('octofield-scene').getByText('Ctrl and scroll to zoom the scene')).toHaveCSS('opacity', '1');
   // Time for the orbit controls' easing, had they taken the wheel.
   await page.waitForTimeout(600);

@@ -465,11 +465,9 @@ impl<'de> MapAccess<'de> for Entries<'_> {
 /// not the text \"eight\"", and no Rust type name (`struct TerrainSpec`, `Vec3`) is left in it.
 /// Messages of other forms (a missing or unknown field, an unknown variant) are kept as they are.
 pub(crate) fn plain(message: &str) -> String {
-    shown(&worded(message))
-}
-
-fn worded(message: &str) -> String {
-    let (head, rest) = message.split_once(", expected ").unwrap_or((message, ""));
+    // The last: what is expected comes from the types, never from the text, where a value may
+    // hold ", expected " itself.
+    let (head, rest) = message.rsplit_once(", expected ").unwrap_or((message, ""));
     // serde_json adds where the error is, for errors read from text.
     let (expected, place) = match rest.rfind(" at line ") {
         Some(at) => (&rest[..at], &rest[at..]),
@@ -482,67 +480,74 @@ fn worded(message: &str) -> String {
     } else if let Some(len) = head.strip_prefix("invalid length ") {
         format!("a list of {len}")
     } else {
+        // A name that is not one (`unknown variant`, `unknown field`), quoted as given.
+        for unknown in ["unknown variant `", "unknown field `"] {
+            if let Some(name) = head.strip_prefix(unknown).and_then(|n| n.strip_suffix('`')) {
+                return format!("{unknown}{}`, expected {rest}", clipped(name));
+            }
+        }
         return message.to_owned();
     };
     format!("must be {}, not {found}{place}", expectation(expected))
 }
 
-/// A quoted value (between backticks or double quotes) keeps this many characters in a message.
+/// A value from outside that a message quotes keeps this many characters.
 const QUOTED: usize = 60;
 /// And a whole message this many.
 const MESSAGE: usize = 600;
 
-/// A message that quotes text from outside (a link's values, a file's names), made safe to show:
-/// characters that would reorder the message's own words or hide in it (controls, bidirectional
-/// overrides and isolates, zero-width and other invisible format characters) written as
-/// `\u{…}`, so that a link cannot make its message read backwards or say what it likes; a
-/// quoted value longer than `QUOTED` characters and a message longer than `MESSAGE` cut short.
+/// A value from outside as a message quotes it: its first `QUOTED` characters.
+fn clipped(value: &str) -> String {
+    match value.char_indices().nth(QUOTED) {
+        Some((at, _)) => format!("{}…", &value[..at]),
+        None => value.to_owned(),
+    }
+}
+
+/// A message that quotes text from outside (a link's values and keys, a file's names), made
+/// safe to show: characters that would reorder the message's own words or hide in it
+/// (controls, bidirectional overrides and isolates, zero-width and other invisible format
+/// characters) written as `\u{…}`, so that a link cannot make its message read backwards or
+/// say what it likes, and the message cut at `MESSAGE` characters. Shown again, it is the same.
 pub(crate) fn shown(message: &str) -> String {
     let mut out = String::new();
-    let (mut quote, mut quoted, mut written) = (None, 0, 0);
+    let mut written = 0;
     for c in message.chars() {
-        if written == MESSAGE {
+        let escaped = if hides(c) {
+            format!("\\u{{{:x}}}", c as u32)
+        } else {
+            c.to_string()
+        };
+        let len = escaped.chars().count();
+        if written + len > MESSAGE {
             out.push('…');
             break;
         }
-        match quote {
-            Some(q) if c == q => quote = None,
-            None if c == '`' || c == '"' => (quote, quoted) = (Some(c), 0),
-            Some(_) => {
-                quoted += 1;
-                if quoted == QUOTED + 1 {
-                    out.push('…');
-                    written += 1;
-                }
-                if quoted > QUOTED {
-                    continue;
-                }
-            }
-            None => {}
-        }
-        if hides(c) {
-            out.push_str(&format!("\\u{{{:x}}}", c as u32));
-        } else {
-            out.push(c);
-        }
-        written += 1;
+        out.push_str(&escaped);
+        written += len;
     }
     out
 }
 
-/// Whether a character reorders or hides text around it rather than showing itself.
+/// Whether a character reorders or hides text around it rather than showing itself: controls,
+/// format characters (bidirectional marks, overrides and isolates, zero-width ones, the soft
+/// hyphen, invisible operators, tags) and the line and paragraph separators.
 fn hides(c: char) -> bool {
     c.is_control()
         || matches!(c as u32,
-            0x061C | 0x180E | 0x200B..=0x200F | 0x202A..=0x202E | 0x2060..=0x2064
-                | 0x2066..=0x2069 | 0xFEFF | 0xFFF9..=0xFFFB)
+            0x00AD | 0x061C | 0x180B..=0x180E | 0x200B..=0x200F | 0x2028..=0x202E
+                | 0x2060..=0x206F | 0xFEFF | 0xFFF9..=0xFFFB | 0xE0000..=0xE007F)
 }
 
 /// serde's `Unexpected`, as a message says it.
 fn unexpected(found: &str) -> String {
     let literal = |s: &str| s.trim_matches('`').to_owned();
     if let Some(text) = found.strip_prefix("string ") {
-        format!("the text {text}")
+        let inner = text.strip_prefix('"').and_then(|t| t.strip_suffix('"'));
+        match inner {
+            Some(inner) => format!("the text \"{}\"", clipped(inner)),
+            None => format!("the text {text}"),
+        }
     } else if let Some(n) = found.strip_prefix("floating point ") {
         // serde writes a float out in full: 1e30 as 31 digits.
         let n = literal(n);
@@ -664,16 +669,28 @@ mod tests {
             !message.contains('\u{202e}') && !message.contains('\0'),
             "{message}"
         );
-        // A value of 50,000 characters: 60 of them, and the message's own words after it.
-        let long = "x".repeat(50_000);
-        let message = shown(&format!("unknown variant `{long}`, expected `cloud`"));
-        assert_eq!(
-            message,
-            format!("unknown variant `{}…`, expected `cloud`", "x".repeat(60))
-        );
-        // Words, not a quote, run on to the message's limit.
-        let words = shown(&"word ".repeat(1000));
+        // A value of 50,000 characters: 60 of them, and the message's own words after it, even
+        // where the value holds a backtick, a quote or the words that come after it.
+        let y = "y".repeat(50_000);
+        for long in [
+            "x".repeat(50_000),
+            format!("x`{y}"),
+            format!("x\", expected \"{y}"),
+        ] {
+            let kept: String = long.chars().take(60).collect();
+            let message = plain(&format!("unknown variant `{long}`, expected `cloud`"));
+            assert_eq!(
+                message,
+                format!("unknown variant `{kept}…`, expected `cloud`")
+            );
+            let message = plain(&format!("invalid type: string \"{long}\", expected u32"));
+            let words = "must be a whole number from 0 to 4294967295, not the text";
+            assert_eq!(message, format!("{words} \"{kept}…\""));
+        }
+        // Any message stops at its limit, escapes counted whole; shown again, it is the same.
+        let words = shown(&"word\u{202e} ".repeat(1000));
         assert_eq!(words.chars().count(), MESSAGE + 1);
         assert!(words.ends_with('…'));
+        assert_eq!(shown(&words), words);
     }
 }

@@ -919,15 +919,30 @@ fn a_model_in_huge_or_tiny_units_keeps_its_triangle_and_its_shape() {
         let import = load(&g.glb()).unwrap_or_else(|e| panic!("at {s}: {e}"));
         assert_eq!(import.mesh.triangle_count(), 1, "at {s}");
         let p = import.mesh.positions();
-        // Scaled by a power of two into 2^-20..=2^20: the same right isosceles triangle.
+        // Scaled by a power of two into 2^-30..=2^30: the same right isosceles triangle.
         let side = p[1].x;
         assert!(
-            (2f32.powi(-20)..=2f32.powi(20)).contains(&side),
+            (2f32.powi(-30)..=2f32.powi(30)).contains(&side),
             "at {s}: {side}"
         );
         assert_eq!(p[2], Vec3::new(0., side, 0.), "at {s}");
         assert_eq!(p[0], Vec3::ZERO, "at {s}");
         let normal = import.mesh.triangles().next().unwrap().normal();
         assert!((normal - Vec3::Z).length() < 1e-6, "at {s}: {normal}");
+    }
+}
+
+#[test]
+fn a_model_within_reach_keeps_its_own_units() {
+    // A kilometre drawn in millimetres, and a micrometre in metres: scenes made before keep
+    // their objects' scale in these units, so they come in as they are.
+    for s in [1e6f32, 1e-6] {
+        let mut g = Gltf::new();
+        let positions = g.positions(&[[0., 0., 0.], [s, 0., 0.], [0., s, 0.]]);
+        let mesh = g.mesh("tri", vec![primitive(positions, None, None)]);
+        let node = g.node(json!({ "mesh": mesh }));
+        g.scene(&[node]);
+        let import = load(&g.glb()).unwrap();
+        assert_eq!(import.mesh.positions()[1], Vec3::new(s, 0., 0.));
     }
 }

@@ -219,10 +219,10 @@ mod octahedral {
         // The first of the closest, without a branch on which (a build encodes a direction
         // per leaf, and which is closest is a coin toss).
         let off = (cx * cx + cy * cy + cz * cz).sqrt();
-        let best = off
-            .cmpeq(Vec4::splat(off.min_element()))
-            .bitmask()
-            .trailing_zeros() as usize;
+        // A direction of no length has every lane NaN and no closest: the first, as before
+        // (the bit past the four lanes makes that 4, and `& 3` the first).
+        let closest = off.cmpeq(Vec4::splat(off.min_element())).bitmask() | 1 << 4;
+        let best = (closest.trailing_zeros() & 3) as usize;
         us[best] | ws[best] << BITS
     }
 

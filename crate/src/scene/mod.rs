@@ -178,7 +178,7 @@ impl Scene {
             let message = json::plain(&e.to_string());
             match path {
                 Some(path) if !path.is_empty() => SceneError::field(path, message),
-                _ => SceneError::Whole(message),
+                _ => SceneError::Whole(json::shown(&message)),
             }
         })?;
         scene.validate()?;

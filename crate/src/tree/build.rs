@@ -9,7 +9,7 @@
 
 use super::forces::{Magnitudes, direction};
 use super::jump::JumpTable;
-use super::layout::{direction_bits, internal_slot, is_leaf, leaf_slot, with_direction_bits};
+use super::layout::{internal_slot, is_leaf, leaf_slot};
 use super::runs::Runs;
 use super::{Allowance, Cell, SurroundingVolume, Tree, TreeError, TreeParams};
 use crate::geometry::{Aabb, Primitive, Vector};
@@ -109,7 +109,6 @@ impl<P: Primitive> Tree<P> {
         };
         let mut builder = Builder::new(shared, inside, progress);
         builder.node(0, 0..builder.counts[0] as usize, Cell::ROOT)?;
-        builder.encode_directions();
         (builder.progress)(1.0);
         let finest = 1u32 << (params.max_depth - 1);
         let listed = match lists {
@@ -187,9 +186,6 @@ struct Builder<'a, P: Primitive> {
     leaf_starts: Vec<u32>,
     leaf_count: usize,
     deepest: u8,
-    /// The leaves' directions, in the order they were worked out; a leaf's slot holds its
-    /// direction's number here until `encode_directions`.
-    directions: Vec<P::V>,
     /// The fraction of the volume covered by finished leaves.
     done: f64,
     next_report: f64,
@@ -207,7 +203,6 @@ impl<'a, P: Primitive> Builder<'a, P> {
             slots: vec![0],
             leaf_pieces: Vec::new(),
             leaf_starts: vec![NOT_SURFACE],
-            directions: Vec::new(),
             leaf_count: 0,
             deepest: 1,
             done: 0.0,
@@ -244,8 +239,7 @@ impl<'a, P: Primitive> Builder<'a, P> {
                     .extend_from_slice(&self.scratch[items.clone()]);
             }
             self.finish_leaf(cell);
-            let direction = self.direction(items, center, half);
-            self.slots[at] = leaf_slot(self.keep_direction(direction), true);
+            self.slots[at] = leaf_slot(self.direction(items, center, half).encode_unit(), true);
             return Ok(());
         }
         let children = P::V::CHILDREN;
@@ -279,8 +273,7 @@ impl<'a, P: Primitive> Builder<'a, P> {
             self.counts[first + c] = list.len() as u32;
             if list.is_empty() {
                 let bits = *shared.get_or_insert_with(|| {
-                    let direction = self.direction(items.clone(), center, half);
-                    self.keep_direction(direction)
+                    self.direction(items.clone(), center, half).encode_unit()
                 });
                 self.finish_leaf(child);
                 self.slots[first + c] = leaf_slot(bits, false);
@@ -316,39 +309,6 @@ impl<'a, P: Primitive> Builder<'a, P> {
         self.leaf_pieces = Vec::new();
         self.leaf_starts = Vec::new();
         (starts, pieces)
-    }
-
-    /// A leaf's direction, kept to be encoded with the others: its number, for the leaf's slot.
-    fn keep_direction(&mut self, direction: P::V) -> u32 {
-        self.directions.push(direction);
-        (self.directions.len() - 1) as u32
-    }
-
-    /// The leaves' slots given their encoded directions (`Vector::encode_unit`), all in one
-    /// loop once the nodes are done (and spread over the cores with `threads`): an encoding is
-    /// a chain of a division and two square roots, each waiting on the last, and encodings one
-    /// after another overlap, where one a leaf among the build's other work did not. With the
-    /// branch-free choice in `encode`, the benchmark terrain's tree took 6 % less time to build
-    /// (34.1 against 36.2 ms, the least of 5 runs of each, old and new alternating).
-    fn encode_directions(&mut self) {
-        #[cfg(feature = "threads")]
-        let codes: Vec<u32> = {
-            use rayon::prelude::*;
-            let encode = |d: &P::V| d.encode_unit();
-            self.directions
-                .par_iter()
-                .with_min_len(ENCODE_CHUNK)
-                .map(encode)
-                .collect()
-        };
-        #[cfg(not(feature = "threads"))]
-        let codes: Vec<u32> = self.directions.iter().map(|d| d.encode_unit()).collect();
-        for slot in &mut self.slots {
-            if is_leaf(*slot) {
-                *slot = with_direction_bits(*slot, codes[direction_bits(*slot) as usize]);
-            }
-        }
-        self.directions = Vec::new();
     }
 
     fn direction(&self, items: Range<usize>, center: P::V, half: P::V) -> P::V {
@@ -467,10 +427,6 @@ fn both<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + 
 /// children side by side with `threads` (up to 8 x 8 subtrees at once, `spread`); none without.
 const SPREAD_DEPTH: u8 = if cfg!(feature = "threads") { 3 } else { 0 };
 const SPREAD_PIECES: usize = 4096;
-
-/// Directions encoded a job (`threads`): a few hundred microseconds of work.
-#[cfg(feature = "threads")]
-const ENCODE_CHUNK: usize = 1 << 14;
 
 /// Nodes made between progress reports that the volume done alone would not send.
 const PROGRESS_EVERY_NODES: usize = 1 << 16;

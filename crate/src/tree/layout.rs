@@ -63,12 +63,6 @@ pub(crate) fn leaf_slot(direction_bits: u32, surface: bool) -> u32 {
     LEAF | if surface { SURFACE } else { 0 } | direction_bits
 }
 
-/// A leaf's slot with its direction's bits replaced.
-pub(crate) fn with_direction_bits(slot: u32, direction_bits: u32) -> u32 {
-    debug_assert!(is_leaf(slot) && direction_bits <= DIRECTION);
-    slot & !DIRECTION | direction_bits
-}
-
 pub(crate) fn internal_slot(group: usize) -> u32 {
     debug_assert!(group < LEAF as usize);
     group as u32

@@ -114,7 +114,7 @@ export class Session {
    * is not opened again by a reload, and the same link pasted again is a new one. Resolves with
    * null when it opened, '' when there was no link, else why it could not be opened. */
   private async openLink(): Promise<string | null> {
-    const asked = performance.now();
+    const asked = this.host.messages.mark();
     const hash = location.hash;
     if (hash.length <= 1) return '';
     history.replaceState(null, '', location.pathname + location.search);
@@ -177,7 +177,7 @@ export class Session {
    * what differs; the camera stays where it is unless `camera` says to put it where the new
    * scene's is. */
   commit(edit: Scene | Edit, fresh = false, camera: CameraOnLoad = 'adopt'): Promise<void> {
-    const asked = performance.now();
+    const asked = this.host.messages.mark();
     return this.serialized(async () => {
       const before = this.runtime.scene();
       if (!before) return;

@@ -152,6 +152,7 @@ export class OctofieldScene extends HTMLElement {
    * from a task of its own: a bad link is known at once, before the page's own scripts after
    * the library's (which add the listeners) have run. */
   private fail(message: string): void {
+    this.shadowRoot?.querySelector<HTMLElement>('.status')?.toggleAttribute('hidden', true);
     this.say(message);
     setTimeout(() => this.dispatchEvent(new CustomEvent('error', { detail: { message } })));
   }

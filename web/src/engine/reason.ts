@@ -4,10 +4,13 @@ export function reasonOf(error: unknown): string {
   return error instanceof Error ? error.message : String(error);
 }
 
-/** Characters that reorder or hide the text around them (controls, bidirectional overrides and
- * isolates, zero-width and other invisible format characters): the core's own list
- * (`json::hides`), for text of outside's that a message quotes from elsewhere (a file's name). */
-const HIDING = /[\p{Cc}\u061C\u180E\u200B-\u200F\u202A-\u202E\u2060-\u2064\u2066-\u2069\uFEFF\uFFF9-\uFFFB]/gu;
+/** Characters that reorder or hide the text around them (controls, bidirectional marks,
+ * overrides and isolates, zero-width and other invisible format characters, tags, the line and
+ * paragraph separators): the core's own list (`json::hides`), for text of outside's that a
+ * message quotes from elsewhere (a file's name). Mongolian's variation selectors, which combine,
+ * apart from the class. */
+const HIDING =
+  /[\p{Cc}\u00AD\u061C\u180E\u200B-\u200F\u2028-\u202E\u2060-\u206F\uFEFF\uFFF9-\uFFFB\u{E0000}-\u{E007F}]|\u180B|\u180C|\u180D/gu;
 
 /** A message as it may be shown: a character that would reorder its words or hide in it written
  * as `\u{…}`, as the core writes it, so that no file or link can make a message say otherwise. */

@@ -10,7 +10,9 @@ export class Messages {
   private readonly box: HTMLElement;
   private timer = 0;
   private about: About | null = null;
-  /** When the message shown was said (`performance.now()`). */
+  /** Messages said so far, and which of them is shown: `mark` and `settled` go by it (a clock
+   * may give two moments the same time). */
+  private count = 0;
   private said = 0;
 
   constructor(parent: HTMLElement) {
@@ -30,16 +32,21 @@ export class Messages {
     this.show(text, 'info', about);
   }
 
-  /** What `about` is about, asked for at `since`, went well: a message about it said before
-   * then is out of date. One said since is about something else that happened meanwhile (the
-   * link before, given up for this one) and stays. */
-  settled(about: About, since = performance.now()): void {
+  /** Where the messages are now, for `settled`: taken when something is asked for. */
+  mark(): number {
+    return this.count;
+  }
+
+  /** What `about` is about, asked for at `since` (a `mark`), went well: a message about it said
+   * before then is out of date. One said since is about something else that happened meanwhile
+   * (the link before, given up for this one) and stays. */
+  settled(about: About, since = this.count): void {
     if (this.about === about && this.said <= since) this.clear();
   }
 
   private show(text: string, kind: 'error' | 'info', about: About | undefined): void {
     this.about = about ?? null;
-    this.said = performance.now();
+    this.said = ++this.count;
     // Emptied first, so that the same message said again is announced again.
     this.box.textContent = '';
     this.box.textContent = readable(text);

@@ -32,17 +32,18 @@ export function sharePageScrolling(stage: Stage): void {
     clearTimeout(hide);
     hide = window.setTimeout(() => (hint.style.opacity = '0'), HINT_MS);
   };
-  // Before the orbit controls' own listener on the canvas, which would zoom and keep the page
-  // from scrolling.
+  // The orbit controls zoom (and keep the page from scrolling) only for a wheel with Ctrl or ⌘:
+  // told before their listener on the canvas, and zooming again after it, for two fingers. The
+  // event goes on to the page's own listeners either way.
   container.addEventListener(
     'wheel',
     (e) => {
-      if (e.ctrlKey || e.metaKey) return;
-      e.stopPropagation();
-      show(WHEEL_HINT);
+      controls.enableZoom = e.ctrlKey || e.metaKey;
+      if (!controls.enableZoom) show(WHEEL_HINT);
     },
     { capture: true, passive: true },
   );
+  container.addEventListener('wheel', () => (controls.enableZoom = true), { passive: true });
   container.addEventListener(
     'touchmove',
     (e) => {

@@ -214,12 +214,13 @@ pub(super) fn assemble(
 }
 
 /// A model's size, its largest extent, is brought within `2^-REACH..=2^REACH` by a power of two
-/// (exact: the shape is the same to the bit), for one drawn in metres of space or in nanometres:
-/// a triangle's cross product, its area and normal, overflows `f32` at extents near `1e19` and
-/// underflows near `1e-19`, so that its triangles would read as having no size and its field no
-/// direction. The page scales every model to the scene anyway (`session/models.ts`); models
-/// within reach, all others, are left as they are.
-const REACH: i32 = 20;
+/// (exact: the shape is the same to the bit), for one drawn in units so large or so small that
+/// a triangle's normal, the cross product over its length (the root of the product's squares),
+/// overflows `f32` (at sides near `2^32`, 4e9) or underflows (near `2^-32`), so that its
+/// triangles would read as having no size and its field no direction. The page scales every
+/// model to the scene anyway (`session/models.ts`). Models within reach, nearly all that came in
+/// before, are left as they are: a scene keeps an object's scale and place in its model's units.
+const REACH: i32 = 30;
 
 fn within_reach(positions: &mut [Vec3]) {
     let (lo, hi) = positions.iter().fold(

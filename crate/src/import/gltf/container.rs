@@ -94,7 +94,9 @@ struct Head {
 
 pub(super) fn parse_json(json: &[u8]) -> Result<Root, ImportError> {
     let json = trim_json(json);
-    let not_json = |e: serde_json::Error| ImportError::BadJson(crate::json::plain(&e.to_string()));
+    let not_json = |e: serde_json::Error| {
+        ImportError::BadJson(crate::json::shown(&crate::json::plain(&e.to_string())))
+    };
     census(json)?;
     let head: Head = serde_json::from_slice(json).map_err(not_json)?;
     let asset = head
@@ -128,7 +130,8 @@ fn census(json: &[u8]) -> Result<(), ImportError> {
     if let Some(error) = counts.over {
         return Err(error);
     }
-    counted.map_err(|e| ImportError::BadJson(crate::json::plain(&e.to_string())))
+    counted
+        .map_err(|e| ImportError::BadJson(crate::json::shown(&crate::json::plain(&e.to_string()))))
 }
 
 #[derive(Default)]

@@ -12,12 +12,11 @@ use std::ops::Range;
 
 /// One child's subtree as its own builder left it: its root at slot 0, its groups numbered from
 /// 0, its surface leaves' runs from 0 of its own piece list.
-struct Subtree<P: Primitive> {
+struct Subtree {
     slots: Vec<u32>,
     counts: Vec<u32>,
     leaf_starts: Vec<u32>,
     leaf_pieces: Vec<u32>,
-    directions: Vec<P::V>,
     leaf_count: usize,
     deepest: u8,
     done: f64,
@@ -40,7 +39,7 @@ impl<P: Primitive> Builder<'_, P> {
             .into_iter()
             .map(|(_, list, cell)| (self.scratch[list].to_vec(), cell))
             .collect();
-        let results: Vec<OnceLock<Result<Subtree<P>, TreeError>>> =
+        let results: Vec<OnceLock<Result<Subtree, TreeError>>> =
             jobs.iter().map(|_| OnceLock::new()).collect();
         let (done, left) = (AtomicU64::new(0), AtomicUsize::new(jobs.len()));
         let shared = self.shared;
@@ -102,13 +101,12 @@ impl<P: Primitive> Builder<'_, P> {
         Ok(())
     }
 
-    fn into_subtree(self) -> Subtree<P> {
+    fn into_subtree(self) -> Subtree {
         Subtree {
             slots: self.slots,
             counts: self.counts,
             leaf_starts: self.leaf_starts,
             leaf_pieces: self.leaf_pieces,
-            directions: self.directions,
             leaf_count: self.leaf_count,
             deepest: self.deepest,
             done: self.done,
@@ -119,18 +117,10 @@ impl<P: Primitive> Builder<'_, P> {
     /// the single-threaded build would have made it there: its groups renumbered after this
     /// builder's, its leaves' runs after this builder's pieces; then the tree's allowance, over
     /// the whole (each subtree had all of it).
-    fn splice(&mut self, at: usize, subtree: Subtree<P>) -> Result<(), TreeError> {
+    fn splice(&mut self, at: usize, subtree: Subtree) -> Result<(), TreeError> {
         let groups = ((self.slots.len() - 1) / P::V::CHILDREN) as u32;
         let pieces = self.leaf_pieces.len() as u32;
-        // A leaf's slot holds its direction's number until the directions are encoded.
-        let directions = self.directions.len() as u32;
-        let slot = |s: u32| {
-            if is_leaf(s) {
-                s + directions
-            } else {
-                s + groups
-            }
-        };
+        let slot = |s: u32| if is_leaf(s) { s } else { s + groups };
         let start = |s: u32| if s == NOT_SURFACE { s } else { s + pieces };
         self.slots[at] = slot(subtree.slots[0]);
         self.slots
@@ -140,7 +130,6 @@ impl<P: Primitive> Builder<'_, P> {
         self.leaf_starts
             .extend(subtree.leaf_starts[1..].iter().map(|&s| start(s)));
         self.leaf_pieces.extend_from_slice(&subtree.leaf_pieces);
-        self.directions.extend_from_slice(&subtree.directions);
         self.leaf_count += subtree.leaf_count;
         self.deepest = self.deepest.max(subtree.deepest);
         self.done += subtree.done;
