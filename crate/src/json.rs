@@ -549,12 +549,7 @@ fn unexpected(found: &str) -> String {
             None => format!("the text {text}"),
         }
     } else if let Some(n) = found.strip_prefix("floating point ") {
-        // serde writes a float out in full: 1e30 as 31 digits.
-        let n = literal(n);
-        match n.parse::<f64>() {
-            Ok(x) if x != 0.0 && !(1e-4..1e15).contains(&x.abs()) => format!("{x:e}"),
-            _ => n,
-        }
+        scientific(&literal(n))
     } else if let Some(n) = found
         .strip_prefix("integer ")
         .or_else(|| found.strip_prefix("boolean "))
@@ -568,6 +563,29 @@ fn unexpected(found: &str) -> String {
             other => other.into(),
         }
     }
+}
+
+/// A float as serde writes it, in full (1e30 as 31 digits), written with an exponent where it
+/// has more than 15 digits before its point or 4 zeros after it: from the digits as written, as
+/// `{:e}` would have brought 15 KiB of float formatting into the WebAssembly module.
+fn scientific(n: &str) -> String {
+    let (sign, digits) = n.strip_prefix('-').map_or(("", n), |d| ("-", d));
+    let (whole, fraction) = digits.split_once('.').unwrap_or((digits, ""));
+    if !digits.bytes().all(|b| b.is_ascii_digit() || b == b'.') {
+        return n.to_owned();
+    }
+    let all = format!("{whole}{fraction}");
+    let Some(first) = all.find(|c: char| c != '0') else {
+        return n.to_owned();
+    };
+    let exponent = whole.len() as i64 - 1 - first as i64;
+    if (-4..15).contains(&exponent) {
+        return n.to_owned();
+    }
+    let significant = all[first..].trim_end_matches('0');
+    let (lead, rest) = significant.split_at(1);
+    let point = if rest.is_empty() { "" } else { "." };
+    format!("{sign}{lead}{point}{rest}e{exponent}")
 }
 
 /// A visitor's `expecting`, as a message says it.
@@ -656,6 +674,21 @@ mod tests {
             ),
         ] {
             assert_eq!(plain(serde), plain_words);
+        }
+    }
+
+    #[test]
+    fn a_float_in_full_is_written_with_an_exponent_where_it_is_long() {
+        for (serde, words) in [
+            ("1000000000000000000000000000000", "1e30"),
+            ("-123456789012345680000", "-1.2345678901234568e20"),
+            ("0.000012", "1.2e-5"),
+            ("0.001", "0.001"),
+            ("2.5", "2.5"),
+            ("100000000000000", "100000000000000"),
+            ("0", "0"),
+        ] {
+            assert_eq!(scientific(serde), words);
         }
     }
 

@@ -231,16 +231,20 @@ fn within_reach(positions: &mut [Vec3]) {
     if !(extent > 0.0 && extent.is_finite()) {
         return;
     }
-    let power = extent.log2();
-    let by = if power > REACH as f64 {
-        REACH - power.ceil() as i32
-    } else if power < -REACH as f64 {
-        -REACH - power.floor() as i32
+    // The powers of two at and above the extent, from its bits (an extent of f32 differences is
+    // a normal f64), without a logarithm from the maths library in the module.
+    let bits = extent.to_bits();
+    let floor = ((bits >> 52) & 0x7ff) as i32 - 1023;
+    let ceil = floor + (bits & ((1 << 52) - 1) != 0) as i32;
+    let by = if ceil > REACH {
+        REACH - ceil
+    } else if floor < -REACH {
+        -REACH - floor
     } else {
         return;
     };
-    // In f64, where a factor past f32's (a subnormal model's) is still a number.
-    let scale = 2f64.powi(by);
+    // 2^by in f64, where a factor past f32's (a subnormal model's) is still a number.
+    let scale = f64::from_bits(((by + 1023) as u64) << 52);
     for p in positions {
         *p = (p.as_dvec3() * scale).as_vec3();
     }
