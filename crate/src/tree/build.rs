@@ -109,6 +109,7 @@ impl<P: Primitive> Tree<P> {
         };
         let mut builder = Builder::new(shared, inside, progress);
         builder.node(0, 0..builder.counts[0] as usize, Cell::ROOT)?;
+        builder.encode_pending();
         (builder.progress)(1.0);
         let finest = 1u32 << (params.max_depth - 1);
         let listed = match lists {
@@ -186,6 +187,9 @@ struct Builder<'a, P: Primitive> {
     leaf_starts: Vec<u32>,
     leaf_count: usize,
     deepest: u8,
+    /// Surface leaves whose direction is still to be encoded: their slot, and the direction
+    /// (`encode_pending`).
+    pending: Vec<(u32, P::V)>,
     /// The fraction of the volume covered by finished leaves.
     done: f64,
     next_report: f64,
@@ -203,6 +207,7 @@ impl<'a, P: Primitive> Builder<'a, P> {
             slots: vec![0],
             leaf_pieces: Vec::new(),
             leaf_starts: vec![NOT_SURFACE],
+            pending: Vec::with_capacity(ENCODE_BATCH),
             leaf_count: 0,
             deepest: 1,
             done: 0.0,
@@ -239,7 +244,11 @@ impl<'a, P: Primitive> Builder<'a, P> {
                     .extend_from_slice(&self.scratch[items.clone()]);
             }
             self.finish_leaf(cell);
-            self.slots[at] = leaf_slot(self.direction(items, center, half).encode_unit(), true);
+            let direction = self.direction(items, center, half);
+            self.pending.push((at as u32, direction));
+            if self.pending.len() == ENCODE_BATCH {
+                self.encode_pending();
+            }
             return Ok(());
         }
         let children = P::V::CHILDREN;
@@ -309,6 +318,19 @@ impl<'a, P: Primitive> Builder<'a, P> {
         self.leaf_pieces = Vec::new();
         self.leaf_starts = Vec::new();
         (starts, pieces)
+    }
+
+    /// The pending surface leaves' slots, their directions encoded (`Vector::encode_unit`) in
+    /// one loop: an encoding is a chain of a division and two square roots, each waiting on the
+    /// last, and encodings one after another overlap, where one a leaf among the build's other
+    /// work did not. A batch at a time, so that the build keeps no more than `ENCODE_BATCH`
+    /// directions. (The empty leaves' shared direction is encoded at once: their parent's slots
+    /// hold it for children yet to be built.)
+    fn encode_pending(&mut self) {
+        for &(at, direction) in &self.pending {
+            self.slots[at as usize] = leaf_slot(direction.encode_unit(), true);
+        }
+        self.pending.clear();
     }
 
     fn direction(&self, items: Range<usize>, center: P::V, half: P::V) -> P::V {
@@ -427,6 +449,9 @@ fn both<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + 
 /// children side by side with `threads` (up to 8 x 8 subtrees at once, `spread`); none without.
 const SPREAD_DEPTH: u8 = if cfg!(feature = "threads") { 3 } else { 0 };
 const SPREAD_PIECES: usize = 4096;
+
+/// Surface leaves whose directions are encoded together (`Builder::encode_pending`).
+const ENCODE_BATCH: usize = 1024;
 
 /// Nodes made between progress reports that the volume done alone would not send.
 const PROGRESS_EVERY_NODES: usize = 1 << 16;

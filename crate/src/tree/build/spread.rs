@@ -57,9 +57,10 @@ impl<P: Primitive> Builder<'_, P> {
                     };
                     let count = items.len();
                     let mut builder = Builder::new(shared, items, &mut report);
-                    let built = builder
-                        .node(0, 0..count, cell)
-                        .map(|()| builder.into_subtree());
+                    let built = builder.node(0, 0..count, cell).map(|()| {
+                        builder.encode_pending();
+                        builder.into_subtree()
+                    });
                     let _ = result.set(built);
                     left.fetch_sub(1, Ordering::Release);
                 });
