@@ -906,17 +906,22 @@ fn the_committed_fixtures_are_current() {
     refused(load(&on_disk("broken.glb")));
 }
 
+/// The triangle (0,0,0) (s,0,0) (0,s,0), imported.
+fn right_triangle(s: f32) -> Result<Import, ImportError> {
+    let mut g = Gltf::new();
+    let positions = g.positions(&[[0., 0., 0.], [s, 0., 0.], [0., s, 0.]]);
+    let mesh = g.mesh("tri", vec![primitive(positions, None, None)]);
+    let node = g.node(json!({ "mesh": mesh }));
+    g.scene(&[node]);
+    load(&g.glb())
+}
+
 #[test]
 fn a_model_in_huge_or_tiny_units_keeps_its_triangle_and_its_shape() {
-    // One triangle (0,0,0) (s,0,0) (0,s,0): its cross product overflows f32 at s = 1e30 and
-    // underflows at 1e-30, where it would read as having no size.
+    // Its cross product overflows f32 at s = 1e30 and underflows at 1e-30, where it would read
+    // as having no size.
     for s in [1e30f32, 1e-30] {
-        let mut g = Gltf::new();
-        let positions = g.positions(&[[0., 0., 0.], [s, 0., 0.], [0., s, 0.]]);
-        let mesh = g.mesh("tri", vec![primitive(positions, None, None)]);
-        let node = g.node(json!({ "mesh": mesh }));
-        g.scene(&[node]);
-        let import = load(&g.glb()).unwrap_or_else(|e| panic!("at {s}: {e}"));
+        let import = right_triangle(s).unwrap_or_else(|e| panic!("at {s}: {e}"));
         assert_eq!(import.mesh.triangle_count(), 1, "at {s}");
         let p = import.mesh.positions();
         // Scaled by a power of two into 2^-30..=2^30: the same right isosceles triangle.
@@ -937,12 +942,7 @@ fn a_model_within_reach_keeps_its_own_units() {
     // A kilometre drawn in millimetres, and a micrometre in metres: scenes made before keep
     // their objects' scale in these units, so they come in as they are.
     for s in [1e6f32, 1e-6] {
-        let mut g = Gltf::new();
-        let positions = g.positions(&[[0., 0., 0.], [s, 0., 0.], [0., s, 0.]]);
-        let mesh = g.mesh("tri", vec![primitive(positions, None, None)]);
-        let node = g.node(json!({ "mesh": mesh }));
-        g.scene(&[node]);
-        let import = load(&g.glb()).unwrap();
+        let import = right_triangle(s).unwrap();
         assert_eq!(import.mesh.positions()[1], Vec3::new(s, 0., 0.));
     }
 }
