@@ -98,7 +98,6 @@ export class OctofieldScene extends HTMLElement {
       this.playButton = new PlayButton(this.button!, this.runtime, (text) => this.fail(text));
     } catch (error) {
       // No WebGL, most likely: a box that says so, not a blank one.
-      status.hidden = true;
       this.fail(`The scene could not start: ${reasonOf(error)}`);
       this.ready = Promise.reject(error);
       this.ready.catch(() => undefined);
@@ -109,7 +108,6 @@ export class OctofieldScene extends HTMLElement {
     this.runtime.holdWhenUnseen(this);
     for (const name of OctofieldScene.observedAttributes) this.apply(name);
     this.ready = this.loadScene();
-    this.ready.catch(() => (status.hidden = true));
   }
 
   /** Removed from the page: its engine, drawing and clock stop for good. */
@@ -152,6 +150,7 @@ export class OctofieldScene extends HTMLElement {
    * from a task of its own: a bad link is known at once, before the page's own scripts after
    * the library's (which add the listeners) have run. */
   private fail(message: string): void {
+    // Whatever it was loading has come to this.
     this.shadowRoot?.querySelector<HTMLElement>('.status')?.toggleAttribute('hidden', true);
     this.say(message);
     setTimeout(() => this.dispatchEvent(new CustomEvent('error', { detail: { message } })));
