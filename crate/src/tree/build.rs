@@ -324,8 +324,8 @@ impl<'a, P: Primitive> Builder<'a, P> {
     /// one loop: an encoding is a chain of a division and two square roots, each waiting on the
     /// last, and encodings one after another overlap, where one a leaf among the build's other
     /// work did not. A batch at a time, so that the build keeps no more than `ENCODE_BATCH`
-    /// directions. (The empty leaves' shared direction is encoded at once: their parent's slots
-    /// hold it for children yet to be built.)
+    /// directions. (The empty leaves' shared direction is encoded at once: their parent keeps
+    /// its code for the empty children still to come.)
     fn encode_pending(&mut self) {
         for &(at, direction) in &self.pending {
             self.slots[at as usize] = leaf_slot(direction.encode_unit(), true);

@@ -17,7 +17,7 @@
 import type { Scene } from '../engine/schema';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
-import { PlayButton } from './play-button';
+import { buildingLine, PlayButton } from './play-button';
 import { readable, reasonOf } from '../engine/reason';
 import { sharePageScrolling } from '../view3d/page-gestures';
 
@@ -87,7 +87,7 @@ export class OctofieldScene extends HTMLElement {
         // Before a scene ran, the load that fails says why itself.
         failed: (why) => announced && this.fail(`The scene stopped: ${why}.`),
         progress: (fraction) => {
-          if (!announced && fraction !== null) status.textContent = `Building the scene… ${Math.round(fraction * 100)} %`;
+          if (!announced && fraction !== null) status.textContent = buildingLine(fraction);
         },
         stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
         ended: () => {

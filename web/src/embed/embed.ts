@@ -6,7 +6,7 @@ import './embed.css';
 import { installHook } from '../session/hook';
 import { Runtime } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
-import { PlayButton } from './play-button';
+import { buildingLine, PlayButton } from './play-button';
 import { readable } from '../engine/reason';
 import { sharePageScrolling } from '../view3d/page-gestures';
 
@@ -34,7 +34,7 @@ const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
   // Before a scene ran, the load that fails says why itself.
   failed: (why) => runtime.scene() !== null && say(`The scene stopped: ${why}.`),
   progress: (fraction) => {
-    if (runtime.scene() === null && fraction !== null) status.textContent = `Building the scene… ${Math.round(fraction * 100)} %`;
+    if (runtime.scene() === null && fraction !== null) status.textContent = buildingLine(fraction);
   },
   ended: () => play.ended(),
 });

@@ -1,9 +1,14 @@
 // The one button an embedded scene has (embed.html, <octofield-scene controls>): Play and
 // Pause, and Replay once everything that moves has left the terrain (`Runtime.ended`), which
 // starts the scene again from its first step with the camera where it started, as the app's
-// Replay does.
+// Replay does; and the words of the loading line beside it, while the first scene is built.
 import type { Runtime } from '../runtime/runtime';
 import { reasonOf } from '../engine/reason';
+
+/** What an embed's loading line says while its first scene is built, `fraction` of the way. */
+export function buildingLine(fraction: number): string {
+  return `Building the scene… ${Math.round(fraction * 100)} %`;
+}
 
 export class PlayButton {
   constructor(
