@@ -8,45 +8,84 @@
 //! less time than being woken would. In the browser's threaded module the benchmark's step on
 //! two threads went from a median of 1.3 ms to 0.78 (seven bench-page runs of each, in turns).
 //!
+//! In WebAssembly a helper then stays awake for the next pass a while (`lingering`): there
+//! rayon's idle threads sleep at once, and the benchmark's steps one after another each woke the
+//! other thread anew, too late to share much of a 0.4 ms step; on the bench page two threads
+//! went from 1.10 to 1.90 times as fast as one (two runs of each). Natively rayon's idle threads
+//! already look for work a while before they sleep (yielding their core between looks), and a
+//! helper that waited busily there lost more than it won (`scoped`).
+//!
 //! Which thread moves which chunk does not change what a step does: each chunk's particles read
 //! only the objects, and what is summed across chunks is integer counts (`mover::CHUNK`).
 
 use std::marker::PhantomData;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// The most times the asking thread looks for the others' last chunks to be done before it
-/// leaves the waiting to rayon (which may put it to sleep). A chunk takes tens of microseconds;
-/// natively a look is a load and a pause instruction, so this many outlast a chunk, but in
-/// WebAssembly a look is a load alone (no pause), and a helper still at work after some
-/// microseconds is waited for by rayon. Not tuned: a bound, so that a helper taken off its core
-/// is not waited for busily.
-const MOST_LOOKS: u32 = 10_000;
+use std::ptr::null_mut;
+use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicUsize, Ordering};
 
 /// Calls `work(i)` once for each `i` in `0..count`, on this thread and on as many of rayon's
 /// as there are cores beside it.
 pub(super) fn each_chunk(count: usize, work: impl Fn(usize) + Sync) {
-    let next = AtomicUsize::new(0);
-    let take = || {
-        loop {
-            let i = next.fetch_add(1, Ordering::Relaxed);
-            if i >= count {
-                break;
-            }
-            work(i);
-        }
+    let way = if cfg!(target_arch = "wasm32") {
+        lingering
+    } else {
+        scoped
+    };
+    share(way, count, &work);
+}
+
+/// A way of sharing a pass out: the pass, and how many helpers it wants.
+type Way = fn(&Pass, usize);
+
+fn share(way: Way, count: usize, work: &(dyn Fn(usize) + Sync)) {
+    let pass = Pass {
+        work,
+        count,
+        next: AtomicUsize::new(0),
     };
     // The pool has a thread a core; a thread outside it takes the place of one of them.
-    let helpers = (rayon::current_num_threads() - 1).min(count.saturating_sub(1));
+    way(
+        &pass,
+        (rayon::current_num_threads() - 1).min(count.saturating_sub(1)),
+    );
+}
+
+/// One pass of `each_chunk`: the work, and the next chunk not yet taken.
+struct Pass<'a> {
+    work: &'a (dyn Fn(usize) + Sync),
+    count: usize,
+    next: AtomicUsize,
+}
+
+impl Pass<'_> {
+    fn take(&self) {
+        loop {
+            let i = self.next.fetch_add(1, Ordering::Relaxed);
+            if i >= self.count {
+                break;
+            }
+            (self.work)(i);
+        }
+    }
+}
+
+/// The most times the asking thread looks for the others' last chunks to be done before it
+/// leaves the waiting to rayon (which may put it to sleep), in `scoped`. A chunk takes tens of
+/// microseconds, and a look is a load and a pause instruction, so this many outlast a chunk.
+/// Not tuned: a bound, so that a helper taken off its core is not waited for busily.
+const MOST_LOOKS: u32 = 10_000;
+
+/// `pass` on this thread and `helpers` of rayon's jobs, each spawned for this pass alone.
+fn scoped(pass: &Pass, helpers: usize) {
     let (started, finished) = (AtomicUsize::new(0), AtomicUsize::new(0));
     rayon::in_place_scope(|scope| {
         for _ in 0..helpers {
             scope.spawn(|_| {
                 started.fetch_add(1, Ordering::Relaxed);
-                take();
+                pass.take();
                 finished.fetch_add(1, Ordering::Release);
             });
         }
-        take();
+        pass.take();
         // Every chunk is taken: a helper still at work is on its last. One that has not
         // started will find none, and is not waited for here.
         let mut looks = 0;
@@ -57,6 +96,102 @@ pub(super) fn each_chunk(count: usize, work: impl Fn(usize) + Sync) {
             std::hint::spin_loop();
         }
     });
+}
+
+/// The pass helpers may join, while `STATE` is `OPEN` (`lingering`): one at a time in the
+/// process, its asking thread holding `OWNED`; another asking thread meanwhile works its pass
+/// alone.
+static PASS: AtomicPtr<Pass<'static>> = AtomicPtr::new(null_mut());
+static OWNED: AtomicBool = AtomicBool::new(false);
+/// `OPEN` while helpers may join `PASS`; the helpers inside it, in units of `ONE_HELPER`; the
+/// pass's number, in units of `ONE_PASS`, so that a helper done with a pass does not join it
+/// again. A helper joins by a compare-and-swap that needs `OPEN`, so none can join after the
+/// asking thread closes the pass, and the asking thread returns (and its pass ends) only once
+/// none is inside.
+static STATE: AtomicUsize = AtomicUsize::new(0);
+const OPEN: usize = 1;
+const ONE_HELPER: usize = 2;
+const HELPERS_INSIDE: usize = 0xfffe;
+const ONE_PASS: usize = 0x1_0000;
+/// Helpers at work or waiting for a pass (each one of rayon's jobs, `help`).
+static HELPERS: AtomicUsize = AtomicUsize::new(0);
+
+/// How many looks a helper makes for the next pass before it leaves (and rayon may put its
+/// thread to sleep): in WebAssembly, where a look is a load, about half a millisecond, longer
+/// than the serial work between one substep's pass and the next, or between steps run one after
+/// another, and far shorter than a frame. libgomp's threads wait this way too (GOMP_SPINCOUNT).
+const LINGER: u32 = 500_000;
+
+/// Looks the asking thread makes for its helpers' last chunks to be done between yields of
+/// its core (to a helper taken off it), in `lingering`.
+const LOOKS_BEFORE_YIELD: u32 = 10_000;
+
+/// `pass` on this thread and on helpers that stay for the next passes (`help`), as many as
+/// `helpers` at work or waiting.
+fn lingering(pass: &Pass, helpers: usize) {
+    if helpers == 0 || OWNED.swap(true, Ordering::Acquire) {
+        pass.take();
+        return;
+    }
+    PASS.store(
+        (pass as *const Pass).cast_mut().cast::<Pass<'static>>(),
+        Ordering::Relaxed,
+    );
+    STATE.fetch_add(ONE_PASS | OPEN, Ordering::Release);
+    for _ in HELPERS.load(Ordering::Relaxed)..helpers {
+        HELPERS.fetch_add(1, Ordering::Relaxed);
+        rayon::spawn(help);
+    }
+    pass.take();
+    STATE.fetch_and(!OPEN, Ordering::Relaxed);
+    // Every chunk is taken: a helper inside is on its last.
+    let mut looks = 0u32;
+    while STATE.load(Ordering::Acquire) & HELPERS_INSIDE != 0 {
+        looks += 1;
+        if looks.is_multiple_of(LOOKS_BEFORE_YIELD) {
+            std::thread::yield_now();
+        } else {
+            std::hint::spin_loop();
+        }
+    }
+    OWNED.store(false, Ordering::Release);
+}
+
+/// A helper of `lingering`: joins each pass it finds open, until it has found none for `LINGER`
+/// looks.
+fn help() {
+    let mut idle = 0;
+    let mut last = None;
+    loop {
+        let state = STATE.load(Ordering::Relaxed);
+        let number = state / ONE_PASS;
+        if state & OPEN != 0 && last != Some(number) {
+            if STATE
+                .compare_exchange_weak(
+                    state,
+                    state + ONE_HELPER,
+                    Ordering::Acquire,
+                    Ordering::Relaxed,
+                )
+                .is_ok()
+            {
+                // SAFETY: the pass was open when this helper joined it, and its asking thread
+                // keeps it alive until no helper is inside (`lingering`).
+                let pass = unsafe { &*PASS.load(Ordering::Relaxed) };
+                pass.take();
+                STATE.fetch_sub(ONE_HELPER, Ordering::Release);
+                last = Some(number);
+                idle = 0;
+            }
+            continue;
+        }
+        if idle == LINGER {
+            break;
+        }
+        idle += 1;
+        std::hint::spin_loop();
+    }
+    HELPERS.fetch_sub(1, Ordering::Relaxed);
 }
 
 /// A slice cut into chunks of `size`, for `each_chunk`'s takers: each takes its own chunk by
@@ -99,28 +234,90 @@ mod tests {
     use super::*;
     use std::sync::Mutex;
 
-    /// Each chunk's number, counted as it is worked.
+    /// Both ways, whichever `each_chunk` takes on this machine.
+    const WAYS: [(&str, Way); 2] = [("scoped", scoped), ("lingering", lingering)];
+
+    /// Each chunk's number, counted as it is worked; the last chunk counted late, so that a
+    /// pass that ended before its helpers were done would miss it.
     fn worked(count: usize, ask: impl FnOnce(&(dyn Fn(usize) + Sync))) -> Vec<u32> {
         let seen = Mutex::new(vec![0u32; count]);
-        ask(&|i| seen.lock().unwrap()[i] += 1);
+        ask(&|i| {
+            if i + 1 == count {
+                std::thread::sleep(std::time::Duration::from_micros(100));
+            }
+            seen.lock().unwrap()[i] += 1;
+        });
         seen.into_inner().unwrap()
     }
 
     #[test]
     fn every_chunk_is_worked_once_from_inside_and_outside_the_pool() {
-        for count in [0, 1, 2, 7, 100] {
-            // From a thread outside every pool (the test's), as the browser's engine worker asks,
-            // on rayon's global pool.
-            assert_eq!(worked(count, |w| each_chunk(count, w)), vec![1; count]);
-            // From one of a pool's threads, as `install` runs a step, on pools of every size.
-            for threads in [1, 2, 3, 8] {
-                let pool = rayon::ThreadPoolBuilder::new()
-                    .num_threads(threads)
-                    .build()
-                    .unwrap();
-                let seen = worked(count, |w| pool.install(|| each_chunk(count, w)));
-                assert_eq!(seen, vec![1; count], "{threads} threads, {count} chunks");
+        for (name, way) in WAYS {
+            for count in [0, 1, 2, 7, 100] {
+                // From a thread outside every pool (the test's), as the browser's engine worker
+                // asks, on rayon's global pool.
+                let seen = worked(count, |w| share(way, count, w));
+                assert_eq!(seen, vec![1; count], "{name}, {count} chunks");
+                // From one of a pool's threads, as `install` runs a step, on pools of every size.
+                for threads in [1, 2, 3, 8] {
+                    let pool = rayon::ThreadPoolBuilder::new()
+                        .num_threads(threads)
+                        .build()
+                        .unwrap();
+                    let seen = worked(count, |w| pool.install(|| share(way, count, w)));
+                    assert_eq!(
+                        seen,
+                        vec![1; count],
+                        "{name}, {threads} threads, {count} chunks"
+                    );
+                }
             }
+        }
+    }
+
+    #[test]
+    fn every_chunk_is_worked_once_when_threads_ask_at_once_pass_after_pass() {
+        // Helpers that wait for the next pass, and askers that find the passes taken by
+        // another (which work theirs alone): each pass of each asker still works each chunk once.
+        for (name, way) in WAYS {
+            std::thread::scope(|s| {
+                for asker in 0..4 {
+                    s.spawn(move || {
+                        for pass in 0..200 {
+                            let count = 1 + (asker * 7 + pass) % 40;
+                            let seen = worked(count, |w| share(way, count, w));
+                            assert_eq!(seen, vec![1; count], "{name}, asker {asker}, pass {pass}");
+                        }
+                    });
+                }
+            });
+        }
+    }
+
+    #[test]
+    fn helpers_take_chunks_of_passes_one_after_another() {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(3)
+            .build()
+            .unwrap();
+        for (name, way) in WAYS {
+            let asker = Mutex::new(None);
+            let by_others = AtomicUsize::new(0);
+            pool.install(|| {
+                *asker.lock().unwrap() = Some(std::thread::current().id());
+                for _ in 0..50 {
+                    share(way, 8, &|_| {
+                        std::thread::sleep(std::time::Duration::from_micros(50));
+                        if Some(std::thread::current().id()) != *asker.lock().unwrap() {
+                            by_others.fetch_add(1, Ordering::Relaxed);
+                        }
+                    });
+                }
+            });
+            assert!(
+                by_others.into_inner() > 0,
+                "{name}: the asking thread did every chunk"
+            );
         }
     }
 }
