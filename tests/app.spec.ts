@@ -77,6 +77,20 @@ test('a number typed into the panel out of its range, or not a number, is said w
   await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
 });
 
+test('a message in the app stays until it is dismissed or out of date', async ({ page }) => {
+  await page.clock.install();
+  await open(page);
+  await typeNumber(page, 'Wind x', 'abc');
+  await expectMessage(page, /^“abc” is not a number for Wind x/);
+  // A minute later it is still there to be read.
+  await page.clock.fastForward('01:00');
+  await expect(page.getByRole('alert')).toBeVisible();
+  const dismiss = page.getByRole('button', { name: 'Dismiss this message' });
+  const box = (await dismiss.boundingBox())!;
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(page.getByRole('alert')).toBeHidden();
+});
+
 test('every stop of the keyboard in the app shows its focus, changing a ring of pixels by 3:1 or more', async ({ page }) => {
   await open(page);
   // Every folder of the panel open, so that its controls are stops too.

@@ -182,6 +182,44 @@ test("a refused number's message goes once the field takes one", async ({ page }
   await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
 });
 
+test('a message stays until it is dismissed, by the keyboard or the mouse; a confirmation goes by itself', async ({ page }) => {
+  // The page's timers on a clock the test can move, running at the real pace meanwhile.
+  await page.clock.install();
+  await openFigure(page);
+  const depth = page.getByLabel('Max depth');
+  const refuse = async () => {
+    await depth.click();
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('20');
+    await page.keyboard.press('Enter');
+    await expect(page.getByRole('alert')).toContainText('Max depth must be a whole number from 1 to');
+  };
+  await refuse();
+  // A minute later it is still there to be read.
+  await page.clock.fastForward('01:00');
+  await expect(page.getByRole('alert')).toBeVisible();
+  // A keyboard user tabs on to its button (the box is last on the page) and presses it.
+  const dismiss = page.getByRole('button', { name: 'Dismiss this message' });
+  for (let stops = 0; stops < 60 && !(await dismiss.evaluate((b) => b === document.activeElement)); stops++) {
+    await page.keyboard.press('Tab');
+  }
+  await expect(dismiss).toBeFocused();
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('alert')).toBeHidden();
+  await refuse();
+  const box = (await dismiss.boundingBox())!;
+  expect(Math.min(box.width, box.height), 'a 24 px target').toBeGreaterThanOrEqual(24);
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(page.getByRole('alert')).toBeHidden();
+  // "Link copied" confirms what was asked, and goes.
+  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
+  const copy = (await page.getByRole('button', { name: 'Copy link' }).boundingBox())!;
+  await page.mouse.click(copy.x + copy.width / 2, copy.y + copy.height / 2);
+  await expect(page.getByRole('alert')).toContainText('Link copied');
+  await page.clock.fastForward('00:07');
+  await expect(page.getByRole('alert')).toBeHidden();
+});
+
 test('Export SVG gives a valid SVG with one element per leaf', async ({ page }) => {
   await openFigure(page);
   const download = page.waitForEvent('download');

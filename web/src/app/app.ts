@@ -279,7 +279,11 @@ export class App {
     };
     const copy = (text: string, what: string) =>
       navigator.clipboard.writeText(text).then(
-        () => this.messages.info(`${what} copied.${fromFiles()}`),
+        () => {
+          const left = fromFiles();
+          if (left === '') this.messages.done(`${what} copied.`);
+          else this.messages.info(`${what} copied.${left}`);
+        },
         () => this.messages.info(`Copy this ${what.toLowerCase()}: ${text}${fromFiles()}`),
       );
     on('link', () => void copy(this.session.link(), 'Link'));

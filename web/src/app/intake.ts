@@ -106,10 +106,9 @@ export class Intake implements LinkedModels {
       }
       const doneAt = performance.now();
       this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, buildMs: this.runtime.lastBuildMs, doneAt };
-      const skipped = summary.skipped.length > 0 ? ` Skipped: ${summary.skipped.join('; ')}` : '';
-      this.messages.info(
-        `Added ${display}: ${counted(summary.triangles, 'triangle')}, as ${this.options.moving ? 'a moving object' : 'an obstacle'}.${skipped}`,
-      );
+      const added = `Added ${display}: ${counted(summary.triangles, 'triangle')}, as ${this.options.moving ? 'a moving object' : 'an obstacle'}.`;
+      if (summary.skipped.length === 0) this.messages.done(added);
+      else this.messages.info(`${added} Skipped: ${summary.skipped.join('; ')}`);
     } catch (error) {
       this.messages.error(`${display} could not be added: ${reasonOf(error)}`);
     } finally {

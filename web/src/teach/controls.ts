@@ -1,7 +1,7 @@
 // The teaching view's controls: the paper's figures as presets, the tree's parameters, the
 // layers, the probe, edit or draw, the step-through of the build, and the link and exports.
 import type { TreeParams } from '../engine/schema';
-import { $, message, settled, type FigurePage } from './figure-page';
+import { $, confirmed, message, settled, type FigurePage } from './figure-page';
 import { defaultFocus } from './render';
 import { LAYERS, LIMITS, presetState, type PresetName } from './state';
 
@@ -97,7 +97,7 @@ export function wireControls(page: FigurePage): void {
   });
   $('#copy-link').addEventListener('click', () => {
     navigator.clipboard.writeText(location.href).then(
-      () => message('Link copied: it opens this figure as it is now.'),
+      () => confirmed('Link copied: it opens this figure as it is now.'),
       () => message(`Copy this link: ${location.href}`),
     );
   });

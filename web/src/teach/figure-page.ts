@@ -5,7 +5,8 @@ import type { TreeParams } from '../engine/schema';
 import { compute, type Cell, type FigureModel, type Preset } from './figure';
 import { depthColor, render, renderHighlight, type ViewState } from './render';
 import { encode, LAYERS, type FigureState, type Layer, type PresetName } from './state';
-import { counted, readable, reasonOf } from '../engine/reason';
+import { counted, reasonOf } from '../engine/reason';
+import { Messages } from '../ui/messages';
 
 const EXPLAIN: Record<PresetName, string> = {
   figure1:
@@ -28,21 +29,24 @@ const LAYER_OF: Record<PresetName, Layer> = { figure1: 'cells', figure2: 'arrows
 
 export const $ = <T extends Element>(selector: string) => document.querySelector<T>(selector)!;
 
-/** Says `text` where the page shows messages, for ten seconds; `about`, a field's name, lets
- * `settled` take it away once that field has taken a value. */
-export function message(text: string, about = ''): void {
-  const box = $<HTMLElement>('#message');
-  box.textContent = readable(text);
-  box.dataset.about = about;
-  box.hidden = false;
-  window.clearTimeout(Number(box.dataset.timer));
-  box.dataset.timer = String(window.setTimeout(() => (box.hidden = true), 10_000));
+/** The page's messages (the app's box): each stays until it is out of date, replaced or
+ * dismissed. */
+const messages = new Messages(document.querySelector<HTMLElement>('.teach') ?? document.body);
+
+/** Says `text` in the page's message box; `about`, a field's name, lets `settled` take it away
+ * once that field has taken a value. */
+export function message(text: string, about?: string): void {
+  messages.error(text, about === undefined ? undefined : `field:${about}`);
+}
+
+/** A confirmation of what was asked, which goes by itself. */
+export function confirmed(text: string): void {
+  messages.done(text);
 }
 
 /** The field `about` took a value: a message about it is out of date. */
 export function settled(about: string): void {
-  const box = $<HTMLElement>('#message');
-  if (box.dataset.about === about) box.hidden = true;
+  messages.settled(`field:${about}`);
 }
 
 export class FigurePage {

@@ -3,11 +3,19 @@ import { readable } from '../engine/reason';
 
 /** What a message is about, so that the next good outcome of the same kind takes it away: "this
  * link could not be opened" is wrong once the next link opens, and "“1e400” is not a number for
- * Wind x" once Wind x has taken a number. */
+ * Wind x" once Wind x has taken a number. (The teaching page's are its fields' names.) */
 export type About = 'link' | 'edit' | `field:${string}`;
 
+/** Milliseconds a confirmation (`done`) is shown. Every other message stays until it is out of
+ * date (`settled`), another takes its place, or the user dismisses it: one that went by itself
+ * could go before it was read, and one with text to copy by hand before it was copied. */
+const DONE_MS = 6_000;
+
+/** The page's one message box: the words in a `role=alert` paragraph (announced when said), and
+ * a button that dismisses them. */
 export class Messages {
   private readonly box: HTMLElement;
+  private readonly text: HTMLElement;
   private timer = 0;
   private about: About | null = null;
   /** Messages said so far, and which of them is shown: `mark` and `settled` go by it (a clock
@@ -18,8 +26,15 @@ export class Messages {
   constructor(parent: HTMLElement) {
     this.box = document.createElement('div');
     this.box.className = 'message';
-    this.box.setAttribute('role', 'alert');
     this.box.hidden = true;
+    this.text = document.createElement('p');
+    this.text.setAttribute('role', 'alert');
+    const dismiss = document.createElement('button');
+    dismiss.type = 'button';
+    dismiss.className = 'dismiss';
+    dismiss.textContent = '×';
+    dismiss.setAttribute('aria-label', 'Dismiss this message');
+    this.box.append(this.text, dismiss);
     parent.appendChild(this.box);
     this.box.addEventListener('click', () => this.clear());
   }
@@ -30,6 +45,12 @@ export class Messages {
 
   info(text: string, about?: About): void {
     this.show(text, 'info', about);
+  }
+
+  /** A confirmation of what was asked ("Link copied."), which goes by itself. */
+  done(text: string): void {
+    this.show(text, 'info', undefined);
+    this.timer = window.setTimeout(() => this.clear(), DONE_MS);
   }
 
   /** Where the messages are now, for `settled`: taken when something is asked for. */
@@ -48,15 +69,15 @@ export class Messages {
     this.about = about ?? null;
     this.said = ++this.count;
     // Emptied first, so that the same message said again is announced again.
-    this.box.textContent = '';
-    this.box.textContent = readable(text);
+    this.text.textContent = '';
+    this.text.textContent = readable(text);
     this.box.dataset.kind = kind;
     this.box.hidden = false;
     window.clearTimeout(this.timer);
-    this.timer = window.setTimeout(() => this.clear(), kind === 'error' ? 12_000 : 6_000);
   }
 
   clear(): void {
+    window.clearTimeout(this.timer);
     this.box.hidden = true;
     this.about = null;
   }
