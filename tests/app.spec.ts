@@ -117,9 +117,13 @@ test('the preset opened and reset, or turned by the reader, is still the preset 
   await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.camera).not.toEqual(before);
   await page.getByRole('button', { name: 'Reset' }).click();
   await expect(menu).toHaveText('Cloud over terrain (Figure 4)');
-  // An edit makes it the reader's own.
+  // An edit makes it the reader's own. That is a name for the scene, not a choice: a reader
+  // cannot pick it and find that nothing happens.
   await typeNumber(page, 'Wind x', '-5');
   await expect(menu).toHaveText('Custom (your edits)');
+  await expect(page.getByLabel('Scene').getByRole('option', { name: 'Custom (your edits)' })).toBeDisabled();
+  const presets = page.getByLabel('Scene').locator('option:not([disabled])');
+  expect(await presets.count()).toBeGreaterThan(2);
 });
 
 test('the cloud moves downwind without entering the ground', async ({ page }) => {

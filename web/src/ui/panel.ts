@@ -174,6 +174,9 @@ export class Panel {
       });
     // Its names are long: the menu takes the row's whole width beside its label (style.css).
     this.sceneMenu.domElement.classList.add('scene-menu');
+    // "Custom" names the running scene when it is no preset; picking it would do nothing.
+    const options = this.sceneMenu.domElement.querySelectorAll('option');
+    options[options.length - 1].disabled = true;
     // The first preset's values until `show` puts the running scene's in; the page shows the
     // panel only once a scene runs, so no value that is not the running scene's is on screen.
     const values = controlsOf(presets[0][1]);
