@@ -3,7 +3,7 @@
 import { expect, type Page, test } from './guarded';
 import { typePoint, violations } from './helpers';
 
-test('the app has no serious or critical accessibility violations', async ({ page }) => {
+test('the app has no accessibility violations, of any impact (minor ones too)', async ({ page }) => {
   await page.goto('./?paused');
   await page.evaluate(() => window.octofield.ready);
   expect(await violations(page)).toEqual([]);

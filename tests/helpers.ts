@@ -197,8 +197,9 @@ export function gridOf(frames: Buffer[], columns: number): Buffer {
 
 const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
-/** axe-core's serious and critical violations in `frame` (axe run from node_modules, nothing
- * fetched), each as its rule and the elements. */
+/** axe-core's violations in `frame`, of every impact (minor and moderate ones too: content
+ * outside landmarks, a role its element may not have), axe run from node_modules, nothing
+ * fetched; each as its rule and the elements. */
 export async function violations(frame: Page | Frame): Promise<string[]> {
   await frame.addScriptTag({ path: AXE });
   const found = await frame.evaluate(async () => {
@@ -216,12 +217,10 @@ export async function violations(frame: Page | Frame): Promise<string[]> {
     const result = await axe.run(document, { resultTypes: ['violations'], rules: { 'target-size': { enabled: true } } });
     return result.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, targets: v.nodes.map((n) => n.target.join(' ')) }));
   });
-  return found
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map(
-      (v) =>
-        `${v.id} (${v.impact}: ${v.help}): ${v.targets.slice(0, 5).join(', ')}${v.targets.length > 5 ? ` and ${v.targets.length - 5} more` : ''}`,
-    );
+  return found.map(
+    (v) =>
+      `${v.id} (${v.impact}: ${v.help}): ${v.targets.slice(0, 5).join(', ')}${v.targets.length > 5 ? ` and ${v.targets.length - 5} more` : ''}`,
+  );
 }
 
 /** The relative luminance of an sRGB colour (WCAG 2). */

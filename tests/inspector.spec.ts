@@ -7,7 +7,7 @@ import { keepScreenshot, open, setNumber } from './helpers';
 
 type V3 = [number, number, number];
 
-const inspectButton = (page: Page) => page.getByRole('toolbar').getByRole('button', { name: 'Inspect', exact: true });
+const inspectButton = (page: Page) => page.getByRole('banner').getByRole('button', { name: 'Inspect', exact: true });
 const card = (page: Page) => page.getByRole('region', { name: 'Inspector' });
 const report = (page: Page) => page.evaluate(() => window.octofield.inspector());
 
@@ -161,7 +161,7 @@ test("an airplane selected in the canyon shows its hit test, and a force from de
   expect(first.hits[0].samples).toBeGreaterThan(0);
   // It flies on, asked about again as it goes; nearing a wall its samples reach deeper, smaller
   // leaves, and the hit test pushes it.
-  await page.getByRole('toolbar').getByRole('button', { name: 'Play' }).click();
+  await page.getByRole('banner').getByRole('button', { name: 'Play' }).click();
   await expect
     .poll(
       async () => {
@@ -173,7 +173,7 @@ test("an airplane selected in the canyon shows its hit test, and a force from de
     )
     .toBeGreaterThan(0);
   expect((await report(page))!.at[0]).toBeGreaterThan(first.at[0]);
-  await page.getByRole('toolbar').getByRole('button', { name: 'Pause' }).click();
+  await page.getByRole('banner').getByRole('button', { name: 'Pause' }).click();
   await expect(card(page).locator('.hit')).toContainText(
     /samples in its volume, in \d+ leaves?; the deepest hit at depth \d+ sets the magnitude \(outlined\): force [1-9]/,
   );

@@ -36,7 +36,7 @@ for (const viewport of VIEWPORTS) {
 
     test("the Selected menu shows the chosen field's whole label, on as many lines as it takes", async ({ page }) => {
       await open(page);
-      if (viewport.touch) await press(page.getByRole('toolbar').getByRole('button', { name: 'Controls', exact: true }));
+      if (viewport.touch) await press(page.getByRole('banner').getByRole('button', { name: 'Controls', exact: true }));
       const folder = page.locator('.panel button.lil-title', { hasText: 'Edit the scene' });
       if ((await folder.getAttribute('aria-expanded')) === 'false') await press(folder);
       const label = 'Wind field 2: 12.0 units/s² towards −x, everywhere';
@@ -57,9 +57,9 @@ for (const viewport of VIEWPORTS) {
     test('every toolbar action is in view, uncovered, and works', async ({ page, context }) => {
       await context.grantPermissions(['clipboard-read', 'clipboard-write']);
       await open(page);
-      const button = (name: string) => page.getByRole('toolbar').getByRole('button', { name, exact: true });
+      const button = (name: string) => page.getByRole('banner').getByRole('button', { name, exact: true });
       // The toolbar never runs off the side of the page.
-      const toolbar = await page.getByRole('toolbar').boundingBox();
+      const toolbar = await page.getByRole('banner').boundingBox();
       expect(toolbar!.x + toolbar!.width).toBeLessThanOrEqual(viewport.width);
 
       await expect(clock(page)).toHaveText(/^Step 0 · 0\.0 s$/);
@@ -91,7 +91,7 @@ for (const viewport of VIEWPORTS) {
       if (viewport.touch) await press(button('Controls'));
       // On a phone the toolbar is two rows, the less used actions behind More.
       if (viewport.touch) {
-        const rows = (await page.getByRole('toolbar').boundingBox())!.height;
+        const rows = (await page.getByRole('banner').boundingBox())!.height;
         expect(rows, 'the toolbar is more than two rows high').toBeLessThan(2 * 48);
         await expect(button('Undo')).toBeHidden();
         await press(button('More'));
@@ -109,7 +109,7 @@ for (const viewport of VIEWPORTS) {
       await expect(page.getByRole('alert')).toHaveText('Embed code copied.');
       expect(await page.evaluate(() => navigator.clipboard.readText())).toMatch(/^<iframe src="[^"]*embed\.html#s=/);
 
-      await press(page.getByRole('toolbar').getByRole('link', { name: 'The 2D figures' }));
+      await press(page.getByRole('banner').getByRole('link', { name: 'The 2D figures' }));
       await expect(page).toHaveURL(/quadtree\.html/);
     });
 
@@ -141,7 +141,7 @@ for (const viewport of VIEWPORTS) {
 
     test('the inspector opens from the toolbar, covers none of the controls, and closes', async ({ page }) => {
       await open(page);
-      const inspect = page.getByRole('toolbar').getByRole('button', { name: 'Inspect', exact: true });
+      const inspect = page.getByRole('banner').getByRole('button', { name: 'Inspect', exact: true });
       await press(inspect);
       const card = page.getByRole('region', { name: 'Inspector' });
       await expect(card).toBeInViewport();
