@@ -42,6 +42,27 @@ test('dragging a vertex changes the subdivision', async ({ page }) => {
   expect(vertices[33]).toBeGreaterThan(5);
 });
 
+test('on a phone a finger beside a vertex, not on its few pixels, drags it', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await openFigure(page);
+  const vertex = (await page.locator('[data-vertex="16"]').boundingBox())!;
+  expect(vertex.width, 'the vertex is drawn smaller than a fingertip').toBeLessThan(12);
+  // Vertex 16 is the top of the blob: the finger lands 14 px above its centre, off the shape.
+  const [x, y] = [vertex.x + vertex.width / 2, vertex.y + vertex.height / 2 - 14];
+  const cdp = await context.newCDPSession(page);
+  const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', dy: number) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y: y - dy, id: 0 }] });
+  const before = await page.evaluate(() => window.octofieldFigure.state().vertices);
+  await touch('touchStart', 0);
+  for (let k = 1; k <= 8; k++) await touch('touchMove', 10 * k);
+  await touch('touchEnd', 80);
+  const after = await page.evaluate(() => window.octofieldFigure.state().vertices);
+  expect(after.length, 'no vertex was added').toBe(before.length);
+  expect(after[33], 'vertex 16 went up with the finger').toBeGreaterThan(before[33] + 0.5);
+  await context.close();
+});
+
 test('N moves the leaf count the way the N-objects rule says', async ({ page }) => {
   await openFigure(page);
   const at6 = await leaves(page);

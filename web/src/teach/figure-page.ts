@@ -168,6 +168,11 @@ export class FigurePage {
     return { x: point.x, y: -point.y };
   }
 
+  /** The length in the figure's units of `pixels` on the screen. */
+  figureUnits(pixels: number): number {
+    return pixels / Math.abs(this.figureBox.querySelector('svg')!.getScreenCTM()!.a);
+  }
+
   moveVertex(i: number, x: number, y: number, square?: Cell): void {
     const vertices = [...this.state.vertices];
     vertices[2 * i] = x;

@@ -22,6 +22,22 @@ function nearestEdge(page: FigurePage, p: { x: number; y: number }, tolerance: n
   return best;
 }
 
+/** The vertex of the page's shape nearest to a point, if within `tolerance`. */
+function nearestVertex(page: FigurePage, p: { x: number; y: number }, tolerance: number): number | null {
+  const v = page.state.vertices;
+  let best: number | null = null;
+  let bestDistance = tolerance;
+  for (let i = 0; i < v.length / 2; i++) {
+    const d = Math.hypot(v[2 * i] - p.x, v[2 * i + 1] - p.y);
+    if (d < bestDistance) [best, bestDistance] = [i, d];
+  }
+  return best;
+}
+
+/** How far from a vertex or an edge, in screen pixels, a press still takes it: a fingertip
+ * covers some 40 px, where a vertex is drawn a few pixels wide (4.7 px on a 390 px phone). */
+const REACH_PX = { mouse: 6, touch: 20 };
+
 export function wirePointer(page: FigurePage): void {
   const box = page.figureBox;
   // A dragged vertex keeps the square it started in, so the drawing does not rescale under the
@@ -30,14 +46,21 @@ export function wirePointer(page: FigurePage): void {
   box.addEventListener('pointerdown', (e) => {
     const target = e.target as SVGElement;
     const p = page.toFigure(e);
-    if (target.dataset.vertex !== undefined && page.mode === 'edit') {
-      dragging = { kind: 'vertex', index: Number(target.dataset.vertex), square: page.model.volume };
+    const reach = page.figureUnits(e.pointerType === 'mouse' ? REACH_PX.mouse : REACH_PX.touch);
+    const vertex =
+      target.dataset.vertex !== undefined
+        ? Number(target.dataset.vertex)
+        : target.classList.contains('probe')
+          ? null
+          : nearestVertex(page, p, reach);
+    if (vertex !== null && page.mode === 'edit') {
+      dragging = { kind: 'vertex', index: vertex, square: page.model.volume };
     } else if (target.classList.contains('probe')) {
       dragging = { kind: 'probe' };
     } else if (page.mode === 'draw') {
       dragging = { kind: 'draw', points: [p.x, p.y] };
     } else if (page.mode === 'edit') {
-      const edge = nearestEdge(page, p, page.model.volume.size * 0.015);
+      const edge = nearestEdge(page, p, Math.max(page.model.volume.size * 0.015, reach));
       if (edge !== null) {
         const square = page.model.volume;
         const vertices = [...page.state.vertices];
