@@ -11,7 +11,8 @@
 //! In WebAssembly a helper then stays awake for the next pass a while (`lingering`): there
 //! rayon's idle threads sleep at once, and the benchmark's steps one after another each woke the
 //! other thread anew, too late to share much of a 0.4 ms step; on the bench page two threads
-//! went from 1.10 to 1.90 times as fast as one (two runs of each). Natively rayon's idle threads
+//! went from 1.09-1.10 times as fast as one to 1.80-1.95 (two runs before, nine after, of which
+//! one gave 1.30). Natively rayon's idle threads
 //! already look for work a while before they sleep (yielding their core between looks), and a
 //! helper that waited busily there lost more than it won (`scoped`).
 //!
@@ -103,31 +104,43 @@ fn scoped(pass: &Pass, helpers: usize) {
 /// alone.
 static PASS: AtomicPtr<Pass<'static>> = AtomicPtr::new(null_mut());
 static OWNED: AtomicBool = AtomicBool::new(false);
-/// `OPEN` while helpers may join `PASS`; the helpers inside it, in units of `ONE_HELPER`; the
-/// pass's number, in units of `ONE_PASS`, so that a helper done with a pass does not join it
-/// again. A helper joins by a compare-and-swap that needs `OPEN`, so none can join after the
+/// `OPEN` while helpers may join `PASS`; the helpers inside it, in units of `ONE_HELPER` (no
+/// more than a pool's threads); the pass's number, in units of `ONE_PASS`, so that a helper done
+/// with a pass does not join it again (16 bits of it on wasm32: after a wrap a helper may skip
+/// one pass). A helper joins by a compare-and-swap that needs `OPEN`, so none can join after the
 /// asking thread closes the pass, and the asking thread returns (and its pass ends) only once
-/// none is inside.
+/// none is inside. Every write of it is a read-modify-write, so that each continues the release
+/// sequences before it: a plain store would break the orderings below.
 static STATE: AtomicUsize = AtomicUsize::new(0);
 const OPEN: usize = 1;
 const ONE_HELPER: usize = 2;
 const HELPERS_INSIDE: usize = 0xfffe;
 const ONE_PASS: usize = 0x1_0000;
-/// Helpers at work or waiting for a pass (each one of rayon's jobs, `help`).
+/// Helpers spawned and not yet gone (each one of rayon's jobs, `help`): queued, at work, waiting
+/// for a pass, or leaving. One about to leave still counts, so a pass may get less help than it
+/// asks for; the next one spawns again.
 static HELPERS: AtomicUsize = AtomicUsize::new(0);
 
 /// How many looks a helper makes for the next pass before it leaves (and rayon may put its
 /// thread to sleep): in WebAssembly, where a look is a load, about half a millisecond, longer
 /// than the serial work between one substep's pass and the next, or between steps run one after
 /// another, and far shorter than a frame. libgomp's threads wait this way too (GOMP_SPINCOUNT).
-const LINGER: u32 = 500_000;
+/// Natively, where only the tests take this way, a look waits a pause instruction, and fewer
+/// last about as long.
+const LINGER: u32 = if cfg!(target_arch = "wasm32") {
+    500_000
+} else {
+    20_000
+};
 
 /// Looks the asking thread makes for its helpers' last chunks to be done between yields of
-/// its core (to a helper taken off it), in `lingering`.
+/// its core (natively, to a helper taken off it; in WebAssembly a yield is nothing, and the
+/// asking thread looks until the helper is done).
 const LOOKS_BEFORE_YIELD: u32 = 10_000;
 
-/// `pass` on this thread and on helpers that stay for the next passes (`help`), as many as
-/// `helpers` at work or waiting.
+/// `pass` on this thread and on helpers that stay for the next passes (`help`): as many as
+/// `helpers` spawned, fewer when some are still leaving, and none while another thread's pass
+/// is open.
 fn lingering(pass: &Pass, helpers: usize) {
     if helpers == 0 || OWNED.swap(true, Ordering::Acquire) {
         pass.take();
@@ -138,28 +151,41 @@ fn lingering(pass: &Pass, helpers: usize) {
         Ordering::Relaxed,
     );
     STATE.fetch_add(ONE_PASS | OPEN, Ordering::Release);
+    // Closes the pass however this returns, a panic of `work` on this thread too: no helper
+    // may find it open, or be inside it, once its `Pass` is gone.
+    let _open = Opened;
     for _ in HELPERS.load(Ordering::Relaxed)..helpers {
         HELPERS.fetch_add(1, Ordering::Relaxed);
         rayon::spawn(help);
     }
     pass.take();
-    STATE.fetch_and(!OPEN, Ordering::Relaxed);
-    // Every chunk is taken: a helper inside is on its last.
-    let mut looks = 0u32;
-    while STATE.load(Ordering::Acquire) & HELPERS_INSIDE != 0 {
-        looks += 1;
-        if looks.is_multiple_of(LOOKS_BEFORE_YIELD) {
-            std::thread::yield_now();
-        } else {
-            std::hint::spin_loop();
+}
+
+/// An open pass of `lingering`'s, closed when this is dropped.
+struct Opened;
+
+impl Drop for Opened {
+    fn drop(&mut self) {
+        STATE.fetch_and(!OPEN, Ordering::Relaxed);
+        // Every chunk is taken (or this thread is unwinding): a helper inside is on its last.
+        let mut looks = 0u32;
+        while STATE.load(Ordering::Acquire) & HELPERS_INSIDE != 0 {
+            looks += 1;
+            if looks.is_multiple_of(LOOKS_BEFORE_YIELD) {
+                std::thread::yield_now();
+            } else {
+                std::hint::spin_loop();
+            }
         }
+        OWNED.store(false, Ordering::Release);
     }
-    OWNED.store(false, Ordering::Release);
 }
 
 /// A helper of `lingering`: joins each pass it finds open, until it has found none for `LINGER`
 /// looks.
 fn help() {
+    // Counted out however this returns (a pool with a panic handler goes on after a panic).
+    let _spawned = Spawned;
     let mut idle = 0;
     let mut last = None;
     loop {
@@ -175,11 +201,11 @@ fn help() {
                 )
                 .is_ok()
             {
+                let _inside = Inside;
                 // SAFETY: the pass was open when this helper joined it, and its asking thread
-                // keeps it alive until no helper is inside (`lingering`).
+                // keeps it alive until no helper is inside (`Opened`).
                 let pass = unsafe { &*PASS.load(Ordering::Relaxed) };
                 pass.take();
-                STATE.fetch_sub(ONE_HELPER, Ordering::Release);
                 last = Some(number);
                 idle = 0;
             }
@@ -191,7 +217,25 @@ fn help() {
         idle += 1;
         std::hint::spin_loop();
     }
-    HELPERS.fetch_sub(1, Ordering::Relaxed);
+}
+
+/// A helper inside the open pass, let out when this is dropped: after its chunks, or as a panic
+/// in one unwinds, so that the asking thread is not left waiting.
+struct Inside;
+
+impl Drop for Inside {
+    fn drop(&mut self) {
+        STATE.fetch_sub(ONE_HELPER, Ordering::Release);
+    }
+}
+
+/// A spawned helper, counted out of `HELPERS` when this is dropped.
+struct Spawned;
+
+impl Drop for Spawned {
+    fn drop(&mut self) {
+        HELPERS.fetch_sub(1, Ordering::Relaxed);
+    }
 }
 
 /// A slice cut into chunks of `size`, for `each_chunk`'s takers: each takes its own chunk by
@@ -237,12 +281,13 @@ mod tests {
     /// Both ways, whichever `each_chunk` takes on this machine.
     const WAYS: [(&str, Way); 2] = [("scoped", scoped), ("lingering", lingering)];
 
-    /// Each chunk's number, counted as it is worked; the last chunk counted late, so that a
-    /// pass that ended before its helpers were done would miss it.
+    /// Each chunk's number, counted as it is worked; counted late on every thread but the one
+    /// that asks, so that a pass that ended before its helpers were done would miss it.
     fn worked(count: usize, ask: impl FnOnce(&(dyn Fn(usize) + Sync))) -> Vec<u32> {
         let seen = Mutex::new(vec![0u32; count]);
+        let asker = std::thread::current().id();
         ask(&|i| {
-            if i + 1 == count {
+            if std::thread::current().id() != asker {
                 std::thread::sleep(std::time::Duration::from_micros(100));
             }
             seen.lock().unwrap()[i] += 1;
@@ -317,6 +362,44 @@ mod tests {
             assert!(
                 by_others.into_inner() > 0,
                 "{name}: the asking thread did every chunk"
+            );
+        }
+    }
+
+    #[test]
+    fn a_panic_in_a_pass_leaves_no_pass_open_and_no_thread_waiting() {
+        // A helper's panic, caught by its pool: the asking thread is not left waiting for it.
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(3)
+            .panic_handler(|_| {})
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let asker = std::thread::current().id();
+            share(lingering, 40, &|_| {
+                std::thread::sleep(std::time::Duration::from_micros(50));
+                assert_eq!(std::thread::current().id(), asker, "a helper's chunk");
+            });
+        });
+        // The asking thread's panic: it unwinds out of the pass, and later passes, helped
+        // again, still work every chunk once.
+        let asker = std::thread::current().id();
+        let asked = std::panic::catch_unwind(|| {
+            share(lingering, 40, &|_| {
+                std::thread::sleep(std::time::Duration::from_micros(50));
+                // On this thread alone: on a helper of the global pool a panic aborts.
+                assert_ne!(
+                    std::thread::current().id(),
+                    asker,
+                    "the asking thread's chunk"
+                );
+            })
+        });
+        assert!(asked.is_err());
+        for count in [3, 40] {
+            assert_eq!(
+                worked(count, |w| share(lingering, count, w)),
+                vec![1; count]
             );
         }
     }
