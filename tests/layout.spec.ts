@@ -139,6 +139,24 @@ for (const viewport of VIEWPORTS) {
       }
     });
 
+    test('the HUD cards leave the view room: one at a time on a phone, and none over the inspector', async ({ page }) => {
+      await open(page);
+      const card = (name: RegExp) => page.locator('.hud details', { has: page.locator('summary', { hasText: name }) });
+      const [legend, stats] = [card(/^Legend/), card(/^Statistics/)];
+      if (!(await legend.evaluate((d) => (d as HTMLDetailsElement).open))) await press(legend.locator('summary'));
+      await expect(legend).toHaveAttribute('open');
+      await press(stats.locator('summary'));
+      await expect(stats).toHaveAttribute('open');
+      if (viewport.touch) {
+        await expect(legend, 'opening Statistics closes the Legend').not.toHaveAttribute('open');
+        await press(page.getByRole('banner').getByRole('button', { name: 'Inspect', exact: true }));
+        await expect(page.getByRole('region', { name: 'Inspector' })).toBeInViewport();
+        await expect(stats, "the inspector's card closes the cards over the view").not.toHaveAttribute('open');
+      } else {
+        await expect(legend, 'on a desktop both stay open').toHaveAttribute('open');
+      }
+    });
+
     test('the inspector opens from the toolbar, covers none of the controls, and closes', async ({ page }) => {
       await open(page);
       const inspect = page.getByRole('banner').getByRole('button', { name: 'Inspect', exact: true });
@@ -188,15 +206,28 @@ for (const viewport of VIEWPORTS) {
       await expect(inspect).toHaveAttribute('aria-pressed', 'false');
     });
 
-    test('with every card of the HUD open and scrolled to its end, the timeline stays in sight', async ({ page }) => {
+    test('with every card of the HUD open (on a phone each in turn) and scrolled to its end, the timeline stays in sight', async ({ page }) => {
       await open(page);
+      const hud = page.locator('.hud');
+      const inSight = async () => {
+        await hud.evaluate((e) => e.scrollTo(0, e.scrollHeight));
+        await expect(page.locator('.timeline .clock')).toBeInViewport();
+        expect(await centreIsItself(page.locator('.timeline .clock')), 'the clock is covered').toBe(true);
+      };
+      if (viewport.touch) {
+        // On a phone the cards open one at a time: each in turn.
+        const cards = page.locator('.hud details');
+        for (let i = 0; i < (await cards.count()); i++) {
+          if (!(await cards.nth(i).evaluate((d) => (d as HTMLDetailsElement).open))) await press(cards.nth(i).locator('summary'));
+          await expect(page.locator('.hud details[open]')).toHaveCount(1);
+          await inSight();
+        }
+        return;
+      }
       const closed = page.locator('.hud details:not([open]) > summary');
       while ((await closed.count()) > 0) await press(closed.first());
-      const hud = page.locator('.hud');
-      await hud.evaluate((e) => e.scrollTo(0, e.scrollHeight));
+      await inSight();
       expect(await hud.evaluate((e) => e.scrollTop), 'the cards overflow the HUD, which scrolls').toBeGreaterThan(0);
-      await expect(page.locator('.timeline .clock')).toBeInViewport();
-      expect(await centreIsItself(page.locator('.timeline .clock')), 'the clock is covered').toBe(true);
     });
 
     test('the timeline, legend and statistics cover none of the controls', async ({ page }) => {

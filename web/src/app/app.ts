@@ -61,6 +61,21 @@ export class App {
     this.statsPanel = new StatsPanel(hud, false);
     this.plots = new Plots(hud);
     this.memory = new MemoryPanel(hud, () => this.runtime.explain({ of: 'memory' }));
+    // On a narrow screen the cards open one at a time (`name`: an exclusive group of details),
+    // and all close as the inspector's card opens, so that the view keeps room between them.
+    const narrowing = matchMedia(NARROW);
+    const cards = () => hud.querySelectorAll('details');
+    const oneAtATime = () => {
+      for (const card of cards()) {
+        if (narrowing.matches) card.setAttribute('name', 'hud');
+        else card.removeAttribute('name');
+      }
+    };
+    oneAtATime();
+    narrowing.addEventListener('change', oneAtATime);
+    const makeRoom = () => {
+      if (narrowing.matches) for (const card of cards()) card.open = false;
+    };
     root.querySelector<HTMLElement>('.panel')!.hidden = true;
     this.runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
       loaded: (scene, loaded) => {
@@ -131,10 +146,16 @@ export class App {
       deselect: () => this.panel?.edit.setSelection(null),
       reshow: () => this.showScene(this.runtime.scene()),
     });
-    this.inspecting = new Inspecting(this.runtime, stage, this.button('inspect'), (camera) => {
-      this.showFieldsFor(camera.kind);
-      this.panel?.showCamera(camera.kind);
-    });
+    this.inspecting = new Inspecting(
+      this.runtime,
+      stage,
+      this.button('inspect'),
+      (camera) => {
+        this.showFieldsFor(camera.kind);
+        this.panel?.showCamera(camera.kind);
+      },
+      makeRoom,
+    );
     this.gizmo = new Gizmo(this.runtime.stage, (edit) => void this.session.commit(edit));
     this.wireToolbar();
     this.wireDrawer();

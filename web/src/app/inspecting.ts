@@ -50,6 +50,8 @@ export class Inspecting {
     private readonly button: HTMLButtonElement,
     /** The camera was changed here (the panel's menu shows it). */
     private readonly cameraChanged: (camera: Camera) => void,
+    /** The card opens: what else is over the view may make room for it. */
+    private readonly opened: () => void,
   ) {
     const s = runtime.stage;
     // A pixel's height in world units at distance 1: the labels' size on screen.
@@ -74,6 +76,7 @@ export class Inspecting {
     this.button.setAttribute('aria-pressed', String(on));
     this.runtime.stage.renderer.domElement.classList.toggle('inspecting', on);
     if (on) {
+      if (!this.card.isOpen) this.opened();
       this.card.open();
     } else {
       this.asked = null;
