@@ -206,7 +206,9 @@ for (const viewport of VIEWPORTS) {
       await expect(inspect).toHaveAttribute('aria-pressed', 'false');
     });
 
-    test('with every card of the HUD open (on a phone each in turn) and scrolled to its end, the timeline stays in sight', async ({ page }) => {
+    test('with every card of the HUD open (on a phone each in turn) and scrolled to its end, the timeline stays in sight', async ({
+      page,
+    }) => {
       await open(page);
       const hud = page.locator('.hud');
       const inSight = async () => {

@@ -288,6 +288,18 @@ test('the wheel over the embed in its iframe scrolls the docs page on too', asyn
   await expect.poll(() => scrolled(page)).toBeGreaterThanOrEqual(top + 90);
   await page.waitForTimeout(600);
   expect(await embed.evaluate(() => window.octofield.scene()!.camera)).toEqual(before);
+  // Ctrl and a notch, the docs page holding the keyboard's focus (the frame never hears the
+  // key): a notch's zoom, about 5 % nearer, not the ten notches three.js takes a pinch for.
+  const at = await scrolled(page);
+  await page.keyboard.down('Control');
+  await page.mouse.wheel(0, -100);
+  await page.keyboard.up('Control');
+  const distanceNow = async () => distance((await embed.evaluate(() => window.octofield.scene()!.camera)) as Pose);
+  const start = distance(before as Pose);
+  await expect.poll(distanceNow).toBeLessThan(start * 0.98);
+  await page.waitForTimeout(600);
+  expect(await distanceNow()).toBeGreaterThan(start * 0.9);
+  expect(await scrolled(page)).toBe(at);
 });
 
 test('on a phone, one finger over the element scrolls the docs page, and two fingers move the scene', async ({ browser }) => {

@@ -35,15 +35,33 @@ export function sharePageScrolling(stage: Stage): void {
   // The orbit controls zoom (and keep the page from scrolling) only for a wheel with Ctrl or ⌘:
   // told before their listener on the canvas, and zooming again after it, for two fingers. The
   // event goes on to the page's own listeners either way.
+  //
+  // three.js takes a wheel with Ctrl for a trackpad's pinch, whose steps are small, and zooms
+  // ten times as far, unless it saw the Control key go down (`_controlActive`, its own field):
+  // in an iframe whose docs page holds the keyboard's focus it never does, and one notch of a
+  // mouse zoomed as ten. A notch (in lines, or a whole 50 pixels or more; a pinch's steps are a
+  // few pixels, and fractional) counts as the key seen, for that one event.
+  const keys = controls as unknown as { _controlActive: boolean };
+  let seen = false;
   container.addEventListener(
     'wheel',
     (e) => {
       controls.enableZoom = e.ctrlKey || e.metaKey;
       if (!controls.enableZoom) show(WHEEL_HINT);
+      seen = keys._controlActive;
+      const notch = e.deltaMode !== WheelEvent.DOM_DELTA_PIXEL || (Math.abs(e.deltaY) >= 50 && Number.isInteger(e.deltaY));
+      if (e.ctrlKey && notch) keys._controlActive = true;
     },
     { capture: true, passive: true },
   );
-  container.addEventListener('wheel', () => (controls.enableZoom = true), { passive: true });
+  container.addEventListener(
+    'wheel',
+    () => {
+      controls.enableZoom = true;
+      keys._controlActive = seen;
+    },
+    { passive: true },
+  );
   container.addEventListener(
     'touchmove',
     (e) => {
