@@ -154,7 +154,7 @@ test('a docs page whose element cannot start, or has a bad link, says why in the
   ];
   for (const [path, library, attributes, why] of cases) {
     await page.goto(hostPage(path, library, `<octofield-scene ${attributes}></octofield-scene>`));
-    const message = page.locator('octofield-scene').locator('.message');
+    const message = page.locator('octofield-scene').getByRole('alert');
     await expect(message, path).toBeVisible();
     await expect(message, path).toHaveText(why);
     await expect
@@ -393,4 +393,8 @@ test("a whole link's relative model address is the app's, on a docs page elsewhe
   await element.evaluate((e, link) => e.setAttribute('scene', link), `${SITE}/${fragment(JSON.stringify(file))}`);
   await expect.poll(() => events(page)).toEqual(['ready', 'error: Left out: Mine (a model from a file cannot travel in a link).']);
   await expect(element.getByRole('alert')).toHaveText('Left out: Mine (a model from a file cannot travel in a link).');
+  // A notice over the scene is the reader's to dismiss.
+  const dismiss = (await element.getByRole('button', { name: 'Dismiss this message' }).boundingBox())!;
+  await page.mouse.click(dismiss.x + dismiss.width / 2, dismiss.y + dismiss.height / 2);
+  await expect(element.getByRole('alert')).toBeHidden();
 });

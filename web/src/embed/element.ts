@@ -18,7 +18,8 @@ import type { Scene } from '../engine/schema';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
 import { buildingLine, PlayButton } from './play-button';
-import { readable, reasonOf } from '../engine/reason';
+import { reasonOf } from '../engine/reason';
+import { Messages } from '../ui/messages';
 import { sharePageScrolling } from '../view3d/page-gestures';
 
 const STYLE = `
@@ -26,7 +27,10 @@ const STYLE = `
   .viewport { position: absolute; inset: 0; }
   .viewport canvas { display: block; width: 100%; height: 100%; }
   .viewport canvas:focus-visible { outline: 3px solid #2f6fdb; outline-offset: -3px; }
-  .message { position: absolute; inset: 8px 8px auto 8px; margin: 0; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; overflow-wrap: anywhere; }
+  .message { position: absolute; inset: 8px 8px auto 8px; display: flex; align-items: flex-start; gap: 8px; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; overflow-wrap: anywhere; cursor: pointer; }
+  .message p { margin: 0; flex: 1; }
+  .message .dismiss { flex: none; min-width: 24px; min-height: 24px; margin: -4px -6px -4px 0; border: none; border-radius: 4px; background: transparent; color: inherit; font: 16px system-ui, sans-serif; cursor: pointer; }
+  .message .dismiss:focus-visible { outline: 2px solid currentColor; }
   .play { position: absolute; right: 8px; bottom: 8px; font: 12px system-ui, sans-serif; padding: 3px 8px; border-radius: 5px; border: 1px solid #9fb0c2; background: rgba(255, 255, 255, 0.9); color: #1d2733; cursor: pointer; }
   .play:focus-visible { outline: 2px solid #2f6fdb; }
   .status { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); margin: 0; color: #2c3a48; font: 14px system-ui, sans-serif; }
@@ -47,7 +51,9 @@ function styleSheet(): CSSStyleSheet {
 export class OctofieldScene extends HTMLElement {
   static observedAttributes = ['scene', 'autoplay', 'controls', 'overlay', 'height'];
   private runtime: Runtime | null = null;
-  private message: HTMLElement | null = null;
+  /** What it cannot show, and notices (a model from a file, an overlay too large): each stays
+   * until the next scene, or the reader dismisses it (the app's box). */
+  private messages: Messages | null = null;
   /** Shown with `controls`; it is what `play()`, `pause()` and `replay()` go through, too. */
   private button: HTMLButtonElement | null = null;
   private playButton: PlayButton | null = null;
@@ -64,8 +70,8 @@ export class OctofieldScene extends HTMLElement {
     // Moved in the page, it comes back: its shadow root stays, emptied when it left.
     const shadow = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
     shadow.adoptedStyleSheets = [styleSheet()];
-    shadow.innerHTML = `<div class="viewport"></div><p class="status" role="status">Loading the scene…</p><button class="play" hidden></button><p class="message" role="alert" hidden></p>`;
-    this.message = shadow.querySelector('.message');
+    shadow.innerHTML = `<div class="viewport"></div><p class="status" role="status">Loading the scene…</p><button class="play" hidden></button>`;
+    this.messages = new Messages(shadow);
     this.button = shadow.querySelector<HTMLButtonElement>('.play');
     const status = shadow.querySelector<HTMLElement>('.status')!;
     let announced = false;
@@ -142,8 +148,7 @@ export class OctofieldScene extends HTMLElement {
   }
 
   private say(text: string): void {
-    this.message!.textContent = readable(text);
-    this.message!.hidden = false;
+    this.messages!.error(text);
   }
 
   /** Something the reader asked for cannot be shown: the box says why, and the page hears it,
@@ -161,7 +166,7 @@ export class OctofieldScene extends HTMLElement {
     const ticket = ++this.asked;
     const load = this.loading.then(() => {
       if (ticket !== this.asked || !this.runtime) return;
-      this.message!.hidden = true;
+      this.messages!.clear();
       this.models.abort();
       this.models = new AbortController();
       return loadLinked(this.runtime, this.getAttribute('scene'), (text) => this.fail(text), this.models.signal);

@@ -7,19 +7,19 @@ import { installHook } from '../session/hook';
 import { Runtime } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
 import { buildingLine, PlayButton } from './play-button';
-import { readable } from '../engine/reason';
+import { Messages } from '../ui/messages';
 import { sharePageScrolling } from '../view3d/page-gestures';
 
 const params = new URLSearchParams(location.search);
 const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
 const root = document.querySelector<HTMLElement>('#embed')!;
-const message = root.querySelector<HTMLElement>('.embed-message')!;
+/** What it cannot show, and notices: each stays until the reader dismisses it (the app's box). */
+const messages = new Messages(root);
 const status = root.querySelector<HTMLElement>('.embed-status')!;
 const playButton = root.querySelector<HTMLButtonElement>('[data-action=play]')!;
 
 function say(text: string): void {
-  message.textContent = readable(text);
-  message.hidden = false;
+  messages.error(text);
 }
 
 const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {

@@ -23,7 +23,7 @@ export class Messages {
   private count = 0;
   private said = 0;
 
-  constructor(parent: HTMLElement) {
+  constructor(parent: HTMLElement | ShadowRoot) {
     this.box = document.createElement('div');
     this.box.className = 'message';
     this.box.hidden = true;
