@@ -27,10 +27,7 @@ const STYLE = `
   .viewport { position: absolute; inset: 0; }
   .viewport canvas { display: block; width: 100%; height: 100%; }
   .viewport canvas:focus-visible { outline: 3px solid #2f6fdb; outline-offset: -3px; }
-  .message { position: absolute; inset: 8px 8px auto 8px; display: flex; align-items: flex-start; gap: 8px; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; overflow-wrap: anywhere; cursor: pointer; }
-  .message p { margin: 0; flex: 1; }
-  .message .dismiss { flex: none; min-width: 24px; min-height: 24px; margin: -4px -6px -4px 0; border: none; border-radius: 4px; background: transparent; color: inherit; font: 16px system-ui, sans-serif; cursor: pointer; }
-  .message .dismiss:focus-visible { outline: 2px solid currentColor; }
+  .message { position: absolute; inset: 8px 8px auto 8px; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; overflow-wrap: anywhere; cursor: pointer; }
   .play { position: absolute; right: 8px; bottom: 8px; font: 12px system-ui, sans-serif; padding: 3px 8px; border-radius: 5px; border: 1px solid #9fb0c2; background: rgba(255, 255, 255, 0.9); color: #1d2733; cursor: pointer; }
   .play:focus-visible { outline: 2px solid #2f6fdb; }
   .status { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); margin: 0; color: #2c3a48; font: 14px system-ui, sans-serif; }

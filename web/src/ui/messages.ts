@@ -11,6 +11,28 @@ export type About = 'link' | 'edit' | `field:${string}`;
  * could go before it was read, and one with text to copy by hand before it was copied. */
 const DONE_MS = 6_000;
 
+/** How the box lays out its words and its button, wherever it is (the app, the teaching page,
+ * `embed.html`, the element's shadow root); each page places and colours the box itself. A
+ * constructed sheet, which a docs page's Content Security Policy allows where it may not allow
+ * a stylesheet of ours. */
+const LAYOUT = `
+  .message:not([hidden]) { display: flex; align-items: flex-start; gap: 10px; }
+  .message p { margin: 0; flex: 1; }
+  .message .dismiss { flex: none; min-width: 24px; min-height: 24px; margin: -3px -6px -3px 0; padding: 0 4px; border: none; border-radius: 4px; background: transparent; color: inherit; font: 18px/1 system-ui, sans-serif; cursor: pointer; }
+  .message .dismiss:focus-visible { outline: 2px solid currentColor; outline-offset: 1px; }
+`;
+let layout: CSSStyleSheet | null = null;
+
+/** `LAYOUT` adopted by the document or shadow root that holds `parent`, once. */
+function laidOut(parent: HTMLElement | ShadowRoot): void {
+  if (!layout) {
+    layout = new CSSStyleSheet();
+    layout.replaceSync(LAYOUT);
+  }
+  const root = parent instanceof ShadowRoot ? parent : (parent.getRootNode() as Document | ShadowRoot);
+  if (!root.adoptedStyleSheets.includes(layout)) root.adoptedStyleSheets = [...root.adoptedStyleSheets, layout];
+}
+
 /** The page's one message box: the words in a `role=alert` paragraph (announced when said), and
  * a button that dismisses them. */
 export class Messages {
@@ -35,6 +57,7 @@ export class Messages {
     dismiss.textContent = '×';
     dismiss.setAttribute('aria-label', 'Dismiss this message');
     this.box.append(this.text, dismiss);
+    laidOut(parent);
     parent.appendChild(this.box);
     this.box.addEventListener('click', () => this.clear());
   }
