@@ -89,6 +89,12 @@ impl Primitive for Triangle {
     /// three axes of one edge `e` are tested at once, in SIMD lanes: a vertex's projections on
     /// `x × e`, `y × e` and `z × e` are the components of `e × v`, each the same product and
     /// difference as the axis's own dot product, so the test decides as one axis at a time would.
+    ///
+    /// Past the box axes (bounds apart, which a far box is, and a child of a cell its piece
+    /// overlaps never), every axis is tested and the answers joined, with no branch until the
+    /// last: which of them separates, if any, is a coin toss for the pieces the build tests
+    /// against a cell's children, and a test that returned at the first separating one
+    /// mispredicted most times (the benchmark terrain's build took 10 % longer).
     fn overlaps_box(&self, center: Vec3, half: Vec3) -> bool {
         let c = Vec3A::from(center);
         let v = self.0.map(|p| Vec3A::from(p) - c);
@@ -97,22 +103,19 @@ impl Primitive for Triangle {
         if (lo.cmpgt(h) | hi.cmplt(-h)).any() {
             return false;
         }
+        let mut apart = glam::BVec3A::FALSE;
         let edges = [v[1] - v[0], v[2] - v[1], v[0] - v[2]];
         let n = Vec3::from(cross(edges[0], edges[1]));
-        if n.dot(Vec3::from(v[0])).abs() > half.dot(n.abs()) {
-            return false;
-        }
+        let plane_apart = n.dot(Vec3::from(v[0])).abs() > half.dot(n.abs());
         // Per lane, the radius `half · |axis|` of the box on that edge's axis.
         let (h_yxx, h_zzy) = (h.yxx(), h.zzy());
         for e in edges {
             let p = v.map(|v| cross(e, v));
             let a = e.abs();
             let r = h_yxx * a.zzy() + h_zzy * a.yxx();
-            if (lo3a(p[0], p[1], p[2]).cmpgt(r) | hi3a(p[0], p[1], p[2]).cmplt(-r)).any() {
-                return false;
-            }
+            apart |= lo3a(p[0], p[1], p[2]).cmpgt(r) | hi3a(p[0], p[1], p[2]).cmplt(-r);
         }
-        true
+        !(apart.any() | plane_apart)
     }
 }
 

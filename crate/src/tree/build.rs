@@ -217,7 +217,9 @@ impl<'a, P: Primitive> Builder<'a, P> {
     }
 
     fn cell_box(&self, cell: Cell) -> (P::V, P::V) {
-        let side = self.shared.volume.size / (1u32 << (cell.depth - 1)) as f32;
+        // The volume's side times 2^-(depth - 1), exactly its quotient by 2^(depth - 1), without
+        // a division for every node.
+        let side = self.shared.volume.size * f32::from_bits((128 - u32::from(cell.depth)) << 23);
         let mut min = self.shared.volume.min;
         for a in 0..P::V::DIM {
             min = min.with_axis(a, min.axis(a) + cell.coords[a] as f32 * side);
@@ -414,9 +416,10 @@ impl<'a, P: Primitive> Builder<'a, P> {
     fn finish_leaf(&mut self, cell: Cell) {
         self.leaf_count += 1;
         self.deepest = self.deepest.max(cell.depth);
-        // The leaf's share of the volume, 2^-(DIM (depth - 1)), exactly and without `powi`
-        // (a library call in WebAssembly).
-        self.done += 1.0 / (1u64 << (P::V::DIM * (cell.depth as usize - 1))) as f64;
+        // The leaf's share of the volume, 2^-(DIM (depth - 1)), exactly, from its exponent bits
+        // (without `powi`, a library call in WebAssembly, or a division for every leaf).
+        let exponent = 1023 - (P::V::DIM as u64 * (u64::from(cell.depth) - 1));
+        self.done += f64::from_bits(exponent << 52);
         if self.done >= self.next_report {
             (self.progress)(self.done as f32);
             self.next_report = self.done + 0.01;
@@ -544,8 +547,44 @@ fn child_center<V: Vector>(mid: V, child_half: V, c: usize) -> V {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::Triangle;
     use crate::rng::Rng;
     use glam::{Vec2, Vec3};
+
+    #[test]
+    fn cell_sides_and_volume_shares_are_the_quotients_by_powers_of_two() {
+        let shared = |size: f32| Shared::<Triangle> {
+            primitives: &[],
+            normals: &[],
+            bounds: &[],
+            params: TreeParams::default(),
+            allowance: Allowance::MAX,
+            volume: SurroundingVolume {
+                min: Vec3::splat(-1.5),
+                size,
+            },
+            spread_depth: 0,
+            lists: Lists::CountsOnly,
+        };
+        for size in [112.0, 1e-6, 3.0e5, 0.1] {
+            let mut report = |_: f32| {};
+            let mut builder = Builder::new(shared(size), Vec::new(), &mut report);
+            for depth in 1..=crate::tree::MAX_DEPTH {
+                let cell = Cell {
+                    depth,
+                    coords: [0; 3],
+                };
+                let (_, half) = builder.cell_box(cell);
+                let side = size / (1u32 << (depth - 1)) as f32;
+                assert_eq!(half, Vec3::splat(side * 0.5), "size {size}, depth {depth}");
+                let before = builder.done;
+                builder.finish_leaf(cell);
+                let share = 1.0 / 8f64.powi(i32::from(depth) - 1);
+                assert_eq!(builder.done - before, share, "depth {depth}");
+                builder.done = 0.0;
+            }
+        }
+    }
 
     #[test]
     fn a_mask_spreads_each_bit_into_its_own_byte() {
