@@ -240,9 +240,12 @@ try {
     // In the page, in turns: the octree's build beside three-mesh-bvh's, and the threaded module.
     build_wasm_beside_bvh: wasm('octree/build 130k triangles'),
     build_bvh_wasm: wasm('three-mesh-bvh/build 130k triangles'),
-    step_wasm_threads: report.threaded?.stepMs ?? null,
-    step_wasm_one_thread_of_threaded: report.threaded?.stepOneThreadMs ?? null,
-    step_wasm_unthreaded_beside_threads: report.threaded?.stepUnthreadedMs ?? null,
+    step_wasm_threads: report.threaded?.step.allMs ?? null,
+    step_wasm_one_thread_of_threaded: report.threaded?.step.oneThreadMs ?? null,
+    step_wasm_unthreaded_beside_threads: report.threaded?.step.unthreadedMs ?? null,
+    build_wasm_threads: report.threaded?.build.allMs ?? null,
+    build_wasm_one_thread_of_threaded: report.threaded?.build.oneThreadMs ?? null,
+    build_bvh_beside_threads: report.threaded?.build.bvhMs ?? null,
     // Criterion's, for reference: its cases minutes apart, and its step a copy's first.
     criterion: {
       build: native('octree', 'build 130k triangles'),
@@ -261,14 +264,17 @@ try {
     },
     threads_speedup: {
       step_native: running?.threads_speedup ?? null,
-      step_browser: report.threaded?.speedup ?? null,
+      step_browser: report.threaded?.step.speedup ?? null,
       build_native: inTurns?.build?.threads_speedup ?? null,
+      build_browser: report.threaded?.build.speedup ?? null,
     },
     threads: availableParallelism(),
     step_over_floor: running?.step_over_floor ?? null,
     // The step's figures natively in turns: a running world, and the first step of a copy.
     turns: inTurns,
     build_over_bvh: ratio(ms.build_wasm_beside_bvh, ms.build_bvh_wasm),
+    // The threaded module's build on every core, as a cross-origin isolated page builds a tree.
+    build_threads_over_bvh: ratio(ms.build_wasm_threads, ms.build_bvh_beside_threads),
     tree_mib: mib(report.treeBytes),
     guard_price: {
       native_in_turns: running?.guard_price ?? null,
@@ -314,6 +320,14 @@ try {
       `1 thread ${f(ms.build_native_in_turns)} ms, ${figures.threads} threads ${f(ms.build_native_all_threads)} ms, in turns`,
     ],
     [
+      'threads_speedup.build_browser',
+      t.build_browser,
+      '-',
+      report.threaded
+        ? `1 thread ${f(ms.build_wasm_one_thread_of_threaded)} ms, ${report.threaded.threads} threads ${f(ms.build_wasm_threads)} ms, in turns`
+        : (report.threadedMissing ?? 'no threaded module'),
+    ],
+    [
       'step_over_floor',
       figures.step_over_floor,
       'at most 3',
@@ -324,6 +338,14 @@ try {
       figures.build_over_bvh,
       'at most 0.5',
       `octree ${f(ms.build_wasm_beside_bvh)} ms, three-mesh-bvh ${f(ms.build_bvh_wasm)} ms, both in the page, in turns`,
+    ],
+    [
+      'build_threads_over_bvh',
+      figures.build_threads_over_bvh,
+      '-',
+      report.threaded
+        ? `the threaded module's octree on ${report.threaded.threads} threads ${f(ms.build_wasm_threads)} ms, three-mesh-bvh ${f(ms.build_bvh_beside_threads)} ms, in turns`
+        : (report.threadedMissing ?? 'no threaded module'),
     ],
     [
       'tree_mib',

@@ -6,7 +6,7 @@
 import { BufferAttribute, BufferGeometry } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
 import init, { BenchTerrain } from '../../pkg/octofield.js';
-import type { BenchAnswer, BenchRequest } from './threaded';
+import type { BenchAnswer, BenchRequest, ThreadedWork } from './threaded';
 import { reasonOf } from '../engine/reason';
 
 /** What the page measures: times, and the benchmark tree's figures that are not times. */
@@ -16,18 +16,22 @@ export interface BenchReport {
   treeBytes: number;
   pieceIndexBytes: number;
   directionErrorDegrees: number;
-  /** The benchmark's step in the threaded module, on every core and on one thread of the same
-   * module, and in the single-threaded module (medians of block medians, timed in turns), and
-   * the median of the rounds' ratios of one thread to every core; null when it could not run
-   * here, `threadedMissing` saying why. */
-  threaded: {
-    threads: number;
-    stepMs: number;
-    stepOneThreadMs: number;
-    stepUnthreadedMs: number;
-    speedup: number;
-  } | null;
+  /** The benchmark's step and the terrain's build in the threaded module, on every core and on
+   * one thread of the same module; null when it could not run here, `threadedMissing` saying
+   * why. */
+  threaded: { threads: number; step: ThreadedTimes; build: ThreadedTimes } | null;
   threadedMissing: string | null;
+}
+
+/** One work's medians of block medians, timed in turns: in the threaded module on every core
+ * and on one thread, in the single-threaded module, and (the build only) three-mesh-bvh's BVH
+ * of the same triangles; and the median of the rounds' ratios of one thread to every core. */
+export interface ThreadedTimes {
+  allMs: number;
+  oneThreadMs: number;
+  unthreadedMs: number;
+  bvhMs: number | null;
+  speedup: number;
 }
 
 export interface BenchResult {
@@ -80,43 +84,54 @@ async function threadedWorker(threads: number): Promise<{ ask(request: BenchRequ
   return { ask, stop: () => worker.terminate() };
 }
 
-/** Rounds of the threaded step's blocks, each side's first in turn. */
+/** Rounds of the threaded module's blocks, each side's first in turn. */
 const THREADED_ROUNDS = 12;
 
-/** The benchmark's step (`Work::Step`) in the threaded module on every core and on one thread,
- * and in this page's single-threaded module, in blocks, in turns (the side that goes first
- * alternating): what `threads_speedup.step_browser` is made of, the median over rounds of the
- * ratio of a round's one-thread and every-core block medians. */
-async function threadedStep(bench: BenchTerrain): Promise<Pick<BenchReport, 'threaded' | 'threadedMissing'>> {
+/** A side of a round: one block's pieces' milliseconds. */
+type Side = () => Promise<number[]>;
+
+type ThreadedWorker = Awaited<ReturnType<typeof threadedWorker>>;
+
+/** `work` (`octofield::bench::Work`) in the threaded module on every core and on one thread, in
+ * this page's single-threaded module, and `more` if given, in blocks, in turns (the side that
+ * goes first alternating): the median over rounds of the ratio of a round's one-thread and
+ * every-core block medians is what `threads_speedup` is made of. */
+async function inTurnsThreaded(workers: ThreadedWorker[], bench: BenchTerrain, work: ThreadedWork, more?: Side): Promise<ThreadedTimes> {
+  const sides: Side[] = [
+    ...workers.map((w) => async () => {
+      const answer = await w.ask({ kind: 'time', work });
+      if (answer.kind !== 'timed') throw new Error(answer.kind === 'failed' ? answer.message : 'no answer');
+      return answer.ms;
+    }),
+    async () => Array.from(bench.time(work, () => performance.now())),
+    ...(more ? [more] : []),
+  ];
+  const blocks: number[][] = sides.map(() => []);
+  const ratios: number[] = [];
+  for (let round = 0; round < THREADED_ROUNDS; round++) {
+    const order = sides.map((_, k) => (round % 2 ? sides.length - 1 - k : k));
+    const medians: number[] = [];
+    for (const k of order) {
+      medians[k] = median(await sides[k]());
+      blocks[k].push(medians[k]);
+    }
+    ratios.push(medians[1] / medians[0]);
+  }
+  const [allMs, oneThreadMs, unthreadedMs, bvhMs] = blocks.map(median);
+  return { allMs, oneThreadMs, unthreadedMs, bvhMs: bvhMs ?? null, speedup: median(ratios) };
+}
+
+/** The step and the build in the threaded module, with the build's BVH beside them
+ * (`bvhBlock`). */
+async function threaded(bench: BenchTerrain, bvhBlock: Side): Promise<Pick<BenchReport, 'threaded' | 'threadedMissing'>> {
   if (!crossOriginIsolated) return { threaded: null, threadedMissing: 'page not cross-origin isolated' };
   const threads = navigator.hardwareConcurrency || 1;
   try {
     const workers = [await threadedWorker(threads), await threadedWorker(1)];
-    const sides: (() => Promise<number[]>)[] = [
-      ...workers.map((w) => async () => {
-        const answer = await w.ask({ kind: 'step' });
-        if (answer.kind !== 'stepped') throw new Error(answer.kind === 'failed' ? answer.message : 'no answer');
-        return answer.ms;
-      }),
-      async () => Array.from(bench.time('step', () => performance.now())),
-    ];
-    const blocks: number[][] = sides.map(() => []);
-    const ratios: number[] = [];
-    for (let round = 0; round < THREADED_ROUNDS; round++) {
-      const order = round % 2 ? [2, 1, 0] : [0, 1, 2];
-      const medians: number[] = [];
-      for (const k of order) {
-        medians[k] = median(await sides[k]());
-        blocks[k].push(medians[k]);
-      }
-      ratios.push(medians[1] / medians[0]);
-    }
+    const step = await inTurnsThreaded(workers, bench, 'step');
+    const build = await inTurnsThreaded(workers, bench, 'build', bvhBlock);
     for (const w of workers) w.stop();
-    const [all, one, unthreaded] = blocks.map(median);
-    return {
-      threaded: { threads, stepMs: all, stepOneThreadMs: one, stepUnthreadedMs: unthreaded, speedup: median(ratios) },
-      threadedMissing: null,
-    };
+    return { threaded: { threads, step, build }, threadedMissing: null };
   } catch (error: unknown) {
     return {
       threaded: null,
@@ -135,16 +150,19 @@ async function run(): Promise<BenchReport> {
   geometry.setAttribute('position', new BufferAttribute(bench.positions(), 3));
   geometry.setIndex(new BufferAttribute(bench.indices(), 1));
   const index = geometry.index!.array.slice();
+  const buildBvh = () => {
+    // The BVH reorders the index in place: each build starts from the mesh's own order.
+    geometry.index!.array.set(index);
+    new MeshBVH(geometry);
+  };
   const [build, bvh] = inTurns(['octree/build 130k triangles', 'three-mesh-bvh/build 130k triangles'], 2, 12, [
     () => bench.buildTree(),
-    () => {
-      // The BVH reorders the index in place: each build starts from the mesh's own order.
-      geometry.index!.array.set(index);
-      new MeshBVH(geometry);
-    },
+    buildBvh,
   ]);
+  // A block of the BVH's is one build.
+  const bvhBlock = async () => [inTurns(['bvh'], 0, 1, [buildBvh])[0].medianMs];
   const figures = JSON.parse(bench.figures());
-  return { results: [build, bvh], ...figures, ...(await threadedStep(bench)) };
+  return { results: [build, bvh], ...figures, ...(await threaded(bench, bvhBlock)) };
 }
 
 /** One block of the work named `work` (`octofield::bench::Work`): its pieces' milliseconds.

@@ -1,17 +1,20 @@
-// The benchmark's step in the threaded module (web/pkg-threads/), in a worker as the app runs it
-// (engine/worker.ts): one worker per pool size, so that the step on every core and the step on
-// one thread of the same module are timed in turns (bench.ts). Each answers a `step` with a
-// block of the core's benchmark work (`octofield::bench`, `Work::Step`): the steps of a running
-// world, back to back, as the single-threaded page and the native side time them.
+// The benchmark's step and build in the threaded module (web/pkg-threads/), in a worker as the app
+// runs them (engine/worker.ts): one worker per pool size, so that the work on every core and on
+// one thread of the same module is timed in turns (bench.ts). Each answers a `time` with a block
+// of the core's benchmark work (`octofield::bench`: `Work::Step`, the steps of a running world
+// back to back, or `Work::Build`, the terrain's tree), as the single-threaded page and the native
+// side time them.
 import type * as Wasm from '../../pkg/octofield.js';
 import { reasonOf } from '../engine/reason';
 
 type ThreadedModule = typeof Wasm & { initThreadPool(threads: number): Promise<void> };
 
-/** What the page asks: start on `threads` threads, then time one block of steps at a time. */
-export type BenchRequest = { kind: 'start'; threads: number } | { kind: 'step' };
-/** What the worker answers: started, the times of a block's steps, or why it could not. */
-export type BenchAnswer = { kind: 'started' } | { kind: 'stepped'; ms: number[] } | { kind: 'failed'; message: string };
+/** The work a block times in the threaded module. */
+export type ThreadedWork = 'step' | 'build';
+/** What the page asks: start on `threads` threads, then time one block of `work` at a time. */
+export type BenchRequest = { kind: 'start'; threads: number } | { kind: 'time'; work: ThreadedWork };
+/** What the worker answers: started, the times of a block's pieces, or why it could not. */
+export type BenchAnswer = { kind: 'started' } | { kind: 'timed'; ms: number[] } | { kind: 'failed'; message: string };
 
 const glue = import.meta.glob<ThreadedModule>('../../pkg-threads/octofield.js')['../../pkg-threads/octofield.js'];
 
@@ -45,7 +48,7 @@ scope.onmessage = (event) => {
     return;
   }
   try {
-    scope.postMessage({ kind: 'stepped', ms: Array.from(bench.time('step', () => performance.now())) });
+    scope.postMessage({ kind: 'timed', ms: Array.from(bench.time(request.work, () => performance.now())) });
   } catch (error: unknown) {
     scope.postMessage({ kind: 'failed', message: reasonOf(error) });
   }
