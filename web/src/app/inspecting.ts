@@ -65,6 +65,18 @@ export class Inspecting {
       level: () => this.draw(),
       closer: () => this.goCloser(),
     });
+    // The labels keep clear of one another, of the view's edges, and of what lies over the
+    // view: this card and the HUD's.
+    const canvas = s.renderer.domElement;
+    s.beforeDraw.add(() => {
+      if (!this.card.isOpen) return;
+      const view = canvas.getBoundingClientRect();
+      const over = [this.card.element, ...stage.querySelectorAll('.hud > *')].map((e) => e.getBoundingClientRect());
+      const covered = over
+        .filter((r) => r.width > 0 && r.height > 0)
+        .map((r) => ({ left: r.left - view.left, top: r.top - view.top, right: r.right - view.left, bottom: r.bottom - view.top }));
+      this.view.layout(s.camera, view.width, view.height, covered);
+    });
   }
 
   get active(): boolean {

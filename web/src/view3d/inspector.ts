@@ -63,11 +63,55 @@ export interface InspectorReport {
   hits: { name: string; samples: number; leaves: number; depth: number }[];
   /** Cells of the build level drawn (the depth scrubber), and their labels. */
   level: { depth: number; cells: number; labels: string[] } | null;
+  /** Every label as the last frame placed it: its text, its point in the world, its size on
+   * screen (pixels) and the sprite's `center` there (0 to 1 across it: where the point is). */
+  labels: { text: string; at: V3; width: number; height: number; center: [number, number] }[];
+}
+
+/** A rectangle of the view, in pixels from its top left corner. */
+export interface ScreenRect {
+  left: number;
+  top: number;
+  right: number;
+  bottom: number;
+}
+
+/** What a label is, for placing it on screen: its sprite, where it prefers to sit against its
+ * point (the sprite's `center`), its size on screen, and its rank (lower ranks are placed
+ * first, and others make way for them). */
+interface Label {
+  text: string;
+  sprite: THREE.Sprite;
+  prefer: [number, number];
+  width: number;
+  height: number;
+  rank: number;
+}
+
+/** The ranks of labels: the sum first, then the forces it adds up, the leaf and its parent,
+ * the released particle's path, and the build level's cells. */
+const RANK = { resultant: 0, force: 1, leaf: 2, parent: 3, path: 4, level: 5 };
+
+/** The places a label may take against its point, tried in turn: as it prefers, on the other
+ * side of its point, or slid into the view, then a row lower or higher, and so on (in label
+ * heights). */
+const ROWS = [0, 1.2, -1.2, 2.4, -2.4, 3.6, -3.6];
+
+/** The area of `a` that lies over `b`. */
+function overlap(a: ScreenRect, b: ScreenRect): number {
+  const w = Math.min(a.right, b.right) - Math.max(a.left, b.left);
+  const h = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
+  return w > 0 && h > 0 ? w * h : 0;
+}
+
+/** Where a label `width` x `height` lies with `center` against its point at `x`, `y`. */
+function rectOf(x: number, y: number, width: number, height: number, [cx, cy]: [number, number]): ScreenRect {
+  return { left: x - cx * width, right: x + (1 - cx) * width, top: y - (1 - cy) * height, bottom: y + cy * height };
 }
 
 /** A report of nothing drawn yet at `at`, which the drawing fills in as it goes. */
 function emptyReport(kind: InspectorReport['kind'], at: V3): InspectorReport {
-  return { kind, at, leaves: [], parents: [], highlighted: [], arrows: [], path: 0, hits: [], level: null };
+  return { kind, at, leaves: [], parents: [], highlighted: [], arrows: [], path: 0, hits: [], level: null, labels: [] };
 }
 
 /** A dot on the released particle's path every this many steps (half a second at 1/60 s). */
@@ -127,6 +171,8 @@ const length3 = (v: V3) => Math.hypot(v[0], v[1], v[2]);
 export class InspectorView {
   readonly group = new THREE.Group();
   private report: InspectorReport | null = null;
+  private labels: Label[] = [];
+  private readonly projected = new THREE.Vector3();
 
   /** `pixel`: the height of a pixel in world units at distance 1 from the camera, for labels
    * that keep their size on screen. */
@@ -150,7 +196,46 @@ export class InspectorView {
       material?.dispose?.();
     });
     this.group.clear();
+    this.labels = [];
     this.report = null;
+  }
+
+  /** Places every label where it is on screen, in the view's `width` x `height` pixels seen
+   * by `camera`: in rank order, each where it prefers if that is in the view and clear of the
+   * labels placed before it and of `covered` (what lies over the view: the inspector's card,
+   * the HUD), else in the first of its other places (`ROWS`) that is, else where least of it is
+   * hidden or off the view. Without it the labels of nearby points were drawn over one another,
+   * past the view's edge and under the card, most of all on a phone. */
+  layout(camera: THREE.Camera, width: number, height: number, covered: ScreenRect[]): void {
+    if (this.labels.length === 0) return;
+    const view: ScreenRect = { left: 0, top: 0, right: width, bottom: height };
+    const taken = [...covered];
+    const shown: InspectorReport['labels'] = [];
+    for (const l of [...this.labels].sort((a, b) => a.rank - b.rank)) {
+      const p = l.sprite.getWorldPosition(this.projected);
+      const at = p.toArray();
+      p.project(camera);
+      if (Math.abs(p.z) > 1) continue;
+      const [x, y] = [((p.x + 1) / 2) * width, ((1 - p.y) / 2) * height];
+      const [cx, cy] = l.prefer;
+      let best: { center: [number, number]; rect: ScreenRect; hidden: number } | null = null;
+      // Slid along its row into the view, where it is wider than either side of its point.
+      const slid = Math.min(Math.max(cx, 1 - (width - x) / l.width), x / l.width);
+      for (const row of ROWS) {
+        for (const side of [cx, 1 - cx, slid]) {
+          const center: [number, number] = [side, cy + row];
+          const rect = rectOf(x, y, l.width, l.height, center);
+          const hidden = l.width * l.height - overlap(rect, view) + taken.reduce((sum, t) => sum + overlap(rect, t), 0);
+          if (!best || hidden < best.hidden) best = { center, rect, hidden };
+          if (hidden === 0) break;
+        }
+        if (best!.hidden === 0) break;
+      }
+      l.sprite.center.set(...best!.center);
+      taken.push(best!.rect);
+      shown.push({ text: l.text, at, width: l.width, height: l.height, center: best!.center });
+    }
+    if (this.report) this.report.labels = shown;
   }
 
   /** Draws an explanation of a point; `level` is the depth of the build to show around it
@@ -165,19 +250,21 @@ export class InspectorView {
       frame.add(cellEdges(t.leaf, INSPECTOR_COLORS.leaf), cellFaces(t.leaf, INSPECTOR_COLORS.leaf));
       report.leaves.push({ name: t.name, ...this.worldBox(frame, t.leaf), depth: t.leaf.depth, surface: t.leaf.surface });
       const corner: V3 = [t.leaf.min[0] + t.leaf.size, t.leaf.min[1], t.leaf.min[2] + t.leaf.size];
+      // Below the box's corner, out of the way of the arrows that start in it.
       const leafLabel = this.label(
         `${t.name}'s leaf: depth ${t.leaf.depth}, ${t.leaf.count} of N = ${t.max_per_leaf}, ${t.leaf.surface ? 'surface' : 'empty'}`,
         INSPECTOR_COLORS.leaf,
         corner,
+        RANK.leaf,
+        14,
+        [-0.05, 1.2],
       );
-      // Below the box's corner, out of the way of the arrows that start in it.
-      leafLabel.center.set(-0.05, 1.2);
       frame.add(leafLabel);
       if (t.parent) {
         frame.add(cellEdges(t.parent, INSPECTOR_COLORS.parent));
         report.parents.push({ name: t.name, ...this.worldBox(frame, t.parent) });
         const top: V3 = [t.parent.min[0], t.parent.min[1] + t.parent.size, t.parent.min[2]];
-        frame.add(this.label(`parent: depth ${t.parent.depth}, ${t.parent.count} pieces`, INSPECTOR_COLORS.parent, top));
+        frame.add(this.label(`parent: depth ${t.parent.depth}, ${t.parent.count} pieces`, INSPECTOR_COLORS.parent, top, RANK.parent));
       }
       if (level > 0 && t.levels.length > 0) {
         const shown = t.levels[Math.min(level, t.levels.length) - 1];
@@ -186,7 +273,13 @@ export class InspectorView {
           frame.add(cellEdges(c, INSPECTOR_COLORS.level[kind], 0.7));
           const text = `${c.count}/${t.max_per_leaf}${c.leaf ? '' : ' split'}`;
           frame.add(
-            this.label(text, INSPECTOR_COLORS.level[kind], [c.min[0] + c.size / 2, c.min[1] + c.size / 2, c.min[2] + c.size / 2], 13),
+            this.label(
+              text,
+              INSPECTOR_COLORS.level[kind],
+              [c.min[0] + c.size / 2, c.min[1] + c.size / 2, c.min[2] + c.size / 2],
+              RANK.level,
+              13,
+            ),
           );
           labels.push(text);
           cells++;
@@ -213,9 +306,7 @@ export class InspectorView {
         onTop(new THREE.Points(d, new THREE.PointsMaterial({ color: INSPECTOR_COLORS.path, size: 5, sizeAttenuation: false }))),
       );
       const end = i.path[i.path.length - 1];
-      const label = this.label('path after 4 s', INSPECTOR_COLORS.path, end, 13);
-      label.center.set(1.05, 1.1);
-      this.group.add(label);
+      this.group.add(this.label('path after 4 s', INSPECTOR_COLORS.path, end, RANK.path, 13, [1.05, 1.1]));
     }
     report.path = i.path.length;
     this.report = report;
@@ -281,11 +372,10 @@ export class InspectorView {
     const arrow = new THREE.ArrowHelper(dir, new THREE.Vector3(...from), length, color, head, head * (bold ? 0.6 : 0.45));
     this.group.add(onTop(arrow));
     const tip = new THREE.Vector3(...from).addScaledVector(dir, length);
-    const label = this.label(`${what} ${fmt(magnitude)}`, color, tip.toArray(), 13);
     // The sum's label to the left of its tip, the others' to the right: the two longest arrows
     // often point nearly the same way.
-    if (bold) label.center.set(1.05, -0.2);
-    this.group.add(label);
+    const [rank, prefer]: [number, [number, number]] = bold ? [RANK.resultant, [1.05, -0.2]] : [RANK.force, [-0.05, -0.2]];
+    this.group.add(this.label(`${what} ${fmt(magnitude)}`, color, tip.toArray(), rank, 13, prefer));
   }
 
   /** A small cross where the point is. */
@@ -302,7 +392,7 @@ export class InspectorView {
 
   /** Text at a point, the same size on screen however far away (`px` pixels tall), dark on a
    * light card so that it reads over terrain and sky alike. */
-  private label(text: string, color: number, at: V3, px = 14): THREE.Sprite {
+  private label(text: string, color: number, at: V3, rank: number, px = 14, prefer: [number, number] = [-0.05, -0.2]): THREE.Sprite {
     const ratio = 2;
     const canvas = document.createElement('canvas');
     const ctx = canvas.getContext('2d')!;
@@ -322,9 +412,9 @@ export class InspectorView {
     const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, sizeAttenuation: false }));
     const h = (canvas.height / ratio) * this.pixel();
     sprite.scale.set((h * canvas.width) / canvas.height, h, 1);
-    // Beside the point, not over it.
-    sprite.center.set(-0.05, -0.2);
+    sprite.center.set(...prefer);
     sprite.position.set(...at);
+    this.labels.push({ text, sprite, prefer, width: canvas.width / ratio, height: canvas.height / ratio, rank });
     return onTop(sprite);
   }
 }

@@ -46,6 +46,9 @@ export class Stage {
   /** Whether the picture is out of date: a paused or held scene whose camera stays still is
    * not drawn again, so an idle page (or a docs page of embeds) costs next to nothing. */
   private changed = true;
+  /** Called before a frame is drawn, the camera placed: what is laid out on screen (the
+   * inspector's labels). */
+  readonly beforeDraw = new Set<() => void>();
 
   constructor(readonly container: HTMLElement) {
     // Transparent: the sky behind it is the page's (sky.ts).
@@ -272,6 +275,7 @@ export class Stage {
     if (this.controls.update()) this.changed = true;
     if (!this.changed) return;
     this.changed = false;
+    for (const lay of this.beforeDraw) lay();
     this.renderer.render(this.scene, this.camera);
   }
 }
