@@ -63,7 +63,7 @@ export interface InspectorReport {
   hits: { name: string; samples: number; leaves: number; depth: number }[];
   /** Cells of the build level drawn (the depth scrubber), and their labels. */
   level: { depth: number; cells: number; labels: string[] } | null;
-  /** Every label as the last frame placed it: its text, its point in the world, its size on
+  /** Every label in sight as the last frame placed it: its text, its point in the world, its size on
    * screen (pixels) and the sprite's `center` there (0 to 1 across it: where the point is). */
   labels: { text: string; at: V3; width: number; height: number; center: [number, number] }[];
 }
@@ -92,9 +92,9 @@ interface Label {
  * the released particle's path, and the build level's cells. */
 const RANK = { resultant: 0, force: 1, leaf: 2, parent: 3, path: 4, level: 5 };
 
-/** The places a label may take against its point, tried in turn: as it prefers, on the other
- * side of its point, or slid into the view, then a row lower or higher, and so on (in label
- * heights). */
+/** The rows a label may take against its point, tried in turn: its own, then a row lower or
+ * higher, and so on (in label heights); in each, the side of its point it prefers, the other,
+ * or either slid into the view. */
 const ROWS = [0, 1.2, -1.2, 2.4, -2.4, 3.6, -3.6];
 
 /** The area of `a` that lies over `b`. */
@@ -204,7 +204,7 @@ export class InspectorView {
    * by `camera`: in rank order, each where it prefers if that is in the view and clear of the
    * labels placed before it and of `covered` (what lies over the view: the inspector's card,
    * the HUD), else in the first of its other places (`ROWS`) that is, else where least of it is
-   * hidden or off the view. Without it the labels of nearby points were drawn over one another,
+   * hidden or off the view; and none whose point is out of the view. Without it the labels of nearby points were drawn over one another,
    * past the view's edge and under the card, most of all on a phone. */
   layout(camera: THREE.Camera, width: number, height: number, covered: ScreenRect[]): void {
     if (this.labels.length === 0) return;
@@ -215,14 +215,17 @@ export class InspectorView {
       const p = l.sprite.getWorldPosition(this.projected);
       const at = p.toArray();
       p.project(camera);
-      if (Math.abs(p.z) > 1) continue;
       const [x, y] = [((p.x + 1) / 2) * width, ((1 - p.y) / 2) * height];
+      // A label whose point is out of sight would name nothing in the picture.
+      l.sprite.visible = Math.abs(p.z) <= 1 && x >= 0 && x <= width && y >= 0 && y <= height;
+      if (!l.sprite.visible) continue;
       const [cx, cy] = l.prefer;
+      // Either side of its point, or that side slid along its row into the view.
+      const into = (side: number) => Math.min(Math.max(side, 1 - (width - x) / l.width), x / l.width);
+      const sides = [cx, 1 - cx, into(cx), into(1 - cx)];
       let best: { center: [number, number]; rect: ScreenRect; hidden: number } | null = null;
-      // Slid along its row into the view, where it is wider than either side of its point.
-      const slid = Math.min(Math.max(cx, 1 - (width - x) / l.width), x / l.width);
       for (const row of ROWS) {
-        for (const side of [cx, 1 - cx, slid]) {
+        for (const side of sides) {
           const center: [number, number] = [side, cy + row];
           const rect = rectOf(x, y, l.width, l.height, center);
           const hidden = l.width * l.height - overlap(rect, view) + taken.reduce((sum, t) => sum + overlap(rect, t), 0);

@@ -275,7 +275,11 @@ export class Stage {
     if (this.controls.update()) this.changed = true;
     if (!this.changed) return;
     this.changed = false;
-    for (const lay of this.beforeDraw) lay();
+    if (this.beforeDraw.size > 0) {
+      // Where the camera is now, not at the last frame: the renderer updates it only as it draws.
+      this.updateMatrices();
+      for (const lay of this.beforeDraw) lay();
+    }
     this.renderer.render(this.scene, this.camera);
   }
 }
