@@ -167,40 +167,52 @@ for (const viewport of VIEWPORTS) {
       const at = (await page.evaluate((p) => window.octofield.project(p), target))!;
       await (viewport.touch ? page.touchscreen.tap(at[0], at[1]) : page.mouse.click(at[0], at[1]));
       await expect.poll(async () => (await page.evaluate(() => window.octofield.inspector()))?.labels.length ?? 0).toBeGreaterThan(3);
-      await page.waitForTimeout(300);
-      const labels = (await page.evaluate(() => window.octofield.inspector()))!.labels;
-      // Each label's box on the page, from where its point projects and where the sprite sits
-      // against it (its centre's place, across its size).
-      const rects = [];
-      for (const l of labels) {
-        const [x, y] = (await page.evaluate((p) => window.octofield.project(p), l.at))!;
-        const [cx, cy] = l.center;
-        rects.push({
-          text: l.text,
-          left: x - cx * l.width,
-          right: x + (1 - cx) * l.width,
-          top: y - (1 - cy) * l.height,
-          bottom: y + cy * l.height,
-        });
-      }
-      const view = (await page.locator('.viewport canvas').boundingBox())!;
-      const over = await page.locator('.inspect-card, .hud > :visible').evaluateAll((elements) =>
-        elements.map((e) => {
-          const r = e.getBoundingClientRect();
-          return { text: e.className, left: r.left, right: r.right, top: r.top, bottom: r.bottom };
-        }),
-      );
-      type Box = { text: string; left: number; right: number; top: number; bottom: number };
-      const apart = (a: Box, b: Box) =>
-        a.right <= b.left + 0.5 || b.right <= a.left + 0.5 || a.bottom <= b.top + 0.5 || b.bottom <= a.top + 0.5;
-      for (const [i, r] of rects.entries()) {
-        expect(r.left, `${r.text} within the view`).toBeGreaterThanOrEqual(view.x - 0.5);
-        expect(r.right, `${r.text} within the view`).toBeLessThanOrEqual(view.x + view.width + 0.5);
-        expect(r.top, `${r.text} within the view`).toBeGreaterThanOrEqual(view.y - 0.5);
-        expect(r.bottom, `${r.text} within the view`).toBeLessThanOrEqual(view.y + view.height + 0.5);
-        for (const o of over) expect(apart(r, o), `${r.text} under ${o.text}`).toBe(true);
-        for (const other of rects.slice(i + 1)) expect(apart(r, other), `${r.text} over ${other.text}`).toBe(true);
-      }
+      /** Every label in the view and clear of the others and of the cards over the view. */
+      const check = async (when: string) => {
+        await page.waitForTimeout(300);
+        const labels = (await page.evaluate(() => window.octofield.inspector()))!.labels;
+        // Each label's box on the page, from where its point projects and where the sprite sits
+        // against it (its centre's place, across its size).
+        const rects = [];
+        for (const l of labels) {
+          const [x, y] = (await page.evaluate((p) => window.octofield.project(p), l.at))!;
+          const [cx, cy] = l.center;
+          rects.push({
+            text: l.text,
+            left: x - cx * l.width,
+            right: x + (1 - cx) * l.width,
+            top: y - (1 - cy) * l.height,
+            bottom: y + cy * l.height,
+          });
+        }
+        const view = (await page.locator('.viewport canvas').boundingBox())!;
+        const over = await page.locator('.inspect-card, .hud > :visible').evaluateAll((elements) =>
+          elements.map((e) => {
+            const r = e.getBoundingClientRect();
+            return { text: e.className, left: r.left, right: r.right, top: r.top, bottom: r.bottom };
+          }),
+        );
+        type Box = { text: string; left: number; right: number; top: number; bottom: number };
+        const apart = (a: Box, b: Box) =>
+          a.right <= b.left + 0.5 || b.right <= a.left + 0.5 || a.bottom <= b.top + 0.5 || b.bottom <= a.top + 0.5;
+        for (const [i, r] of rects.entries()) {
+          expect(r.left, `${r.text} within the view, ${when}`).toBeGreaterThanOrEqual(view.x - 0.5);
+          expect(r.right, `${r.text} within the view, ${when}`).toBeLessThanOrEqual(view.x + view.width + 0.5);
+          expect(r.top, `${r.text} within the view, ${when}`).toBeGreaterThanOrEqual(view.y - 0.5);
+          expect(r.bottom, `${r.text} within the view, ${when}`).toBeLessThanOrEqual(view.y + view.height + 0.5);
+          for (const o of over) expect(apart(r, o), `${r.text} under ${o.text}, ${when}`).toBe(true);
+          for (const other of rects.slice(i + 1)) expect(apart(r, other), `${r.text} over ${other.text}, ${when}`).toBe(true);
+        }
+      };
+      await check('inspected');
+      const shown = (await page.evaluate(() => window.octofield.inspector()))!.labels.map((l) => l.text);
+      expect(
+        shown.some((text) => text.startsWith('resultant')),
+        `the sum's label among ${shown.join(', ')}`,
+      ).toBe(true);
+      // A HUD card opened over the view: the labels make way for it.
+      await press(page.locator('.hud summary', { hasText: /^Statistics/ }));
+      await check('with Statistics open');
       keepScreenshot(`inspector-labels-${viewport.name}`, await page.screenshot());
     });
 

@@ -77,6 +77,9 @@ export class Inspecting {
         .map((r) => ({ left: r.left - view.left, top: r.top - view.top, right: r.right - view.left, bottom: r.bottom - view.top }));
       this.view.layout(s.camera, view.width, view.height, covered);
     });
+    // A HUD card opened or closed over the view moves what the labels keep clear of (`toggle`
+    // does not bubble: caught on its way down).
+    stage.addEventListener('toggle', () => s.invalidate(), true);
   }
 
   get active(): boolean {

@@ -95,7 +95,7 @@ const RANK = { resultant: 0, force: 1, leaf: 2, parent: 3, path: 4, level: 5 };
 /** The rows a label may take against its point, tried in turn: its own, then a row lower or
  * higher, and so on (in label heights); in each, the side of its point it prefers, the other,
  * or either slid into the view. */
-const ROWS = [0, 1.2, -1.2, 2.4, -2.4, 3.6, -3.6];
+const ROWS = [0, 1.2, -1.2, 2.4, -2.4, 3.6, -3.6, 4.8, -4.8, 6, -6];
 
 /** The area of `a` that lies over `b`. */
 function overlap(a: ScreenRect, b: ScreenRect): number {
@@ -203,12 +203,11 @@ export class InspectorView {
   /** Places every label where it is on screen, in the view's `width` x `height` pixels seen
    * by `camera`: in rank order, each where it prefers if that is in the view and clear of the
    * labels placed before it and of `covered` (what lies over the view: the inspector's card,
-   * the HUD), else in the first of its other places (`ROWS`) that is, else where least of it is
-   * hidden or off the view; and none whose point is out of the view. Without it the labels of nearby points were drawn over one another,
-   * past the view's edge and under the card, most of all on a phone. */
+   * the HUD), else in the first of its other places (`ROWS`) that is; none with no such place,
+   * and none whose point is out of the view. Without it the labels of nearby points were drawn
+   * over one another, past the view's edge and under the card, most of all on a phone. */
   layout(camera: THREE.Camera, width: number, height: number, covered: ScreenRect[]): void {
     if (this.labels.length === 0) return;
-    const view: ScreenRect = { left: 0, top: 0, right: width, bottom: height };
     const taken = [...covered];
     const shown: InspectorReport['labels'] = [];
     for (const l of [...this.labels].sort((a, b) => a.rank - b.rank)) {
@@ -223,20 +222,18 @@ export class InspectorView {
       // Either side of its point, or that side slid along its row into the view.
       const into = (side: number) => Math.min(Math.max(side, 1 - (width - x) / l.width), x / l.width);
       const sides = [cx, 1 - cx, into(cx), into(1 - cx)];
-      let best: { center: [number, number]; rect: ScreenRect; hidden: number } | null = null;
-      for (const row of ROWS) {
-        for (const side of sides) {
-          const center: [number, number] = [side, cy + row];
-          const rect = rectOf(x, y, l.width, l.height, center);
-          const hidden = l.width * l.height - overlap(rect, view) + taken.reduce((sum, t) => sum + overlap(rect, t), 0);
-          if (!best || hidden < best.hidden) best = { center, rect, hidden };
-          if (hidden === 0) break;
-        }
-        if (best!.hidden === 0) break;
-      }
-      l.sprite.center.set(...best!.center);
-      taken.push(best!.rect);
-      shown.push({ text: l.text, at, width: l.width, height: l.height, center: best!.center });
+      const places = ROWS.flatMap((row) => sides.map((side): [number, number] => [side, cy + row]));
+      const free = places
+        .map((center) => ({ center, rect: rectOf(x, y, l.width, l.height, center) }))
+        .find(
+          ({ rect: r }) => r.left >= 0 && r.right <= width && r.top >= 0 && r.bottom <= height && taken.every((t) => overlap(r, t) === 0),
+        );
+      // One with no place clear of the others is not drawn over them (the card has its number).
+      l.sprite.visible = free !== undefined;
+      if (!free) continue;
+      l.sprite.center.set(...free.center);
+      taken.push(free.rect);
+      shown.push({ text: l.text, at, width: l.width, height: l.height, center: free.center });
     }
     if (this.report) this.report.labels = shown;
   }
