@@ -160,7 +160,11 @@ async function run(): Promise<BenchReport> {
     buildBvh,
   ]);
   // A block of the BVH's is one build.
-  const bvhBlock = async () => [inTurns(['bvh'], 0, 1, [buildBvh])[0].medianMs];
+  const bvhBlock = async () => {
+    const start = performance.now();
+    buildBvh();
+    return [performance.now() - start];
+  };
   const figures = JSON.parse(bench.figures());
   return { results: [build, bvh], ...figures, ...(await threaded(bench, bvhBlock)) };
 }
