@@ -63,6 +63,36 @@ test('on a phone a finger beside a vertex, not on its few pixels, drags it', asy
   await context.close();
 });
 
+test('double-clicking a vertex removes it, as the hint says, and so does a double tap on a phone', async ({ page, browser }) => {
+  await openFigure(page);
+  await expect(page.getByText(/double-click a vertex/)).toBeVisible();
+  const count = async (p: Page) => (await p.evaluate(() => window.octofieldFigure.state().vertices)).length / 2;
+  expect(await count(page)).toBe(64);
+  const at = async (p: Page) => {
+    const box = (await p.locator('[data-vertex="16"]').boundingBox())!;
+    return [box.x + box.width / 2, box.y + box.height / 2] as const;
+  };
+  const [x, y] = await at(page);
+  await page.mouse.dblclick(x, y);
+  await expect.poll(() => count(page)).toBe(63);
+  // Two presses far apart in time are two drags, not a double click.
+  const [x2, y2] = await at(page);
+  await page.mouse.click(x2, y2);
+  await page.waitForTimeout(800);
+  await page.mouse.click(x2, y2);
+  await page.waitForTimeout(300);
+  expect(await count(page)).toBe(63);
+
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const tapping = await phone.newPage();
+  await openFigure(tapping);
+  const [tx, ty] = await at(tapping);
+  await tapping.touchscreen.tap(tx, ty);
+  await tapping.touchscreen.tap(tx, ty);
+  await expect.poll(() => count(tapping)).toBe(63);
+  await phone.close();
+});
+
 test('N moves the leaf count the way the N-objects rule says', async ({ page }) => {
   await openFigure(page);
   const at6 = await leaves(page);

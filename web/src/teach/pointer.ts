@@ -1,5 +1,5 @@
 // The figure under the pointer: drag a vertex or the probe, click an edge to add a vertex and
-// drag it, double-click a vertex to remove it, draw a new shape, and point at an empty leaf to
+// drag it, double-click (or double-tap) a vertex to remove it, draw a new shape, and point at an empty leaf to
 // see its parent (Figure 3).
 import type { Cell } from './figure';
 import { message, type FigurePage } from './figure-page';
@@ -38,11 +38,17 @@ function nearestVertex(page: FigurePage, p: { x: number; y: number }, tolerance:
  * covers some 40 px, where a vertex is drawn a few pixels wide (4.7 px on a 390 px phone). */
 const REACH_PX = { mouse: 6, touch: 20 };
 
+/** Two presses on one vertex within this many milliseconds remove it: a double click, or a
+ * double tap. Counted here, since the browser's `dblclick` never came: letting go of the first
+ * press draws the figure again, and the vertex pressed is another element by the second. */
+const DOUBLE_PRESS_MS = 500;
+
 export function wirePointer(page: FigurePage): void {
   const box = page.figureBox;
   // A dragged vertex keeps the square it started in, so the drawing does not rescale under the
   // pointer; the square is fitted to the shape again when it is let go.
   let dragging: { kind: 'vertex'; index: number; square: Cell } | { kind: 'probe' } | { kind: 'draw'; points: number[] } | null = null;
+  let lastPress: { vertex: number; at: number } | null = null;
   box.addEventListener('pointerdown', (e) => {
     const target = e.target as SVGElement;
     const p = page.toFigure(e);
@@ -53,6 +59,13 @@ export function wirePointer(page: FigurePage): void {
         : target.classList.contains('probe')
           ? null
           : nearestVertex(page, p, reach);
+    const again = vertex !== null && lastPress?.vertex === vertex && e.timeStamp - lastPress.at < DOUBLE_PRESS_MS;
+    lastPress = vertex !== null && !again ? { vertex, at: e.timeStamp } : null;
+    if (again && page.mode === 'edit') {
+      page.removeVertex(vertex);
+      e.preventDefault();
+      return;
+    }
     if (vertex !== null && page.mode === 'edit') {
       dragging = { kind: 'vertex', index: vertex, square: page.model.volume };
     } else if (target.classList.contains('probe')) {
@@ -100,8 +113,4 @@ export function wirePointer(page: FigurePage): void {
   };
   box.addEventListener('pointerup', end);
   box.addEventListener('pointercancel', end);
-  box.addEventListener('dblclick', (e) => {
-    const vertex = (e.target as SVGElement).dataset.vertex;
-    if (vertex !== undefined) page.removeVertex(Number(vertex));
-  });
 }
