@@ -512,6 +512,44 @@ test('a dragged vertex stays under the pointer, and the square is fitted to the 
   expect(width).toBeGreaterThan(Number(before!.split(' ')[2]));
 });
 
+test('at the depth limit the step-through says why cells that hold more than N stay leaves, and each note fits its cell', async ({
+  page,
+}) => {
+  await openFigure(page);
+  const depth = page.getByLabel('Max depth');
+  await depth.fill('2');
+  await depth.press('Enter');
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.depth())).toBe(2);
+  const next = page.getByRole('button', { name: 'Level ▶' });
+  await next.click();
+  await next.click();
+  // Figure 1's 64 segments in the root's four quadrants: each holds more than 6.
+  const notes = page.locator('text.note');
+  await expect(notes).toHaveCount(4);
+  const counts = await page
+    .locator('rect.node[data-node-depth="2"]')
+    .evaluateAll((r) => r.map((e) => Number(e.getAttribute('data-count'))));
+  const over = counts.filter((c) => c > 6).length;
+  expect(over).toBeGreaterThan(0);
+  await expect(page.locator('#level-text')).toHaveText(
+    `Level 2 of 2: no cell split, as this is the depth limit (Max depth 2): ${over} cells held more than N = 6 segments and stay leaves.`,
+  );
+  // Every note inside its own cell, none running into the next.
+  const cells = await page.locator('rect.node[data-node-depth="2"]').evaluateAll((r) => r.map((e) => e.getBoundingClientRect().toJSON()));
+  for (const note of await notes.evaluateAll((t) => t.map((e) => e.getBoundingClientRect().toJSON()))) {
+    const home = cells.find(
+      (c) =>
+        note.x + note.width / 2 >= c.x &&
+        note.x + note.width / 2 <= c.x + c.width &&
+        note.y + note.height / 2 >= c.y &&
+        note.y + note.height / 2 <= c.y + c.height,
+    );
+    expect(home, 'the note lies in a cell').toBeDefined();
+    expect(note.x).toBeGreaterThanOrEqual(home!.x);
+    expect(note.x + note.width).toBeLessThanOrEqual(home!.x + home!.width);
+  }
+});
+
 test('the figure stays in view while stepping through the build', async ({ page }) => {
   await openFigure(page);
   const next = page.getByRole('button', { name: 'Level ▶' });

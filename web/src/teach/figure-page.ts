@@ -109,14 +109,19 @@ export class FigurePage {
     const level = view.level;
     // At the first level there is none before it.
     $('#level-prev').setAttribute('aria-disabled', String(level === 1));
-    const split = level === null ? 0 : model.nodes.filter((n) => n.depth === level && !n.leaf).length;
+    const here = level === null ? [] : model.nodes.filter((n) => n.depth === level);
+    const split = here.filter((n) => !n.leaf).length;
+    // Cells left whole though they held more than N: the depth limit stopped them.
+    const overfull = here.filter((n) => n.leaf && n.count > state.params.max_per_leaf).length;
     const n = `N = ${state.params.max_per_leaf} segments`;
     $('#level-text').textContent =
       level === null
         ? 'Showing the finished tree.'
-        : split === 0
-          ? `Level ${level} of ${model.depth}: no cell split, as none held more than ${n}.`
-          : `Level ${level} of ${model.depth}: ${counted(split, 'cell')} split, as ${split === 1 ? 'it' : 'each'} held more than ${n}.`;
+        : split > 0
+          ? `Level ${level} of ${model.depth}: ${counted(split, 'cell')} split, as ${split === 1 ? 'it' : 'each'} held more than ${n}.`
+          : overfull > 0
+            ? `Level ${level} of ${model.depth}: no cell split, as this is the depth limit (Max depth ${state.params.max_depth}): ${counted(overfull, 'cell')} held more than ${n} and ${overfull === 1 ? 'stays a leaf' : 'stay leaves'}.`
+            : `Level ${level} of ${model.depth}: no cell split, as none held more than ${n}.`;
     this.showProbe();
   }
 

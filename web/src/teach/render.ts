@@ -194,9 +194,10 @@ function steps(model: FigureModel, state: FigureState, level: number): string[] 
           : splits
             ? `${node.count} > ${n}: split`
             : node.count > n
-              ? `${node.count} > ${n}, deepest: leaf`
+              ? `${node.count} > ${n}, depth limit: leaf`
               : `${node.count} ≤ ${n}: leaf`;
-      const size = node.size * 0.09;
+      // Small enough to fit its cell: about 0.6 em a character.
+      const size = Math.min(node.size * 0.09, (node.size * 0.9) / (verdict.length * 0.6));
       out.push(
         `<text class="note" x="${f(node.x + node.size / 2)}" y="${Y(node.y + node.size / 2)}" style="font-size:${f(size)}px;stroke-width:${f(size * 0.15)}px">${verdict}</text>`,
       );
