@@ -160,6 +160,11 @@ for (const viewport of VIEWPORTS) {
     test("the inspector's labels stay in the view, clear of one another and of the cards over it", async ({ page }) => {
       await open(page);
       await press(page.getByRole('banner').getByRole('button', { name: 'Inspect', exact: true }));
+      // A finger taps, a mouse clicks.
+      const hint = page.getByRole('region', { name: 'Inspector' }).locator('.hint');
+      await expect(hint).toHaveText(
+        viewport.touch ? /^Tap the terrain, .*; tap a moving object/ : /^Click the terrain, .*; click a moving object/,
+      );
       // The point the camera looks at, where the view's middle meets the terrain: on a phone
       // the sum's label went past the view's left edge, the leaf's past its right, and
       // gravity's under the card; on a desktop the leaf's went under the card.

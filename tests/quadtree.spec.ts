@@ -93,6 +93,23 @@ test('double-clicking a vertex removes it, as the hint says, and so does a doubl
   await phone.close();
 });
 
+test("on a phone every one of the page's controls is a target of 24 px or more", async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await openFigure(page);
+  const small = await page.locator('aside input:visible, aside button:visible, aside select:visible').evaluateAll((controls) =>
+    controls
+      .map((c) => ({
+        name: c.getAttribute('aria-label') ?? c.closest('label')?.textContent?.trim() ?? c.textContent?.trim(),
+        box: c.getBoundingClientRect(),
+      }))
+      .filter(({ box }) => Math.min(box.width, box.height) < 24)
+      .map(({ name, box }) => `${name}: ${box.width.toFixed(0)} x ${box.height.toFixed(0)}`),
+  );
+  expect(small).toEqual([]);
+  await context.close();
+});
+
 test('N moves the leaf count the way the N-objects rule says', async ({ page }) => {
   await openFigure(page);
   const at6 = await leaves(page);

@@ -77,9 +77,11 @@ export class InspectCard {
     e.className = 'inspect-card';
     e.setAttribute('aria-label', 'Inspector');
     e.hidden = true;
+    // A finger taps, a mouse clicks (as the view's own hint says, view-hint.ts).
+    const press = matchMedia('(pointer: coarse)').matches ? 'Tap' : 'Click';
     e.innerHTML = `
       <header><h2>Inspector</h2><button type="button" class="close" aria-label="Close the inspector">Close</button></header>
-      <p class="hint">Click the terrain, an object or the air in the 3D view to see every force there and why; click a moving object to see its hit test as it flies. Or type a point:</p>
+      <p class="hint">${press} the terrain, an object or the air in the 3D view to see every force there and why; ${press.toLowerCase()} a moving object to see its hit test as it flies. Or type a point:</p>
       <form class="typed">
         <label>x <input type="number" step="any" min="${-REACH}" max="${REACH}" required></label>
         <label>y <input type="number" step="any" min="${-REACH}" max="${REACH}" required></label>
