@@ -110,6 +110,25 @@ test("on a phone every one of the page's controls is a target of 24 px or more",
   await context.close();
 });
 
+test("Figure 2's arrows lie wholly in the figure, and its text says which are drawn at their least length", async ({ page }) => {
+  await openFigure(page);
+  await page.getByRole('button', { name: 'Figure 2' }).click();
+  await expect(page.locator('g.arrow')).toHaveCount(await leaves(page));
+  const svg = (await page.locator('#figure svg').boundingBox())!;
+  const outside = await page
+    .locator('g.arrow')
+    .evaluateAll(
+      (arrows, s) =>
+        arrows
+          .map((a) => a.getBoundingClientRect())
+          .filter((r) => r.left < s.x - 0.5 || r.top < s.y - 0.5 || r.right > s.x + s.width + 0.5 || r.bottom > s.y + s.height + 0.5)
+          .length,
+      svg,
+    );
+  expect(outside, 'arrows cut off at the edge of the figure').toBe(0);
+  await expect(page.getByText(/Arrow length shows the strength, down to a least length/)).toBeVisible();
+});
+
 test('N moves the leaf count the way the N-objects rule says', async ({ page }) => {
   await openFigure(page);
   const at6 = await leaves(page);

@@ -17,7 +17,9 @@ const EXPLAIN: Record<PresetName, string> = {
   figure2:
     'Every leaf pushes along the average of the outward normals of the segments in it, made unit length. ' +
     'The push grows with depth, and is ten times stronger in leaves that hold part of the shape (orange), ' +
-    'so that approaching objects are kept off its surface (section 3). Arrow length shows the strength.',
+    'so that approaching objects are kept off its surface (section 3). Arrow length shows the strength, ' +
+    'down to a least length that keeps a weak push’s direction in sight: the empty leaves’ pushes, a tenth ' +
+    'of the shape’s or less, are all drawn that long. The probe reads any leaf’s strength.',
   figure3:
     'A leaf with no segments has no normals to average. It takes the direction its parent would have had: ' +
     'the average normal of all the segments in the parent, outlined in bold, with those segments in red ' +

@@ -78,7 +78,11 @@ export function defaultFocus(model: FigureModel): number | null {
 
 export function render(model: FigureModel, state: FigureState, view: ViewState): string {
   const v = model.volume;
-  const margin = v.size * 0.04;
+  // Room around the square for the arrows of its edge leaves (Figure 2): an arrow reaches 0.85
+  // of the smallest leaf from its leaf's centre (arrows.ts), past a smallest leaf's edge by 0.35
+  // of it, and its head's half width further.
+  const smallest = Math.min(...model.leaves.map((l) => l.size));
+  const margin = Math.max(v.size * 0.04, smallest * 0.45);
   const viewBox = [v.x - margin, -(v.y + v.size) - margin, v.size + 2 * margin, v.size + 2 * margin].map(f).join(' ');
   // A group, not an image: its leaves, vertices and probe can be focused, and an image's parts
   // are not there for assistive technology.
@@ -121,7 +125,6 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
 
   if (state.layers.arrows && !building) {
     // Figure 2: each leaf's force, length in proportion to magnitude (arrows.ts).
-    const smallest = Math.min(...model.leaves.map((l) => l.size));
     const scale = arrowScale(Math.max(...model.leaves.map((l) => l.magnitude)), smallest);
     out.push('<g class="arrows">');
     for (const l of model.leaves) {
