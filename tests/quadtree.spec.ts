@@ -598,6 +598,26 @@ test('the figure stays in view while stepping through the build', async ({ page 
   }
 });
 
+test('on a phone held upright the figure stays in view while stepping through the build', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await openFigure(page);
+  const next = page.getByRole('button', { name: 'Level ▶' });
+  for (let level = 1; level <= 4; level++) {
+    // The button is scrolled to, as a finger would, and tapped.
+    await next.tap();
+    await expect(page.locator('#level-text')).toContainText(`Level ${level} of 4`);
+    await expect(page.locator('#level-text')).toBeInViewport();
+    const figure = (await page.locator('#figure').boundingBox())!;
+    expect(figure.y, `at level ${level}`).toBeGreaterThanOrEqual(-1);
+    expect(figure.y + figure.height, `at level ${level}`).toBeLessThanOrEqual(844);
+    // Nothing of it covers the button.
+    const button = (await next.boundingBox())!;
+    expect(button.y, `the button below the figure at level ${level}`).toBeGreaterThanOrEqual(figure.y + figure.height - 1);
+  }
+  await context.close();
+});
+
 test('a link pasted into the open page opens its figure', async ({ page }) => {
   await openFigure(page);
   await page.evaluate(() => ((window as unknown as { samePage: boolean }).samePage = true));
