@@ -618,6 +618,35 @@ test('on a phone held upright the figure stays in view while stepping through th
   await context.close();
 });
 
+test('a vertex moved by the arrow keys moves in a drawing that holds still, as under a drag, and the square is fitted after', async ({
+  page,
+}) => {
+  await openFigure(page);
+  const centre = async (i: number) => {
+    const b = (await page.locator(`[data-vertex="${i}"]`).boundingBox())!;
+    return [b.x + b.width / 2, b.y + b.height / 2];
+  };
+  // The square's width on screen: the leaves' extent.
+  const square = async () => {
+    const xs = await page
+      .locator('rect.leaf')
+      .evaluateAll((r) => r.flatMap((e) => [e.getBoundingClientRect().left, e.getBoundingClientRect().right]));
+    return Math.max(...xs) - Math.min(...xs);
+  };
+  const width = await square();
+  const [x0] = await centre(0);
+  const far = await centre(32);
+  await page.locator('[data-vertex="0"]').focus();
+  for (let k = 0; k < 5; k++) await page.keyboard.press('Shift+ArrowRight');
+  // Five steps of 5 % of the square to the right, the rest of the drawing where it was.
+  const [x1] = await centre(0);
+  expect(x1 - x0).toBeCloseTo(0.25 * width, 0);
+  expect(await centre(32)).toEqual(far);
+  // Once the keys stop, the square is fitted to the shape again, as after a drag.
+  await expect.poll(async () => Math.abs((await square()) - width)).toBeGreaterThan(1);
+  await expect(page.locator('[data-vertex="0"]')).toBeFocused();
+});
+
 test('a link pasted into the open page opens its figure', async ({ page }) => {
   await openFigure(page);
   await page.evaluate(() => ((window as unknown as { samePage: boolean }).samePage = true));
