@@ -1,6 +1,6 @@
 // The figure under the pointer: drag a vertex or the probe, click an edge to add a vertex and
-// drag it, double-click (or double-tap) a vertex to remove it, draw a new shape, and point at an empty leaf to
-// see its parent (Figure 3).
+// drag it, double-click (or double-tap) a vertex to remove it, draw a new shape, and point at an
+// empty leaf to see its parent (Figure 3).
 import type { Cell } from './figure';
 import { message, type FigurePage } from './figure-page';
 
