@@ -110,6 +110,9 @@ test('the camera keeps following its airplane when another is deleted, and stays
   await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Airplane 3 (object 2)' });
   await page.getByRole('button', { name: 'Delete the selected item' }).click();
   await expect.poll(async () => (await camera()).kind).toBe('orbit');
+  // Nothing is selected now: the button that would delete nothing cannot be pressed.
+  await expect(page.getByLabel('Selected', { exact: true }).locator('option:checked')).toHaveText('(nothing selected)');
+  await expect(page.getByRole('button', { name: 'Delete the selected item' })).toBeDisabled();
   await expect(page.getByLabel('Camera').locator('option:checked')).toHaveText('Orbit (drag to turn)');
   const still = await page.evaluate(() => window.octofield.project([0, 0, 0]));
   expect(Math.hypot(still![0] - at![0], still![1] - at![1])).toBeLessThan(1);

@@ -30,6 +30,8 @@ export class EditPanel {
   private selection: Selection | null = null;
   private readonly state = { picked: NONE, mode: 'translate' as GizmoMode };
   private picker: ReturnType<GUI['add']>;
+  /** Disabled while nothing is selected: it would delete nothing. */
+  private readonly remover: ReturnType<GUI['add']>;
   private details: GUI;
 
   /** `fewest` and `most`: the range of an emitter's particle count. */
@@ -67,7 +69,7 @@ export class EditPanel {
     folder.add(adds, 'wind').name('Add a wind field');
     folder.add(adds, 'drive').name('Add a driving field');
     folder.add(adds, 'emitter').name('Add an emitter');
-    folder.add(adds, 'remove').name('Delete the selected item');
+    this.remover = folder.add(adds, 'remove').name('Delete the selected item').disable();
     this.details = folder.addFolder('Selected item');
   }
 
@@ -113,6 +115,7 @@ export class EditPanel {
     const labels = all.map((s) => edit.label(scene, s));
     const options = [NONE, ...labels];
     this.state.picked = this.selection ? edit.label(scene, this.selection) : NONE;
+    this.remover.enable(this.selection !== null);
     this.picker.options(options).onChange((picked: string) => {
       const i = labels.indexOf(picked);
       this.setSelection(i >= 0 ? all[i] : null);
