@@ -70,6 +70,8 @@ export class Inspecting {
     const canvas = s.renderer.domElement;
     s.beforeDraw.add(() => {
       if (!this.card.isOpen) return;
+      // Where the camera is now, not at the last frame: the renderer updates it as it draws.
+      s.updateMatrices();
       const view = canvas.getBoundingClientRect();
       const over = [this.card.element, ...stage.querySelectorAll('.hud > *')].map((e) => e.getBoundingClientRect());
       const covered = over

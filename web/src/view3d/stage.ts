@@ -46,8 +46,8 @@ export class Stage {
   /** Whether the picture is out of date: a paused or held scene whose camera stays still is
    * not drawn again, so an idle page (or a docs page of embeds) costs next to nothing. */
   private changed = true;
-  /** Called before a frame is drawn, the camera placed: what is laid out on screen (the
-   * inspector's labels). */
+  /** Called before a frame is drawn, the camera placed (its matrices are the last frame's
+   * until `updateMatrices`): what is laid out on screen (the inspector's labels). */
   readonly beforeDraw = new Set<() => void>();
 
   constructor(readonly container: HTMLElement) {
@@ -275,11 +275,7 @@ export class Stage {
     if (this.controls.update()) this.changed = true;
     if (!this.changed) return;
     this.changed = false;
-    if (this.beforeDraw.size > 0) {
-      // Where the camera is now, not at the last frame: the renderer updates it only as it draws.
-      this.updateMatrices();
-      for (const lay of this.beforeDraw) lay();
-    }
+    for (const lay of this.beforeDraw) lay();
     this.renderer.render(this.scene, this.camera);
   }
 }
