@@ -97,11 +97,9 @@ const RANK = { resultant: 0, force: 1, leaf: 2, parent: 3, path: 4, level: 5 };
  * or either slid into the view. */
 const ROWS = [0, 1.2, -1.2, 2.4, -2.4, 3.6, -3.6, 4.8, -4.8, 6, -6];
 
-/** The area of `a` that lies over `b`. */
-function overlap(a: ScreenRect, b: ScreenRect): number {
-  const w = Math.min(a.right, b.right) - Math.max(a.left, b.left);
-  const h = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
-  return w > 0 && h > 0 ? w * h : 0;
+/** Whether some of `a` lies over `b`. */
+function overlaps(a: ScreenRect, b: ScreenRect): boolean {
+  return Math.min(a.right, b.right) > Math.max(a.left, b.left) && Math.min(a.bottom, b.bottom) > Math.max(a.top, b.top);
 }
 
 /** Where a label `width` x `height` lies with `center` against its point at `x`, `y`. */
@@ -210,7 +208,8 @@ export class InspectorView {
     if (this.labels.length === 0) return;
     const taken = [...covered];
     const shown: InspectorReport['labels'] = [];
-    for (const l of [...this.labels].sort((a, b) => a.rank - b.rank)) {
+    // In place: sorted by the first frame, the frames after it move nothing.
+    for (const l of this.labels.sort((a, b) => a.rank - b.rank)) {
       const p = l.sprite.getWorldPosition(this.projected);
       const at = p.toArray();
       p.project(camera);
@@ -222,12 +221,18 @@ export class InspectorView {
       // Either side of its point, or that side slid along its row into the view.
       const into = (side: number) => Math.min(Math.max(side, 1 - (width - x) / l.width), x / l.width);
       const sides = [cx, 1 - cx, into(cx), into(1 - cx)];
-      const places = ROWS.flatMap((row) => sides.map((side): [number, number] => [side, cy + row]));
-      const free = places
-        .map((center) => ({ center, rect: rectOf(x, y, l.width, l.height, center) }))
-        .find(
-          ({ rect: r }) => r.left >= 0 && r.right <= width && r.top >= 0 && r.bottom <= height && taken.every((t) => overlap(r, t) === 0),
-        );
+      let free: { center: [number, number]; rect: ScreenRect } | undefined;
+      for (const row of ROWS) {
+        for (const side of sides) {
+          const center: [number, number] = [side, cy + row];
+          const r = rectOf(x, y, l.width, l.height, center);
+          if (r.left >= 0 && r.right <= width && r.top >= 0 && r.bottom <= height && !taken.some((t) => overlaps(r, t))) {
+            free = { center, rect: r };
+            break;
+          }
+        }
+        if (free) break;
+      }
       // One with no place clear of the others is not drawn over them (the card has its number).
       l.sprite.visible = free !== undefined;
       if (!free) continue;
