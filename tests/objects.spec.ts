@@ -60,6 +60,29 @@ test('a dropped .glb becomes an obstacle the cloud flows around', async ({ page 
   expect(past).toBeGreaterThan(0.8);
 });
 
+test('an emitter added where a model stands starts above the model, not inside it', async ({ page }) => {
+  await open(page);
+  await drop(page, 'box.glb', 'box.glb');
+  await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
+  // New items go where the camera looks, which is where the model went.
+  await page.getByRole('button', { name: 'Add an emitter' }).click();
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.emitters.length)).toBe(2);
+  const ball = (await page.evaluate(() => window.octofield.scene()!.emitters[1].shape))!;
+  const { min, max } = (await page.evaluate(() => window.octofield.view().objects[0].bounds))!;
+  if (ball.kind !== 'ball') throw new Error(`a new emitter is a ball, not ${ball.kind}`);
+  const [x, y, z] = ball.center;
+  // Over the model, as the user looked, and its whole ball above the model's top.
+  expect(x).toBeGreaterThan(min[0]);
+  expect(x).toBeLessThan(max[0]);
+  expect(z).toBeGreaterThan(min[2]);
+  expect(z).toBeLessThan(max[2]);
+  expect(y - ball.radius).toBeGreaterThan(max[1]);
+  await page.evaluate(() => window.octofield.step(1));
+  const stats = (await page.evaluate(() => window.octofield.stats()))!;
+  expect(stats.inside_objects).toBe(0);
+  expect(stats.penetrations).toBe(0);
+});
+
 test('a broken file shows the message and keeps the scene', async ({ page }) => {
   await open(page);
   const scene = await page.evaluate(() => window.octofield.scene());

@@ -231,6 +231,7 @@ export class App {
           this.showGizmo(this.panel?.edit.selected ?? null);
         },
         target: () => this.runtime.groundUnderTarget(),
+        obstacles: () => this.runtime.objects.boxes(),
         pose: () => this.runtime.pose(),
         camera: (kind) => this.chooseCamera(kind),
         sceneBox: () => {

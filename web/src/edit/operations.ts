@@ -28,14 +28,41 @@ export function addField(scene: Scene, kind: FieldKind, at: V3, size: number): S
   return { ...scene, fields: [...scene.fields, field] };
 }
 
+/** The radius of a new emitter's ball. */
+export const EMITTER_RADIUS = 5;
+
 /** A new cloud of particles in a ball at `at`. */
 export function addEmitter(scene: Scene, at: V3): Scene {
   const emitter: Emitter = {
     count: 2000,
     seed: 1 + scene.emitters.length,
-    shape: { kind: 'ball', center: at, radius: 5 },
+    shape: { kind: 'ball', center: at, radius: EMITTER_RADIUS },
   };
   return { ...scene, emitters: [...scene.emitters, emitter] };
+}
+
+/** An axis-aligned box, as `{ min, max }`. */
+export type Box = { min: V3; max: V3 };
+
+/** `at`, raised until a ball of `radius` there keeps `margin` clear of every box: a cloud
+ * added where a model stands would start inside it, every particle a penetration at once.
+ * Raised over the box, not pushed aside, so that it still falls where the user looked. */
+export function clearAbove(at: V3, radius: number, boxes: Box[], margin = 1): V3 {
+  const reach = radius + margin;
+  const distance = (b: Box, p: V3) => Math.hypot(...p.map((c, k) => Math.max(b.min[k] - c, 0, c - b.max[k])));
+  const p: V3 = [...at];
+  // Each raise clears one box; one higher up may now be in the way (a stack), so look again.
+  // Every raise is upwards, to one of finitely many heights, so this ends.
+  for (let raised = true; raised; ) {
+    raised = false;
+    for (const b of boxes) {
+      if (distance(b, p) < reach) {
+        p[1] = b.max[1] + reach;
+        raised = true;
+      }
+    }
+  }
+  return p;
 }
 
 /** `scene` without an item. A camera that rode with a deleted object stays at `pose`, where the

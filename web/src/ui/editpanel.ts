@@ -15,6 +15,8 @@ export interface EditHandlers {
   mode: (mode: GizmoMode) => void;
   /** Where a new item goes: the point the camera looks at, on the ground. */
   target: () => [number, number, number];
+  /** The box around each object as placed now: a new emitter is raised clear of them. */
+  obstacles: () => edit.Box[];
   /** The box of a field that stops acting everywhere: the scene's box. */
   sceneBox: () => { min: [number, number, number]; max: [number, number, number] };
   /** Where the camera is now, for a camera whose object is deleted. */
@@ -56,7 +58,7 @@ export class EditPanel {
       };
     }
     adds.emitter = () => {
-      const at = this.lifted(8);
+      const at = edit.clearAbove(this.lifted(8), edit.EMITTER_RADIUS, on.obstacles());
       this.addAndSelect((latest) => edit.addEmitter(latest, at), 'emitter');
     };
     adds.remove = () => {

@@ -68,6 +68,14 @@ export class ObjectsView {
     return new THREE.Box3().setFromObject(this.group);
   }
 
+  /** The box around each object as placed now. */
+  boxes(): { min: [number, number, number]; max: [number, number, number] }[] {
+    return this.meshes.map((m) => {
+      const box = new THREE.Box3().setFromObject(m);
+      return { min: box.min.toArray(), max: box.max.toArray() };
+    });
+  }
+
   /** The engine's body number of the scene's object `index` (its place among the objects
    * built, in the engine's order), or -1 for an object left out. */
   bodyOf(index: number): number {
