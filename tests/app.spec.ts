@@ -376,6 +376,38 @@ test('when the cloud has left the terrain, Play becomes Replay, which starts it 
   expect((await stats()).steps).toBeLessThan(1300);
 });
 
+test('a smaller or larger terrain keeps the cloud and the boxes where they were on it', async ({ page }) => {
+  await open(page);
+  const scene = async () => (await page.evaluate(() => window.octofield.scene()))!;
+  await typeNumber(page, 'Size', '20');
+  await expect.poll(async () => (await scene()).terrain.size).toBe(20);
+  // The default cloud is a ball at x = 40 over a terrain 100 across: at a fifth of the size it
+  // is at x = 8, at the same height, over the terrain (which spans -10 to 10), not off it.
+  expect((await scene()).emitters[0].shape).toEqual({ kind: 'ball', center: [8, 8, 0], radius: 7 });
+  await page.evaluate(() => window.octofield.step(1));
+  expect((await page.evaluate(() => window.octofield.stats()))!.over_terrain).toBeGreaterThan(0);
+  await expect(page.getByRole('status').filter({ hasText: 'has left the terrain' })).toHaveCount(0);
+  // The canyon's drive boxes follow the canyon, which its size scales.
+  await page.getByLabel('Scene').selectOption({ label: 'Airplane through a canyon (Figure 5)' });
+  await expect.poll(async () => (await scene()).terrain.preset).toBe('canyon');
+  const before = await scene();
+  await typeNumber(page, 'Size', String(before.terrain.size * 2));
+  await expect.poll(async () => (await scene()).terrain.size).toBe(before.terrain.size * 2);
+  const after = await scene();
+  // The core keeps 32-bit floats: equal to 1e-6 of the size.
+  const near = (got: number[], [x, y, z]: number[]) => {
+    for (const [i, want] of [x * 2, y, z * 2].entries()) expect(Math.abs(got[i] - want)).toBeLessThan(1e-6 * after.terrain.size);
+  };
+  expect(after.fields.length).toBe(before.fields.length);
+  after.fields.forEach((f, i) => {
+    const was = before.fields[i].region;
+    if (!was || !f.region) return expect(f.region).toEqual(was);
+    near(f.region.min, was.min);
+    near(f.region.max, was.max);
+  });
+  near(after.objects[0].position, before.objects[0].position);
+});
+
 test('a screenshot of the default view, for the README', async ({ page }) => {
   await open(page);
   await page.evaluate(() => window.octofield.step(240));

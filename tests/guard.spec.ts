@@ -60,7 +60,7 @@ test('gravity at 29.4 and strength 1 from the panel: none under the ground with 
 }) => {
   await open(page);
   await typeNumber(page, 'Gravity', '29.4');
-  await typeNumber(page, 'Strength', '1');
+  await typeNumber(page, 'Strength (per depth)', '1');
   await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()!)).tree.strength).toBe(1);
   await page.getByRole('button', { name: 'Reset' }).click();
   await expect.poll(async () => (await stats(page)).steps).toBe(0);

@@ -51,7 +51,7 @@ export async function setNumber(page: Page, label: string, value: string): Promi
 /** Types a value into a lil-gui number field with the keyboard, as a person does: click it,
  * select what is there, type, press Enter. */
 export async function typeNumber(page: Page, label: string, value: string): Promise<void> {
-  await page.getByRole('textbox', { name: label }).click();
+  await page.getByRole('textbox', { name: label, exact: true }).click();
   await page.keyboard.press('Control+A');
   await page.keyboard.type(value);
   await page.keyboard.press('Enter');

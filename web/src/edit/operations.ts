@@ -81,6 +81,24 @@ export function remove(scene: Scene, s: Selection, pose: Pose): Scene {
   return { ...scene, objects: without(scene.objects), camera };
 }
 
+/** The terrain at side `size`, with what is on it kept where it was on the map: x and z scaled
+ * about the terrain's centre (the origin), heights not, as the terrain's own heights do not
+ * scale with its side. A field's box is a region of the map, and covers the same part of it
+ * (the canyon's drive boxes follow the canyon, which is scaled too); an emitter's ball and an
+ * object are things, and keep their size. Before, the default cloud at x = 40 stayed there when
+ * the terrain shrank to 20 across, off it, and the scene was over at step 0. */
+export function resize(scene: Scene, size: number): Scene {
+  const k = size / scene.terrain.size;
+  const at = ([x, y, z]: V3): V3 => [x * k, y, z * k];
+  return {
+    ...scene,
+    terrain: { ...scene.terrain, size },
+    emitters: scene.emitters.map((e) => (e.shape.kind === 'ball' ? { ...e, shape: { ...e.shape, center: at(e.shape.center) } } : e)),
+    objects: scene.objects.map((o) => ({ ...o, position: at(o.position) })),
+    fields: scene.fields.map((f) => (f.region ? { ...f, region: { min: at(f.region.min), max: at(f.region.max) } } : f)),
+  };
+}
+
 /** Puts a field's box at `min`..`max` (a field that acted everywhere now acts there). */
 export function setRegion(scene: Scene, index: number, min: V3, max: V3): Scene {
   const fields = scene.fields.map((f, i) => (i === index ? { ...f, region: { min, max } } : f));

@@ -8,6 +8,7 @@ import type { Limits } from '../engine/protocol';
 import type { Camera, Scene, TerrainPreset, UniformField } from '../engine/schema';
 import type { ModelOptions } from '../session/models';
 import type { ViewSettings } from '../runtime/runtime';
+import { resize } from '../edit/operations';
 import { EditPanel, type EditHandlers } from './editpanel';
 import { LogSlider } from './logslider';
 import { REFUSED, type Refusal, sayIfRefused } from './refused';
@@ -99,7 +100,7 @@ function withAcceleration(
 const SETTERS: { [K in keyof SceneControls]: (s: Scene, value: SceneControls[K]) => Scene } = {
   preset: (s, preset) => ({ ...s, terrain: { ...s.terrain, preset } }),
   seed: (s, seed) => ({ ...s, terrain: { ...s.terrain, seed } }),
-  size: (s, size) => ({ ...s, terrain: { ...s.terrain, size } }),
+  size: resize,
   n: (s, max_per_leaf) => ({ ...s, tree: { ...s.tree, max_per_leaf } }),
   maxDepth: (s, max_depth) => ({ ...s, tree: { ...s.tree, max_depth } }),
   deadSpace: (s, dead_space) => ({ ...s, tree: { ...s.tree, dead_space } }),
