@@ -320,3 +320,29 @@ for (const viewport of VIEWPORTS) {
     });
   });
 }
+
+test("on a phone every control of the panel is a target of 24 px or more, an item's and a model's too", async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await open(page);
+  await page.getByRole('banner').getByRole('button', { name: 'Controls', exact: true }).tap();
+  const closed = page.locator('.panel button.lil-title[aria-expanded=false]');
+  const openAll = async () => {
+    while ((await closed.count()) > 0) await closed.first().tap();
+  };
+  await openAll();
+  // An item selected shows its own controls (a field's: three numbers and a checkbox).
+  await page.getByLabel('Selected', { exact: true }).selectOption({ index: 1 });
+  await openAll();
+  const small = await page.locator('.panel :is(input, button, select):visible').evaluateAll((controls) =>
+    controls
+      .map((c) => ({
+        name: `${c.tagName.toLowerCase()} ${c.closest('.lil-controller')?.querySelector('.lil-name')?.textContent ?? c.textContent?.trim()}`,
+        box: c.getBoundingClientRect(),
+      }))
+      .filter(({ box }) => Math.min(box.width, box.height) < 24)
+      .map(({ name, box }) => `${name}: ${box.width.toFixed(0)} x ${box.height.toFixed(0)}`),
+  );
+  expect(small).toEqual([]);
+  await context.close();
+});
