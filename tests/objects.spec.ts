@@ -96,6 +96,26 @@ test('a broken file shows the message and keeps the scene', async ({ page }) => 
   expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(steps + 5);
 });
 
+test("the course bar says how far the followed airplane has come, from its start (0 %) to the canyon's far end", async ({ page }) => {
+  await open(page);
+  await page.getByLabel('Scene').selectOption({ label: 'Three airplanes in the canyon' });
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()?.objects.length)).toBe(3);
+  const course = page.getByRole('progressbar');
+  await expect(page.locator('.timeline .course')).toContainText('0 %');
+  const far = await page.evaluate(() => {
+    const p = window.octofield.terrain().positions;
+    let most = -Infinity;
+    for (let i = 0; i < p.length; i += 3) most = Math.max(most, p[i]);
+    return most;
+  });
+  const startX = (await page.evaluate(() => window.octofield.scene()!.objects[0].position))[0];
+  await page.evaluate(() => window.octofield.step(300));
+  const x = (await page.evaluate(() => window.octofield.view().objects))[0].position[0];
+  const expected = (x - startX) / (far - startX);
+  expect(expected).toBeGreaterThan(0.05);
+  await expect.poll(async () => Number(await course.getAttribute('value'))).toBeCloseTo(expected, 2);
+});
+
 test('editing one airplane of the squadron leaves the others flying and their meshes drawn as they were', async ({ page }) => {
   await open(page);
   await page.getByLabel('Scene').selectOption({ label: 'Three airplanes in the canyon' });

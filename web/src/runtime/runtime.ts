@@ -257,12 +257,17 @@ export class Runtime {
     return this.current?.objects.findIndex((o, index) => o.moving && this.objects.mesh(index) !== null) ?? -1;
   }
 
-  /** How far along the terrain (from its low x side to its high) the followed object is, 0 to
-   * 1: its progress down the canyon. Null with nothing to follow, or no canyon to follow. */
+  /** How far down the canyon the followed object has come, 0 to 1: from where the scene starts
+   * it to the terrain's far (high x) side. From its start, not the terrain's near side: the
+   * squadron's leader starts 44 units in, and its bar stood at 28 % before it had flown. Null
+   * with nothing to follow, no canyon to follow, or a start past the far side. */
   courseProgress(): number | null {
     if (!this.followed || this.current?.terrain.preset !== 'canyon') return null;
-    const box = this.terrain.bounds();
-    return THREE.MathUtils.clamp((this.followed.position.x - box.min.x) / (box.max.x - box.min.x), 0, 1);
+    const start = this.current.objects[this.followed.userData.object as number]?.position[0];
+    if (start === undefined) return null;
+    const end = this.terrain.bounds().max.x;
+    if (start >= end) return null;
+    return THREE.MathUtils.clamp((this.followed.position.x - start) / (end - start), 0, 1);
   }
 
   /** Whether nothing that moves is over the terrain any more: every particle has left it and
