@@ -193,6 +193,32 @@ test('an embed asked for an overlay too large to draw says so', async ({ page })
   expect(await page.evaluate(() => window.octofield.view().overlayBoxes)).toBe(0);
 });
 
+test('embed.html takes its scene from ?scene= too, and says what in its address it does not take', async ({ page }) => {
+  await page.goto('./?paused');
+  await page.evaluate(() => window.octofield.ready);
+  const scene = (await page.evaluate(() => window.octofield.scene()))!;
+  const canyon = { ...scene, terrain: { ...scene.terrain, preset: 'canyon' as const } };
+  const open = async (address: string) => {
+    await page.goto(address);
+    await page.evaluate(() => window.octofield.ready);
+  };
+  // The scene as ?scene= (a fragment, as the element's attribute takes), the overlay as "yes".
+  await open(`embed.html?overlay=yes&autoplay=0&scene=${encodeURIComponent(fragment(JSON.stringify(canyon)))}`);
+  expect((await page.evaluate(() => window.octofield.scene()))!.terrain.preset).toBe('canyon');
+  await expect.poll(() => page.evaluate(() => window.octofield.view().overlayBoxes)).toBeGreaterThan(0);
+  await expect(page.getByRole('alert')).toBeHidden();
+  // Its link to the app opens that scene.
+  const href = (await page.getByRole('link').first().getAttribute('href'))!;
+  expect(new URL(href).hash).toBe(fragment(JSON.stringify(canyon)));
+  // A scene that is not a link, a parameter it does not know, a value it does not read: each said.
+  await open('embed.html?scene=garbage&autplay=0&overlay=maybe');
+  const alert = page.getByRole('alert');
+  await expect(alert).toContainText('?autplay is not known: embed.html takes ?autoplay=0, ?overlay=1 and ?scene=');
+  await expect(alert).toContainText('?overlay=maybe is not read: overlay is 1 or 0.');
+  await expect(alert).toContainText("The scene's link (garbage) has no scene in it");
+  expect((await page.evaluate(() => window.octofield.scene()))!.terrain.preset).toBe(scene.terrain.preset);
+});
+
 test('scene links set one after another on the element load in turn, and the last one stays', async ({ page, baseURL }) => {
   await page.goto('examples/element.html');
   await expect(page.locator('#log')).toHaveText('The scene is running.');

@@ -1,16 +1,16 @@
 // embed.html: a scene in an iframe with minimal chrome: Play, Pause, and Replay once the scene
-// is over. `?autoplay=0` starts paused, and so does a reader who prefers reduced motion;
-// `?overlay=1` shows the octree. The clock holds while the frame is scrolled out of view or its
-// tab is hidden.
+// is over. What its address asks for is in params.ts; a reader who prefers reduced motion gets
+// it paused too. The clock holds while the frame is scrolled out of view or its tab is hidden.
 import './embed.css';
 import { installHook } from '../session/hook';
 import { Runtime } from '../runtime/runtime';
-import { loadLinked, noticesOf } from '../session/scene-source';
+import { fragmentOf, loadLinked, noticesOf } from '../session/scene-source';
+import { embedParams } from './params';
 import { buildingLine, PlayButton } from './play-button';
 import { Messages } from '../ui/messages';
 import { sharePageScrolling } from '../view3d/page-gestures';
 
-const params = new URLSearchParams(location.search);
+const params = embedParams(location.search, location.hash);
 const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
 const root = document.querySelector<HTMLElement>('#embed')!;
 /** What it cannot show, and notices: each stays until the reader dismisses it (the app's box). */
@@ -38,18 +38,21 @@ const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
   },
   ended: () => play.ended(),
 });
-runtime.view.boxes = params.get('overlay') === '1';
+runtime.view.boxes = params.overlay;
 runtime.view.fields = false;
 sharePageScrolling(runtime.stage);
 runtime.holdWhenUnseen(root);
 
 const play = new PlayButton(playButton, runtime, say);
-play.setPlaying(params.get('autoplay') !== '0' && !reducedMotion);
+play.setPlaying(params.autoplay && !reducedMotion);
 
 const open = root.querySelector<HTMLAnchorElement>('[data-action=open]')!;
-open.href = new URL(`./${location.hash}`, location.href).href;
+open.href = new URL(`./${fragmentOf(params.link)}`, location.href).href;
 
-const ready = loadLinked(runtime, location.hash, say, new AbortController().signal);
+// One message box: what the link's load says comes after what the address asked in vain.
+const asked = params.problems.join(' ');
+if (asked !== '') say(asked);
+const ready = loadLinked(runtime, params.link, (m) => say(`${asked} ${m}`.trim()), new AbortController().signal);
 // A scene that cannot start has said why in the frame; the hook's `ready` rejects with it.
 ready.catch(() => (status.hidden = true));
 installHook({ runtime, load: (scene) => runtime.load(scene, true, 'move'), setPlaying: (p) => play.setPlaying(p) }, ready);
