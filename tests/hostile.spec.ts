@@ -202,6 +202,22 @@ test('malformed scenes of every JSON type are refused in words, ask for nothing,
   expect(requests, 'the page asked for something a refused scene named').toEqual([]);
 });
 
+test('a link to a terrain a thousandth of a unit across and a thousand high runs, and the page answers throughout', async ({ page }) => {
+  const good = await goodScene(page);
+  const tiny = { ...good, terrain: { ...good.terrain, size: 0.001, amplitude: 1000 } };
+  await paste(page, fragment(JSON.stringify(tiny)));
+  // Each question answered at once, while the scene is built and after: a frozen page answers none.
+  const answers = async () => {
+    const asked = Date.now();
+    const size = await page.evaluate(() => window.octofield?.scene()?.terrain.size ?? null);
+    expect(Date.now() - asked, 'the page took this long to answer').toBeLessThan(2000);
+    return size;
+  };
+  await expect.poll(answers, { timeout: 30_000 }).toBeCloseTo(0.001, 6);
+  await page.evaluate(() => window.octofield.step(10));
+  expect(await answers()).toBeCloseTo(0.001, 6);
+});
+
 test("a link's value cannot turn its message around or run it out of its box", async ({ page }) => {
   const good = await goodScene(page);
   // A right-to-left override (which would show the rest of the message backwards) and a NUL.

@@ -33,7 +33,8 @@ export function embedParams(search: string, hash: string): EmbedParams {
     return otherwise;
   };
   const unknown = [...new Set(params.keys())].filter((k) => !['autoplay', 'overlay', 'scene'].includes(k));
-  if (unknown.length > 0) problems.push(`${unknown.map((k) => `?${shown(k)}`).join(', ')} ${unknown.length === 1 ? 'is' : 'are'} not known: ${TAKES}.`);
+  if (unknown.length > 0)
+    problems.push(`${unknown.map((k) => `?${shown(k)}`).join(', ')} ${unknown.length === 1 ? 'is' : 'are'} not known: ${TAKES}.`);
   const scene = params.get('scene');
   if (scene !== null && hash !== '' && hash !== '#')
     problems.push('The address has a scene in its #s= and in ?scene=: it shows the #s= one.');

@@ -71,9 +71,13 @@ function sunlight(positions: Float32Array, sun: THREE.Vector3): Float32Array | n
       const [x, z] = [g.x0 + a * every * g.spacing, g.z0 + b * every * g.spacing];
       const y = g.at(x, z) + 0.05;
       let light = 1;
+      // Until the ray is over the highest point or off the grid, which a straight ray does not
+      // come back to: a terrain a thousandth of a unit across and 14 high took millions of
+      // steps a vertex, over the highest point alone, and froze the page.
       for (let t = step; y + sun.y * t <= top; t += step) {
-        const above = y + sun.y * t - g.at(x + sun.x * t, z + sun.z * t);
-        light = Math.min(light, Math.max(0, above / (0.04 * t + 0.2)));
+        const ground = g.at(x + sun.x * t, z + sun.z * t);
+        if (ground === -Infinity) break;
+        light = Math.min(light, Math.max(0, (y + sun.y * t - ground) / (0.04 * t + 0.2)));
         if (light === 0) break;
       }
       coarse[b * m + a] = light;
