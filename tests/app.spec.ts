@@ -399,12 +399,15 @@ test('a smaller or larger terrain keeps the cloud and the boxes where they were 
     for (const [i, want] of [x * 2, y, z * 2].entries()) expect(Math.abs(got[i] - want)).toBeLessThan(1e-6 * after.terrain.size);
   };
   expect(after.fields.length).toBe(before.fields.length);
-  after.fields.forEach((f, i) => {
+  for (const [i, f] of after.fields.entries()) {
     const was = before.fields[i].region;
-    if (!was || !f.region) return expect(f.region).toEqual(was);
+    if (!was || !f.region) {
+      expect(f.region).toEqual(was);
+      continue;
+    }
     near(f.region.min, was.min);
     near(f.region.max, was.max);
-  });
+  }
   near(after.objects[0].position, before.objects[0].position);
 });
 
