@@ -338,11 +338,15 @@ test('until the first scene runs the view says what is loading, and the panel sh
   await expect(page.getByRole('status').filter({ hasText: 'Starting the engine' })).toBeVisible();
   await expect(page.getByRole('complementary', { name: 'Controls' })).toBeHidden();
   await expect(page.locator('.timeline')).toBeHidden();
+  // Nothing that acts on a scene can be pressed: Copy link would copy a link with no scene.
+  const actions = ['Play', 'Step ½ s', 'Reset', 'Inspect', 'Copy link', 'Copy embed code'];
+  for (const name of actions) await expect(page.getByRole('button', { name, exact: true })).toBeDisabled();
   release();
   await page.waitForFunction(() => window.octofield !== undefined);
   await page.evaluate(() => window.octofield.ready);
   await expect(page.getByRole('status').filter({ hasText: 'Starting the engine' })).toHaveCount(0);
   await expect(page.getByRole('complementary', { name: 'Controls' })).toBeVisible();
+  for (const name of actions) await expect(page.getByRole('button', { name, exact: true })).toBeEnabled();
   const scene = (await page.evaluate(() => window.octofield.scene()))!;
   await expect(page.getByRole('textbox', { name: 'N (max per leaf)' })).toHaveValue(String(scene.tree.max_per_leaf));
   await expect(page.getByRole('textbox', { name: 'Gravity' })).toHaveValue(String(-scene.fields[0].acceleration[1]));

@@ -24,6 +24,11 @@ import { Picking } from './picking';
 import { Session } from './session';
 import { ViewHint } from './view-hint';
 
+/** The toolbar's actions on the running scene: none can be pressed until the first scene runs
+ * (Copy link copied a link with no scene in it while a link's scene was still loading, and said
+ * "Link copied."). */
+const SCENE_ACTIONS = ['play', 'step', 'reset', 'inspect', 'link', 'embed'];
+
 /** Below this width the panel is a drawer and the statistics start folded (style.css). */
 const NARROW = '(max-width: 759px)';
 
@@ -80,6 +85,7 @@ export class App {
     this.runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
       loaded: (scene, loaded) => {
         this.loading.close();
+        for (const action of SCENE_ACTIONS) this.button(action).disabled = false;
         root.querySelector<HTMLElement>('.panel')!.hidden = false;
         this.showScene(scene);
         this.showLegend();
@@ -286,6 +292,7 @@ export class App {
   }
 
   private wireToolbar(): void {
+    for (const action of SCENE_ACTIONS) this.button(action).disabled = true;
     const on = (action: string, f: () => void) => this.button(action).addEventListener('click', f);
     on('inspect', () => this.inspecting.setActive(!this.inspecting.active));
     on('undo', () => void this.session.undo());

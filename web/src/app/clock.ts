@@ -50,7 +50,8 @@ export class Clock {
     if (scene && stats) this.timeline.time(stats.steps, scene.step.dt);
     const play = this.buttons.play;
     const ended = this.runtime.ended;
-    play.textContent = ended ? 'Replay' : this.runtime.isPlaying ? 'Pause' : 'Play';
+    // Before a scene runs nothing plays, whatever the clock will do once one does.
+    play.textContent = ended ? 'Replay' : this.runtime.isPlaying && scene ? 'Pause' : 'Play';
     play.classList.toggle('attention', ended || this.pausedBecause !== '');
     const what = scene && scene.emitters.length > 0 ? 'The cloud has left the terrain.' : 'Everything has flown off the terrain.';
     this.timeline.say(ended ? `${what} Press Replay to see it again.` : this.pausedBecause || (this.runtime.isPlaying ? '' : 'Paused'));
