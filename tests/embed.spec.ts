@@ -130,6 +130,34 @@ test('the element takes a scene link, and a bad one gives the demo and a message
   await expect.poll(async () => ((await sceneOf()) as { tree: { max_per_leaf: number } }).tree.max_per_leaf).toBe(demo.tree.max_per_leaf);
 });
 
+test('the element\'s height is a length or a number of pixels, a height that is none is said, and autoplay="false" is off', async ({
+  page,
+}) => {
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  const element = page.locator('octofield-scene');
+  const set = (name: string, value: string) => element.evaluate((e, [n, v]) => e.setAttribute(n, v), [name, value]);
+  const height = () => element.evaluate((e) => e.getBoundingClientRect().height);
+  // A number of pixels, as an iframe's height is written (the embed code's are).
+  await set('height', '480');
+  await expect.poll(height).toBe(480);
+  await expect(element.locator('.message')).toBeHidden();
+  await set('height', '20em');
+  await expect.poll(height).toBe(20 * 16);
+  // Not a height: said, and the box keeps the default, not 0 px.
+  await set('height', 'tall');
+  await expect(element.locator('.message')).toContainText('height="tall" is not a height: give it a CSS length, such as 360px or 20em.');
+  await expect.poll(height).toBe(360);
+  // A share of a parent with no height of its own.
+  await set('height', '50%');
+  await expect(element.locator('.message')).toContainText('height="50%" makes a box 0 px tall here');
+  await expect.poll(height).toBe(360);
+  await set('autoplay', 'false');
+  const steps = await elementSteps(page);
+  await page.waitForTimeout(1500);
+  expect(await elementSteps(page)).toBeLessThanOrEqual(steps + 4);
+});
+
 test('the element with controls: its button pauses and plays, and replays the scene once the cloud has left', async ({ page }) => {
   // The demo in a gale that lifts the cloud off the terrain within a few seconds.
   await page.goto('?paused');

@@ -6,7 +6,8 @@
 // Attributes: `scene` (a scene link or its `#s=...` fragment; the cloud demo without one),
 // `autoplay` (present: runs, unless the reader prefers reduced motion), `controls` (present: a
 // Play/Pause button in the corner, Replay once the scene is over, as embed.html has), `overlay`
-// (present: the octree is drawn), `height` (any CSS length; 360px by default). Events: `ready`
+// (present: the octree is drawn), each off when absent or "false", "no", "0" or "off"; `height`
+// (a CSS length, or a number of pixels as an iframe's; 360px by default). Events: `ready`
 // once the scene runs (detail: the scene), `step` after each batch of steps (detail: steps,
 // stats), `ended` when everything that moves has left the terrain, `error` when it cannot start
 // or cannot show the scene asked for (detail: { message }, which its box shows too). Methods:
@@ -21,6 +22,7 @@ import { buildingLine, PlayButton } from './play-button';
 import { reasonOf } from '../engine/reason';
 import { Messages } from '../ui/messages';
 import { sharePageScrolling } from '../view3d/page-gestures';
+import { saysNo } from './params';
 
 const STYLE = `
   :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }
@@ -45,6 +47,9 @@ function styleSheet(): CSSStyleSheet {
   return sheet;
 }
 
+/** The box's height when the page gives none (or none that is a height). */
+const DEFAULT_HEIGHT = '360px';
+
 export class OctofieldScene extends HTMLElement {
   static observedAttributes = ['scene', 'autoplay', 'controls', 'overlay', 'height'];
   private runtime: Runtime | null = null;
@@ -61,6 +66,8 @@ export class OctofieldScene extends HTMLElement {
   private asked = 0;
   /** Stops fetching the models of the scene before, when another is loaded or the element goes. */
   private models = new AbortController();
+  /** What the `height` attribute was that is no height (`applyHeight`), kept across loads. */
+  private heightNote: string | null = null;
 
   connectedCallback(): void {
     if (this.runtime) return;
@@ -131,17 +138,45 @@ export class OctofieldScene extends HTMLElement {
   /** Applies one attribute, leaving what the others set (a `play()` survives a new height). */
   private apply(name: string): void {
     const r = this.runtime!;
-    if (name === 'height') this.style.setProperty('--octofield-height', this.getAttribute('height') || '360px');
+    if (name === 'height') this.applyHeight();
     if (name === 'autoplay') {
       const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
-      this.playButton!.setPlaying(this.hasAttribute('autoplay') && !reduced);
+      this.playButton!.setPlaying(this.flag('autoplay') && !reduced);
     }
     // Shown once a scene runs (before, there is nothing to play or pause).
-    if (name === 'controls') this.button!.hidden = !this.hasAttribute('controls') || !r.scene();
+    if (name === 'controls') this.button!.hidden = !this.flag('controls') || !r.scene();
     if (name === 'overlay') {
-      r.view.boxes = this.hasAttribute('overlay');
+      r.view.boxes = this.flag('overlay');
       r.applyView();
     }
+  }
+
+  private flag(name: string): boolean {
+    const value = this.getAttribute(name);
+    return value !== null && !saysNo(value);
+  }
+
+  /** The `height` attribute as the box's height: a bare number is pixels, as an iframe's is;
+   * what is no height (`tall`, `-5px`, `auto` or a share of a parent with none, as the box has
+   * no content to take one from) is said, and the box keeps 360px. Before, each gave a box 0 px
+   * tall, without a word. */
+  private applyHeight(): void {
+    const given = (this.getAttribute('height') ?? '').trim();
+    const length = /^\d+(\.\d+)?$/.test(given) ? `${given}px` : given;
+    const usable = length === '' || (length !== 'auto' && CSS.supports('height', length));
+    const refuse = (why: string) => {
+      this.style.setProperty('--octofield-height', DEFAULT_HEIGHT);
+      this.heightNote = `height="${given.slice(0, 40)}" ${why}: give it a CSS length, such as 360px or 20em. The scene is ${DEFAULT_HEIGHT} tall.`;
+      console.warn(`<octofield-scene> ${this.heightNote}`);
+      this.say(this.heightNote);
+    };
+    this.heightNote = null;
+    this.style.setProperty('--octofield-height', length || DEFAULT_HEIGHT);
+    if (!usable) return refuse('is not a height');
+    requestAnimationFrame(() => {
+      const shown = this.isConnected && this.getClientRects().length > 0;
+      if (shown && this.getBoundingClientRect().height === 0) refuse('makes a box 0 px tall here');
+    });
   }
 
   private say(text: string): void {
@@ -164,6 +199,7 @@ export class OctofieldScene extends HTMLElement {
     const load = this.loading.then(() => {
       if (ticket !== this.asked || !this.runtime) return;
       this.messages!.clear();
+      if (this.heightNote) this.say(this.heightNote);
       this.models.abort();
       this.models = new AbortController();
       return loadLinked(this.runtime, this.getAttribute('scene'), (text) => this.fail(text), this.models.signal);

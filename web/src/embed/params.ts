@@ -14,6 +14,12 @@ export interface EmbedParams {
 
 const YES = ['1', 'true', 'yes', 'on', ''];
 const NO = ['0', 'false', 'no', 'off'];
+
+/** Whether a flag's value says no: `autoplay="false"` or `?autoplay=0` means off, where HTML's
+ * own boolean attributes would take any value as on. */
+export function saysNo(value: string): boolean {
+  return NO.includes(value.trim().toLowerCase());
+}
 const TAKES = 'embed.html takes ?autoplay=0, ?overlay=1 and ?scene= (a scene link)';
 
 function shown(text: string): string {
@@ -26,9 +32,8 @@ export function embedParams(search: string, hash: string): EmbedParams {
   const flag = (name: string, otherwise: boolean): boolean => {
     const value = params.get(name);
     if (value === null) return otherwise;
-    const v = value.trim().toLowerCase();
-    if (YES.includes(v)) return true;
-    if (NO.includes(v)) return false;
+    if (saysNo(value)) return false;
+    if (YES.includes(value.trim().toLowerCase())) return true;
     problems.push(`?${name}=${shown(value)} is not read: ${name} is 1 or 0.`);
     return otherwise;
   };
