@@ -3,9 +3,10 @@ import { expect, test, type Page } from './guarded';
 import { readFileSync } from 'node:fs';
 import { expectMessage, keepScreenshot, open, setNumber } from './helpers';
 
-/** Drops a file onto the page as a user dragging it from their desktop does. */
-async function drop(page: Page, fixture: string, name: string): Promise<void> {
-  const bytes = [...readFileSync(`tests/fixtures/${fixture}`)];
+/** Drops a file onto the page as a user dragging it from their desktop does: a fixture's, or
+ * the bytes given. */
+async function drop(page: Page, file: string | Buffer, name: string): Promise<void> {
+  const bytes = [...(typeof file === 'string' ? readFileSync(`tests/fixtures/${file}`) : file)];
   const transfer = await page.evaluateHandle(
     ({ bytes, name }) => {
       const t = new DataTransfer();
@@ -81,6 +82,45 @@ test('an emitter added where a model stands starts above the model, not inside i
   const stats = (await page.evaluate(() => window.octofield.stats()))!;
   expect(stats.inside_objects).toBe(0);
   expect(stats.penetrations).toBe(0);
+});
+
+/** A .gltf of the cube [-1, 1]³ (12 triangles), its node scaled by `scale`, its buffer in a
+ * data: address. */
+function cubeGltf(scale: number): Buffer {
+  const corners = [0, 1, 2, 3, 4, 5, 6, 7].flatMap((i) => [i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1]);
+  const faces = [0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5];
+  const bin = Buffer.concat([Buffer.from(new Float32Array(corners).buffer), Buffer.from(new Uint16Array(faces).buffer)]);
+  const gltf = {
+    asset: { version: '2.0' },
+    scene: 0,
+    scenes: [{ nodes: [0] }],
+    nodes: [{ mesh: 0, scale: [scale, scale, scale] }],
+    meshes: [{ primitives: [{ attributes: { POSITION: 0 }, indices: 1 }] }],
+    buffers: [{ byteLength: bin.length, uri: `data:application/octet-stream;base64,${bin.toString('base64')}` }],
+    bufferViews: [
+      { buffer: 0, byteOffset: 0, byteLength: 96 },
+      { buffer: 0, byteOffset: 96, byteLength: 72 },
+    ],
+    accessors: [
+      { bufferView: 0, componentType: 5126, count: 8, type: 'VEC3', min: [-1, -1, -1], max: [1, 1, 1] },
+      { bufferView: 1, componentType: 5123, count: 36, type: 'SCALAR' },
+    ],
+  };
+  return Buffer.from(JSON.stringify(gltf));
+}
+
+test('a model too small to scale to the scene is added at the largest scale, and the message says so', async ({ page }) => {
+  await open(page);
+  // Two millionths of a unit across: twelve units would take a scale of six million.
+  await drop(page, cubeGltf(1e-6), 'cube-tiny.gltf');
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects.length)).toBe(1);
+  await expectMessage(
+    page,
+    /^Added cube-tiny\.gltf: 12 triangles, as an obstacle\. It is 2\.0e-6 units across, too small to scale up to 12: it is shown at the largest scale, ×100,000, 0\.2 across\./,
+  );
+  expect(await page.evaluate(() => window.octofield.scene()!.objects[0].scale)).toBe(100_000);
+  const { min, max } = (await page.evaluate(() => window.octofield.view().objects[0].bounds))!;
+  expect(max[0] - min[0]).toBeCloseTo(0.2, 4);
 });
 
 test('a broken file shows the message and keeps the scene', async ({ page }) => {

@@ -39,8 +39,9 @@ const LEAF_STRIDE: usize = 10;
 const MAX_OVERLAY_LEAVES: usize = 300_000;
 
 /// The limits the page needs, read from here so that each is written once: the overlay's cap,
-/// the importer's file size (checked by the page as a fetched model arrives), and the ranges of
-/// the panel's controls.
+/// the importer's file size (checked by the page as a fetched model arrives), the ranges of
+/// the panel's controls, and the largest size or scale a scene holds (a model's scale to the
+/// scene is kept within it).
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct Limits {
@@ -49,6 +50,7 @@ struct Limits {
     max_particles: u32,
     max_depth: u8,
     max_name: usize,
+    max_extent: f32,
 }
 
 /// `Limits` as JSON.
@@ -60,6 +62,7 @@ pub fn limits() -> String {
         max_particles: octofield::scene::limits::MAX_PARTICLES,
         max_depth: octofield::tree::MAX_DEPTH,
         max_name: octofield::scene::limits::MAX_NAME,
+        max_extent: octofield::scene::limits::MAX_EXTENT,
     })
     .expect("limits always serialise")
 }

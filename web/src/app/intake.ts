@@ -99,16 +99,18 @@ export class Intake implements LinkedModels {
       const start = performance.now();
       const summary = await this.runtime.import(meshName, file, url);
       const imported = performance.now();
-      const spec = placeModel(summary, this.runtime.groundUnderTarget(), this.options, display, url);
-      await this.changes.commit((latest) => ({ ...latest, objects: [...latest.objects, spec] }));
+      const { maxExtent } = await this.runtime.engine.limits();
+      const { object, note } = placeModel(summary, this.runtime.groundUnderTarget(), this.options, display, url, maxExtent);
+      await this.changes.commit((latest) => ({ ...latest, objects: [...latest.objects, object] }));
       if (!this.runtime.scene()?.objects.some((o) => o.mesh.kind === 'imported' && o.mesh.name === meshName)) {
         return;
       }
       const doneAt = performance.now();
       this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, buildMs: this.runtime.lastBuildMs, doneAt };
       const added = `Added ${display}: ${counted(summary.triangles, 'triangle')}, as ${this.options.moving ? 'a moving object' : 'an obstacle'}.`;
-      if (summary.skipped.length === 0) this.messages.done(added);
-      else this.messages.info(`${added} Skipped: ${summary.skipped.join('; ')}`);
+      const more = [note, summary.skipped.length > 0 ? `Skipped: ${summary.skipped.join('; ')}` : null].filter((t) => t !== null);
+      if (more.length === 0) this.messages.done(added);
+      else this.messages.info(`${added} ${more.join(' ')}`);
     } catch (error) {
       this.messages.error(`${display} could not be added: ${reasonOf(error)}`);
     } finally {

@@ -172,7 +172,10 @@ export class OctofieldScene extends HTMLElement {
     };
     this.heightNote = null;
     this.style.setProperty('--octofield-height', length || DEFAULT_HEIGHT);
-    if (!usable) return refuse('is not a height');
+    if (!usable) {
+      refuse('is not a height');
+      return;
+    }
     requestAnimationFrame(() => {
       const shown = this.isConnected && this.getClientRects().length > 0;
       if (shown && this.getBoundingClientRect().height === 0) refuse('makes a box 0 px tall here');

@@ -20,6 +20,8 @@ export interface Limits {
   maxDepth: number;
   /** The longest name of an object or an imported model, in characters (code points). */
   maxName: number;
+  /** The largest size, coordinate or scale a scene holds. */
+  maxExtent: number;
 }
 
 /** Which of the two modules runs the engine (engine/worker.ts), and on how many threads. */

@@ -58,20 +58,40 @@ export function uniqueMeshName(scene: Scene, base: string, imported: (name: stri
   return name;
 }
 
-/** The object for an imported mesh, its base on the ground at `ground` (x, y, z). */
+/** A size to two figures, as a person writes it: 0.2, 2.0e-6. */
+function roughly(x: number): string {
+  return x >= 0.01 ? String(Number(x.toPrecision(2))) : x.toExponential(1);
+}
+
+/** A model placed in the scene: its object, and what to tell the user of its size when it
+ * could not be scaled to `MODEL_SIZE` (null when it was). */
+export interface Placed {
+  object: ObjectSpec;
+  note: string | null;
+}
+
+/** The object for an imported mesh, its base on the ground at `ground` (x, y, z), scaled to
+ * `MODEL_SIZE` within the scene's largest scale, `maxScale`: a model drawn in metres but
+ * exported as if in kilometres (2e-6 across) needs six million, which the scene would refuse
+ * ("`objects[0].scale` must be at most 100000"), naming a number the user never set. */
 export function placeModel(
   summary: ImportSummary,
   ground: [number, number, number],
   options: ModelOptions,
   displayName: string,
   url: string | null,
-): ObjectSpec {
+  maxScale: number,
+): Placed {
   const [min, max] = [summary.min, summary.max];
   const extent = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2], 1e-6);
-  const scale = MODEL_SIZE / extent;
+  const scale = Math.min(MODEL_SIZE / extent, maxScale);
+  const note =
+    scale < MODEL_SIZE / extent
+      ? `It is ${roughly(extent)} units across, too small to scale up to ${MODEL_SIZE}: it is shown at the largest scale, ×${maxScale.toLocaleString('en')}, ${roughly(extent * scale)} across. Export it in larger units to see it bigger.`
+      : null;
   const center = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2];
   const lift = options.moving ? 6 : 0;
-  return {
+  const object: ObjectSpec = {
     name: displayName,
     mesh: { kind: 'imported', name: summary.name, url },
     moving: options.moving,
@@ -87,4 +107,5 @@ export function placeModel(
     tree: { max_per_leaf: 4, max_depth: 7, dead_space: MODEL_SIZE * 0.85, strength: 4, surface_multiplier: 10 },
     tessellate: options.tessellate ? MODEL_SIZE * options.edgeFraction : null,
   };
+  return { object, note };
 }
