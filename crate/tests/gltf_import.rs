@@ -267,6 +267,51 @@ fn u8_u16_u32_and_unindexed_primitives_read_alike() {
 }
 
 #[test]
+fn strips_and_fans_make_their_triangles_facing_as_they_wind() {
+    // Worked out from glTF 2.0's "Topology types": a strip's triangle i is v_i, v_(i + 1 + i % 2),
+    // v_(i + 2 - i % 2); a fan's is v_(i + 1), v_(i + 2), v_0. Every one here faces +z.
+    let strip = [
+        [0., 0., 0.],
+        [1., 0., 0.],
+        [0., 1., 0.],
+        [1., 1., 0.],
+        [0., 2., 0.],
+    ];
+    let fan = [[0., 0., 0.], [1., 0., 0.], [1., 1., 0.], [0., 1., 0.]];
+    let expected: [[[f32; 3]; 3]; 5] = [
+        [strip[0], strip[1], strip[2]],
+        [strip[1], strip[3], strip[2]],
+        [strip[2], strip[3], strip[4]],
+        [fan[1], fan[2], fan[0]],
+        [fan[2], fan[3], fan[0]],
+    ];
+    const TRIANGLE_STRIP: u32 = 5;
+    const TRIANGLE_FAN: u32 = 6;
+    let mut g = Gltf::new();
+    let strip_positions = g.positions(&strip);
+    let fan_positions = g.positions(&fan);
+    let fan_indices = g.indices(UNSIGNED_SHORT, &[0, 1, 2, 3]);
+    let mesh = g.mesh(
+        "strips",
+        vec![
+            primitive(strip_positions, None, Some(TRIANGLE_STRIP)),
+            primitive(fan_positions, Some(fan_indices), Some(TRIANGLE_FAN)),
+        ],
+    );
+    let node = g.node(json!({ "mesh": mesh }));
+    g.scene(&[node]);
+    let import = load(&g.glb()).unwrap();
+    assert_eq!(import.primitives, 2);
+    assert!(import.skipped.is_empty(), "{:?}", import.skipped);
+    let triangles: Vec<[Vec3; 3]> = import.mesh.triangles().map(|t| t.0).collect();
+    let expected: Vec<[Vec3; 3]> = expected.iter().map(|t| t.map(Vec3::from)).collect();
+    assert_eq!(triangles, expected);
+    for normal in import.mesh.normals() {
+        assert!(normal.z > 0.99, "{normal}");
+    }
+}
+
+#[test]
 fn a_lines_primitive_is_skipped_and_reported() {
     let mut g = Gltf::new();
     let points = g.positions(&TRIANGLE);

@@ -19,7 +19,50 @@ pub(super) struct Plan<'a> {
     label: String,
     positions: Data<'a>,
     indices: Option<Data<'a>>,
+    topology: Topology,
     triangles: usize,
+}
+
+/// How a triangle primitive's corners make its triangles (glTF 2.0, 3.7.2.1, "Topology
+/// types"): three at a time, or each corner with the two before it (a strip) or with the one
+/// before it and the first (a fan).
+#[derive(Clone, Copy)]
+enum Topology {
+    List,
+    Strip,
+    Fan,
+}
+
+impl Topology {
+    fn of(mode: Mode) -> Option<Self> {
+        match mode {
+            Mode::Triangles => Some(Self::List),
+            Mode::TriangleStrip => Some(Self::Strip),
+            Mode::TriangleFan => Some(Self::Fan),
+            _ => None,
+        }
+    }
+
+    fn triangles(self, corners: usize) -> usize {
+        match self {
+            Self::List => corners / 3,
+            Self::Strip | Self::Fan => corners.saturating_sub(2),
+        }
+    }
+
+    /// Triangle `i` of `corners`, counter-clockwise as the list's are: a strip's odd triangles
+    /// take their last two corners the other way round, as the spec writes them
+    /// (`v_i, v_(i + 1 + i % 2), v_(i + 2 - i % 2)`), so that every face keeps the strip's side.
+    fn triangle(self, corners: &[u32], i: usize) -> [u32; 3] {
+        match self {
+            Self::List => [corners[3 * i], corners[3 * i + 1], corners[3 * i + 2]],
+            Self::Strip => {
+                let odd = i % 2;
+                [corners[i], corners[i + 1 + odd], corners[i + 2 - odd]]
+            }
+            Self::Fan => [corners[i + 1], corners[i + 2], corners[0]],
+        }
+    }
 }
 
 fn mode_name(mode: Mode) -> &'static str {
@@ -58,13 +101,13 @@ pub(super) fn plan_meshes<'a>(
         for (p, primitive) in mesh.primitives.iter().enumerate() {
             let label = format!("{mesh_label} primitive {p}");
             let plan = match primitive.mode {
-                Checked::Valid(Mode::Triangles) => {
-                    plan_triangles(context, primitive, label, notes)?
-                }
-                Checked::Valid(mode) => {
-                    notes.skip_primitive(format!("{label}: mode {} skipped", mode_name(mode)));
-                    None
-                }
+                Checked::Valid(mode) => match Topology::of(mode) {
+                    Some(topology) => plan_triangles(context, primitive, topology, label, notes)?,
+                    None => {
+                        notes.skip_primitive(format!("{label}: mode {} skipped", mode_name(mode)));
+                        None
+                    }
+                },
                 Checked::Invalid => {
                     notes.skip_primitive(format!("{label}: unknown mode skipped"));
                     None
@@ -80,6 +123,7 @@ pub(super) fn plan_meshes<'a>(
 fn plan_triangles<'a>(
     context: &Context<'a>,
     primitive: &json::mesh::Primitive,
+    topology: Topology,
     label: String,
     notes: &mut Notes,
 ) -> Result<Option<Plan<'a>>, ImportError> {
@@ -97,7 +141,7 @@ fn plan_triangles<'a>(
         .transpose()
         .map_err(within(&label))?;
     let corners = indices.as_ref().map_or(positions.count, |i| i.count);
-    if corners % 3 != 0 {
+    if matches!(topology, Topology::List) && corners % 3 != 0 {
         return Err(bad_accessor(format!(
             "{label}: {corners} {} is not a whole number of triangles",
             if indices.is_some() {
@@ -111,7 +155,8 @@ fn plan_triangles<'a>(
         label,
         positions,
         indices,
-        triangles: corners / 3,
+        topology,
+        triangles: topology.triangles(corners),
     }))
 }
 
@@ -171,7 +216,8 @@ pub(super) fn assemble(
                 label,
                 positions: data,
                 indices,
-                ..
+                topology,
+                triangles: count,
             } = plan;
             let unreadable = || bad_accessor(format!("{label}: its data could not be read"));
             let base = positions.len();
@@ -196,11 +242,9 @@ pub(super) fn assemble(
                 None => corners.extend(0..data.count as u32),
             }
             let base = base as u32;
-            for corner in corners.chunks_exact(3) {
-                if let [a, b, c] = *corner {
-                    let (a, b, c) = (base + a, base + b, base + c);
-                    triangles.push(if mirrored { [a, c, b] } else { [a, b, c] });
-                }
+            for i in 0..*count {
+                let [a, b, c] = topology.triangle(&corners, i).map(|corner| base + corner);
+                triangles.push(if mirrored { [a, c, b] } else { [a, b, c] });
             }
             primitives += 1;
         }
