@@ -346,3 +346,32 @@ test("on a phone every control of the panel is a target of 24 px or more, an ite
   expect(small).toEqual([]);
   await context.close();
 });
+
+test('on a phone the drawer takes the focus when opened from the keyboard, and a message about what was typed in it shows over it', async ({
+  browser,
+}) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await open(page);
+  const controls = page.getByRole('banner').getByRole('button', { name: 'Controls', exact: true });
+  await controls.focus();
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('complementary', { name: 'Controls' })).toBeInViewport();
+  // The next Tab is the drawer's first control, not the view and the cards under the drawer.
+  await page.keyboard.press('Tab');
+  expect(await page.evaluate(() => document.activeElement?.closest('.panel') !== null)).toBe(true);
+  // A number out of range typed into the drawer: its message is over the drawer, to be read.
+  const folder = page.locator('.panel button.lil-title', { hasText: 'Uniform fields' });
+  if ((await folder.getAttribute('aria-expanded')) === 'false') await folder.tap();
+  const wind = page.getByRole('spinbutton', { name: 'Wind x' }).or(page.getByRole('textbox', { name: 'Wind x' }));
+  await wind.fill('9999');
+  await wind.press('Enter');
+  const alert = page.getByRole('alert');
+  await expect(alert).toHaveText(/^Wind x takes a number from -30 to 30: 9999 became 30\.$/);
+  expect(await centreIsItself(alert), 'the message is under the drawer').toBe(true);
+  // Escape closes the drawer, and the focus goes back to its button.
+  await folder.focus();
+  await page.keyboard.press('Escape');
+  await expect(controls).toBeFocused();
+  await context.close();
+});

@@ -326,9 +326,16 @@ export class App {
   private wireDrawer(): void {
     const toggle = this.button('controls');
     const toolbar = this.root.querySelector<HTMLElement>('.toolbar')!;
+    const panel = this.root.querySelector<HTMLElement>('.panel')!;
+    // Opened, the drawer takes the focus, so that the next Tab is its first control, not the
+    // five things under it; closed with the focus in it, the focus goes back to its button.
+    panel.tabIndex = -1;
     const set = (open: boolean) => {
+      const within = panel.contains(document.activeElement);
       this.root.classList.toggle('drawer-open', open);
       toggle.setAttribute('aria-expanded', String(open));
+      if (open) panel.focus({ preventScroll: true });
+      else if (within) toggle.focus();
     };
     toggle.addEventListener('click', () => set(!this.root.classList.contains('drawer-open')));
     const more = this.button('more');
