@@ -123,6 +123,22 @@ test('a model too small to scale to the scene is added at the largest scale, and
   expect(max[0] - min[0]).toBeCloseTo(0.2, 4);
 });
 
+test('files picked together each say how they went, in one box, not each in place of the last', async ({ page }) => {
+  await open(page);
+  await page.locator('input[type=file]').setInputFiles([
+    { name: 'box.glb', mimeType: 'model/gltf-binary', buffer: readFileSync('tests/fixtures/box.glb') },
+    { name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: readFileSync('tests/fixtures/broken.glb') },
+    { name: 'cube-tiny.gltf', mimeType: 'model/gltf+json', buffer: cubeGltf(1e-6) },
+  ]);
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects.length)).toBe(2);
+  const alert = page.getByRole('alert');
+  await expect(alert).toContainText('broken.glb could not be added');
+  await expect(alert).toContainText('Added cube-tiny.gltf: 12 triangles');
+  // Dismissed, all of it goes.
+  await alert.click();
+  await expect(alert).toBeHidden();
+});
+
 test('a broken file shows the message and keeps the scene', async ({ page }) => {
   await open(page);
   const scene = await page.evaluate(() => window.octofield.scene());

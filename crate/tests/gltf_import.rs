@@ -749,8 +749,14 @@ fn non_finite_transforms_are_malformed() {
     let mut g = single_triangle();
     g.nodes[0]["translation"] = json!([1e39, 0.0, 0.0]);
     class!(NonFinite, load(&g.glb()));
-    g.nodes[0] = json!({ "mesh": 0, "rotation": [0.0, 0.0, 0.0, 0.0] });
+    g.nodes[0] = json!({ "mesh": 0, "rotation": [1e30, 1e30, 0.0, 0.0] });
     class!(NonFinite, load(&g.glb()));
+    // Every number finite, and no rotation: said as what it is.
+    g.nodes[0] = json!({ "mesh": 0, "rotation": [0.0, 0.0, 0.0, 0.0] });
+    assert_eq!(
+        class!(BadJson, load(&g.glb())),
+        "the rotation of node 0 is (0, 0, 0, 0): a rotation is a unit quaternion (x, y, z, w)"
+    );
 }
 
 /// Counts and lengths that would ask for gigabytes are refused before anything is allocated.

@@ -26,8 +26,9 @@ pub enum GeometryError {
     /// segments), and were dropped.
     #[error("{}", match dropped {
         0 => "the object has no triangles or segments".to_string(),
-        1 => "the object's one triangle or segment has no size".to_string(),
-        n => format!("none of the object's {n} triangles or segments has any size"),
+        1 => "the object's one triangle or segment has no area or length (a triangle's corners \
+              on one line, a segment's ends at one point)".to_string(),
+        n => format!("none of the object's {n} triangles or segments has any area or length"),
     })]
     NoPieces { dropped: usize },
     #[error("tessellation would make {would_be} triangles, more than the limit of {limit}")]
@@ -289,11 +290,12 @@ mod tests {
         assert_eq!(no_size(&[]), "the object has no triangles or segments");
         assert_eq!(
             no_size(&[0, 0, 0]),
-            "the object's one triangle or segment has no size"
+            "the object's one triangle or segment has no area or length (a triangle's corners \
+             on one line, a segment's ends at one point)"
         );
         assert_eq!(
             no_size(&[0, 0, 0, 0, 0, 0]),
-            "none of the object's 2 triangles or segments has any size"
+            "none of the object's 2 triangles or segments has any area or length"
         );
     }
 

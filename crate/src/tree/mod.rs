@@ -93,10 +93,12 @@ pub enum TreeError {
         value: f32,
         limit: f32,
     },
-    #[error("the fields would have more than {limit} nodes; raise N or lower max_depth")]
+    #[error(
+        "the fields would have more than {limit} nodes; raise N (max per leaf) or lower the depth limit of the tree"
+    )]
     TooManyNodes { limit: usize },
     #[error(
-        "the fields' leaves would list more than {limit} triangles in all; raise N or lower max_depth"
+        "the fields' leaves would list more than {limit} triangles in all; raise N (max per leaf) or lower the depth limit of the tree"
     )]
     TooManyPieces { limit: usize },
     #[error(

@@ -311,9 +311,9 @@ export class App {
         () => {
           const left = fromFiles();
           if (left === '') this.messages.done(`${what} copied.`);
-          else this.messages.info(`${what} copied.${left}`);
+          else this.messages.info(`${what} copied.${left}`, 'copy');
         },
-        () => this.messages.info(`Copy this ${what.toLowerCase()}: ${text}${fromFiles()}`),
+        () => this.messages.info(`Copy this ${what.toLowerCase()}: ${text}${fromFiles()}`, 'copy'),
       );
     on('link', () => void copy(this.session.link(), 'Link'));
     on('embed', () => void copy(this.session.embedCode(), 'Embed code'));

@@ -121,8 +121,9 @@ export class Intake implements LinkedModels {
 
   /** Asks for an address, and adds the model there. */
   askUrl(): void {
-    const url = window.prompt('The address of a .glb (same site, or one that allows it):');
-    if (url) void this.addFromUrl(url.trim());
+    // Nothing typed, or spaces only, is no address: as Cancel.
+    const url = window.prompt('The address of a .glb (same site, or one that allows it):')?.trim();
+    if (url) void this.addFromUrl(url);
   }
 
   /** A model from an address (this site, or one that allows it): a link can fetch it again.

@@ -3,13 +3,22 @@ import { readable } from '../engine/reason';
 
 /** What a message is about, so that the next good outcome of the same kind takes it away: "this
  * link could not be opened" is wrong once the next link opens, and "“1e400” is not a number for
- * Wind x" once Wind x has taken a number. (The teaching page's are its fields' names.) */
-export type About = 'link' | 'edit' | `field:${string}`;
+ * Wind x" once Wind x has taken a number. (The teaching page's are its fields' names.) `copy`
+ * is what copying a link says: the answer to a click, which the next click's takes the place of. */
+export type About = 'link' | 'edit' | 'copy' | `field:${string}`;
 
 /** Milliseconds a confirmation (`done`) is shown. Every other message stays until it is out of
  * date (`settled`), another takes its place, or the user dismisses it: one that went by itself
  * could go before it was read, and one with text to copy by hand before it was copied. */
 const DONE_MS = 6_000;
+
+/** The most messages the box shows at once, the latest last. Messages about nothing in
+ * particular (a model's outcome, what a link left out) are shown together while none is
+ * dismissed, as each is news of its own: of three files dropped at once, or a link that left one
+ * model out and could not fetch another, only the last was left to read. A confirmation
+ * (`done`) and a message about something (`About`: a field, the link, an edit) give way to the
+ * next. */
+const MOST_SHOWN = 3;
 
 /** How the box lays out its words and its button, wherever it is (the app, the teaching page,
  * `embed.html`, the element's shadow root); each page places and colours the box itself. A
@@ -17,7 +26,7 @@ const DONE_MS = 6_000;
  * a stylesheet of ours. */
 const LAYOUT = `
   .message:not([hidden]) { display: flex; align-items: flex-start; gap: 10px; }
-  .message p { margin: 0; flex: 1; }
+  .message p { margin: 0; flex: 1; white-space: pre-line; }
   .message .dismiss { flex: none; min-width: 24px; min-height: 24px; margin: -3px -6px -3px 0; padding: 0 4px; border: none; border-radius: 4px; background: transparent; color: inherit; font: 18px/1 system-ui, sans-serif; cursor: pointer; }
   .message .dismiss:focus-visible { outline: 2px solid currentColor; outline-offset: 1px; }
 `;
@@ -38,7 +47,8 @@ function laidOut(parent: HTMLElement | ShadowRoot): void {
 export class Messages {
   private readonly box: HTMLElement;
   private readonly text: HTMLElement;
-  private timer = 0;
+  /** What the box shows, the latest last; `id` numbers each as it is said (`count`). */
+  private shown: { id: number; text: string; kind: 'error' | 'info'; goes: boolean }[] = [];
   private about: About | null = null;
   /** Messages said so far, and which of them is shown: `mark` and `settled` go by it (a clock
    * may give two moments the same time). */
@@ -72,8 +82,15 @@ export class Messages {
 
   /** A confirmation of what was asked ("Link copied."), which goes by itself. */
   done(text: string): void {
-    this.show(text, 'info', undefined);
-    this.timer = window.setTimeout(() => this.clear(), DONE_MS);
+    this.show(text, 'info', undefined, true);
+    const id = this.count;
+    window.setTimeout(() => {
+      // Gone already, with what took its place, or dismissed.
+      if (!this.shown.some((m) => m.id === id)) return;
+      this.shown = this.shown.filter((m) => m.id !== id);
+      if (this.shown.length === 0) this.clear();
+      else this.render();
+    }, DONE_MS);
   }
 
   /** Where the messages are now, for `settled`: taken when something is asked for. */
@@ -88,19 +105,29 @@ export class Messages {
     if (this.about === about && this.said <= since) this.clear();
   }
 
-  private show(text: string, kind: 'error' | 'info', about: About | undefined): void {
+  /** `goes`: a confirmation, which goes by itself (`done`), and which the next message takes
+   * the place of, as news that has been had. */
+  private show(text: string, kind: 'error' | 'info', about: About | undefined, goes = false): void {
+    const words = readable(text);
+    const together = !this.box.hidden && about === undefined && this.about === null;
+    // The same words said again move to the end, not in twice.
+    const before = together ? this.shown.filter((m) => !m.goes && m.text !== words) : [];
     this.about = about ?? null;
     this.said = ++this.count;
+    this.shown = [...before, { id: this.count, text: words, kind, goes }].slice(-MOST_SHOWN);
+    this.render();
+  }
+
+  private render(): void {
     // Emptied first, so that the same message said again is announced again.
     this.text.textContent = '';
-    this.text.textContent = readable(text);
-    this.box.dataset.kind = kind;
+    this.text.textContent = this.shown.map((m) => m.text).join('\n');
+    this.box.dataset.kind = this.shown.some((m) => m.kind === 'error') ? 'error' : 'info';
     this.box.hidden = false;
-    window.clearTimeout(this.timer);
   }
 
   clear(): void {
-    window.clearTimeout(this.timer);
+    this.shown = [];
     this.box.hidden = true;
     this.about = null;
   }

@@ -86,8 +86,15 @@ fn local_transform(node: &json::Node, index: usize) -> Result<Mat4, ImportError>
         None => {
             let rotation = node.rotation.map_or(Vec4::W, |q| Vec4::from_array(q.0));
             let length = rotation.length();
-            if !(length.is_finite() && length > 0.0) {
+            if !length.is_finite() {
                 return Err(bad());
+            }
+            // Finite but no rotation at all: every number of it is finite, so it is not said
+            // to be one that is not.
+            if length == 0.0 {
+                return Err(ImportError::BadJson(format!(
+                    "the rotation of node {index} is (0, 0, 0, 0): a rotation is a unit quaternion (x, y, z, w)"
+                )));
             }
             Mat4::from_scale_rotation_translation(
                 node.scale.map_or(Vec3::ONE, Vec3::from_array),
