@@ -1,5 +1,6 @@
 import { defineConfig, type Plugin } from 'vite';
 import { fileURLToPath } from 'node:url';
+import { existsSync, statSync } from 'node:fs';
 
 const page = (name: string) => fileURLToPath(new URL(`./web/${name}.html`, import.meta.url));
 
@@ -29,12 +30,26 @@ const ISOLATION = {
   'Cross-Origin-Resource-Policy': 'cross-origin',
 };
 
+/** The engine modules' sizes in bytes, by the path engine/worker.ts imports each by, so that
+ * the worker can say how much of one has come where the server does not say its size (it
+ * compresses, or hides the header from another origin). Built before Vite runs
+ * (scripts/build-wasm.sh); a module not built is left out, and its download shows kilobytes. */
+export function wasmBytes(): Record<string, number> {
+  const sizes: Record<string, number> = {};
+  for (const folder of ['pkg', 'pkg-compact', 'pkg-threads']) {
+    const file = fileURLToPath(new URL(`./web/${folder}/octofield_bg.wasm`, import.meta.url));
+    if (existsSync(file)) sizes[`../../${folder}/octofield_bg.wasm`] = statSync(file).size;
+  }
+  return sizes;
+}
+
 // A static site: relative base, so `dist/` works from any path with no server code.
 export default defineConfig({
   root: 'web',
   base: './',
   publicDir: '../public',
   plugins: [libraryFromSource()],
+  define: { __WASM_BYTES__: JSON.stringify(wasmBytes()) },
   build: {
     outDir: '../dist',
     emptyOutDir: true,

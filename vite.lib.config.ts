@@ -1,5 +1,6 @@
 import { defineConfig, type Plugin } from 'vite';
 import { fileURLToPath } from 'node:url';
+import { wasmBytes } from './vite.config';
 
 // The <octofield-scene> element as a library for other pages: dist/lib/octofield-scene.js, with
 // its worker and WASM module as files beside it in dist/lib/assets/ (found from the script's own
@@ -13,15 +14,19 @@ import { fileURLToPath } from 'node:url';
  * on one thread: the threaded module is left out of the library, since a docs page is seldom
  * cross-origin isolated, and a cross-origin library could not start its threads' workers there. */
 const THREADED_GLUE = "import.meta.glob<ThreadedModule>('../../pkg-threads/octofield.js')";
+const THREADED_WASM = "import.meta.glob<string>('../../pkg-threads/octofield_bg.wasm', { query: '?url', import: 'default' })";
 const compactEngine: Plugin = {
   name: 'octofield-compact-engine',
   enforce: 'pre',
   transform(code, id) {
     if (!id.endsWith('/engine/worker.ts')) return null;
-    if (!code.includes(THREADED_GLUE)) throw new Error(`vite.lib.config.ts: engine/worker.ts no longer has ${THREADED_GLUE}`);
+    for (const line of [THREADED_GLUE, THREADED_WASM]) {
+      if (!code.includes(line)) throw new Error(`vite.lib.config.ts: engine/worker.ts no longer has ${line}`);
+    }
     return code
       .replaceAll('../../pkg/', '../../pkg-compact/')
-      .replace(THREADED_GLUE, '({} as Record<string, () => Promise<ThreadedModule>>)');
+      .replace(THREADED_GLUE, '({} as Record<string, () => Promise<ThreadedModule>>)')
+      .replace(THREADED_WASM, '({} as Record<string, () => Promise<string>>)');
   },
 };
 
@@ -29,6 +34,7 @@ export default defineConfig({
   root: 'web',
   base: './',
   publicDir: false,
+  define: { __WASM_BYTES__: JSON.stringify(wasmBytes()) },
   build: {
     outDir: '../dist/lib',
     emptyOutDir: true,

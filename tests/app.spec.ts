@@ -8,6 +8,7 @@ import {
   keepScreenshot,
   open,
   setNumber,
+  slowNetwork,
   focusRings,
   typeNumber,
   watchErrors,
@@ -350,6 +351,32 @@ test('until the first scene runs the view says what is loading, and the panel sh
   const scene = (await page.evaluate(() => window.octofield.scene()))!;
   await expect(page.getByRole('textbox', { name: 'N (max per leaf)' })).toHaveValue(String(scene.tree.max_per_leaf));
   await expect(page.getByRole('textbox', { name: 'Gravity' })).toHaveValue(String(-scene.fields[0].acceleration[1]));
+});
+
+test('on a slow connection the cover says how much of the engine has come', async ({ page }) => {
+  await slowNetwork(page);
+  await page.goto('./?paused');
+  // Read as it changes, every frame, until the first scene runs.
+  const seen = await page.evaluate(
+    () =>
+      new Promise<string[]>((resolve) => {
+        const lines: string[] = [];
+        const look = () => {
+          const line = document.querySelector('.loading .progress-row span')?.textContent ?? '';
+          if (line !== '' && line !== lines.at(-1)) lines.push(line);
+          if (document.querySelector('.loading')?.hasAttribute('hidden')) resolve(lines);
+          else requestAnimationFrame(look);
+        };
+        look();
+      }),
+  );
+  const percents = seen.flatMap((line) => /^Downloading the engine (\d+)%$/.exec(line)?.[1] ?? []).map(Number);
+  // A megabyte at 256 kB/s: many steps, each further, none past the whole.
+  expect(percents.filter((p) => p > 0 && p < 100).length, seen.join(' | ')).toBeGreaterThanOrEqual(5);
+  expect(percents).toEqual([...percents].sort((a, b) => a - b));
+  expect(Math.max(...percents)).toBeLessThanOrEqual(100);
+  await page.waitForFunction(() => window.octofield !== undefined);
+  await page.evaluate(() => window.octofield.ready);
 });
 
 test("resting the pointer on the emitter's ball says what it is", async ({ page }) => {

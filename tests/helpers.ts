@@ -277,3 +277,16 @@ export async function focusRings(page: Page): Promise<{ stops: number; weak: str
   }
   return { stops, weak };
 }
+
+/** The page's network as a slow link: 256 kB/s down, 200 ms a round trip. The engine worker's
+ * fetches are the page's, and slowed with it. */
+export async function slowNetwork(page: Page): Promise<void> {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Network.enable');
+  await cdp.send('Network.emulateNetworkConditions', {
+    offline: false,
+    latency: 200,
+    downloadThroughput: 256 * 1024,
+    uploadThroughput: 64 * 1024,
+  });
+}

@@ -369,9 +369,17 @@ test('on a phone the drawer takes the focus when opened from the keyboard, and a
   const alert = page.getByRole('alert');
   await expect(alert).toHaveText(/^Wind x takes a number from -30 to 30: 9999 became 30\.$/);
   expect(await centreIsItself(alert), 'the message is under the drawer').toBe(true);
-  // Escape closes the drawer, and the focus goes back to its button.
+  // Escape closes the drawer, and the focus goes back to its button: from a folder's title,
+  // and from a number box (whose keys lil-gui keeps from the page), which keeps its number.
   await folder.focus();
   await page.keyboard.press('Escape');
   await expect(controls).toBeFocused();
+  await page.keyboard.press('Enter');
+  await wind.focus();
+  await page.keyboard.press('Escape');
+  await expect(controls).toBeFocused();
+  await expect(controls).toHaveAttribute('aria-expanded', 'false');
+  await page.keyboard.press('Enter');
+  await expect(wind).toHaveValue('30');
   await context.close();
 });

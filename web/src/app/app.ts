@@ -125,6 +125,11 @@ export class App {
           this.progress.update('build', 'Building the octree fields', f, () => this.runtime.cancelBuild('the build was cancelled'));
         }
       },
+      fetching: (loaded, total) => {
+        if (loaded === total) this.loading.done('engine');
+        else if (total !== null) this.loading.update('engine', 'Downloading the engine', loaded / total);
+        else this.loading.update('engine', `Downloading the engine, ${Math.round(loaded / 1024)} KB`, null);
+      },
       restarted: (reason) => this.messages.error(`The engine stopped (${reason}) and was restarted with the last good scene.`),
       failed: (reason) => {
         this.loading.close();
@@ -341,10 +346,16 @@ export class App {
     const more = this.button('more');
     more.addEventListener('click', () => more.setAttribute('aria-expanded', String(toolbar.classList.toggle('more-open'))));
     new ResizeObserver(() => this.root.style.setProperty('--toolbar-height', `${toolbar.offsetHeight}px`)).observe(toolbar);
-    window.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape' && this.root.classList.contains('drawer-open')) set(false);
-      else if (e.key === 'Escape' && this.inspecting.active) this.inspecting.setActive(false);
-    });
+    // In the capture phase: every lil-gui control stops its keys' propagation, so an Escape
+    // typed in the drawer's number boxes and menus would not reach the window.
+    window.addEventListener(
+      'keydown',
+      (e) => {
+        if (e.key === 'Escape' && this.root.classList.contains('drawer-open')) set(false);
+        else if (e.key === 'Escape' && this.inspecting.active) this.inspecting.setActive(false);
+      },
+      { capture: true },
+    );
   }
 
   /** Undo and redo by the keys every editor uses, unless typed into a field. */

@@ -18,7 +18,7 @@
 import type { Scene } from '../engine/schema';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { loadLinked, noticesOf } from '../session/scene-source';
-import { buildingLine, PlayButton } from './play-button';
+import { buildingLine, fetchingLine, PlayButton } from './play-button';
 import { reasonOf } from '../engine/reason';
 import { Messages } from '../ui/messages';
 import { sharePageScrolling } from '../view3d/page-gestures';
@@ -99,6 +99,7 @@ export class OctofieldScene extends HTMLElement {
         progress: (fraction) => {
           if (!announced && fraction !== null) status.textContent = buildingLine(fraction);
         },
+        fetching: (loaded, total) => (status.textContent = fetchingLine(loaded, total)),
         stepped: (steps) => this.dispatchEvent(new CustomEvent('step', { detail: { steps, stats: this.stats } })),
         ended: () => {
           this.playButton?.ended();

@@ -6,7 +6,7 @@ import { installHook } from '../session/hook';
 import { Runtime } from '../runtime/runtime';
 import { fragmentOf, loadLinked, noticesOf } from '../session/scene-source';
 import { embedParams } from './params';
-import { buildingLine, PlayButton } from './play-button';
+import { buildingLine, fetchingLine, PlayButton } from './play-button';
 import { Messages } from '../ui/messages';
 import { sharePageScrolling } from '../view3d/page-gestures';
 
@@ -36,6 +36,7 @@ const runtime = new Runtime(root.querySelector<HTMLElement>('.viewport')!, {
   progress: (fraction) => {
     if (runtime.scene() === null && fraction !== null) status.textContent = buildingLine(fraction);
   },
+  fetching: (loaded, total) => (status.textContent = fetchingLine(loaded, total)),
   ended: () => play.ended(),
 });
 runtime.view.boxes = params.overlay;

@@ -5,6 +5,13 @@
 import type { Runtime } from '../runtime/runtime';
 import { reasonOf } from '../engine/reason';
 
+/** What an embed's loading line says while the engine's module downloads (`Runtime.fetching`). */
+export function fetchingLine(loaded: number, total: number | null): string {
+  return total === null
+    ? `Downloading the engine… ${Math.round(loaded / 1024)} KB`
+    : `Downloading the engine… ${Math.round((100 * loaded) / total)} %`;
+}
+
 /** What an embed's loading line says while its first scene is built, `fraction` of the way. */
 export function buildingLine(fraction: number): string {
   return `Building the scene… ${Math.round(fraction * 100)} %`;

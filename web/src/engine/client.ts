@@ -20,7 +20,7 @@ const WORKER_URL = new URL(workerScript, import.meta.url).href;
 type Loaded = Extract<Response, { kind: 'loaded' }>;
 type Stepped = Extract<Response, { kind: 'stepped' }>;
 type Checked = Extract<Response, { kind: 'checked' }>;
-type Reply = Exclude<Response, { kind: 'started' | 'progress' | 'failed' }>;
+type Reply = Exclude<Response, { kind: 'started' | 'progress' | 'fetching' | 'failed' }>;
 
 /** A worker that stops is started again at most this many times within `RESTART_WINDOW_MS`:
  * one that stops every time (a scene that traps as it loads, a broken module) would otherwise
@@ -73,6 +73,8 @@ export interface EngineEvents {
   restarted(loaded: Loaded, reason: string, crashed: boolean): void;
   /** The engine cannot run any more (its files did not load, or it kept stopping): said once. */
   failed(reason: string): void;
+  /** The first worker's module on its way: bytes so far, of how many if known (`fetching`). */
+  fetching?(loaded: number, total: number | null): void;
 }
 
 type RequestBody = Request extends infer R ? (R extends Request ? Omit<R, 'id'> : never) : never;
@@ -151,6 +153,10 @@ export class EngineClient {
       this.engineInfo = message.engine;
       if (message.error !== null) this.fail(message.error);
       else if (message.limits) this.gotLimits(message.limits);
+      return;
+    }
+    if (message.kind === 'fetching') {
+      if (this.engineInfo === null) this.events.fetching?.(message.loaded, message.total);
       return;
     }
     const pending = this.pending.get(message.id);

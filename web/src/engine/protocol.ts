@@ -98,6 +98,9 @@ export type Response =
    * it is) or could not (why). */
   | { kind: 'started'; id: 0; error: string | null; limits: Limits | null; engine: EngineInfo | null }
   | { kind: 'progress'; id: number; fraction: number }
+  /** The engine's module on its way, before `started`: the bytes so far, and of how many (null
+   * while the server has not said, or said a compressed size; `loaded` once all came). */
+  | { kind: 'fetching'; id: 0; loaded: number; total: number | null }
   /** A scene the core accepts, as this version writes it, and what migrating it dropped. */
   | { kind: 'checked'; id: number; scene: string; dropped: string[] }
   | { kind: 'urlChecked'; id: number }

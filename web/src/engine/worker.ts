@@ -40,6 +40,11 @@ type ThreadedModule = Module & { initThreadPool(threads: number): Promise<void> 
  * (vite.lib.config.ts replaces this line). Only its loader is bundled here: an isolated page
  * fetches it, no other. */
 const threadedGlue = import.meta.glob<ThreadedModule>('../../pkg-threads/octofield.js')['../../pkg-threads/octofield.js'];
+/** Where the threaded module's WebAssembly is, to fetch it here as the single-threaded one is
+ * (`fetchCounted`); left out with the glue (vite.lib.config.ts). */
+const threadedWasm = import.meta.glob<string>('../../pkg-threads/octofield_bg.wasm', { query: '?url', import: 'default' })[
+  '../../pkg-threads/octofield_bg.wasm'
+];
 
 let wasm: Module = single;
 let memory: WebAssembly.Memory;
@@ -59,13 +64,50 @@ const WASM_URL = new URL('../../pkg/octofield_bg.wasm', import.meta.url);
  * runs instead: its workers fetch a small script and instantiate the already compiled module. */
 const POOL_TIMEOUT_MS = 15_000;
 
+/** The engine modules' sizes, by the path each is imported by here (vite.config.ts). */
+declare const __WASM_BYTES__: Record<string, number>;
+const WASM_BYTES = __WASM_BYTES__;
+
+/** The module at `url`, of `bytes` if known, saying as it comes how much of it has
+ * (`fetching`): it is most of what the page waits for at first, about a megabyte, many seconds
+ * on a slow link. Its size is the build's: a server's `Content-Length` is the compressed size
+ * where it compresses, and whether it does is hidden from a cross-origin fetch. The body is
+ * passed on as it comes, so the module still compiles while it downloads. */
+async function fetchCounted(url: string | URL, bytes: number | undefined): Promise<globalThis.Response> {
+  const response = await fetch(url);
+  if (!response.ok || !response.body) return response;
+  let total = bytes ?? null;
+  let loaded = 0;
+  const tell = () => scope.postMessage({ kind: 'fetching', id: 0, loaded, total });
+  const counting = new TransformStream<Uint8Array, Uint8Array>({
+    transform(chunk, out) {
+      loaded += chunk.byteLength;
+      // Not the module the build made: how much of it there is, not how far.
+      if (total !== null && loaded > total) total = null;
+      tell();
+      out.enqueue(chunk);
+    },
+    flush() {
+      total = loaded;
+      tell();
+    },
+  });
+  return new globalThis.Response(response.body.pipeThrough(counting), {
+    status: response.status,
+    statusText: response.statusText,
+    headers: response.headers,
+  });
+}
+
 /** The threaded module started on every core, or why not (then the single-threaded one runs). */
 async function startThreaded(): Promise<{ module: ThreadedModule; exports: { memory: WebAssembly.Memory }; threads: number } | string> {
   if (!scope.crossOriginIsolated) return 'page not cross-origin isolated';
-  if (!threadedGlue) return 'no threaded module in this build';
+  if (!threadedGlue || !threadedWasm) return 'no threaded module in this build';
   try {
     const module = await threadedGlue();
-    const exports = await module.default();
+    const exports = await module.default({
+      module_or_path: fetchCounted(await threadedWasm(), WASM_BYTES['../../pkg-threads/octofield_bg.wasm']),
+    });
     const threads = Math.max(1, scope.navigator.hardwareConcurrency || 1);
     // A pool's worker whose script never loads never answers (wasm-bindgen-rayon waits for each
     // one): after a while the engine starts on one thread instead of never.
@@ -86,16 +128,18 @@ async function startThreaded(): Promise<{ module: ThreadedModule; exports: { mem
 async function start(): Promise<void> {
   const threaded = await startThreaded();
   if (typeof threaded === 'string') {
-    const exports = await single.default({ module_or_path: WASM_URL }).catch((error: unknown) => {
-      const csp = /unsafe-eval|Content Security Policy/i.test(reasonOf(error));
-      const why =
-        error instanceof TypeError
-          ? NOT_FETCHED
-          : csp
-            ? `this page's Content Security Policy refused to compile it: its script-src must allow 'wasm-unsafe-eval'`
-            : reasonOf(error);
-      throw new Error(`the engine's WebAssembly module could not be loaded from ${WASM_URL.href} (${why})`);
-    });
+    const exports = await single
+      .default({ module_or_path: fetchCounted(WASM_URL, WASM_BYTES['../../pkg/octofield_bg.wasm']) })
+      .catch((error: unknown) => {
+        const csp = /unsafe-eval|Content Security Policy/i.test(reasonOf(error));
+        const why =
+          error instanceof TypeError
+            ? NOT_FETCHED
+            : csp
+              ? `this page's Content Security Policy refused to compile it: its script-src must allow 'wasm-unsafe-eval'`
+              : reasonOf(error);
+        throw new Error(`the engine's WebAssembly module could not be loaded from ${WASM_URL.href} (${why})`);
+      });
     memory = exports.memory;
     info = { threads: 1, reason: threaded };
   } else {

@@ -88,6 +88,8 @@ export interface RuntimeEvents {
   restarted?(reason: string): void;
   /** The engine cannot run any more (its files did not load, or it kept stopping). */
   failed?(reason: string): void;
+  /** The engine's module on its way, as it first starts (`EngineEvents.fetching`). */
+  fetching?(loaded: number, total: number | null): void;
   /** Everything that moves has left the terrain (`isOver`). */
   ended?(): void;
 }
@@ -146,6 +148,7 @@ export class Runtime {
         });
       },
       failed: (reason) => this.events.failed?.(reason),
+      fetching: (loaded, total) => this.events.fetching?.(loaded, total),
     });
     requestAnimationFrame((t) => this.frame(t));
   }
