@@ -123,6 +123,24 @@ test('a model too small to scale to the scene is added at the largest scale, and
   expect(max[0] - min[0]).toBeCloseTo(0.2, 4);
 });
 
+test('a confirmation that goes by itself leaves the messages beside it as they were, not to be read out again', async ({ page }) => {
+  await open(page);
+  await page.locator('input[type=file]').setInputFiles([
+    { name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: readFileSync('tests/fixtures/broken.glb') },
+    { name: 'box.glb', mimeType: 'model/gltf-binary', buffer: readFileSync('tests/fixtures/box.glb') },
+  ]);
+  const alert = page.getByRole('alert');
+  const failure = alert.locator('span', { hasText: 'broken.glb could not be added' });
+  await expect(failure).toHaveCount(1);
+  await expect(alert.locator('span', { hasText: 'Added box.glb' })).toHaveCount(1);
+  // The failure's line, marked, to be known again after the confirmation has gone.
+  await failure.evaluate((line) => line.setAttribute('data-seen', ''));
+  await expect(alert).not.toContainText('Added box.glb', { timeout: 12_000 });
+  await expect(failure).toHaveAttribute('data-seen', '');
+  // A live region that is not atomic reads out what is added to it, not all of it again.
+  await expect(alert).toHaveAttribute('aria-atomic', 'false');
+});
+
 test('files picked together each say how they went, in one box, not each in place of the last', async ({ page }) => {
   await open(page);
   await page.locator('input[type=file]').setInputFiles([

@@ -27,6 +27,7 @@ const MOST_SHOWN = 3;
 const LAYOUT = `
   .message:not([hidden]) { display: flex; align-items: flex-start; gap: 10px; }
   .message p { margin: 0; flex: 1; white-space: pre-line; }
+  .message p > span { display: block; }
   .message .dismiss { flex: none; min-width: 24px; min-height: 24px; margin: -3px -6px -3px 0; padding: 0 4px; border: none; border-radius: 4px; background: transparent; color: inherit; font: 18px/1 system-ui, sans-serif; cursor: pointer; }
   .message .dismiss:focus-visible { outline: 2px solid currentColor; outline-offset: 1px; }
 `;
@@ -42,13 +43,14 @@ function laidOut(parent: HTMLElement | ShadowRoot): void {
   if (!root.adoptedStyleSheets.includes(layout)) root.adoptedStyleSheets = [...root.adoptedStyleSheets, layout];
 }
 
-/** The page's one message box: the words in a `role=alert` paragraph (announced when said), and
- * a button that dismisses them. */
+/** The page's one message box: the words in a `role=alert` paragraph, a line for each message,
+ * and a button that dismisses them. The paragraph is not atomic: a line added is announced, and
+ * the lines that stay are not read again when one goes (a confirmation after its seconds). */
 export class Messages {
   private readonly box: HTMLElement;
   private readonly text: HTMLElement;
   /** What the box shows, the latest last; `id` numbers each as it is said (`count`). */
-  private shown: { id: number; text: string; kind: 'error' | 'info'; goes: boolean }[] = [];
+  private shown: { id: number; text: string; kind: 'error' | 'info'; goes: boolean; line: HTMLElement }[] = [];
   private about: About | null = null;
   /** Messages said so far, and which of them is shown: `mark` and `settled` go by it (a clock
    * may give two moments the same time). */
@@ -61,6 +63,7 @@ export class Messages {
     this.box.hidden = true;
     this.text = document.createElement('p');
     this.text.setAttribute('role', 'alert');
+    this.text.setAttribute('aria-atomic', 'false');
     const dismiss = document.createElement('button');
     dismiss.type = 'button';
     dismiss.className = 'dismiss';
@@ -114,20 +117,25 @@ export class Messages {
     const before = together ? this.shown.filter((m) => !m.goes && m.text !== words) : [];
     this.about = about ?? null;
     this.said = ++this.count;
-    this.shown = [...before, { id: this.count, text: words, kind, goes }].slice(-MOST_SHOWN);
+    const line = document.createElement('span');
+    line.textContent = words;
+    this.shown = [...before, { id: this.count, text: words, kind, goes, line }].slice(-MOST_SHOWN);
     this.render();
   }
 
+  /** The lines of what is shown, those still shown kept as they are (not announced again), a new
+   * one added last (announced: the same words said again are a new line). */
   private render(): void {
-    // Emptied first, so that the same message said again is announced again.
-    this.text.textContent = '';
-    this.text.textContent = this.shown.map((m) => m.text).join('\n');
+    const lines = new Set(this.shown.map((m) => m.line));
+    for (const child of [...this.text.children]) if (!lines.has(child as HTMLElement)) child.remove();
+    for (const { line } of this.shown) if (line.parentNode !== this.text) this.text.append(line);
     this.box.dataset.kind = this.shown.some((m) => m.kind === 'error') ? 'error' : 'info';
     this.box.hidden = false;
   }
 
   clear(): void {
     this.shown = [];
+    this.text.replaceChildren();
     this.box.hidden = true;
     this.about = null;
   }
