@@ -162,6 +162,14 @@ test('the button of the figure shown says so, and Figure 1 is a few Tabs from th
   expect(await pressed()).toEqual(['Figure 1: false', 'Figure 2: true', 'Figure 3: false']);
   await page.getByLabel('Parent rule for empty leaves (Figure 3)').check();
   expect(await pressed()).toEqual(['Figure 1: false', 'Figure 2: false', 'Figure 3: true']);
+  // With every layer off no figure is shown, and no button says one is.
+  await page.getByLabel('Parent rule for empty leaves (Figure 3)').uncheck();
+  await page.getByLabel('Force of each leaf (Figure 2)').uncheck();
+  expect(await pressed()).toEqual(['Figure 1: false', 'Figure 2: false', 'Figure 3: false']);
+  await page.getByRole('button', { name: 'Figure 1' }).click();
+  expect(await pressed()).toEqual(['Figure 1: true', 'Figure 2: false', 'Figure 3: false']);
+  await page.getByLabel('Cells by depth (Figure 1)').uncheck();
+  expect(await pressed()).toEqual(['Figure 1: false', 'Figure 2: false', 'Figure 3: false']);
   // Figure 1's empty leaves are not tab stops (focus shows an empty leaf's parent, a Figure 3
   // layer): from the top, the skip link, the back link, the shape's vertices, then Figure 1.
   await openFigure(page);

@@ -143,8 +143,10 @@ export class FigurePage {
     $<HTMLInputElement>('#closed').checked = state.closed;
     for (const layer of LAYERS) $<HTMLInputElement>(`[data-layer=${layer}]`).checked = state.layers[layer];
     $<HTMLInputElement>('#probe').checked = this.view.probe !== null;
-    const shown = (['figure3', 'figure2', 'figure1'] as const).find((p) => state.layers[LAYER_OF[p]]) ?? 'figure1';
-    $('#explain').textContent = EXPLAIN[shown];
+    // The figure whose idea a layer shows, the latest of them; none with every layer off (the
+    // tree's words are Figure 1's then, as every figure is that tree).
+    const shown = (['figure3', 'figure2', 'figure1'] as const).find((p) => state.layers[LAYER_OF[p]]);
+    $('#explain').textContent = EXPLAIN[shown ?? 'figure1'];
     for (const button of document.querySelectorAll<HTMLButtonElement>('[data-preset]')) {
       button.setAttribute('aria-pressed', String(button.dataset.preset === shown));
     }
