@@ -2,8 +2,9 @@
 # Builds the core for the browser, one step after another: cargo for wasm32 with SIMD128 (the
 # binding crate, octofield-wasm in crate/wasm/, over the core), then wasm-bindgen (--target web)
 # into web/pkg/, then wasm-opt (npm's binaryen; skipped with a line when it cannot be had), and the
-# same for the element's module built for size (web/pkg-compact/), and with the pinned nightly the
-# threaded module (web/pkg-threads/; skipped with a line when that nightly cannot be had). All are
+# same for the bench page's module (web/pkg-bench/, the app's with the bench terrain), the
+# element's module built for size (web/pkg-compact/), and with the pinned nightly the threaded
+# module (web/pkg-threads/; skipped with a line when that nightly cannot be had). All are
 # generated, not committed. The wasm-bindgen CLI is pinned to the binding crate's version in
 # Cargo.lock (ensure_wasm_bindgen in lib.sh), since the two must match exactly.
 set -euo pipefail
@@ -70,6 +71,14 @@ step "cargo build -p $binding --target wasm32-unknown-unknown --release (SIMD128
   "the Rust crates (the core, or its binding in crate/wasm) do not compile for wasm32: see the errors above"
 cargo build --manifest-path crate/Cargo.toml -p $binding --target wasm32-unknown-unknown --release --lib --quiet
 package "$target/wasm32-unknown-unknown/release/$module" web/pkg -O3 "the app's module"
+# The bench page's module (web/pkg-bench/): the app's, built the same way, with the bench terrain
+# (the binding's `bench`), which the app's module leaves out. Its own target folder, so that
+# neither build undoes the other's.
+step "cargo build -p $binding --features bench --target wasm32-unknown-unknown --release (the bench page's module)" \
+  "the Rust crates (the core, or its binding in crate/wasm) do not compile for wasm32: see the errors above"
+cargo build --manifest-path crate/Cargo.toml -p $binding --features bench --target wasm32-unknown-unknown --release --lib \
+  --quiet --target-dir "$target/bench"
+package "$target/bench/wasm32-unknown-unknown/release/$module" web/pkg-bench -O3 "the bench page's module"
 # The <octofield-scene> library's module (web/pkg-compact/): the same code built for size, since
 # every reader of a docs page downloads it: 30 KiB less gzipped, for steps about 1.5 times as
 # long as the app's, which the small scenes of a docs page can spare.
@@ -93,13 +102,13 @@ package "$target/compact/wasm32-unknown-unknown/release/$module" web/pkg-compact
 threaded=web/pkg-threads
 if ensure_nightly; then
   nightly=$(nightly_toolchain)
-  step "cargo +$nightly build -p $binding --features threads --target wasm32-unknown-unknown --release -Z build-std (the threaded module)" \
+  step "cargo +$nightly build -p $binding --features threads,bench --target wasm32-unknown-unknown --release -Z build-std (the threaded module)" \
     "the threaded module does not compile with $nightly: see the errors above (OCTOFIELD_NIGHTLY=none skips it)"
   CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+atomics,+bulk-memory,+mutable-globals,+simd128 \
 -C link-arg=--shared-memory -C link-arg=--import-memory -C link-arg=--max-memory=4294967296 \
 -C link-arg=--export=__wasm_init_tls -C link-arg=--export=__tls_size -C link-arg=--export=__tls_align \
 -C link-arg=--export=__tls_base" \
-    rustup run "$nightly" cargo build --manifest-path crate/Cargo.toml -p $binding --features threads \
+    rustup run "$nightly" cargo build --manifest-path crate/Cargo.toml -p $binding --features threads,bench \
     --target wasm32-unknown-unknown --release --lib --quiet --target-dir "$target/threads" -Z build-std=panic_abort,std
   package "$target/threads/wasm32-unknown-unknown/release/$module" $threaded -O3 "the threaded module" --enable-threads
   # wasm-bindgen-rayon's worker script imports the module's glue as its package, three folders

@@ -32,10 +32,12 @@ cargo clippy --manifest-path $manifest --workspace --all-targets --quiet -- -D w
 cargo clippy --manifest-path $manifest -p octofield --all-targets --features threads --quiet -- -D warnings
 # The threaded module's binding, natively: its code is the binding's with `threads`, which lints
 # the same here as for wasm32, without the nightly and std built again.
-cargo clippy --manifest-path $manifest -p octofield-wasm --lib --features threads --quiet -- -D warnings
+cargo clippy --manifest-path $manifest -p octofield-wasm --lib --features threads,bench --quiet -- -D warnings
 cargo clippy --manifest-path $manifest -p octofield --features schema --test schema --quiet -- -D warnings
 cargo clippy --manifest-path $manifest --workspace --target wasm32-unknown-unknown --lib --quiet -- -D warnings
-# The element's binding, without the app's own pages (scripts/build-wasm.sh).
+# The bench page's binding (its terrain), and the element's, without the app's own pages
+# (scripts/build-wasm.sh).
+cargo clippy --manifest-path $manifest -p octofield-wasm --target wasm32-unknown-unknown --lib --features bench --quiet -- -D warnings
 cargo clippy --manifest-path $manifest -p octofield-wasm --target wasm32-unknown-unknown --lib --no-default-features --quiet -- -D warnings
 # The tests run the crates as they ship, without features: the `schema` feature changes the types
 # (ts-rs cannot read `deny_unknown_fields` on tagged enums, so it is off there), and only the

@@ -86,9 +86,11 @@ test('an emitter added where a model stands starts above the model, not inside i
 
 /** A .gltf of the cube [-1, 1]³ (12 triangles), its node scaled by `scale`, its buffer in a
  * data: address. */
-function cubeGltf(scale: number): Buffer {
+function cubeGltf(scale: number, inward = false): Buffer {
   const corners = [0, 1, 2, 3, 4, 5, 6, 7].flatMap((i) => [i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1]);
-  const faces = [0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5];
+  const outward = [0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5];
+  // Inside out: each face's last two corners swapped.
+  const faces = inward ? outward.map((_, i) => outward[i - (i % 3) + [0, 2, 1][i % 3]]) : outward;
   const bin = Buffer.concat([Buffer.from(new Float32Array(corners).buffer), Buffer.from(new Uint16Array(faces).buffer)]);
   const gltf = {
     asset: { version: '2.0' },
@@ -108,6 +110,31 @@ function cubeGltf(scale: number): Buffer {
   };
   return Buffer.from(JSON.stringify(gltf));
 }
+
+test('a model wound inside out is turned to face out, so that it keeps the cloud out instead of taking it in', async ({ page }) => {
+  await open(page);
+  await page.locator('input[type=file]').setInputFiles({ name: 'inside-out.gltf', mimeType: 'model/gltf+json', buffer: cubeGltf(1, true) });
+  await expectMessage(
+    page,
+    /^Added inside-out\.gltf: 12 triangles, as an obstacle\. Its faces pointed inward .*: they were turned to face out\./,
+  );
+  // Where the page put it, in the cloud's way: particles come into its field, within its dead
+  // space of its faces.
+  const cube = (await page.evaluate(() => window.octofield.scene()))!.objects[0];
+  const half = cube.scale;
+  let nearest = Number.POSITIVE_INFINITY;
+  for (let step = 0; step < 700; step += 50) {
+    await page.evaluate(() => window.octofield.step(50));
+    const p = await page.evaluate(() => [...window.octofield.positions()]);
+    for (let i = 0; i < p.length; i += 3) {
+      const outside = [0, 1, 2].map((a) => Math.max(Math.abs(p[i + a] - cube.position[a]) - half, 0));
+      nearest = Math.min(nearest, Math.hypot(...outside));
+    }
+  }
+  expect(nearest).toBeLessThan(cube.tree.dead_space);
+  const stats = (await page.evaluate(() => window.octofield.stats()))!;
+  expect(stats.inside_objects).toBe(0);
+});
 
 test('a model too small to scale to the scene is added at the largest scale, and the message says so', async ({ page }) => {
   await open(page);

@@ -17,6 +17,7 @@ pub mod figures;
 pub mod geometry;
 pub mod import;
 mod json;
+mod radix;
 pub mod rng;
 pub mod scene;
 pub mod tree;

@@ -241,6 +241,33 @@ fn the_cube_faces_outward_and_a_mirroring_node_keeps_it_so() {
 }
 
 #[test]
+fn a_cube_wound_inside_out_is_turned_to_face_out_with_its_faces_apart_and_under_a_mirror() {
+    let (corners, indices) = unit_cube();
+    let inward: Vec<u32> = indices
+        .chunks_exact(3)
+        .flat_map(|t| [t[0], t[2], t[1]])
+        .collect();
+    // Each face with its own copies of its corners, as many exporters write a flat-shaded cube.
+    let unrolled: Vec<[f32; 3]> = inward.iter().map(|&i| corners[i as usize]).collect();
+    for node in [json!({}), json!({ "scale": [-1.0, 1.0, 1.0] })] {
+        let mut g = Gltf::new();
+        let positions = g.positions(&unrolled);
+        let mesh = g.mesh("inside out", vec![primitive(positions, None, None)]);
+        let mut node = node;
+        node["mesh"] = json!(mesh);
+        let node = g.node(node);
+        g.scene(&[node]);
+        let import = load(&g.glb()).unwrap();
+        assert_eq!(import.turned_outward, 1);
+        assert_outward(&import, [0.0; 3]);
+    }
+    assert_eq!(
+        load(&cube_under(json!({})).glb()).unwrap().turned_outward,
+        0
+    );
+}
+
+#[test]
 fn u8_u16_u32_and_unindexed_primitives_read_alike() {
     let mut g = Gltf::new();
     let quad = g.positions(&QUAD);

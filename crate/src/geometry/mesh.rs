@@ -156,6 +156,11 @@ impl Mesh {
         .expect("a Mesh has at least one triangle")
     }
 
+    /// Turns the closed parts whose faces point inward to face out (`outward`); how many.
+    pub fn turn_outward(&mut self) -> usize {
+        super::outward::turn_outward(&self.positions, &mut self.triangles)
+    }
+
     /// The paper's optional third step: split triangles until no edge is longer than `max_edge`,
     /// "assuring uniform distribution in the octree". Each triangle with longest edge `l` becomes
     /// a `k x k` barycentric grid of `k^2` triangles, `k = ceil(l / max_edge)`; neighbours may

@@ -5,6 +5,7 @@ mod aabb;
 mod heightfield;
 mod intersect;
 mod mesh;
+mod outward;
 mod polyline;
 mod pose;
 mod primitive;

@@ -44,6 +44,8 @@ pub struct Import {
     pub primitives: usize,
     /// What was left out and why, one line each, for the user to read.
     pub skipped: Vec<String>,
+    /// Closed parts that were wound inside out, turned to face out (`Mesh::turn_outward`).
+    pub turned_outward: usize,
 }
 
 /// Why a model could not be imported, by what a caller may do about it: the file is not glTF,

@@ -1,5 +1,6 @@
 use crate::geometry::Aabb;
 use crate::geometry::Heightfield;
+use crate::radix::{Morton, sort_by_code};
 use crate::rng::Rng;
 use crate::scene::{Emitter, EmitterShape};
 use crate::tree::{KnownLeaf, Octree};
@@ -143,14 +144,14 @@ impl Particles {
     /// that are near in space are near in memory and the tree lookups of one step walk the same
     /// few nodes in turn. Deterministic: ties keep their current order.
     pub fn sort_along_morton(&mut self, bounds: &Aabb<Vec3>) {
-        let scale = Vec3::splat(1023.0) / bounds.size().max(Vec3::splat(f32::MIN_POSITIVE));
+        let morton = Morton::over(bounds);
         self.keys.clear();
-        self.keys
-            .extend(self.positions.iter().enumerate().map(|(i, p)| {
-                let q = ((*p - bounds.min) * scale).clamp(Vec3::ZERO, Vec3::splat(1023.0));
-                let code = spread(q.x as u32) | spread(q.y as u32) << 1 | spread(q.z as u32) << 2;
-                (code as u64) << 32 | i as u64
-            }));
+        self.keys.extend(
+            self.positions
+                .iter()
+                .enumerate()
+                .map(|(i, p)| u64::from(morton.code(*p)) << 32 | i as u64),
+        );
         sort_by_code(&mut self.keys, &mut self.spare_keys);
         for buffer in [&mut self.positions, &mut self.velocities] {
             permute(buffer, &self.keys, &mut self.spare);
@@ -177,35 +178,6 @@ pub(crate) fn mark_unempty(unempty: &mut [u64], i: usize, known: &KnownLeaf<Vec3
     };
 }
 
-/// Sorts `keys` (a code in the high 32 bits, the particle's number in the low, made in number
-/// order) by code: a stable radix sort of the Morton code's 30 bits, three passes of 10, so that
-/// equal codes keep number order and the result is that of sorting the distinct keys, on any
-/// number of threads. Linear in the particles, where a comparison sort is not: the whole re-sort
-/// of the benchmark's 100,000 particles, 16 steps after the last, takes 2.4 ms instead of 3.2.
-fn sort_by_code(keys: &mut Vec<u64>, spare: &mut Vec<u64>) {
-    const BITS: u32 = 10;
-    const BUCKETS: usize = 1 << BITS;
-    spare.clear();
-    spare.resize(keys.len(), 0);
-    for pass in 0..3 {
-        let digit = |k: u64| (k >> (32 + pass * BITS)) as usize & (BUCKETS - 1);
-        let mut starts = [0usize; BUCKETS];
-        for &k in keys.iter() {
-            starts[digit(k)] += 1;
-        }
-        let mut sum = 0;
-        for s in &mut starts {
-            (*s, sum) = (sum, sum + *s);
-        }
-        for &k in keys.iter() {
-            let d = digit(k);
-            spare[starts[d]] = k;
-            starts[d] += 1;
-        }
-        std::mem::swap(keys, spare);
-    }
-}
-
 /// `buffer` in the order of the particle numbers in the low bits of `keys`, by way of `spare`.
 fn permute<T: Copy>(buffer: &mut Vec<T>, keys: &[u64], spare: &mut Vec<T>) {
     spare.clear();
@@ -213,25 +185,10 @@ fn permute<T: Copy>(buffer: &mut Vec<T>, keys: &[u64], spare: &mut Vec<T>) {
     std::mem::swap(buffer, spare);
 }
 
-/// Spreads the low 10 bits of `v` to every third bit.
-fn spread(v: u32) -> u32 {
-    let mut x = v & 0x3FF;
-    x = (x | x << 16) & 0x0300_00FF;
-    x = (x | x << 8) & 0x0300_F00F;
-    x = (x | x << 4) & 0x030C_30C3;
-    (x | x << 2) & 0x0924_9249
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use glam::Vec2;
-
-    #[test]
-    fn spread_interleaves() {
-        assert_eq!(spread(0b11), 0b1001);
-        assert_eq!(spread(0x3FF), 0x0924_9249);
-    }
 
     /// A flat ground at y = 0 over [-10, 10]^2.
     fn flat() -> Heightfield {

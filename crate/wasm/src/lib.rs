@@ -9,7 +9,7 @@
 //! and the terrain (the leaves are made when the overlay first asks). Memory growth detaches
 //! every view, so JavaScript checks `memory.buffer` before each read (web/src/engine/views.ts).
 
-#[cfg(feature = "pages")]
+#[cfg(feature = "bench")]
 mod bench;
 #[cfg(feature = "pages")]
 mod figure;
@@ -111,6 +111,8 @@ struct Imported {
     triangles: usize,
     primitives: usize,
     skipped: Vec<String>,
+    /// Closed parts that were wound inside out and were turned to face out.
+    turned: usize,
     min: [f32; 3],
     max: [f32; 3],
 }
@@ -163,7 +165,7 @@ impl Library {
     }
 
     /// Imports a glTF (`.glb`, or `.gltf` with embedded buffers) and holds its mesh under `name`;
-    /// returns what came in as JSON (`name, triangles, primitives, skipped, min, max`). Nothing
+    /// returns what came in as JSON (`name, triangles, primitives, skipped, turned, min, max`). Nothing
     /// changes on error. The mesh is centred on its bounds, so that a model far from its own
     /// origin (a georeferenced one, say) can still be placed anywhere.
     #[wasm_bindgen(js_name = importModel)]
@@ -172,6 +174,7 @@ impl Library {
             mesh,
             primitives,
             skipped,
+            turned_outward,
         } = import::load(bytes)?;
         let center = mesh.bounds().center();
         let centred = mesh.positions().iter().map(|p| *p - center).collect();
@@ -182,6 +185,7 @@ impl Library {
             triangles: mesh.triangle_count(),
             primitives,
             skipped,
+            turned: turned_outward,
             min: bounds.min.to_array(),
             max: bounds.max.to_array(),
         };
@@ -345,30 +349,6 @@ impl Engine {
         self.refresh_poses();
     }
 
-    /// Everything that acts at a world point, explained (`World::inspect`), as JSON.
-    pub fn inspect(&self, x: f32, y: f32, z: f32) -> Result<String, JsError> {
-        let point = Vec3::new(x, y, z);
-        if !point.is_finite() {
-            return Err(JsError::new(
-                "the point to inspect must be three finite numbers",
-            ));
-        }
-        Ok(serde_json::to_string(&self.world.inspect(point))
-            .expect("an inspection always serialises"))
-    }
-
-    /// What moves object `i` of `objectNames()` now (`World::inspect_body`), as JSON, or `null`.
-    #[wasm_bindgen(js_name = inspectBody)]
-    pub fn inspect_body(&self, i: usize) -> String {
-        serde_json::to_string(&self.world.inspect_body(i)).expect("an inspection always serialises")
-    }
-
-    /// Every tree's memory beside the dense grids it stands in for (`World::memory`), as JSON.
-    #[wasm_bindgen(js_name = memoryJson)]
-    pub fn memory_json(&self) -> String {
-        serde_json::to_string(&self.world.memory()).expect("memory figures always serialise")
-    }
-
     #[wasm_bindgen(js_name = sceneJson)]
     pub fn scene_json(&self) -> String {
         self.world.scene().to_json()
@@ -477,4 +457,34 @@ fn flatten_leaves(tree: &Octree) -> Vec<f32> {
         ]);
     }
     out
+}
+
+/// The forces explained, for the app's inspector and memory panel (`pages`): the element's
+/// module is built without them, as no docs page shows them.
+#[cfg(feature = "pages")]
+#[wasm_bindgen]
+impl Engine {
+    /// Everything that acts at a world point, explained (`World::inspect`), as JSON.
+    pub fn inspect(&self, x: f32, y: f32, z: f32) -> Result<String, JsError> {
+        let point = Vec3::new(x, y, z);
+        if !point.is_finite() {
+            return Err(JsError::new(
+                "the point to inspect must be three finite numbers",
+            ));
+        }
+        Ok(serde_json::to_string(&self.world.inspect(point))
+            .expect("an inspection always serialises"))
+    }
+
+    /// What moves object `i` of `objectNames()` now (`World::inspect_body`), as JSON, or `null`.
+    #[wasm_bindgen(js_name = inspectBody)]
+    pub fn inspect_body(&self, i: usize) -> String {
+        serde_json::to_string(&self.world.inspect_body(i)).expect("an inspection always serialises")
+    }
+
+    /// Every tree's memory beside the dense grids it stands in for (`World::memory`), as JSON.
+    #[wasm_bindgen(js_name = memoryJson)]
+    pub fn memory_json(&self) -> String {
+        serde_json::to_string(&self.world.memory()).expect("memory figures always serialise")
+    }
 }

@@ -5,7 +5,7 @@
 // (`benchBlock`), and prints all beside the native figures.
 import { BufferAttribute, BufferGeometry } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
-import init, { BenchTerrain } from '../../pkg/octofield.js';
+import init, { BenchTerrain } from '../../pkg-bench/octofield.js';
 import type { BenchAnswer, BenchRequest, ThreadedWork } from './threaded';
 import { reasonOf } from '../engine/reason';
 

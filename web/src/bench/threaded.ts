@@ -4,7 +4,7 @@
 // of the core's benchmark work (`octofield::bench`: `Work::Step`, the steps of a running world
 // back to back, or `Work::Build`, the terrain's tree), as the single-threaded page and the native
 // side time them.
-import type * as Wasm from '../../pkg/octofield.js';
+import type * as Wasm from '../../pkg-bench/octofield.js';
 import { reasonOf } from '../engine/reason';
 
 type ThreadedModule = typeof Wasm & { initThreadPool(threads: number): Promise<void> };

@@ -89,6 +89,8 @@ export interface ImportSummary {
   triangles: number;
   primitives: number;
   skipped: string[];
+  /** Closed parts that were wound inside out, turned to face out (`Mesh::turn_outward`). */
+  turned: number;
   min: [number, number, number];
   max: [number, number, number];
 }

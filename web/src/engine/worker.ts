@@ -297,6 +297,9 @@ async function handle(request: Request): Promise<void> {
 }
 
 function explain(e: Engine, q: Question): Answers[keyof Answers] {
+  // The element's module is built without them (the binding's `pages`).
+  if (typeof e.inspect !== 'function')
+    throw new Error("this engine does not explain its forces: the <octofield-scene> element's is built without them");
   switch (q.of) {
     case 'point':
       return JSON.parse(e.inspect(q.point[0], q.point[1], q.point[2])) as Answers['point'];

@@ -250,10 +250,13 @@ pub(super) fn assemble(
         }
     }
     within_reach(&mut positions);
+    let mut mesh = Mesh::new(positions, triangles)?;
+    let turned_outward = mesh.turn_outward();
     Ok(Import {
-        mesh: Mesh::new(positions, triangles)?,
+        mesh,
         primitives,
         skipped: notes.into_messages(),
+        turned_outward,
     })
 }
 
