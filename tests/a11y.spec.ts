@@ -51,12 +51,23 @@ async function iconStatus(page: Page): Promise<number> {
   return (await page.request.get(href)).status();
 }
 
-test('the two example pages have none, with what they embed, and ask for nothing the site lacks', async ({ page }) => {
+test('the bench page has none as it starts', async ({ page }) => {
+  await page.goto('bench.html');
+  await expect(page.getByRole('status')).toHaveText(/Running the benchmark scene/);
+  expect(await violations(page)).toEqual([]);
+});
+
+test('the example pages have none, with what they embed, and ask for nothing the site lacks', async ({ page }) => {
   const missing: string[] = [];
   page.on('response', (response) => {
     if (response.status() >= 400) missing.push(`${response.status()} ${response.url()}`);
   });
-  await page.goto('examples/element.html');
+  // The folder's own page lists them (a host would otherwise answer with its 404, or, as
+  // Vite's preview did, with the app's page, whose files are not there).
+  await page.goto('examples/');
+  expect(await violations(page), 'examples/').toEqual([]);
+  await page.getByRole('link', { name: 'The <octofield-scene> element' }).click();
+  await expect(page).toHaveURL(/examples\/element\.html$/);
   await expect(page.locator('#log')).toHaveText('The scene is running.');
   expect(await violations(page), 'element.html').toEqual([]);
   expect(await iconStatus(page), "element.html's icon").toBe(200);

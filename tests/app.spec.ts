@@ -53,6 +53,16 @@ test('a number typed into the panel out of its range, or not a number, is said w
   await expect.poll(wind).toBe(30);
   await typeNumber(page, 'Wind x', 'abc');
   await expectMessage(page, /^“abc” is not a number for Wind x, which takes a number from -30 to 30: it stays at 30\.$/);
+  // All of what was typed must be a number: lil-gui's own reading took the 12 of "12abc".
+  await typeNumber(page, 'Wind x', '12abc');
+  await expectMessage(page, /^“12abc” is not a number for Wind x, which takes a number from -30 to 30: it stays at 30\.$/);
+  expect(await wind()).toBe(30);
+  await typeNumber(page, 'Wind x', '1,5');
+  await expectMessage(
+    page,
+    /^“1,5” is not a number for Wind x, which takes a number from -30 to 30 \(with a point for its decimals: 1\.5\): it stays at 30\.$/,
+  );
+  expect(await wind()).toBe(30);
   // The seed's range is the core's (32 bits): the field takes only what the scene can hold.
   await typeNumber(page, 'Seed', '1e20');
   await expectMessage(page, /^Seed takes a number from 0 to 4294967295: 1e20 became 4294967295\.$/);
@@ -76,6 +86,13 @@ test('a number typed into the panel out of its range, or not a number, is said w
   await typeNumber(page, 'Wind x', '-7');
   await expect.poll(wind).toBe(-7);
   await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
+  // Infinity is no number for a field: it stays as it was (lil-gui took it as the range's end).
+  await typeNumber(page, 'Wind x', 'Infinity');
+  await expectMessage(page, /^“Infinity” is not a number for Wind x, which takes a number from -30 to 30: it stays at -7\.$/);
+  expect(await wind()).toBe(-7);
+  // A whole number's field rounds what it was given, and says so.
+  await typeNumber(page, 'Seed', '1.5');
+  await expectMessage(page, /^Seed takes a whole number: 1\.5 became 2\.$/);
 });
 
 test('a message in the app stays until it is dismissed or out of date', async ({ page }) => {
@@ -328,6 +345,17 @@ test('the default cloud stays near the ground, never enters it, and spreads agai
 });
 
 test('until the first scene runs the view says what is loading, and the panel shows no values', async ({ page }) => {
+  // Before the page's script has come, the toolbar it shows cannot be pressed either.
+  let script: () => void = () => undefined;
+  const scriptHeld = new Promise<void>((resolve) => (script = resolve));
+  await page.route(/\/assets\/index-[\w-]+\.js$/, async (route) => {
+    await scriptHeld;
+    await route.continue();
+  });
+  await page.goto('./?paused', { waitUntil: 'commit' });
+  await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeDisabled();
+  await expect(page.getByRole('button', { name: 'Copy link', exact: true })).toBeDisabled();
+  script();
   // The engine's module held back, as on a slow connection.
   let release: () => void = () => undefined;
   const held = new Promise<void>((resolve) => (release = resolve));

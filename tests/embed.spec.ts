@@ -176,7 +176,13 @@ test('the element\'s height is a length or a number of pixels, a height that is 
   // A share of a parent with no height of its own.
   await set('height', '50%');
   await expect(element.locator('.message')).toContainText('height="50%" makes a box 0 px tall here');
+  // Said in the place of what was said of the height before, not beside it.
+  await expect(element.locator('.message')).not.toContainText('height="tall"');
   await expect.poll(height).toBe(360);
+  // A height that is one takes away what was said of the last.
+  await set('height', '20em');
+  await expect(element.locator('.message')).toBeHidden();
+  await expect.poll(height).toBe(20 * 16);
   await set('autoplay', 'false');
   const steps = await elementSteps(page);
   await page.waitForTimeout(1500);
@@ -269,6 +275,8 @@ test('embed.html takes its scene from ?scene= too, and says what in its address 
   await expect(alert).toContainText('?autplay is not known: embed.html takes ?autoplay=0, ?overlay=1 and ?scene=');
   await expect(alert).toContainText('?overlay=maybe is not read: overlay is 1 or 0.');
   await expect(alert).toContainText("The scene's link (garbage) has no scene in it");
+  // Each once: the link's message does not say the address's again.
+  expect((await alert.textContent())!.split('?overlay=maybe is not read').length - 1).toBe(1);
   expect((await page.evaluate(() => window.octofield.scene()))!.terrain.preset).toBe(scene.terrain.preset);
 });
 

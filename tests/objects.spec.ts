@@ -111,6 +111,20 @@ function cubeGltf(scale: number, inward = false): Buffer {
   return Buffer.from(JSON.stringify(gltf));
 }
 
+test('a second model is set beside the first, not inside it', async ({ page }) => {
+  await open(page);
+  const box = { name: 'box.glb', mimeType: 'model/gltf-binary', buffer: readFileSync('tests/fixtures/box.glb') };
+  await page.locator('input[type=file]').setInputFiles(box);
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects.length)).toBe(1);
+  await page.locator('input[type=file]').setInputFiles({ ...box, name: 'box-2.glb' });
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects.length)).toBe(2);
+  const [a, b] = (await page.evaluate(() => window.octofield.scene()))!.objects;
+  // box.glb is a cube, scaled to 12 across about its middle: in plan the two squares of side 12
+  // are apart, by the margin of 1 at least, along x.
+  expect(b.position[0] - a.position[0]).toBeGreaterThanOrEqual(12 + 1 - 1e-3);
+  expect(b.position[2]).toBeCloseTo(a.position[2], 3);
+});
+
 test('a model wound inside out is turned to face out, so that it keeps the cloud out instead of taking it in', async ({ page }) => {
   await open(page);
   await page.locator('input[type=file]').setInputFiles({ name: 'inside-out.gltf', mimeType: 'model/gltf+json', buffer: cubeGltf(1, true) });

@@ -182,6 +182,20 @@ test('the button of the figure shown says so, and Figure 1 is a few Tabs from th
   expect(tabs).toBe(2 + vertices + 1);
 });
 
+test('the hint under the pointer modes says what the chosen one does, and the summary counts in words', async ({ page }) => {
+  await openFigure(page);
+  const hint = page.locator('.hint');
+  await expect(hint).toContainText('Drag a vertex to move it');
+  await page.getByLabel('Draw a shape freehand').check();
+  await expect(hint).toHaveText(/^Press and drag across the figure to draw a new shape/);
+  await page.getByLabel('Move and add vertices').check();
+  await expect(hint).toContainText('Drag a vertex to move it');
+  // One cell: "1 leaf", not "1 leaves".
+  await page.getByLabel('Max depth').fill('1');
+  await page.getByLabel('Max depth').press('Enter');
+  await expect(page.locator('#summary')).toHaveText(/^1 leaf \(0 empty\), depth 1, [\d,]+ segments\./);
+});
+
 test('hovering an empty leaf outlines its parent and the segments its direction came from', async ({ page }) => {
   await openFigure(page);
   await page.getByLabel('Parent rule for empty leaves (Figure 3)').check();
@@ -251,11 +265,14 @@ test('the link carries the whole state, and a bad link gives a message and Figur
     '#n=-3&d=8&s=1&c=1&l=&v=0,0,1,1',
     '#garbage%%%',
     '#n=6&d=8&s=1&c=1&l=x&v=0,0,1,1',
+    '#n=6&d=8&s=1&l=cells&v=0,0,1,1',
   ]) {
     const p = await context.newPage();
     await openFigure(p, bad);
     await expect(p.getByRole('alert')).toContainText('could not be read');
     if (bad === '#garbage%%%') await expect(p.getByRole('alert')).toContainText("not a figure's link");
+    // A part left out is named by what it holds, not by its letter alone.
+    if (bad.includes('&s=1&l=')) await expect(p.getByRole('alert')).toContainText('the link has no c=, whether the shape is closed');
     expect(await p.evaluate(() => window.octofieldFigure.depth())).toBe(4);
     await p.close();
   }

@@ -33,6 +33,10 @@ pub(crate) fn turn_outward(positions: &[Vec3], triangles: &mut [[u32; 3]]) -> us
         parts.join(a, b);
         parts.join(a, c);
     }
+    // Each vertex's part, found once: what follows looks it up for every face.
+    let part: Vec<u32> = (0..n as u32)
+        .map(|i| parts.root(corner[i as usize]))
+        .collect();
     // About the middle of the mesh, so that the products keep their precision far from the
     // origin (a closed part's volume is the same about any point).
     let middle = positions
@@ -43,7 +47,7 @@ pub(crate) fn turn_outward(positions: &[Vec3], triangles: &mut [[u32; 3]]) -> us
     let mut boundary = vec![0u64; n];
     for t in triangles.iter() {
         let ends = t.map(|i| corner[i as usize]);
-        let root = parts.root(ends[0]) as usize;
+        let root = part[t[0] as usize] as usize;
         for (k, &from) in ends.iter().enumerate() {
             let to = ends[(k + 1) % 3];
             let edge = mix(u64::from(from.min(to)) << 32 | u64::from(from.max(to)));
@@ -58,9 +62,11 @@ pub(crate) fn turn_outward(positions: &[Vec3], triangles: &mut [[u32; 3]]) -> us
     }
     let inward = |root: usize| boundary[root] == 0 && volume[root] < 0.0;
     let turned = (0..n).filter(|&root| inward(root)).count();
-    for t in triangles.iter_mut() {
-        if inward(parts.root(corner[t[0] as usize]) as usize) {
-            t.swap(1, 2);
+    if turned > 0 {
+        for t in triangles.iter_mut() {
+            if inward(part[t[0] as usize] as usize) {
+                t.swap(1, 2);
+            }
         }
     }
     turned

@@ -296,8 +296,9 @@ export class App {
     if (scene) this.legend.show({ scene, view: this.runtime.view, overlay: this.runtime.overlay.legend });
   }
 
+  /** The scene's actions are disabled in the page's HTML until the first scene runs (`loaded`):
+   * on a slow link the toolbar shows before this script has come. */
   private wireToolbar(): void {
-    for (const action of SCENE_ACTIONS) this.button(action).disabled = true;
     const on = (action: string, f: () => void) => this.button(action).addEventListener('click', f);
     on('inspect', () => this.inspecting.setActive(!this.inspecting.active));
     on('undo', () => void this.session.undo());

@@ -2,10 +2,10 @@
 // link names. Each is imported into the worker under a name no scene uses yet; a picked or
 // dropped one then joins the scene as an object (an undoable edit), a link's rebuilds the scene
 // that was waiting for it.
-import type { Edit } from '../edit/operations';
+import { clearBeside, type Edit } from '../edit/operations';
 import type { Runtime } from '../runtime/runtime';
 import type { ModelTiming } from '../session/hook';
-import { nameLabel, objectName, placeModel, uniqueMeshName, type ModelOptions } from '../session/models';
+import { boxOf, nameLabel, objectName, placeModel, uniqueMeshName, type ModelOptions } from '../session/models';
 import { fetchModel, fetchModels, type PendingModel } from '../session/scene-source';
 import type { Messages, Progress } from '../ui/messages';
 import type { LinkedModels } from './session';
@@ -100,7 +100,11 @@ export class Intake implements LinkedModels {
       const summary = await this.runtime.import(meshName, file, url);
       const imported = performance.now();
       const { maxExtent } = await this.runtime.engine.limits();
-      const { object, note } = placeModel(summary, this.runtime.groundUnderTarget(), this.options, display, url, maxExtent);
+      const target = this.runtime.groundUnderTarget();
+      const place = (ground: [number, number, number]) => placeModel(summary, ground, this.options, display, url, maxExtent);
+      // Beside the models already there, not inside one of them.
+      const dx = clearBeside(boxOf(place(target).object, summary), this.runtime.objects.boxes());
+      const { object, note } = place(dx === 0 ? target : this.runtime.groundUnder(target[0] + dx, target[2], target[1]));
       await this.changes.commit((latest) => ({ ...latest, objects: [...latest.objects, object] }));
       if (!this.runtime.scene()?.objects.some((o) => o.mesh.kind === 'imported' && o.mesh.name === meshName)) {
         return;

@@ -65,6 +65,27 @@ export function clearAbove(at: V3, radius: number, boxes: Box[], margin = 1): V3
   return p;
 }
 
+/** How far along +x `box` must move to keep `margin` clear of every one of `boxes` in plan (x and
+ * z): a model added where another stands would stand inside it, the two passing through each
+ * other. Set beside it, not on it, so that it still stands on the ground near where the user
+ * looked. */
+export function clearBeside(box: Box, boxes: Box[], margin = 1): number {
+  let dx = 0;
+  const apart = (b: Box, k: number, shift: number) => box.min[k] + shift >= b.max[k] + margin || box.max[k] + shift + margin <= b.min[k];
+  // Each move clears one box and only ever goes further along +x, past one of finitely many
+  // boxes, so this ends.
+  for (let moved = true; moved; ) {
+    moved = false;
+    for (const b of boxes) {
+      if (!apart(b, 0, dx) && !apart(b, 2, 0)) {
+        dx = b.max[0] + margin - box.min[0];
+        moved = true;
+      }
+    }
+  }
+  return dx;
+}
+
 /** `scene` without an item. A camera that rode with a deleted object stays at `pose`, where the
  * camera is now; one that rode with a later object rides with it still, at its new index. */
 export function remove(scene: Scene, s: Selection, pose: Pose): Scene {

@@ -169,9 +169,12 @@ export class OctofieldScene extends HTMLElement {
       this.style.setProperty('--octofield-height', DEFAULT_HEIGHT);
       this.heightNote = `height="${given.slice(0, 40)}" ${why}: give it a CSS length, such as 360px or 20em. The scene is ${DEFAULT_HEIGHT} tall.`;
       console.warn(`<octofield-scene> ${this.heightNote}`);
-      this.say(this.heightNote);
+      this.messages!.error(this.heightNote, 'field:height');
     };
+    // What was said of the height before is out of date: a new one is said in its place, a good
+    // one takes it away.
     this.heightNote = null;
+    this.messages!.settled('field:height');
     this.style.setProperty('--octofield-height', length || DEFAULT_HEIGHT);
     if (!usable) {
       refuse('is not a height');
@@ -203,7 +206,7 @@ export class OctofieldScene extends HTMLElement {
     const load = this.loading.then(() => {
       if (ticket !== this.asked || !this.runtime) return;
       this.messages!.clear();
-      if (this.heightNote) this.say(this.heightNote);
+      if (this.heightNote) this.messages!.error(this.heightNote, 'field:height');
       this.models.abort();
       this.models = new AbortController();
       return loadLinked(this.runtime, this.getAttribute('scene'), (text) => this.fail(text), this.models.signal);

@@ -50,10 +50,11 @@ play.setPlaying(params.autoplay && !reducedMotion);
 const open = root.querySelector<HTMLAnchorElement>('[data-action=open]')!;
 open.href = new URL(`./${fragmentOf(params.link)}`, location.href).href;
 
-// One message box: what the link's load says comes after what the address asked in vain.
+// One message box: what the link's load says comes after what the address asked in vain, on a
+// line of its own (the box shows them together).
 const asked = params.problems.join(' ');
 if (asked !== '') say(asked);
-const ready = loadLinked(runtime, params.link, (m) => say(`${asked} ${m}`.trim()), new AbortController().signal);
+const ready = loadLinked(runtime, params.link, say, new AbortController().signal);
 // A scene that cannot start has said why in the frame; the hook's `ready` rejects with it.
 ready.catch(() => (status.hidden = true));
 installHook({ runtime, load: (scene) => runtime.load(scene, true, 'move'), setPlaying: (p) => play.setPlaying(p) }, ready);

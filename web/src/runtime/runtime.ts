@@ -455,9 +455,14 @@ export class Runtime {
   /** The terrain's surface under the point the camera orbits. */
   groundUnderTarget(): [number, number, number] {
     const t = this.stage.controls.target;
-    const ray = new THREE.Raycaster(new THREE.Vector3(t.x, 1e4, t.z), new THREE.Vector3(0, -1, 0));
+    return this.groundUnder(t.x, t.z, t.y);
+  }
+
+  /** The terrain's surface at (`x`, `z`), or at height `otherwise` off the terrain. */
+  groundUnder(x: number, z: number, otherwise = 0): [number, number, number] {
+    const ray = new THREE.Raycaster(new THREE.Vector3(x, 1e4, z), new THREE.Vector3(0, -1, 0));
     const hit = ray.intersectObject(this.terrain.mesh)[0];
-    return [t.x, hit ? hit.point.y : t.y, t.z];
+    return [x, hit ? hit.point.y : otherwise, z];
   }
 
   /** The engine's explanation of the forces at a point, on a moving object, or of memory. */

@@ -80,7 +80,10 @@ export function wireControls(page: FigurePage): void {
     page.draw();
   });
   for (const radio of document.querySelectorAll<HTMLInputElement>('[name=mode]')) {
-    radio.addEventListener('change', () => (page.mode = radio.value as 'edit' | 'draw'));
+    radio.addEventListener('change', () => {
+      page.mode = radio.value as 'edit' | 'draw';
+      $('.hint').textContent = HINTS[page.mode];
+    });
   }
   $('#level-prev').addEventListener('click', () => {
     view.level = Math.max(1, (view.level ?? page.model.depth + 1) - 1);
@@ -104,3 +107,9 @@ export function wireControls(page: FigurePage): void {
   $('#export-svg').addEventListener('click', () => download('quadtree.svg', new Blob([page.exportSvg()], { type: 'image/svg+xml' })));
   $('#export-png').addEventListener('click', () => exportPng(page));
 }
+
+/** What the pointer does in each mode, under the modes' choice. */
+const HINTS = {
+  edit: 'Drag a vertex to move it; click on a segment to add one; double-click a vertex, or focus it and press Delete, to remove it. Arrow keys move a focused vertex.',
+  draw: 'Press and drag across the figure to draw a new shape; let go to finish it, and the tree is built around it, closed or open as Closed shape says.',
+} as const;

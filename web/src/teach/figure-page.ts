@@ -96,7 +96,7 @@ export class FigurePage {
     }
     const empty = model.leaves.filter((l) => l.count === 0).length;
     const summary = $('#summary');
-    summary.textContent = `${model.leaves.length} leaves (${empty} empty), depth ${model.depth}, ${model.segments.length} segments.`;
+    summary.textContent = `${counted(model.leaves.length, 'leaf', 'leaves')} (${empty} empty), depth ${model.depth}, ${counted(model.segments.length, 'segment')}.`;
     if (state.layers.cells) {
       const depths = [...new Set(model.leaves.map((l) => l.depth))].sort((a, b) => a - b);
       const legend = document.createElement('span');

@@ -38,9 +38,18 @@ export function encode(state: FigureState): string {
 
 export { LinkError };
 
+/** What each part of a figure's link holds (`encode`), as its message names it. */
+const PARTS: Record<string, string> = {
+  n: 'the most segments per leaf (N)',
+  d: 'the max depth',
+  s: 'the dead space',
+  c: 'whether the shape is closed',
+};
+
 function number(params: URLSearchParams, key: string, lo: number, hi: number, integer: boolean): number {
   const text = params.get(key);
-  if (text === null) throw new LinkError(`the link has no "${key}"`);
+  if (text === null)
+    throw new LinkError(`the link has no ${key}=, ${PARTS[key] ?? 'a part of the figure'}: it may have been cut short, so copy it again`);
   const value = Number(text);
   if (!Number.isFinite(value) || value < lo || value > hi || (integer && !Number.isInteger(value))) {
     throw new LinkError(

@@ -3,7 +3,7 @@
 // would put the default at the very start of its track. Typing a number works as well; the
 // value is committed when the slider is let go or the number is entered.
 import type GUI from 'lil-gui';
-import { sayIfRefused } from './refused';
+import { sayIfRefused, typedNumber } from './refused';
 
 /** Slider positions across the track. */
 const TRACK = 1000;
@@ -64,14 +64,15 @@ export class LogSlider {
     });
     this.text.addEventListener('change', () => {
       const text = this.text.value;
-      const typed = text.trim() === '' ? Number.NaN : Number(text.replace(/[,_\s]/g, ''));
+      // Its counts run to hundreds of thousands: a thousands separator is read as one.
+      const typed = typedNumber(text.replace(/[,_\s]/g, ''));
       if (Number.isFinite(typed)) {
         const clamped = Math.min(Math.max(typed, this.lo), this.hi);
         this.set(this.integer ? Math.round(clamped) : clamped);
       } else {
         this.set(this.value);
       }
-      sayIfRefused(this.row, label, text, typed, this.lo, this.hi, this.value);
+      sayIfRefused(this.row, label, text, typed, this.lo, this.hi, this.value, this.integer ? 1 : undefined);
       if (Number.isFinite(typed)) commit(this.value);
     });
   }

@@ -11,7 +11,7 @@ import type { ViewSettings } from '../runtime/runtime';
 import { resize } from '../edit/operations';
 import { EditPanel, type EditHandlers } from './editpanel';
 import { LogSlider } from './logslider';
-import { REFUSED, type Refusal, sayIfRefused } from './refused';
+import { REFUSED, type Refusal, sayIfRefused, typedNumber } from './refused';
 
 export interface PanelHandlers extends EditHandlers {
   view: (view: ViewSettings) => void;
@@ -302,13 +302,33 @@ export class Panel {
   private sayRefusals(say: (refusal: Refusal) => void): void {
     const root = this.gui.domElement;
     root.addEventListener(REFUSED, (e) => say((e as CustomEvent<Refusal>).detail));
+    const field = (target: EventTarget | null) => {
+      const c = this.gui.controllersRecursive().find((c) => c instanceof NumberController && c.$input === target);
+      return c instanceof NumberController ? c : null;
+    };
+    // Each field's number as it was when the typing began: lil-gui takes a number from the part
+    // of the text it can read at every key ("12" of "12abc"), which goes back if all of it is no
+    // number.
+    const before = new Map<NumberController, number>();
+    root.addEventListener(
+      'focus',
+      (e) => {
+        const c = field(e.target);
+        if (c) before.set(c, c.getValue());
+      },
+      true,
+    );
     root.addEventListener(
       'blur',
       (e) => {
-        const c = this.gui.controllersRecursive().find((c) => c instanceof NumberController && c.$input === e.target);
-        if (!(c instanceof NumberController)) return;
+        const c = field(e.target);
+        if (!c) return;
         const text = c.$input.value;
-        sayIfRefused(c.$input, c.$name.textContent ?? '', text, Number.parseFloat(text), c._min, c._max, c.getValue());
+        const typed = typedNumber(text);
+        const was = before.get(c);
+        if (!Number.isFinite(typed) && was !== undefined && c.getValue() !== was) c.setValue(was);
+        const step = c._stepExplicit ? Number(c._step) : undefined;
+        sayIfRefused(c.$input, c.$name.textContent ?? '', text, typed, c._min, c._max, c.getValue(), step);
       },
       true,
     );

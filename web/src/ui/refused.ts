@@ -18,8 +18,19 @@ function range(lo: number | undefined, hi: number | undefined): string {
   return hi !== undefined ? `of at most ${hi}` : '';
 }
 
-/** The message for `typed` (read as `parsed`) in the field `name` of range `lo..hi`, which now
- * holds `now`; null when it was taken as typed. */
+/** A decimal number, all of what was typed (`typedNumber`). */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+
+/** What was typed, as a number only if all of it is one, written in decimals (an exponent if
+ * any): `parseFloat`, which lil-gui's fields read by, takes "12abc" as 12, "1,5" as 1 and "0x10"
+ * as 0, and `Number` takes "0x10" as 16. */
+export function typedNumber(typed: string): number {
+  const text = typed.trim();
+  return DECIMAL.test(text) ? Number(text) : Number.NaN;
+}
+
+/** The message for `typed` (read as `parsed`) in the field `name` of range `lo..hi` and steps of
+ * `step` (if any), which now holds `now`; null when it was taken as typed. */
 export function refusedNumber(
   name: string,
   typed: string,
@@ -27,14 +38,20 @@ export function refusedNumber(
   lo: number | undefined,
   hi: number | undefined,
   now: number,
+  step?: number,
 ): string | null {
   const text = typed.trim();
   if (!Number.isFinite(parsed)) {
     const what = text === '' ? 'Nothing was typed' : `“${text.slice(0, 24)}” is not a number`;
-    return `${what} for ${name}, which takes a number ${range(lo, hi)}: it stays at ${now}.`.replace(' :', ':');
+    // A decimal comma, as much of Europe writes one and a half.
+    const comma = /^[+-]?\d+,\d+$/.test(text) ? ` (with a point for its decimals: ${text.replace(',', '.')})` : '';
+    return `${what} for ${name}, which takes a number ${range(lo, hi)}${comma}: it stays at ${now}.`.replace(' :', ':');
   }
   if ((lo !== undefined && parsed < lo) || (hi !== undefined && parsed > hi)) {
     return `${name} takes a number ${range(lo, hi)}: ${text} became ${now}.`;
+  }
+  if (step !== undefined && now !== parsed) {
+    return `${name} takes ${step === 1 ? 'a whole number' : `steps of ${step}`}: ${text} became ${now}.`;
   }
   return null;
 }
