@@ -6,6 +6,7 @@ import {
   gridOf,
   heightsAboveGround,
   keepScreenshot,
+  linesUntilHidden,
   open,
   setNumber,
   slowNetwork,
@@ -384,20 +385,7 @@ test('until the first scene runs the view says what is loading, and the panel sh
 test('on a slow connection the cover says how much of the engine has come', async ({ page }) => {
   await slowNetwork(page);
   await page.goto('./?paused');
-  // Read as it changes, every frame, until the first scene runs.
-  const seen = await page.evaluate(
-    () =>
-      new Promise<string[]>((resolve) => {
-        const lines: string[] = [];
-        const look = () => {
-          const line = document.querySelector('.loading .progress-row span')?.textContent ?? '';
-          if (line !== '' && line !== lines.at(-1)) lines.push(line);
-          if (document.querySelector('.loading')?.hasAttribute('hidden')) resolve(lines);
-          else requestAnimationFrame(look);
-        };
-        look();
-      }),
-  );
+  const seen = await linesUntilHidden(page, '.loading .progress-row span', '.loading');
   const percents = seen.flatMap((line) => /^Downloading the engine (\d+)%$/.exec(line)?.[1] ?? []).map(Number);
   // A megabyte at 256 kB/s: many steps, each further, none past the whole.
   expect(percents.filter((p) => p > 0 && p < 100).length, seen.join(' | ')).toBeGreaterThanOrEqual(5);

@@ -2,7 +2,7 @@
 import { expect, test, type Frame, type Page } from './guarded';
 import { ELEMENT_PAGE_BUDGET, pageWeight } from '../scripts/page-weight.mjs';
 import type { Scene } from '../web/src/engine/schema';
-import { distinctColors, focusRings, fragment, slowNetwork, stillObject } from './helpers';
+import { distinctColors, focusRings, fragment, linesUntilHidden, slowNetwork, stillObject } from './helpers';
 
 async function frameOf(page: Page): Promise<Frame> {
   const handle = await page.locator('iframe#scene').elementHandle();
@@ -112,21 +112,7 @@ test('a page with <octofield-scene> shows a running scene and hears its events',
 test('on a slow connection the element says how much of the engine has come', async ({ page }) => {
   await slowNetwork(page);
   await page.goto('examples/element.html');
-  // Read as it changes, every frame, until the scene runs.
-  const seen = await page.evaluate(
-    () =>
-      new Promise<string[]>((resolve) => {
-        const lines: string[] = [];
-        const look = () => {
-          const status = document.querySelector('octofield-scene')?.shadowRoot?.querySelector('.status');
-          const line = status?.textContent ?? '';
-          if (line !== '' && line !== lines.at(-1)) lines.push(line);
-          if (status?.hasAttribute('hidden')) resolve(lines);
-          else requestAnimationFrame(look);
-        };
-        look();
-      }),
-  );
+  const seen = await linesUntilHidden(page, '.status', '.status', 'octofield-scene');
   const percents = seen.flatMap((line) => /^Downloading the engine… (\d+) %$/.exec(line)?.[1] ?? []).map(Number);
   expect(percents.filter((p) => p > 0 && p < 100).length, seen.join(' | ')).toBeGreaterThanOrEqual(5);
   expect(percents).toEqual([...percents].sort((a, b) => a - b));

@@ -290,3 +290,23 @@ export async function slowNetwork(page: Page): Promise<void> {
     uploadThroughput: 64 * 1024,
   });
 }
+
+/** Every text that `line` shows in turn, read each frame, until `until` is hidden: what a
+ * loading line said on its way. `host`: the element whose shadow root holds both, if any. */
+export function linesUntilHidden(page: Page, line: string, until: string, host?: string): Promise<string[]> {
+  return page.evaluate(
+    ({ line, until, host }) =>
+      new Promise<string[]>((resolve) => {
+        const lines: string[] = [];
+        const look = () => {
+          const root = host === undefined ? document : document.querySelector(host)?.shadowRoot;
+          const text = root?.querySelector(line)?.textContent ?? '';
+          if (text !== '' && text !== lines.at(-1)) lines.push(text);
+          if (root?.querySelector(until)?.hasAttribute('hidden')) resolve(lines);
+          else requestAnimationFrame(look);
+        };
+        look();
+      }),
+    { line, until, host },
+  );
+}
