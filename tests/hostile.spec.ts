@@ -166,7 +166,7 @@ test('malformed scenes of every JSON type are refused in words, ask for nothing,
     [
       'a count as text',
       json.replace(/"count":\d+/, '"count":"many"'),
-      /emitters\[0\]\.count.*must be a whole number .*, not the text "many"/,
+      /emitters\[0\]\.count.*must be a whole number, 0 or more, not the text "many"/,
     ],
     ['mesh as a number', JSON.stringify({ ...good, objects: [{ ...box, mesh: 12345 }] }), /objects\[0\]\.mesh/],
     [

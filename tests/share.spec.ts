@@ -122,6 +122,12 @@ test('every kind of bad link says why and keeps the last good scene', async ({ p
   const nested = `{${version},"terrain":${'['.repeat(5000)}${']'.repeat(5000)}}`;
   const bad: [string, string, RegExp][] = [
     ['truncated', link.slice(0, link.length - 20), /cut short or garbled/],
+    // Cut one character past a multiple of 4, which no base64 text is.
+    [
+      'cut where no base64 ends',
+      link.slice(0, 3 + 4 * Math.floor((link.length - 3 - 8) / 4) + 1),
+      /cut short: its last characters are missing/,
+    ],
     ['garbled', '#s=!!not*base64$$', /garbled/],
     ['from a future version', fragment(json.replace(version, '"version":99')), /version 99, newer than this build/],
     ['with a million particles', fragment(json.replace(/"count":\d+/, '"count":1000000')), /emitters\[0\]\.count/],

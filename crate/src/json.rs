@@ -461,8 +461,8 @@ impl<'de> MapAccess<'de> for Entries<'_> {
 }
 
 /// serde's message for data of the wrong shape, in words for whoever wrote the JSON: "invalid
-/// type: string \"eight\", expected u32" becomes "must be a whole number from 0 to 4294967295,
-/// not the text \"eight\"", and no Rust type name (`struct TerrainSpec`, `Vec3`) is left in it.
+/// type: string \"eight\", expected u32" becomes "must be a whole number, 0 or more, not the
+/// text \"eight\"", and no Rust type name (`struct TerrainSpec`, `Vec3`) is left in it.
 /// Messages of other forms (a missing or unknown field, an unknown variant) are kept as they are.
 pub(crate) fn plain(message: &str) -> String {
     // The last: what is expected comes from the types, never from the text, where a value may
@@ -488,7 +488,25 @@ pub(crate) fn plain(message: &str) -> String {
         }
         return message.to_owned();
     };
-    format!("must be {}, not {found}{place}", expectation(expected))
+    // A whole number's range says something only of one too large: of the text "eight", of -5
+    // or of 2.5 it is 0 or more, and the scene's own limit is said once it is a whole number.
+    let beyond = head
+        .strip_prefix("invalid value: integer `")
+        .is_some_and(|n| !n.starts_with('-'));
+    format!(
+        "must be {}, not {found}{place}",
+        expectation(expected, beyond)
+    )
+}
+
+/// A number as a message says what was given: one past `f32`'s range, which reads as an
+/// infinity (1e308 does), as that, not as "inf", which nobody wrote.
+pub(crate) fn given(v: f32) -> String {
+    match v {
+        f32::INFINITY => "3.4e38 or more".to_owned(),
+        f32::NEG_INFINITY => "-3.4e38 or less".to_owned(),
+        v => v.to_string(),
+    }
 }
 
 /// A value from outside that a message quotes keeps this many characters.
@@ -589,8 +607,11 @@ fn scientific(n: &str) -> String {
 }
 
 /// A visitor's `expecting`, as a message says it.
-fn expectation(expected: &str) -> String {
-    let whole = |max: u64| format!("a whole number from 0 to {max}");
+fn expectation(expected: &str, beyond: bool) -> String {
+    let whole = |max: u64| match beyond {
+        true => format!("a whole number from 0 to {max}"),
+        false => "a whole number, 0 or more".to_owned(),
+    };
     match expected {
         "u8" => whole(u8::MAX.into()),
         "u16" => whole(u16::MAX.into()),
@@ -645,11 +666,15 @@ mod tests {
         for (serde, plain_words) in [
             (
                 "invalid type: string \"eight\", expected u32",
-                "must be a whole number from 0 to 4294967295, not the text \"eight\"",
+                "must be a whole number, 0 or more, not the text \"eight\"",
             ),
             (
                 "invalid value: integer `-5`, expected u32",
-                "must be a whole number from 0 to 4294967295, not -5",
+                "must be a whole number, 0 or more, not -5",
+            ),
+            (
+                "invalid value: integer `5000000000`, expected u32",
+                "must be a whole number from 0 to 4294967295, not 5000000000",
             ),
             (
                 "invalid type: null, expected f32",
@@ -666,11 +691,11 @@ mod tests {
             ("missing field `kind`", "missing field `kind`"),
             (
                 "invalid type: floating point `1000000000000000000000000000000`, expected u32",
-                "must be a whole number from 0 to 4294967295, not 1e30",
+                "must be a whole number, 0 or more, not 1e30",
             ),
             (
                 "invalid type: floating point `2.5`, expected u32",
-                "must be a whole number from 0 to 4294967295, not 2.5",
+                "must be a whole number, 0 or more, not 2.5",
             ),
         ] {
             assert_eq!(plain(serde), plain_words);
@@ -717,7 +742,7 @@ mod tests {
                 format!("unknown variant `{kept}…`, expected `cloud`")
             );
             let message = plain(&format!("invalid type: string \"{long}\", expected u32"));
-            let words = "must be a whole number from 0 to 4294967295, not the text";
+            let words = "must be a whole number, 0 or more, not the text";
             assert_eq!(message, format!("{words} \"{kept}…\""));
         }
         // Any message stops at its limit, escapes counted whole; shown again, it is the same.

@@ -346,11 +346,11 @@ fn messages_are_in_words_not_type_names() {
     let cases = [
         (
             with(&["tree", "max_per_leaf"], json!("eight")),
-            "must be a whole number from 0 to 4294967295, not the text \"eight\"",
+            "must be a whole number, 0 or more, not the text \"eight\"",
         ),
         (
             with(&["emitters", "0", "count"], json!(-5)),
-            "must be a whole number from 0 to 4294967295, not -5",
+            "must be a whole number, 0 or more, not -5",
         ),
         (
             with(&["tree", "strength"], json!(null)),
@@ -359,6 +359,11 @@ fn messages_are_in_words_not_type_names() {
         (
             with(&["step", "guard"], json!(1)),
             "must be true or false, not 1",
+        ),
+        // Past f32's range, which reads as an infinity: said as a number, not "inf".
+        (
+            with(&["tree", "strength"], json!(1e308)),
+            "not 3.4e38 or more",
         ),
         (
             with(&["terrain"], json!(7)),

@@ -210,6 +210,7 @@ impl Checker {
         if v.is_finite() && (lo..=hi).contains(&v) {
             Ok(())
         } else {
+            let v = crate::json::given(v);
             Err(self.refuse(format!("must be a number from {lo} to {hi}, not {v}")))
         }
     }
@@ -218,6 +219,7 @@ impl Checker {
         if v.is_finite() && v > 0.0 && v <= hi {
             Ok(())
         } else {
+            let v = crate::json::given(v);
             Err(self.refuse(format!(
                 "must be a number above 0 and at most {hi}, not {v}"
             )))

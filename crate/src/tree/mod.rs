@@ -87,7 +87,7 @@ pub enum TreeError {
     MaxPerLeaf(u32),
     #[error("max_depth must be from 1 to {MAX_DEPTH}, not {0}")]
     MaxDepth(u8),
-    #[error("{field} must be a number from 0 to {limit}, not {value}")]
+    #[error("{field} must be a number from 0 to {limit}, not {}", crate::json::given(*.value))]
     OutOfRange {
         field: &'static str,
         value: f32,

@@ -25,7 +25,9 @@ function fromBase64Url(text: string): Uint8Array {
   try {
     binary = atob(base64);
   } catch {
-    throw new LinkError('the link is garbled: it is not base64url');
+    // Of base64url's own characters, only a length one past a multiple of 4 is none: the link
+    // was cut there.
+    throw new LinkError('the link is cut short: its last characters are missing, so copy it again');
   }
   return Uint8Array.from(binary, (c) => c.charCodeAt(0));
 }
