@@ -10,6 +10,7 @@ use glam::Vec3;
 /// Morton re-sort (`Particles::sort_along_morton`) and the welding of a mesh's corners
 /// (`geometry::outward`) sort by it. Linear, where a comparison sort is not: the whole re-sort
 /// of the benchmark's 100,000 particles, 16 steps after the last, takes 2.4 ms instead of 3.2.
+/// Not inlined: one copy in the module for its two callers, not two.
 #[inline(never)]
 pub(crate) fn sort_by_code(keys: &mut Vec<u64>, spare: &mut Vec<u64>) {
     const BITS: u32 = 10;

@@ -74,13 +74,6 @@ export interface Placed {
  * `MODEL_SIZE` within the scene's largest scale, `maxScale`: a model drawn in metres but
  * exported as if in kilometres (2e-6 across) needs six million, which the scene would refuse
  * ("`objects[0].scale` must be at most 100000"), naming a number the user never set. */
-/** Where a placed model's triangles lie in the world, unturned: its mesh's bounds (`summary`)
- * scaled and moved as `object` says. */
-export function boxOf(object: ObjectSpec, summary: ImportSummary): { min: [number, number, number]; max: [number, number, number] } {
-  const at = (corner: [number, number, number]) => corner.map((c, k) => object.position[k] + object.scale * c) as [number, number, number];
-  return { min: at(summary.min), max: at(summary.max) };
-}
-
 export function placeModel(
   summary: ImportSummary,
   ground: [number, number, number],
@@ -115,4 +108,11 @@ export function placeModel(
     tessellate: options.tessellate ? MODEL_SIZE * options.edgeFraction : null,
   };
   return { object, note };
+}
+
+/** Where a placed model's triangles lie in the world, unturned: its mesh's bounds (`summary`)
+ * scaled and moved as `object` says. */
+export function boxOf(object: ObjectSpec, summary: ImportSummary): { min: [number, number, number]; max: [number, number, number] } {
+  const at = (corner: [number, number, number]) => corner.map((c, k) => object.position[k] + object.scale * c) as [number, number, number];
+  return { min: at(summary.min), max: at(summary.max) };
 }
