@@ -222,3 +222,29 @@ fn a_double_sided_plate_has_a_direction_and_no_nan() {
         assert!((leaf.direction.length() - 1.0).abs() < 2e-3, "{leaf:?}");
     }
 }
+
+#[test]
+fn cancelled_normals_below_the_root_point_from_their_own_pieces() {
+    // Two double-sided plates in opposite corners, N = 2: the root splits, each plate is a
+    // leaf of its own, and the other six children are empty. The pieces span (0, 0, 0) to
+    // (9, 8, 9): the volume is the cube of side 9 from (0, -0.5, 0), its centre (4.5, 4, 4.5).
+    let up = [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]];
+    let down = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    let far = |t: [[f32; 3]; 3]| t.map(|p| p.map(|x| x + 8.0));
+    let tree = Octree::build(&mesh(&[up, down, far(up), far(down)]), &params(2, 0.0)).unwrap();
+    assert_eq!(tree.leaf_count(), 8);
+    // The first plate's leaf, centred at (2.25, 1.75, 2.25), points from its pieces' mean
+    // centroid (1/3, 0, 1/3) to there.
+    let leaf = tree.leaf_at(Vec3::new(1.0, 1.0, 1.0)).unwrap();
+    assert!(leaf.surface);
+    let away = Vec3::new(2.25 - 1.0 / 3.0, 1.75, 2.25 - 1.0 / 3.0).normalize();
+    assert!(close(leaf.direction, away), "{leaf:?}");
+    // An empty child takes the root's: from the mean of all four centroids, (13/3, 4, 13/3),
+    // to the root's centre.
+    let leaf = tree.leaf_at(Vec3::new(7.0, 1.0, 1.0)).unwrap();
+    assert!(!leaf.surface);
+    assert!(
+        close(leaf.direction, Vec3::new(1.0, 0.0, 1.0).normalize()),
+        "{leaf:?}"
+    );
+}
