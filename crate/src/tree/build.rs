@@ -232,19 +232,26 @@ impl<'a, P: Primitive> Builder<'a, P> {
     /// children are built in turn.
     fn node(&mut self, at: usize, items: Range<usize>, cell: Cell) -> Result<(), TreeError> {
         let (center, half) = self.cell_box(cell);
-        let max_per_leaf = self.shared.params.max_per_leaf as usize;
-        let max_depth = self.shared.params.max_depth;
-        if items.len() <= max_per_leaf || cell.depth >= max_depth {
-            let normal_sum = self.normal_sum(items.clone());
-            let centroid = || self.centroid(items.clone(), None);
-            let direction = direction(
-                normal_sum,
-                items.len(),
-                centroid,
-                center,
-                half.axis(0) * 2.0,
-            );
-            return self.surface_leaf(at, items, cell, direction);
+        if items.len() <= self.shared.params.max_per_leaf as usize
+            || cell.depth >= self.shared.params.max_depth
+        {
+            if self.shared.lists == Lists::Kept {
+                if self.leaf_pieces.len() + items.len() > self.shared.allowance.pieces {
+                    return Err(TreeError::TooManyPieces {
+                        limit: self.shared.allowance.pieces,
+                    });
+                }
+                self.leaf_starts[at] = self.leaf_pieces.len() as u32;
+                self.leaf_pieces
+                    .extend_from_slice(&self.scratch[items.clone()]);
+            }
+            self.finish_leaf(cell);
+            let direction = self.direction(items, center, half);
+            self.pending.push((at as u32, direction));
+            if self.pending.len() == ENCODE_BATCH {
+                self.encode_pending();
+            }
+            return Ok(());
         }
         let children = P::V::CHILDREN;
         if self.slots.len() + children > self.shared.allowance.nodes {
@@ -264,58 +271,24 @@ impl<'a, P: Primitive> Builder<'a, P> {
         self.counts.resize(first + children, 0);
         self.leaf_starts.resize(first + children, NOT_SURFACE);
         let lists_start = self.scratch.len();
-        let counts = self.classify(items.clone(), center, half);
-        // Which children split, are surface leaves, or are empty: bit `c` for child `c`.
-        let (mut split, mut leaves, mut empty) = (0u32, 0u32, 0u32);
-        for (c, &count) in counts.iter().enumerate().take(children) {
-            self.counts[first + c] = count as u32;
-            let bit = 1 << c;
-            if count == 0 {
-                empty |= bit;
-            } else if count > max_per_leaf && cell.depth + 1 < max_depth {
-                split |= bit;
-            } else {
-                leaves |= bit;
-            }
-        }
-        // A child that is a surface leaf gets its list only if the tree keeps its pieces: its
-        // normals are summed here, over this node's pieces, as its list would be summed, so
-        // that the tree is the same. (The benchmark terrain's children at depth 9 and 10 are
-        // mostly leaves: without their lists its build took 6 % less time, 39.5 ms against 42,
-        // the least of 6 alternating runs of 30 builds of each.)
-        let listed = split
-            | if self.shared.lists == Lists::Kept {
-                leaves
-            } else {
-                0
-            };
-        let (lists, sums, total) = self.distribute(items.clone(), &counts, listed, leaves);
-        for c in bits(leaves) {
-            let child = cell.child(c);
-            let (child_center, child_half) = self.cell_box(child);
-            let centroid = || self.centroid(items.clone(), Some(c));
-            let size = child_half.axis(0) * 2.0;
-            let direction = direction(sums[c], counts[c], centroid, child_center, size);
-            self.surface_leaf(first + c, lists[c].clone(), child, direction)?;
-        }
+        let lists = self.partition(items.clone(), center, half);
         // The empty children share one direction: the average over this node's pieces.
-        if empty != 0 {
-            let centroid = || self.centroid(items.clone(), None);
-            let direction = direction(total, items.len(), centroid, center, half.axis(0) * 2.0);
-            let code = direction.encode_unit();
-            for c in bits(empty) {
-                self.finish_leaf(cell.child(c));
-                self.slots[first + c] = leaf_slot(code, false);
-            }
-        }
+        let mut shared = None;
         // With `threads`, the first levels of a large tree build their children side by side.
         let spread = cfg!(feature = "threads")
             && cell.depth < self.shared.spread_depth
             && items.len() >= SPREAD_PIECES;
         let mut spread_children = Vec::new();
-        for c in bits(split) {
-            let (child, list) = (cell.child(c), lists[c].clone());
-            if spread {
+        for (c, list) in lists.into_iter().enumerate().take(children) {
+            let child = cell.child(c);
+            self.counts[first + c] = list.len() as u32;
+            if list.is_empty() {
+                let bits = *shared.get_or_insert_with(|| {
+                    self.direction(items.clone(), center, half).encode_unit()
+                });
+                self.finish_leaf(child);
+                self.slots[first + c] = leaf_slot(bits, false);
+            } else if spread {
                 spread_children.push((first + c, list, child));
             } else {
                 self.node(first + c, list, child)?;
@@ -362,57 +335,32 @@ impl<'a, P: Primitive> Builder<'a, P> {
         self.pending.clear();
     }
 
-    /// A surface leaf at position `at` of `slots` whose pieces are `items` of `scratch` (none
-    /// listed, in a tree of counts), with its direction.
-    fn surface_leaf(
-        &mut self,
-        at: usize,
-        items: Range<usize>,
-        cell: Cell,
-        direction: P::V,
-    ) -> Result<(), TreeError> {
-        if self.shared.lists == Lists::Kept {
-            if self.leaf_pieces.len() + items.len() > self.shared.allowance.pieces {
-                return Err(TreeError::TooManyPieces {
-                    limit: self.shared.allowance.pieces,
-                });
-            }
-            self.leaf_starts[at] = self.leaf_pieces.len() as u32;
-            self.leaf_pieces.extend_from_slice(&self.scratch[items]);
-        }
-        self.finish_leaf(cell);
-        self.pending.push((at as u32, direction));
-        if self.pending.len() == ENCODE_BATCH {
-            self.encode_pending();
-        }
-        Ok(())
-    }
-
-    fn normal_sum(&self, items: Range<usize>) -> P::V {
-        let mut sum = P::V::default();
-        for &i in &self.scratch[items] {
-            sum += self.shared.normals[i as usize];
-        }
-        sum
-    }
-
-    /// The mean centroid of the pieces `items`, or of those in child `child` by the masks of
-    /// the last `classify` (of `items`): the direction's fallback, where the normals cancel.
-    fn centroid(&self, items: Range<usize>, child: Option<usize>) -> P::V {
+    fn direction(&self, items: Range<usize>, center: P::V, half: P::V) -> P::V {
         let pieces = &self.scratch[items];
-        let (mut sum, mut count) = (P::V::default(), 0);
-        for (at, &i) in pieces.iter().enumerate() {
-            if child.is_none_or(|c| self.masks[at] >> c & 1 == 1) {
-                sum += self.shared.primitives[i as usize].centroid();
-                count += 1;
-            }
+        let mut normal_sum = P::V::default();
+        for &i in pieces {
+            normal_sum += self.shared.normals[i as usize];
         }
-        sum * (1.0 / count as f32)
+        let centroid = || {
+            let mut sum = P::V::default();
+            for &i in pieces {
+                sum += self.shared.primitives[i as usize].centroid();
+            }
+            sum * (1.0 / pieces.len() as f32)
+        };
+        direction(
+            normal_sum,
+            pieces.len(),
+            centroid,
+            center,
+            half.axis(0) * 2.0,
+        )
     }
 
-    /// For each piece of `items`, the children of the cell centred at `mid` with half extent
-    /// `half` that it overlaps, kept in `masks`; and how many pieces overlap each child.
-    fn classify(&mut self, items: Range<usize>, mid: P::V, half: P::V) -> [usize; 8] {
+    /// Appends to `scratch`, for each child of the cell centred at `mid` with half extent
+    /// `half`, the pieces of `items` that overlap it, and returns where each child's list lies.
+    fn partition(&mut self, items: Range<usize>, mid: P::V, half: P::V) -> [Range<usize>; 8] {
+        let children = P::V::CHILDREN;
         let child_half = half * 0.5;
         let shared = self.shared;
         // Out of `self` while it is filled, so that its length stays in a register.
@@ -439,49 +387,30 @@ impl<'a, P: Primitive> Builder<'a, P> {
             mask as u8
         }));
         let counts = child_counts(&masks);
-        self.masks = masks;
-        counts
-    }
-
-    /// By the masks of the last `classify` (of `items`, with `counts`): appends to `scratch`
-    /// the list of pieces of each child in `listed`, and sums the normals of the pieces of each
-    /// child in `summed` and of all. Returns where each listed child's list lies, the sums by
-    /// child and the sum of all, each in the order of `items`, as a list would be summed.
-    fn distribute(
-        &mut self,
-        items: Range<usize>,
-        counts: &[usize; 8],
-        listed: u32,
-        summed: u32,
-    ) -> ([Range<usize>; 8], [P::V; 8], P::V) {
         let base = self.scratch.len();
         let mut lists: [Range<usize>; 8] = Default::default();
         // Where each child's list starts behind `base`.
         let mut cursor = [0usize; 8];
         let mut at = 0;
-        for c in bits(listed) {
+        for c in 0..children {
             cursor[c] = at;
             lists[c] = base + at..base + at + counts[c];
             at += counts[c];
         }
         self.scratch.resize(base + at, 0);
-        let (mut sums, mut total) = ([P::V::default(); 8], P::V::default());
         // The lists lie behind `items`: the one is read while the other is written.
         let (read, write) = self.scratch.split_at_mut(base);
-        let normals = self.shared.normals;
-        for (&piece, &m) in read[items].iter().zip(&self.masks) {
-            let m = u32::from(m);
-            for c in bits(m & listed) {
+        for (&piece, &m) in read[items].iter().zip(&masks) {
+            let mut m = m;
+            while m != 0 {
+                let c = m.trailing_zeros() as usize;
+                m &= m - 1;
                 write[cursor[c]] = piece;
                 cursor[c] += 1;
             }
-            let normal = normals[piece as usize];
-            total += normal;
-            for c in bits(m & summed) {
-                sums[c] += normal;
-            }
         }
-        (lists, sums, total)
+        self.masks = masks;
+        lists
     }
 
     fn finish_leaf(&mut self, cell: Cell) {
@@ -605,18 +534,6 @@ fn spread(mask: u8) -> u64 {
 /// Per axis, the children whose bit for that axis is 0 (the lower half along it), as a mask of
 /// child numbers; the same masks serve the quadtree's four children.
 const LOWER_HALF: [u32; 3] = [0b0101_0101, 0b0011_0011, 0b0000_1111];
-
-/// The numbers of the bits set in `mask`, lowest first.
-fn bits(mask: u32) -> impl Iterator<Item = usize> {
-    let mut m = mask;
-    std::iter::from_fn(move || {
-        (m != 0).then(|| {
-            let c = m.trailing_zeros() as usize;
-            m &= m - 1;
-            c
-        })
-    })
-}
 
 fn child_center<V: Vector>(mid: V, child_half: V, c: usize) -> V {
     let mut p = mid;
