@@ -86,11 +86,13 @@ test('an emitter added where a model stands starts above the model, not inside i
 
 /** A .gltf of the cube [-1, 1]³ (12 triangles), its node scaled by `scale`, its buffer in a
  * data: address. */
-function cubeGltf(scale: number, inward = false): Buffer {
+/** A cube of 12 triangles, wound outward but for the triangles `inward` (all of them if true). */
+function cubeGltf(scale: number, inward: boolean | number[] = false): Buffer {
   const corners = [0, 1, 2, 3, 4, 5, 6, 7].flatMap((i) => [i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1]);
   const outward = [0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5];
-  // Inside out: each face's last two corners swapped.
-  const faces = inward ? outward.map((_, i) => outward[i - (i % 3) + [0, 2, 1][i % 3]]) : outward;
+  const turned = (t: number) => inward === true || (Array.isArray(inward) && inward.includes(t));
+  // Inside out: a triangle's last two corners swapped.
+  const faces = outward.map((_, i) => outward[i - (i % 3) + (turned(Math.floor(i / 3)) ? [0, 2, 1] : [0, 1, 2])[i % 3]]);
   const bin = Buffer.concat([Buffer.from(new Float32Array(corners).buffer), Buffer.from(new Uint16Array(faces).buffer)]);
   const gltf = {
     asset: { version: '2.0' },
@@ -123,6 +125,21 @@ test('a second model is set beside the first, not inside it', async ({ page }) =
   // are apart, by the margin of 1 at least, along x.
   expect(b.position[0] - a.position[0]).toBeGreaterThanOrEqual(12 + 1 - 1e-3);
   expect(b.position[2]).toBeCloseTo(a.position[2], 3);
+});
+
+test('a model with faces wound against the rest is made to face out, and says how many it turned', async ({ page }) => {
+  await open(page);
+  // Two of the cube's twelve triangles, on two of its sides, wound the other way.
+  await page
+    .locator('input[type=file]')
+    .setInputFiles({ name: 'two-faces.gltf', mimeType: 'model/gltf+json', buffer: cubeGltf(1, [3, 8]) });
+  await expectMessage(
+    page,
+    /^Added two-faces\.gltf: 12 triangles, as an obstacle\. 2 of its 12 faces pointed inward .*: they were turned to face out\./,
+  );
+  // A cube wound outward is added with nothing said of its faces.
+  await page.locator('input[type=file]').setInputFiles({ name: 'outward.gltf', mimeType: 'model/gltf+json', buffer: cubeGltf(1) });
+  await expect(page.getByRole('alert').getByText(/^Added outward\.gltf: 12 triangles, as an obstacle\.$/)).toBeVisible();
 });
 
 test('a model wound inside out is turned to face out, so that it keeps the cloud out instead of taking it in', async ({ page }) => {

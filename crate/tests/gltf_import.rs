@@ -258,7 +258,7 @@ fn a_cube_wound_inside_out_is_turned_to_face_out_with_its_faces_apart_and_under_
         let node = g.node(node);
         g.scene(&[node]);
         let import = load(&g.glb()).unwrap();
-        assert_eq!(import.turned_outward, 1);
+        assert_eq!(import.turned_outward, 12);
         assert_outward(&import, [0.0; 3]);
     }
     assert_eq!(

@@ -111,7 +111,7 @@ struct Imported {
     triangles: usize,
     primitives: usize,
     skipped: Vec<String>,
-    /// Closed parts that were wound inside out and were turned to face out.
+    /// Faces that pointed into their closed part and were turned to face out.
     turned: usize,
     min: [f32; 3],
     max: [f32; 3],

@@ -112,9 +112,11 @@ export class Intake implements LinkedModels {
       const doneAt = performance.now();
       this.lastModel = { importMs: imported - start, fieldMs: doneAt - imported, buildMs: this.runtime.lastBuildMs, doneAt };
       const added = `Added ${display}: ${counted(summary.triangles, 'triangle')}, as ${this.options.moving ? 'a moving object' : 'an obstacle'}.`;
-      const more = [note, turnedNote(summary.turned), summary.skipped.length > 0 ? `Skipped: ${summary.skipped.join('; ')}` : null].filter(
-        (t) => t !== null,
-      );
+      const more = [
+        note,
+        turnedNote(summary.turned, summary.triangles),
+        summary.skipped.length > 0 ? `Skipped: ${summary.skipped.join('; ')}` : null,
+      ].filter((t) => t !== null);
       if (more.length === 0) this.messages.done(added);
       else this.messages.info(`${added} ${more.join(' ')}`);
     } catch (error) {
@@ -182,9 +184,11 @@ export class Intake implements LinkedModels {
   }
 }
 
-/** What a model's closed parts that were wound inside out, and turned (`ImportSummary.turned`), say. */
-function turnedNote(turned: number): string | null {
+/** What a model's faces that pointed into its closed parts, and were turned (`ImportSummary.turned`
+ * of its `triangles`), say. */
+function turnedNote(turned: number, triangles: number): string | null {
   if (turned === 0) return null;
-  const what = turned === 1 ? 'Its faces pointed' : `${turned} of its closed parts had faces pointing`;
-  return `${what} inward (wound clockwise seen from outside, where glTF winds them counter-clockwise), which would have drawn what comes near into it: they were turned to face out.`;
+  const what = turned === triangles ? 'Its faces' : `${turned} of its ${triangles} faces`;
+  const were = turned === 1 ? 'it was' : 'they were';
+  return `${what} pointed inward (wound clockwise seen from outside, where glTF winds them counter-clockwise), which would have drawn what comes near into it: ${were} turned to face out.`;
 }
