@@ -196,6 +196,9 @@ test('the plots keep one row a step measured, and their CSV holds what stats() s
   await open(page);
   await page.getByText('Plots over time').click();
   await expect(page.locator('.plots canvas')).toHaveCount(4);
+  // Before the first step, the card says what will fill its charts, and has no CSV to give.
+  await expect(page.locator('.plots')).toContainText('Nothing measured yet: the charts fill as the scene runs (Play).');
+  await expect(page.getByRole('button', { name: 'Download CSV' })).toBeDisabled();
   const said = await page.evaluate(async () => {
     const out: { steps: number; min: number | null }[] = [];
     for (let i = 0; i < 300; i++) {
@@ -205,6 +208,7 @@ test('the plots keep one row a step measured, and their CSV holds what stats() s
     }
     return out;
   });
+  await expect(page.locator('.plots')).toContainText('300 steps measured');
   const download = page.waitForEvent('download');
   await page.getByRole('button', { name: 'Download CSV' }).click();
   const csv = readFileSync(await (await download).path(), 'utf8')

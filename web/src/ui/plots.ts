@@ -59,6 +59,7 @@ export class Plots {
   private redrawQueued = false;
   private readonly holder: HTMLElement;
   private readonly count: HTMLElement;
+  private readonly downloadButton: HTMLButtonElement;
 
   constructor(parent: HTMLElement) {
     this.element = document.createElement('details');
@@ -73,9 +74,11 @@ export class Plots {
     download.type = 'button';
     download.textContent = 'Download CSV';
     download.addEventListener('click', () => this.download());
+    this.downloadButton = download;
     this.count = document.createElement('span');
     this.count.className = 'note';
     tools.append(download, this.count);
+    this.showCount();
     this.element.append(summary, tools, this.holder);
     this.element.addEventListener('toggle', () => {
       if (this.element.open) void this.draw();
@@ -111,6 +114,15 @@ export class Plots {
 
   private clear(): void {
     for (const c of COLUMNS) this.rows[c].length = 0;
+    this.showCount();
+  }
+
+  /** How many steps are kept; before the first, what will fill the charts, and no CSV to take. */
+  private showCount(): void {
+    const measured = this.rows.step.length;
+    this.count.textContent =
+      measured > 0 ? `${counted(measured, 'step')} measured` : 'Nothing measured yet: the charts fill as the scene runs (Play).';
+    this.downloadButton.disabled = measured === 0;
   }
 
   /** The measurements as CSV, one row per step measured (an empty cell: nothing to measure). */
@@ -130,7 +142,7 @@ export class Plots {
   }
 
   private queueRedraw(): void {
-    this.count.textContent = `${counted(this.rows.step.length, 'step')} measured`;
+    this.showCount();
     if (this.redrawQueued || !this.element.open || !this.charts) return;
     this.redrawQueued = true;
     requestAnimationFrame(() => {
