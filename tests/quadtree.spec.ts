@@ -93,7 +93,7 @@ test('double-clicking a vertex removes it, as the hint says, and so does a doubl
   await phone.close();
 });
 
-test("on a phone every one of the page's controls is a target of 24 px or more", async ({ browser }) => {
+test("on a phone every one of the page's controls is a target of 24 px or more, and every button 36 px tall", async ({ browser }) => {
   const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
   const page = await context.newPage();
   await openFigure(page);
@@ -107,6 +107,10 @@ test("on a phone every one of the page's controls is a target of 24 px or more",
       .map(({ name, box }) => `${name}: ${box.width.toFixed(0)} x ${box.height.toFixed(0)}`),
   );
   expect(small).toEqual([]);
+  // As tall as the app's toolbar buttons on a phone.
+  const heights = await page.locator('aside button:visible').evaluateAll((buttons) => buttons.map((b) => b.getBoundingClientRect().height));
+  expect(heights.length).toBeGreaterThan(5);
+  expect(Math.min(...heights)).toBeGreaterThanOrEqual(36);
   await context.close();
 });
 
@@ -276,6 +280,32 @@ test('the link carries the whole state, and a bad link gives a message and Figur
     expect(await p.evaluate(() => window.octofieldFigure.depth())).toBe(4);
     await p.close();
   }
+});
+
+test('a link whose shape is one point says why and shows Figure 1, and what was said of the figure goes when it changes', async ({
+  page,
+}) => {
+  await openFigure(page, '#n=6&d=8&s=1&c=1&l=cells&v=1,1,1,1,1,1');
+  const alert = page.getByRole('alert');
+  await expect(alert).toHaveText(
+    "This link's figure cannot be drawn (none of the shape's 3 segments has any length), so here is the paper's Figure 1.",
+  );
+  expect(await page.evaluate(() => window.octofieldFigure.depth())).toBe(4);
+  await expect(page.getByLabel('N (most segments per leaf)')).toHaveValue('6');
+  await expect(page.getByRole('button', { name: 'Figure 1' })).toHaveAttribute('aria-pressed', 'true');
+  // A click in freehand drawing is too short a stroke; one long enough to be a shape takes what
+  // was said of the figure away, the link's message with it.
+  await page.getByLabel('Draw a shape freehand').check();
+  const box = (await page.locator('#figure svg').boundingBox())!;
+  const [cx, cy, r] = [box.x + box.width / 2, box.y + box.height / 2, box.width / 4];
+  await page.mouse.click(cx, cy);
+  await expect(alert).toContainText('Draw a longer stroke: a shape needs a few points.');
+  await page.mouse.move(cx + r, cy);
+  await page.mouse.down();
+  for (let k = 1; k <= 30; k++) await page.mouse.move(cx + r * Math.cos(k * 0.2), cy + r * Math.sin(k * 0.2));
+  await page.mouse.up();
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().vertices.length)).toBeGreaterThan(20);
+  await expect(alert).toBeHidden();
 });
 
 test("a refused number's message goes once the field takes one", async ({ page }) => {

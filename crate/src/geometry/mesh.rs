@@ -22,19 +22,28 @@ pub enum GeometryError {
     NotTriples { len: usize },
     #[error("{len} coordinates is not a whole number of vertices")]
     NotPoints { len: usize },
-    /// No piece has any size: `dropped` of them had none (zero-area triangles, zero-length
-    /// segments), and were dropped.
-    #[error("{}", match dropped {
-        0 => "the object has no triangles or segments".to_string(),
-        1 => "the object's one triangle or segment has no area or length (a triangle's corners \
-              on one line, a segment's ends at one point)".to_string(),
-        n => format!("none of the object's {n} triangles or segments has any area or length"),
-    })]
-    NoPieces { dropped: usize },
+    /// No piece has any size: `dropped` of them had none (zero-area triangles of an object, or
+    /// with `segments` zero-length segments of a 2D shape), and were dropped.
+    #[error("{}", no_size(*dropped, *segments))]
+    NoPieces { dropped: usize, segments: bool },
     #[error("tessellation would make {would_be} triangles, more than the limit of {limit}")]
     TooManyTriangles { would_be: u64, limit: u64 },
     #[error("the tessellation edge length must be a positive number, not {0}")]
     BadEdgeLength(f32),
+}
+
+/// `GeometryError::NoPieces` in words: a mesh's triangles, or a 2D shape's segments.
+fn no_size(dropped: usize, segments: bool) -> String {
+    let (whole, piece, size, why) = if segments {
+        ("shape", "segment", "length", "its ends at one point")
+    } else {
+        ("object", "triangle", "area", "its corners on one line")
+    };
+    match dropped {
+        0 => format!("the {whole} has no {piece}s"),
+        1 => format!("the {whole}'s one {piece} has no {size} ({why})"),
+        n => format!("none of the {whole}'s {n} {piece}s has any {size}"),
+    }
 }
 
 /// A validated, indexed triangle mesh: finite coordinates, indices in range, no zero-area
@@ -80,7 +89,10 @@ impl Mesh {
             .collect();
         let dropped = before - triangles.len();
         if triangles.is_empty() {
-            return Err(GeometryError::NoPieces { dropped });
+            return Err(GeometryError::NoPieces {
+                dropped,
+                segments: false,
+            });
         }
         Ok(Self {
             positions,
@@ -281,7 +293,10 @@ mod tests {
         );
         assert_eq!(
             Mesh::from_flat(&[0., 0., 0.], &[]),
-            Err(GeometryError::NoPieces { dropped: 0 })
+            Err(GeometryError::NoPieces {
+                dropped: 0,
+                segments: false
+            })
         );
     }
 
@@ -292,15 +307,14 @@ mod tests {
                 .unwrap_err()
                 .to_string()
         };
-        assert_eq!(no_size(&[]), "the object has no triangles or segments");
+        assert_eq!(no_size(&[]), "the object has no triangles");
         assert_eq!(
             no_size(&[0, 0, 0]),
-            "the object's one triangle or segment has no area or length (a triangle's corners \
-             on one line, a segment's ends at one point)"
+            "the object's one triangle has no area (its corners on one line)"
         );
         assert_eq!(
             no_size(&[0, 0, 0, 0, 0, 0]),
-            "none of the object's 2 triangles or segments has any area or length"
+            "none of the object's 2 triangles has any area"
         );
     }
 
@@ -313,7 +327,10 @@ mod tests {
         assert_eq!(m.dropped_degenerate(), 2);
         assert_eq!(
             Mesh::from_flat(&positions, &[0, 1, 3]),
-            Err(GeometryError::NoPieces { dropped: 1 })
+            Err(GeometryError::NoPieces {
+                dropped: 1,
+                segments: false
+            })
         );
     }
 

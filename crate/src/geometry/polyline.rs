@@ -25,7 +25,10 @@ impl Polyline {
         let segments: Vec<Segment> = all.filter(|s| s.length() > 0.0).collect();
         let dropped = pairs - segments.len();
         if segments.is_empty() {
-            return Err(GeometryError::NoPieces { dropped });
+            return Err(GeometryError::NoPieces {
+                dropped,
+                segments: true,
+            });
         }
         Ok(Self {
             vertices,
@@ -86,10 +89,22 @@ mod tests {
             Polyline::new(vec![Vec2::ZERO, Vec2::new(f32::NAN, 0.0)], false),
             Err(GeometryError::NonFinite { vertex: 1 })
         );
+        let one_point = Polyline::new(vec![Vec2::ONE, Vec2::ONE], false).unwrap_err();
         assert_eq!(
-            Polyline::new(vec![Vec2::ONE, Vec2::ONE], false),
-            Err(GeometryError::NoPieces { dropped: 1 })
+            one_point,
+            GeometryError::NoPieces {
+                dropped: 1,
+                segments: true
+            }
         );
+        assert_eq!(
+            one_point.to_string(),
+            "the shape's one segment has no length (its ends at one point)"
+        );
+        let closed = Polyline::new(vec![Vec2::ONE; 3], true)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(closed, "none of the shape's 3 segments has any length");
         let repeated = vec![Vec2::ZERO, Vec2::ZERO, Vec2::X];
         assert_eq!(
             Polyline::new(repeated, false).unwrap().dropped_degenerate(),

@@ -46,6 +46,9 @@ export function confirmed(text: string): void {
   messages.done(text);
 }
 
+/** What a message about the figure as a whole (not one field) is about, for `settled`. */
+export const FIGURE = 'figure';
+
 /** The field `about` took a value: a message about it is out of date. */
 export function settled(about: string): void {
   messages.settled(`field:${about}`);
@@ -60,14 +63,19 @@ export class FigurePage {
 
   constructor(readonly preset: Preset) {}
 
-  /** Applies a new state if the core accepts it; otherwise says why and keeps the old one. The
-   * tree is built in `square` when given (held still during a drag), else around the shape. */
-  update(next: FigureState, keepView = false, square?: Cell): boolean {
+  /** Applies a new state if the core accepts it; otherwise says why (in `refused`'s words, given
+   * the core's reason) and keeps the old one. The tree is built in `square` when given (held still
+   * during a drag), else around the shape. A change to a figure shown takes away what was said of
+   * the figure before it (a link that could not be read, a stroke too short to be a shape). */
+  update(next: FigureState, keepView = false, square?: Cell, refused = (why: string) => `Not applied: ${why}`): boolean {
+    const first = this.state === undefined;
+    if (!first) settled(FIGURE);
     try {
       this.model = compute(next.vertices, next.closed, next.params, square);
     } catch (error) {
-      message(`Not applied: ${reasonOf(error)}`);
-      this.showControls();
+      message(refused(reasonOf(error)), FIGURE);
+      // The first figure has no state to show in the controls: the page shows Figure 1 instead.
+      if (!first) this.showControls();
       return false;
     }
     this.state = next;
@@ -193,7 +201,7 @@ export class FigurePage {
     const state = this.state;
     const minimum = state.closed ? 3 : 2;
     if (state.vertices.length / 2 <= minimum) {
-      message(`A ${state.closed ? 'closed' : 'open'} shape needs at least ${minimum} vertices.`);
+      message(`A ${state.closed ? 'closed' : 'open'} shape needs at least ${minimum} vertices.`, FIGURE);
       return;
     }
     const vertices = [...state.vertices];

@@ -3,7 +3,7 @@
 import './teach.css';
 import { wireControls } from './controls';
 import { loadModule } from './figure';
-import { FigurePage, message } from './figure-page';
+import { FIGURE, FigurePage, message } from './figure-page';
 import { wireKeyboard } from './keyboard';
 import { wirePointer } from './pointer';
 import { decode, LinkError, presetState, type FigureState } from './state';
@@ -30,7 +30,7 @@ function linked(defaults: FigureState, shown: boolean): FigureState | null {
     return decode(location.hash, defaults);
   } catch (error) {
     const why = error instanceof LinkError ? error.message : String(error);
-    message(`This link could not be read (${why}), so here is ${shown ? 'the figure as it was' : "the paper's Figure 1"}.`);
+    message(`This link could not be read (${why}), so here is ${shown ? 'the figure as it was' : "the paper's Figure 1"}.`, FIGURE);
     return null;
   }
 }
@@ -44,8 +44,9 @@ async function start(): Promise<void> {
   wireControls(started);
   wirePointer(started);
   wireKeyboard(started);
-  const state = first ?? defaults;
-  if (!started.update(state) && state !== defaults) started.update(defaults);
+  // A link whose figure the core refuses (a shape of one point) says why, and Figure 1 is shown.
+  const refused = (instead: string) => (why: string) => `This link's figure cannot be drawn (${why}), so here is ${instead}.`;
+  if (!first || !started.update(first, false, undefined, refused("the paper's Figure 1"))) started.update(defaults);
   // A link pasted into the address bar of the open page: the figure it holds. (The page's own
   // changes to the fragment replace it, which fires nothing.)
   window.addEventListener('hashchange', () => {
@@ -58,7 +59,7 @@ async function start(): Promise<void> {
     const next = linked(defaults, true);
     if (next) {
       started.view.level = null;
-      started.update(next);
+      started.update(next, false, undefined, refused('the figure as it was'));
     }
   });
 }
@@ -66,7 +67,7 @@ async function start(): Promise<void> {
 /** The page's start; a module that cannot load leaves a message, not a blank page, and no
  * rejection that nobody handles (`ready` hands it on to whoever asks). */
 const ready = start();
-ready.catch((error: unknown) => message(`The figure could not start: ${reasonOf(error)}.`));
+ready.catch((error: unknown) => message(`The figure could not start: ${reasonOf(error)}.`, FIGURE));
 
 window.octofieldFigure = {
   ready,

@@ -2,7 +2,7 @@
 // drag it, double-click (or double-tap) a vertex to remove it, draw a new shape, and point at an
 // empty leaf to see its parent (Figure 3).
 import type { Cell } from './figure';
-import { message, type FigurePage } from './figure-page';
+import { FIGURE, message, type FigurePage } from './figure-page';
 
 /** The edge (from vertex i to the next) of the page's shape nearest to a point, if within
  * `tolerance`. */
@@ -106,7 +106,7 @@ export function wirePointer(page: FigurePage): void {
   const end = () => {
     if (dragging?.kind === 'draw') {
       if (dragging.points.length >= 6) page.update({ ...page.state, vertices: dragging.points });
-      else message('Draw a longer stroke: a shape needs a few points.');
+      else message('Draw a longer stroke: a shape needs a few points.', FIGURE);
     }
     if (dragging?.kind === 'vertex') page.update(page.state, true);
     dragging = null;
