@@ -108,6 +108,13 @@ for (const viewport of VIEWPORTS) {
       await press(button('Copy embed code'));
       await expect(page.getByRole('alert')).toHaveText('Embed code copied.');
       expect(await page.evaluate(() => navigator.clipboard.readText())).toMatch(/^<iframe src="[^"]*embed\.html#s=/);
+      if (viewport.touch) {
+        // Escape puts what More showed away again.
+        await page.keyboard.press('Escape');
+        await expect(button('More')).toHaveAttribute('aria-expanded', 'false');
+        await expect(button('Undo')).toBeHidden();
+        await press(button('More'));
+      }
 
       await press(page.getByRole('banner').getByRole('link', { name: 'The 2D figures' }));
       await expect(page).toHaveURL(/quadtree\.html/);
@@ -380,6 +387,16 @@ test('on a phone the drawer takes the focus when opened from the keyboard, and a
   await expect(controls).toBeFocused();
   await expect(controls).toHaveAttribute('aria-expanded', 'false');
   await page.keyboard.press('Enter');
+  await expect(wind).toHaveValue('30');
+  // What the phone's number box cannot read as a number it keeps back, its value left empty:
+  // that is not "nothing typed".
+  await wind.focus();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type('1e');
+  await page.keyboard.press('Enter');
+  await expect(
+    alert.getByText(/^What was typed is not a number for Wind x, which takes a number from -30 to 30: it stays at 30\.$/),
+  ).toBeVisible();
   await expect(wind).toHaveValue('30');
   await context.close();
 });

@@ -345,15 +345,22 @@ export class App {
     };
     toggle.addEventListener('click', () => set(!this.root.classList.contains('drawer-open')));
     const more = this.button('more');
-    more.addEventListener('click', () => more.setAttribute('aria-expanded', String(toolbar.classList.toggle('more-open'))));
+    const setMore = (open: boolean) => more.setAttribute('aria-expanded', String(toolbar.classList.toggle('more-open', open)));
+    more.addEventListener('click', () => setMore(!toolbar.classList.contains('more-open')));
     new ResizeObserver(() => this.root.style.setProperty('--toolbar-height', `${toolbar.offsetHeight}px`)).observe(toolbar);
     // In the capture phase: every lil-gui control stops its keys' propagation, so an Escape
     // typed in the drawer's number boxes and menus would not reach the window.
     window.addEventListener(
       'keydown',
       (e) => {
-        if (e.key === 'Escape' && this.root.classList.contains('drawer-open')) set(false);
-        else if (e.key === 'Escape' && this.inspecting.active) this.inspecting.setActive(false);
+        if (e.key !== 'Escape') return;
+        if (this.root.classList.contains('drawer-open')) set(false);
+        else if (toolbar.classList.contains('more-open')) {
+          // What More showed goes, and a focus that was on it goes back to More.
+          const within = toolbar.querySelector('.more')?.contains(document.activeElement) ?? false;
+          setMore(false);
+          if (within) more.focus();
+        } else if (this.inspecting.active) this.inspecting.setActive(false);
       },
       { capture: true },
     );

@@ -3,7 +3,7 @@
 // would put the default at the very start of its track. Typing a number works as well; the
 // value is committed when the slider is let go or the number is entered.
 import type GUI from 'lil-gui';
-import { sayIfRefused, typedNumber } from './refused';
+import { sayIfRefused, typedIn, typedNumber } from './refused';
 
 /** Slider positions across the track. */
 const TRACK = 1000;
@@ -63,9 +63,9 @@ export class LogSlider {
       if (e.key === 'Enter') this.text.blur();
     });
     this.text.addEventListener('change', () => {
-      const text = this.text.value;
+      const text = typedIn(this.text);
       // Its counts run to hundreds of thousands: a thousands separator is read as one.
-      const typed = typedNumber(text.replace(/[,_\s]/g, ''));
+      const typed = typedNumber((text ?? '').replace(/[,_\s]/g, ''));
       if (Number.isFinite(typed)) {
         const clamped = Math.min(Math.max(typed, this.lo), this.hi);
         this.set(this.integer ? Math.round(clamped) : clamped);

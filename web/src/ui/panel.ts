@@ -11,7 +11,7 @@ import type { ViewSettings } from '../runtime/runtime';
 import { resize } from '../edit/operations';
 import { EditPanel, type EditHandlers } from './editpanel';
 import { LogSlider } from './logslider';
-import { REFUSED, type Refusal, sayIfRefused, typedNumber } from './refused';
+import { REFUSED, type Refusal, sayIfRefused, typedIn, typedNumber } from './refused';
 
 export interface PanelHandlers extends EditHandlers {
   view: (view: ViewSettings) => void;
@@ -323,8 +323,8 @@ export class Panel {
       (e) => {
         const c = field(e.target);
         if (!c) return;
-        const text = c.$input.value;
-        const typed = typedNumber(text);
+        const text = typedIn(c.$input);
+        const typed = typedNumber(text ?? '');
         const was = before.get(c);
         if (!Number.isFinite(typed) && was !== undefined && c.getValue() !== was) c.setValue(was);
         const step = c._stepExplicit ? Number(c._step) : undefined;

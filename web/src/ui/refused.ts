@@ -29,20 +29,28 @@ export function typedNumber(typed: string): number {
   return DECIMAL.test(text) ? Number(text) : Number.NaN;
 }
 
-/** The message for `typed` (read as `parsed`) in the field `name` of range `lo..hi` and steps of
- * `step` (if any), which now holds `now`; null when it was taken as typed. */
+/** What was typed in `input`; null when the browser kept it back, as a number field on a phone
+ * does with what it cannot read as a number ("1e", "--3"), its value then empty. */
+export function typedIn(input: HTMLInputElement): string | null {
+  return input.validity.badInput ? null : input.value;
+}
+
+/** The message for `typed` (read as `parsed`; null when the browser kept it back, `typedIn`) in
+ * the field `name` of range `lo..hi` and steps of `step` (if any), which now holds `now`; null
+ * when it was taken as typed. */
 export function refusedNumber(
   name: string,
-  typed: string,
+  typed: string | null,
   parsed: number,
   lo: number | undefined,
   hi: number | undefined,
   now: number,
   step?: number,
 ): string | null {
-  const text = typed.trim();
+  const text = typed?.trim() ?? '';
   if (!Number.isFinite(parsed)) {
-    const what = text === '' ? 'Nothing was typed' : `“${text.slice(0, 24)}” is not a number`;
+    const what =
+      typed === null ? 'What was typed is not a number' : text === '' ? 'Nothing was typed' : `“${text.slice(0, 24)}” is not a number`;
     // A decimal comma, as much of Europe writes one and a half.
     const comma = /^[+-]?\d+,\d+$/.test(text) ? ` (with a point for its decimals: ${text.replace(',', '.')})` : '';
     return `${what} for ${name}, which takes a number ${range(lo, hi)}${comma}: it stays at ${now}.`.replace(' :', ':');
