@@ -31,6 +31,11 @@ test('an edited scene opens from its link as the same scene, with the same motio
   const [here, there] = [await positionsAfter(page, 200), await positionsAfter(fresh, 200)];
   expect(there.length).toBe(9000);
   expect(there).toEqual(here);
+  // The scene put in the query by hand (?s=), not after #, opens as well, and leaves the address.
+  const queried = await (await browser.newContext()).newPage();
+  await open(queried, `./?paused&s=${copied.split('#s=')[1]}`);
+  expect(await sceneOf(queried)).toEqual(await sceneOf(page));
+  expect(new URL(queried.url()).search).toBe('?paused');
 });
 
 test('edits made while another is being built each keep what the others did', async ({ page }) => {

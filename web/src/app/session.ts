@@ -115,9 +115,18 @@ export class Session {
    * null when it opened, '' when there was no link, else why it could not be opened. */
   private async openLink(): Promise<string | null> {
     const asked = this.host.messages.mark();
-    const hash = location.hash;
+    let hash = location.hash;
+    // A scene put in the query by hand (?s=…), where a link keeps it after # (#s=…): the same,
+    // and the rest of the query kept as it was written.
+    let query = location.search.slice(1).split('&');
+    const scene = query.find((part) => part.startsWith('s='));
+    if (hash.length <= 1 && scene !== undefined) {
+      hash = `#${scene}`;
+      query = query.filter((part) => part !== scene);
+    }
     if (hash.length <= 1) return '';
-    history.replaceState(null, '', location.pathname + location.search);
+    const rest = query.filter((part) => part !== '').join('&');
+    history.replaceState(null, '', location.pathname + (rest === '' ? '' : `?${rest}`));
     let text: string | null;
     try {
       text = decodeFragment(hash);
