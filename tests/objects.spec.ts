@@ -1,7 +1,7 @@
 // The airplane through the canyon, its cameras, and models the user brings, in a real Chromium.
 import { expect, test, type Page } from './guarded';
 import { readFileSync } from 'node:fs';
-import { expectMessage, keepScreenshot, open, setNumber } from './helpers';
+import { expectMessage, keepScreenshot, open, setNumber, stillObject } from './helpers';
 
 /** Drops a file onto the page as a user dragging it from their desktop does: a fixture's, or
  * the bytes given. */
@@ -36,6 +36,22 @@ test('the canyon preset loads and the airplane flies down the canyon', async ({ 
   // The follow camera has caught up with it: a picture for the README.
   await page.waitForTimeout(2500);
   keepScreenshot('canyon', await page.screenshot(), true);
+});
+
+test('particles an object is put over are counted as inside it, and the stats say they were covered, not gone in', async ({ page }) => {
+  await open(page);
+  // A box 8 across over the middle of the cloud as it is emitted.
+  const center = (await page.evaluate(() => window.octofield.stats()))!.center;
+  const scene = (await page.evaluate(() => window.octofield.scene()))!;
+  const box = stillObject('Box', { kind: 'builtin', model: 'box' }, center);
+  await page.evaluate((s) => window.octofield.load(s), { ...scene, objects: [box] });
+  await page.evaluate(() => window.octofield.step(1));
+  const stats = (await page.evaluate(() => window.octofield.stats()))!;
+  expect(stats.guard).toBe(true);
+  expect(stats.inside_objects).toBeGreaterThan(0);
+  await page.locator('.hud summary', { hasText: /^Statistics/ }).click();
+  const row = page.getByRole('table', { name: 'Simulation statistics' }).getByRole('row', { name: /Penetrations/ });
+  await expect(row).toContainText(`(${stats.inside_objects.toLocaleString('en')} inside an object put over them, not gone in)`);
 });
 
 test('a dropped .glb becomes an obstacle the cloud flows around', async ({ page }) => {

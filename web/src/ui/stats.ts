@@ -9,7 +9,7 @@ const ROWS: [keyof ShownStats, string, (s: ShownStats) => string][] = [
   ['fps', 'Frame rate', (s) => `${s.fps.toFixed(0)} fps`],
   ['terrain_leaves', 'Octree leaves', (s) => `${s.terrain_leaves.toLocaleString('en')} (depth ${s.terrain_depth})`],
   ['min_clearance', 'Min clearance', (s) => (s.min_clearance === null ? '–' : s.min_clearance.toFixed(2))],
-  ['penetrations', 'Penetrations', (s) => atLeast(s, s.penetrations)],
+  ['penetrations', 'Penetrations', penetrationsText],
   ['objects', 'Objects', (s) => String(s.objects)],
   ['intersections', 'Intersections', (s) => atLeast(s, s.intersections)],
   ['guard', 'Guard', guardText],
@@ -27,6 +27,14 @@ export function engineText(engine: EngineInfo | null): string {
  * budget count what they looked at. */
 function atLeast(s: ShownStats, n: number): string {
   return s.checks_complete ? String(n) : `at least ${n} (not all checked)`;
+}
+
+/** The particles below the terrain or inside an object. With the guard on none can move into an
+ * object, so one inside was covered by it: an object put, moved or grown over the cloud. */
+function penetrationsText(s: ShownStats): string {
+  const count = atLeast(s, s.penetrations);
+  if (!s.guard || s.inside_objects === 0) return count;
+  return `${count} (${s.inside_objects.toLocaleString('en')} inside an object put over them, not gone in)`;
 }
 
 /** How often the exact guard had to stop what the field let through. */
