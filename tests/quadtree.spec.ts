@@ -270,6 +270,7 @@ test('the link carries the whole state, and a bad link gives a message and Figur
     '#garbage%%%',
     '#n=6&d=8&s=1&c=1&l=x&v=0,0,1,1',
     '#n=6&d=8&s=1&l=cells&v=0,0,1,1',
+    '#n=6&d=8&s=1&c=1&l=cells&v=1e30,0,0,1e30,-1e30,-1e30',
   ]) {
     const p = await context.newPage();
     await openFigure(p, bad);
@@ -277,6 +278,9 @@ test('the link carries the whole state, and a bad link gives a message and Figur
     if (bad === '#garbage%%%') await expect(p.getByRole('alert')).toContainText("not a figure's link");
     // A part left out is named by what it holds, not by its letter alone.
     if (bad.includes('&s=1&l=')) await expect(p.getByRole('alert')).toContainText('the link has no c=, whether the shape is closed');
+    // Numbers too large are said to be, not that the shape is not a list of points.
+    if (bad.includes('1e30'))
+      await expect(p.getByRole('alert')).toContainText('has a coordinate of 1e30, beyond the ±10,000 a shape may reach');
     expect(await p.evaluate(() => window.octofieldFigure.depth())).toBe(4);
     await p.close();
   }

@@ -67,8 +67,14 @@ export function decode(fragment: string, defaults: FigureState): FigureState {
   const raw = (params.get('v') ?? '').split(',');
   if (raw.length > 2 * LIMITS.vertices) throw new LinkError(`the link has more than ${LIMITS.vertices} vertices`);
   const vertices = raw.map(Number);
-  if (raw.length < 4 || raw.length % 2 !== 0 || vertices.some((x) => !Number.isFinite(x) || Math.abs(x) > LIMITS.coordinate)) {
+  if (raw.length < 4 || raw.length % 2 !== 0 || vertices.some((x) => !Number.isFinite(x))) {
     throw new LinkError('the shape in the link is not a list of at least two x, y points');
+  }
+  const far = raw.find((_, i) => Math.abs(vertices[i]) > LIMITS.coordinate);
+  if (far !== undefined) {
+    throw new LinkError(
+      `the shape in the link has a coordinate of ${far.slice(0, 24)}, beyond the ±${LIMITS.coordinate.toLocaleString('en')} a shape may reach`,
+    );
   }
   const layerNames = (params.get('l') ?? '').split(',').filter((l) => l !== '');
   const unknown = layerNames.find((l) => !(LAYERS as readonly string[]).includes(l));
