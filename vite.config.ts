@@ -19,6 +19,22 @@ function libraryFromSource(): Plugin {
   };
 }
 
+/** Under `npm start`, a folder's address is its `index.html`, as on a static host and Vite's
+ * preview: the dev server looks for none among public/'s files (`examples/`). */
+function folderIndex(): Plugin {
+  return {
+    name: 'octofield-folder-index',
+    apply: 'serve',
+    configureServer(server) {
+      server.middlewares.use((request, _response, next) => {
+        const [path, query] = (request.url ?? '/').split('?');
+        if (path !== '/' && path.endsWith('/')) request.url = `${path}index.html${query === undefined ? '' : `?${query}`}`;
+        next();
+      });
+    },
+  };
+}
+
 /** Cross-origin isolation from both of Vite's servers (dev and preview): a page served with
  * COOP and COEP may share memory with its workers, so the engine runs the threaded module
  * (engine/worker.ts). Every file is same-origin or sent with CORS, which COEP allows; CORP
@@ -47,8 +63,12 @@ export function wasmBytes(): Record<string, number> {
 export default defineConfig({
   root: 'web',
   base: './',
+  // Pages of their own, no single-page fallback: an address of nothing is a 404 from both
+  // servers, as from a static host, not the app's page (a model's missing address was "an HTML
+  // page").
+  appType: 'mpa',
   publicDir: '../public',
-  plugins: [libraryFromSource()],
+  plugins: [libraryFromSource(), folderIndex()],
   define: { __WASM_BYTES__: JSON.stringify(wasmBytes()) },
   build: {
     outDir: '../dist',

@@ -66,6 +66,8 @@ test('the example pages have none, with what they embed, and ask for nothing the
   // Vite's preview did, with the app's page, whose files are not there).
   await page.goto('examples/');
   expect(await violations(page), 'examples/').toEqual([]);
+  // An address of nothing is not found, as on a static host, not answered with the app's page.
+  expect((await page.request.get('models/missing.glb')).status()).toBe(404);
   await page.getByRole('link', { name: 'The <octofield-scene> element' }).click();
   await expect(page).toHaveURL(/examples\/element\.html$/);
   await expect(page.locator('#log')).toHaveText('The scene is running.');
