@@ -4,31 +4,19 @@ import { existsSync, statSync } from 'node:fs';
 
 const page = (name: string) => fileURLToPath(new URL(`./web/${name}.html`, import.meta.url));
 
-/** Under `npm start` (Vite's dev server) there is no built library: the examples' script
- * `lib/octofield-scene.js` is served from the element's source instead. */
-function libraryFromSource(): Plugin {
+/** Addresses Vite's dev server (`npm start`) answers as the built site does. There is no built
+ * library, so the examples' script `lib/octofield-scene.js` is served from the element's source;
+ * and a folder's address is its `index.html`, as on a static host and Vite's preview (the dev
+ * server looks for none among public/'s files: `examples/`). */
+function devAddresses(): Plugin {
   return {
-    name: 'octofield-library-from-source',
-    apply: 'serve',
-    configureServer(server) {
-      server.middlewares.use((request, _response, next) => {
-        if (request.url?.split('?')[0] === '/lib/octofield-scene.js') request.url = '/src/embed/element.ts';
-        next();
-      });
-    },
-  };
-}
-
-/** Under `npm start`, a folder's address is its `index.html`, as on a static host and Vite's
- * preview: the dev server looks for none among public/'s files (`examples/`). */
-function folderIndex(): Plugin {
-  return {
-    name: 'octofield-folder-index',
+    name: 'octofield-dev-addresses',
     apply: 'serve',
     configureServer(server) {
       server.middlewares.use((request, _response, next) => {
         const [path, query] = (request.url ?? '/').split('?');
-        if (path !== '/' && path.endsWith('/')) request.url = `${path}index.html${query === undefined ? '' : `?${query}`}`;
+        if (path === '/lib/octofield-scene.js') request.url = '/src/embed/element.ts';
+        else if (path !== '/' && path.endsWith('/')) request.url = `${path}index.html${query === undefined ? '' : `?${query}`}`;
         next();
       });
     },
@@ -68,7 +56,7 @@ export default defineConfig({
   // page").
   appType: 'mpa',
   publicDir: '../public',
-  plugins: [libraryFromSource(), folderIndex()],
+  plugins: [devAddresses()],
   define: { __WASM_BYTES__: JSON.stringify(wasmBytes()) },
   build: {
     outDir: '../dist',
