@@ -154,7 +154,10 @@ test('a link of many large objects in a dense cloud opens without waiting for al
   expect(took).toBeLessThan(8000);
   const stats = (await page.evaluate(() => window.octofield.stats()))!;
   expect(stats.checks_complete).toBe(false);
-  await expect(page.locator('[data-stat=penetrations]')).toHaveText(/^at least \d+ \(not all checked\)$/);
+  // Particles emitted inside the boxes are said to have been placed there, not to have gone in.
+  await expect(page.locator('[data-stat=penetrations]')).toHaveText(
+    /^at least \d+ \(not all checked\)(; \d+ of them inside an object, placed there, not gone in)?$/,
+  );
 });
 
 test('models picked while another is importing all come in, in turn', async ({ page }) => {

@@ -38,7 +38,9 @@ test('the canyon preset loads and the airplane flies down the canyon', async ({ 
   keepScreenshot('canyon', await page.screenshot(), true);
 });
 
-test('particles an object is put over are counted as inside it, and the stats say they were covered, not gone in', async ({ page }) => {
+test('particles an object is put over are counted as inside it, and the stats say they were placed there, not gone in', async ({
+  page,
+}) => {
   await open(page);
   // A box 8 across over the middle of the cloud as it is emitted.
   const center = (await page.evaluate(() => window.octofield.stats()))!.center;
@@ -51,7 +53,7 @@ test('particles an object is put over are counted as inside it, and the stats sa
   expect(stats.inside_objects).toBeGreaterThan(0);
   await page.locator('.hud summary', { hasText: /^Statistics/ }).click();
   const row = page.getByRole('table', { name: 'Simulation statistics' }).getByRole('row', { name: /Penetrations/ });
-  await expect(row).toContainText(`(${stats.inside_objects.toLocaleString('en')} inside an object put over them, not gone in)`);
+  await expect(row).toContainText(`; ${stats.inside_objects} of them inside an object, placed there, not gone in`);
 });
 
 test('a dropped .glb becomes an obstacle the cloud flows around', async ({ page }) => {

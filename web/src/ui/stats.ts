@@ -30,11 +30,12 @@ function atLeast(s: ShownStats, n: number): string {
 }
 
 /** The particles below the terrain or inside an object. With the guard on none can move into an
- * object, so one inside was covered by it: an object put, moved or grown over the cloud. */
+ * object, so one inside was placed there: emitted inside it, or covered by an object put, moved or
+ * grown over the cloud. */
 function penetrationsText(s: ShownStats): string {
   const count = atLeast(s, s.penetrations);
   if (!s.guard || s.inside_objects === 0) return count;
-  return `${count} (${s.inside_objects.toLocaleString('en')} inside an object put over them, not gone in)`;
+  return `${count}; ${s.inside_objects} of them inside an object, placed there, not gone in`;
 }
 
 /** How often the exact guard had to stop what the field let through. */
