@@ -56,7 +56,7 @@ pub(crate) fn turn_outward(positions: &[Vec3], triangles: &mut [[u32; 3]]) -> us
         let parts = agreed.agrees.len();
         let tally = Tally::of(&faces, &agreed.part, parts, &agreed.turned, &at);
         for (f, &p) in agreed.part.iter().enumerate() {
-            if p != NONE && agreed.agrees[p as usize] && tally.inward(p) != tally.outward(p) {
+            if p != NONE && agreed.agrees[p as usize] && tally.solid(p) {
                 turn[f] = agreed.turned[f] != tally.inward(p);
             }
         }
@@ -132,10 +132,6 @@ impl Tally {
     /// taken twice, face to face), and has no inside to point out of.
     fn inward(&self, p: u32) -> bool {
         self.solid(p) && self.volume[p as usize] < 0.0
-    }
-
-    fn outward(&self, p: u32) -> bool {
-        self.solid(p) && self.volume[p as usize] > 0.0
     }
 
     fn solid(&self, p: u32) -> bool {
