@@ -20,6 +20,12 @@ export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+simd128
 # What rustc 1.87+ emits for wasm32 by default, plus SIMD: wasm-opt must be told each one.
 WASM_FEATURES=(--enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
   --enable-mutable-globals --enable-reference-types --enable-multivalue)
+# And what holds of Rust's code, which wasm-opt cannot see for itself: no access reaches the lowest
+# KiB of memory by an address that wraps past 4 GiB (`--low-memory-unused`), so that `p + c` is
+# folded into a load's offset (whose sum does not wrap). Rust lays the stack out first, from 1 MiB
+# down, and never wraps a pointer; the stack's lowest KiB is still reached by its own addresses,
+# which no fold changes. The app's module 1.9 KiB smaller gzipped (299.8 against 297.9).
+WASM_FEATURES+=(--low-memory-unused)
 
 # Cargo's output folder: CARGO_TARGET_DIR's when set, as cargo itself does.
 target=${CARGO_TARGET_DIR:-crate/target}
