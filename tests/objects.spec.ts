@@ -145,6 +145,45 @@ test('a second model is set beside the first, not inside it', async ({ page }) =
   expect(b.position[2]).toBeCloseTo(a.position[2], 3);
 });
 
+test('models added one after another stand on the terrain, apart and clear of the cloud, the first where the camera looks', async ({
+  page,
+}) => {
+  await open(page);
+  const box = readFileSync('tests/fixtures/box.glb');
+  const models = 9;
+  for (let k = 1; k <= models; k++) {
+    const chooser = page.waitForEvent('filechooser');
+    await page.getByText('Add a model… (or drop a file)').click();
+    await (await chooser).setFiles({ name: `box-${k}.glb`, mimeType: 'model/gltf-binary', buffer: box });
+    await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects.length)).toBe(k);
+  }
+  const scene = (await page.evaluate(() => window.octofield.scene()))!;
+  const view = await page.evaluate(() => window.octofield.view());
+  const squares = view.objects.map((o) => o.bounds!);
+  const eps = 1e-3;
+  // Within the terrain's square in plan (x and z), centred on the origin.
+  const half = scene.terrain.size / 2;
+  for (const b of squares) {
+    for (const k of [0, 2]) {
+      expect(b.min[k]).toBeGreaterThanOrEqual(-half - eps);
+      expect(b.max[k]).toBeLessThanOrEqual(half + eps);
+    }
+  }
+  // Apart in plan by the margin of 1, from one another and from the cloud's ball.
+  const ball = scene.emitters[0].shape;
+  if (ball.kind !== 'ball') throw new Error('the default cloud is a ball');
+  const obstacles = [...squares, { min: ball.center.map((c) => c - ball.radius), max: ball.center.map((c) => c + ball.radius) }];
+  const gap = (a: { min: number[]; max: number[] }, b: { min: number[]; max: number[] }) =>
+    Math.max(...[0, 2].map((k) => Math.max(a.min[k] - b.max[k], b.min[k] - a.max[k])));
+  squares.forEach((a, i) => {
+    for (const b of obstacles.slice(i + 1)) expect(gap(a, b)).toBeGreaterThanOrEqual(1 - eps);
+  });
+  // The first on the ground under the point the camera orbits, in its middle.
+  const [x, , z] = view.camera.target;
+  expect((squares[0].min[0] + squares[0].max[0]) / 2).toBeCloseTo(x, 3);
+  expect((squares[0].min[2] + squares[0].max[2]) / 2).toBeCloseTo(z, 3);
+});
+
 test('a model with faces wound against the rest is made to face out, and says how many it turned', async ({ page }) => {
   await open(page);
   // Two of the cube's twelve triangles, on two of its sides, wound the other way.
@@ -197,6 +236,21 @@ test('a model too small to scale to the scene is added at the largest scale, and
   expect(await page.evaluate(() => window.octofield.scene()!.objects[0].scale)).toBe(100_000);
   const { min, max } = (await page.evaluate(() => window.octofield.view().objects[0].bounds))!;
   expect(max[0] - min[0]).toBeCloseTo(0.2, 4);
+  // Two thousandths of a millionth: at the same scale two ten-thousandths across, which the
+  // message gives as it is (it said 1.0e-6 and 0.1 of any model under a millionth) and calls
+  // too small to see.
+  await drop(page, cubeGltf(1e-9), 'cube-tinier.gltf');
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects.length)).toBe(2);
+  // The line of its own, below the first model's.
+  await expect(
+    page
+      .getByRole('alert')
+      .getByText(
+        /^Added cube-tinier\.gltf: 12 triangles, as an obstacle\. It is 2\.0e-9 units across, too small to scale up to 12: it is shown at the largest scale, ×100,000, 2\.0e-4 across\. That is too small to see: export it in larger units to see it\./,
+      ),
+  ).toBeVisible();
+  const tinier = (await page.evaluate(() => window.octofield.view().objects[1].bounds))!;
+  expect((tinier.max[0] - tinier.min[0]) / 2e-4).toBeCloseTo(1, 2);
 });
 
 test('a confirmation that goes by itself leaves the messages beside it as they were, not to be read out again', async ({ page }) => {
@@ -228,6 +282,19 @@ test('files picked together each say how they went, in one box, not each in plac
   const alert = page.getByRole('alert');
   await expect(alert).toContainText('broken.glb could not be added');
   await expect(alert).toContainText('Added cube-tiny.gltf: 12 triangles');
+  // In the box of an error, the model that came in reads as news, not as another error: marked
+  // and coloured as the app's news is, the failure as an error.
+  const look = (text: string) =>
+    alert.locator('span', { hasText: text }).evaluate((line) => ({
+      mark: getComputedStyle(line, '::before').content,
+      color: getComputedStyle(line).color,
+    }));
+  const [added, refused] = [await look('Added cube-tiny.gltf'), await look('broken.glb could not be added')];
+  expect(added.mark).toMatch(/^"✓/);
+  expect(refused.mark).toMatch(/^"✕/);
+  // style.css: news #123f7d, errors #7d1a12.
+  expect(added.color).toBe('rgb(18, 63, 125)');
+  expect(refused.color).toBe('rgb(125, 26, 18)');
   // Dismissed, all of it goes.
   await alert.click();
   await expect(alert).toBeHidden();

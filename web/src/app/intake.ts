@@ -2,7 +2,7 @@
 // link names. Each is imported into the worker under a name no scene uses yet; a picked or
 // dropped one then joins the scene as an object (an undoable edit), a link's rebuilds the scene
 // that was waiting for it.
-import { clearBeside, type Edit } from '../edit/operations';
+import { type Box, clearSpot, type Edit } from '../edit/operations';
 import type { Runtime } from '../runtime/runtime';
 import type { ModelTiming } from '../session/hook';
 import { boxOf, nameLabel, objectName, placeModel, uniqueMeshName, type ModelOptions } from '../session/models';
@@ -30,6 +30,10 @@ function safeDecode(part: string): string {
 function fetchingLabel(display: string, fraction: number | null, bytes: number): string {
   return `Fetching ${display}${fraction === null ? ` (${(bytes / 2 ** 20).toFixed(1)} MiB)` : ''}`;
 }
+
+/** Said of a model for which `clearSpot` found no place on the terrain. */
+const NO_CLEAR_GROUND =
+  'No clear ground was left on the terrain for it, so it stands where the camera looks, among what is there: select it and drag the gizmo to move it.';
 
 export class Intake implements LinkedModels {
   /** Models picked or dropped are brought in one after another, none dropped. */
@@ -102,9 +106,17 @@ export class Intake implements LinkedModels {
       const { maxExtent } = await this.runtime.engine.limits();
       const target = this.runtime.groundUnderTarget();
       const place = (ground: [number, number, number]) => placeModel(summary, ground, this.options, display, url, maxExtent);
-      // Beside the models already there, not inside one of them.
-      const dx = clearBeside(boxOf(place(target).object, summary), this.runtime.objects.boxes());
-      const { object, note } = place(dx === 0 ? target : this.runtime.groundUnder(target[0] + dx, target[2], target[1]));
+      // On the terrain, clear of the models and the clouds' balls already there.
+      const latest = this.runtime.scene() ?? current;
+      const balls = latest.emitters.flatMap(({ shape: s }) =>
+        s.kind === 'ball' ? [{ min: s.center.map((c) => c - s.radius), max: s.center.map((c) => c + s.radius) } as Box] : [],
+      );
+      const half = latest.terrain.size / 2;
+      const spot = clearSpot(boxOf(place(target).object, summary), [...this.runtime.objects.boxes(), ...balls], { min: -half, max: half });
+      const at = spot === null ? target : this.runtime.groundUnder(target[0] + spot[0], target[2] + spot[1], target[1]);
+      const placed = place(at);
+      const object = placed.object;
+      const note = [placed.note, spot === null ? NO_CLEAR_GROUND : null].filter((t) => t !== null).join(' ') || null;
       await this.changes.commit((latest) => ({ ...latest, objects: [...latest.objects, object] }));
       if (!this.runtime.scene()?.objects.some((o) => o.mesh.kind === 'imported' && o.mesh.name === meshName)) {
         return;

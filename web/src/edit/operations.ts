@@ -65,25 +65,40 @@ export function clearAbove(at: V3, radius: number, boxes: Box[], margin = 1): V3
   return p;
 }
 
-/** How far along +x `box` must move to keep `margin` clear of every one of `boxes` in plan (x and
- * z): a model added where another stands would stand inside it, the two passing through each
- * other. Set beside it, not on it, so that it still stands on the ground near where the user
- * looked. */
-export function clearBeside(box: Box, boxes: Box[], margin = 1): number {
-  let dx = 0;
-  const apart = (b: Box, k: number, shift: number) => box.min[k] + shift >= b.max[k] + margin || box.max[k] + shift + margin <= b.min[k];
-  // Each move clears one box and only ever goes further along +x, past one of finitely many
-  // boxes, so this ends.
-  for (let moved = true; moved; ) {
-    moved = false;
-    for (const b of boxes) {
-      if (!apart(b, 0, dx) && !apart(b, 2, 0)) {
-        dx = b.max[0] + margin - box.min[0];
-        moved = true;
+/** The offset `[dx, dz]` nearest to none that sets `box` on `ground` (the terrain's square in
+ * plan, x and z) with `margin` clear of every one of `boxes` in plan, or null when no such place
+ * is left. A model added where another stands would stand inside it, the two passing through each
+ * other; one added over a cloud's ball would start with the cloud inside it; one pushed along a
+ * line past the others ends off the terrain, in the air.
+ *
+ * Only these offsets need be tried: along each axis none, the ones that set `box` just clear of a
+ * side of one of `boxes`, and the ones that set it against an edge of `ground`. A place allowed by
+ * the rest is a point of the plane outside finitely many rectangles and inside one, and the
+ * nearest such point to the origin is the origin, or on an edge of one of them: there either at
+ * the foot of the perpendicular from the origin (one coordinate 0, the other an edge's) or at a
+ * corner (both an edge's). Ties go to +x, then -x, then z, as the first of them found. */
+export function clearSpot(box: Box, boxes: Box[], ground: { min: number; max: number }, margin = 1): [number, number] | null {
+  const offsets = (k: number) => [
+    0,
+    ...boxes.map((b) => b.max[k] + margin - box.min[k]),
+    ...boxes.map((b) => b.min[k] - margin - box.max[k]),
+    ground.min - box.min[k],
+    ground.max - box.max[k],
+  ];
+  const onGround = (d: number, k: number) => box.min[k] + d >= ground.min && box.max[k] + d <= ground.max;
+  const apart = (b: Box, d: number, k: number) => box.min[k] + d >= b.max[k] + margin || box.max[k] + d + margin <= b.min[k];
+  let best: [number, number] | null = null;
+  let nearest = Number.POSITIVE_INFINITY;
+  for (const dz of offsets(2)) {
+    if (!onGround(dz, 2)) continue;
+    for (const dx of offsets(0)) {
+      const distance = Math.hypot(dx, dz);
+      if (distance < nearest && onGround(dx, 0) && boxes.every((b) => apart(b, dx, 0) || apart(b, dz, 2))) {
+        [best, nearest] = [[dx, dz], distance];
       }
     }
   }
-  return dx;
+  return best;
 }
 
 /** `scene` without an item. A camera that rode with a deleted object stays at `pose`, where the

@@ -16,6 +16,10 @@ export interface ModelOptions {
 /** The longest side an imported model is scaled to, in scene units. */
 const MODEL_SIZE = 12;
 
+/** The least size, in scene units, of a model that the view shows as more than a speck: the
+ * terrain is 100 across, a pixel of the view from afar about a tenth. */
+const SEEN = 0.1;
+
 /** `text` without control characters (the core's: C0, DEL and C1) or spaces at its ends, for
  * a message or a label. */
 export function cleanName(text: string): string {
@@ -83,11 +87,15 @@ export function placeModel(
   maxScale: number,
 ): Placed {
   const [min, max] = [summary.min, summary.max];
-  const extent = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2], 1e-6);
+  // Never 0: the core refuses a model with no size.
+  const extent = Math.max(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
   const scale = Math.min(MODEL_SIZE / extent, maxScale);
+  const shown = extent * scale;
+  const after =
+    shown >= SEEN ? 'Export it in larger units to see it bigger.' : 'That is too small to see: export it in larger units to see it.';
   const note =
     scale < MODEL_SIZE / extent
-      ? `It is ${roughly(extent)} units across, too small to scale up to ${MODEL_SIZE}: it is shown at the largest scale, ×${maxScale.toLocaleString('en')}, ${roughly(extent * scale)} across. Export it in larger units to see it bigger.`
+      ? `It is ${roughly(extent)} units across, too small to scale up to ${MODEL_SIZE}: it is shown at the largest scale, ×${maxScale.toLocaleString('en')}, ${roughly(shown)} across. ${after}`
       : null;
   const center = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2];
   const lift = options.moving ? 6 : 0;

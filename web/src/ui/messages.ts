@@ -28,6 +28,8 @@ const LAYOUT = `
   .message:not([hidden]) { display: flex; align-items: flex-start; gap: 10px; }
   .message p { margin: 0; flex: 1; white-space: pre-line; }
   .message p > span { display: block; }
+  .message[data-mixed] p > span::before { content: '✓\\a0' / ''; }
+  .message[data-mixed] p > span[data-kind='error']::before { content: '✕\\a0' / ''; }
   .message .dismiss { flex: none; min-width: 24px; min-height: 24px; margin: -3px -6px -3px 0; padding: 0 4px; border: none; border-radius: 4px; background: transparent; color: inherit; font: 18px/1 system-ui, sans-serif; cursor: pointer; }
   .message .dismiss:focus-visible { outline: 2px solid currentColor; outline-offset: 1px; }
 `;
@@ -119,6 +121,7 @@ export class Messages {
     this.said = ++this.count;
     const line = document.createElement('span');
     line.textContent = words;
+    line.dataset.kind = kind;
     this.shown = [...before, { id: this.count, text: words, kind, goes, line }].slice(-MOST_SHOWN);
     this.render();
   }
@@ -129,7 +132,11 @@ export class Messages {
     const lines = new Set(this.shown.map((m) => m.line));
     for (const child of [...this.text.children]) if (!lines.has(child as HTMLElement)) child.remove();
     for (const { line } of this.shown) if (line.parentNode !== this.text) this.text.append(line);
-    this.box.dataset.kind = this.shown.some((m) => m.kind === 'error') ? 'error' : 'info';
+    // A box of errors and news alike is an error's, each line marked with its own kind: a model
+    // added after one refused read as refused too.
+    const errors = this.shown.filter((m) => m.kind === 'error').length;
+    this.box.dataset.kind = errors > 0 ? 'error' : 'info';
+    this.box.toggleAttribute('data-mixed', errors > 0 && errors < this.shown.length);
     this.box.hidden = false;
   }
 
