@@ -326,6 +326,15 @@ test("a refused number's message goes once the field takes one", async ({ page }
   await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().params.max_depth)).toBe(5);
   // At once: it would otherwise stay ten seconds, saying the depth stays at what it was.
   await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
+  // A figure's button that gives the field its own value takes the message away too: it said
+  // "so it stays at 5" beside a field that read 8.
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type('20');
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('alert')).toContainText('so it stays at 5');
+  await page.getByRole('button', { name: 'Figure 2' }).click();
+  await expect(depth).not.toHaveValue('5');
+  await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
 });
 
 test('a message stays until it is dismissed, by the keyboard or the mouse; a confirmation goes by itself', async ({ page }) => {

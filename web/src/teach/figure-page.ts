@@ -66,7 +66,8 @@ export class FigurePage {
   /** Applies a new state if the core accepts it; otherwise says why (in `refused`'s words, given
    * the core's reason) and keeps the old one. The tree is built in `square` when given (held still
    * during a drag), else around the shape. A change to a figure shown takes away what was said of
-   * the figure before it (a link that could not be read, a stroke too short to be a shape). */
+   * the figure before it (a link that could not be read, a stroke too short to be a shape), and a
+   * change to a field's value what was said of that field. */
   update(next: FigureState, keepView = false, square?: Cell, refused = (why: string) => `Not applied: ${why}`): boolean {
     const first = this.state === undefined;
     if (!first) settled(FIGURE);
@@ -77,6 +78,13 @@ export class FigurePage {
       // The first figure has no state to show in the controls: the page shows Figure 1 instead.
       if (!first) this.showControls();
       return false;
+    }
+    // A field's message ("so it stays at 12") is out of date once the field shows another value,
+    // a figure's preset's say.
+    if (!first) {
+      for (const key of Object.keys(next.params) as (keyof TreeParams)[]) {
+        if (next.params[key] !== this.state.params[key]) settled(key);
+      }
     }
     this.state = next;
     if (!keepView) this.view.focus = null;
