@@ -109,6 +109,37 @@ test('a page with <octofield-scene> shows a running scene and hears its events',
   expect(errors).toEqual([]);
 });
 
+test('an element moved in the page while it loads says nothing of it and is ready in its new place; one taken out says nothing', async ({
+  page,
+}) => {
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  // A new element, given 50 ms (less than its scene takes to build) before it is moved or taken out.
+  const tried = (move: boolean) =>
+    page.evaluate(async (move) => {
+      const heard: string[] = [];
+      const element = document.createElement('octofield-scene') as HTMLElement & { whenReady(): Promise<void> };
+      element.addEventListener('ready', () => heard.push('ready'));
+      element.addEventListener('error', (e) => heard.push(`error: ${(e as unknown as CustomEvent<{ message: string }>).detail.message}`));
+      document.body.append(element);
+      const asked = element.whenReady();
+      await new Promise((r) => setTimeout(r, 50));
+      element.remove();
+      if (move) document.body.append(element);
+      const outcome = await asked.then(
+        () => 'ready',
+        (e: Error) => `rejected: ${e.message}`,
+      );
+      // Time for a late event to come.
+      await new Promise((r) => setTimeout(r, 500));
+      element.remove();
+      return { heard, outcome };
+    }, move);
+  // It said "The scene could not start: the engine was stopped." in an `error` event, then ran.
+  expect(await tried(true)).toEqual({ heard: ['ready'], outcome: 'ready' });
+  expect(await tried(false)).toEqual({ heard: [], outcome: 'rejected: the element was taken out of the page before its scene ran' });
+});
+
 test('on a slow connection the element says how much of the engine has come', async ({ page }) => {
   await slowNetwork(page);
   await page.goto('examples/element.html');

@@ -203,15 +203,27 @@ export class OctofieldScene extends HTMLElement {
   /** Loads the `scene` attribute after the load under way, unless another is asked for first. */
   private loadScene(): Promise<void> {
     const ticket = ++this.asked;
-    const load = this.loading.then(() => {
+    let runtime: Runtime | null = null;
+    // Taken out of the page while it loads, its engine stopped under the load: that is no
+    // failure of the scene, and says nothing (it said "the engine was stopped" to a page that
+    // had moved it). Moved, it is ready when its load in its new place is.
+    const left = () => runtime !== null && this.runtime !== runtime;
+    const loaded = this.loading.then(() => {
       if (ticket !== this.asked || !this.runtime) return;
+      runtime = this.runtime;
       this.messages!.clear();
       if (this.heightNote) this.messages!.error(this.heightNote, 'field:height');
       this.models.abort();
       this.models = new AbortController();
-      return loadLinked(this.runtime, this.getAttribute('scene'), (text) => this.fail(text), this.models.signal);
+      return loadLinked(runtime, this.getAttribute('scene'), (text) => left() || this.fail(text), this.models.signal);
     });
-    this.loading = load.catch(() => undefined);
+    // The next load waits for this one alone, not for what this one waits for after a move.
+    this.loading = loaded.catch(() => undefined);
+    const load = loaded.catch((error: unknown) => {
+      if (!left()) throw error;
+      if (!this.runtime) throw new Error('the element was taken out of the page before its scene ran');
+      return this.whenReady();
+    });
     // Said in the box and by the `error` event; `whenReady` hands the rejection on to whoever asks.
     load.catch(() => undefined);
     return load;
