@@ -356,6 +356,10 @@ test('until the first scene runs the view says what is loading, and the panel sh
   await page.goto('./?paused', { waitUntil: 'commit' });
   await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeDisabled();
   await expect(page.getByRole('button', { name: 'Copy link', exact: true })).toBeDisabled();
+  // Undo and Redo too (they looked ready), and the view says what is coming (it was blank).
+  await expect(page.getByRole('button', { name: 'Undo', exact: true })).toBeDisabled();
+  await expect(page.getByRole('button', { name: 'Redo', exact: true })).toBeDisabled();
+  await expect(page.getByRole('status').filter({ hasText: 'Loading octofield…' })).toBeVisible();
   script();
   // The engine's module held back, as on a slow connection.
   let release: () => void = () => undefined;
@@ -366,6 +370,7 @@ test('until the first scene runs the view says what is loading, and the panel sh
   });
   await page.goto('./?paused');
   await expect(page.getByRole('status').filter({ hasText: 'Starting the engine' })).toBeVisible();
+  await expect(page.getByRole('status').filter({ hasText: 'Loading octofield' })).toHaveCount(0);
   await expect(page.getByRole('complementary', { name: 'Controls' })).toBeHidden();
   await expect(page.locator('.timeline')).toBeHidden();
   // Nothing that acts on a scene can be pressed: Copy link would copy a link with no scene.

@@ -133,6 +133,23 @@ test("Figure 2's arrows lie wholly in the figure, and its text says which are dr
   await expect(page.getByText(/Arrow length shows the strength, down to a least length/)).toBeVisible();
 });
 
+test('until its script has come the figure says it is loading, then the figure takes its place', async ({ page }) => {
+  let script: () => void = () => undefined;
+  const held = new Promise<void>((resolve) => (script = resolve));
+  await page.route(/\/assets\/quadtree-[\w-]+\.js$/, async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.goto('quadtree.html', { waitUntil: 'commit' });
+  // It was an empty white square, seconds long on a slow connection.
+  await expect(page.locator('#figure').getByRole('status')).toHaveText('Loading the figure…');
+  script();
+  await page.waitForFunction(() => window.octofieldFigure !== undefined);
+  await page.evaluate(() => window.octofieldFigure.ready);
+  await expect(page.locator('#figure svg')).toHaveCount(1);
+  await expect(page.locator('#figure').getByRole('status')).toHaveCount(0);
+});
+
 test('N moves the leaf count the way the N-objects rule says', async ({ page }) => {
   await openFigure(page);
   const at6 = await leaves(page);

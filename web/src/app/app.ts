@@ -58,6 +58,7 @@ export class App {
     const hud = root.querySelector<HTMLElement>('.hud')!;
     const narrow = matchMedia(NARROW).matches;
     this.messages = new Messages(stage);
+    stage.querySelector('[data-before-script]')?.remove();
     this.loading = new Progress(stage, 'Starting the engine…');
     this.tooltip = new Tooltip(stage);
     const timeline = new Timeline(hud);

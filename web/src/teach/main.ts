@@ -67,7 +67,11 @@ async function start(): Promise<void> {
 /** The page's start; a module that cannot load leaves a message, not a blank page, and no
  * rejection that nobody handles (`ready` hands it on to whoever asks). */
 const ready = start();
-ready.catch((error: unknown) => message(`The figure could not start: ${reasonOf(error)}.`, FIGURE));
+ready.catch((error: unknown) => {
+  message(`The figure could not start: ${reasonOf(error)}.`, FIGURE);
+  const waiting = document.querySelector('.before-figure');
+  if (waiting) waiting.textContent = 'The figure could not start.';
+});
 
 window.octofieldFigure = {
   ready,
