@@ -186,16 +186,25 @@ test('the element\'s height is a length or a number of pixels, a height that is 
   await expect(element.locator('.message')).toBeHidden();
   await set('height', '20em');
   await expect.poll(height).toBe(20 * 16);
-  // Not a height: said, and the box keeps the default, not 0 px.
+  // Not a height: said, and the box keeps the height it had, not 0 px (nor the default, 360).
   await set('height', 'tall');
-  await expect(element.locator('.message')).toContainText('height="tall" is not a height: give it a CSS length, such as 360px or 20em.');
-  await expect.poll(height).toBe(360);
+  await expect(element.locator('.message')).toContainText(
+    'height="tall" is not a height: give it a CSS length, such as 360px or 20em. The scene stays 20em tall.',
+  );
+  await expect.poll(height).toBe(20 * 16);
   // A share of a parent with no height of its own.
   await set('height', '50%');
   await expect(element.locator('.message')).toContainText('height="50%" makes a box 0 px tall here');
   // Said in the place of what was said of the height before, not beside it.
   await expect(element.locator('.message')).not.toContainText('height="tall"');
-  await expect.poll(height).toBe(360);
+  await expect.poll(height).toBe(20 * 16);
+  // Too tall to draw, in pixels or in another unit (it made a box 33,554,426 px tall).
+  await set('height', '99999999');
+  await expect(element.locator('.message')).toContainText('height="99999999" is taller than the 8192 px a scene is drawn in');
+  await expect.poll(height).toBe(20 * 16);
+  await set('height', '2000vh');
+  await expect(element.locator('.message')).toContainText('height="2000vh" makes a box 16000 px tall here, more than the 8192 px');
+  await expect.poll(height).toBe(20 * 16);
   // A height that is one takes away what was said of the last.
   await set('height', '20em');
   await expect(element.locator('.message')).toBeHidden();

@@ -131,8 +131,10 @@ test('every kind of bad link says why and keeps the last good scene', async ({ p
     [
       'cut where no base64 ends',
       link.slice(0, 3 + 4 * Math.floor((link.length - 3 - 8) / 4) + 1),
-      /cut short: its last characters are missing/,
+      /cut short or garbled: no scene link ends where it does, so copy it again/,
     ],
+    // A word after #s= is no scene either, not one cut short (as it was said to be).
+    ['of a word', '#s=hello', /cut short or garbled: no scene link ends where it does/],
     ['garbled', '#s=!!not*base64$$', /garbled/],
     ['from a future version', fragment(json.replace(version, '"version":99')), /version 99, newer than this build/],
     ['with a million particles', fragment(json.replace(/"count":\d+/, '"count":1000000')), /emitters\[0\]\.count/],

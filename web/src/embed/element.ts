@@ -49,6 +49,10 @@ function styleSheet(): CSSStyleSheet {
 
 /** The box's height when the page gives none (or none that is a height). */
 const DEFAULT_HEIGHT = '360px';
+/** The tallest box, in CSS pixels, that the element draws its scene in: WebGL's drawing buffers
+ * are at most 8192 or 16384 px on a side on most GPUs, and one 33 million px tall (a height
+ * given as 99999999) is no docs page's. */
+const TALLEST = 8192;
 
 export class OctofieldScene extends HTMLElement {
   static observedAttributes = ['scene', 'autoplay', 'controls', 'overlay', 'height'];
@@ -68,6 +72,10 @@ export class OctofieldScene extends HTMLElement {
   private models = new AbortController();
   /** What the `height` attribute was that is no height (`applyHeight`), kept across loads. */
   private heightNote: string | null = null;
+  /** The last height the attribute gave, which one that is none leaves the box at; and the
+   * heights asked for, so that only the latest is judged once the box is laid out. */
+  private goodHeight = DEFAULT_HEIGHT;
+  private heightsAsked = 0;
 
   connectedCallback(): void {
     if (this.runtime) return;
@@ -159,15 +167,18 @@ export class OctofieldScene extends HTMLElement {
 
   /** The `height` attribute as the box's height: a bare number is pixels, as an iframe's is;
    * what is no height (`tall`, `-5px`, `auto` or a share of a parent with none, as the box has
-   * no content to take one from) is said, and the box keeps 360px. Before, each gave a box 0 px
-   * tall, without a word. */
+   * no content to take one from) or one taller than a scene is drawn (`TALLEST`) is said, and the
+   * box keeps the last height it had from the attribute, else 360px. Before, each gave a box 0 px
+   * tall, or 33 million, without a word, and then one went back to 360px from the height before. */
   private applyHeight(): void {
     const given = (this.getAttribute('height') ?? '').trim();
     const length = /^\d+(\.\d+)?$/.test(given) ? `${given}px` : given;
     const usable = length === '' || (length !== 'auto' && CSS.supports('height', length));
+    const kept = this.goodHeight;
+    const asked = ++this.heightsAsked;
     const refuse = (why: string) => {
-      this.style.setProperty('--octofield-height', DEFAULT_HEIGHT);
-      this.heightNote = `height="${given.slice(0, 40)}" ${why}: give it a CSS length, such as 360px or 20em. The scene is ${DEFAULT_HEIGHT} tall.`;
+      this.style.setProperty('--octofield-height', kept);
+      this.heightNote = `height="${given.slice(0, 40)}" ${why}: give it a CSS length, such as 360px or 20em. The scene stays ${kept} tall.`;
       console.warn(`<octofield-scene> ${this.heightNote}`);
       this.messages!.error(this.heightNote, 'field:height');
     };
@@ -180,9 +191,21 @@ export class OctofieldScene extends HTMLElement {
       refuse('is not a height');
       return;
     }
+    // Pixels beyond it are refused at once, before the box is laid out that tall.
+    const pixels = /^(\d+(\.\d+)?)(px)?$/.exec(given);
+    if (pixels && Number(pixels[1]) > TALLEST) {
+      refuse(`is taller than the ${TALLEST} px a scene is drawn in`);
+      return;
+    }
     requestAnimationFrame(() => {
+      // A later height has been asked for meanwhile: it is judged by itself.
+      if (asked !== this.heightsAsked) return;
       const shown = this.isConnected && this.getClientRects().length > 0;
-      if (shown && this.getBoundingClientRect().height === 0) refuse('makes a box 0 px tall here');
+      const height = shown ? this.getBoundingClientRect().height : null;
+      if (height === 0) refuse('makes a box 0 px tall here');
+      else if (height !== null && height > TALLEST)
+        refuse(`makes a box ${Math.round(height)} px tall here, more than the ${TALLEST} px a scene is drawn in`);
+      else this.goodHeight = length || DEFAULT_HEIGHT;
     });
   }
 

@@ -26,8 +26,8 @@ function fromBase64Url(text: string): Uint8Array {
     binary = atob(base64);
   } catch {
     // Of base64url's own characters, only a length one past a multiple of 4 is none: the link
-    // was cut there.
-    throw new LinkError('the link is cut short: its last characters are missing, so copy it again');
+    // was cut there, or is no scene link at all (`#s=hello`).
+    throw new LinkError('the link is cut short or garbled: no scene link ends where it does, so copy it again');
   }
   return Uint8Array.from(binary, (c) => c.charCodeAt(0));
 }
