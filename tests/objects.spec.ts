@@ -184,6 +184,37 @@ test('models added one after another stand on the terrain, apart and clear of th
   expect((squares[0].min[2] + squares[0].max[2]) / 2).toBeCloseTo(z, 3);
 });
 
+test("the gizmo's Resize makes a model smaller as well as larger", async ({ page }) => {
+  await open(page);
+  const chooser = page.waitForEvent('filechooser');
+  await page.getByText('Add a model… (or drop a file)').click();
+  await (await chooser).setFiles('tests/fixtures/box.glb');
+  await expect.poll(() => page.evaluate(() => window.octofield.scene()!.objects.length)).toBe(1);
+  const before = (await page.evaluate(() => window.octofield.scene()))!.objects[0].scale;
+  const { bounds } = (await page.evaluate(() => window.octofield.view().objects[0]))!;
+  const center = bounds!.min.map((m, k) => (m + bounds!.max[k]) / 2) as [number, number, number];
+  // Picked by a click on it, then the gizmo set to Resize.
+  const at = (await page.evaluate((c) => window.octofield.project(c), center))!;
+  await page.mouse.click(at[0], at[1]);
+  await expect(page.getByLabel('Selected', { exact: true }).locator('option:checked')).toHaveText('box.glb (object 1)');
+  await page.getByLabel('Gizmo', { exact: true }).selectOption({ label: 'Resize' });
+  // three.js's TransformControls draws its handles at a size that follows the camera's distance
+  // (`factor`, for the view's 45° field): the upward one's grip spans 0 to 0.6 of it.
+  const camera = (await page.evaluate(() => window.octofield.view().camera)).position;
+  const factor = Math.hypot(...center.map((c, k) => c - camera[k])) * 1.9 * Math.tan((Math.PI * 45) / 360);
+  const grip = [center[0], center[1] + (0.45 * factor) / 4, center[2]] as [number, number, number];
+  const from = (await page.evaluate((g) => window.octofield.project(g), grip))!;
+  // Half way down to the middle: half the height, so half the scale.
+  const to = [(from[0] + at[0]) / 2, (from[1] + at[1]) / 2];
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(from[0] + ((to[0] - from[0]) * i) / 10, from[1] + ((to[1] - from[1]) * i) / 10);
+  await page.mouse.up();
+  // It stayed as it was: the largest of the three scales was kept, the two not dragged.
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].scale).toBeLessThan(before * 0.75);
+  expect((await page.evaluate(() => window.octofield.scene()))!.objects[0].scale).toBeGreaterThan(before * 0.25);
+});
+
 test('a model with faces wound against the rest is made to face out, and says how many it turned', async ({ page }) => {
   await open(page);
   // Two of the cube's twelve triangles, on two of its sides, wound the other way.

@@ -13,6 +13,8 @@ export class Gizmo {
   private readonly proxy = new THREE.Object3D();
   private selection: Selection | null = null;
   private scene: Scene | null = null;
+  /** The stand-in's scale when it was shown: what a drag's new one is weighed against. */
+  private readonly before = new THREE.Vector3(1, 1, 1);
 
   constructor(
     private readonly stage: Stage,
@@ -64,6 +66,7 @@ export class Gizmo {
       p.quaternion.set(...o.rotation);
       p.scale.setScalar(o.scale);
     }
+    this.before.copy(p.scale);
     // A box is not turned, and a ball has one radius: rotating them means nothing.
     const fits = mode !== 'rotate' || selection?.kind === 'object';
     if (movable && fits) {
@@ -80,19 +83,34 @@ export class Gizmo {
     if (!this.scene || !selection) return;
     const p = this.proxy;
     const v = (x: THREE.Vector3): [number, number, number] => [x.x, x.y, x.z];
+    const before = this.before;
     if (selection.kind === 'field') {
-      const half = p.scale.clone().set(Math.abs(p.scale.x), Math.abs(p.scale.y), Math.abs(p.scale.z)).multiplyScalar(0.5);
+      const side = (k: 'x' | 'y' | 'z') => Math.max(p.scale[k], before[k] / MOST_SHRUNK);
+      const half = new THREE.Vector3(side('x'), side('y'), side('z')).multiplyScalar(0.5);
       const [min, max] = [v(p.position.clone().sub(half)), v(p.position.clone().add(half))];
       this.commit((latest) => setRegion(latest, selection.index, min, max));
     } else if (selection.kind === 'emitter') {
-      const radius = Math.max(Math.abs(p.scale.x), Math.abs(p.scale.y), Math.abs(p.scale.z));
+      const radius = oneScale(before.x, p.scale);
       const center = v(p.position);
       this.commit((latest) => setBall(latest, selection.index, center, radius));
     } else {
       const q = p.quaternion;
-      const scale = Math.max(Math.abs(p.scale.x), Math.abs(p.scale.y), Math.abs(p.scale.z));
+      const scale = oneScale(before.x, p.scale);
       const [position, rotation]: [[number, number, number], [number, number, number, number]] = [v(p.position), [q.x, q.y, q.z, q.w]];
       this.commit((latest) => setPose(latest, selection.index, position, rotation, scale));
     }
   }
+}
+
+/** The most a drag of the gizmo shrinks a side, a radius or a scale at once: a drag past the
+ * middle turns the stand-in's scale negative, and a box of no thickness acts on nothing. */
+const MOST_SHRUNK = 20;
+
+/** The one scale of a ball or an object from the stand-in's three after a drag, which changed
+ * one of them (an axis's handle) or all alike (the middle one): the one that changed most, up or
+ * down (the largest, as it was, let a drag only ever enlarge), and no less than `before /
+ * MOST_SHRUNK`. */
+function oneScale(before: number, after: THREE.Vector3): number {
+  const changed = [after.x, after.y, after.z].reduce((a, b) => (Math.abs(b - before) > Math.abs(a - before) ? b : a));
+  return Math.max(changed, before / MOST_SHRUNK);
 }
