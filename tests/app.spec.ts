@@ -428,6 +428,22 @@ test('when the cloud has left the terrain, Play becomes Replay, which starts it 
   expect((await stats()).steps).toBeLessThan(1300);
 });
 
+test('a cloud that starts beside the terrain is not over at its first step: it plays until it has come and gone', async ({ page }) => {
+  await open(page);
+  const scene = (await page.evaluate(() => window.octofield.scene()))!;
+  // The default ball, moved from x = 40 to 58, past the terrain's edge at 50, upwind of it.
+  const ball = { kind: 'ball' as const, center: [58, 8, 0] as [number, number, number], radius: 5 };
+  await page.evaluate((s) => window.octofield.load(s), { ...scene, emitters: [{ ...scene.emitters[0], shape: ball }] });
+  const stats = async () => (await page.evaluate(() => window.octofield.stats()))!;
+  expect((await stats()).over_terrain).toBe(0);
+  // It said "The cloud has left the terrain. Press Replay to see it again." at step 0.
+  await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeVisible();
+  await expect(page.getByRole('status').filter({ hasText: 'has left the terrain' })).toHaveCount(0);
+  await page.getByRole('button', { name: 'Play', exact: true }).click();
+  await expect.poll(async () => (await stats()).over_terrain, { timeout: 60_000 }).toBeGreaterThan(0);
+  await expect(page.getByRole('button', { name: 'Pause', exact: true })).toBeVisible();
+});
+
 test('a smaller or larger terrain keeps the cloud and the boxes where they were on it', async ({ page }) => {
   await open(page);
   const scene = async () => (await page.evaluate(() => window.octofield.scene()))!;

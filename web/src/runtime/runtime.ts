@@ -119,6 +119,8 @@ export class Runtime {
   private start: { camera: Camera; how: CameraOnLoad } | null = null;
   /** Whether the scene is over (`isOver`), as of the last stats. */
   private over = false;
+  /** Whether something that moves has been over the terrain since the scene was loaded. */
+  private been = false;
   /** What `dispose` undoes besides the engine and the stage: listeners and observers. */
   private readonly disposers: (() => void)[] = [];
   private playing = true;
@@ -196,6 +198,7 @@ export class Runtime {
     this.fields.update(scene.fields, this.volume);
     this.recycled = this.particles.setPositions(loaded.positions);
     this.over = false;
+    this.been = false;
     this.setCamera(scene.camera, first && camera === 'adopt' ? 'move' : camera);
     this.events.shown?.(scene);
     this.stage.invalidate();
@@ -273,10 +276,18 @@ export class Runtime {
     return THREE.MathUtils.clamp((this.followed.position.x - start) / (end - start), 0, 1);
   }
 
-  /** Whether nothing that moves is over the terrain any more: every particle has left it and
-   * every moving object is past its edges (the cloud of Figure 4j has gone, the airplanes are
-   * out of the canyon). A scene with nothing that moves is never over. */
+  /** Whether nothing that moves is over the terrain any more, and something was since the scene
+   * was loaded: every particle has left it and every moving object is past its edges (the cloud
+   * of Figure 4j has gone, the airplanes are out of the canyon). A scene with nothing that moves
+   * is never over, nor one whose cloud starts beside the terrain (it was over at step 0, and
+   * Replay ran it while saying so). */
   private isOver(stats: Stats): boolean {
+    const gone = this.nothingOverTerrain(stats);
+    this.been ||= !gone;
+    return this.been && gone;
+  }
+
+  private nothingOverTerrain(stats: Stats): boolean {
     const scene = this.current;
     if (!scene) return false;
     const box = this.terrain.bounds();
