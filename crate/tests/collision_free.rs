@@ -363,3 +363,28 @@ fn airplanes_head_on_at_three_times_the_speed_never_touch() {
         b.position
     );
 }
+
+#[test]
+fn a_cloud_blown_in_under_the_terrains_edge_is_stopped_at_the_wall_under_it() {
+    // The default cloud's ball past the terrain's edge at x = 50, its centre 3 below the edge's
+    // height there, the wind blowing it in: under the edge is the solid ground, which no triangle
+    // closes. The guard let all of it in (the stats counted them under the surface).
+    let mut scene = cloud(1, -16.0, 2000);
+    let terrain = World::from_scene(&scene).unwrap().terrain().clone();
+    let edge = terrain.height_at(49.999, 0.0).unwrap();
+    scene.emitters = vec![ball(Vec3::new(56.0, edge - 3.0, 0.0), 2.0, 2000)];
+    let on = run(
+        &mut World::from_scene(&with_guard(scene.clone(), true)).unwrap(),
+        300,
+        |_| false,
+    );
+    assert_clean("a cloud under the edge", &on);
+    assert!(on.prevented > 0, "{on:?}");
+    // With the guard off they go in: the case is one.
+    let off = run(
+        &mut World::from_scene(&with_guard(scene, false)).unwrap(),
+        300,
+        |_| false,
+    );
+    assert!(off.penetrations > 0, "{off:?}");
+}

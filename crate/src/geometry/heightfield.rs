@@ -323,6 +323,50 @@ impl Heightfield {
                 }
             }
         }
+        match self.side_entry(from, to) {
+            Some(e) if first.is_none_or(|f| e.at < f.at) => Some(e),
+            _ => first,
+        }
+    }
+
+    /// Where the segment `from -> to` goes in through one of the walls under the grid's edges,
+    /// from beside the terrain to under its surface: the ground is solid below the surface (the
+    /// stats count a particle there as a penetration), and no triangle stands in the way there.
+    /// Each wall is the vertical plane of one edge of the grid, below the edge's heights, its
+    /// normal out; the earliest crossed from outside.
+    fn side_entry(&self, from: Vec3, to: Vec3) -> Option<Entry> {
+        let (origin, size) = self.extent();
+        let d = to - from;
+        let mut first: Option<Entry> = None;
+        for (axis, other) in [(0, 2), (2, 0)] {
+            let (lo, hi) = (origin[axis / 2], origin[axis / 2] + size);
+            for (plane, out) in [(lo, -1.0), (hi, 1.0)] {
+                let (start, end) = (out * (from[axis] - plane), out * (to[axis] - plane));
+                if !(start > 0.0 && end <= 0.0) {
+                    continue;
+                }
+                let at = start / (start - end);
+                let mut p = from + d * at;
+                let range = (origin[other / 2], origin[other / 2] + size);
+                if !(p[other] >= range.0 && p[other] <= range.1) {
+                    continue;
+                }
+                // Its height a hair inside the edge, where the rounding of `plane` cannot put
+                // it off the grid.
+                p[axis] = plane - out * size * 1e-6;
+                let below = self.height_at(p.x, p.z).is_some_and(|h| p.y < h);
+                if below && first.is_none_or(|f| at < f.at) {
+                    let mut normal = Vec3::ZERO;
+                    normal[axis] = out;
+                    first = Some(Entry {
+                        at,
+                        start_distance: start,
+                        end_distance: end,
+                        normal,
+                    });
+                }
+            }
+        }
         first
     }
 
@@ -501,7 +545,7 @@ mod tests {
         let (hf, origin) = bumpy(&mut rng);
         let triangles: Vec<Triangle> = hf.mesh().unwrap().triangles().collect();
         let slack = 40.0 * f32::EPSILON * 8.0;
-        let (mut entering, mut through) = (0, 0);
+        let (mut entering, mut through, mut walls) = (0, 0, 0);
         for n in 0..20_000 {
             let from = Vec3::new(
                 rng.range(origin.x - 1.0, origin.x + 9.0),
@@ -531,10 +575,38 @@ mod tests {
                 .map(|e| e.at)
                 .reduce(f32::min);
             let walked = hf.first_entry(from, to, slack);
-            assert_eq!(walked.map(|e| e.at), every, "{from} to {to}");
-            entering += walked.is_some() as usize;
             let above = |p: Vec3| hf.height_at(p.x, p.z).map(|h| p.y > h);
-            if above(from) == Some(true) && above(to) == Some(false) {
+            match walked {
+                // Before any triangle, through a wall under an edge: from beside the grid, a
+                // point on the grid's edge (by `height_at`, a hair either side) under its height,
+                // the normal out along one axis.
+                Some(e) if every.is_none_or(|t| e.at < t) => {
+                    let at = from + (to - from) * e.at;
+                    let out = e.normal * 1e-3;
+                    assert_eq!(
+                        above(from),
+                        None,
+                        "{from} to {to}: a wall's entry from over the grid"
+                    );
+                    assert_eq!(
+                        above(at + out),
+                        None,
+                        "{from} to {to}: {at} is not at an edge"
+                    );
+                    assert_eq!(
+                        above(at - out),
+                        Some(false),
+                        "{from} to {to}: {at} is over the edge"
+                    );
+                    assert_eq!(e.normal.abs().max_element(), 1.0);
+                    assert_eq!(e.normal.y, 0.0);
+                    walls += 1;
+                }
+                _ => assert_eq!(walked.map(|e| e.at), every, "{from} to {to}"),
+            }
+            entering += walked.is_some() as usize;
+            // From over the surface or beside the grid to under the surface, it goes in.
+            if above(from) != Some(false) && above(to) == Some(false) {
                 through += 1;
                 assert!(
                     walked.is_some(),
@@ -542,7 +614,10 @@ mod tests {
                 );
             }
         }
-        assert!(entering > 2_000 && through > 1_000, "{entering}, {through}");
+        assert!(
+            entering > 2_000 && through > 1_000 && walls > 50,
+            "{entering}, {through}, {walls}"
+        );
         let nan = Vec3::new(0.0, f32::NAN, 4.0);
         assert_eq!(hf.first_entry(Vec3::new(0.0, 5.0, 4.0), nan, slack), None);
     }

@@ -140,6 +140,11 @@ pub struct KnownLeaf<V> {
 
 const INSIDE: u32 = 1;
 const SURFACE: u32 = 2;
+/// The cell crosses a side of the pieces' bounds (any axis but the vertical, 1): for the
+/// terrain, whose ground is solid below its surface, the walls under its edges, which no triangle
+/// of it stands in. A particle that stays in such a leaf may still have gone in through one, so
+/// the leaf is not `empty` to the guard.
+const AT_SIDE: u32 = 4;
 
 impl<V: Vector> KnownLeaf<V> {
     fn outside() -> Self {
@@ -168,7 +173,8 @@ impl<V: Vector> KnownLeaf<V> {
         self.flags & SURFACE != 0
     }
 
-    /// Whether the point was inside the volume, in a leaf with none of the object's pieces.
+    /// Whether the point was inside the volume, in a leaf with none of the object's pieces
+    /// that crosses no side of their bounds (`AT_SIDE`).
     #[inline(always)]
     pub fn empty(&self) -> bool {
         self.flags == INSIDE
@@ -419,11 +425,23 @@ impl<P: Primitive> Tree<P> {
         for (lo, c) in lo_side.iter_mut().zip(c).take(P::V::DIM) {
             *lo = (c >> shift << shift) as f32;
         }
-        lo_side[3] = (1u32 << shift) as f32;
+        let side = (1u32 << shift) as f32;
+        lo_side[3] = side;
+        let grid = self.grid();
+        let (from, to) = (self.piece_bounds.min, self.piece_bounds.max);
+        let crosses = (0..P::V::DIM).filter(|&a| a != 1).any(|a| {
+            let cut = |at: f32| {
+                let t = (at - grid.min.axis(a)) * grid.cells_per_unit;
+                lo_side[a] < t && t < lo_side[a] + side
+            };
+            cut(from.axis(a)) || cut(to.axis(a))
+        });
         KnownLeaf {
             force: leaf.force(),
             lo_side: Vec4::from_array(lo_side),
-            flags: INSIDE | if leaf.surface { SURFACE } else { 0 },
+            flags: INSIDE
+                | if leaf.surface { SURFACE } else { 0 }
+                | if crosses { AT_SIDE } else { 0 },
         }
     }
 

@@ -108,6 +108,18 @@ pub(crate) fn misses(tree: &Octree, from: Vec3, to: Vec3) -> bool {
     (lo - slack).cmpgt(pieces.max).any() || (hi + slack).cmplt(pieces.min).any()
 }
 
+/// As `misses`, for the terrain, which is solid below its surface: a box below its pieces still
+/// meets the ground there, under the grid (a particle may come in under the edge, through the
+/// walls there: `Heightfield::first_entry`).
+#[inline(always)]
+pub(crate) fn misses_ground(tree: &Octree, from: Vec3, to: Vec3) -> bool {
+    let pieces = tree.piece_bounds();
+    let slack = BOX_SLACK * tree.volume().size;
+    let (lo, hi) = (from.min(to), from.max(to));
+    let beside = (hi + slack).cmplt(pieces.min).bitmask() & 0b101 != 0;
+    (lo - slack).cmpgt(pieces.max).any() || beside
+}
+
 /// Whether a particle's substep from `from` to `to` (world) surely entered no surface: in every
 /// object's tree it stayed inside the empty leaf it started in, or its box misses the object's
 /// pieces. That is nearly every particle, so this is decided inline, and `particle` only runs

@@ -388,7 +388,7 @@ impl Mover<'_> {
             let (i, to) = (i as usize, positions[i as usize]);
             // With objects, what is here already failed `clear_above` or another object's test.
             let above = !OBJECTS && ground.clear_above(from, to);
-            !(above || guard::misses(terrain, from, to) && past_others(i, from, to))
+            !(above || guard::misses_ground(terrain, from, to) && past_others(i, from, to))
         });
         chunk.pending = pending;
     }
@@ -455,9 +455,25 @@ mod tests {
                     "particle {i} at {p}: kept {known:?}, found {leaf:?}"
                 ));
             }
-            // Its bit: set unless the leaf is inside and holds no pieces.
+            // Its bit: set unless the leaf is inside, holds no pieces, and no side of the
+            // pieces' bounds (but the top and the bottom) cuts through it.
             let bit = particles.unempty[i / WORD] >> (i % WORD) & 1 == 1;
-            let unempty = leaf.is_none_or(|leaf| leaf.surface);
+            let at_side = leaf.is_some_and(|leaf| {
+                let volume = tree.volume();
+                let side = volume.size / (1u32 << (leaf.depth - 1)) as f32;
+                let c = ((*p - volume.min) / side).floor().as_uvec3();
+                let cell = tree.cell_bounds(crate::tree::Cell {
+                    depth: leaf.depth,
+                    coords: c.to_array(),
+                });
+                let pieces = tree.piece_bounds();
+                [0, 2].into_iter().any(|a| {
+                    [pieces.min[a], pieces.max[a]]
+                        .into_iter()
+                        .any(|at| cell.min[a] < at && at < cell.max[a])
+                })
+            });
+            let unempty = leaf.is_none_or(|leaf| leaf.surface) || at_side;
             if bit != unempty {
                 return Err(format!("particle {i} at {p}: bit {bit} for {leaf:?}"));
             }
