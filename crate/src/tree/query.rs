@@ -140,9 +140,9 @@ pub struct KnownLeaf<V> {
 
 const INSIDE: u32 = 1;
 const SURFACE: u32 = 2;
-/// The cell crosses a side of the pieces' bounds (any axis but the vertical, 1): for the
-/// terrain, whose ground is solid below its surface, the walls under its edges, which no triangle
-/// of it stands in. A particle that stays in such a leaf may still have gone in through one, so
+/// The cell crosses a side of the pieces' bounds (any axis but the vertical, 1) below their top:
+/// for the terrain, whose ground is solid below its surface, the walls under its edges, which no
+/// triangle of it stands in. A particle that stays in such a leaf may still have gone in through one, so
 /// the leaf is not `empty` to the guard.
 const AT_SIDE: u32 = 4;
 
@@ -429,13 +429,17 @@ impl<P: Primitive> Tree<P> {
         lo_side[3] = side;
         let grid = self.grid();
         let (from, to) = (self.piece_bounds.min, self.piece_bounds.max);
-        let crosses = (0..P::V::DIM).filter(|&a| a != 1).any(|a| {
-            let cut = |at: f32| {
-                let t = (at - grid.min.axis(a)) * grid.cells_per_unit;
-                lo_side[a] < t && t < lo_side[a] + side
-            };
-            cut(from.axis(a)) || cut(to.axis(a))
-        });
+        let units = |a: usize, at: f32| (at - grid.min.axis(a)) * grid.cells_per_unit;
+        // Walls stand no higher than the pieces: a cell above them all is cut by none.
+        let low = lo_side[1] < units(1, to.axis(1));
+        let crosses = low
+            && (0..P::V::DIM).filter(|&a| a != 1).any(|a| {
+                let cut = |at: f32| {
+                    let t = units(a, at);
+                    lo_side[a] < t && t < lo_side[a] + side
+                };
+                cut(from.axis(a)) || cut(to.axis(a))
+            });
         KnownLeaf {
             force: leaf.force(),
             lo_side: Vec4::from_array(lo_side),

@@ -456,7 +456,7 @@ mod tests {
                 ));
             }
             // Its bit: set unless the leaf is inside, holds no pieces, and no side of the
-            // pieces' bounds (but the top and the bottom) cuts through it.
+            // pieces' bounds (but the top and the bottom) cuts through it below their top.
             let bit = particles.unempty[i / WORD] >> (i % WORD) & 1 == 1;
             let at_side = leaf.is_some_and(|leaf| {
                 let volume = tree.volume();
@@ -467,11 +467,12 @@ mod tests {
                     coords: c.to_array(),
                 });
                 let pieces = tree.piece_bounds();
-                [0, 2].into_iter().any(|a| {
-                    [pieces.min[a], pieces.max[a]]
-                        .into_iter()
-                        .any(|at| cell.min[a] < at && at < cell.max[a])
-                })
+                cell.min.y < pieces.max.y
+                    && [0, 2].into_iter().any(|a| {
+                        [pieces.min[a], pieces.max[a]]
+                            .into_iter()
+                            .any(|at| cell.min[a] < at && at < cell.max[a])
+                    })
             });
             let unempty = leaf.is_none_or(|leaf| leaf.surface) || at_side;
             if bit != unempty {
