@@ -212,7 +212,17 @@ test("the gizmo's Resize makes a model smaller as well as larger", async ({ page
   await page.mouse.up();
   // It stayed as it was: the largest of the three scales was kept, the two not dragged.
   await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].scale).toBeLessThan(before * 0.75);
-  expect((await page.evaluate(() => window.octofield.scene()))!.objects[0].scale).toBeGreaterThan(before * 0.25);
+  const after = (await page.evaluate(() => window.octofield.scene()))!.objects[0].scale;
+  expect(after).toBeGreaterThan(before * 0.25);
+  // To three figures, as the panel shows it (it showed 26.296537).
+  expect(Number(after.toPrecision(3))).toBe(after);
+  // Rotate on a cloud's ball, which is not turned: said, where the gizmo went without a word.
+  const count = (await page.evaluate(() => window.octofield.scene()))!.emitters[0].count;
+  await page.getByLabel('Selected', { exact: true }).selectOption({ label: `Emitter 1 (${count} particles)` });
+  await page.getByLabel('Gizmo', { exact: true }).selectOption({ label: 'Rotate' });
+  await expect(page.getByRole('alert')).toContainText("A field's box and a cloud's ball are not turned");
+  await page.getByLabel('Gizmo', { exact: true }).selectOption({ label: 'Move' });
+  await expect(page.getByRole('alert')).toBeHidden();
 });
 
 test('a model with faces wound against the rest is made to face out, and says how many it turned', async ({ page }) => {

@@ -32,6 +32,10 @@ const SCENE_ACTIONS = ['play', 'step', 'reset', 'inspect', 'link', 'embed'];
 /** Below this width the panel is a drawer and the statistics start folded (style.css). */
 const NARROW = '(max-width: 759px)';
 
+/** Said when the gizmo is set to Rotate on what it cannot turn. */
+const UNTURNED =
+  "A field's box and a cloud's ball are not turned, so Rotate has no gizmo for them: Move and Resize do, and Rotate turns objects.";
+
 export class App {
   readonly runtime: Runtime;
   readonly messages: Messages;
@@ -385,6 +389,10 @@ export class App {
   private showGizmo(selection: Selection | null): void {
     const scene = this.runtime.scene();
     if (scene) this.gizmo.show(scene, selection, this.gizmoMode);
+    // The gizmo shows nothing to turn on a box or a ball: said, not gone without a word.
+    const unturned = this.gizmoMode === 'rotate' && (selection?.kind === 'field' || selection?.kind === 'emitter');
+    if (unturned) this.messages.info(UNTURNED, 'field:gizmo');
+    else this.messages.settled('field:gizmo');
   }
 
   private showUndo(): void {

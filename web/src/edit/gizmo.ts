@@ -109,8 +109,9 @@ const MOST_SHRUNK = 20;
 /** The one scale of a ball or an object from the stand-in's three after a drag, which changed
  * one of them (an axis's handle) or all alike (the middle one): the one that changed most, up or
  * down (the largest, as it was, let a drag only ever enlarge), and no less than `before /
- * MOST_SHRUNK`. */
+ * MOST_SHRUNK`, to three significant figures. */
 function oneScale(before: number, after: THREE.Vector3): number {
   const changed = [after.x, after.y, after.z].reduce((a, b) => (Math.abs(b - before) > Math.abs(a - before) ? b : a));
-  return Math.max(changed, before / MOST_SHRUNK);
+  // To three figures, as a person would set it: the panel showed 26.296537.
+  return Number(Math.max(changed, before / MOST_SHRUNK).toPrecision(3));
 }
