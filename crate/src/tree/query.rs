@@ -142,8 +142,8 @@ const INSIDE: u32 = 1;
 const SURFACE: u32 = 2;
 /// The cell crosses a side of the pieces' bounds (any axis but the vertical, 1) below their top:
 /// for the terrain, whose ground is solid below its surface, the walls under its edges, which no
-/// triangle of it stands in. A particle that stays in such a leaf may still have gone in through one, so
-/// the leaf is not `empty` to the guard.
+/// triangle of it stands in. A particle that stays in such a leaf may still have gone in through
+/// one, so the leaf is not `empty` to the guard.
 const AT_SIDE: u32 = 4;
 
 impl<V: Vector> KnownLeaf<V> {
