@@ -102,10 +102,7 @@ pub(crate) fn stayed(tree: &Octree, start: &Located, from: Vec3, to: Vec3) -> bo
 /// Whether the box of a segment misses the tree's pieces (with a hair of slack).
 #[inline(always)]
 pub(crate) fn misses(tree: &Octree, from: Vec3, to: Vec3) -> bool {
-    let pieces = tree.piece_bounds();
-    let slack = BOX_SLACK * tree.volume().size;
-    let (lo, hi) = (from.min(to), from.max(to));
-    (lo - slack).cmpgt(pieces.max).any() || (hi + slack).cmplt(pieces.min).any()
+    box_misses(tree, from, to, 0b111)
 }
 
 /// As `misses`, for the terrain, which is solid below its surface: a box below its pieces still
@@ -113,11 +110,17 @@ pub(crate) fn misses(tree: &Octree, from: Vec3, to: Vec3) -> bool {
 /// walls there: `Heightfield::first_entry`).
 #[inline(always)]
 pub(crate) fn misses_ground(tree: &Octree, from: Vec3, to: Vec3) -> bool {
+    box_misses(tree, from, to, 0b101)
+}
+
+/// Whether the box of a segment lies above the pieces' bounds on some axis, or below them on
+/// some axis of `below` (bit `a` for axis `a`).
+#[inline(always)]
+fn box_misses(tree: &Octree, from: Vec3, to: Vec3, below: u32) -> bool {
     let pieces = tree.piece_bounds();
     let slack = BOX_SLACK * tree.volume().size;
     let (lo, hi) = (from.min(to), from.max(to));
-    let beside = (hi + slack).cmplt(pieces.min).bitmask() & 0b101 != 0;
-    (lo - slack).cmpgt(pieces.max).any() || beside
+    (lo - slack).cmpgt(pieces.max).any() || (hi + slack).cmplt(pieces.min).bitmask() & below != 0
 }
 
 /// Whether a particle's substep from `from` to `to` (world) surely entered no surface: in every
