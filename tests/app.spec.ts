@@ -400,7 +400,7 @@ test('on a slow connection the cover says how much of the engine has come', asyn
   await page.evaluate(() => window.octofield.ready);
 });
 
-test("resting the pointer on the emitter's ball says what it is", async ({ page }) => {
+test("resting the pointer on the emitter's ball says what it is, and no label covers the gizmo once it is selected", async ({ page }) => {
   await open(page);
   const scene = (await page.evaluate(() => window.octofield.scene()))!;
   const shape = scene.emitters[0].shape as { center: [number, number, number] };
@@ -413,6 +413,22 @@ test("resting the pointer on the emitter's ball says what it is", async ({ page 
   );
   await page.mouse.move(5, 400);
   await expect(page.getByRole('tooltip')).toBeHidden();
+
+  // A click selects the ball and puts the label away: the gizmo's handles are at the middle,
+  // and the label covered them (it came back as the mouse rested there, over the handles).
+  await page.mouse.move(x, y);
+  await expect(page.getByRole('tooltip')).toBeVisible();
+  await page.mouse.click(x, y);
+  await expect(page.getByLabel('Selected', { exact: true })).toHaveValue(/Emitter 1/);
+  await page.mouse.move(x + 2, y + 1);
+  await page.mouse.move(x + 30, y + 30, { steps: 4 });
+  await page.mouse.move(x, y, { steps: 4 });
+  await page.waitForTimeout(300);
+  await expect(page.getByRole('tooltip')).toBeHidden();
+  // With nothing selected, the same place has its label again.
+  await page.getByLabel('Selected', { exact: true }).selectOption('(nothing selected)');
+  await page.mouse.move(x + 1, y);
+  await expect(page.getByRole('tooltip')).toBeVisible();
 });
 
 test('when the cloud has left the terrain, Play becomes Replay, which starts it again', async ({ page }) => {

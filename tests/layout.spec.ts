@@ -164,7 +164,9 @@ for (const viewport of VIEWPORTS) {
       }
     });
 
-    test("the inspector's labels stay in the view, clear of one another and of the cards over it", async ({ page }) => {
+    test("the inspector's labels stay in the view, clear of one another and of the cards over it, and its card clear of the point", async ({
+      page,
+    }) => {
       await open(page);
       await press(page.getByRole('banner').getByRole('button', { name: 'Inspect', exact: true }));
       // A finger taps, a mouse clicks.
@@ -226,6 +228,25 @@ for (const viewport of VIEWPORTS) {
       await press(page.locator('.hud summary', { hasText: /^Statistics/ }));
       await check('with Statistics open');
       keepScreenshot(`inspector-labels-${viewport.name}`, await page.screenshot());
+
+      // A point low in the view, which the card just opened leaves in sight: the card keeps
+      // clear of it as it fills (on a phone its sheet at the bottom grew over it), and of a
+      // point higher up after it.
+      await press(page.locator('.hud summary', { hasText: /^Statistics/ }));
+      const view = (await page.locator('.viewport canvas').boundingBox())!;
+      const card = page.getByRole('region', { name: 'Inspector' });
+      for (const down of [0.7, 0.45]) {
+        await press(card.getByRole('button', { name: 'Close the inspector' }));
+        await press(page.getByRole('banner').getByRole('button', { name: 'Inspect', exact: true }));
+        const [x, y] = [view.x + view.width / 2, view.y + view.height * down];
+        expect(await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.tagName, [x, y]), 'the point is in sight').toBe('CANVAS');
+        await (viewport.touch ? page.touchscreen.tap(x, y) : page.mouse.click(x, y));
+        await expect.poll(async () => (await page.evaluate(() => window.octofield.inspector()))?.kind).toBe('point');
+        await page.waitForTimeout(300);
+        const r = (await card.boundingBox())!;
+        const covered = x >= r.x && x <= r.x + r.width && y >= r.y && y <= r.y + r.height;
+        expect(covered, `the card covers the point ${down} of the way down`).toBe(false);
+      }
     });
 
     test('the inspector opens from the toolbar, covers none of the controls, and closes', async ({ page }) => {

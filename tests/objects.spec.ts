@@ -374,6 +374,35 @@ test("the course bar says how far the followed airplane has come, from its start
   await expect.poll(async () => Number(await course.getAttribute('value'))).toBeCloseTo(expected, 2);
 });
 
+test('a flying airplane selected has the gizmo where it has flown to, and dragged from there it flies on from where it is dropped', async ({
+  page,
+}) => {
+  await open(page);
+  await page.getByLabel('Scene', { exact: true }).selectOption({ label: 'Airplane through a canyon (Figure 5)' });
+  await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
+  await page.evaluate(() => window.octofield.pause());
+  await page.evaluate(() => window.octofield.step(240));
+  const start = (await page.evaluate(() => window.octofield.scene()))!.objects[0].position;
+  const flown = (await page.evaluate(() => window.octofield.view().objects))[0].position;
+  expect(Math.hypot(...flown.map((x, a) => x - start[a])), 'it has flown').toBeGreaterThan(10);
+  await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Airplane (object 1)' });
+  // The gizmo's middle handle is on the airplane as drawn (it stayed at the start, out of the
+  // follow camera's view, and this drag turned the camera instead).
+  const [x, y] = (await page.evaluate((p) => window.octofield.project(p), flown))!;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x, y - 30, { steps: 8 });
+  await page.mouse.up();
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].position).not.toEqual(start);
+  const dropped = (await page.evaluate(() => window.octofield.scene()))!.objects[0].position;
+  expect(Math.hypot(...dropped.map((x, a) => x - flown[a])), 'it starts where it was dropped, near where it had flown').toBeLessThan(4);
+  expect(dropped[1], 'the drag lifted it').toBeGreaterThan(flown[1]);
+  const at = async () => (await page.evaluate(() => window.octofield.view().objects))[0].position;
+  await expect.poll(async () => Math.hypot(...(await at()).map((x, a) => x - dropped[a]))).toBeLessThan(1e-4);
+  await page.evaluate(() => window.octofield.step(60));
+  expect((await at())[0] - dropped[0], 'it flies on down the canyon').toBeGreaterThan(2);
+});
+
 test('editing one airplane of the squadron leaves the others flying and their meshes drawn as they were', async ({ page }) => {
   await open(page);
   await page.getByLabel('Scene').selectOption({ label: 'Three airplanes in the canyon' });

@@ -262,7 +262,7 @@ test("a link's model of a name as long as names may be, taken by another model, 
   await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
 });
 
-test('an emitter is picked in the view and moved with the gizmo', async ({ page }) => {
+test('an emitter is picked in the view and moved with the gizmo, and stays selected through Undo and Redo', async ({ page }) => {
   await open(page);
   const before = (await sceneOf(page))!.emitters[0].shape as { center: [number, number, number] };
   const at = (await page.evaluate((c) => window.octofield.project(c), before.center))!;
@@ -274,6 +274,21 @@ test('an emitter is picked in the view and moved with the gizmo', async ({ page 
   await page.mouse.move(at[0] - 120, at[1] + 40, { steps: 10 });
   await page.mouse.up();
   await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center[0]).not.toBe(before.center[0]);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center).toEqual(before.center);
+  // It stays selected, the gizmo on it where the undone scene has it (the selection was
+  // dropped): dragged again from there, it moves; Redo keeps it selected too.
+  await expect(page.getByLabel('Selected')).toHaveValue(/Emitter 1/);
+  await page.mouse.move(at[0], at[1]);
+  await page.mouse.down();
+  await page.mouse.move(at[0] + 80, at[1], { steps: 8 });
+  await page.mouse.up();
+  await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center[0]).not.toBe(before.center[0]);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center).toEqual(before.center);
+  await page.getByRole('button', { name: 'Redo' }).click();
+  await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center).not.toEqual(before.center);
+  await expect(page.getByLabel('Selected')).toHaveValue(/Emitter 1/);
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect.poll(async () => ((await sceneOf(page))!.emitters[0].shape as { center: number[] }).center).toEqual(before.center);
   // Delete it, with the key: the ball is drawn back where it was as soon as the undone scene

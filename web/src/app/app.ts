@@ -5,7 +5,7 @@
 import * as THREE from 'three';
 import type { Camera, Scene } from '../engine/schema';
 import { Gizmo, type GizmoMode } from '../edit/gizmo';
-import type { Selection } from '../edit/operations';
+import { sameItem, type Selection } from '../edit/operations';
 import { leftOutFiles } from '../session/scene-source';
 import { Runtime, type ShownStats } from '../runtime/runtime';
 import { Legend } from '../ui/legend';
@@ -159,7 +159,10 @@ export class App {
       messages: this.messages,
       models: this.intake,
       historyChanged: () => this.showUndo(),
-      deselect: () => this.panel?.edit.setSelection(null),
+      travelling: (from, to) => {
+        const selected = this.panel?.edit.selected;
+        if (selected && !sameItem(from, to, selected)) this.panel?.edit.setSelection(null);
+      },
       reshow: () => this.showScene(this.runtime.scene()),
     });
     this.inspecting = new Inspecting(
@@ -172,7 +175,11 @@ export class App {
       },
       makeRoom,
     );
-    this.gizmo = new Gizmo(this.runtime.stage, (edit) => void this.session.commit(edit));
+    this.gizmo = new Gizmo(
+      this.runtime.stage,
+      (edit) => void this.session.commit(edit),
+      (index) => (this.runtime.scene()?.objects[index]?.moving ? this.runtime.objects.mesh(index) : null),
+    );
     this.wireToolbar();
     this.wireDrawer();
     this.wireKeys();

@@ -117,6 +117,7 @@ export class Inspecting {
     const stage = this.runtime.stage;
     const rect = stage.renderer.domElement.getBoundingClientRect();
     const pointer = new THREE.Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    this.card.keepClearOf((clientY - rect.top) / rect.height);
     stage.updateMatrices();
     const ray = new THREE.Raycaster();
     ray.setFromCamera(pointer, stage.camera);
@@ -233,14 +234,17 @@ export class Inspecting {
   }
 
   /** The middle of the part of the canvas the card does not cover, from -1 to 1 across and up
-   * (the card is beside the view on a desktop, below it on a phone). */
+   * (the card is beside the view on a desktop, below or above it on a phone). */
   private freeCentre(): THREE.Vector2 {
     const canvas = this.runtime.stage.renderer.domElement.getBoundingClientRect();
     const card = this.card.element.getBoundingClientRect();
     const beside = card.height > canvas.height / 2;
+    const above = card.top > (canvas.top + canvas.bottom) / 2;
     const [left, top, right, bottom] = beside
       ? [canvas.left, canvas.top, card.left, canvas.bottom]
-      : [canvas.left, canvas.top, canvas.right, card.top];
+      : above
+        ? [canvas.left, canvas.top, canvas.right, card.top]
+        : [canvas.left, card.bottom, canvas.right, canvas.bottom];
     const x = ((left + right) / 2 - canvas.left) / canvas.width;
     const y = ((top + bottom) / 2 - canvas.top) / canvas.height;
     return new THREE.Vector2(2 * x - 1, 1 - 2 * y);

@@ -23,8 +23,9 @@ export interface PickingHost {
   stage: HTMLElement;
   tooltip: Tooltip;
   emitters: EmitterView;
-  /** A press that ends a drag of the gizmo selects nothing. */
-  gizmo: Pick<Gizmo, 'dragging'>;
+  /** A press that ends a drag of the gizmo selects nothing; a handle under the mouse has no
+   * label over it. */
+  gizmo: Pick<Gizmo, 'dragging' | 'hovered'>;
   inspecting: Pick<Inspecting, 'active' | 'pick'>;
   selected(): Selection | null;
   select(selection: Selection | null): void;
@@ -64,7 +65,14 @@ export class Picking {
     const { tooltip, inspecting } = this.host;
     const canvas = this.runtime.stage.renderer.domElement;
     let down: { x: number; y: number } | null = null;
-    canvas.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
+    // A press puts the label away until the mouse moves on: it covered the gizmo's handles and
+    // the inspector's card that the press brought.
+    let quiet = false;
+    canvas.addEventListener('pointerdown', (e) => {
+      down = { x: e.clientX, y: e.clientY };
+      quiet = true;
+      tooltip.hide();
+    });
     canvas.addEventListener('pointerup', (e) => {
       if (!down || this.host.gizmo.dragging || Math.hypot(e.clientX - down.x, e.clientY - down.y) > CLICK_SLOP_PX) return;
       // In inspect mode a click asks why things move there, and selects nothing.
@@ -90,7 +98,9 @@ export class Picking {
         requestAnimationFrame(() => {
           const last = pending!;
           pending = null;
-          const picked = this.pick(last.clientX, last.clientY);
+          if (quiet && down && Math.hypot(last.clientX - down.x, last.clientY - down.y) <= CLICK_SLOP_PX) return;
+          quiet = false;
+          const picked = this.host.gizmo.hovered ? null : this.pick(last.clientX, last.clientY);
           if (picked) this.showLabel(picked, last.clientX, last.clientY);
           else tooltip.hide();
         });

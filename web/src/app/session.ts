@@ -32,9 +32,9 @@ export interface SessionHost {
   models: LinkedModels;
   /** The history changed: the undo and redo buttons follow `canUndo` and `canRedo`. */
   historyChanged(): void;
-  /** Drops the selection: items are picked by index, which another scene may give to something
-   * else. */
-  deselect(): void;
+  /** Undo or redo goes from `from` to `to`: the selection is dropped unless it names the same
+   * item in both (items are picked by index, which another scene may give to something else). */
+  travelling(from: Scene, to: Scene): void;
   /** A change was refused: the panel shows the running scene again, not what was typed. */
   reshow(): void;
 }
@@ -257,7 +257,7 @@ export class Session {
       const current = this.runtime.scene();
       const target = current && (way === 'undo' ? this.history.undo(current) : this.history.redo(current));
       if (!current || !target) return;
-      this.host.deselect();
+      this.host.travelling(current, target);
       try {
         await this.runtime.load(target);
       } catch (error) {

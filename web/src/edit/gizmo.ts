@@ -16,18 +16,40 @@ export class Gizmo {
   /** The stand-in's scale when it was shown: what a drag's new one is weighed against. */
   private readonly before = new THREE.Vector3(1, 1, 1);
 
+  /** The stand-in's transform when a handle was pressed: a press let go without a move is no
+   * edit (on a flying object it would have made where it is its start). */
+  private readonly pressed = new THREE.Matrix4();
+  /** The drawn mesh of the selected object while it flies, which the gizmo stays on. */
+  private flying: THREE.Object3D | null = null;
+
   constructor(
     private readonly stage: Stage,
     private readonly commit: (edit: Edit) => void,
+    /** The drawn mesh of object `index` if it moves, else null. */
+    private readonly flyingMesh: (index: number) => THREE.Object3D | null,
   ) {
     this.controls = new TransformControls(stage.camera, stage.renderer.domElement);
     stage.scene.add(this.proxy, this.controls.getHelper());
+    // On a moving object where it has flown to, not where it started (it sat out of the follow
+    // camera's view): a drag puts the object there, to fly on from where it is dropped.
+    stage.beforeDraw.add(() => {
+      if (!this.flying || this.controls.dragging) return;
+      this.proxy.position.copy(this.flying.position);
+      this.proxy.quaternion.copy(this.flying.quaternion);
+    });
     // Its handles light up under the pointer and follow a drag: each is a change to draw.
     this.controls.addEventListener('change', () => stage.invalidate());
     this.controls.addEventListener('dragging-changed', (e) => {
       stage.controls.enabled = !e.value;
-      if (!e.value) this.finish();
+      const now = new THREE.Matrix4().compose(this.proxy.position, this.proxy.quaternion, this.proxy.scale);
+      if (e.value) this.pressed.copy(now);
+      else if (!this.pressed.equals(now)) this.finish();
     });
+  }
+
+  /** Whether the pointer is over one of the gizmo's handles (so no label covers them). */
+  get hovered(): boolean {
+    return this.controls.axis !== null;
   }
 
   /** Whether a gizmo handle is being dragged (so a click is not a pick). */
@@ -43,6 +65,7 @@ export class Gizmo {
     p.quaternion.identity();
     p.scale.set(1, 1, 1);
     let movable = selection !== null;
+    this.flying = null;
     if (selection?.kind === 'field') {
       const region = scene.fields[selection.index].region;
       if (region) {
@@ -65,6 +88,7 @@ export class Gizmo {
       p.position.set(...o.position);
       p.quaternion.set(...o.rotation);
       p.scale.setScalar(o.scale);
+      this.flying = this.flyingMesh(selection.index);
     }
     this.before.copy(p.scale);
     // A box is not turned, and a ball has one radius: rotating them means nothing.

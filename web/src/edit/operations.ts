@@ -216,6 +216,15 @@ export function label(scene: Scene, s: Selection): string {
   return `${scene.objects[s.index].name} (object ${s.index + 1})`;
 }
 
+/** Whether `s` names the same item in `to` as in `from`, two scenes an undo or a redo apart: an
+ * edit that added or removed an item of its kind shifted the indices behind it, and an object
+ * is known by its name as well. */
+export function sameItem(from: Scene, to: Scene, s: Selection): boolean {
+  const list = (scene: Scene) => (s.kind === 'field' ? scene.fields : s.kind === 'emitter' ? scene.emitters : scene.objects);
+  if (list(from).length !== list(to).length || s.index >= list(to).length) return false;
+  return s.kind !== 'object' || from.objects[s.index].name === to.objects[s.index].name;
+}
+
 /** Every item of a scene, for the selection menu. */
 export function items(scene: Scene): Selection[] {
   return [

@@ -143,6 +143,13 @@ export class InspectCard {
     this.clear();
   }
 
+  /** Keeps the card clear of a point picked `down` of the way down the view (0 at the top): on
+   * a phone, where the card is a sheet across the view, it goes to the top for a point in the
+   * lower half (it covered what was tapped). */
+  keepClearOf(down: number): void {
+    this.element.classList.toggle('at-top', down > 0.5);
+  }
+
   /** Forgets what was shown. */
   clear(): void {
     this.body.innerHTML = '';
