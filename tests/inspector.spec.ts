@@ -193,6 +193,8 @@ test("an airplane selected in the canyon shows its hit test, and a force from de
 });
 
 test('the plots keep one row a step measured, and their CSV holds what stats() said', async ({ page }) => {
+  // 300 steps, each drawn: a small window, so that a software renderer draws them quickly.
+  await page.setViewportSize({ width: 800, height: 500 });
   await open(page);
   await page.getByText('Plots over time').click();
   await expect(page.locator('.plots canvas')).toHaveCount(4);

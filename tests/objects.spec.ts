@@ -479,8 +479,17 @@ test('the flight cameras: follow, overhead as in Figure 5, and Reset puts the ca
   await page.mouse.down();
   await page.mouse.move(canvas.x + canvas.width / 2 + 150, canvas.y + canvas.height / 2, { steps: 8 });
   await page.mouse.up();
+  // Shift and the arrow keys pan, a step a press; the right button drags the view further (25
+  // presses took 20 s of frames of a software renderer).
   await page.locator('.viewport canvas').focus();
-  for (let i = 0; i < 25; i++) await page.keyboard.press('Shift+ArrowLeft');
+  const target = async () => (await page.evaluate(() => window.octofield.view())).camera.target;
+  const before = await target();
+  for (let i = 0; i < 3; i++) await page.keyboard.press('Shift+ArrowLeft');
+  await expect.poll(async () => Math.hypot(...(await target()).map((x, a) => x - before[a]))).toBeGreaterThan(1);
+  await page.mouse.move(canvas.x + 40, canvas.y + canvas.height / 2);
+  await page.mouse.down({ button: 'right' });
+  await page.mouse.move(canvas.x + canvas.width - 40, canvas.y + canvas.height / 2, { steps: 4 });
+  await page.mouse.up({ button: 'right' });
   await expect.poll(onScreen).toBe(false);
   // ...and Reset starts the flight again, with the camera over the whole canyon.
   await page.getByRole('button', { name: 'Reset' }).click();
