@@ -354,7 +354,9 @@ test('a broken file shows the message and keeps the scene', async ({ page }) => 
   expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(steps + 5);
 });
 
-test("the course bar says how far the followed airplane has come, from its start (0 %) to the canyon's far end", async ({ page }) => {
+test("the course bar says how far the followed airplane has come, from its start (0 %) to the canyon's far end, and stays with a camera turned by hand", async ({
+  page,
+}) => {
   await open(page);
   await page.getByLabel('Scene').selectOption({ label: 'Three airplanes in the canyon' });
   await expect.poll(() => page.evaluate(() => window.octofield.scene()?.objects.length)).toBe(3);
@@ -372,6 +374,12 @@ test("the course bar says how far the followed airplane has come, from its start
   const expected = (x - startX) / (far - startX);
   expect(expected).toBeGreaterThan(0.05);
   await expect.poll(async () => Number(await course.getAttribute('value'))).toBeCloseTo(expected, 2);
+  // The camera turned by hand mid-flight keeps the bar, of the first airplane (it went).
+  await page.getByLabel('Camera').selectOption({ label: 'Orbit (drag to turn)' });
+  await page.evaluate(() => window.octofield.step(1));
+  await expect(course).toBeVisible();
+  const y = (await page.evaluate(() => window.octofield.view().objects))[0].position[0];
+  await expect.poll(async () => Number(await course.getAttribute('value'))).toBeCloseTo((y - startX) / (far - startX), 2);
 });
 
 test('a flying airplane selected has the gizmo where it has flown to, and dragged from there it flies on from where it is dropped', async ({

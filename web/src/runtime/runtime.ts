@@ -263,17 +263,19 @@ export class Runtime {
     return this.current?.objects.findIndex((o, index) => o.moving && this.objects.mesh(index) !== null) ?? -1;
   }
 
-  /** How far down the canyon the followed object has come, 0 to 1: from where the scene starts
-   * it to the terrain's far (high x) side. From its start, not the terrain's near side: the
+  /** How far down the canyon the followed object has come (else the first moving one: a
+   * camera turned by hand mid-flight lost the bar), 0 to 1: from where the scene starts it to
+   * the terrain's far (high x) side. From its start, not the terrain's near side: the
    * squadron's leader starts 44 units in, and its bar stood at 28 % before it had flown. Null
-   * with nothing to follow, no canyon to follow, or a start past the far side. */
+   * with nothing moving, no canyon to follow, or a start past the far side. */
   courseProgress(): number | null {
-    if (!this.followed || this.current?.terrain.preset !== 'canyon') return null;
-    const start = this.current.objects[this.followed.userData.object as number]?.position[0];
+    const flying = this.followed ?? this.objects.mesh(this.firstMoving());
+    if (!flying || this.current?.terrain.preset !== 'canyon') return null;
+    const start = this.current.objects[flying.userData.object as number]?.position[0];
     if (start === undefined) return null;
     const end = this.terrain.bounds().max.x;
     if (start >= end) return null;
-    return THREE.MathUtils.clamp((this.followed.position.x - start) / (end - start), 0, 1);
+    return THREE.MathUtils.clamp((flying.position.x - start) / (end - start), 0, 1);
   }
 
   /** Whether nothing that moves is over the terrain any more, and something was since the scene
