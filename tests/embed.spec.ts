@@ -148,6 +148,10 @@ test('on a slow connection the element says how much of the engine has come', as
   expect(percents.filter((p) => p > 0 && p < 100).length, seen.join(' | ')).toBeGreaterThanOrEqual(5);
   expect(percents).toEqual([...percents].sort((a, b) => a - b));
   expect(Math.max(...percents)).toBeLessThanOrEqual(100);
+  // Once it has all come, it says so while the module compiles and starts (it said 100 % for
+  // seconds), before the scene is built.
+  const last = seen.length - 1 - [...seen].reverse().findIndex((line) => line.startsWith('Downloading'));
+  expect(seen[last + 1], seen.join(' | ')).toBe('Starting the engine…');
   await expect(page.locator('#log')).toHaveText('The scene is running.');
 });
 
@@ -215,6 +219,49 @@ test('the element\'s height is a length or a number of pixels, a height that is 
   expect(await elementSteps(page)).toBeLessThanOrEqual(steps + 4);
 });
 
+test("the element keeps to its own box and reads left to right whatever the page's styles, and a move in the page runs on", async ({
+  page,
+}) => {
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  // A page that resets everything (the host became an inline box of nothing, and its canvas
+  // covered the whole page), written right to left (its English read with the full stop first).
+  await page.addStyleTag({ content: '* { all: unset }' });
+  await page.evaluate(() => (document.documentElement.dir = 'rtl'));
+  const element = page.locator('octofield-scene');
+  const rect = (selector: string) => element.locator(selector).evaluate((e) => e.getBoundingClientRect().toJSON() as DOMRect);
+  await expect.poll(async () => (await rect('canvas')).height).toBe(360);
+  const [box, canvas] = [await rect('.box'), await rect('canvas')];
+  expect(canvas.width).toBeLessThanOrEqual(box.width);
+  expect(canvas.top).toBeGreaterThanOrEqual(box.top);
+  expect(canvas.bottom).toBeLessThanOrEqual(box.bottom);
+  const log = (await page.locator('#log').boundingBox())!;
+  expect(log.y, "the page's text below the scene is not covered").toBeGreaterThanOrEqual(box.bottom - 1);
+  await element.evaluate((e) => e.setAttribute('height', 'tall'));
+  const message = element.locator('.message');
+  await expect(message).toContainText('The scene stays 360px tall.');
+  expect(await message.evaluate((e) => getComputedStyle(e).direction)).toBe('ltr');
+
+  // Moved to another place of the page (taken out and put back at once): it runs on from the
+  // step it was at (it started again from step 0).
+  await element.evaluate((e) => (e as unknown as { pause(): void }).pause());
+  await element.evaluate((e) => (e as unknown as { step(n: number): Promise<void> }).step(40));
+  const before = await elementSteps(page);
+  expect(before).toBeGreaterThanOrEqual(40);
+  await page.evaluate(() => document.querySelector('main')!.prepend(document.querySelector('octofield-scene')!));
+  await page.waitForTimeout(500);
+  expect(await elementSteps(page)).toBe(before);
+  // Taken out and put back later, it starts again.
+  await page.evaluate(async () => {
+    const e = document.querySelector('octofield-scene')!;
+    e.remove();
+    await new Promise((r) => setTimeout(r, 300));
+    document.querySelector('main')!.append(e);
+    await (e as unknown as { whenReady(): Promise<void> }).whenReady();
+  });
+  expect(await elementSteps(page)).toBeLessThan(before);
+});
+
 test('the element with controls: its button pauses and plays, and replays the scene once the cloud has left', async ({ page }) => {
   // The demo in a gale that lifts the cloud off the terrain within a few seconds.
   await page.goto('?paused');
@@ -278,7 +325,7 @@ test('an embed asked for an overlay too large to draw says so', async ({ page })
   expect(await page.evaluate(() => window.octofield.view().overlayBoxes)).toBe(0);
 });
 
-test('embed.html takes its scene from ?scene= too, and says what in its address it does not take', async ({ page }) => {
+test('embed.html takes its scene from ?scene= and ?s= too, and says what in its address it does not take', async ({ page }) => {
   await page.goto('./?paused');
   await page.evaluate(() => window.octofield.ready);
   const scene = (await page.evaluate(() => window.octofield.scene()))!;
@@ -298,12 +345,25 @@ test('embed.html takes its scene from ?scene= too, and says what in its address 
   // A scene that is not a link, a parameter it does not know, a value it does not read: each said.
   await open('embed.html?scene=garbage&autplay=0&overlay=maybe');
   const alert = page.getByRole('alert');
-  await expect(alert).toContainText('?autplay is not known: embed.html takes ?autoplay=0, ?overlay=1 and ?scene=');
-  await expect(alert).toContainText('?overlay=maybe is not read: overlay is 1 or 0.');
+  const said = async () => (await alert.textContent())!;
   await expect(alert).toContainText("The scene's link (garbage) has no scene in it");
+  expect(await said()).toContain(
+    '?autplay is not known: embed.html takes ?autoplay=0, ?overlay=1 and ?scene= (a scene link), or ?s= as the app does',
+  );
+  expect(await said()).toContain('?overlay=maybe is not read: overlay is 1 or 0.');
   // Each once: the link's message does not say the address's again.
-  expect((await alert.textContent())!.split('?overlay=maybe is not read').length - 1).toBe(1);
+  expect((await said()).split('?overlay=maybe is not read').length - 1).toBe(1);
   expect((await page.evaluate(() => window.octofield.scene()))!.terrain.preset).toBe(scene.terrain.preset);
+
+  // A parameter given twice, or a scene that is empty, is said too (autoplay played unsaid).
+  await open('embed.html?autoplay&autoplay=0&scene=');
+  await expect(alert).toBeVisible();
+  expect(await said()).toContain('?autoplay is given 2 times: the first, ?autoplay, is read.');
+  expect(await said()).toContain('?scene= is empty: this is the cloud demo.');
+  // And the app's own way of a scene in the query, ?s=, opens it here too.
+  await open(`embed.html?autoplay=0&${fragment(JSON.stringify(canyon)).slice(1)}`);
+  expect((await page.evaluate(() => window.octofield.scene()))!.terrain.preset).toBe('canyon');
+  await expect(alert).toBeHidden();
 });
 
 test('scene links set one after another on the element load in turn, and the last one stays', async ({ page, baseURL }) => {

@@ -25,7 +25,8 @@ import { sharePageScrolling } from '../view3d/page-gestures';
 import { saysNo } from './params';
 
 const STYLE = `
-  :host { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; }
+  :host { display: block; }
+  .box { display: block; position: relative; height: var(--octofield-height, 360px); background: #dfe9f2; overflow: hidden; direction: ltr; text-align: left; }
   .viewport { position: absolute; inset: 0; }
   .viewport canvas { display: block; width: 100%; height: 100%; }
   .viewport canvas:focus-visible { outline: 3px solid #2f6fdb; outline-offset: -3px; }
@@ -79,11 +80,15 @@ export class OctofieldScene extends HTMLElement {
 
   connectedCallback(): void {
     if (this.runtime) return;
-    // Moved in the page, it comes back: its shadow root stays, emptied when it left.
+    // Put back after it stopped, it starts again: its shadow root stays, emptied when it stopped.
     const shadow = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
     shadow.adoptedStyleSheets = [styleSheet()];
-    shadow.innerHTML = `<div class="viewport"></div><p class="status" role="status">Loading the scene…</p><button class="play" hidden></button>`;
-    this.messages = new Messages(shadow);
+    // In a box of its own, not the host's: a page's styles reach the host (a reset such as
+    // `* { all: unset }` made it an inline box that held nothing, and the scene covered the
+    // page), and its English reads left to right on a right-to-left page.
+    shadow.innerHTML = `<div class="box"><div class="viewport"></div><p class="status" role="status">Loading the scene…</p><button class="play" hidden></button></div>`;
+    const box = shadow.querySelector<HTMLElement>('.box')!;
+    this.messages = new Messages(box);
     this.button = shadow.querySelector<HTMLButtonElement>('.play');
     const status = shadow.querySelector<HTMLElement>('.status')!;
     let announced = false;
@@ -124,13 +129,23 @@ export class OctofieldScene extends HTMLElement {
     }
     this.runtime.view.fields = false;
     sharePageScrolling(this.runtime.stage);
-    this.runtime.holdWhenUnseen(this);
+    this.runtime.holdWhenUnseen(box);
     for (const name of OctofieldScene.observedAttributes) this.apply(name);
     this.ready = this.loadScene();
   }
 
-  /** Removed from the page: its engine, drawing and clock stop for good. */
+  /** Taken out of the page: its engine, drawing and clock stop for good, unless it is put back
+   * at once. */
   disconnectedCallback(): void {
+    // Moved in the page (taken out and put back in one task, as appendChild and frameworks
+    // move it), it runs on where it was: only one still out after that stops (it started again
+    // from its first step).
+    setTimeout(() => {
+      if (!this.isConnected) this.stop();
+    });
+  }
+
+  private stop(): void {
     this.models.abort();
     this.runtime?.dispose();
     this.runtime = null;
@@ -200,8 +215,9 @@ export class OctofieldScene extends HTMLElement {
     requestAnimationFrame(() => {
       // A later height has been asked for meanwhile: it is judged by itself.
       if (asked !== this.heightsAsked) return;
-      const shown = this.isConnected && this.getClientRects().length > 0;
-      const height = shown ? this.getBoundingClientRect().height : null;
+      const box = this.shadowRoot?.querySelector('.box');
+      const shown = this.isConnected && box !== null && box !== undefined && box.getClientRects().length > 0;
+      const height = shown ? box.getBoundingClientRect().height : null;
       if (height === 0) refuse('makes a box 0 px tall here');
       else if (height !== null && height > TALLEST)
         refuse(`makes a box ${Math.round(height)} px tall here, more than the ${TALLEST} px a scene is drawn in`);
@@ -229,7 +245,7 @@ export class OctofieldScene extends HTMLElement {
     let runtime: Runtime | null = null;
     // Taken out of the page while it loads, its engine stopped under the load: that is no
     // failure of the scene, and says nothing (it said "the engine was stopped" to a page that
-    // had moved it). Moved, it is ready when its load in its new place is.
+    // had moved it). Put back after it stopped, it is ready when its load there is.
     const left = () => runtime !== null && this.runtime !== runtime;
     const loaded = this.loading.then(() => {
       if (ticket !== this.asked || !this.runtime) return;
@@ -240,7 +256,7 @@ export class OctofieldScene extends HTMLElement {
       this.models = new AbortController();
       return loadLinked(runtime, this.getAttribute('scene'), (text) => left() || this.fail(text), this.models.signal);
     });
-    // The next load waits for this one alone, not for what this one waits for after a move.
+    // The next load waits for this one alone, not for what this one waits for after a return.
     this.loading = loaded.catch(() => undefined);
     const load = loaded.catch((error: unknown) => {
       if (!left()) throw error;

@@ -20,7 +20,12 @@ const NO = ['0', 'false', 'no', 'off'];
 export function saysNo(value: string): boolean {
   return NO.includes(value.trim().toLowerCase());
 }
-const TAKES = 'embed.html takes ?autoplay=0, ?overlay=1 and ?scene= (a scene link)';
+/** A parameter of the address as a message writes it: `?name=value`, or `?name` with no value. */
+function param(name: string, value?: string): string {
+  return `?${shown(name)}${value === undefined || value === '' ? '' : `=${shown(value)}`}`;
+}
+
+const TAKES = `embed.html takes ${param('autoplay', '0')}, ${param('overlay', '1')} and ${param('scene')}= (a scene link), or ${param('s')}= as the app does`;
 
 function shown(text: string): string {
   return text.length > 40 ? `${text.slice(0, 40)}…` : text;
@@ -34,15 +39,27 @@ export function embedParams(search: string, hash: string): EmbedParams {
     if (value === null) return otherwise;
     if (saysNo(value)) return false;
     if (YES.includes(value.trim().toLowerCase())) return true;
-    problems.push(`?${name}=${shown(value)} is not read: ${name} is 1 or 0.`);
+    problems.push(`${param(name, value)} is not read: ${name} is 1 or 0.`);
     return otherwise;
   };
-  const unknown = [...new Set(params.keys())].filter((k) => !['autoplay', 'overlay', 'scene'].includes(k));
+  const known = ['autoplay', 'overlay', 'scene', 's'];
+  const unknown = [...new Set(params.keys())].filter((k) => !known.includes(k));
   if (unknown.length > 0)
-    problems.push(`${unknown.map((k) => `?${shown(k)}`).join(', ')} ${unknown.length === 1 ? 'is' : 'are'} not known: ${TAKES}.`);
-  const scene = params.get('scene');
-  if (scene !== null && hash !== '' && hash !== '#')
-    problems.push('The address has a scene in its #s= and in ?scene=: it shows the #s= one.');
-  const link = hash !== '' && hash !== '#' ? hash : (scene ?? '');
+    problems.push(`${unknown.map((k) => param(k)).join(', ')} ${unknown.length === 1 ? 'is' : 'are'} not known: ${TAKES}.`);
+  // Given twice, one of them is read without a word (autoplay played as ?autoplay&autoplay=0).
+  for (const name of known) {
+    const given = params.getAll(name);
+    if (given.length > 1) problems.push(`${param(name)} is given ${given.length} times: the first, ${param(name, given[0])}, is read.`);
+  }
+  // A scene put in the query by hand (?s=…), as the app takes it: the part after #s= as written.
+  const typed = search
+    .slice(1)
+    .split('&')
+    .find((part) => part.startsWith('s='));
+  const scene = params.get('scene') ?? (typed === undefined ? null : `#${typed}`);
+  const hashed = hash !== '' && hash !== '#';
+  if (scene !== null && hashed) problems.push(`The address has a scene in its #s= and in ${param('scene')}=: it shows the #s= one.`);
+  else if (scene === '') problems.push(`${param('scene')}= is empty: this is the cloud demo. Give it a scene link, or its #s=… part.`);
+  const link = hashed ? hash : (scene ?? '');
   return { autoplay: flag('autoplay', true), overlay: flag('overlay', false), link, problems };
 }

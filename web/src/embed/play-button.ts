@@ -5,8 +5,10 @@
 import type { Runtime } from '../runtime/runtime';
 import { reasonOf } from '../engine/reason';
 
-/** What an embed's loading line says while the engine's module downloads (`Runtime.fetching`). */
+/** What an embed's loading line says while the engine's module downloads (`Runtime.fetching`),
+ * and once it has come, while it compiles and starts (it said 100 % for seconds). */
 export function fetchingLine(loaded: number, total: number | null): string {
+  if (loaded === total) return 'Starting the engine…';
   return total === null
     ? `Downloading the engine… ${Math.round(loaded / 1024)} KB`
     : `Downloading the engine… ${Math.round((100 * loaded) / total)} %`;
