@@ -431,6 +431,35 @@ test("resting the pointer on the emitter's ball says what it is, and no label co
   await expect(page.getByRole('tooltip')).toBeVisible();
 });
 
+test("in Windows' high contrast the legend keeps the view's colours and the panel's checkboxes an edge", async ({ page }) => {
+  await page.emulateMedia({ forcedColors: 'active', colorScheme: 'dark' });
+  await open(page);
+  // The field swatches went blank (gravity's and wind's the same), the boxes in the view not.
+  const swatches = page.locator('.legend .swatch');
+  expect(await swatches.count()).toBeGreaterThan(1);
+  for (const adjust of await swatches.evaluateAll((s) => s.map((e) => getComputedStyle(e).forcedColorAdjust))) expect(adjust).toBe('none');
+  // An unticked box was its background alone, which forced colours take away.
+  const box = page.getByRole('checkbox', { name: 'Octree leaves' });
+  expect(await box.evaluate((e) => getComputedStyle(e).borderTopStyle)).toBe('solid');
+});
+
+test("a drag beside the HUD's folded cards turns the view: only the cards take the pointer", async ({ page }) => {
+  await open(page);
+  const hud = (await page.locator('.hud').boundingBox())!;
+  const folded = (await page.locator('.hud details', { hasText: /^Statistics/ }).boundingBox())!;
+  // Beside the folded card, inside the box that holds the HUD's cards (as wide as the widest).
+  const [x, y] = [folded.x + folded.width + 30, folded.y + folded.height / 2];
+  expect(x, 'the point is in the HUD box, beside the card').toBeLessThan(hud.x + hud.width);
+  expect(await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.tagName, [x, y])).toBe('CANVAS');
+  const before = (await page.evaluate(() => window.octofield.view())).camera.position;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 120, y + 10, { steps: 6 });
+  await page.mouse.up();
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.view())).camera.position).not.toEqual(before);
+  expect(await page.evaluate(() => window.getSelection()?.toString() ?? '')).toBe('');
+});
+
 test('when the cloud has left the terrain, Play becomes Replay, which starts it again', async ({ page }) => {
   await open(page);
   const stats = async () => (await page.evaluate(() => window.octofield.stats()))!;

@@ -77,6 +77,8 @@ test('clicking the terrain shows the leaf that holds the point clicked, with its
   await scrubber.focus();
   await page.keyboard.press('ArrowRight');
   await expect.poll(async () => (await report(page))?.level?.depth).toBe(1);
+  // A screen reader hears the words beside it, not the bare number.
+  await expect(scrubber).toHaveAttribute('aria-valuetext', /^depth 1 of \d+: the cells around the point, with their pieces against N$/);
   expect((await report(page))!.level!.labels).toEqual([`${t.levels[0][0].count}/${t.max_per_leaf} split`]);
   for (let d = 1; d < t.leaf.depth; d++) await page.keyboard.press('ArrowRight');
   await expect.poll(async () => (await report(page))?.level?.depth).toBe(t.leaf.depth);

@@ -255,6 +255,12 @@ for (const viewport of VIEWPORTS) {
       await press(inspect);
       const card = page.getByRole('region', { name: 'Inspector' });
       await expect(card).toBeInViewport();
+      // Its point to type starts as the one the camera looks at, to a thousandth (the fields
+      // were empty, with nothing to say what a point of this scene is).
+      const target = (await page.evaluate(() => window.octofield.view())).camera.target;
+      for (const [a, axis] of ['x', 'y', 'z'].entries()) {
+        await expect(card.getByLabel(axis, { exact: true })).toHaveValue(String(Math.round(target[a] * 1000) / 1000));
+      }
       // An empty field says what it wants, not the browser's "Please fill out this field".
       await typePoint(card, ['', '10', '0']);
       await press(card.getByRole('button', { name: 'Inspect', exact: true }));
@@ -296,6 +302,8 @@ for (const viewport of VIEWPORTS) {
       await press(card.getByRole('button', { name: 'Close the inspector' }));
       await expect(card).toBeHidden();
       await expect(inspect).toHaveAttribute('aria-pressed', 'false');
+      // The keyboard is back on what opened it (it was on the page's body).
+      if (!viewport.touch) await expect(inspect).toBeFocused();
     });
 
     test('with every card of the HUD open (on a phone each in turn) and scrolled to its end, the timeline stays in sight', async ({

@@ -392,6 +392,43 @@ test('a message stays until it is dismissed, by the keyboard or the mouse; a con
   await expect(page.getByRole('alert')).toBeHidden();
 });
 
+test("in Windows' high contrast the shape and the parent's outline keep to the system's colours, the figure shown is outlined, and the key keeps its tints", async ({
+  page,
+}) => {
+  await page.emulateMedia({ forcedColors: 'active', colorScheme: 'dark' });
+  await openFigure(page);
+  const canvasText = await page.evaluate(() => {
+    const probe = document.createElement('span');
+    probe.style.color = 'CanvasText';
+    document.body.append(probe);
+    const color = getComputedStyle(probe).color;
+    probe.remove();
+    return color;
+  });
+  // The segments were #15202b on the black the page became: only the vertices' dots showed.
+  const stroke = (selector: string) =>
+    page
+      .locator(selector)
+      .first()
+      .evaluate((e) => getComputedStyle(e).stroke);
+  expect(await stroke('.segment')).toBe(canvasText);
+  await page.getByRole('button', { name: 'Figure 3', exact: true }).click();
+  await page.locator('[data-leaf][tabindex="0"]').first().focus();
+  expect(await stroke('.parent-outline')).toBe(canvasText);
+  // The figure shown is marked by an outline of its own, not by a background alone.
+  const pressed = page.getByRole('button', { name: 'Figure 3', exact: true });
+  await expect(pressed).toHaveAttribute('aria-pressed', 'true');
+  expect(await pressed.evaluate((e) => getComputedStyle(e).outlineStyle)).toBe('solid');
+  // The depth key keeps the cells' tints (its boxes went empty).
+  await page.getByRole('button', { name: 'Figure 1', exact: true }).click();
+  expect(
+    await page
+      .locator('#summary .legend i')
+      .first()
+      .evaluate((e) => getComputedStyle(e).forcedColorAdjust),
+  ).toBe('none');
+});
+
 test('Export SVG gives a valid SVG with one element per leaf', async ({ page }) => {
   await openFigure(page);
   const download = page.waitForEvent('download');
@@ -407,6 +444,8 @@ test('Export SVG gives a valid SVG with one element per leaf', async ({ page }) 
     };
   }, text);
   expect(result).toEqual({ error: false, root: 'svg', leaves: await leaves(page) });
+  // A picture, not the page's controls: no Tab stops nor "drag or use the arrow keys" in it.
+  expect(text).not.toMatch(/tabindex|role="button"|arrow keys/);
   const png = page.waitForEvent('download');
   await page.getByRole('button', { name: 'Export PNG' }).click();
   expect((await png).suggestedFilename()).toBe('quadtree.png');
@@ -439,6 +478,26 @@ test('the probe reads the leaf under it and draws the path of a released particl
   await expect(page.locator('#probe-readout')).toContainText('holding surface');
   const points = await page.locator('polyline.path').evaluate((p) => p.getAttribute('points')!.split(' ').length);
   expect(points).toBeGreaterThan(10);
+  // Moved by the keyboard within its leaf, the probe says nothing new, and neither does the
+  // summary nor the level: the live regions are not written again (each arrow wrote all three,
+  // to be read out again).
+  const writes = await page.evaluate(() => {
+    const w = window as unknown as { writes: string[] };
+    w.writes = [];
+    for (const id of ['summary', 'level-text', 'probe-readout'])
+      new MutationObserver(() => w.writes.push(id)).observe(document.getElementById(id)!, {
+        childList: true,
+        characterData: true,
+        subtree: true,
+      });
+  });
+  void writes;
+  const before = await page.locator('#probe-readout').textContent();
+  await page.locator('circle.probe').focus();
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('ArrowRight');
+  await expect(page.locator('#probe-readout')).toHaveText(before!);
+  expect(await page.evaluate(() => (window as unknown as { writes: string[] }).writes)).toEqual([]);
 });
 
 type Box = { x: number; y: number; size: number };

@@ -93,13 +93,22 @@ export class Inspecting {
     this.button.setAttribute('aria-pressed', String(on));
     this.runtime.stage.renderer.domElement.classList.toggle('inspecting', on);
     if (on) {
-      if (!this.card.isOpen) this.opened();
+      if (!this.card.isOpen) {
+        this.opened();
+        // A point to inspect from the keyboard, in the scene's numbers: the one the camera
+        // looks at (the fields were empty, with nothing to say what a point here is).
+        this.card.offerPoint(this.runtime.pose().target);
+      }
       this.card.open();
     } else {
       this.asked = null;
       this.answer = null;
       this.sequence++;
+      // Closed from inside the card (its button, Escape), the keyboard goes back to what opened
+      // it, not to the top of the page.
+      const focused = this.card.element.contains(document.activeElement);
       this.card.close();
+      if (focused) this.button.focus();
       this.view.clear();
       this.runtime.stage.invalidate();
     }

@@ -42,6 +42,11 @@ export function message(text: string, about?: string): void {
 }
 
 /** A confirmation of what was asked, which goes by itself. */
+/** Writes a live region's words only when they change: each write is read out again. */
+function say(region: Element, words: string): void {
+  if (region.textContent !== words) region.textContent = words;
+}
+
 export function confirmed(text: string): void {
   messages.done(text);
 }
@@ -111,18 +116,27 @@ export class FigurePage {
       this.figureBox.querySelector<SVGElement>(selector)?.focus();
     }
     const empty = model.leaves.filter((l) => l.count === 0).length;
-    const summary = $('#summary');
-    summary.textContent = `${counted(model.leaves.length, 'leaf', 'leaves')} (${empty} empty), depth ${model.depth}, ${counted(model.segments.length, 'segment')}.`;
-    if (state.layers.cells) {
-      const depths = [...new Set(model.leaves.map((l) => l.depth))].sort((a, b) => a - b);
-      const legend = document.createElement('span');
-      legend.className = 'legend';
-      for (const d of depths) {
-        const key = document.createElement('span');
-        key.innerHTML = `<i style="background:${depthColor(d)}"></i>depth ${d}`;
-        legend.appendChild(key);
+    const summary = $<HTMLElement>('#summary');
+    const words = `${counted(model.leaves.length, 'leaf', 'leaves')} (${empty} empty), depth ${model.depth}, ${counted(model.segments.length, 'segment')}.`;
+    const depths = state.layers.cells ? [...new Set(model.leaves.map((l) => l.depth))].sort((a, b) => a - b) : [];
+    // A live region: written only when it says something new (every move of a vertex or the
+    // probe wrote it again, to be read out again). The colour key is for the eye: the words
+    // ran on into it ("64 segments.depth 3depth 4").
+    const shown = `${words}|${depths.join(',')}`;
+    if (summary.dataset.shown !== shown) {
+      summary.dataset.shown = shown;
+      summary.textContent = words;
+      if (depths.length > 0) {
+        const legend = document.createElement('span');
+        legend.className = 'legend';
+        legend.setAttribute('aria-hidden', 'true');
+        for (const d of depths) {
+          const key = document.createElement('span');
+          key.innerHTML = `<i style="background:${depthColor(d)}"></i>depth ${d}`;
+          legend.appendChild(key);
+        }
+        summary.appendChild(legend);
       }
-      summary.appendChild(legend);
     }
     const level = view.level;
     // At the first level there is none before it.
@@ -132,14 +146,16 @@ export class FigurePage {
     // Cells left whole though they held more than N: the depth limit stopped them.
     const overfull = here.filter((n) => n.leaf && n.count > state.params.max_per_leaf).length;
     const n = `N = ${state.params.max_per_leaf} segments`;
-    $('#level-text').textContent =
+    say(
+      $('#level-text'),
       level === null
         ? 'Showing the finished tree.'
         : split > 0
           ? `Level ${level} of ${model.depth}: ${counted(split, 'cell')} split, as ${split === 1 ? 'it' : 'each'} held more than ${n}.`
           : overfull > 0
             ? `Level ${level} of ${model.depth}: no cell split, as this is the depth limit (Max depth ${state.params.max_depth}): ${counted(overfull, 'cell')} held more than ${n} and ${overfull === 1 ? 'stays a leaf' : 'stay leaves'}.`
-            : `Level ${level} of ${model.depth}: no cell split, as none held more than ${n}.`;
+            : `Level ${level} of ${model.depth}: no cell split, as none held more than ${n}.`,
+    );
     this.showProbe();
   }
 
@@ -172,14 +188,16 @@ export class FigurePage {
     const out = $('#probe-readout');
     const probe = this.view.probe;
     if (!probe) {
-      out.textContent = '';
+      say(out, '');
       return;
     }
     const leaf = this.model.probe(probe.x, probe.y);
-    out.textContent =
+    say(
+      out,
       leaf === null
         ? 'The probe is outside the surrounding volume: no force.'
-        : `Leaf at depth ${leaf.depth}${leaf.surface ? ', holding surface' : ', empty'}: direction (${leaf.dx.toFixed(2)}, ${leaf.dy.toFixed(2)}), magnitude ${leaf.magnitude.toFixed(1)}. The dashed line is the path of a particle released there.`;
+        : `Leaf at depth ${leaf.depth}${leaf.surface ? ', holding surface' : ', empty'}: direction (${leaf.dx.toFixed(2)}, ${leaf.dy.toFixed(2)}), magnitude ${leaf.magnitude.toFixed(1)}. The dashed line is the path of a particle released there.`,
+    );
   }
 
   withParams(change: Partial<TreeParams>): FigureState {
@@ -218,7 +236,13 @@ export class FigurePage {
   }
 
   /** The figure as a standalone SVG document (its styles are inside it). */
+  /** The figure as a picture, for a slide or a page: without what makes it a control here (each
+   * vertex a Tab stop "to drag or move with the arrow keys", which nothing there does). */
   exportSvg(): string {
-    return `<?xml version="1.0" encoding="UTF-8"?>\n${render(this.model, this.state, { ...this.view, probe: null })}`;
+    const svg = render(this.model, this.state, { ...this.view, probe: null }).replace(
+      / (tabindex|role|aria-label|aria-labelledby|data-[a-z]+)="[^"]*"/g,
+      '',
+    );
+    return `<?xml version="1.0" encoding="UTF-8"?>\n${svg}`;
   }
 }

@@ -31,6 +31,13 @@ export const STYLE = `
   .probe:focus { outline: none; stroke: #15202b; stroke-width: 4; }
   .highlight, .arrows, .note, .path, .surface-mark { pointer-events: none; }
   .path { fill: none; stroke: #2f6fdb; stroke-width: 1.5; stroke-dasharray: 3 2; vector-effect: non-scaling-stroke; }
+  @media (forced-colors: active) {
+    .segment, .vertex, .parent-outline, .focus-outline, .node, .leaf { stroke: CanvasText; }
+    .segment.source, .node.split, .path { stroke: LinkText; }
+    .leaf:focus, .vertex:focus, .probe:focus { stroke: Highlight; }
+    .vertex { fill: Canvas; }
+    .note { fill: CanvasText; stroke: Canvas; }
+  }
 `;
 
 /** A light tint per depth (Figure 1's depth), distinct for neighbouring depths. */

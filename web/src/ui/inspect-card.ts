@@ -171,8 +171,15 @@ export class InspectCard {
 
   private sayLevel(): void {
     const d = this.level;
-    this.scrubberText.textContent =
-      d === 0 ? 'off' : `depth ${d} of ${this.scrubber.max}: the cells around the point, with their pieces against N`;
+    const text = d === 0 ? 'off' : `depth ${d} of ${this.scrubber.max}: the cells around the point, with their pieces against N`;
+    this.scrubberText.textContent = text;
+    // What a screen reader says of the slider: the words, not the bare number.
+    this.scrubber.setAttribute('aria-valuetext', text);
+  }
+
+  /** Fills the typed point's fields with `p` where they are empty. */
+  offerPoint(p: V3): void {
+    for (const [a, input] of this.inputs.entries()) if (input.value === '') input.value = String(Math.round(p[a] * 1000) / 1000);
   }
 
   showPoint(i: Inspection, scale: InspectScale, step: number): void {
