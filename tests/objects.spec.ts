@@ -394,6 +394,16 @@ test('a flying airplane selected has the gizmo where it has flown to, and dragge
   const flown = (await page.evaluate(() => window.octofield.view().objects))[0].position;
   expect(Math.hypot(...flown.map((x, a) => x - start[a])), 'it has flown').toBeGreaterThan(10);
   await page.getByLabel('Selected', { exact: true }).selectOption({ label: 'Airplane (object 1)' });
+  // The follow camera has caught up with it and holds still.
+  let last = '';
+  await expect
+    .poll(async () => {
+      const now = JSON.stringify((await page.evaluate(() => window.octofield.view())).camera);
+      const still = now === last;
+      last = now;
+      return still;
+    })
+    .toBe(true);
   // The gizmo's middle handle is on the airplane as drawn (it stayed at the start, out of the
   // follow camera's view, and this drag turned the camera instead).
   const [x, y] = (await page.evaluate((p) => window.octofield.project(p), flown))!;
@@ -403,7 +413,9 @@ test('a flying airplane selected has the gizmo where it has flown to, and dragge
   await page.mouse.up();
   await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].position).not.toEqual(start);
   const dropped = (await page.evaluate(() => window.octofield.scene()))!.objects[0].position;
-  expect(Math.hypot(...dropped.map((x, a) => x - flown[a])), 'it starts where it was dropped, near where it had flown').toBeLessThan(4);
+  // Dropped near where it had flown, by the 30 px of the drag: far nearer there than its start.
+  const away = (p: number[], q: number[]) => Math.hypot(...p.map((x, a) => x - q[a]));
+  expect(away(dropped, flown), 'it starts where it was dropped, near where it had flown').toBeLessThan(away(start, flown) / 2);
   expect(dropped[1], 'the drag lifted it').toBeGreaterThan(flown[1]);
   const at = async () => (await page.evaluate(() => window.octofield.view().objects))[0].position;
   await expect.poll(async () => Math.hypot(...(await at()).map((x, a) => x - dropped[a]))).toBeLessThan(1e-4);
