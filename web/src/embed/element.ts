@@ -215,9 +215,8 @@ export class OctofieldScene extends HTMLElement {
     requestAnimationFrame(() => {
       // A later height has been asked for meanwhile: it is judged by itself.
       if (asked !== this.heightsAsked) return;
-      const box = this.shadowRoot?.querySelector('.box');
-      const shown = this.isConnected && box !== null && box !== undefined && box.getClientRects().length > 0;
-      const height = shown ? box.getBoundingClientRect().height : null;
+      const box = this.shadowRoot?.querySelector('.box') ?? null;
+      const height = this.isConnected && box && box.getClientRects().length > 0 ? box.getBoundingClientRect().height : null;
       if (height === 0) refuse('makes a box 0 px tall here');
       else if (height !== null && height > TALLEST)
         refuse(`makes a box ${Math.round(height)} px tall here, more than the ${TALLEST} px a scene is drawn in`);
