@@ -189,7 +189,10 @@ test("the canyon's embed code, pasted into a docs page, follows the airplane, an
   expect(code).toMatch(/^<iframe src="[^"]+\/embed\.html#s=[\w-]+" width="640" height="400"/);
 
   await page.goto(hostPage('/canyon.html', `${SITE}/lib/octofield-scene.js`, `<p>The paper's Figure 5:</p>${code}`));
-  const embed = page.frames().find((f) => f.url().startsWith(`${SITE}/embed.html`))!;
+  // The iframe's frame may not be attached yet when the page has loaded.
+  const isEmbed = (f: { url(): string }) => f.url().startsWith(`${SITE}/embed.html`);
+  await expect.poll(() => page.frames().some(isEmbed)).toBe(true);
+  const embed = page.frames().find(isEmbed)!;
   await embed.waitForFunction(() => window.octofield !== undefined);
   await embed.evaluate(() => window.octofield.ready);
   await embed.evaluate(async () => {
