@@ -82,3 +82,43 @@ test('the example pages have none, with what they embed, and ask for nothing the
   expect(await iconStatus(page), "iframe.html's icon").toBe(200);
   expect(missing).toEqual([]);
 });
+
+/** The font sizes of the elements `selectors` pick (the first of each), in px. */
+function fontSizes(page: Page, selectors: string[]): Promise<number[]> {
+  return page.evaluate((all) => all.map((s) => Number.parseFloat(getComputedStyle(document.querySelector(s)!).fontSize)), selectors);
+}
+
+test("a reader's own text size (their browser's default) sizes every page's words, and no page grows wider than its window", async ({
+  page,
+}) => {
+  // What a reader sets in the browser's settings: the default font size, which px sizes ignore.
+  const cdp = await page.context().newCDPSession(page);
+  const pages = [
+    {
+      url: './?paused',
+      ready: () => window.octofield.ready,
+      text: ['.toolbar button', '.timeline .clock', '.panel .lil-controller .lil-name', '.legend summary'],
+    },
+    {
+      url: 'quadtree.html',
+      ready: () => window.octofieldFigure.ready,
+      text: ['.teach header h1', '.explain', 'aside label', 'aside button'],
+    },
+    { url: 'embed.html?autoplay=0', ready: () => window.octofield.ready, text: ['.corner'] },
+  ];
+  for (const { url, ready, text } of pages) {
+    const sizes: number[][] = [];
+    for (const standard of [16, 24]) {
+      await cdp.send('Page.setFontSizes', { fontSizes: { standard, fixed: 13 } });
+      await page.goto(url);
+      await page.evaluate(ready);
+      sizes.push(await fontSizes(page, text));
+      // Larger words wrap: the page grows no wider than the window.
+      const wide = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      expect(wide, `${url} at ${standard} px`).toBeLessThanOrEqual(0);
+    }
+    // Each by half again, as the reader's setting is (to rounding).
+    sizes[1].forEach((size, k) => expect(size / sizes[0][k], `${url}: ${text[k]}`).toBeCloseTo(1.5, 1));
+  }
+  expect(await violations(page)).toEqual([]);
+});
