@@ -762,6 +762,25 @@ test('on a phone held upright the figure stays in view while stepping through th
   await context.close();
 });
 
+test('at 200 % zoom on a laptop (640 x 400) the figure stays in view beside the controls while stepping by keyboard', async ({ page }) => {
+  await page.setViewportSize({ width: 640, height: 400 });
+  await openFigure(page);
+  const next = page.getByRole('button', { name: 'Level ▶' });
+  await next.focus();
+  for (let level = 1; level <= 4; level++) {
+    await page.keyboard.press('Enter');
+    await expect(page.locator('#level-text')).toContainText(`Level ${level} of 4`);
+    await expect(page.locator('#level-text')).toBeInViewport();
+    const figure = (await page.locator('#figure').boundingBox())!;
+    expect(figure.y, `at level ${level}`).toBeGreaterThanOrEqual(0);
+    expect(figure.y + figure.height, `at level ${level}`).toBeLessThanOrEqual(400);
+    // Big enough to read its cells' notes: most of the window's height.
+    expect(figure.height, `at level ${level}`).toBeGreaterThan(300);
+    const button = (await next.boundingBox())!;
+    expect(button.x, 'the button beside the figure, not under it').toBeGreaterThanOrEqual(figure.x + figure.width);
+  }
+});
+
 test('a vertex moved by the arrow keys moves in a drawing that holds still, as under a drag, and the square is fitted after', async ({
   page,
 }) => {
