@@ -329,6 +329,38 @@ test('a link whose shape is one point says why and shows Figure 1, and what was 
   await expect(alert).toBeHidden();
 });
 
+test('a closed shape drawn by hand pushes outward whichever way round it is drawn', async ({ page }) => {
+  await openFigure(page);
+  await page.getByLabel('Force of each leaf (Figure 2)').check();
+  for (const way of [1, -1]) {
+    await page.getByLabel('Draw a shape freehand').check();
+    const box = (await page.locator('#figure svg').boundingBox())!;
+    const [cx, cy, r] = [box.x + box.width / 2, box.y + box.height / 2, box.width / 4];
+    // An ellipse, clockwise on the screen (way 1) or anticlockwise (-1), as a hand draws it.
+    const at = (k: number) => [cx + 1.3 * r * Math.cos(way * k * 0.15), cy + r * Math.sin(way * k * 0.15)] as const;
+    await page.mouse.move(...at(0));
+    await page.mouse.down();
+    for (let k = 1; k <= 42; k++) await page.mouse.move(...at(k));
+    await page.mouse.up();
+    await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().vertices.length)).toBeGreaterThan(20);
+    // Every surface leaf's arrow points away from the shape's middle (the mean of its vertices,
+    // in the drawing's own coordinates, as the arrows are).
+    const dots = await page.evaluate(() => {
+      const vertices = [...document.querySelectorAll('circle.vertex')].map((c) => [Number(c.getAttribute('cx')), Number(c.getAttribute('cy'))]);
+      const [mx, my] = [0, 1].map((a) => vertices.reduce((sum, v) => sum + v[a], 0) / vertices.length);
+      return [...document.querySelectorAll('g.arrow.surface line')].map((l) => {
+        const [x1, y1, x2, y2] = ['x1', 'y1', 'x2', 'y2'].map((a) => Number(l.getAttribute(a)));
+        return (x2 - x1) * (x1 - mx) + (y2 - y1) * (y1 - my);
+      });
+    });
+    expect(dots.length, `drawn ${way === 1 ? 'clockwise' : 'anticlockwise'}`).toBeGreaterThan(10);
+    expect(
+      dots.filter((d) => d <= 0),
+      `arrows pointing in, drawn ${way === 1 ? 'clockwise' : 'anticlockwise'}`,
+    ).toEqual([]);
+  }
+});
+
 test("a refused number's message goes once the field takes one", async ({ page }) => {
   await openFigure(page);
   const depth = page.getByLabel('Max depth');
