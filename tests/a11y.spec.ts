@@ -118,7 +118,7 @@ test("a reader's own text size (their browser's default) sizes every page's word
       expect(wide, `${url} at ${standard} px`).toBeLessThanOrEqual(0);
     }
     // Each by half again, as the reader's setting is (to rounding).
-    sizes[1].forEach((size, k) => expect(size / sizes[0][k], `${url}: ${text[k]}`).toBeCloseTo(1.5, 1));
+    for (const [k, size] of sizes[1].entries()) expect(size / sizes[0][k], `${url}: ${text[k]}`).toBeCloseTo(1.5, 1);
   }
   expect(await violations(page)).toEqual([]);
 });

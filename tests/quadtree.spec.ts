@@ -346,7 +346,10 @@ test('a closed shape drawn by hand pushes outward whichever way round it is draw
     // Every surface leaf's arrow points away from the shape's middle (the mean of its vertices,
     // in the drawing's own coordinates, as the arrows are).
     const dots = await page.evaluate(() => {
-      const vertices = [...document.querySelectorAll('circle.vertex')].map((c) => [Number(c.getAttribute('cx')), Number(c.getAttribute('cy'))]);
+      const vertices = [...document.querySelectorAll('circle.vertex')].map((c) => [
+        Number(c.getAttribute('cx')),
+        Number(c.getAttribute('cy')),
+      ]);
       const [mx, my] = [0, 1].map((a) => vertices.reduce((sum, v) => sum + v[a], 0) / vertices.length);
       return [...document.querySelectorAll('g.arrow.surface line')].map((l) => {
         const [x1, y1, x2, y2] = ['x1', 'y1', 'x2', 'y2'].map((a) => Number(l.getAttribute(a)));
@@ -359,6 +362,49 @@ test('a closed shape drawn by hand pushes outward whichever way round it is draw
       `arrows pointing in, drawn ${way === 1 ? 'clockwise' : 'anticlockwise'}`,
     ).toEqual([]);
   }
+});
+
+test("a figure's button keeps the reader's own shape, to see again with that figure's layer, by a button or the browser's Back", async ({
+  page,
+}) => {
+  await openFigure(page);
+  const own = page.getByRole('button', { name: 'Back to your shape' });
+  await expect(own).toBeHidden();
+  // A shape of one's own: a vertex taken out, and N changed.
+  await page.locator('[data-vertex="5"]').focus();
+  await page.keyboard.press('Delete');
+  const n = page.getByLabel('N (most segments per leaf)');
+  await n.fill('4');
+  await n.press('Enter');
+  const mine = await page.evaluate(() => window.octofieldFigure.state());
+  expect(mine.params.max_per_leaf).toBe(4);
+  const paperVertices = (await page.evaluate(() => window.octofieldFigure.state().vertices)).length + 2;
+  // Figure 2 shows the paper's shape and N, and says where the reader's went.
+  await page.getByRole('button', { name: 'Figure 2', exact: true }).click();
+  await expect(page.getByRole('alert')).toContainText(
+    "This is the paper's shape and tree: Back to your shape shows yours again, with Figure 2's layer.",
+  );
+  let shown = await page.evaluate(() => window.octofieldFigure.state());
+  expect(shown.vertices.length).toBe(paperVertices);
+  expect(shown.params.max_per_leaf).toBe(6);
+  // Back to it, with Figure 2's arrows on; the keyboard on Figure 2's button.
+  await own.click();
+  shown = await page.evaluate(() => window.octofieldFigure.state());
+  expect(shown.vertices).toEqual(mine.vertices);
+  expect(shown.params).toEqual(mine.params);
+  expect(shown.layers).toEqual({ cells: false, arrows: true, parent: false });
+  await expect(page.locator('g.arrow').first()).toBeVisible();
+  await expect(own).toBeHidden();
+  await expect(page.getByRole('button', { name: 'Figure 2', exact: true })).toBeFocused();
+  // The browser's Back does the same: Figure 3, then Back.
+  await page.getByRole('button', { name: 'Figure 3', exact: true }).click();
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().vertices.length)).toBe(paperVertices);
+  await page.goBack();
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().vertices.length)).toBe(mine.vertices.length);
+  // As its link holds it: to a thousandth.
+  const back = await page.evaluate(() => window.octofieldFigure.state());
+  for (const [i, v] of back.vertices.entries()) expect(v).toBeCloseTo(mine.vertices[i], 3);
+  expect(back.params.max_per_leaf).toBe(4);
 });
 
 test("a refused number's message goes once the field takes one", async ({ page }) => {
@@ -383,7 +429,9 @@ test("a refused number's message goes once the field takes one", async ({ page }
   await expect(page.getByRole('alert')).toContainText('so it stays at 5');
   await page.getByRole('button', { name: 'Figure 2' }).click();
   await expect(depth).not.toHaveValue('5');
-  await expect(page.getByRole('alert')).toBeHidden({ timeout: 2000 });
+  // What is said now is where the depth of 5 went (a tree of one's own, kept).
+  await expect(page.getByRole('alert')).not.toContainText('so it stays at 5', { timeout: 2000 });
+  await expect(page.getByRole('alert')).toContainText("This is the paper's shape");
 });
 
 test('a message stays until it is dismissed, by the keyboard or the mouse; a confirmation goes by itself', async ({ page }) => {

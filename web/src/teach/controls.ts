@@ -3,7 +3,7 @@
 import type { TreeParams } from '../engine/schema';
 import { $, confirmed, message, settled, type FigurePage } from './figure-page';
 import { defaultFocus } from './render';
-import { LAYERS, LIMITS, presetState, type PresetName } from './state';
+import { isPaperShape, LAYERS, LIMITS, presetState, type PresetName } from './state';
 
 function download(name: string, blob: Blob): void {
   const a = document.createElement('a');
@@ -37,17 +37,36 @@ export function wireControls(page: FigurePage): void {
     controls.focus();
     controls.scrollIntoView({ block: 'start' });
   });
+  // A figure's button shows the paper's shape: a shape of the reader's own that it replaces is
+  // kept (`FigurePage.kept`), one button (and the browser's Back) away, to see with the layers
+  // now on.
   for (const button of document.querySelectorAll<HTMLButtonElement>('[data-preset]')) {
     button.addEventListener('click', () => {
       const name = button.dataset.preset as PresetName;
       view.level = null;
+      const replaced = !isPaperShape(page.state, page.preset);
+      if (replaced) {
+        page.kept = page.state;
+        history.pushState(null, '', location.href);
+      }
       page.update(presetState(page.preset, name));
       if (name === 'figure3') {
         view.focus = defaultFocus(page.model);
         page.draw();
       }
+      if (replaced)
+        confirmed(`This is the paper's shape and tree: Back to your shape shows yours again, with ${button.textContent}'s layer.`);
     });
   }
+  $('#own-shape').addEventListener('click', () => {
+    if (!page.kept) return;
+    view.level = null;
+    if (page.update({ ...page.kept, layers: page.state.layers })) {
+      confirmed('Your shape is back.');
+      // The button has gone: the keyboard goes to the figure's button pressed now.
+      document.querySelector<HTMLButtonElement>('[data-preset][aria-pressed="true"]')?.focus();
+    }
+  });
   // Each field's range, said in the page's own words (the link's limits, `LIMITS`), before the
   // core would refuse it by its parameter's name.
   const numberInput = (id: string, key: keyof TreeParams, name: string, lo: number, hi: number, whole: boolean) =>

@@ -4,7 +4,7 @@
 import type { TreeParams } from '../engine/schema';
 import { compute, type Cell, type FigureModel, type Preset } from './figure';
 import { depthColor, render, renderHighlight, type ViewState } from './render';
-import { encode, LAYERS, type FigureState, type Layer, type PresetName } from './state';
+import { encode, type FigureState, isPaperShape, LAYERS, type Layer, type PresetName } from './state';
 import { counted, reasonOf } from '../engine/reason';
 import { Messages } from '../ui/messages';
 
@@ -64,6 +64,8 @@ export class FigurePage {
   readonly view: ViewState = { focus: null, level: null, probe: null };
   mode: 'edit' | 'draw' = 'edit';
   state!: FigureState;
+  /** The reader's own shape that a figure's button last replaced, to go back to. */
+  kept: FigureState | null = null;
   model!: FigureModel;
 
   constructor(readonly preset: Preset) {}
@@ -175,6 +177,8 @@ export class FigurePage {
     $<HTMLInputElement>('#closed').checked = state.closed;
     for (const layer of LAYERS) $<HTMLInputElement>(`[data-layer=${layer}]`).checked = state.layers[layer];
     $<HTMLInputElement>('#probe').checked = this.view.probe !== null;
+    // Only while the paper's shape is shown: the reader's own is already there otherwise.
+    $<HTMLButtonElement>('#own-shape').hidden = !(this.kept && isPaperShape(state, this.preset));
     // The figure whose idea a layer shows, the latest of them; none with every layer off (the
     // tree's words are Figure 1's then, as every figure is that tree).
     const shown = (['figure3', 'figure2', 'figure1'] as const).find((p) => state.layers[LAYER_OF[p]]);

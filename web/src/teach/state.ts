@@ -26,6 +26,16 @@ export function presetState(preset: Preset, name: PresetName): FigureState {
   };
 }
 
+/** Whether `state` holds the paper's shape and tree (`preset`'s), whatever its layers: what
+ * the figures' buttons show, so that anything else is the reader's own. */
+export function isPaperShape(state: FigureState, preset: Preset): boolean {
+  const same = (a: number[], b: number[]) => a.length === b.length && a.every((x, i) => x === b[i]);
+  const params = Object.keys(preset.params) as (keyof TreeParams)[];
+  return (
+    same(state.vertices, preset.vertices) && state.closed === preset.closed && params.every((k) => state.params[k] === preset.params[k])
+  );
+}
+
 /** Limits on what a link may ask for, so a hostile one cannot stall the page. */
 export const LIMITS = { vertices: 2000, maxPerLeaf: 1000, maxDepth: 12, deadSpace: 1000, coordinate: 1e4 };
 
