@@ -524,6 +524,14 @@ test('Export SVG gives a valid SVG with one element per leaf', async ({ page }) 
     };
   }, text);
   expect(result).toEqual({ error: false, root: 'svg', leaves: await leaves(page) });
+  // A picture of a size, whose lines are as wide in it as on the page at that size, for a
+  // renderer that does not size them in pixels: the outline's 2.2 px of its 800.
+  const root = /<svg [^>]*>/.exec(text)![0];
+  expect(root).toContain('width="800" height="800"');
+  expect(text).not.toContain('vector-effect');
+  const across = Number(/viewBox="[^ ]+ [^ ]+ ([^ ]+)/.exec(root)![1]);
+  const outline = Number(/\.segment \{[^}]*stroke-width: ([\d.e-]+);/.exec(text)![1]);
+  expect(outline).toBeCloseTo((2.2 * across) / 800, 4);
   // A picture, not the page's controls: no Tab stops nor "drag or use the arrow keys" in it.
   expect(text).not.toMatch(/tabindex|role="button"|arrow keys/);
   const png = page.waitForEvent('download');

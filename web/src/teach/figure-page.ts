@@ -59,6 +59,9 @@ export function settled(about: string): void {
   messages.settled(`field:${about}`);
 }
 
+/** The exported SVG's width and height in pixels, which its line widths are drawn for. */
+const EXPORT_PX = 800;
+
 export class FigurePage {
   readonly figureBox = $<HTMLElement>('#figure');
   readonly view: ViewState = { focus: null, level: null, probe: null };
@@ -247,6 +250,16 @@ export class FigurePage {
       / (tabindex|role|aria-label|aria-labelledby|data-[a-z]+)="[^"]*"/g,
       '',
     );
-    return `<?xml version="1.0" encoding="UTF-8"?>\n${svg}`;
+    // A size of its own, and line widths in the drawing's units: the page sizes lines in
+    // pixels (`vector-effect: non-scaling-stroke`), which renderers outside a browser (rsvg,
+    // slide software) may ignore, drawing a 2.2 px line 2.2 of the figure's units wide, and a
+    // file with no size came out 12 px across.
+    const width = Number(/viewBox="[^ ]+ [^ ]+ ([^ ]+)/.exec(svg)![1]);
+    const perPixel = width / EXPORT_PX;
+    const sized = svg
+      .replace('<svg ', `<svg width="${EXPORT_PX}" height="${EXPORT_PX}" `)
+      .replace(/vector-effect: non-scaling-stroke;\s*/g, '')
+      .replace(/stroke-width: ([\d.]+);/g, (_, w: string) => `stroke-width: ${Number((Number(w) * perPixel).toPrecision(4))};`);
+    return `<?xml version="1.0" encoding="UTF-8"?>\n${sized}`;
   }
 }
