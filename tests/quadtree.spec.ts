@@ -42,6 +42,26 @@ test('dragging a vertex changes the subdivision', async ({ page }) => {
   expect(vertices[33]).toBeGreaterThan(5);
 });
 
+test("on a phone the page's words say tap, not click, and a tap on an empty leaf outlines its parent", async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await openFigure(page);
+  const hint = page.locator('.hint');
+  await expect(hint).toHaveText('Drag a vertex to move it; tap a segment to add one; tap a vertex twice to remove it.');
+  await page.getByLabel('Draw a shape freehand').tap();
+  await expect(hint).toContainText('Drag a finger across the figure');
+  await page.getByLabel('Move and add vertices').tap();
+  await page.getByRole('button', { name: 'Figure 3', exact: true }).tap();
+  await expect(page.locator('#explain')).toContainText('Tap an empty leaf to see where its direction comes from.');
+  await expect(page.locator('#explain')).not.toContainText(/point at|tab to/i);
+  const leaf = page.locator('rect.leaf.empty').nth(2);
+  await leaf.scrollIntoViewIfNeeded();
+  const box = (await leaf.boundingBox())!;
+  await page.touchscreen.tap(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(page.locator('rect.parent-outline')).toHaveCount(1);
+  await context.close();
+});
+
 test('on a phone a finger beside a vertex, not on its few pixels, drags it', async ({ browser }) => {
   const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
   const page = await context.newPage();
@@ -130,7 +150,7 @@ test("Figure 2's arrows lie wholly in the figure, and its text says which are dr
       svg,
     );
   expect(outside, 'arrows cut off at the edge of the figure').toBe(0);
-  await expect(page.getByText(/Arrow length shows the strength, down to a least length/)).toBeVisible();
+  await expect(page.getByText(/Arrow length shows the strength, except that the weak pushes of empty leaves/)).toBeVisible();
 });
 
 test('until its script has come the figure says it is loading, then the figure takes its place', async ({ page }) => {

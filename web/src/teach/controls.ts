@@ -1,7 +1,7 @@
 // The teaching view's controls: the paper's figures as presets, the tree's parameters, the
 // layers, the probe, edit or draw, the step-through of the build, and the link and exports.
 import type { TreeParams } from '../engine/schema';
-import { $, confirmed, message, settled, type FigurePage } from './figure-page';
+import { $, confirmed, message, settled, TOUCH, type FigurePage } from './figure-page';
 import { defaultFocus } from './render';
 import { isPaperShape, LAYERS, LIMITS, presetState, type PresetName } from './state';
 
@@ -98,6 +98,7 @@ export function wireControls(page: FigurePage): void {
     view.probe = (e.target as HTMLInputElement).checked ? { x: v.x + v.size * 0.12, y: v.y + v.size * 0.88 } : null;
     page.draw();
   });
+  $('.hint').textContent = HINTS[page.mode];
   for (const radio of document.querySelectorAll<HTMLInputElement>('[name=mode]')) {
     radio.addEventListener('change', () => {
       page.mode = radio.value as 'edit' | 'draw';
@@ -128,7 +129,12 @@ export function wireControls(page: FigurePage): void {
 }
 
 /** What the pointer does in each mode, under the modes' choice. */
-const HINTS = {
-  edit: 'Drag a vertex to move it; click on a segment to add one; double-click a vertex, or focus it and press Delete, to remove it. Arrow keys move a focused vertex.',
-  draw: 'Press and drag across the figure to draw a new shape; let go to finish it, and the tree is built around it, closed or open as Closed shape says.',
-} as const;
+const HINTS = TOUCH
+  ? {
+      edit: 'Drag a vertex to move it; tap a segment to add one; tap a vertex twice to remove it.',
+      draw: 'Drag a finger across the figure to draw a new shape; lift it to finish, and the tree is built around it, closed or open as Closed shape says.',
+    }
+  : {
+      edit: 'Drag a vertex to move it; click on a segment to add one; double-click a vertex, or focus it and press Delete, to remove it. Arrow keys move a focused vertex.',
+      draw: 'Press and drag across the figure to draw a new shape; let go to finish it, and the tree is built around it, closed or open as Closed shape says.',
+    };

@@ -8,6 +8,9 @@ import { encode, type FigureState, isPaperShape, LAYERS, type Layer, type Preset
 import { counted, reasonOf } from '../engine/reason';
 import { Messages } from '../ui/messages';
 
+/** Whether the page is used by touch (a phone, a tablet), whose words say tap, not click. */
+export const TOUCH = matchMedia('(pointer: coarse)').matches;
+
 const EXPLAIN: Record<PresetName, string> = {
   figure1:
     'The square around the shape is its surrounding volume: the shape’s bounds plus some dead space. ' +
@@ -18,12 +21,12 @@ const EXPLAIN: Record<PresetName, string> = {
     'Every leaf pushes along the average of the outward normals of the segments in it, made unit length. ' +
     'The push grows with depth, and is ten times stronger in leaves that hold part of the shape (orange), ' +
     'so that approaching objects are kept off its surface (section 3). Arrow length shows the strength, ' +
-    'down to a least length that keeps a weak push’s direction in sight: the empty leaves’ pushes, a tenth ' +
-    'of the shape’s or less, are all drawn that long. The probe reads any leaf’s strength.',
+    'except that the weak pushes of empty leaves (a tenth of a surface leaf’s or less) are all drawn one ' +
+    'short length, so that their direction can still be seen. The probe reads any leaf’s exact strength.',
   figure3:
     'A leaf with no segments has no normals to average. It takes the direction its parent would have had: ' +
     'the average normal of all the segments in the parent, outlined in bold, with those segments in red ' +
-    '(section 3, Figure 3). Point at an empty leaf, or tab to one, to see where its direction comes from.',
+    `(section 3, Figure 3). ${TOUCH ? 'Tap an empty leaf' : 'Point at an empty leaf, or tab to one,'} to see where its direction comes from.`,
 };
 
 /** Which layer each figure of the paper shows, for the explanation beside it. */
