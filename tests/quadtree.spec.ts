@@ -427,6 +427,73 @@ test("a figure's button keeps the reader's own shape, to see again with that fig
   expect(back.params.max_per_leaf).toBe(4);
 });
 
+test('Undo and Redo take back each change (a drag, a Delete, a number, a figure) by Ctrl+Z, Ctrl+Shift+Z or their buttons', async ({
+  page,
+}) => {
+  await openFigure(page);
+  const state = () => page.evaluate(() => window.octofieldFigure.state());
+  const [undo, redo] = [page.getByRole('button', { name: 'Undo' }), page.getByRole('button', { name: 'Redo' })];
+  await expect(undo).toHaveAttribute('aria-disabled', 'true');
+  const states = [await state()];
+  // A drag of vertex 16 (the blob's top) upward, in many moves: one change.
+  const v = (await page.locator('[data-vertex="16"]').boundingBox())!;
+  await page.mouse.move(v.x + v.width / 2, v.y + v.height / 2);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(v.x + v.width / 2, v.y + v.height / 2 - 6 * k);
+  await page.mouse.up();
+  await expect.poll(async () => (await state()).vertices[33]).toBeGreaterThan(states[0].vertices[33] + 0.5);
+  states.push(await state());
+  await page.locator('[data-vertex="40"]').focus();
+  await page.keyboard.press('Delete');
+  await expect.poll(async () => (await state()).vertices.length).toBe(states[0].vertices.length - 2);
+  states.push(await state());
+  const n = page.getByLabel('N (most segments per leaf)');
+  await n.fill('3');
+  await n.press('Enter');
+  await expect.poll(async () => (await state()).params.max_per_leaf).toBe(3);
+  states.push(await state());
+  await page.getByRole('button', { name: 'Figure 3', exact: true }).click();
+  states.push(await state());
+  expect(states[4].vertices).toEqual(states[0].vertices);
+  // Back through each, by the keys, with the focus on the figure's controls.
+  await page.getByRole('button', { name: 'Figure 3', exact: true }).focus();
+  for (let k = 3; k >= 0; k--) {
+    await page.keyboard.press('Control+z');
+    expect(await state(), `undone to change ${k}`).toEqual(states[k]);
+  }
+  await expect(undo).toHaveAttribute('aria-disabled', 'true');
+  // Forward again by the button and the keys; a new change then leaves nothing to redo.
+  await redo.click();
+  expect(await state()).toEqual(states[1]);
+  await page.keyboard.press('Control+Shift+Z');
+  expect(await state()).toEqual(states[2]);
+  await page.getByLabel('Dead space').fill('2');
+  await page.getByLabel('Dead space').press('Enter');
+  await expect(redo).toHaveAttribute('aria-disabled', 'true');
+  await undo.click();
+  expect(await state()).toEqual(states[2]);
+});
+
+test('on a phone a finger that drags the shape by mistake is undone by a tap', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await openFigure(page);
+  const before = await page.evaluate(() => window.octofieldFigure.state());
+  const vertex = (await page.locator('[data-vertex="16"]').boundingBox())!;
+  const [x, y] = [vertex.x + vertex.width / 2, vertex.y + vertex.height / 2];
+  const cdp = await context.newCDPSession(page);
+  const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', dy: number) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y: y + dy, id: 0 }] });
+  // A swipe up the figure, as to scroll, that took the vertex under it.
+  await touch('touchStart', 0);
+  for (let k = 1; k <= 10; k++) await touch('touchMove', -20 * k);
+  await touch('touchEnd', -200);
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().vertices[33])).toBeGreaterThan(before.vertices[33] + 1);
+  await page.getByRole('button', { name: 'Undo' }).tap();
+  expect(await page.evaluate(() => window.octofieldFigure.state())).toEqual(before);
+  await context.close();
+});
+
 test("a refused number's message goes once the field takes one", async ({ page }) => {
   await openFigure(page);
   const depth = page.getByLabel('Max depth');

@@ -105,6 +105,17 @@ export function wireControls(page: FigurePage): void {
       $('.hint').textContent = HINTS[page.mode];
     });
   }
+  $('#undo').addEventListener('click', () => page.undo());
+  $('#redo').addEventListener('click', () => page.redo());
+  // Ctrl+Z (Cmd+Z) and Ctrl+Shift+Z or Ctrl+Y, but in a field, which has its own.
+  document.addEventListener('keydown', (e) => {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey || (e.target as HTMLElement).tagName === 'INPUT') return;
+    const key = e.key.toLowerCase();
+    if (key === 'z' && !e.shiftKey) page.undo();
+    else if ((key === 'z' && e.shiftKey) || key === 'y') page.redo();
+    else return;
+    e.preventDefault();
+  });
   $('#level-prev').addEventListener('click', () => {
     view.level = Math.max(1, (view.level ?? page.model.depth + 1) - 1);
     page.draw();

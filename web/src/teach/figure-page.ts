@@ -62,6 +62,9 @@ export function settled(about: string): void {
   messages.settled(`field:${about}`);
 }
 
+/** How many changes Undo can take back. */
+const UNDO_STEPS = 100;
+
 /** The exported SVG's width and height in pixels, which its line widths are drawn for. */
 const EXPORT_PX = 800;
 
@@ -72,6 +75,13 @@ export class FigurePage {
   state!: FigureState;
   /** The reader's own shape that a figure's button last replaced, to go back to. */
   kept: FigureState | null = null;
+  /** The figures Undo and Redo go back and forth through: each as it was after a change, a
+   * drag or a run of arrow presses counting as one (the states on the way, held in a square,
+   * are not kept). */
+  private past: FigureState[] = [];
+  private future: FigureState[] = [];
+  private settledState: FigureState | undefined;
+  private travelling = false;
   model!: FigureModel;
 
   constructor(readonly preset: Preset) {}
@@ -102,10 +112,44 @@ export class FigurePage {
     this.state = next;
     if (!keepView) this.view.focus = null;
     if (this.view.level !== null) this.view.level = Math.min(this.view.level, this.model.depth);
+    if (square === undefined) this.remember(next);
     this.draw();
     this.showControls();
     this.keepInAddress();
     return true;
+  }
+
+  /** `next`, settled (not on the way through a drag), as the latest change: what came before it
+   * goes where Undo finds it. */
+  private remember(next: FigureState): void {
+    if (this.travelling) return;
+    const before = this.settledState;
+    if (before && JSON.stringify(before) !== JSON.stringify(next)) {
+      this.past = [...this.past, before].slice(-UNDO_STEPS);
+      this.future = [];
+    }
+    this.settledState = next;
+  }
+
+  undo(): void {
+    this.travel(this.past, this.future);
+  }
+
+  redo(): void {
+    this.travel(this.future, this.past);
+  }
+
+  /** The figure of `from`'s last, the one shown going onto `to`. */
+  private travel(from: FigureState[], to: FigureState[]): void {
+    const next = from.pop();
+    if (!next || !this.settledState) return;
+    to.push(this.settledState);
+    this.travelling = true;
+    this.view.level = null;
+    this.update(next);
+    this.travelling = false;
+    this.settledState = next;
+    this.showControls();
   }
 
   /** The state into the URL's fragment, where Copy link and a reload find it. */
@@ -183,6 +227,8 @@ export class FigurePage {
     $<HTMLInputElement>('#closed').checked = state.closed;
     for (const layer of LAYERS) $<HTMLInputElement>(`[data-layer=${layer}]`).checked = state.layers[layer];
     $<HTMLInputElement>('#probe').checked = this.view.probe !== null;
+    $('#undo').setAttribute('aria-disabled', String(this.past.length === 0));
+    $('#redo').setAttribute('aria-disabled', String(this.future.length === 0));
     // Only while the paper's shape is shown: the reader's own is already there otherwise.
     $<HTMLButtonElement>('#own-shape').hidden = !(this.kept && isPaperShape(state, this.preset));
     // The figure whose idea a layer shows, the latest of them; none with every layer off (the
