@@ -905,6 +905,27 @@ test('at the depth limit the step-through says why cells that hold more than N s
   }
 });
 
+test("the step-through's notes are large enough to read, on a desktop and a phone, and drawn over the shape", async ({ page, browser }) => {
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  for (const [p, least] of [
+    [page, 12],
+    [await phone.newPage(), 8],
+  ] as const) {
+    await openFigure(p);
+    const next = p.getByRole('button', { name: 'Level ▶' });
+    for (let level = 1; level <= 4; level++) await next.click();
+    await expect(p.locator('#level-text')).toContainText('Level 4 of 4');
+    // The height of each note's first line on the screen, in px.
+    const heights = await p.locator('text.note tspan:first-child').evaluateAll((t) => t.map((e) => e.getBoundingClientRect().height));
+    expect(heights.length).toBeGreaterThan(10);
+    expect(Math.min(...heights), `the smallest note, in a ${p === page ? 'desktop' : 'phone'}'s figure`).toBeGreaterThanOrEqual(least);
+    // Over the outline and its vertices, which ran through the words.
+    const order = await p.evaluate(() => [...document.querySelectorAll('#figure svg > g')].map((g) => g.getAttribute('class')));
+    expect(order.indexOf('notes')).toBeGreaterThan(order.indexOf('vertices'));
+  }
+  await phone.close();
+});
+
 test('the figure stays in view while stepping through the build', async ({ page }) => {
   await openFigure(page);
   const next = page.getByRole('button', { name: 'Level ▶' });

@@ -120,9 +120,9 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
         ),
       );
     });
-  } else {
-    out.push(...steps(model, state, view.level!));
   }
+  const step = building ? steps(model, state, view.level!) : { cells: [], notes: [] };
+  out.push(...step.cells);
   out.push('</g>');
 
   out.push('<g class="segments">');
@@ -152,6 +152,8 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
     );
   }
   out.push('</g>');
+  // Over the shape and its vertices, which ran through them.
+  if (building) out.push(`<g class="notes">${step.notes.join('')}</g>`);
 
   if (view.probe) {
     const path = model.trace(view.probe.x, view.probe.y);
@@ -186,10 +188,11 @@ export function renderHighlight(model: FigureModel, state: FigureState, view: Vi
   return out.join('');
 }
 
-/** The step-through at `level`: the nodes down to that depth, each split (or not) annotated
- * with how many segments it held against N. */
-function steps(model: FigureModel, state: FigureState, level: number): string[] {
+/** The step-through at `level`: the nodes down to that depth, and the notes of how many
+ * segments each at that depth held against N, split (or not), drawn over the shape. */
+function steps(model: FigureModel, state: FigureState, level: number): { cells: string[]; notes: string[] } {
   const out: string[] = [];
+  const notes: string[] = [];
   const n = state.params.max_per_leaf;
   for (const node of model.nodes as NodeModel[]) {
     if (node.depth > level) continue;
@@ -206,12 +209,18 @@ function steps(model: FigureModel, state: FigureState, level: number): string[] 
             : node.count > n
               ? `${node.count} > ${n}, depth limit: leaf`
               : `${node.count} ≤ ${n}: leaf`;
-      // Small enough to fit its cell: about 0.6 em a character.
-      const size = Math.min(node.size * 0.09, (node.size * 0.9) / (verdict.length * 0.6));
-      out.push(
-        `<text class="note" x="${f(node.x + node.size / 2)}" y="${Y(node.y + node.size / 2)}" style="font-size:${f(size)}px;stroke-width:${f(size * 0.15)}px">${verdict}</text>`,
+      // The count above the verdict ("64 > 6:", "split"), as large as its cell takes: about 0.6
+      // em a character across, 1.2 em a line down.
+      const cut = verdict.lastIndexOf(': ');
+      const lines = cut < 0 ? [verdict] : [verdict.slice(0, cut + 1), verdict.slice(cut + 1)];
+      const longest = Math.max(...lines.map((l) => l.trim().length));
+      const size = Math.min(node.size * 0.2, (node.size * 0.9) / (longest * 0.6), (node.size * 0.8) / (lines.length * 1.2));
+      const x = f(node.x + node.size / 2);
+      const spans = lines.map((l, k) => `<tspan x="${x}" dy="${k === 0 ? -(lines.length - 1) * 0.6 : 1.2}em">${l}</tspan>`);
+      notes.push(
+        `<text class="note" x="${x}" y="${Y(node.y + node.size / 2)}" style="font-size:${f(size)}px;stroke-width:${f(size * 0.3)}px">${spans.join('')}</text>`,
       );
     }
   }
-  return out;
+  return { cells: out, notes };
 }
