@@ -23,6 +23,24 @@ export async function open(page: Page, path = '?paused'): Promise<void> {
   await page.evaluate(() => window.octofield.ready);
 }
 
+/** How many pixels of `region` of the page show the sky behind the 3D view's canvas (which is
+ * clear where nothing is drawn): blue over green over red, as the sky's gradient is and no
+ * terrain or overlay is. From a screenshot of the whole page as it is: a change to the page
+ * would have it drawn anew, where what is asked is how it was drawn. */
+export async function skyPixels(page: Page, region: { x: number; y: number; width: number; height: number }): Promise<number> {
+  const image = PNG.sync.read(await page.screenshot());
+  const scale = image.width / (page.viewportSize()?.width ?? image.width);
+  let sky = 0;
+  for (let y = Math.round(region.y * scale); y < Math.round((region.y + region.height) * scale); y++) {
+    for (let x = Math.round(region.x * scale); x < Math.round((region.x + region.width) * scale); x++) {
+      const i = 4 * (y * image.width + x);
+      const [r, g, b] = [image.data[i], image.data[i + 1], image.data[i + 2]];
+      if (b > g && g > r && b > 180) sky++;
+    }
+  }
+  return sky;
+}
+
 /** How many distinct colours (quantised to 4 bits a channel) a PNG holds: a blank canvas has 1. */
 export function distinctColors(png: Buffer): number {
   const image = PNG.sync.read(png);

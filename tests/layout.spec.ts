@@ -1,7 +1,7 @@
 // The app on a phone and on a desktop: every action in reach of a finger or a pointer, nothing
 // covering anything, each working when tapped or clicked.
 import { expect, test, type Locator, type Page } from './guarded';
-import { centreIsItself, keepScreenshot, open, setNumber, typePoint } from './helpers';
+import { centreIsItself, keepScreenshot, open, setNumber, skyPixels, typePoint } from './helpers';
 
 const VIEWPORTS = [
   { name: 'phone', width: 390, height: 844, touch: true },
@@ -246,6 +246,14 @@ for (const viewport of VIEWPORTS) {
         const r = (await card.boundingBox())!;
         const covered = x >= r.x && x <= r.x + r.width && y >= r.y && y <= r.y + r.height;
         expect(covered, `the card covers the point ${down} of the way down`).toBe(false);
+        // The terrain tapped is drawn there, the view drawn again (a step) with the card where
+        // it is now: with the card opaque at the top, Chromium drew nothing of the view below a
+        // line across it, the point tapped included.
+        await page.evaluate(() => window.octofield.step(1));
+        await page.waitForTimeout(300);
+        const undrawn = await skyPixels(page, { x: x - 2, y: y - 2, width: 5, height: 5 });
+        // (A line of the overlay across it may be the sky's colours: a few, not all.)
+        expect(undrawn, `pixels of the 25 around the point tapped ${down} of the way down left undrawn`).toBeLessThanOrEqual(5);
       }
     });
 
