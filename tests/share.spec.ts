@@ -38,6 +38,15 @@ test('an edited scene opens from its link as the same scene, with the same motio
   expect(new URL(queried.url()).search).toBe('?paused');
 });
 
+test("an address with a parameter the app does not read (embed.html's ?scene=) says so, and the demo opens", async ({ page }) => {
+  await open(page, './?paused&scene=%7B%22broken&zoom');
+  await expect(page.getByRole('alert')).toHaveText(
+    'The app does not read ?scene, ?zoom in its address, so it opened as it would without: a scene comes in a link as #s=… (Copy link makes one), and ?paused starts it still.',
+  );
+  expect((await sceneOf(page))!.emitters.length).toBeGreaterThan(0);
+  expect(await page.evaluate(() => window.octofield.stats()!.steps)).toBe(0);
+});
+
 test('edits made while another is being built each keep what the others did', async ({ page }) => {
   await open(page);
   const n = (await sceneOf(page))!.tree.max_per_leaf;

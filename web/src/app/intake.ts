@@ -9,21 +9,12 @@ import { boxOf, nameLabel, objectName, placeModel, uniqueMeshName, type ModelOpt
 import { fetchModel, fetchModels, type PendingModel } from '../session/scene-source';
 import type { Messages, Progress } from '../ui/messages';
 import type { LinkedModels } from './session';
-import { counted, reasonOf } from '../engine/reason';
+import { counted, reasonOf, safeDecode } from '../engine/reason';
 
 /** The changes of scene a model makes, in their turn among the others (the session). */
 export interface SceneChanges {
   commit(edit: Edit): Promise<void>;
   rebuild(): Promise<void>;
-}
-
-/** A file name from an address's last part, its percent-escapes decoded where they can be. */
-function safeDecode(part: string): string {
-  try {
-    return decodeURIComponent(part);
-  } catch {
-    return part;
-  }
 }
 
 /** What a fetch's progress says: the size so far when the server gives no length. */

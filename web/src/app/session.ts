@@ -9,7 +9,7 @@ import { openSceneText, type PendingModel } from '../session/scene-source';
 import { decodeFragment, encodeScene, LinkError } from '../share/link';
 import { REFUSED_KEY, savedScene, saveScene, setSceneAside } from '../share/storage';
 import type { Messages } from '../ui/messages';
-import { reasonOf } from '../engine/reason';
+import { reasonOf, safeDecode } from '../engine/reason';
 
 /** A new scene (a link, a preset) cancels a build that has run this long rather than wait for
  * it: a field of millions of nodes can take many seconds before the budget refuses it. */
@@ -38,6 +38,9 @@ export interface SessionHost {
   /** A change was refused: the panel shows the running scene again, not what was typed. */
   reshow(): void;
 }
+
+/** The query parameters the app reads: `?paused`, and a scene put there by hand (`?s=…`). */
+const APP_PARAMETERS = ['paused', 's'];
 
 export class Session {
   private readonly history = new History();
@@ -105,6 +108,17 @@ export class Session {
     return `<iframe src="${page.href}${scene ? encodeScene(scene) : ''}" width="640" height="400" style="border:0;max-width:100%;height:auto;aspect-ratio:640/400" loading="lazy" title="octofield scene"></iframe>`;
   }
 
+  /** Says which of the address's query parameters (`parts`, as written) the app does not read,
+   * if any: `?scene=…` (which embed.html reads) opened the demo as if it were not there. */
+  private sayUnread(parts: string[]): void {
+    const names = parts.map((part) => part.split('=')[0]).filter((name) => name !== '' && !APP_PARAMETERS.includes(name));
+    if (names.length === 0) return;
+    const shown = [...new Set(names)].map((name) => `?${safeDecode(name).slice(0, 40)}`).join(', ');
+    this.host.messages.info(
+      `The app does not read ${shown} in its address, so it opened as it would without: a scene comes in a link as #s=… (Copy link makes one), and ?paused starts it still.`,
+    );
+  }
+
   private linkRefused(why: string, instead: string): void {
     this.host.messages.error(`This link could not be opened: ${why}. Instead, ${instead}.`, 'link');
   }
@@ -124,6 +138,7 @@ export class Session {
       hash = `#${scene}`;
       query = query.filter((part) => part !== scene);
     }
+    this.sayUnread(query);
     if (hash.length <= 1) return '';
     const rest = query.filter((part) => part !== '').join('&');
     history.replaceState(null, '', location.pathname + (rest === '' ? '' : `?${rest}`));

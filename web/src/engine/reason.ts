@@ -22,3 +22,13 @@ export function readable(message: string): string {
 export function counted(n: number, one: string, many = `${one}s`): string {
   return `${n.toLocaleString('en')} ${n === 1 ? one : many}`;
 }
+
+/** A part of an address (a file's name, a parameter's) with its percent-escapes decoded where
+ * they can be, else as it is. */
+export function safeDecode(part: string): string {
+  try {
+    return decodeURIComponent(part);
+  } catch {
+    return part;
+  }
+}
