@@ -224,6 +224,10 @@ test('the plots keep one row a step measured, and their CSV holds what stats() s
   rows.forEach((row, i) => {
     expect(Number(row[0])).toBe(said[i].steps);
     expect(row[2] === '' ? null : Number(row[2])).toBe(said[i].min);
+    // The time as a person writes it, to a microsecond: step 10 at 1/60 s (an f32's) is
+    // 0.166667, not 0.16666667999999998.
+    expect(row[1]).toMatch(/^\d+(\.\d{1,6})?$/);
+    expect(Math.abs(Number(row[1]) - said[i].steps / 60)).toBeLessThan(2e-6);
   });
 });
 

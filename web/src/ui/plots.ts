@@ -25,7 +25,7 @@ const MAX_ROWS = 100_000;
 /** The charts: a title, and the columns drawn in it against time, each in its colour. */
 const CHARTS: { title: string; series: [Column, string, string][] }[] = [
   {
-    title: 'Clearance over the terrain',
+    title: 'Clearance over the terrain (units)',
     series: [
       ['min_clearance', 'minimum', '#c0271d'],
       ['mean_clearance', 'mean', '#2f6fdb'],
@@ -97,7 +97,8 @@ export class Plots {
     if (stats.steps === last) for (const c of COLUMNS) this.rows[c].pop();
     const values: Record<Column, number | null> = {
       step: stats.steps,
-      time_s: stats.steps * dt,
+      // To a microsecond: the step's f32 dt times the steps wrote 0.16666667999999998.
+      time_s: Math.round(stats.steps * dt * 1e6) / 1e6,
       min_clearance: stats.min_clearance,
       mean_clearance: stats.mean_clearance,
       penetrations: stats.penetrations,
@@ -173,13 +174,15 @@ export class Plots {
             width: WIDTH,
             height: HEIGHT,
             scales: { x: { time: false } },
-            // Short numbers up the side ("10K"): "10,000" did not fit the axis' 44 px.
+            // Short numbers up the side ("10K"): "10,000" did not fit the axis' 44 px. Ticks
+            // 16 px apart or more: at uPlot's 30 the chart's 60 px of height showed only "0".
             axes: [
               { label: 'time (s)', labelSize: 16, size: 30 },
-              { size: 44, values: (_, ticks) => ticks.map((t) => SHORT.format(t)) },
+              { size: 44, space: 16, values: (_, ticks) => ticks.map((t) => SHORT.format(t)) },
             ],
             series: [{ label: 'time (s)' }, ...chart.series.map(([, label, stroke]) => ({ label, stroke, width: 1.5, spanGaps: false }))],
-            legend: { show: true },
+            // A key of the lines; their values come with the cursor, where "--" stood before.
+            legend: { show: true, live: false },
             cursor: { drag: { x: false, y: false } },
           },
           [[], ...chart.series.map(() => [])],
