@@ -26,10 +26,27 @@ pub enum GeometryError {
     /// with `segments` zero-length segments of a 2D shape), and were dropped.
     #[error("{}", no_size(*dropped, *segments))]
     NoPieces { dropped: usize, segments: bool },
-    #[error("tessellation would make {would_be} triangles, more than the limit of {limit}")]
+    #[error(
+        "tessellating it would make {} triangles, more than the {} there is room for: a longer edge makes fewer",
+        grouped(*would_be),
+        grouped(*limit)
+    )]
     TooManyTriangles { would_be: u64, limit: u64 },
     #[error("the tessellation edge length must be a positive number, not {0}")]
     BadEdgeLength(f32),
+}
+
+/// `n` with its thousands apart, as a reader counts them: 86,400,379,308.
+pub(crate) fn grouped(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, d) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(',');
+        }
+        out.push(d);
+    }
+    out
 }
 
 /// `GeometryError::NoPieces` in words: a mesh's triangles, or a 2D shape's segments.
@@ -248,6 +265,27 @@ fn is_degenerate(c: &[Vec3; 3]) -> bool {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn counts_are_written_with_their_thousands_apart() {
+        let cases = [
+            (0, "0"),
+            (999, "999"),
+            (1000, "1,000"),
+            (3_991_808, "3,991,808"),
+        ];
+        for (n, words) in cases {
+            assert_eq!(grouped(n), words);
+        }
+        let error = GeometryError::TooManyTriangles {
+            would_be: 86_400_379_308,
+            limit: 3_991_808,
+        };
+        assert_eq!(
+            error.to_string(),
+            "tessellating it would make 86,400,379,308 triangles, more than the 3,991,808 there is room for: a longer edge makes fewer"
+        );
+    }
     use super::*;
 
     fn unit_triangle() -> Mesh {
