@@ -926,6 +926,15 @@ test("the step-through's notes are large enough to read, on a desktop and a phon
   await phone.close();
 });
 
+test('with N = 1 the step-through says "more than N = 1 segment", in the singular', async ({ page }) => {
+  await openFigure(page);
+  const n = page.getByLabel('N (most segments per leaf)');
+  await n.fill('1');
+  await n.press('Enter');
+  await page.getByRole('button', { name: 'Level ▶' }).click();
+  await expect(page.locator('#level-text')).toHaveText(/^Level 1 of \d+: 1 cell split, as it held more than N = 1 segment\.$/);
+});
+
 test('the figure stays in view while stepping through the build', async ({ page }) => {
   await openFigure(page);
   const next = page.getByRole('button', { name: 'Level ▶' });

@@ -197,7 +197,7 @@ export class FigurePage {
     const split = here.filter((n) => !n.leaf).length;
     // Cells left whole though they held more than N: the depth limit stopped them.
     const overfull = here.filter((n) => n.leaf && n.count > state.params.max_per_leaf).length;
-    const n = `N = ${state.params.max_per_leaf} segments`;
+    const n = `N = ${counted(state.params.max_per_leaf, 'segment')}`;
     say(
       $('#level-text'),
       level === null
