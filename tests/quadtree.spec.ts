@@ -472,6 +472,11 @@ test('Undo and Redo take back each change (a drag, a Delete, a number, a figure)
   await expect(redo).toHaveAttribute('aria-disabled', 'true');
   await undo.click();
   expect(await state()).toEqual(states[2]);
+  // From a checkbox too (not a field one types in): a layer ticked, and Ctrl+Z from it.
+  const arrows = page.getByLabel('Force of each leaf (Figure 2)');
+  await arrows.check();
+  await page.keyboard.press('Control+z');
+  expect(await state()).toEqual(states[2]);
 });
 
 test('on a phone a finger that drags the shape by mistake is undone by a tap', async ({ browser }) => {

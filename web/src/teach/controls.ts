@@ -107,9 +107,10 @@ export function wireControls(page: FigurePage): void {
   }
   $('#undo').addEventListener('click', () => page.undo());
   $('#redo').addEventListener('click', () => page.redo());
-  // Ctrl+Z (Cmd+Z) and Ctrl+Shift+Z or Ctrl+Y, but in a field, which has its own.
+  // Ctrl+Z (Cmd+Z) and Ctrl+Shift+Z or Ctrl+Y, but in a field one types in, which has its own.
   document.addEventListener('keydown', (e) => {
-    if (!(e.ctrlKey || e.metaKey) || e.altKey || (e.target as HTMLElement).tagName === 'INPUT') return;
+    const typing = e.target instanceof HTMLInputElement && ['number', 'text'].includes(e.target.type);
+    if (!(e.ctrlKey || e.metaKey) || e.altKey || typing) return;
     const key = e.key.toLowerCase();
     if (key === 'z' && !e.shiftKey) page.undo();
     else if ((key === 'z' && e.shiftKey) || key === 'y') page.redo();
