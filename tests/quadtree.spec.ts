@@ -489,13 +489,23 @@ test('on a phone a finger that drags the shape by mistake is undone by a tap', a
   const cdp = await context.newCDPSession(page);
   const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', dy: number) =>
     cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y: y + dy, id: 0 }] });
-  // A swipe up the figure, as to scroll, that took the vertex under it.
+  // A swipe down the figure, as to scroll, that took the vertex under it (within the window).
   await touch('touchStart', 0);
-  for (let k = 1; k <= 10; k++) await touch('touchMove', -20 * k);
-  await touch('touchEnd', -200);
-  await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().vertices[33])).toBeGreaterThan(before.vertices[33] + 1);
-  await page.getByRole('button', { name: 'Undo' }).tap();
-  expect(await page.evaluate(() => window.octofieldFigure.state())).toEqual(before);
+  for (let k = 1; k <= 10; k++) await touch('touchMove', 15 * k);
+  await touch('touchEnd', 150);
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.state().vertices[33])).toBeLessThan(before.vertices[33] - 1);
+  // Scrolled to, as a finger would, and tapped once it holds still there.
+  const undo = page.getByRole('button', { name: 'Undo' });
+  await undo.scrollIntoViewIfNeeded();
+  let at = (await undo.boundingBox())!;
+  for (let still = false; !still; ) {
+    await page.waitForTimeout(150);
+    const now = (await undo.boundingBox())!;
+    still = now.y === at.y;
+    at = now;
+  }
+  await page.touchscreen.tap(at.x + at.width / 2, at.y + at.height / 2);
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.state())).toEqual(before);
   await context.close();
 });
 
