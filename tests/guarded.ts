@@ -49,4 +49,4 @@ export const test = base.extend<{ pageErrors: string[] }>({
 });
 
 export { expect };
-export type { Frame, Locator, Page } from '@playwright/test';
+export type { BrowserContext, Frame, Locator, Page } from '@playwright/test';

@@ -328,3 +328,38 @@ export function linesUntilHidden(page: Page, line: string, until: string, host?:
     { line, until, host },
   );
 }
+
+/** A cube of 12 triangles, wound outward but for the triangles `inward` (all of them if true). */
+export function cubeGltf(scale: number, inward: boolean | number[] = false): Buffer {
+  const corners = [0, 1, 2, 3, 4, 5, 6, 7].flatMap((i) => [i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1]);
+  const outward = [0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5];
+  const turned = (t: number) => inward === true || (Array.isArray(inward) && inward.includes(t));
+  // Inside out: a triangle's last two corners swapped.
+  const faces = outward.map((_, i) => outward[i - (i % 3) + (turned(Math.floor(i / 3)) ? [0, 2, 1] : [0, 1, 2])[i % 3]]);
+  const bin = Buffer.concat([Buffer.from(new Float32Array(corners).buffer), Buffer.from(new Uint16Array(faces).buffer)]);
+  const gltf = {
+    asset: { version: '2.0' },
+    scene: 0,
+    scenes: [{ nodes: [0] }],
+    nodes: [{ mesh: 0, scale: [scale, scale, scale] }],
+    meshes: [{ primitives: [{ attributes: { POSITION: 0 }, indices: 1 }] }],
+    buffers: [{ byteLength: bin.length, uri: `data:application/octet-stream;base64,${bin.toString('base64')}` }],
+    bufferViews: [
+      { buffer: 0, byteOffset: 0, byteLength: 96 },
+      { buffer: 0, byteOffset: 96, byteLength: 72 },
+    ],
+    accessors: [
+      { bufferView: 0, componentType: 5126, count: 8, type: 'VEC3', min: [-1, -1, -1], max: [1, 1, 1] },
+      { bufferView: 1, componentType: 5123, count: 36, type: 'SCALAR' },
+    ],
+  };
+  return Buffer.from(JSON.stringify(gltf));
+}
+
+/** `cubeGltf(1)` as a .gltf whose buffer is in the file `uri` names, and that file's bytes. */
+export function cubeBeside(uri: string): { gltf: Buffer; bin: Buffer } {
+  const gltf = JSON.parse(cubeGltf(1).toString());
+  const bin = Buffer.from(gltf.buffers[0].uri.split(',')[1], 'base64');
+  gltf.buffers[0].uri = uri;
+  return { gltf: Buffer.from(JSON.stringify(gltf)), bin };
+}

@@ -1,7 +1,7 @@
 // The airplane through the canyon, its cameras, and models the user brings, in a real Chromium.
 import { expect, test, type Page } from './guarded';
 import { readFileSync } from 'node:fs';
-import { expectMessage, keepScreenshot, open, setNumber, stillObject } from './helpers';
+import { cubeBeside, cubeGltf, expectMessage, keepScreenshot, open, setNumber, stillObject } from './helpers';
 
 /** Drops a file onto the page as a user dragging it from their desktop does: a fixture's, or
  * the bytes given. */
@@ -104,32 +104,34 @@ test('an emitter added where a model stands starts above the model, not inside i
 
 /** A .gltf of the cube [-1, 1]³ (12 triangles), its node scaled by `scale`, its buffer in a
  * data: address. */
-/** A cube of 12 triangles, wound outward but for the triangles `inward` (all of them if true). */
-function cubeGltf(scale: number, inward: boolean | number[] = false): Buffer {
-  const corners = [0, 1, 2, 3, 4, 5, 6, 7].flatMap((i) => [i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1]);
-  const outward = [0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5];
-  const turned = (t: number) => inward === true || (Array.isArray(inward) && inward.includes(t));
-  // Inside out: a triangle's last two corners swapped.
-  const faces = outward.map((_, i) => outward[i - (i % 3) + (turned(Math.floor(i / 3)) ? [0, 2, 1] : [0, 1, 2])[i % 3]]);
-  const bin = Buffer.concat([Buffer.from(new Float32Array(corners).buffer), Buffer.from(new Uint16Array(faces).buffer)]);
-  const gltf = {
-    asset: { version: '2.0' },
-    scene: 0,
-    scenes: [{ nodes: [0] }],
-    nodes: [{ mesh: 0, scale: [scale, scale, scale] }],
-    meshes: [{ primitives: [{ attributes: { POSITION: 0 }, indices: 1 }] }],
-    buffers: [{ byteLength: bin.length, uri: `data:application/octet-stream;base64,${bin.toString('base64')}` }],
-    bufferViews: [
-      { buffer: 0, byteOffset: 0, byteLength: 96 },
-      { buffer: 0, byteOffset: 96, byteLength: 72 },
-    ],
-    accessors: [
-      { bufferView: 0, componentType: 5126, count: 8, type: 'VEC3', min: [-1, -1, -1], max: [1, 1, 1] },
-      { bufferView: 1, componentType: 5123, count: 36, type: 'SCALAR' },
-    ],
-  };
-  return Buffer.from(JSON.stringify(gltf));
-}
+test('a .gltf picked with its .bin comes in whole; picked alone it names the file it needs, and the .bin alone says what it is', async ({
+  page,
+}) => {
+  await open(page);
+  // The name as a modelling tool writes it beside the .gltf: in a folder, escaped.
+  const { gltf, bin } = cubeBeside('data%20files/cube%20one.bin');
+  const model = { name: 'cube.gltf', mimeType: 'model/gltf+json', buffer: gltf };
+  const data = { name: 'cube one.bin', mimeType: 'application/octet-stream', buffer: bin };
+  const picker = page.locator('input[type=file]');
+  await picker.setInputFiles(model);
+  await expectMessage(
+    page,
+    /^cube\.gltf could not be added: buffer 0 is in a separate file, 'data%20files\/cube%20one\.bin', that did not come with the model: pick or drop both files at once \(or export a \.glb\)/,
+  );
+  await page.getByRole('alert').click();
+  await picker.setInputFiles(data);
+  await expectMessage(
+    page,
+    /^cube one\.bin: the data or textures of a \.gltf model, not models: pick or drop it together with the \.gltf\./,
+  );
+  expect((await page.evaluate(() => window.octofield.scene()))!.objects).toHaveLength(0);
+  await page.getByRole('alert').click();
+  await picker.setInputFiles([data, model]);
+  // The cube's 12 triangles, and one object: the .bin is the model's part, not a model.
+  await expectMessage(page, /^Added cube\.gltf: 12 triangles/);
+  const objects = (await page.evaluate(() => window.octofield.scene()))!.objects;
+  expect(objects.map((o) => o.name)).toEqual(['cube.gltf']);
+});
 
 test('a second model is set beside the first, not inside it', async ({ page }) => {
   await open(page);

@@ -1,7 +1,7 @@
 // Sharing a scene by link, keeping it across reloads, and refusing hostile links.
 import { readFileSync } from 'node:fs';
-import { expect, test, type Page } from './guarded';
-import { expectMessage, fragment, open, setNumber, stillObject } from './helpers';
+import { type BrowserContext, expect, test, type Page } from './guarded';
+import { cubeBeside, expectMessage, fragment, open, setNumber, stillObject } from './helpers';
 
 const sceneOf = (page: Page) => page.evaluate(() => window.octofield.scene());
 const positionsAfter = (page: Page, steps: number) =>
@@ -209,6 +209,36 @@ test('a model added from a link rides along in the scene link', async ({ page, b
   await expectMessage(fresh, /Left out: box\.glb/);
   // The one still there keeps its place in the scene, which picking and editing go by.
   await expect.poll(() => fresh.evaluate(() => window.octofield.view().objects.map((o) => o.index))).toEqual([1]);
+});
+
+test('a .gltf at an address brings its .bin from beside it, again when its link is opened, and names the one it cannot have', async ({
+  page,
+  browser,
+}) => {
+  const { gltf, bin } = cubeBeside('parts/cube.bin');
+  const serve = async (context: BrowserContext, withBin: boolean) => {
+    await context.route('**/shop/cube.gltf', (route) => route.fulfill({ body: gltf, contentType: 'model/gltf+json' }));
+    await context.route('**/shop/parts/cube.bin', (route) =>
+      withBin ? route.fulfill({ body: bin, contentType: 'application/octet-stream' }) : route.fulfill({ status: 404 }),
+    );
+  };
+  await serve(page.context(), true);
+  await open(page);
+  page.once('dialog', (dialog) => void dialog.accept('shop/cube.gltf'));
+  await page.getByRole('button', { name: 'Add a model from a link…' }).click();
+  await expectMessage(page, /^Added cube\.gltf: 12 triangles/);
+  const link = await page.evaluate(() => window.octofield.link());
+  const reader = await browser.newContext();
+  await serve(reader, true);
+  const fresh = await reader.newPage();
+  await open(fresh, link.replace(/^https?:\/\/[^/]+\/[^#]*/, './?paused'));
+  await expect.poll(() => fresh.evaluate(() => window.octofield.view().objects.length)).toBe(1);
+  // Where the .bin is missing, the message names it and why.
+  const other = await browser.newContext();
+  await serve(other, false);
+  const missing = await other.newPage();
+  await open(missing, link.replace(/^https?:\/\/[^/]+\/[^#]*/, './?paused'));
+  await expectMessage(missing, /could not be had from shop\/cube\.gltf: its file parts\/cube\.bin could not be fetched: not found \(404 Not Found\); it is left out\./);
 });
 
 test('copying the link of a scene with a model from a file tells its author the model stays behind', async ({ page, context }) => {

@@ -11,7 +11,7 @@ use common::glb::{
 use glam::Vec3;
 use octofield::geometry::Primitive;
 use octofield::import::limits::{MAX_JSON_CONTAINERS, MAX_TRIANGLES};
-use octofield::import::{Import, ImportError, load};
+use octofield::import::{Import, ImportError, files_beside, load, load_with};
 use serde_json::{Value, json};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::{Duration, Instant};
@@ -475,6 +475,44 @@ fn a_truncated_glb_says_it_is_cut_short() {
     for cut in 1..4 {
         class!(NotGltf, load(&bytes[..cut]));
     }
+}
+
+#[test]
+fn a_gltf_whose_buffers_are_files_beside_it_reads_like_the_glb() {
+    // Two buffers, the mesh's bytes split between them at a view's edge, in two files whose
+    // names need escaping; a third buffer names the first file again.
+    let g = hierarchy(turn_and_double());
+    let mut root = g.json();
+    let cut = root["bufferViews"][0]["byteLength"].as_u64().unwrap() as usize;
+    let (first, second) = g.bin.split_at(cut);
+    assert!(!second.is_empty(), "the mesh has views past the first");
+    root["buffers"] = json!([
+        { "uri": "parts/wing%20one.bin", "byteLength": first.len() },
+        { "uri": "tail.bin", "byteLength": second.len() },
+        { "uri": "parts/wing%20one.bin", "byteLength": first.len() },
+    ]);
+    for view in root["bufferViews"].as_array_mut().unwrap() {
+        let offset = view["byteOffset"].as_u64().unwrap_or(0) as usize;
+        if offset >= cut {
+            view["buffer"] = json!(1);
+            view["byteOffset"] = json!(offset - cut);
+        }
+    }
+    let text = serde_json::to_vec(&root).unwrap();
+    assert_eq!(
+        files_beside(&text).unwrap(),
+        ["parts/wing%20one.bin", "tail.bin"]
+    );
+    assert_eq!(files_beside(&g.glb()).unwrap(), Vec::<String>::new());
+    let beside = [("tail.bin", second), ("parts/wing%20one.bin", first)];
+    assert_eq!(load_with(&text, &beside).unwrap(), load(&g.glb()).unwrap());
+    // Without its second file, the model names it.
+    let (error, message) = refused(load_with(&text, &beside[1..]));
+    assert!(
+        matches!(error, ImportError::MissingBuffer { buffer: 1, .. })
+            && message.contains("'tail.bin'"),
+        "{message}"
+    );
 }
 
 #[test]

@@ -10,7 +10,7 @@
 
 mod gltf;
 
-pub use self::gltf::load;
+pub use self::gltf::{files_beside, load, load_with};
 
 use crate::geometry::{GeometryError, Mesh};
 use thiserror::Error;

@@ -148,6 +148,36 @@ pub fn check_model_url(url: &str) -> Result<(), JsError> {
     })
 }
 
+/// The URIs of the files a glTF's buffers are in, as a JSON array, for the page to find (among
+/// the files picked with it, or beside its address) and give to `importModel`.
+#[wasm_bindgen(js_name = filesBeside)]
+pub fn files_beside(bytes: &[u8]) -> Result<String, JsError> {
+    Ok(serde_json::to_string(&import::files_beside(bytes)?).expect("strings always serialise"))
+}
+
+/// `beside` cut into the files `importModel` was given.
+fn split_files<'a>(
+    uris: &'a [String],
+    beside: &'a [u8],
+    lengths: &[u32],
+) -> Result<Vec<(&'a str, &'a [u8])>, JsError> {
+    if uris.len() != lengths.len() {
+        return Err(JsError::new("each file beside a model needs its length"));
+    }
+    let mut files = Vec::with_capacity(uris.len());
+    let mut rest = beside;
+    for (uri, &length) in uris.iter().zip(lengths) {
+        let Some((file, after)) = rest.split_at_checked(length as usize) else {
+            return Err(JsError::new(
+                "the files beside a model are shorter than their lengths",
+            ));
+        };
+        files.push((uri.as_str(), file));
+        rest = after;
+    }
+    Ok(files)
+}
+
 /// The imported meshes, by name, for scenes whose objects name them. It outlives engines, so
 /// a model can be imported before the scene that uses it is built (a shared link's models are
 /// fetched first).
@@ -164,18 +194,27 @@ impl Library {
         Library::default()
     }
 
-    /// Imports a glTF (`.glb`, or `.gltf` with embedded buffers) and holds its mesh under `name`;
-    /// returns what came in as JSON (`name, triangles, primitives, skipped, turned, min, max`). Nothing
-    /// changes on error. The mesh is centred on its bounds, so that a model far from its own
-    /// origin (a georeferenced one, say) can still be placed anywhere.
+    /// Imports a glTF (`.glb` or `.gltf`) and holds its mesh under `name`; returns what came in
+    /// as JSON (`name, triangles, primitives, skipped, turned, min, max`). Nothing changes on
+    /// error. The files its buffers name (`filesBeside`) come as `beside`, one after another,
+    /// under `uris`, of `lengths` bytes. The mesh is centred on its bounds, so that a model far
+    /// from its own origin (a georeferenced one, say) can still be placed anywhere.
     #[wasm_bindgen(js_name = importModel)]
-    pub fn import_model(&mut self, name: &str, bytes: &[u8]) -> Result<String, JsError> {
+    pub fn import_model(
+        &mut self,
+        name: &str,
+        bytes: &[u8],
+        uris: Vec<String>,
+        beside: &[u8],
+        lengths: &[u32],
+    ) -> Result<String, JsError> {
+        let files = split_files(&uris, beside, lengths)?;
         let import::Import {
             mesh,
             primitives,
             skipped,
             turned_outward,
-        } = import::load(bytes)?;
+        } = import::load_with(bytes, &files)?;
         let center = mesh.bounds().center();
         let centred = mesh.positions().iter().map(|p| *p - center).collect();
         let mesh = Mesh::new(centred, mesh.indices().to_vec())?;

@@ -5,8 +5,19 @@
 import { type Box, clearSpot, type Edit } from '../edit/operations';
 import type { Runtime } from '../runtime/runtime';
 import type { ModelTiming } from '../session/hook';
-import { boxOf, nameLabel, objectName, placeModel, uniqueMeshName, type ModelOptions } from '../session/models';
-import { fetchModel, fetchModels, type PendingModel } from '../session/scene-source';
+import {
+  amongFiles,
+  boxOf,
+  type FindBeside,
+  isPartOfModel,
+  nameLabel,
+  objectName,
+  placeModel,
+  uniqueMeshName,
+  withFilesBeside,
+  type ModelOptions,
+} from '../session/models';
+import { besideAddress, fetchModel, fetchModels, type PendingModel } from '../session/scene-source';
 import type { Messages, Progress } from '../ui/messages';
 import type { LinkedModels } from './session';
 import { counted, reasonOf, safeDecode } from '../engine/reason';
@@ -54,7 +65,7 @@ export class Intake implements LinkedModels {
     picker.addEventListener('change', () => {
       const files = [...(picker.files ?? [])];
       picker.value = '';
-      for (const file of files) void this.add(file, file.name);
+      this.addFiles(files);
     });
     root.addEventListener('dragover', (e) => {
       e.preventDefault();
@@ -64,19 +75,33 @@ export class Intake implements LinkedModels {
     root.addEventListener('drop', (e) => {
       e.preventDefault();
       root.classList.remove('dropping');
-      for (const file of e.dataTransfer?.files ?? []) void this.add(file, file.name);
+      this.addFiles([...(e.dataTransfer?.files ?? [])]);
     });
+  }
+
+  /** Files picked or dropped together: each model among them is added, its buffers and textures
+   * found among the others (a .gltf and its .bin); a model's part that came alone is named. */
+  addFiles(files: File[]): void {
+    const models = files.filter((f) => !isPartOfModel(f.name));
+    if (models.length === 0) {
+      const names = files.map((f) => nameLabel(f.name)).join(', ');
+      const them = files.length === 1 ? 'it' : 'them';
+      this.messages.error(`${names}: the data or textures of a .gltf model, not models: pick or drop ${them} together with the .gltf.`);
+      return;
+    }
+    const find = amongFiles(files);
+    for (const file of models) void this.add(file, file.name, null, find);
   }
 
   /** Adds a .glb or .gltf file to the scene as an object, after any picked before it (none is
    * dropped); on any failure the scene is kept. Resolves when this one is in, or refused. */
-  add(file: Blob, fileName: string, url: string | null = null): Promise<void> {
-    const next = this.queue.then(() => this.bringIn(file, fileName, url));
+  add(file: Blob, fileName: string, url: string | null = null, find: FindBeside = amongFiles([])): Promise<void> {
+    const next = this.queue.then(() => this.bringIn(file, fileName, url, find));
     this.queue = next;
     return next;
   }
 
-  private async bringIn(file: Blob, fileName: string, url: string | null): Promise<void> {
+  private async bringIn(file: Blob, fileName: string, url: string | null, find: FindBeside): Promise<void> {
     const running = this.runtime.scene();
     if (!running) {
       this.messages.error(`${nameLabel(fileName)} could not be added: no scene is running yet.`);
@@ -92,7 +117,8 @@ export class Intake implements LinkedModels {
     try {
       this.progress.update('model', `Reading ${display}`, 0);
       const start = performance.now();
-      const summary = await this.runtime.import(meshName, file, url);
+      const files = await withFilesBeside(this.runtime, file, find);
+      const summary = await this.runtime.import(meshName, files, url);
       const imported = performance.now();
       const { maxExtent } = await this.runtime.engine.limits();
       const target = this.runtime.groundUnderTarget();
@@ -158,7 +184,13 @@ export class Intake implements LinkedModels {
     } finally {
       this.progress.done(url);
     }
-    await this.add(model, name, url);
+    const { maxImportBytes } = await this.runtime.engine.limits();
+    const find = besideAddress(this.runtime, url, location.href, maxImportBytes, fetching.signal, {
+      progress: (address, fraction, bytes) =>
+        this.progress.update(address, fetchingLabel(nameLabel(address), fraction, bytes), fraction, () => fetching.abort()),
+      done: (address) => this.progress.done(address),
+    });
+    await this.add(model, name, url, find);
   }
 
   stop(): void {

@@ -6,6 +6,7 @@ import {
   type EngineInfo,
   type ImportSummary,
   type Limits,
+  type ModelFiles,
   type Question,
   type Request,
   type Response,
@@ -98,7 +99,7 @@ export class EngineClient {
   private gotLimits!: (limits: Limits) => void;
   /** Every model imported, with the address it came from (null: a file), so that a replaced
    * worker can be given them again and a link's model is not fetched twice. */
-  private imported = new Map<string, { file: Blob; url: string | null }>();
+  private imported = new Map<string, { model: ModelFiles; url: string | null }>();
 
   constructor(private readonly events: EngineEvents) {
     this.limitsKnown = new Promise((resolve) => (this.gotLimits = resolve));
@@ -201,7 +202,7 @@ export class EngineClient {
     this.spawn();
     const scene = this.lastGood;
     // A model the fresh worker refuses now is left out of the scene, which still comes back.
-    const models = [...this.imported].map(([name, { file }]) => this.send({ kind: 'import', name, file }));
+    const models = [...this.imported].map(([name, { model }]) => this.send({ kind: 'import', name, model }));
     if (scene === null) return;
     Promise.allSettled(models)
       .then(() => this.load(scene, true))
@@ -272,10 +273,16 @@ export class EngineClient {
   }
 
   /** Imports a glTF file under `name`; rejects with the importer's message. */
-  async import(name: string, file: Blob, url: string | null): Promise<ImportSummary> {
-    const reply = await this.send({ kind: 'import', name, file });
-    this.imported.set(name, { file, url });
+  async import(name: string, model: ModelFiles, url: string | null): Promise<ImportSummary> {
+    const reply = await this.send({ kind: 'import', name, model });
+    this.imported.set(name, { model, url });
     return (reply as Extract<Response, { kind: 'imported' }>).summary;
+  }
+
+  /** The URIs of the files a glTF's buffers are in; rejects with the importer's message. */
+  async filesBeside(file: Blob): Promise<string[]> {
+    const reply = await this.send({ kind: 'filesBeside', file });
+    return (reply as Extract<Response, { kind: 'filesBeside' }>).uris;
   }
 
   /** Lets go of every imported model except those named in `keep` (the scenes the page can

@@ -48,9 +48,12 @@ export type Request =
   | { kind: 'leaves'; id: number }
   /** The named scenes of the preset menu, the first being the default (the cloud demo). */
   | { kind: 'presets'; id: number }
-  /** Import a glTF file and hold the mesh under `name` for objects that name it. The file is
+  /** The URIs of the files a glTF's buffers are in (`filesBeside` in the core), for the page to
+   * find before it imports the model. */
+  | { kind: 'filesBeside'; id: number; file: Blob }
+  /** Import a glTF file and hold the mesh under `name` for objects that name it. The files are
    * read here, off the page's thread. */
-  | { kind: 'import'; id: number; name: string; file: Blob }
+  | { kind: 'import'; id: number; name: string; model: ModelFiles }
   /** Let go of the meshes held under `names`: no scene the page can return to names them. */
   | { kind: 'forget'; id: number; names: string[] }
   /** Explain the forces at a world point, or on a moving object, or the trees' memory. */
@@ -81,6 +84,12 @@ export interface ObjectData {
   /** The mesh, in the body's frame; null when this build's mesh was sent before. */
   positions: Float32Array | null;
   indices: Uint32Array | null;
+}
+
+/** A model's file, and the files its buffers are in, each under the URI the model gives it. */
+export interface ModelFiles {
+  file: Blob;
+  beside: [string, Blob][];
 }
 
 /** What an import brought in. */
@@ -128,6 +137,7 @@ export type Response =
   | { kind: 'leaves'; id: number; leaves: Float32Array | null }
   | { kind: 'presets'; id: number; presets: [string, Scene][] }
   | { kind: 'imported'; id: number; summary: ImportSummary }
+  | { kind: 'filesBeside'; id: number; uris: string[] }
   /** The meshes the worker still holds, after a `forget`. */
   | { kind: 'forgotten'; id: number; models: number }
   | { kind: 'explained'; id: number; answer: Answers[keyof Answers] }

@@ -264,15 +264,18 @@ async function handle(request: Request): Promise<void> {
     scope.postMessage({ kind: 'presets', id: request.id, presets: JSON.parse(wasm.scenePresets()) as [string, Scene][] });
     return;
   }
+  if (request.kind === 'filesBeside') {
+    const bytes = await modelBytes([request.file]);
+    scope.postMessage({ kind: 'filesBeside', id: request.id, uris: JSON.parse(wasm.filesBeside(bytes)) as string[] });
+    return;
+  }
   if (request.kind === 'import') {
-    // The importer refuses more, but only after the bytes are in WASM memory: refuse first.
-    if (request.file.size > limits.maxImportBytes) {
-      throw new Error(
-        `the model is too large: ${(request.file.size / 2 ** 20).toFixed(0)} MiB, more than the limit of ${limits.maxImportBytes / 2 ** 20} MiB`,
-      );
-    }
-    const bytes = new Uint8Array(await request.file.arrayBuffer());
-    const summary = JSON.parse(library.importModel(request.name, bytes)) as ImportSummary;
+    const { file, beside } = request.model;
+    const bytes = await modelBytes([file, ...beside.map(([, b]) => b)]);
+    const own = bytes.subarray(0, file.size);
+    const uris = beside.map(([uri]) => uri);
+    const lengths = Uint32Array.from(beside, ([, b]) => b.size);
+    const summary = JSON.parse(library.importModel(request.name, own, uris, bytes.subarray(file.size), lengths)) as ImportSummary;
     scope.postMessage({ kind: 'imported', id: request.id, summary });
     return;
   }
@@ -294,6 +297,24 @@ async function handle(request: Request): Promise<void> {
   } else {
     scope.postMessage({ kind: 'stats', id: request.id, stats: stats(engine) });
   }
+}
+
+/** The bytes of a model's files, one after another. The importer refuses more than its limit,
+ * but only after the bytes are in WASM memory: refuse first. */
+async function modelBytes(files: Blob[]): Promise<Uint8Array> {
+  const size = files.reduce((sum, f) => sum + f.size, 0);
+  if (size > limits.maxImportBytes) {
+    const mib = (bytes: number) => (bytes / 2 ** 20).toFixed(0);
+    const what = files.length > 1 ? 'the model and its files' : 'the model';
+    throw new Error(`${what} too large: ${mib(size)} MiB, more than the limit of ${mib(limits.maxImportBytes)} MiB`);
+  }
+  const bytes = new Uint8Array(size);
+  let at = 0;
+  for (const file of files) {
+    bytes.set(new Uint8Array(await file.arrayBuffer()), at);
+    at += file.size;
+  }
+  return bytes;
 }
 
 function explain(e: Engine, q: Question): Answers[keyof Answers] {

@@ -3,7 +3,7 @@
 // wrap one. State flows one way: a Scene goes to the engine; what comes back is drawn.
 import * as THREE from 'three';
 import { EngineClient, type Loaded, type Stepped } from '../engine/client';
-import type { Answers, EngineInfo, ImportSummary, Question } from '../engine/protocol';
+import type { Answers, EngineInfo, ImportSummary, ModelFiles, Question } from '../engine/protocol';
 import type { Camera, Scene, Stats } from '../engine/schema';
 import { FieldView } from '../view3d/fields';
 import { ObjectsView } from '../view3d/objects';
@@ -461,8 +461,8 @@ export class Runtime {
 
   /** Imports a glTF file under `name`, for an object of a scene to name; `url` is where it
    * came from (null: a file). */
-  import(name: string, file: Blob, url: string | null): Promise<ImportSummary> {
-    return this.engine.import(name, file, url);
+  import(name: string, model: ModelFiles, url: string | null): Promise<ImportSummary> {
+    return this.engine.import(name, model, url);
   }
 
   /** The terrain's surface under the point the camera orbits. */

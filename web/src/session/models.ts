@@ -2,8 +2,10 @@
 // camera looks, scaled to a sensible size, with a field of its own. Its triangles stay in the
 // engine (an imported mesh cannot ride in a scene's JSON); the scene names it, with the address
 // it came from when it came from one, so that a link can fetch it again.
-import type { ImportSummary } from '../engine/protocol';
+import type { ImportSummary, ModelFiles } from '../engine/protocol';
+import { safeDecode } from '../engine/reason';
 import type { ObjectSpec, Scene } from '../engine/schema';
+import type { Runtime } from '../runtime/runtime';
 
 export interface ModelOptions {
   /** A moving object is pushed by the fields and the other objects; an obstacle only pushes. */
@@ -123,4 +125,36 @@ export function placeModel(
 export function boxOf(object: ObjectSpec, summary: ImportSummary): { min: [number, number, number]; max: [number, number, number] } {
   const at = (corner: [number, number, number]) => corner.map((c, k) => object.position[k] + object.scale * c) as [number, number, number];
   return { min: at(summary.min), max: at(summary.max) };
+}
+
+/** Finds the file a model's buffer is in by the URI the model gives it: null when it is not
+ * there (the import then names it); rejects with why it could not be had. */
+export type FindBeside = (uri: string) => Promise<Blob | null>;
+
+/** A model's file with the files its buffers are in (a .gltf's .bin), each found by `find`. */
+export async function withFilesBeside(runtime: Runtime, file: Blob, find: FindBeside): Promise<ModelFiles> {
+  // A file the core cannot read names none; its import then says why.
+  const uris = await runtime.engine.filesBeside(file).catch(() => [] as string[]);
+  const beside: [string, Blob][] = [];
+  for (const uri of uris) {
+    const found = await find(uri);
+    if (found !== null) beside.push([uri, found]);
+  }
+  return { file, beside };
+}
+
+/** The files a .gltf keeps beside it, its buffers and textures: picked or dropped with one, they
+ * are its parts, not models of their own. */
+export function isPartOfModel(fileName: string): boolean {
+  return /\.(bin|png|jpe?g|webp|ktx2|basis|dds)$/i.test(fileName);
+}
+
+/** Finds a buffer's file among `files` picked or dropped with the model, by the last part of its
+ * URI, decoded (`parts/wing%20one.bin` is `wing one.bin`); a name in another case will do. */
+export function amongFiles(files: readonly File[]): FindBeside {
+  return async (uri) => {
+    const name = safeDecode(uri.split(/[?#]/)[0].split('/').pop() ?? '');
+    const lower = name.toLowerCase();
+    return files.find((f) => f.name === name) ?? files.find((f) => f.name.toLowerCase() === lower) ?? null;
+  };
 }

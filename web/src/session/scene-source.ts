@@ -8,7 +8,7 @@ import { NOT_FETCHED } from '../engine/protocol';
 import type { ObjectSpec, Scene } from '../engine/schema';
 import type { Runtime } from '../runtime/runtime';
 import { decodeFragment } from '../share/link';
-import { uniqueMeshName } from './models';
+import { type FindBeside, nameLabel, uniqueMeshName, withFilesBeside } from './models';
 import { reasonOf } from '../engine/reason';
 
 /** A scene may fetch this many models; the others are left out, with a message. */
@@ -152,6 +152,36 @@ export async function openSceneText(runtime: Runtime, text: string): Promise<Ope
   return { ...opened, scene: runtime.scene() ?? opened.scene, notes: [...dropped, ...opened.notes] };
 }
 
+/** How a fetch beside a model goes: its progress (null fraction: the size is unknown), and
+ * `done` when it is over either way. */
+export interface FetchEvents {
+  progress(address: string, fraction: number | null, bytes: number): void;
+  done(address: string): void;
+}
+
+/** Finds a buffer's file at its URI beside `modelUrl` (itself relative to `base`), checked by the
+ * rule a scene's address is held to, fetched as the model was. */
+export function besideAddress(
+  runtime: Runtime,
+  modelUrl: string,
+  base: string,
+  maxBytes: number,
+  signal: AbortSignal,
+  events?: FetchEvents,
+): FindBeside {
+  return async (uri) => {
+    const address = new URL(uri, new URL(modelUrl, base)).href;
+    try {
+      await runtime.engine.checkUrl(address);
+      return await fetchModel(address, maxBytes, signal, (fraction, bytes) => events?.progress(address, fraction, bytes));
+    } catch (error) {
+      throw new Error(`its file ${nameLabel(uri)} could not be fetched: ${reasonOf(error)}`);
+    } finally {
+      events?.done(address);
+    }
+  };
+}
+
 /** What `fetchModels` tells its caller as each model comes in or does not. */
 export interface ModelEvents {
   /** A fetch's progress (null fraction: the size is unknown), with its cancel; `done` when it
@@ -187,9 +217,10 @@ export async function fetchModels(
         (fraction, bytes) => events.progress?.(model, fraction, bytes, () => one.abort()),
         base,
       );
+      const files = await withFilesBeside(runtime, file, besideAddress(runtime, model.url, base, maxImportBytes, one.signal));
       events.done?.(model);
       if (signal.aborted) return;
-      await runtime.import(model.name, file, model.url);
+      await runtime.import(model.name, files, model.url);
       await events.arrived(model);
     } catch (error) {
       events.done?.(model);

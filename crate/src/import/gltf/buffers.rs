@@ -1,4 +1,5 @@
-//! The buffers' bytes: a GLB's BIN chunk or data URIs (base64), cut to their declared lengths.
+//! The buffers' bytes: a GLB's BIN chunk, data URIs (base64) or files beside the model, cut to
+//! their declared lengths.
 
 use super::range;
 use crate::import::ImportError;
@@ -6,10 +7,12 @@ use ::gltf::json::Root;
 use std::borrow::Cow;
 
 /// Each buffer's bytes, cut to its declared `byteLength` (a GLB's BIN chunk may carry up to three
-/// bytes of padding past it). Buffer 0 of a GLB without a `uri` is the BIN chunk.
+/// bytes of padding past it). Buffer 0 of a GLB without a `uri` is the BIN chunk; a `uri` that
+/// is not a `data:` one names a file in `beside`.
 pub(super) fn resolve_buffers<'a>(
     root: &Root,
     bin: Option<&'a [u8]>,
+    beside: &[(&str, &'a [u8])],
 ) -> Result<Vec<Cow<'a, [u8]>>, ImportError> {
     let mut buffers = Vec::with_capacity(root.buffers.len());
     for (index, buffer) in root.buffers.iter().enumerate() {
@@ -21,21 +24,26 @@ pub(super) fn resolve_buffers<'a>(
                     why: "has no uri, and no GLB binary chunk stands for it".into(),
                 });
             }
-            (Some(uri), _) => Cow::Owned(
-                data_uri(uri)
-                    .ok_or_else(|| ImportError::MissingBuffer {
-                        buffer: index,
-                        why: format!(
-                            "is stored in a separate file, '{}': buffers must be embedded \
-                             (export a .glb, or a .gltf with embedded buffers)",
-                            shorten(uri)
-                        ),
-                    })?
-                    .map_err(|e| ImportError::MissingBuffer {
-                        buffer: index,
-                        why: format!("cannot be read: {e}"),
-                    })?,
-            ),
+            (Some(uri), _) => match data_uri(uri) {
+                Some(decoded) => Cow::Owned(decoded.map_err(|e| ImportError::MissingBuffer {
+                    buffer: index,
+                    why: format!("cannot be read: {e}"),
+                })?),
+                None => Cow::Borrowed(
+                    beside
+                        .iter()
+                        .find(|(name, _)| name == uri)
+                        .map(|(_, bytes)| *bytes)
+                        .ok_or_else(|| ImportError::MissingBuffer {
+                            buffer: index,
+                            why: format!(
+                                "is in a separate file, '{}', that did not come with the model: \
+                                 pick or drop both files at once (or export a .glb)",
+                                shorten(uri)
+                            ),
+                        })?,
+                ),
+            },
         };
         let declared = buffer.byte_length.0;
         if (data.len() as u64) < declared {
@@ -56,11 +64,21 @@ pub(super) fn resolve_buffers<'a>(
     Ok(buffers)
 }
 
+/// The URIs of the buffers that are files beside the model, each once, in the model's order.
+pub(super) fn external_uris(root: &Root) -> Vec<String> {
+    let mut uris: Vec<String> = Vec::new();
+    for uri in root.buffers.iter().filter_map(|b| b.uri.as_deref()) {
+        if !is_data(uri) && !uris.iter().any(|u| u == uri) {
+            uris.push(uri.to_owned());
+        }
+    }
+    uris
+}
+
 /// The bytes of a `data:` URI, `None` for any other URI (a file beside the model). glTF writers
 /// embed buffers as `data:application/octet-stream;base64,...` (or `application/gltf-buffer`).
 fn data_uri(uri: &str) -> Option<Result<Vec<u8>, &'static str>> {
-    let scheme = uri.get(..5)?;
-    if !scheme.eq_ignore_ascii_case("data:") {
+    if !is_data(uri) {
         return None;
     }
     let rest = uri.get(5..)?;
@@ -70,6 +88,11 @@ fn data_uri(uri: &str) -> Option<Result<Vec<u8>, &'static str>> {
         }
         _ => Err("its data: URI is not base64 encoded"),
     })
+}
+
+fn is_data(uri: &str) -> bool {
+    uri.get(..5)
+        .is_some_and(|scheme| scheme.eq_ignore_ascii_case("data:"))
 }
 
 /// Standard base64 (RFC 4648, the URL-safe letters accepted too), padding optional.

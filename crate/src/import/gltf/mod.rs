@@ -1,4 +1,5 @@
-//! glTF 2.0, binary (`.glb`) or JSON (`.gltf`) with embedded buffers, to one world-space mesh.
+//! glTF 2.0, binary (`.glb`) or JSON (`.gltf`), its buffers embedded or in files beside it, to one
+//! world-space mesh.
 //!
 //! Only the `gltf` crate's JSON schema types are used, not its loader: in 1.4 its validation
 //! indexes the accessors with the POSITION number from the file, its GLB reader subtracts the
@@ -18,7 +19,7 @@ use super::{Import, ImportError};
 
 use accessors::Context;
 use assembly::{assemble, plan_meshes};
-use buffers::resolve_buffers;
+use buffers::{external_uris, resolve_buffers};
 use container::{first_byte, parse_json, split_glb, starts_like_json};
 use extensions::{COMPRESSION, check_extensions};
 use nodes::instances;
@@ -33,6 +34,46 @@ pub(super) use extensions::is_compression;
 /// is nobody's child. Primitives that are not triangle lists are left out and listed in
 /// `skipped`.
 pub fn load(bytes: &[u8]) -> Result<Import, ImportError> {
+    load_with(bytes, &[])
+}
+
+/// As `load`, with the files the model's buffers name (`files_beside`) in `beside`, each under
+/// its URI as the model writes it; a buffer in a file that is not there is refused with its name.
+pub fn load_with(bytes: &[u8], beside: &[(&str, &[u8])]) -> Result<Import, ImportError> {
+    let beside_bytes: usize = beside.iter().map(|(_, b)| b.len()).sum();
+    if bytes.len().saturating_add(beside_bytes) > MAX_INPUT_BYTES {
+        return Err(too_large(
+            "bytes in the model and its files",
+            bytes.len() as u64 + beside_bytes as u64,
+            MAX_INPUT_BYTES as u64,
+        ));
+    }
+    let (root, bin) = read_root(bytes)?;
+    let mut notes = Notes::default();
+    let quantized = check_extensions(&root)?;
+    let buffers = resolve_buffers(&root, bin, beside)?;
+    let context = Context {
+        root: &root,
+        buffers: &buffers,
+        quantized,
+        compression_used: root
+            .extensions_used
+            .iter()
+            .find(|e| COMPRESSION.contains(&e.as_str())),
+    };
+    let instances = instances(&root)?;
+    let plans = plan_meshes(&context, &instances, &mut notes)?;
+    assemble(&instances, &plans, notes)
+}
+
+/// The URIs, as the model writes them, of the files beside it that its buffers are in (none for
+/// a `.glb` or a `.gltf` whose buffers are embedded), for the caller to find before `load`.
+pub fn files_beside(bytes: &[u8]) -> Result<Vec<String>, ImportError> {
+    Ok(external_uris(&read_root(bytes)?.0))
+}
+
+/// The glTF's JSON, parsed, and a GLB's binary chunk.
+fn read_root(bytes: &[u8]) -> Result<(::gltf::json::Root, Option<&[u8]>), ImportError> {
     if bytes.is_empty() {
         return Err(ImportError::Empty);
     }
@@ -57,22 +98,7 @@ pub fn load(bytes: &[u8]) -> Result<Import, ImportError> {
             "expected a binary .glb or a .gltf (JSON) file".into(),
         ));
     };
-    let root = parse_json(json)?;
-    let mut notes = Notes::default();
-    let quantized = check_extensions(&root)?;
-    let buffers = resolve_buffers(&root, bin)?;
-    let context = Context {
-        root: &root,
-        buffers: &buffers,
-        quantized,
-        compression_used: root
-            .extensions_used
-            .iter()
-            .find(|e| COMPRESSION.contains(&e.as_str())),
-    };
-    let instances = instances(&root)?;
-    let plans = plan_meshes(&context, &instances, &mut notes)?;
-    assemble(&instances, &plans, notes)
+    Ok((parse_json(json)?, bin))
 }
 
 /// What did not make it into the mesh, kept short enough to show.
