@@ -535,3 +535,59 @@ test('the keyboard orbits and zooms the camera', async ({ page }) => {
   await page.keyboard.press('-');
   await expect.poll(async () => distance(await camera())).toBeGreaterThan(before * 1.05);
 });
+
+test('a model and an emitter are placed and turned by keyboard alone, exactly, undone by Ctrl+Z, and a place out of range is refused', async ({
+  page,
+}) => {
+  await open(page);
+  await page.locator('input[type=file]').setInputFiles('tests/fixtures/box.glb');
+  await expectMessage(page, /Added box\.glb/);
+  const menu = page.getByLabel('Selected', { exact: true });
+  await menu.focus();
+  // The menu's items: the scene's two fields, its emitter, then the model.
+  for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowDown');
+  await expect(menu).toHaveValue('box.glb (object 1)');
+  const type = async (label: string, value: string) => {
+    const field = page.getByRole('textbox', { name: label }).or(page.getByRole('spinbutton', { name: label }));
+    await field.focus();
+    await page.keyboard.press('ControlOrMeta+A');
+    await page.keyboard.type(value);
+    await page.keyboard.press('Enter');
+  };
+  const before = (await page.evaluate(() => window.octofield.scene()))!.objects[0];
+  await type('Position x', '-20');
+  await expect
+    .poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].position)
+    .toEqual([-20, before.position[1], before.position[2]]);
+  await type('Position up', '31.5');
+  await type('Position z', '7');
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].position).toEqual([-20, 31.5, 7]);
+  // A quarter turn about up, counter-clockwise seen from above: (0, sin 45°, 0, cos 45°).
+  await type('Heading (degrees)', '90');
+  await expect
+    .poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].rotation.map((c) => Number(c.toFixed(4))))
+    .toEqual([0, 0.7071, 0, 0.7071]);
+  // The view draws the model where the numbers put it.
+  await expect
+    .poll(async () => (await page.evaluate(() => window.octofield.view().objects[0].position)).map((c) => Math.round(c)))
+    .toEqual([-20, 32, 7]);
+  // Undone from the field, the heading goes back, then the place.
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('ControlOrMeta+Z');
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].rotation).toEqual(before.rotation);
+  // Out of the scene's range: refused, and the field shows the place it keeps.
+  await type('Position x', '1e9');
+  await expectMessage(page, /objects\[0\]\.position.*100000/);
+  await expect(page.getByRole('textbox', { name: 'Position x' })).toHaveValue('-20');
+  // The emitter: its ball's centre.
+  await menu.focus();
+  await page.keyboard.press('ArrowUp');
+  await expect(menu).toHaveValue(/^Emitter 1/);
+  await type('Position up', '40');
+  await expect
+    .poll(async () => {
+      const shape = (await page.evaluate(() => window.octofield.scene()))!.emitters[0].shape;
+      return shape.kind === 'ball' ? shape.center[1] : null;
+    })
+    .toBe(40);
+});

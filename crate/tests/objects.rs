@@ -107,6 +107,54 @@ fn two_airplanes_on_a_head_on_course_pass_without_touching() {
 }
 
 #[test]
+fn a_body_that_starts_to_fall_in_the_cloud_turns_at_half_a_turn_a_second_and_its_steps_stay_quick() {
+    // A finely tessellated box (30,000 triangles) let go in the cloud, as the app adds a moving
+    // model at its finest tessellation: it starts to fall, and to face its way down. Snapped
+    // round in one substep, its frame swept every particle about it through its 30,000
+    // triangles, and the step took 17 s here.
+    let mut scene = Scene::default();
+    let EmitterShape::Ball { center, .. } = scene.emitters[0].shape else {
+        panic!("the cloud demo's emitter is a ball");
+    };
+    scene.objects.push(ObjectSpec {
+        name: "Falling box".into(),
+        mesh: MeshSource::Builtin { model: Model::Box },
+        moving: true,
+        position: center,
+        rotation: Quat::IDENTITY,
+        scale: 12.0,
+        velocity: Vec3::ZERO,
+        thrust: 0.0,
+        tree: TreeParams {
+            max_per_leaf: 4,
+            max_depth: 7,
+            dead_space: 10.2,
+            strength: 4.0,
+            ..TreeParams::default()
+        },
+        tessellate: Some(0.24),
+    });
+    let mut world = World::from_scene(&scene).unwrap();
+    let h = scene.step.dt / scene.step.substeps as f32;
+    let (mut turned, mut slowest) = (0.0f32, 0.0f64);
+    for _ in 0..120 {
+        let start = std::time::Instant::now();
+        world.step_watched(&mut |world, substep| {
+            let (before, now) = (substep.poses_before[1].rotation, world.bodies()[0].orientation);
+            // Within the rounding of `angle_between` (an arccosine).
+            let angle = before.angle_between(now);
+            assert!(angle <= std::f32::consts::PI * h * 1.01, "turned {angle} rad in {h} s");
+            turned += angle;
+        });
+        slowest = slowest.max(start.elapsed().as_secs_f64());
+    }
+    // It did turn: it fell, nose down, a quarter of a turn from where it started.
+    assert!(turned > 1.0, "turned {turned} rad in all");
+    // 2 ms a step here, against 17 s: a bound far above the one and far below the other.
+    assert!(slowest < 1.0, "the slowest step took {slowest} s");
+}
+
+#[test]
 fn the_cloud_flows_around_a_static_obstacle() {
     let mut scene = Scene::default();
     scene.emitters[0].count = 1500;

@@ -188,9 +188,10 @@ impl Body {
         );
     }
 
-    /// Turns the body to face its velocity, banked into turns. As the paper says of its
-    /// airplane, "orientation of the airplane is not determined by the collision avoidance
-    /// scheme, but is handled outside of that subsystem": nothing here changes the motion.
+    /// Turns the body towards facing its velocity, banked into turns, by at most `MAX_TURN` a
+    /// second. As the paper says of its airplane, "orientation of the airplane is not determined
+    /// by the collision avoidance scheme, but is handled outside of that subsystem": nothing
+    /// here changes the motion.
     pub(crate) fn orient(&mut self, acceleration: Vec3, dt: f32) {
         let speed = self.velocity.length();
         if speed < 0.5 {
@@ -205,14 +206,22 @@ impl Body {
         let sideways = acceleration.dot(left);
         let target = -(sideways / 9.8).atan().clamp(-1.0, 1.0);
         self.bank += (target - self.bank) * (1.0 - (-dt / BANK_EASING).exp());
-        self.orientation = Quat::from_rotation_y(yaw)
+        let facing = Quat::from_rotation_y(yaw)
             * Quat::from_rotation_z(pitch)
             * Quat::from_rotation_x(self.bank);
+        self.orientation = self.orientation.rotate_towards(facing, MAX_TURN * dt);
     }
 }
 
 /// The most hit-test samples a body takes.
 const MAX_SAMPLES: usize = 4096;
+
+/// The fastest a body turns, in radians a second: half a turn. Snapped round at once, a body
+/// that starts to fall (or whose course passes straight up) swung its frame through the particles
+/// about it, and the guard checks each particle's move in that frame along a straight line: for
+/// one 40 units off, a chord of 80 through the body, every surface leaf under it tested (a
+/// 30,000-triangle box took 17 s over one step).
+const MAX_TURN: f32 = std::f32::consts::PI;
 
 /// Seconds over which the bank follows the turn.
 const BANK_EASING: f32 = 0.5;

@@ -179,6 +179,62 @@ export function setScale(scene: Scene, index: number, scale: number): Scene {
   return { ...scene, objects };
 }
 
+/** Where an item is: a field's box's middle, a ball's centre, an object's position; null for a
+ * field that acts everywhere (or an emitter of no ball), which is nowhere in particular. */
+export function whereIs(scene: Scene, s: Selection): V3 | null {
+  if (s.kind === 'field') {
+    const region = scene.fields[s.index].region;
+    return region && ([0, 1, 2].map((a) => (region.min[a] + region.max[a]) / 2) as V3);
+  }
+  if (s.kind === 'emitter') {
+    const shape = scene.emitters[s.index].shape;
+    return shape.kind === 'ball' ? shape.center : null;
+  }
+  return scene.objects[s.index].position;
+}
+
+/** Moves an item so that it is at `at` (`whereIs`), as the gizmo's Move does: a field's box
+ * keeps its size. */
+export function moveTo(scene: Scene, s: Selection, at: V3): Scene {
+  const from = whereIs(scene, s);
+  if (from === null) return scene;
+  const by = (p: V3) => p.map((c, a) => c + at[a] - from[a]) as V3;
+  if (s.kind === 'field') {
+    const region = scene.fields[s.index].region!;
+    return setRegion(scene, s.index, by(region.min), by(region.max));
+  }
+  if (s.kind === 'emitter') {
+    const shape = scene.emitters[s.index].shape as { center: V3; radius: number };
+    return setBall(scene, s.index, at, shape.radius);
+  }
+  const objects = scene.objects.map((o, i) => (i === s.index ? { ...o, position: at } : o));
+  return { ...scene, objects };
+}
+
+/** An object's heading: the angle about the up axis, in degrees, from +x to where its own +x
+ * (an airplane's nose) points in plan, counter-clockwise seen from above. */
+export function headingOf(rotation: [number, number, number, number]): number {
+  const [x, y, z, w] = rotation;
+  // The rotated +x axis, in plan: (1 - 2(y² + z²), 2(xz - wy)) for its x and z.
+  const ax = 1 - 2 * (y * y + z * z);
+  const az = 2 * (x * z - w * y);
+  return (Math.atan2(-az, ax) * 180) / Math.PI;
+}
+
+/** Turns an object about the up axis to face `degrees` (`headingOf`), its tilt kept. */
+export function setHeading(scene: Scene, index: number, degrees: number): Scene {
+  const objects = scene.objects.map((o, i) => {
+    if (i !== index) return o;
+    const half = ((degrees - headingOf(o.rotation)) * Math.PI) / 180 / 2;
+    // (0, sin, 0, cos) about up, then the object's rotation: q = turn * rotation.
+    const [s, c] = [Math.sin(half), Math.cos(half)];
+    const [x, y, z, w] = o.rotation;
+    const rotation: [number, number, number, number] = [c * x + s * z, c * y + s * w, c * z - s * x, c * w - s * y];
+    return { ...o, rotation };
+  });
+  return { ...scene, objects };
+}
+
 /** A short, human label for an item, for the selection menu. */
 const AXES: [number, string][] = [
   [0, 'x'],

@@ -110,6 +110,18 @@ export class EditPanel {
     this.on.select(this.selection);
   }
 
+  /** The item's place as numbers, for moving it without the gizmo (by keyboard, or exactly):
+   * none for a field that acts everywhere. */
+  private position(scene: Scene, s: Selection): void {
+    const at = edit.whereIs(scene, s);
+    if (at === null) return;
+    const p = { x: at[0], up: at[1], z: at[2] };
+    const place = () => this.on.commit((latest) => edit.moveTo(latest, s, [p.x, p.up, p.z]));
+    this.details.add(p, 'x').name('Position x').onFinishChange(place);
+    this.details.add(p, 'up').name('Position up').onFinishChange(place);
+    this.details.add(p, 'z').name('Position z').onFinishChange(place);
+  }
+
   private render(): void {
     const scene = this.scene;
     if (!scene) return;
@@ -131,6 +143,7 @@ export class EditPanel {
       return;
     }
     const commit = this.on.commit;
+    this.position(scene, s);
     if (s.kind === 'field') {
       const f = scene.fields[s.index];
       const a = { x: f.acceleration[0], y: f.acceleration[1], z: f.acceleration[2], everywhere: f.region === null };
@@ -167,6 +180,11 @@ export class EditPanel {
           commit((latest) => ({ ...latest, objects: latest.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) }));
         });
       new LogSlider(this.details, 'Scale', 0.01, 100, (v) => commit((latest) => edit.setScale(latest, s.index, v)), false).set(o.scale);
+      const turn = { heading: Number(edit.headingOf(o.rotation).toFixed(1)) };
+      this.details
+        .add(turn, 'heading', -180, 180, 1)
+        .name('Heading (degrees)')
+        .onFinishChange((v: number) => commit((latest) => edit.setHeading(latest, s.index, v)));
       this.details.add({ inspect: () => this.on.inspect(s.index) }, 'inspect').name('Inspect its forces');
     }
   }
