@@ -238,7 +238,10 @@ test('a .gltf at an address brings its .bin from beside it, again when its link 
   await serve(other, false);
   const missing = await other.newPage();
   await open(missing, link.replace(/^https?:\/\/[^/]+\/[^#]*/, './?paused'));
-  await expectMessage(missing, /could not be had from shop\/cube\.gltf: its file parts\/cube\.bin could not be fetched: not found \(404 Not Found\); it is left out\./);
+  await expectMessage(
+    missing,
+    /could not be had from shop\/cube\.gltf: its file parts\/cube\.bin could not be fetched: not found \(404 Not Found\); it is left out\./,
+  );
 });
 
 test('copying the link of a scene with a model from a file tells its author the model stays behind', async ({ page, context }) => {
