@@ -122,3 +122,26 @@ test("a reader's own text size (their browser's default) sizes every page's word
   }
   expect(await violations(page)).toEqual([]);
 });
+
+test('Escape dismisses a message, on the app and on the teaching page, and leaves the focus where it was', async ({ page }) => {
+  // The app, opened with a parameter it does not read: a message says so.
+  await page.goto('./?paused&zoom=2');
+  await page.evaluate(() => window.octofield.ready);
+  const alert = page.getByRole('alert');
+  await expect(alert).toContainText('zoom');
+  const play = page.getByRole('button', { name: 'Play', exact: true });
+  await play.focus();
+  await page.keyboard.press('Escape');
+  await expect(alert).toBeHidden();
+  await expect(play).toBeFocused();
+  // The teaching page, opened with a link it cannot read.
+  await page.goto('quadtree.html#garbage%%%');
+  await page.waitForFunction(() => window.octofieldFigure !== undefined);
+  await page.evaluate(() => window.octofieldFigure.ready);
+  await expect(alert).toContainText('could not be read');
+  await page.keyboard.press('Tab');
+  const focused = await page.evaluate(() => document.activeElement?.outerHTML);
+  await page.keyboard.press('Escape');
+  await expect(alert).toBeHidden();
+  expect(await page.evaluate(() => document.activeElement?.outerHTML)).toBe(focused);
+});

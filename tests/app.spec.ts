@@ -267,6 +267,27 @@ test('Step runs a visible half second, and the timeline says so', async ({ page 
   expect((await page.evaluate(() => window.octofield.stats()))!.steps).toBe(60);
 });
 
+test('paused, the timeline shows the step the engine stopped at, not the last one whose numbers came back while it ran', async ({
+  page,
+}) => {
+  await open(page);
+  const clock = page.locator('.timeline .clock');
+  for (let round = 0; round < 3; round++) {
+    await page.getByRole('button', { name: 'Play', exact: true }).click();
+    await page.waitForTimeout(700 + 150 * round);
+    await page.getByRole('button', { name: 'Pause' }).click();
+    await page.waitForTimeout(400);
+    const shown = await clock.textContent();
+    // Asked now, the engine says where it is (no step taken): the same step.
+    const at = await page.evaluate(async () => {
+      await window.octofield.step(0);
+      return window.octofield.stats()!.steps;
+    });
+    expect(at).toBeGreaterThan(0);
+    expect(shown).toBe(`Step ${at.toLocaleString('en')} · ${(at / 60).toFixed(1)} s`);
+  }
+});
+
 test('for a reader who prefers reduced motion the app starts paused, and says so', async ({ browser }) => {
   const context = await browser.newContext({ reducedMotion: 'reduce' });
   const page = await context.newPage();

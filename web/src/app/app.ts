@@ -373,6 +373,7 @@ export class App {
           setMore(false);
           if (within) more.focus();
         } else if (this.inspecting.active) this.inspecting.setActive(false);
+        else if (this.messages.showing) this.messages.clear();
       },
       { capture: true },
     );

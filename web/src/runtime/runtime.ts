@@ -397,8 +397,18 @@ export class Runtime {
   }
 
   setPlaying(playing: boolean): void {
+    const paused = this.playing && !playing;
     this.playing = playing;
     this.owed = 0;
+    // The numbers shown came with the last step that asked for them (`STATS_EVERY_MS`): paused,
+    // they are those of the step it stopped at.
+    if (paused) void this.statsNow().catch(() => undefined);
+  }
+
+  /** The stats of the step the world is at, once the step under way is back. */
+  private async statsNow(): Promise<void> {
+    while (this.inFlight) await this.inFlight;
+    this.setStats(await this.engine.stats());
   }
 
   /** Holds the clock for a reason (or lets it go), whatever the user's play/pause says. */

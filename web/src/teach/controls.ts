@@ -1,7 +1,7 @@
 // The teaching view's controls: the paper's figures as presets, the tree's parameters, the
 // layers, the probe, edit or draw, the step-through of the build, and the link and exports.
 import type { TreeParams } from '../engine/schema';
-import { $, confirmed, message, settled, TOUCH, type FigurePage } from './figure-page';
+import { $, confirmed, dismissMessage, message, settled, TOUCH, type FigurePage } from './figure-page';
 import { defaultFocus } from './render';
 import { isPaperShape, LAYERS, LIMITS, presetState, type PresetName } from './state';
 
@@ -109,6 +109,7 @@ export function wireControls(page: FigurePage): void {
   $('#redo').addEventListener('click', () => page.redo());
   // Ctrl+Z (Cmd+Z) and Ctrl+Shift+Z or Ctrl+Y, but in a field one types in, which has its own.
   document.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && dismissMessage()) return;
     const typing = e.target instanceof HTMLInputElement && ['number', 'text'].includes(e.target.type);
     if (!(e.ctrlKey || e.metaKey) || e.altKey || typing) return;
     const key = e.key.toLowerCase();

@@ -54,6 +54,13 @@ export function confirmed(text: string): void {
   messages.done(text);
 }
 
+/** Dismisses the message shown, if one is: whether there was one. */
+export function dismissMessage(): boolean {
+  if (!messages.showing) return false;
+  messages.clear();
+  return true;
+}
+
 /** What a message about the figure as a whole (not one field) is about, for `settled`. */
 export const FIGURE = 'figure';
 

@@ -140,6 +140,12 @@ export class Messages {
     this.box.hidden = false;
   }
 
+  /** Whether a message is shown: Escape then dismisses it (the app's and the teaching page's
+   * keys). */
+  get showing(): boolean {
+    return !this.box.hidden;
+  }
+
   clear(): void {
     this.shown = [];
     this.text.replaceChildren();
