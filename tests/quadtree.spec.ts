@@ -690,6 +690,47 @@ test('the probe reads the leaf under it and draws the path of a released particl
   expect(await page.evaluate(() => (window as unknown as { writes: string[] }).writes)).toEqual([]);
 });
 
+test('a probe dragged off the figure, or pushed past its side by the keys, stays at the edge of the square, to be taken again', async ({
+  page,
+}) => {
+  await openFigure(page);
+  await page.getByLabel('Probe').check();
+  const probe = page.locator('circle.probe');
+  const figure = (await page.locator('#figure svg').boundingBox())!;
+  const grab = async () => {
+    const b = (await probe.boundingBox())!;
+    return [b.x + b.width / 2, b.y + b.height / 2];
+  };
+  const inFigure = async () => {
+    const [x, y] = await grab();
+    expect(x).toBeGreaterThanOrEqual(figure.x);
+    expect(x).toBeLessThanOrEqual(figure.x + figure.width);
+    expect(y).toBeGreaterThanOrEqual(figure.y);
+    expect(y).toBeLessThanOrEqual(figure.y + figure.height);
+    await expect(page.locator('#probe-readout')).toContainText('Leaf at depth');
+  };
+  // Far past the top-left corner, out of the figure and up to the page's edge.
+  const [x, y] = await grab();
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(2, 2, { steps: 8 });
+  await page.mouse.up();
+  await inFigure();
+  // Taken again there and brought back in.
+  const [cx, cy] = await grab();
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(figure.x + figure.width / 2, figure.y + figure.height / 2, { steps: 6 });
+  await page.mouse.up();
+  const [mx, my] = await grab();
+  expect(Math.hypot(mx - (figure.x + figure.width / 2), my - (figure.y + figure.height / 2))).toBeLessThan(4);
+  // Pushed past the right side by the keys: 40 presses of 5 % of the square.
+  await probe.focus();
+  for (let i = 0; i < 40; i++) await page.keyboard.press('Shift+ArrowRight');
+  await inFigure();
+  await expect(probe).toBeFocused();
+});
+
 type Box = { x: number; y: number; size: number };
 
 /** Whether the segment from (x1, y1) to (x2, y2) meets the closed square `b` (Liang-Barsky

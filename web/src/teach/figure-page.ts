@@ -166,6 +166,13 @@ export class FigurePage {
 
   draw(): void {
     const { model, state, view } = this;
+    // The probe stays on the square, where it finds a leaf and can be taken again: dragged or
+    // pushed past its side, or left outside a square that moved with the shape.
+    if (view.probe) {
+      const { x, y, size } = model.volume;
+      const on = (c: number, lo: number) => Math.min(lo + size * 0.999, Math.max(lo + size * 0.001, c));
+      view.probe = { x: on(view.probe.x, x), y: on(view.probe.y, y) };
+    }
     const active = document.activeElement as HTMLElement | null;
     const refocus = active?.dataset.vertex ?? active?.dataset.leaf ?? (active?.classList.contains('probe') ? 'probe' : undefined);
     this.figureBox.innerHTML = render(model, state, view);
