@@ -278,6 +278,21 @@ test('the step-through goes level by level to the finished tree', async ({ page 
   await next.click();
   await expect(page.locator('#level-text')).toHaveText('Showing the finished tree.');
   await expect(page.locator('rect.leaf')).toHaveCount(await leaves(page));
+  // The layers of leaves, ticked while stepping: the text says where they are, and the finished
+  // tree draws them.
+  await next.click();
+  await page.getByLabel('Force of each leaf (Figure 2)').check();
+  await expect(page.locator('#level-text')).toHaveText(
+    "Level 1 of 4: 1 cell split, as it held more than N = 6 segments. Each leaf's force (Figure 2) is drawn on the finished tree, once its leaves are known.",
+  );
+  await page.getByLabel('Parent rule for empty leaves (Figure 3)').check();
+  await expect(page.locator('#level-text')).toContainText(
+    "Each leaf's force (Figure 2) and the parent rule for empty leaves (Figure 3) are drawn on the finished tree",
+  );
+  await expect(page.locator('.arrows')).toHaveCount(0);
+  await page.getByRole('button', { name: 'Finished tree' }).click();
+  await expect(page.locator('#level-text')).toHaveText('Showing the finished tree.');
+  await expect(page.locator('.arrows .arrow')).toHaveCount(await leaves(page));
 });
 
 test('the link carries the whole state, and a bad link gives a message and Figure 1', async ({ page, context }) => {

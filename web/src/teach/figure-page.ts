@@ -69,6 +69,17 @@ export function settled(about: string): void {
   messages.settled(`field:${about}`);
 }
 
+/** The layers the step-through does not draw, since they are of leaves (a node under way is
+ * not one yet), in the words its text names them by. */
+const LATER_LAYERS: [Layer, string][] = [
+  ['arrows', "each leaf's force (Figure 2)"],
+  ['parent', 'the parent rule for empty leaves (Figure 3)'],
+];
+
+function capitalized(text: string): string {
+  return text.charAt(0).toUpperCase() + text.slice(1);
+}
+
 /** How many changes Undo can take back. */
 const UNDO_STEPS = 100;
 
@@ -212,15 +223,20 @@ export class FigurePage {
     // Cells left whole though they held more than N: the depth limit stopped them.
     const overfull = here.filter((n) => n.leaf && n.count > state.params.max_per_leaf).length;
     const n = `N = ${counted(state.params.max_per_leaf, 'segment')}`;
+    const later = level === null ? [] : LATER_LAYERS.filter(([layer]) => state.layers[layer]).map(([, words]) => words);
+    const drawnLater =
+      later.length === 0
+        ? ''
+        : ` ${capitalized(later.join(' and '))} ${later.length === 1 ? 'is' : 'are'} drawn on the finished tree, once its leaves are known.`;
     say(
       $('#level-text'),
-      level === null
+      (level === null
         ? 'Showing the finished tree.'
         : split > 0
           ? `Level ${level} of ${model.depth}: ${counted(split, 'cell')} split, as ${split === 1 ? 'it' : 'each'} held more than ${n}.`
           : overfull > 0
             ? `Level ${level} of ${model.depth}: no cell split, as this is the depth limit (Max depth ${state.params.max_depth}): ${counted(overfull, 'cell')} held more than ${n} and ${overfull === 1 ? 'stays a leaf' : 'stay leaves'}.`
-            : `Level ${level} of ${model.depth}: no cell split, as none held more than ${n}.`,
+            : `Level ${level} of ${model.depth}: no cell split, as none held more than ${n}.`) + drawnLater,
     );
     this.showProbe();
   }
