@@ -510,6 +510,35 @@ test('a cloud that starts beside the terrain is not over at its first step: it p
   await expect(page.getByRole('button', { name: 'Pause', exact: true })).toBeVisible();
 });
 
+test('a terrain made four times as wide is seen whole, from where the camera looked, not from inside its hills', async ({ page }) => {
+  await open(page);
+  await typeNumber(page, 'Size', '400');
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.terrain.size).toBe(400);
+  // Its four corners, on the ground, are in the view (the canvas) and in front of the camera.
+  const canvas = (await page.locator('canvas').first().boundingBox())!;
+  await expect
+    .poll(async () => {
+      const corners = await page.evaluate(() => [-200, 200].flatMap((x) => [-200, 200].map((z) => window.octofield.project([x, 0, z]))));
+      return corners.every(
+        (c) => c !== null && c[0] >= canvas.x && c[0] <= canvas.x + canvas.width && c[1] >= canvas.y && c[1] <= canvas.y + canvas.height,
+      );
+    })
+    .toBe(true);
+  // And the camera is above the hills under it.
+  const { camera } = await page.evaluate(() => window.octofield.view());
+  const [cx, , cz] = camera.position;
+  const highest = await page.evaluate(
+    ([cx, cz]) => {
+      const p = window.octofield.terrain().positions;
+      let top = Number.NEGATIVE_INFINITY;
+      for (let i = 0; i < p.length; i += 3) if (Math.hypot(p[i] - cx, p[i + 2] - cz) < 20) top = Math.max(top, p[i + 1]);
+      return top;
+    },
+    [cx, cz],
+  );
+  expect(camera.position[1]).toBeGreaterThan(highest);
+});
+
 test('a smaller or larger terrain keeps the cloud and the boxes where they were on it', async ({ page }) => {
   await open(page);
   const scene = async () => (await page.evaluate(() => window.octofield.scene()))!;

@@ -208,8 +208,11 @@ export class Session {
       const after = typeof edit === 'function' ? edit(before) : edit;
       // A control set to the value it had is no edit (a number clamped to the end of its range).
       if (!fresh && JSON.stringify(after) === JSON.stringify(before)) return;
+      // A terrain of another size is seen whole again from where the camera looks: the view
+      // of the old one showed a corner of a larger one, or looked out from inside its hills.
+      const how = camera === 'adopt' && after.terrain.size !== before.terrain.size ? 'frame' : camera;
       try {
-        await this.runtime.load(after, fresh, camera);
+        await this.runtime.load(after, fresh, how);
         this.history.push(before);
         this.afterHistory();
         this.host.messages.settled('edit', asked);
