@@ -259,3 +259,35 @@ test('clicking a particle inspects the point where it is', async ({ page }) => {
   const drawn = (await report(page))!;
   for (let a = 0; a < 3; a++) expect(drawn.at[a]).toBeCloseTo(expected.point[a], 4);
 });
+
+test('on a desktop the card keeps clear of a point clicked under it, above or below the middle', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await open(page);
+  await inspectButton(page).click();
+  const canvas = (await page.locator('canvas').first().boundingBox())!;
+  const covers = async (x: number, y: number) => {
+    const b = (await card(page).boundingBox())!;
+    return x >= b.x && x <= b.x + b.width && y >= b.y && y <= b.y + b.height;
+  };
+  // Inspecting, the card stands at the top right, its words a few lines tall. Points below it,
+  // in its column, which the card with its answer would cover (it grows to 560 px): high and
+  // low, and just above the middle.
+  const opened = (await card(page).boundingBox())!;
+  expect(opened.y + opened.height).toBeLessThan(canvas.y + 290);
+  for (const [x, y] of [
+    [canvas.x + canvas.width - 60, canvas.y + 300],
+    [canvas.x + canvas.width - 200, canvas.y + canvas.height - 80],
+    [canvas.x + canvas.width - 120, canvas.y + canvas.height * 0.45],
+  ]) {
+    await page.mouse.click(x, y);
+    await expect(card(page)).toBeVisible();
+    await expect.poll(async () => (await report(page))?.kind).toBe('point');
+    await expect.poll(() => covers(x, y), `the card covers the point clicked at ${x}, ${y}`).toBe(false);
+    await card(page).getByRole('button', { name: 'Close the inspector' }).click();
+    await expect(card(page)).toBeHidden();
+    if ((await inspectButton(page).getAttribute('aria-pressed')) !== 'true') await inspectButton(page).click();
+  }
+  // Statistics, beside it at the left, can still be opened.
+  await page.getByText(/^Statistics/).click();
+  await expect(page.locator('details.stats-panel, details:has(> summary:text-matches("^Statistics"))').first()).toHaveAttribute('open', '');
+});

@@ -126,7 +126,7 @@ export class Inspecting {
     const stage = this.runtime.stage;
     const rect = stage.renderer.domElement.getBoundingClientRect();
     const pointer = new THREE.Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
-    this.card.keepClearOf((clientY - rect.top) / rect.height);
+    this.card.keepClearOf(clientX, clientY, rect);
     stage.updateMatrices();
     const ray = new THREE.Raycaster();
     ray.setFromCamera(pointer, stage.camera);

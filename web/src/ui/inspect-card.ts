@@ -60,6 +60,9 @@ function treeText(t: TreeHere): string {
     ${why}${left} Direction ${vec(t.direction)}, magnitude <strong>${num(t.magnitude)}</strong>.</p>`;
 }
 
+/** The card's distance from the view's side on a desktop (style.css, `.inspect-card`). */
+const CARD_MARGIN_PX = 10;
+
 export class InspectCard {
   readonly element: HTMLElement;
   private readonly body: HTMLElement;
@@ -141,13 +144,22 @@ export class InspectCard {
   close(): void {
     this.element.hidden = true;
     this.clear();
+    // Opened again, it stands in its own place until a point is picked.
+    this.element.classList.remove('at-top', 'half', 'at-bottom');
   }
 
-  /** Keeps the card clear of a point picked `down` of the way down the view (0 at the top): on
-   * a phone, where the card is a sheet across the view, it goes to the top for a point in the
-   * lower half (it covered what was tapped). */
-  keepClearOf(down: number): void {
-    this.element.classList.toggle('at-top', down > 0.5);
+  /** Keeps the card clear of a point picked at (`x`, `y`) in the view's `rect` (client
+   * coordinates). On a phone, where the card is a sheet across the view, it goes to the top for
+   * a point in the lower half (it covered what was tapped); on a desktop, where it stands at the
+   * right, it takes the half of the right side away from a point under it, no taller than that. */
+  keepClearOf(x: number, y: number, rect: DOMRect): void {
+    const lower = y - rect.top > rect.height / 2;
+    this.element.classList.toggle('at-top', lower);
+    // Its width as the style sets it: the card may be hidden still, with no width laid out.
+    const width = Number.parseFloat(getComputedStyle(this.element).width) || 0;
+    const under = x > rect.right - width - CARD_MARGIN_PX;
+    this.element.classList.toggle('half', under);
+    this.element.classList.toggle('at-bottom', under && !lower);
   }
 
   /** Forgets what was shown. */
