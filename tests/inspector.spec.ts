@@ -291,3 +291,25 @@ test('on a desktop the card keeps clear of a point clicked under it, above or be
   await page.getByText(/^Statistics/).click();
   await expect(page.locator('details.stats-panel, details:has(> summary:text-matches("^Statistics"))').first()).toHaveAttribute('open', '');
 });
+
+test('Inspect pressed by keyboard takes the keyboard to the point to type, and Escape brings it back', async ({ page }) => {
+  await open(page);
+  await inspectButton(page).focus();
+  await page.keyboard.press('Enter');
+  const x = card(page).getByRole('spinbutton', { name: 'x', exact: true });
+  await expect(x).toBeFocused();
+  await page.keyboard.press('ControlOrMeta+A');
+  await page.keyboard.type('0');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('ControlOrMeta+A');
+  await page.keyboard.type('30');
+  await page.keyboard.press('Enter');
+  await expect.poll(async () => (await report(page))?.at[1]).toBeCloseTo(30, 3);
+  await page.keyboard.press('Escape');
+  await expect(card(page)).toBeHidden();
+  await expect(inspectButton(page)).toBeFocused();
+  // Clicked with the mouse, it keeps the focus: the next click goes to the view.
+  await inspectButton(page).click();
+  await expect(card(page)).toBeVisible();
+  await expect(inspectButton(page)).toBeFocused();
+});

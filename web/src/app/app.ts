@@ -312,7 +312,8 @@ export class App {
    * on a slow link the toolbar shows before this script has come. */
   private wireToolbar(): void {
     const on = (action: string, f: () => void) => this.button(action).addEventListener('click', f);
-    on('inspect', () => this.inspecting.setActive(!this.inspecting.active));
+    // A click by the keyboard (Enter, Space) has no pointer's count of presses.
+    this.button('inspect').addEventListener('click', (e) => this.inspecting.setActive(!this.inspecting.active, e.detail === 0));
     on('undo', () => void this.session.undo());
     on('redo', () => void this.session.redo());
     // A model added from a file is not in the link: its author hears so now, not only whoever

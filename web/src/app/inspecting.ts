@@ -88,8 +88,9 @@ export class Inspecting {
     return this.card.isOpen;
   }
 
-  /** Turns inspect mode on (the card, clicks inspect) or off (everything it drew cleared). */
-  setActive(on: boolean): void {
+  /** Turns inspect mode on (the card, clicks inspect) or off (everything it drew cleared);
+   * turned on from the keyboard, the keyboard goes to the card's point. */
+  setActive(on: boolean, fromKeyboard = false): void {
     this.button.setAttribute('aria-pressed', String(on));
     this.runtime.stage.renderer.domElement.classList.toggle('inspecting', on);
     if (on) {
@@ -100,6 +101,7 @@ export class Inspecting {
         this.card.offerPoint(this.runtime.pose().target);
       }
       this.card.open();
+      if (fromKeyboard) this.card.focusPoint();
     } else {
       this.asked = null;
       this.answer = null;

@@ -190,6 +190,11 @@ export class InspectCard {
   }
 
   /** Fills the typed point's fields with `p` where they are empty. */
+  /** Takes the keyboard to the point's first field (from the toolbar it was nine Tabs away). */
+  focusPoint(): void {
+    this.inputs[0]?.focus();
+  }
+
   offerPoint(p: V3): void {
     for (const [a, input] of this.inputs.entries()) if (input.value === '') input.value = String(Math.round(p[a] * 1000) / 1000);
   }
