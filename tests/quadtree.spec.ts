@@ -612,6 +612,29 @@ test("in Windows' high contrast the shape and the parent's outline keep to the s
   await page.getByRole('button', { name: 'Figure 3', exact: true }).click();
   await page.locator('[data-leaf][tabindex="0"]').first().focus();
   expect(await stroke('.parent-outline')).toBe(canvasText);
+  // Its words do not name a colour the system's may not be: the segments are drawn thick.
+  await expect(page.locator('#explain')).toContainText('drawn thick');
+  // Figure 2's arrows in the system's colours (they were dark blue on black), a surface leaf's
+  // in another.
+  await page.getByRole('button', { name: 'Figure 2', exact: true }).click();
+  const fill = (selector: string) =>
+    page
+      .locator(selector)
+      .first()
+      .evaluate((e) => getComputedStyle(e).fill);
+  expect(await fill('.arrow:not(.surface)')).toBe(canvasText);
+  expect(await fill('.arrow.surface')).not.toBe(canvasText);
+  // Figure 1's tints dimmed under the leaves' outlines.
+  await page.getByRole('button', { name: 'Figure 1', exact: true }).click();
+  expect(
+    Number(
+      await page
+        .locator('.cells .leaf[style]')
+        .first()
+        .evaluate((e) => getComputedStyle(e).fillOpacity),
+    ),
+  ).toBeLessThan(0.5);
+  await page.getByRole('button', { name: 'Figure 3', exact: true }).click();
   // The figure shown is marked by an outline of its own, not by a background alone.
   const pressed = page.getByRole('button', { name: 'Figure 3', exact: true });
   await expect(pressed).toHaveAttribute('aria-pressed', 'true');

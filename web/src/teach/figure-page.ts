@@ -19,13 +19,13 @@ const EXPLAIN: Record<PresetName, string> = {
     'quadtree of depth 4. Colour shows depth.',
   figure2:
     'Every leaf pushes along the average of the outward normals of the segments in it, made unit length. ' +
-    'The push grows with depth, and is ten times stronger in leaves that hold part of the shape (orange), ' +
+    'The push grows with depth, and is ten times stronger in leaves that hold part of the shape (orange, with a dot), ' +
     'so that approaching objects are kept off its surface (section 3). Arrow length shows the strength, ' +
     'except that the weak pushes of empty leaves (a tenth of a surface leaf’s or less) are all drawn one ' +
     'short length, so that their direction can still be seen. The probe reads any leaf’s exact strength.',
   figure3:
     'A leaf with no segments has no normals to average. It takes the direction its parent would have had: ' +
-    'the average normal of all the segments in the parent, outlined in bold, with those segments in red ' +
+    'the average normal of all the segments in the parent, outlined in bold, with those segments drawn thick (in red) ' +
     `(section 3, Figure 3). ${TOUCH ? 'Tap an empty leaf' : 'Point at an empty leaf, or tab to one,'} to see where its direction comes from.`,
 };
 

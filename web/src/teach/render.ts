@@ -37,6 +37,12 @@ export const STYLE = `
     .leaf:focus, .vertex:focus, .probe:focus { stroke: Highlight; }
     .vertex { fill: Canvas; }
     .note { fill: CanvasText; stroke: Canvas; }
+    /* The arrows were dark blue on the black the page became; a surface leaf's are marked. */
+    .arrow { stroke: CanvasText; fill: CanvasText; }
+    .arrow.surface { stroke: Highlight; fill: Highlight; }
+    .surface-mark { fill: Highlight; }
+    /* Figure 1's pale tints, dimmed, so that the leaves' outlines over them still show. */
+    .cells .leaf[style] { fill-opacity: 0.35; }
   }
 `;
 
