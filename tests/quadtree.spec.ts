@@ -728,6 +728,33 @@ test('the probe reads the leaf under it and draws the path of a released particl
   expect(await page.evaluate(() => (window as unknown as { writes: string[] }).writes)).toEqual([]);
 });
 
+test("each leaf's label says where it is and what it pushes, as the probe reads it there", async ({ page }) => {
+  await openFigure(page);
+  await page.getByLabel('Probe').check();
+  const readout = (await page.locator('#probe-readout').textContent())!;
+  const [, dx, dy, magnitude] = /direction \(([-\d.]+), ([-\d.]+)\), magnitude (\d+\.\d)/.exec(readout)!;
+  // The probe starts in the top-left corner's leaf: the leaf whose box holds its centre.
+  const probe = (await page.locator('circle.probe').boundingBox())!;
+  const [px, py] = [probe.x + probe.width / 2, probe.y + probe.height / 2];
+  const label = await page.locator('rect.leaf').evaluateAll(
+    (rects, [px, py]) => {
+      const under = rects.find((r) => {
+        const b = r.getBoundingClientRect();
+        return px >= b.left && px <= b.right && py >= b.top && py <= b.bottom;
+      })!;
+      const [x, y, w, h] = ['x', 'y', 'width', 'height'].map((a) => Number(under.getAttribute(a)));
+      // The figure's y runs up, the SVG's down: the middle's figure y is -(y + h / 2).
+      return { text: under.getAttribute('aria-label')!, middle: [x + w / 2, -(y + h / 2)] };
+    },
+    [px, py],
+  );
+  expect(label.text).toContain(`pushing with magnitude ${magnitude} along (${dx}, ${dy})`);
+  // The rectangle's corners are written to a few digits: its middle within 0.01 of the label's.
+  const [, mx, my] = /its middle at \(([-\d.]+), ([-\d.]+)\)/.exec(label.text)!;
+  expect(Math.abs(Number(mx) - label.middle[0])).toBeLessThan(0.011);
+  expect(Math.abs(Number(my) - label.middle[1])).toBeLessThan(0.011);
+});
+
 test('a probe dragged off the figure, or pushed past its side by the keys, stays at the edge of the square, to be taken again', async ({
   page,
 }) => {

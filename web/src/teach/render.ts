@@ -111,10 +111,12 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
   if (!building) {
     model.leaves.forEach((l, i) => {
       const fill = state.layers.cells ? `style="fill:${depthColor(l.depth)}"` : '';
+      // Where it is and what it pushes, as the probe says it: Figure 2's arrows in words.
+      const where = `its middle at (${(l.x + l.size / 2).toFixed(2)}, ${(l.y + l.size / 2).toFixed(2)}), pushing with magnitude ${l.magnitude.toFixed(1)} along (${l.dx.toFixed(2)}, ${l.dy.toFixed(2)})`;
       const label =
         l.count === 0
-          ? `Empty leaf at depth ${l.depth}: its direction is the average normal of its parent's ${l.averagedFrom} segments`
-          : `Leaf at depth ${l.depth} holding ${l.count} segments`;
+          ? `Empty leaf at depth ${l.depth}, ${where}: its direction is the average normal of its parent's ${l.averagedFrom} segments`
+          : `Leaf at depth ${l.depth} holding ${l.count} segments, ${where}`;
       // Focus shows an empty leaf's parent, which only Figure 3's layer draws: without it the
       // leaves are not tab stops, and the keyboard reaches the controls in a few Tabs.
       const focusable = l.count === 0 && state.layers.parent ? 'tabindex="0"' : '';
