@@ -223,12 +223,12 @@ test("a link's value cannot turn its message around or run it out of its box", a
   // A right-to-left override (which would show the rest of the message backwards) and a NUL.
   await paste(page, fragment(JSON.stringify({ ...good, terrain: { ...good.terrain, preset: '💥\u0000\u202e' } })));
   const alert = page.getByRole('alert');
-  await expect(alert).toHaveText(/`💥\\u\{0\}\\u\{202e\}`, expected one of/);
+  await expect(alert).toHaveText(/`💥\\u\{0\}\\u\{202e\}` is not one of/);
   expect(await alert.textContent()).not.toContain('\u202e');
   await alert.click();
   // A value of 50,000 characters: 60 of them, and the message in its box, on the page.
   await paste(page, fragment(JSON.stringify({ ...good, terrain: { ...good.terrain, preset: 'x'.repeat(50_000) } })));
-  await expect(alert).toHaveText(new RegExp(`\`${'x'.repeat(60)}…\`, expected one of`));
+  await expect(alert).toHaveText(new RegExp(`\`${'x'.repeat(60)}…\` is not one of`));
   const box = (await alert.boundingBox())!;
   expect(box.x).toBeGreaterThanOrEqual(0);
   expect(box.x + box.width).toBeLessThanOrEqual(page.viewportSize()!.width);

@@ -463,7 +463,8 @@ impl<'de> MapAccess<'de> for Entries<'_> {
 /// serde's message for data of the wrong shape, in words for whoever wrote the JSON: "invalid
 /// type: string \"eight\", expected u32" becomes "must be a whole number, 0 or more, not the
 /// text \"eight\"", and no Rust type name (`struct TerrainSpec`, `Vec3`) is left in it.
-/// Messages of other forms (a missing or unknown field, an unknown variant) are kept as they are.
+/// A kind that is not one ("unknown variant `spin`, expected one of `follow`, ...") becomes "`spin`
+/// is not one of `follow`, ..."; messages of other forms (a missing or unknown field) are kept.
 pub(crate) fn plain(message: &str) -> String {
     // The last: what is expected comes from the types, never from the text, where a value may
     // hold ", expected " itself.
@@ -480,11 +481,14 @@ pub(crate) fn plain(message: &str) -> String {
     } else if let Some(len) = head.strip_prefix("invalid length ") {
         format!("a list of {len}")
     } else {
-        // A name that is not one (`unknown variant`, `unknown field`), quoted as given.
-        for unknown in ["unknown variant `", "unknown field `"] {
-            if let Some(name) = head.strip_prefix(unknown).and_then(|n| n.strip_suffix('`')) {
-                return format!("{unknown}{}`, expected {rest}", clipped(name));
-            }
+        // A name that is not one, quoted as given: a kind (serde's "unknown variant") said as
+        // not one of those there are, an unknown field as such.
+        let name = |prefix: &str| head.strip_prefix(prefix)?.strip_suffix('`').map(clipped);
+        if let Some(kind) = name("unknown variant `") {
+            return format!("`{kind}` is not {rest}");
+        }
+        if let Some(field) = name("unknown field `") {
+            return format!("unknown field `{field}`, expected {rest}");
         }
         return message.to_owned();
     };
@@ -737,10 +741,7 @@ mod tests {
         ] {
             let kept: String = long.chars().take(60).collect();
             let message = plain(&format!("unknown variant `{long}`, expected `cloud`"));
-            assert_eq!(
-                message,
-                format!("unknown variant `{kept}…`, expected `cloud`")
-            );
+            assert_eq!(message, format!("`{kept}…` is not `cloud`"));
             let message = plain(&format!("invalid type: string \"{long}\", expected u32"));
             let words = "must be a whole number, 0 or more, not the text";
             assert_eq!(message, format!("{words} \"{kept}…\""));
