@@ -176,6 +176,46 @@ test('the element takes a scene link, and a bad one gives the demo and a message
   await expect.poll(async () => ((await sceneOf()) as { tree: { max_per_leaf: number } }).tree.max_per_leaf).toBe(demo.tree.max_per_leaf);
 });
 
+test("the element's scene property takes a link or a Scene, whenReady gives the scene, and an attribute it does not read is said", async ({
+  page,
+}) => {
+  const warnings: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'warning') warnings.push(m.text());
+  });
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  const element = page.locator('octofield-scene');
+  type El = { scene: Scene | string | null; whenReady(): Promise<Scene | null> };
+  const demo = await element.evaluate((e) => (e as unknown as El).whenReady());
+  expect(demo).toEqual(await element.evaluate((e) => (e as unknown as El).scene));
+  // Set to a Scene as the getter gives it (edited), then to a link, as a framework sets a property.
+  const edited = { ...demo!, tree: { ...demo!.tree, max_per_leaf: 5 } };
+  await element.evaluate((e, s) => {
+    (e as unknown as El).scene = s;
+  }, edited);
+  await expect.poll(() => element.evaluate((e) => (e as unknown as El).scene)).toEqual(edited);
+  expect(await element.getAttribute('scene')).toMatch(/^#s=/);
+  await element.evaluate(
+    (e, link) => {
+      (e as unknown as El).scene = link;
+    },
+    fragment(JSON.stringify(demo)),
+  );
+  await expect.poll(() => element.evaluate((e) => (e as unknown as El).whenReady())).toEqual(demo);
+  // A typo: its name, what it reads, in the box and in the console.
+  await page.evaluate(() => {
+    const typo = document.createElement('octofield-scene');
+    typo.setAttribute('contols', '');
+    typo.setAttribute('data-note', 'mine');
+    typo.className = 'wide';
+    document.body.append(typo);
+  });
+  const said = 'The attribute "contols" is not read: it reads scene, autoplay, controls, overlay and height.';
+  await expect(page.locator('octofield-scene').nth(1).locator('.message')).toContainText(said);
+  expect(warnings).toContain(`<octofield-scene> ${said}`);
+});
+
 test('the element\'s height is a length or a number of pixels, a height that is none is said, and autoplay="false" is off', async ({
   page,
 }) => {

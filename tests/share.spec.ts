@@ -240,7 +240,7 @@ test('a .gltf at an address brings its .bin from beside it, again when its link 
   await open(missing, link.replace(/^https?:\/\/[^/]+\/[^#]*/, './?paused'));
   await expectMessage(
     missing,
-    /could not be had from shop\/cube\.gltf: its file parts\/cube\.bin could not be fetched: not found \(404 Not Found\); it is left out\./,
+    /could not be had from shop\/cube\.gltf \(http:\/\/localhost:\d+\/shop\/cube\.gltf\): its file parts\/cube\.bin could not be fetched: not found \(404 Not Found\); it is left out\./,
   );
 });
 

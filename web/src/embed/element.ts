@@ -23,6 +23,7 @@ import { reasonOf } from '../engine/reason';
 import { Messages } from '../ui/messages';
 import { sharePageScrolling } from '../view3d/page-gestures';
 import { saysNo } from './params';
+import { encodeScene } from '../share/link';
 
 const STYLE = `
   :host { display: block; }
@@ -73,6 +74,9 @@ export class OctofieldScene extends HTMLElement {
   private models = new AbortController();
   /** What the `height` attribute was that is no height (`applyHeight`), kept across loads. */
   private heightNote: string | null = null;
+  /** Attributes it was given that it does not read (`contols`): said in its box and the console,
+   * as embed.html says of its address's. */
+  private unknownNote: string | null = null;
   /** The last height the attribute gave, which one that is none leaves the box at; and the
    * heights asked for, so that only the latest is judged once the box is laid out. */
   private goodHeight = DEFAULT_HEIGHT;
@@ -131,6 +135,8 @@ export class OctofieldScene extends HTMLElement {
     sharePageScrolling(this.runtime.stage);
     this.runtime.holdWhenUnseen(box);
     for (const name of OctofieldScene.observedAttributes) this.apply(name);
+    this.unknownNote = unknownAttributes(this);
+    if (this.unknownNote) console.warn(`<octofield-scene> ${this.unknownNote}`);
     this.ready = this.loadScene();
   }
 
@@ -251,6 +257,7 @@ export class OctofieldScene extends HTMLElement {
       runtime = this.runtime;
       this.messages!.clear();
       if (this.heightNote) this.messages!.error(this.heightNote, 'field:height');
+      if (this.unknownNote) this.messages!.error(this.unknownNote);
       this.models.abort();
       this.models = new AbortController();
       return loadLinked(runtime, this.getAttribute('scene'), (text) => left() || this.fail(text), this.models.signal);
@@ -260,16 +267,17 @@ export class OctofieldScene extends HTMLElement {
     const load = loaded.catch((error: unknown) => {
       if (!left()) throw error;
       if (!this.runtime) throw new Error('the element was taken out of the page before its scene ran');
-      return this.whenReady();
+      return this.whenReady().then(() => undefined);
     });
     // Said in the box and by the `error` event; `whenReady` hands the rejection on to whoever asks.
     load.catch(() => undefined);
     return load;
   }
 
-  /** Resolves once the scene runs; rejects if it cannot start (as the `error` event says). */
-  whenReady(): Promise<void> {
-    return this.ready ?? Promise.resolve();
+  /** Resolves with the scene once it runs (as the `ready` event's `detail`); rejects if it
+   * cannot start (as the `error` event says). */
+  whenReady(): Promise<Scene | null> {
+    return (this.ready ?? Promise.resolve()).then(() => this.scene);
   }
 
   play(): void {
@@ -293,9 +301,61 @@ export class OctofieldScene extends HTMLElement {
     return this.runtime?.scene() ?? null;
   }
 
+  /** A link (or its `#s=…` part), or a Scene as the getter gives it: the `scene` attribute, set
+   * to it (a Scene as its fragment); null takes the attribute away, for the demo. */
+  set scene(value: string | Scene | null) {
+    if (value === null) this.removeAttribute('scene');
+    else this.setAttribute('scene', typeof value === 'string' ? value : encodeScene(value));
+  }
+
   get stats(): ShownStats | null {
     return this.runtime?.stats() ?? null;
   }
+}
+
+/** Attributes every element may have, which the page uses for its own ends. */
+const GLOBAL = new Set([
+  'id',
+  'class',
+  'style',
+  'title',
+  'lang',
+  'dir',
+  'hidden',
+  'tabindex',
+  'slot',
+  'part',
+  'is',
+  'nonce',
+  'autofocus',
+  'inert',
+  'popover',
+  'draggable',
+  'translate',
+  'spellcheck',
+  'contenteditable',
+  'enterkeyhint',
+  'inputmode',
+  'accesskey',
+  'autocapitalize',
+  'exportparts',
+  'role',
+  'itemscope',
+  'itemtype',
+  'itemprop',
+  'itemid',
+  'itemref',
+]);
+
+/** What the element's attributes hold that it does not read, in words; null when nothing. */
+function unknownAttributes(element: Element): string | null {
+  const unknown = element
+    .getAttributeNames()
+    .filter((n) => !OctofieldScene.observedAttributes.includes(n) && !GLOBAL.has(n) && !/^(data-|aria-|on)/.test(n));
+  if (unknown.length === 0) return null;
+  const names = unknown.map((n) => `"${n.slice(0, 40)}"`).join(', ');
+  const reads = OctofieldScene.observedAttributes.join(', ').replace(/, (\w+)$/, ' and $1');
+  return `${unknown.length === 1 ? 'The attribute' : 'The attributes'} ${names} ${unknown.length === 1 ? 'is' : 'are'} not read: it reads ${reads}.`;
 }
 
 if (!customElements.get('octofield-scene')) customElements.define('octofield-scene', OctofieldScene);

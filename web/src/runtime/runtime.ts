@@ -14,6 +14,8 @@ import { TerrainView } from '../view3d/terrain';
 
 /** How often the running scene's stats are measured. */
 const STATS_EVERY_MS = 250;
+/** About how long the frame rate is averaged over. */
+const FPS_MS = 500;
 /** How much room the camera leaves around objects it frames on their own. */
 const FRAME_AROUND_OBJECTS = 8;
 
@@ -444,9 +446,13 @@ export class Runtime {
   private frame(now: number): void {
     if (this.stopped) return;
     requestAnimationFrame((t) => this.frame(t));
-    const dt = Math.min(now - this.lastFrame, 250);
+    // The clock's step is capped (a tab come back after a minute does not run a minute at
+    // once), the frame rate not; and it is averaged over about half a second of frames, not a
+    // count of them: at a frame a second (the overlay over software WebGL) it still said 29.
+    const interval = now - this.lastFrame;
+    const dt = Math.min(interval, 250);
     this.lastFrame = now;
-    if (dt > 0) this.fps += (1000 / dt - this.fps) * 0.1;
+    if (interval > 0) this.fps += (1000 / interval - this.fps) * (1 - Math.exp(-interval / FPS_MS));
     if (this.running && this.current && !this.inFlight) {
       this.owed += dt / (1000 * this.current.step.dt);
       const steps = Math.min(MAX_STEPS_PER_FRAME, Math.floor(this.owed));

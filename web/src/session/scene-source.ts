@@ -225,7 +225,10 @@ export async function fetchModels(
     } catch (error) {
       events.done?.(model);
       if (signal.aborted) return;
-      events.failed(`The model of "${model.object}" could not be had from ${model.url.slice(0, 200)}: ${reasonOf(error)}; it is left out.`);
+      // A relative address, with where it was looked for: beside the page that opened the link.
+      const address = URL.canParse(model.url, base) ? new URL(model.url, base).href : model.url;
+      const from = address === model.url ? model.url.slice(0, 200) : `${model.url.slice(0, 200)} (${address.slice(0, 200)})`;
+      events.failed(`The model of "${model.object}" could not be had from ${from}: ${reasonOf(error)}; it is left out.`);
     } finally {
       signal.removeEventListener('abort', abort);
     }
