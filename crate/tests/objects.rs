@@ -107,7 +107,8 @@ fn two_airplanes_on_a_head_on_course_pass_without_touching() {
 }
 
 #[test]
-fn a_body_that_starts_to_fall_in_the_cloud_turns_at_half_a_turn_a_second_and_its_steps_stay_quick() {
+fn a_body_that_starts_to_fall_in_the_cloud_turns_at_half_a_turn_a_second_and_its_steps_stay_quick()
+{
     // A finely tessellated box (30,000 triangles) let go in the cloud, as the app adds a moving
     // model at its finest tessellation: it starts to fall, and to face its way down. Snapped
     // round in one substep, its frame swept every particle about it through its 30,000
@@ -140,10 +141,16 @@ fn a_body_that_starts_to_fall_in_the_cloud_turns_at_half_a_turn_a_second_and_its
     for _ in 0..120 {
         let start = std::time::Instant::now();
         world.step_watched(&mut |world, substep| {
-            let (before, now) = (substep.poses_before[1].rotation, world.bodies()[0].orientation);
+            let (before, now) = (
+                substep.poses_before[1].rotation,
+                world.bodies()[0].orientation,
+            );
             // Within the rounding of `angle_between` (an arccosine).
             let angle = before.angle_between(now);
-            assert!(angle <= std::f32::consts::PI * h * 1.01, "turned {angle} rad in {h} s");
+            assert!(
+                angle <= std::f32::consts::PI * h * 1.01,
+                "turned {angle} rad in {h} s"
+            );
             turned += angle;
         });
         slowest = slowest.max(start.elapsed().as_secs_f64());
