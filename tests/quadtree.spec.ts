@@ -260,6 +260,22 @@ test('hovering an empty leaf outlines its parent and the segments its direction 
   await expect(page.locator('rect.parent-outline')).toHaveCount(1);
 });
 
+test('Figure 1 gives each depth the page allows, up to twelve, a tint of its own', async ({ page }) => {
+  await openFigure(page);
+  for (const [label, value] of [
+    ['N (most segments per leaf)', '1'],
+    ['Max depth', '12'],
+  ]) {
+    await page.getByLabel(label).fill(value);
+    await page.getByLabel(label).press('Enter');
+  }
+  await expect.poll(() => page.evaluate(() => window.octofieldFigure.depth())).toBe(12);
+  const key = await page.locator('#summary .legend i').evaluateAll((keys) => keys.map((k) => getComputedStyle(k).backgroundColor));
+  // The key lists the depths that have leaves: past the eighth, which shared the first's tints.
+  expect(key.length).toBeGreaterThanOrEqual(10);
+  expect(new Set(key).size).toBe(key.length);
+});
+
 test('the step-through goes level by level to the finished tree', async ({ page }) => {
   await openFigure(page);
   const next = page.getByRole('button', { name: 'Level ▶' });

@@ -46,8 +46,22 @@ export const STYLE = `
   }
 `;
 
-/** A light tint per depth (Figure 1's depth), distinct for neighbouring depths. */
-const DEPTH_TINTS = ['#dbe9f6', '#cfe8c4', '#fbe6a8', '#f7c4ae', '#dccaf0', '#bfe6e4', '#f3c9dd', '#e3e3c4'];
+/** A light tint per depth (Figure 1's depth), one for each of the 12 the page allows
+ * (`LIMITS.maxDepth`), so that no two depths share one. */
+const DEPTH_TINTS = [
+  '#dbe9f6',
+  '#cfe8c4',
+  '#fbe6a8',
+  '#f7c4ae',
+  '#dccaf0',
+  '#bfe6e4',
+  '#f3c9dd',
+  '#e3e3c4',
+  '#f6d5b0',
+  '#c6cff0',
+  '#e0ecb8',
+  '#e9cfc7',
+];
 
 export function depthColor(depth: number): string {
   return DEPTH_TINTS[(depth - 1) % DEPTH_TINTS.length];
