@@ -619,11 +619,12 @@ test("in Windows' high contrast the shape and the parent's outline keep to the s
     return color;
   });
   // The segments were #15202b on the black the page became: only the vertices' dots showed.
-  const stroke = (selector: string) =>
+  const painted = (selector: string, paint: 'stroke' | 'fill') =>
     page
       .locator(selector)
       .first()
-      .evaluate((e) => getComputedStyle(e).stroke);
+      .evaluate((e, paint) => getComputedStyle(e)[paint], paint);
+  const stroke = (selector: string) => painted(selector, 'stroke');
   expect(await stroke('.segment')).toBe(canvasText);
   await page.getByRole('button', { name: 'Figure 3', exact: true }).click();
   await page.locator('[data-leaf][tabindex="0"]').first().focus();
@@ -633,11 +634,7 @@ test("in Windows' high contrast the shape and the parent's outline keep to the s
   // Figure 2's arrows in the system's colours (they were dark blue on black), a surface leaf's
   // in another.
   await page.getByRole('button', { name: 'Figure 2', exact: true }).click();
-  const fill = (selector: string) =>
-    page
-      .locator(selector)
-      .first()
-      .evaluate((e) => getComputedStyle(e).fill);
+  const fill = (selector: string) => painted(selector, 'fill');
   expect(await fill('.arrow:not(.surface)')).toBe(canvasText);
   expect(await fill('.arrow.surface')).not.toBe(canvasText);
   // Figure 1's tints dimmed under the leaves' outlines.

@@ -68,6 +68,30 @@ fn every_airplane_of_the_canyon_presets_flies_the_whole_canyon_below_its_rim() {
     }
 }
 
+/// The built-in box at `position`, `scale` across, at rest, with its own `tree` built over its
+/// faces tessellated to edges of `tessellate`. */
+fn boxed(
+    name: &str,
+    moving: bool,
+    position: Vec3,
+    scale: f32,
+    tree: TreeParams,
+    tessellate: f32,
+) -> ObjectSpec {
+    ObjectSpec {
+        name: name.into(),
+        mesh: MeshSource::Builtin { model: Model::Box },
+        moving,
+        position,
+        rotation: Quat::IDENTITY,
+        scale,
+        velocity: Vec3::ZERO,
+        thrust: 0.0,
+        tree,
+        tessellate: Some(tessellate),
+    }
+}
+
 #[test]
 fn the_airplane_faces_its_velocity() {
     let mut world = World::from_scene(&Scene::canyon(1)).unwrap();
@@ -117,24 +141,16 @@ fn a_body_that_starts_to_fall_in_the_cloud_turns_at_half_a_turn_a_second_and_its
     let EmitterShape::Ball { center, .. } = scene.emitters[0].shape else {
         panic!("the cloud demo's emitter is a ball");
     };
-    scene.objects.push(ObjectSpec {
-        name: "Falling box".into(),
-        mesh: MeshSource::Builtin { model: Model::Box },
-        moving: true,
-        position: center,
-        rotation: Quat::IDENTITY,
-        scale: 12.0,
-        velocity: Vec3::ZERO,
-        thrust: 0.0,
-        tree: TreeParams {
-            max_per_leaf: 4,
-            max_depth: 7,
-            dead_space: 10.2,
-            strength: 4.0,
-            ..TreeParams::default()
-        },
-        tessellate: Some(0.24),
-    });
+    let tree = TreeParams {
+        max_per_leaf: 4,
+        max_depth: 7,
+        dead_space: 10.2,
+        strength: 4.0,
+        ..TreeParams::default()
+    };
+    scene
+        .objects
+        .push(boxed("Falling box", true, center, 12.0, tree, 0.24));
     let mut world = World::from_scene(&scene).unwrap();
     let h = scene.step.dt / scene.step.substeps as f32;
     let (mut turned, mut slowest) = (0.0f32, 0.0f64);
@@ -167,26 +183,18 @@ fn the_cloud_flows_around_a_static_obstacle() {
     scene.emitters[0].count = 1500;
     // A 10-unit box in the cloud's path, on the valley floor just downwind of the cloud.
     let box_at = Vec3::new(22.0, 6.0, 0.0);
-    scene.objects.push(ObjectSpec {
-        name: "Boulder".into(),
-        mesh: MeshSource::Builtin { model: Model::Box },
-        moving: false,
-        position: box_at,
-        rotation: Quat::IDENTITY,
-        scale: 10.0,
-        velocity: Vec3::ZERO,
-        thrust: 0.0,
-        // Strong enough to stop the wind's 8 units/s within the dead space: the empty leaves
-        // in front of a face push with up to 4 x 6 = 24 against the wind's 8.
-        tree: TreeParams {
-            max_per_leaf: 2,
-            max_depth: 6,
-            dead_space: 6.0,
-            strength: 4.0,
-            ..TreeParams::default()
-        },
-        tessellate: Some(2.0),
-    });
+    // Strong enough to stop the wind's 8 units/s within the dead space: the empty leaves in
+    // front of a face push with up to 4 x 6 = 24 against the wind's 8.
+    let tree = TreeParams {
+        max_per_leaf: 2,
+        max_depth: 6,
+        dead_space: 6.0,
+        strength: 4.0,
+        ..TreeParams::default()
+    };
+    scene
+        .objects
+        .push(boxed("Boulder", false, box_at, 10.0, tree, 2.0));
     let mut world = World::from_scene(&scene).unwrap();
     let start = world.stats().clearance.center;
     let mut inside = 0;
