@@ -176,7 +176,7 @@ test('the element takes a scene link, and a bad one gives the demo and a message
   await expect.poll(async () => ((await sceneOf()) as { tree: { max_per_leaf: number } }).tree.max_per_leaf).toBe(demo.tree.max_per_leaf);
 });
 
-test("the element's scene property takes a link or a Scene, whenReady gives the scene, and an attribute it does not read is said", async ({
+test("the element's scene property takes a link, whenReady gives the scene, and an attribute it does not read is said", async ({
   page,
 }) => {
   const warnings: string[] = [];
@@ -189,20 +189,25 @@ test("the element's scene property takes a link or a Scene, whenReady gives the 
   type El = { scene: Scene | string | null; whenReady(): Promise<Scene | null> };
   const demo = await element.evaluate((e) => (e as unknown as El).whenReady());
   expect(demo).toEqual(await element.evaluate((e) => (e as unknown as El).scene));
-  // Set to a Scene as the getter gives it (edited), then to a link, as a framework sets a property.
+  // Set to a link, as a framework sets a property: the attribute and the scene follow.
   const edited = { ...demo!, tree: { ...demo!.tree, max_per_leaf: 5 } };
-  await element.evaluate((e, s) => {
-    (e as unknown as El).scene = s;
-  }, edited);
-  await expect.poll(() => element.evaluate((e) => (e as unknown as El).scene)).toEqual(edited);
-  expect(await element.getAttribute('scene')).toMatch(/^#s=/);
-  await element.evaluate(
-    (e, link) => {
-      (e as unknown as El).scene = link;
-    },
-    fragment(JSON.stringify(demo)),
-  );
-  await expect.poll(() => element.evaluate((e) => (e as unknown as El).whenReady())).toEqual(demo);
+  const link = fragment(JSON.stringify(edited));
+  await element.evaluate((e, link) => {
+    (e as unknown as El).scene = link;
+  }, link);
+  expect(await element.getAttribute('scene')).toBe(link);
+  await expect.poll(() => element.evaluate((e) => (e as unknown as El).whenReady())).toEqual(edited);
+  // A Scene object is refused by name, the scene kept.
+  const refused = await element.evaluate((e, s) => {
+    try {
+      (e as unknown as El).scene = s;
+      return 'taken';
+    } catch (error) {
+      return (error as Error).message;
+    }
+  }, demo);
+  expect(refused).toBe("<octofield-scene>'s scene takes a link (from the app's Copy link, or its #s=… part), not a Scene");
+  expect(await element.evaluate((e) => (e as unknown as El).scene)).toEqual(edited);
   // A typo: its name, what it reads, in the box and in the console.
   await page.evaluate(() => {
     const typo = document.createElement('octofield-scene');

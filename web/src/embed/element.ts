@@ -23,7 +23,6 @@ import { reasonOf } from '../engine/reason';
 import { Messages } from '../ui/messages';
 import { sharePageScrolling } from '../view3d/page-gestures';
 import { saysNo } from './params';
-import { encodeScene } from '../share/link';
 
 const STYLE = `
   :host { display: block; }
@@ -301,11 +300,13 @@ export class OctofieldScene extends HTMLElement {
     return this.runtime?.scene() ?? null;
   }
 
-  /** A link (or its `#s=…` part), or a Scene as the getter gives it: the `scene` attribute, set
-   * to it (a Scene as its fragment); null takes the attribute away, for the demo. */
+  /** A link (or its `#s=…` part), as the `scene` attribute takes, which it sets; null takes the
+   * attribute away, for the demo. Not a Scene: making its link would bring the deflater into
+   * the element's page (its budget, `ELEMENT_PAGE_BUDGET`), which only reads links. */
   set scene(value: string | Scene | null) {
     if (value === null) this.removeAttribute('scene');
-    else this.setAttribute('scene', typeof value === 'string' ? value : encodeScene(value));
+    else if (typeof value === 'string') this.setAttribute('scene', value);
+    else throw new TypeError("<octofield-scene>'s scene takes a link (from the app's Copy link, or its #s=… part), not a Scene");
   }
 
   get stats(): ShownStats | null {
