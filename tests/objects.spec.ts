@@ -566,7 +566,7 @@ test('a model and an emitter are placed and turned by keyboard alone, exactly, u
   await type('Heading (degrees)', '90');
   await expect
     .poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].rotation.map((c) => Number(c.toFixed(4))))
-    .toEqual([0, 0.7071, 0, 0.7071]);
+    .toEqual([0, Math.SQRT1_2, 0, Math.SQRT1_2].map((c) => Number(c.toFixed(4))));
   // The view draws the model where the numbers put it.
   await expect
     .poll(async () => (await page.evaluate(() => window.octofield.view().objects[0].position)).map((c) => Math.round(c)))
