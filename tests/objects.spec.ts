@@ -559,9 +559,17 @@ test('a model and an emitter are placed and turned by keyboard alone, exactly, u
   await expect
     .poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].position)
     .toEqual([-20, before.position[1], before.position[2]]);
+  // From field to field by Tab, typing on at once, while each edit is still being built: each
+  // keeps the keyboard and what is typed in it.
   await type('Position up', '31.5');
-  await type('Position z', '7');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('ControlOrMeta+A');
+  await page.keyboard.type('7');
+  await page.keyboard.press('Tab');
   await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.objects[0].position).toEqual([-20, 31.5, 7]);
+  // Once built, the keyboard is still where Tab took it.
+  await page.waitForTimeout(1500);
+  await expect(page.getByRole('checkbox', { name: 'Moving' })).toBeFocused();
   // A quarter turn about up, counter-clockwise seen from above: (0, sin 45°, 0, cos 45°).
   await type('Heading (degrees)', '90');
   await expect
@@ -590,4 +598,10 @@ test('a model and an emitter are placed and turned by keyboard alone, exactly, u
       return shape.kind === 'ball' ? shape.center[1] : null;
     })
     .toBe(40);
+  // Deleted by Enter, the item goes, and the keyboard goes to the menu of what to select.
+  await page.getByRole('button', { name: 'Delete the selected item' }).focus();
+  await page.keyboard.press('Enter');
+  await expect.poll(async () => (await page.evaluate(() => window.octofield.scene()))!.emitters.length).toBe(0);
+  await page.waitForTimeout(1500);
+  await expect(menu).toBeFocused();
 });

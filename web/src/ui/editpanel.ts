@@ -27,6 +27,22 @@ export interface EditHandlers {
 
 const NONE = '(nothing selected)';
 
+/** Shows a newer scene's numbers in the controls made for an item. */
+type Refresh = (scene: Scene) => void;
+
+/** Which controls an item's details have: the same key, the same controls, to be refreshed. */
+function detailsKey(scene: Scene, s: Selection): string {
+  const variant =
+    s.kind === 'field' ? String(scene.fields[s.index].region === null) : s.kind === 'emitter' ? scene.emitters[s.index].shape.kind : '';
+  return `${s.kind} ${s.index} ${variant}`;
+}
+
+/** A control's name as the panel shows it (a lil-gui row's, or a folder's title). */
+function nameOf(element: HTMLElement): string | null {
+  const row = element.closest('.lil-controller');
+  return (row?.querySelector('.lil-name') ?? element).textContent;
+}
+
 export class EditPanel {
   private scene: Scene | null = null;
   private selection: Selection | null = null;
@@ -35,6 +51,8 @@ export class EditPanel {
   /** Disabled while nothing is selected: it would delete nothing. */
   private readonly remover: ReturnType<GUI['add']>;
   private details: GUI;
+  /** The item the details show, and how to show a newer scene's numbers in them. */
+  private shown: { key: string; refresh: Refresh } | null = null;
 
   /** `fewest` and `most`: the range of an emitter's particle count. */
   constructor(
@@ -112,19 +130,30 @@ export class EditPanel {
 
   /** The item's place as numbers, for moving it without the gizmo (by keyboard, or exactly):
    * none for a field that acts everywhere. */
-  private position(scene: Scene, s: Selection): void {
-    const at = edit.whereIs(scene, s);
-    if (at === null) return;
+  private position(at: [number, number, number], s: Selection): Refresh {
     const p = { x: at[0], up: at[1], z: at[2] };
-    const place = () => this.on.commit((latest) => edit.moveTo(latest, s, [p.x, p.up, p.z]));
+    // The numbers as typed now: the edit is made later, in its turn, when a newer scene may have
+    // shown its own in `p`.
+    const place = () => {
+      const at: [number, number, number] = [p.x, p.up, p.z];
+      this.on.commit((latest) => edit.moveTo(latest, s, at));
+    };
     this.details.add(p, 'x').name('Position x').onFinishChange(place);
     this.details.add(p, 'up').name('Position up').onFinishChange(place);
     this.details.add(p, 'z').name('Position z').onFinishChange(place);
+    return (scene) => {
+      const now = edit.whereIs(scene, s);
+      if (now) [p.x, p.up, p.z] = now;
+    };
   }
 
   private render(): void {
     const scene = this.scene;
     if (!scene) return;
+    // What has the keyboard in the folder, by its name: rebuilt, the control of that name
+    // takes it back (it fell to the page, and the next key went nowhere).
+    const focused = document.activeElement instanceof HTMLElement && this.folder.domElement.contains(document.activeElement);
+    const name = focused ? nameOf(document.activeElement as HTMLElement) : null;
     const all = edit.items(scene);
     const labels = all.map((s) => edit.label(scene, s));
     const options = [NONE, ...labels];
@@ -135,19 +164,42 @@ export class EditPanel {
       this.setSelection(i >= 0 ? all[i] : null);
     });
     this.picker.name('Selected');
-    this.details.destroy();
-    this.details = this.folder.addFolder('Selected item');
+    const shown = this.shown;
     const s = this.selection;
-    if (!s) {
-      this.details.hide();
-      return;
+    const key = s && detailsKey(scene, s);
+    if (shown && key !== null && shown.key === key) {
+      // The same item's numbers, shown in the same controls: a field being typed in keeps what
+      // is typed (lil-gui leaves a focused field's text alone).
+      shown.refresh(scene);
+      for (const c of this.details.controllersRecursive()) c.updateDisplay();
+    } else {
+      this.details.destroy();
+      this.details = this.folder.addFolder('Selected item');
+      this.shown = s && key !== null ? { key, refresh: this.build(scene, s) } : null;
+      if (!s) this.details.hide();
     }
+    // A control greyed while it has the keyboard keeps it only until the browser's next look.
+    const active = document.activeElement;
+    if (name !== null && (!this.folder.domElement.contains(active) || active?.hasAttribute('disabled'))) {
+      const controls = [...this.folder.domElement.querySelectorAll<HTMLElement>('input, select, button')];
+      const again = controls.find((e) => nameOf(e) === name && !e.hasAttribute('disabled'));
+      // One that is gone or greyed (Delete, once its item is): the menu of what to select.
+      (again ?? this.picker.domElement.querySelector('select'))?.focus({ preventScroll: true });
+    }
+  }
+
+  /** The selected item's controls, in `details`; what shows a newer scene's numbers in them. */
+  private build(scene: Scene, s: Selection): Refresh {
     const commit = this.on.commit;
-    this.position(scene, s);
+    const at = edit.whereIs(scene, s);
+    const refreshes: Refresh[] = at ? [this.position(at, s)] : [];
     if (s.kind === 'field') {
       const f = scene.fields[s.index];
       const a = { x: f.acceleration[0], y: f.acceleration[1], z: f.acceleration[2], everywhere: f.region === null };
-      const set = () => commit((latest) => edit.setAcceleration(latest, s.index, [a.x, a.y, a.z]));
+      const set = () => {
+        const acceleration: [number, number, number] = [a.x, a.y, a.z];
+        commit((latest) => edit.setAcceleration(latest, s.index, acceleration));
+      };
       this.details.add(a, 'x').name('Acceleration x').onFinishChange(set);
       this.details.add(a, 'y').name('Acceleration y').onFinishChange(set);
       this.details.add(a, 'z').name('Acceleration z').onFinishChange(set);
@@ -158,17 +210,28 @@ export class EditPanel {
           const box = this.on.sceneBox();
           commit((latest) => edit.setEverywhere(latest, s.index, v, box));
         });
+      refreshes.push((scene) => {
+        const f = scene.fields[s.index];
+        [a.x, a.y, a.z] = f.acceleration;
+        a.everywhere = f.region === null;
+      });
     } else if (s.kind === 'emitter') {
       const e = scene.emitters[s.index];
-      new LogSlider(this.details, 'Particles of this emitter', this.fewest, this.most, (v) =>
+      const count = new LogSlider(this.details, 'Particles of this emitter', this.fewest, this.most, (v) =>
         commit((latest) => edit.setCount(latest, s.index, v)),
-      ).set(e.count);
+      );
+      count.set(e.count);
+      refreshes.push((scene) => count.set(scene.emitters[s.index].count));
       if (e.shape.kind === 'ball') {
         const n = { radius: e.shape.radius };
         this.details
           .add(n, 'radius', 0.5, 40, 0.1)
           .name('Radius')
           .onFinishChange((v: number) => commit((latest) => edit.setRadius(latest, s.index, v)));
+        refreshes.push((scene) => {
+          const shape = scene.emitters[s.index].shape;
+          if (shape.kind === 'ball') n.radius = shape.radius;
+        });
       }
     } else {
       const o = scene.objects[s.index];
@@ -179,13 +242,23 @@ export class EditPanel {
         .onChange((v: boolean) => {
           commit((latest) => ({ ...latest, objects: latest.objects.map((x, i) => (i === s.index ? { ...x, moving: v } : x)) }));
         });
-      new LogSlider(this.details, 'Scale', 0.01, 100, (v) => commit((latest) => edit.setScale(latest, s.index, v)), false).set(o.scale);
+      const scale = new LogSlider(this.details, 'Scale', 0.01, 100, (v) => commit((latest) => edit.setScale(latest, s.index, v)), false);
+      scale.set(o.scale);
       const turn = { heading: Number(edit.headingOf(o.rotation).toFixed(1)) };
       this.details
         .add(turn, 'heading', -180, 180, 1)
         .name('Heading (degrees)')
         .onFinishChange((v: number) => commit((latest) => edit.setHeading(latest, s.index, v)));
       this.details.add({ inspect: () => this.on.inspect(s.index) }, 'inspect').name('Inspect its forces');
+      refreshes.push((scene) => {
+        const o = scene.objects[s.index];
+        n.moving = o.moving;
+        scale.set(o.scale);
+        turn.heading = Number(edit.headingOf(o.rotation).toFixed(1));
+      });
     }
+    return (scene) => {
+      for (const r of refreshes) r(scene);
+    };
   }
 }
