@@ -113,21 +113,21 @@ test('a .gltf picked with its .bin comes in whole; picked alone it names the fil
   const model = { name: 'cube.gltf', mimeType: 'model/gltf+json', buffer: gltf };
   const data = { name: 'cube one.bin', mimeType: 'application/octet-stream', buffer: bin };
   const picker = page.locator('input[type=file]');
-  await picker.setInputFiles(model);
-  await expectMessage(
-    page,
-    /^cube\.gltf could not be added: buffer 0 is in a separate file, 'data%20files\/cube%20one\.bin', that did not come with the model: pick or drop both files at once \(or export a \.glb\)/,
-  );
-  await page.getByRole('alert').click();
   await picker.setInputFiles(data);
   await expectMessage(
     page,
     /^cube one\.bin: the data or textures of a \.gltf model, not models: pick or drop it together with the \.gltf\./,
   );
-  expect((await page.evaluate(() => window.octofield.scene()))!.objects).toHaveLength(0);
   await page.getByRole('alert').click();
+  await picker.setInputFiles(model);
+  await expectMessage(
+    page,
+    /^cube\.gltf could not be added: buffer 0 is in a separate file, 'data%20files\/cube%20one\.bin', that did not come with the model: pick or drop both files at once \(or export a \.glb\)/,
+  );
+  expect((await page.evaluate(() => window.octofield.scene()))!.objects).toHaveLength(0);
   await picker.setInputFiles([data, model]);
-  // The cube's 12 triangles, and one object: the .bin is the model's part, not a model.
+  // The cube's 12 triangles, and one object: the .bin is the model's part, not a model. The
+  // refusal said before is taken back, not left above the news that it came in.
   await expectMessage(page, /^Added cube\.gltf: 12 triangles/);
   const objects = (await page.evaluate(() => window.octofield.scene()))!.objects;
   expect(objects.map((o) => o.name)).toEqual(['cube.gltf']);
@@ -298,13 +298,16 @@ test('a model too small to scale to the scene is added at the largest scale, and
 
 test('a confirmation that goes by itself leaves the messages beside it as they were, not to be read out again', async ({ page }) => {
   await open(page);
-  await page.locator('input[type=file]').setInputFiles([
-    { name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: readFileSync('tests/fixtures/broken.glb') },
-    { name: 'box.glb', mimeType: 'model/gltf-binary', buffer: readFileSync('tests/fixtures/box.glb') },
-  ]);
+  // Picked one after the other: the second's confirmation beside the first's refusal.
+  await page
+    .locator('input[type=file]')
+    .setInputFiles({ name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: readFileSync('tests/fixtures/broken.glb') });
   const alert = page.getByRole('alert');
   const failure = alert.locator('span', { hasText: 'broken.glb could not be added' });
   await expect(failure).toHaveCount(1);
+  await page
+    .locator('input[type=file]')
+    .setInputFiles({ name: 'box.glb', mimeType: 'model/gltf-binary', buffer: readFileSync('tests/fixtures/box.glb') });
   await expect(alert.locator('span', { hasText: 'Added box.glb' })).toHaveCount(1);
   // The failure's line, marked, to be known again after the confirmation has gone.
   await failure.evaluate((line) => line.setAttribute('data-seen', ''));
@@ -325,6 +328,11 @@ test('files picked together each say how they went, in one box, not each in plac
   const alert = page.getByRole('alert');
   await expect(alert).toContainText('broken.glb could not be added');
   await expect(alert).toContainText('Added cube-tiny.gltf: 12 triangles');
+  // The first's news stays beside the others' (a confirmation of one file goes, and the next
+  // took its place): each of the three says how it went, after a confirmation's 6 s too.
+  await expect(alert).toContainText('Added box.glb: 12 triangles');
+  await page.waitForTimeout(7000);
+  await expect(alert.locator('span')).toHaveCount(3);
   // In the box of an error, the model that came in reads as news, not as another error: marked
   // and coloured as the app's news is, the failure as an error.
   const look = (text: string) =>

@@ -90,18 +90,21 @@ export class Intake implements LinkedModels {
       return;
     }
     const find = amongFiles(files);
-    for (const file of models) void this.add(file, file.name, null, find);
+    // Each of several says how it went, and stays beside the others (a confirmation goes, and
+    // the next took its place: of three, only the last was read).
+    const several = models.length > 1;
+    for (const file of models) void this.add(file, file.name, null, find, several);
   }
 
   /** Adds a .glb or .gltf file to the scene as an object, after any picked before it (none is
    * dropped); on any failure the scene is kept. Resolves when this one is in, or refused. */
-  add(file: Blob, fileName: string, url: string | null = null, find: FindBeside = amongFiles([])): Promise<void> {
-    const next = this.queue.then(() => this.bringIn(file, fileName, url, find));
+  add(file: Blob, fileName: string, url: string | null = null, find: FindBeside = amongFiles([]), several = false): Promise<void> {
+    const next = this.queue.then(() => this.bringIn(file, fileName, url, find, several));
     this.queue = next;
     return next;
   }
 
-  private async bringIn(file: Blob, fileName: string, url: string | null, find: FindBeside): Promise<void> {
+  private async bringIn(file: Blob, fileName: string, url: string | null, find: FindBeside, several: boolean): Promise<void> {
     const running = this.runtime.scene();
     if (!running) {
       this.messages.error(`${nameLabel(fileName)} could not be added: no scene is running yet.`);
@@ -146,10 +149,12 @@ export class Intake implements LinkedModels {
         turnedNote(summary.turned, summary.triangles),
         summary.skipped.length > 0 ? `Skipped: ${summary.skipped.join('; ')}` : null,
       ].filter((t) => t !== null);
-      if (more.length === 0) this.messages.done(added);
-      else this.messages.info(`${added} ${more.join(' ')}`);
+      // It came in: a refusal of it said before (without its .bin) is out of date.
+      this.messages.withdraw(refusedWords(display));
+      if (more.length === 0 && !several) this.messages.done(added);
+      else this.messages.info([added, ...more].join(' '));
     } catch (error) {
-      this.messages.error(`${display} could not be added: ${reasonOf(error)}`);
+      this.messages.error(`${refusedWords(display)} ${reasonOf(error)}`);
     } finally {
       this.onTheirWay.delete(meshName);
       this.progress.done('model');
@@ -217,6 +222,11 @@ export class Intake implements LinkedModels {
       this.linked.signal,
     );
   }
+}
+
+/** How a refusal of the model shown as `display` begins. */
+function refusedWords(display: string): string {
+  return `${display} could not be added:`;
 }
 
 /** What a model's faces that pointed into its closed parts, and were turned (`ImportSummary.turned`

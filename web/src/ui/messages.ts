@@ -140,6 +140,16 @@ export class Messages {
     this.box.hidden = false;
   }
 
+  /** Takes back the lines that begin with `words` (a refusal of what has since gone well); the
+   * rest stay as they are. */
+  withdraw(words: string): void {
+    const kept = this.shown.filter((m) => !m.text.startsWith(words));
+    if (kept.length === this.shown.length) return;
+    this.shown = kept;
+    if (kept.length === 0) this.clear();
+    else this.render();
+  }
+
   /** Whether a message is shown: Escape then dismisses it (the app's and the teaching page's
    * keys). */
   get showing(): boolean {
