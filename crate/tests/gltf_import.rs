@@ -506,6 +506,21 @@ fn a_gltf_whose_buffers_are_files_beside_it_reads_like_the_glb() {
     assert_eq!(files_beside(&g.glb()).unwrap(), Vec::<String>::new());
     let beside = [("tail.bin", second), ("parts/wing%20one.bin", first)];
     assert_eq!(load_with(&text, &beside).unwrap(), load(&g.glb()).unwrap());
+    // A model naming more files than a page should fetch for it is refused by their count.
+    let mut many = root.clone();
+    many["buffers"] = json!(
+        (0..65)
+            .map(|i| json!({ "uri": format!("part{i}.bin"), "byteLength": 1 }))
+            .collect::<Vec<_>>()
+    );
+    let many = serde_json::to_vec(&many).unwrap();
+    for result in [files_beside(&many).map(|_| ()), load(&many).map(|_| ())] {
+        let message = result.unwrap_err().to_string();
+        assert!(
+            message.contains("65 files beside the model") && message.contains("limit of 64"),
+            "{message}"
+        );
+    }
     // Without its second file, the model names it.
     let (error, message) = refused(load_with(&text, &beside[1..]));
     assert!(

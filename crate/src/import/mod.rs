@@ -32,6 +32,9 @@ pub mod limits {
     pub const MAX_JSON_CONTAINERS: u64 = 500_000;
     /// JSON numbers, strings, booleans and nulls; some (`min`, `max`) parse to 32 bytes each.
     pub const MAX_JSON_SCALARS: u64 = 4_000_000;
+    /// Files beside a model that its buffers are in: each is one more fetch for a model at an
+    /// address, so that a few bytes of JSON cannot send the page after thousands.
+    pub const MAX_FILES_BESIDE: u64 = 64;
     /// Messages kept in `Import::skipped`; past this one more says how many were left out.
     pub const MAX_SKIPPED_MESSAGES: usize = 100;
 }

@@ -14,7 +14,7 @@ mod container;
 mod extensions;
 mod nodes;
 
-use super::limits::{MAX_INPUT_BYTES, MAX_SKIPPED_MESSAGES};
+use super::limits::{MAX_FILES_BESIDE, MAX_INPUT_BYTES, MAX_SKIPPED_MESSAGES};
 use super::{Import, ImportError};
 
 use accessors::Context;
@@ -49,6 +49,7 @@ pub fn load_with(bytes: &[u8], beside: &[(&str, &[u8])]) -> Result<Import, Impor
         ));
     }
     let (root, bin) = read_root(bytes)?;
+    counted_uris(&root)?;
     let mut notes = Notes::default();
     let quantized = check_extensions(&root)?;
     let buffers = resolve_buffers(&root, bin, beside)?;
@@ -69,7 +70,20 @@ pub fn load_with(bytes: &[u8], beside: &[(&str, &[u8])]) -> Result<Import, Impor
 /// The URIs, as the model writes them, of the files beside it that its buffers are in (none for
 /// a `.glb` or a `.gltf` whose buffers are embedded), for the caller to find before `load`.
 pub fn files_beside(bytes: &[u8]) -> Result<Vec<String>, ImportError> {
-    Ok(external_uris(&read_root(bytes)?.0))
+    counted_uris(&read_root(bytes)?.0)
+}
+
+/// The files beside the model, refused past `MAX_FILES_BESIDE`.
+fn counted_uris(root: &::gltf::json::Root) -> Result<Vec<String>, ImportError> {
+    let uris = external_uris(root);
+    if uris.len() as u64 > MAX_FILES_BESIDE {
+        return Err(too_large(
+            "files beside the model that its buffers are in",
+            uris.len() as u64,
+            MAX_FILES_BESIDE,
+        ));
+    }
+    Ok(uris)
 }
 
 /// The glTF's JSON, parsed, and a GLB's binary chunk.
