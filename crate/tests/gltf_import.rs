@@ -362,6 +362,23 @@ fn a_lines_primitive_is_skipped_and_reported() {
 }
 
 #[test]
+fn triangles_of_no_area_are_left_out_and_said() {
+    // The quad's two triangles, then (0,0,0) (1,0,0) (2,0,0) on one line and (1,1,0) twice.
+    let mut g = Gltf::new();
+    let points = g.positions(&[QUAD[0], QUAD[1], QUAD[2], QUAD[3], [2., 0., 0.]]);
+    let indices = g.indices(UNSIGNED_SHORT, &[0, 1, 2, 0, 2, 3, 0, 1, 4, 2, 2, 3]);
+    let mesh = g.mesh("flat", vec![primitive(points, Some(indices), None)]);
+    let node = g.node(json!({ "mesh": mesh }));
+    g.scene(&[node]);
+    let import = load(&g.glb()).unwrap();
+    assert_eq!(import.mesh.triangle_count(), 2);
+    assert_eq!(
+        import.skipped,
+        ["2 triangles of no area (their corners in one line)"]
+    );
+}
+
+#[test]
 fn a_gltf_with_a_base64_buffer_reads_like_the_glb() {
     let g = hierarchy(turn_and_double());
     let text = g.gltf();
