@@ -329,13 +329,15 @@ export function linesUntilHidden(page: Page, line: string, until: string, host?:
   );
 }
 
-/** A cube of 12 triangles, wound outward but for the triangles `inward` (all of them if true). */
-export function cubeGltf(scale: number, inward: boolean | number[] = false): Buffer {
+/** A cube of 12 triangles, wound outward but for the triangles `inward` (all of them if true),
+ * and `degenerate` more of no area (two corners at one point) after them. */
+export function cubeGltf(scale: number, inward: boolean | number[] = false, degenerate = 0): Buffer {
   const corners = [0, 1, 2, 3, 4, 5, 6, 7].flatMap((i) => [i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1]);
   const outward = [0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5];
   const turned = (t: number) => inward === true || (Array.isArray(inward) && inward.includes(t));
   // Inside out: a triangle's last two corners swapped.
   const faces = outward.map((_, i) => outward[i - (i % 3) + (turned(Math.floor(i / 3)) ? [0, 2, 1] : [0, 1, 2])[i % 3]]);
+  for (let t = 0; t < degenerate; t++) faces.push(0, 0, 1 + (t % 7));
   const bin = Buffer.concat([Buffer.from(new Float32Array(corners).buffer), Buffer.from(new Uint16Array(faces).buffer)]);
   const gltf = {
     asset: { version: '2.0' },
@@ -346,11 +348,11 @@ export function cubeGltf(scale: number, inward: boolean | number[] = false): Buf
     buffers: [{ byteLength: bin.length, uri: `data:application/octet-stream;base64,${bin.toString('base64')}` }],
     bufferViews: [
       { buffer: 0, byteOffset: 0, byteLength: 96 },
-      { buffer: 0, byteOffset: 96, byteLength: 72 },
+      { buffer: 0, byteOffset: 96, byteLength: faces.length * 2 },
     ],
     accessors: [
       { bufferView: 0, componentType: 5126, count: 8, type: 'VEC3', min: [-1, -1, -1], max: [1, 1, 1] },
-      { bufferView: 1, componentType: 5123, count: 36, type: 'SCALAR' },
+      { bufferView: 1, componentType: 5123, count: faces.length, type: 'SCALAR' },
     ],
   };
   return Buffer.from(JSON.stringify(gltf));

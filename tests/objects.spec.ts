@@ -240,6 +240,15 @@ test('a model with faces wound against the rest is made to face out, and says ho
   // A cube wound outward is added with nothing said of its faces.
   await page.locator('input[type=file]').setInputFiles({ name: 'outward.gltf', mimeType: 'model/gltf+json', buffer: cubeGltf(1) });
   await expect(page.getByRole('alert').getByText(/^Added outward\.gltf: 12 triangles, as an obstacle\.$/)).toBeVisible();
+  // Three triangles of no area after its twelve: the file has 15, the field 12, and it says why.
+  await page.locator('input[type=file]').setInputFiles({ name: 'flat.gltf', mimeType: 'model/gltf+json', buffer: cubeGltf(1, false, 3) });
+  await expect(
+    page
+      .getByRole('alert')
+      .getByText(
+        /^Added flat\.gltf: 12 triangles, as an obstacle\. 3 triangles of no area \(corners in one line\) left out: they have no normal to push along\.$/,
+      ),
+  ).toBeVisible();
 });
 
 test('a model wound inside out is turned to face out, so that it keeps the cloud out instead of taking it in', async ({ page }) => {

@@ -1,7 +1,7 @@
 // Sharing a scene by link, keeping it across reloads, and refusing hostile links.
 import { readFileSync } from 'node:fs';
 import { type BrowserContext, expect, test, type Page } from './guarded';
-import { cubeBeside, expectMessage, fragment, open, setNumber, stillObject } from './helpers';
+import { cubeBeside, expectMessage, fragment, open, setNumber, stillObject, typeNumber } from './helpers';
 
 const sceneOf = (page: Page) => page.evaluate(() => window.octofield.scene());
 const positionsAfter = (page: Page, steps: number) =>
@@ -123,6 +123,31 @@ test('a reload brings back the edited scene, and undo and redo walk the edits', 
   await expect(page.getByRole('button', { name: 'Undo' })).toBeDisabled();
   expect((await sceneOf(page))!.emitters.length).toBe(2);
   expect(original.emitters.length).toBe(1);
+});
+
+test('Enter keeps the keyboard in a panel field, and Ctrl+Z there then undoes the edit in the scene and the field', async ({ page }) => {
+  await open(page);
+  const wind = page.getByRole('textbox', { name: 'Wind x', exact: true });
+  const windOf = async () => (await sceneOf(page))!.fields.find((f) => f.kind === 'wind')!.acceleration[0];
+  const before = await windOf();
+  await typeNumber(page, 'Wind x', '-15');
+  await expect.poll(windOf).toBe(-15);
+  await expect(wind).toBeFocused();
+  await page.keyboard.press('Control+z');
+  await expect.poll(windOf).toBe(before);
+  await expect(wind).toHaveValue(String(before));
+  await expect(wind).toBeFocused();
+  await page.keyboard.press('Control+Shift+Z');
+  await expect.poll(windOf).toBe(-15);
+  await expect(wind).toHaveValue('-15');
+  // Typing not yet taken is the field's own: Ctrl+Z takes back the 0, and the scene's wind and
+  // history are as they were.
+  await page.keyboard.type('0');
+  await expect(wind).toHaveValue('-150');
+  await page.keyboard.press('Control+z');
+  await expect(wind).toHaveValue('-15');
+  expect(await windOf()).toBe(-15);
+  await expect(page.getByRole('button', { name: 'Redo' })).toBeDisabled();
 });
 
 test('every kind of bad link says why and keeps the last good scene', async ({ page }) => {

@@ -362,7 +362,7 @@ fn a_lines_primitive_is_skipped_and_reported() {
 }
 
 #[test]
-fn triangles_of_no_area_are_left_out_and_said() {
+fn triangles_of_no_area_are_left_out_and_counted() {
     // The quad's two triangles, then (0,0,0) (1,0,0) (2,0,0) on one line and (1,1,0) twice.
     let mut g = Gltf::new();
     let points = g.positions(&[QUAD[0], QUAD[1], QUAD[2], QUAD[3], [2., 0., 0.]]);
@@ -372,10 +372,8 @@ fn triangles_of_no_area_are_left_out_and_said() {
     g.scene(&[node]);
     let import = load(&g.glb()).unwrap();
     assert_eq!(import.mesh.triangle_count(), 2);
-    assert_eq!(
-        import.skipped,
-        ["2 triangles of no area (their corners in one line)"]
-    );
+    assert_eq!(import.mesh.dropped_degenerate(), 2);
+    assert!(import.skipped.is_empty(), "{:?}", import.skipped);
 }
 
 #[test]

@@ -109,10 +109,11 @@ pub fn pose_stride() -> usize {
 struct Imported {
     name: String,
     triangles: usize,
-    primitives: usize,
     skipped: Vec<String>,
     /// Faces that pointed into their closed part and were turned to face out.
     turned: usize,
+    /// Triangles of no area, left out (`Mesh::dropped_degenerate`).
+    degenerate: usize,
     min: [f32; 3],
     max: [f32; 3],
 }
@@ -195,7 +196,7 @@ impl Library {
     }
 
     /// Imports a glTF (`.glb` or `.gltf`) and holds its mesh under `name`; returns what came in
-    /// as JSON (`name, triangles, primitives, skipped, turned, min, max`). Nothing changes on
+    /// as JSON (`name, triangles, skipped, turned, degenerate, min, max`). Nothing changes on
     /// error. The files its buffers name (`filesBeside`) come as `beside`, one after another,
     /// under `uris`, of `lengths` bytes. The mesh is centred on its bounds, so that a model far
     /// from its own origin (a georeferenced one, say) can still be placed anywhere.
@@ -211,10 +212,11 @@ impl Library {
         let files = split_files(&uris, beside, lengths)?;
         let import::Import {
             mesh,
-            primitives,
             skipped,
             turned_outward,
+            ..
         } = import::load_with(bytes, &files)?;
+        let degenerate = mesh.dropped_degenerate();
         let center = mesh.bounds().center();
         let centred = mesh.positions().iter().map(|p| *p - center).collect();
         let mesh = Mesh::new(centred, mesh.indices().to_vec())?;
@@ -222,9 +224,9 @@ impl Library {
         let imported = Imported {
             name: name.to_string(),
             triangles: mesh.triangle_count(),
-            primitives,
             skipped,
             turned: turned_outward,
+            degenerate,
             min: bounds.min.to_array(),
             max: bounds.max.to_array(),
         };

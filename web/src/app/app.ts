@@ -16,6 +16,7 @@ import { Plots } from '../ui/plots';
 import { StatsPanel } from '../ui/stats';
 import { Timeline } from '../ui/timeline';
 import { Tooltip } from '../ui/tooltip';
+import { fromField, typedInto, watchTyping } from '../ui/typing';
 import { EmitterView } from '../view3d/emitters';
 import { Clock } from './clock';
 import { Inspecting } from './inspecting';
@@ -239,8 +240,9 @@ export class App {
             if ((v.boxes || v.arrows) && this.runtime.overlayTooLarge) {
               this.messages.info(
                 `This octree has too many leaves to draw (more than ${limits.maxOverlayLeaves.toLocaleString('en')}): raise N or lower the depth limit to see it.`,
+                'overlay',
               );
-            }
+            } else this.messages.settled('overlay');
           }),
         preset: (name) => void this.loadPreset(name),
         addModel: () => this.root.querySelector<HTMLInputElement>('input[type=file]')!.click(),
@@ -277,6 +279,8 @@ export class App {
     // The clock stays as the user left it, but a scene that had ended gives way to one that runs.
     const over = this.runtime.ended;
     await this.session.choose(preset[1]);
+    // What a copy of the scene before left out is not this one's.
+    this.messages.settled('copy');
     this.showFieldsFor(this.runtime.camera().kind);
     this.panel?.refresh();
     if (over) this.setPlaying(true);
@@ -380,19 +384,23 @@ export class App {
     );
   }
 
-  /** Undo and redo by the keys every editor uses, unless typed into a field. */
+  /** Undo and redo by the keys every editor uses, wherever the keyboard is but in a field with
+   * typing not yet taken, whose own they are (`typedInto`). In the capture phase: lil-gui's
+   * controls stop their keys. */
   private wireKeys(): void {
-    window.addEventListener('keydown', (e) => {
-      if ((e.target as HTMLElement).closest('input, textarea, select') || !(e.ctrlKey || e.metaKey)) return;
-      const key = e.key.toLowerCase();
-      if (key === 'z') {
+    watchTyping(document);
+    window.addEventListener(
+      'keydown',
+      (e) => {
+        if (!(e.ctrlKey || e.metaKey) || e.altKey || typedInto(e.target)) return;
+        const key = e.key.toLowerCase();
+        const way = key === 'z' ? (e.shiftKey ? 'redo' : 'undo') : key === 'y' ? 'redo' : null;
+        if (way === null) return;
         e.preventDefault();
-        void (e.shiftKey ? this.session.redo() : this.session.undo());
-      } else if (key === 'y') {
-        e.preventDefault();
-        void this.session.redo();
-      }
-    });
+        void fromField(e.target, () => (way === 'undo' ? this.session.undo() : this.session.redo()));
+      },
+      { capture: true },
+    );
   }
 
   private showGizmo(selection: Selection | null): void {

@@ -147,6 +147,9 @@ export class Intake implements LinkedModels {
       const more = [
         note,
         turnedNote(summary.turned, summary.triangles),
+        summary.degenerate > 0
+          ? `${counted(summary.degenerate, 'triangle')} of no area (corners in one line) left out: ${summary.degenerate === 1 ? 'it has' : 'they have'} no normal to push along.`
+          : null,
         summary.skipped.length > 0 ? `Skipped: ${summary.skipped.join('; ')}` : null,
       ].filter((t) => t !== null);
       // It came in: a refusal of it said before (without its .bin) is out of date.

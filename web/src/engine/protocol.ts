@@ -96,10 +96,11 @@ export interface ModelFiles {
 export interface ImportSummary {
   name: string;
   triangles: number;
-  primitives: number;
   skipped: string[];
   /** Closed parts that were wound inside out, turned to face out (`Mesh::turn_outward`). */
   turned: number;
+  /** Triangles of no area (corners in one line), left out (`Mesh::dropped_degenerate`). */
+  degenerate: number;
   min: [number, number, number];
   max: [number, number, number];
 }

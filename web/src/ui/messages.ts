@@ -5,7 +5,7 @@ import { readable } from '../engine/reason';
  * link could not be opened" is wrong once the next link opens, and "“1e400” is not a number for
  * Wind x" once Wind x has taken a number. (The teaching page's are its fields' names.) `copy`
  * is what copying a link says: the answer to a click, which the next click's takes the place of. */
-export type About = 'link' | 'edit' | 'copy' | `field:${string}`;
+export type About = 'link' | 'edit' | 'copy' | 'overlay' | `field:${string}`;
 
 /** Milliseconds a confirmation (`done`) is shown. Every other message stays until it is out of
  * date (`settled`), another takes its place, or the user dismisses it: one that went by itself

@@ -166,7 +166,7 @@ fn plan_triangles<'a>(
 pub(super) fn assemble(
     instances: &[Instance],
     plans: &[Option<Vec<Option<Plan>>>],
-    mut notes: Notes,
+    notes: Notes,
 ) -> Result<Import, ImportError> {
     let plans_of = |instance: &Instance| {
         plans
@@ -251,15 +251,6 @@ pub(super) fn assemble(
     }
     within_reach(&mut positions);
     let mut mesh = Mesh::new(positions, triangles)?;
-    // They push nowhere (no normal), so the field is the same without them; said, so that a
-    // count lower than the modeller's is explained.
-    match mesh.dropped_degenerate() {
-        0 => {}
-        1 => notes.push("1 triangle of no area (its corners in one line)".into()),
-        n => notes.push(format!(
-            "{n} triangles of no area (their corners in one line)"
-        )),
-    }
     let turned_outward = mesh.turn_outward();
     Ok(Import {
         mesh,

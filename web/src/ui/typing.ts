@@ -1,0 +1,57 @@
+// Whether a field one types in holds typing not yet taken. Only then are an editor's keys the
+// field's own (Ctrl+Z undoes the typing); once what it shows was taken (Enter, or the keyboard
+// just came to it) they are the scene's, wherever the keyboard is, and Enter leaves the keyboard
+// in the field, as lil-gui's fields did not (the next key went to the page).
+
+/** What each field showed when the keyboard came to it, or its value was last taken. */
+const settled = new WeakMap<EventTarget, string>();
+
+function isTextField(target: EventTarget | null): target is HTMLInputElement | HTMLTextAreaElement {
+  if (target instanceof HTMLTextAreaElement) return true;
+  return target instanceof HTMLInputElement && ['text', 'number', 'search', 'url', 'email'].includes(target.type);
+}
+
+/** A phone's: Enter (Go) there puts its on-screen keyboard away, which is what a reader wants. */
+const touchOnly = () => window.matchMedia('(hover: none) and (pointer: coarse)').matches;
+
+/** Notes what the fields in `root` show as the keyboard comes to them and as they are taken, and
+ * gives the keyboard back to a field that Enter took it from (lil-gui blurs a field to take its
+ * value). In the capture phase: lil-gui's controls stop their keys. */
+export function watchTyping(root: HTMLElement | Document): void {
+  const note = (e: Event) => {
+    if (isTextField(e.target)) settled.set(e.target, e.target.value);
+  };
+  root.addEventListener('focus', note, true);
+  root.addEventListener('change', note, true);
+  root.addEventListener(
+    'keydown',
+    (e) => {
+      const field = e.target;
+      if ((e as KeyboardEvent).key !== 'Enter' || !(field instanceof HTMLInputElement) || !isTextField(field) || touchOnly()) return;
+      // After the field's own handler has blurred it and its value was taken.
+      setTimeout(() => {
+        if (field.isConnected && !field.disabled && document.activeElement !== field) field.focus({ preventScroll: true });
+      });
+    },
+    true,
+  );
+}
+
+/** Whether `target` is a field one types in whose text is not what it showed when last taken
+ * (or when the keyboard came to it; a field not watched counts as typed in). */
+export function typedInto(target: EventTarget | null): boolean {
+  return isTextField(target) && settled.get(target) !== target.value;
+}
+
+/** Runs `travel` (an undo or redo) asked from `target`: a field the keyboard is in lets go of it
+ * meanwhile, so that it shows the scene's value (lil-gui leaves a focused field's text alone),
+ * and has it back after. */
+export async function fromField(target: EventTarget | null, travel: () => Promise<void>): Promise<void> {
+  if (!isTextField(target) || document.activeElement !== target) return travel();
+  target.blur();
+  try {
+    await travel();
+  } finally {
+    if (target.isConnected && !target.disabled) target.focus({ preventScroll: true });
+  }
+}
