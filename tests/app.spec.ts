@@ -241,6 +241,24 @@ test('a broken parameter shows a message and the previous scene keeps running', 
   await expect.poll(async () => (await page.evaluate(() => window.octofield.stats()))!.steps).toBeGreaterThan(steps);
 });
 
+test("the cloud's Particles take no more than the other clouds leave of the scene's limit, and say so", async ({ page }) => {
+  await open(page);
+  const sceneOf = () => page.evaluate(() => window.octofield.scene());
+  await page.getByRole('button', { name: 'Add an emitter' }).click();
+  await expect.poll(async () => (await sceneOf())!.emitters.length).toBe(2);
+  const other = (await sceneOf())!.emitters[1].count;
+  // The core takes 200,000 particles in all (scene::limits::MAX_PARTICLES).
+  const most = 200_000 - other;
+  await typeNumber(page, 'Particles', '200000');
+  await expectMessage(
+    page,
+    new RegExp(
+      `^Particles takes a number from 100 to ${most}: 200000 became ${most} \\(the other cloud has ${other.toLocaleString('en')} of the 200,000 a scene may have\\)\\.$`,
+    ),
+  );
+  await expect.poll(async () => (await sceneOf())!.emitters[0].count).toBe(most);
+});
+
 test("the Selected menu says what each field pushes, so that a scene's many fields can be told apart", async ({ page }) => {
   await open(page);
   const menu = page.getByLabel('Selected', { exact: true });

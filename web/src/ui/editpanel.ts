@@ -8,6 +8,16 @@ import * as edit from '../edit/operations';
 import type { Edit, Selection } from '../edit/operations';
 import type { Pose } from '../runtime/runtime';
 import { LogSlider } from './logslider';
+import { display } from './typing';
+
+/** Shows emitter `index`'s count of `scene` on `slider`, which then takes no more than the
+ * core's limit of `most` particles in all leaves it beside the other emitters'. */
+export function showParticles(slider: LogSlider, scene: Scene, index: number, most: number): void {
+  const others = scene.emitters.reduce((sum, e, i) => (i === index ? sum : sum + e.count), 0);
+  const clouds = scene.emitters.length === 2 ? 'the other cloud has' : 'the other clouds have';
+  slider.cap(most - others, `${clouds} ${others.toLocaleString('en')} of the ${most.toLocaleString('en')} a scene may have`);
+  slider.set(scene.emitters[index].count);
+}
 
 export interface EditHandlers {
   commit: (edit: Edit) => void;
@@ -169,9 +179,9 @@ export class EditPanel {
     const key = s && detailsKey(scene, s);
     if (shown && key !== null && shown.key === key) {
       // The same item's numbers, shown in the same controls: a field being typed in keeps what
-      // is typed (lil-gui leaves a focused field's text alone).
+      // is typed (`display`).
       shown.refresh(scene);
-      for (const c of this.details.controllersRecursive()) c.updateDisplay();
+      for (const c of this.details.controllersRecursive()) display(c);
     } else {
       this.details.destroy();
       this.details = this.folder.addFolder('Selected item');
@@ -220,8 +230,8 @@ export class EditPanel {
       const count = new LogSlider(this.details, 'Particles of this emitter', this.fewest, this.most, (v) =>
         commit((latest) => edit.setCount(latest, s.index, v)),
       );
-      count.set(e.count);
-      refreshes.push((scene) => count.set(scene.emitters[s.index].count));
+      showParticles(count, scene, s.index, this.most);
+      refreshes.push((scene) => showParticles(count, scene, s.index, this.most));
       if (e.shape.kind === 'ball') {
         const n = { radius: e.shape.radius };
         this.details

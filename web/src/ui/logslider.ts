@@ -3,7 +3,8 @@
 // would put the default at the very start of its track. Typing a number works as well; the
 // value is committed when the slider is let go or the number is entered.
 import type GUI from 'lil-gui';
-import { sayIfRefused, typedIn, typedNumber } from './refused';
+import { REFUSED, type Refusal, refusedNumber, typedIn, typedNumber } from './refused';
+import { showIn } from './typing';
 
 /** Slider positions across the track. */
 const TRACK = 1000;
@@ -23,6 +24,9 @@ export class LogSlider {
   private readonly range: HTMLInputElement;
   private readonly text: HTMLInputElement;
   private value = 0;
+  /** The most it takes now (`cap`), and why, if below `hi`. */
+  private most: number;
+  private why = '';
 
   /** Values from `lo` to `hi` (both above 0), whole numbers unless `integer` is false. */
   constructor(
@@ -33,6 +37,7 @@ export class LogSlider {
     commit: (value: number) => void,
     private readonly integer = true,
   ) {
+    this.most = hi;
     this.row = document.createElement('div');
     this.row.className = 'lil-controller lil-number lil-has-slider log-slider';
     const name = document.createElement('div');
@@ -67,25 +72,35 @@ export class LogSlider {
       // Its counts run to hundreds of thousands: a thousands separator is read as one.
       const typed = typedNumber((text ?? '').replace(/[,_\s]/g, ''));
       if (Number.isFinite(typed)) {
-        const clamped = Math.min(Math.max(typed, this.lo), this.hi);
+        const clamped = Math.min(Math.max(typed, this.lo), this.most);
         this.set(this.integer ? Math.round(clamped) : clamped);
       } else {
         this.set(this.value);
       }
-      sayIfRefused(this.row, label, text, typed, this.lo, this.hi, this.value, this.integer ? 1 : undefined);
+      const said = refusedNumber(label, text, typed, this.lo, this.most, this.value, this.integer ? 1 : undefined);
+      const capped = said !== null && typed > this.most && this.most < this.hi;
+      const detail: Refusal = { name: label, text: capped ? `${said.slice(0, -1)} (${this.why}).` : said };
+      this.row.dispatchEvent(new CustomEvent<Refusal>(REFUSED, { detail, bubbles: true }));
       if (Number.isFinite(typed)) commit(this.value);
     });
   }
 
-  /** The value at slider position `t`. */
+  /** The value at slider position `t` (the track runs to `hi` whatever the cap). */
   private at(t: number): number {
-    return Math.min(this.hi, Math.max(this.lo, round2(this.lo * (this.hi / this.lo) ** (t / TRACK), this.integer)));
+    return Math.min(this.most, Math.max(this.lo, round2(this.lo * (this.hi / this.lo) ** (t / TRACK), this.integer)));
+  }
+
+  /** Takes no more than `most` (at least `lo`, at most `hi`), saying `why` when a number typed is
+   * cut to it: what else in the scene counts against the same limit. */
+  cap(most: number, why: string): void {
+    this.most = Math.min(this.hi, Math.max(this.lo, most));
+    this.why = why;
   }
 
   /** Shows `value` (from the running scene). */
   set(value: number): void {
     this.value = value;
-    this.text.value = String(value);
+    showIn(this.text, String(value));
     const t = Math.log(Math.max(value, this.lo) / this.lo) / Math.log(this.hi / this.lo);
     this.range.value = String(Math.round(t * TRACK));
     this.range.setAttribute('aria-valuetext', value.toLocaleString('en'));

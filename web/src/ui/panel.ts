@@ -9,9 +9,10 @@ import type { Camera, Scene, TerrainPreset, UniformField } from '../engine/schem
 import type { ModelOptions } from '../session/models';
 import type { ViewSettings } from '../runtime/runtime';
 import { resize } from '../edit/operations';
-import { EditPanel, type EditHandlers } from './editpanel';
+import { EditPanel, type EditHandlers, showParticles } from './editpanel';
 import { LogSlider } from './logslider';
 import { REFUSED, type Refusal, sayIfRefused, typedIn, typedNumber } from './refused';
+import { display, typedInto } from './typing';
 
 export interface PanelHandlers extends EditHandlers {
   view: (view: ViewSettings) => void;
@@ -129,11 +130,11 @@ function presetOf(scene: Scene, presets: [string, Scene][]): string {
  * keystroke into its object and commits the object's value on Enter, so neither the box nor the
  * object may take the incoming value. */
 function typing(c: Controller): boolean {
-  return c.domElement.contains(document.activeElement);
+  return c.domElement.contains(document.activeElement) && typedInto(document.activeElement);
 }
 
 function shown(c: Controller): void {
-  if (!typing(c)) c.updateDisplay();
+  if (!typing(c)) display(c);
 }
 
 export class Panel {
@@ -145,6 +146,7 @@ export class Panel {
   private readonly controllers = new Map<keyof SceneControls, Controller>();
   private readonly folders: Record<'terrain' | 'field' | 'forces' | 'cloud' | 'look' | 'edit' | 'mine', GUI>;
   private readonly particles: LogSlider;
+  private readonly maxParticles: number;
   private readonly resolution: LogSlider;
   /** The depth of the tree last shown, so that a filter showing all depths keeps doing so. */
   private depth = 0;
@@ -165,6 +167,7 @@ export class Panel {
     /** On a small screen: the folders start closed, but for the tree's and the view's. */
     compact: boolean,
   ) {
+    this.maxParticles = limits.maxParticles;
     this.gui = new GUI({ container, title: 'octofield' });
     this.sayRefusals(on.say);
     this.sceneMenu = this.gui
@@ -267,7 +270,7 @@ export class Panel {
     for (const [key, c] of this.controllers) {
       if (typing(c)) continue;
       Object.assign(this.controls, { [key]: values[key] });
-      c.updateDisplay();
+      display(c);
     }
     this.menu.scene = presetOf(scene, this.presets);
     this.sceneMenu.updateDisplay();
@@ -277,7 +280,7 @@ export class Panel {
     this.controllers.get('gravity')!.show(has('gravity'));
     this.folders.forces.show(has('wind') || has('gravity'));
     this.folders.cloud.show(scene.emitters.length > 0);
-    if (scene.emitters.length > 0) this.particles.set(scene.emitters[0].count);
+    if (scene.emitters.length > 0) showParticles(this.particles, scene, 0, this.maxParticles);
     const follows = scene.objects.some((o) => o.moving);
     // Riding along is offered only where something moves.
     if (follows !== this.riding) {
@@ -309,12 +312,12 @@ export class Panel {
     // Each field's number as it was when the typing began: lil-gui takes a number from the part
     // of the text it can read at every key ("12" of "12abc"), which goes back if all of it is no
     // number.
-    const before = new Map<NumberController, number>();
+    const before = new Map<NumberController, { value: number; text: string }>();
     root.addEventListener(
       'focus',
       (e) => {
         const c = field(e.target);
-        if (c) before.set(c, c.getValue());
+        if (c) before.set(c, { value: c.getValue(), text: c.$input.value });
       },
       true,
     );
@@ -322,10 +325,12 @@ export class Panel {
       'blur',
       (e) => {
         const c = field(e.target);
-        if (!c) return;
+        // Left with nothing typed (after Enter gave the keyboard back, say): nothing to say, and
+        // what was said of its last number stays.
+        if (!c || c.$input.value === before.get(c)?.text) return;
         const text = typedIn(c.$input);
         const typed = typedNumber(text ?? '');
-        const was = before.get(c);
+        const was = before.get(c)?.value;
         if (!Number.isFinite(typed) && was !== undefined && c.getValue() !== was) c.setValue(was);
         const step = c._stepExplicit ? Number(c._step) : undefined;
         sayIfRefused(c.$input, c.$name.textContent ?? '', text, typed, c._min, c._max, c.getValue(), step);

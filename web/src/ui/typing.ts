@@ -3,6 +3,8 @@
 // just came to it) they are the scene's, wherever the keyboard is, and Enter leaves the keyboard
 // in the field, as lil-gui's fields did not (the next key went to the page).
 
+import type { Controller } from 'lil-gui';
+
 /** What each field showed when the keyboard came to it, or its value was last taken. */
 const settled = new WeakMap<EventTarget, string>();
 
@@ -54,4 +56,19 @@ export async function fromField(target: EventTarget | null, travel: () => Promis
   } finally {
     if (target.isConnected && !target.disabled) target.focus({ preventScroll: true });
   }
+}
+
+/** Shows `c`'s value, in a field the keyboard is in too, unless typing there is not yet taken
+ * (lil-gui leaves the text of a field with the keyboard alone: after Enter, which now leaves it
+ * there, it went on showing a number refused or undone). */
+export function display(c: Controller): void {
+  c.updateDisplay();
+  const input = c.domElement.querySelector('input');
+  if (input && document.activeElement === input && isTextField(input) && !typedInto(input)) showIn(input, String(c.getValue()));
+}
+
+/** Puts `text` in `input` as what the scene runs: not typing of the reader's. */
+export function showIn(input: HTMLInputElement, text: string): void {
+  input.value = text;
+  settled.set(input, text);
 }
