@@ -47,6 +47,10 @@ test('on a phone the iframe fits the page, its play button in reach, and the emb
   expect(box.width / box.height).toBeCloseTo(640 / 360, 1);
   const pause = frame.getByRole('button', { name: 'Pause' });
   await expect(pause).toBeInViewport();
+  // As tall as the app's buttons on a phone (they were 22 px, under WCAG 2.5.8's 24), and the
+  // link to the app beside it.
+  expect((await pause.boundingBox())!.height).toBeGreaterThanOrEqual(36);
+  expect((await frame.getByRole('link').boundingBox())!.height).toBeGreaterThanOrEqual(36);
   await pause.tap();
   await expect(frame.getByRole('button', { name: 'Play' })).toBeVisible();
   // The app's embed code, copied on the phone and pasted into a page as narrow, fits it the same way.
@@ -155,7 +159,7 @@ test('on a slow connection the element says how much of the engine has come', as
   await expect(page.locator('#log')).toHaveText('The scene is running.');
 });
 
-test('the element takes a scene link, and a bad one gives the demo and a message', async ({ page }) => {
+test('the element takes a scene link, and a bad one a message, the scene before it going on', async ({ page }) => {
   // A scene of the app's, edited so it differs from the demo: N = 5.
   await page.goto('?paused');
   await page.evaluate(() => window.octofield.ready);
@@ -172,8 +176,31 @@ test('the element takes a scene link, and a bad one gives the demo and a message
   await page.evaluate((l) => document.querySelector('octofield-scene')!.setAttribute('scene', l), link);
   await expect.poll(sceneOf).toEqual(edited);
   await page.evaluate(() => document.querySelector('octofield-scene')!.setAttribute('scene', '#s=garbage!!'));
-  await expect(page.locator('octofield-scene').locator('.message')).toContainText('could not be read');
-  await expect.poll(async () => ((await sceneOf()) as { tree: { max_per_leaf: number } }).tree.max_per_leaf).toBe(demo.tree.max_per_leaf);
+  await expect(page.locator('octofield-scene').locator('.message')).toContainText(
+    /could not be read \(the link is garbled.*\); the scene before it goes on\./,
+  );
+  // Once the element has done with the link, what runs is the edited scene, not the demo.
+  const after = await page.evaluate(() =>
+    (document.querySelector('octofield-scene') as unknown as { whenReady(): Promise<unknown> }).whenReady(),
+  );
+  expect(after).toEqual(edited);
+  expect(edited).not.toEqual(demo);
+});
+
+test('an element whose drawing the browser takes back says so in its box and by its error event', async ({ page }) => {
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  const element = page.locator('octofield-scene');
+  const heard = element.evaluate(
+    (e) => new Promise<string>((done) => e.addEventListener('error', (ev) => done((ev as CustomEvent).detail.message))),
+  );
+  // What the browser does to the oldest of more than 16 contexts on a page.
+  await element.evaluate((e) =>
+    e.shadowRoot!.querySelector('canvas')!.getContext('webgl2')!.getExtension('WEBGL_lose_context')!.loseContext(),
+  );
+  const said = /This scene can no longer be drawn: the browser took back its drawing context.*Reload the page, or put fewer scenes on it\./;
+  await expect(element.locator('.message')).toContainText(said);
+  expect(await heard).toMatch(said);
 });
 
 test("the element's scene property takes a link, whenReady gives the scene, and an attribute it does not read is said", async ({

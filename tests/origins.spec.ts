@@ -308,8 +308,15 @@ test('the wheel over the embed in its iframe scrolls the docs page on too', asyn
 test('on a phone, one finger over the element scrolls the docs page, and two fingers move the scene', async ({ browser }) => {
   const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
   const page = await context.newPage();
-  await page.goto(longPage('/long-phone.html'));
+  await page.goto(longPage('/long-phone.html', 'controls'));
   await expect.poll(() => events(page)).toEqual(['ready']);
+  // Its button as tall as the app's on a phone (22 px before, under WCAG 2.5.8's 24).
+  expect(
+    (await page
+      .locator('octofield-scene')
+      .getByRole('button', { name: /^(Play|Pause)$/ })
+      .boundingBox())!.height,
+  ).toBeGreaterThanOrEqual(36);
   const cdp = await context.newCDPSession(page);
   /** A gesture of the fingers starting at `from`, each moved by `by` in ten steps. */
   const gesture = async (from: [number, number][], by: [number, number][]) => {

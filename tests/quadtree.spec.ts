@@ -260,6 +260,39 @@ test('hovering an empty leaf outlines its parent and the segments its direction 
   await expect(page.locator('rect.parent-outline')).toHaveCount(1);
 });
 
+test("Figure 3 keeps an empty leaf as its subject under the pointer's wanderings, and takes the one the probe is in", async ({ page }) => {
+  await openFigure(page);
+  await page.getByRole('button', { name: 'Figure 3', exact: true }).click();
+  const focusOutline = () =>
+    page.locator('rect.focus-outline').evaluate((r) => ['x', 'y'].map((a) => Number(Number(r.getAttribute(a)).toFixed(4))).join(' '));
+  const at = (leaf: ReturnType<typeof page.locator>) =>
+    leaf.evaluate((r) => ['x', 'y'].map((a) => Number(Number(r.getAttribute(a)).toFixed(4))).join(' '));
+  const empty = page.locator('rect.leaf.empty').nth(2);
+  await empty.hover();
+  await expect.poll(focusOutline).toBe(await at(empty));
+  // Over a leaf that holds surface, then off the figure: the highlight stays on that empty leaf
+  // (it went, and stayed gone).
+  const surface = page.locator('rect.leaf:not(.empty)').first();
+  const box = (await surface.boundingBox())!;
+  // One move each, so that the pointer passes over no other empty leaf on its way.
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(page.locator('rect.parent-outline')).toHaveCount(1);
+  await page.mouse.move(5, 5);
+  await expect(page.locator('rect.parent-outline')).toHaveCount(1);
+  expect(await focusOutline()).toBe(await at(empty));
+  // The probe dragged into another empty leaf makes that one the subject.
+  await page.getByLabel('Probe').check();
+  const other = page.locator('rect.leaf.empty').nth(5);
+  const to = (await other.boundingBox())!;
+  const probe = (await page.locator('.probe').boundingBox())!;
+  await page.mouse.move(probe.x + probe.width / 2, probe.y + probe.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(to.x + to.width / 2, to.y + to.height / 2, { steps: 6 });
+  await page.mouse.up();
+  await expect(page.locator('#probe-readout')).toContainText(', empty:');
+  await expect.poll(focusOutline).toBe(await at(page.locator('rect.leaf.empty').nth(5)));
+});
+
 test('Figure 1 gives each depth the page allows, up to twelve, a tint of its own', async ({ page }) => {
   await openFigure(page);
   for (const [label, value] of [

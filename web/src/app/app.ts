@@ -145,6 +145,12 @@ export class App {
       ended: () => this.setPlaying(false),
     });
     this.emitters = new EmitterView(this.runtime.stage.scene);
+    // Another tab's or the GPU's doing: the scene runs on, unseen, and nothing of it is lost.
+    this.runtime.stage.lost.add(() =>
+      this.messages.error(
+        'The browser took back the 3D view’s drawing context, so it stopped drawing: reload the page (your scene is kept).',
+      ),
+    );
     const buttons = { play: this.button('play'), step: this.button('step'), reset: this.button('reset') };
     this.clock = new Clock(this.runtime, timeline, buttons, () => this.session.restart());
     this.viewHint = new ViewHint(timeline, this.runtime.stage.controls);

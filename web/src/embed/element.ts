@@ -31,14 +31,20 @@ const STYLE = `
   .viewport canvas { display: block; width: 100%; height: 100%; }
   .viewport canvas:focus-visible { outline: 3px solid #2f6fdb; outline-offset: -3px; }
   .message { position: absolute; inset: 8px 8px auto 8px; padding: 6px 10px; border-radius: 6px; background: #fdecea; color: #7d1a12; font: 13px system-ui, sans-serif; overflow-wrap: anywhere; cursor: pointer; }
-  .play { position: absolute; right: 8px; bottom: 8px; font: 12px system-ui, sans-serif; padding: 3px 8px; border-radius: 5px; border: 1px solid #9fb0c2; background: rgba(255, 255, 255, 0.9); color: #1d2733; cursor: pointer; }
+  .play { position: absolute; right: 8px; bottom: 8px; box-sizing: border-box; min-height: 24px; font: 12px system-ui, sans-serif; padding: 3px 8px; border-radius: 5px; border: 1px solid #9fb0c2; background: rgba(255, 255, 255, 0.9); color: #1d2733; cursor: pointer; }
   .play:focus-visible { outline: 2px solid #2f6fdb; }
+  @media (pointer: coarse) { .play { min-height: 36px; padding: 3px 12px; } }
   .status { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); margin: 0; color: #2c3a48; font: 14px system-ui, sans-serif; }
   [hidden] { display: none !important; }
 `;
 
 /** The element's stylesheet, made once and adopted by each element's shadow root: a docs page's
  * Content Security Policy that allows no inline styles blocks a <style> element, not this. */
+/** Said when the browser took the scene's drawing away: most often the seventeenth scene drawn on
+ * one page, which costs the oldest its context (Chrome's limit is 16). */
+const LOST =
+  'This scene can no longer be drawn: the browser took back its drawing context, as it does from the oldest when a page draws more than about 16 scenes at once. Reload the page, or put fewer scenes on it.';
+
 let sheet: CSSStyleSheet | null = null;
 function styleSheet(): CSSStyleSheet {
   if (!sheet) {
@@ -131,6 +137,7 @@ export class OctofieldScene extends HTMLElement {
       return;
     }
     this.runtime.view.fields = false;
+    this.runtime.stage.lost.add(() => this.fail(LOST));
     sharePageScrolling(this.runtime.stage);
     this.runtime.holdWhenUnseen(box);
     for (const name of OctofieldScene.observedAttributes) this.apply(name);

@@ -58,8 +58,11 @@ export function embedParams(search: string, hash: string): EmbedParams {
     .find((part) => part.startsWith('s='));
   const scene = params.get('scene') ?? (typed === undefined ? null : `#${typed}`);
   const hashed = hash !== '' && hash !== '#';
-  if (scene !== null && hashed) problems.push(`The address has a scene in its #s= and in ${param('scene')}=: it shows the #s= one.`);
-  else if (scene === '') problems.push(`${param('scene')}= is empty: this is the cloud demo. Give it a scene link, or its #s=… part.`);
+  // An empty ?scene= beside a #s= is no second scene: the #s= one is shown without a word.
+  if (scene !== null && scene !== '' && hashed)
+    problems.push(`The address has a scene in its #s= and in ${param('scene')}=: it shows the #s= one.`);
+  else if (scene === '' && !hashed)
+    problems.push(`${param('scene')}= is empty: this is the cloud demo. Give it a scene link, or its #s=… part.`);
   const link = hashed ? hash : (scene ?? '');
   return { autoplay: flag('autoplay', true), overlay: flag('overlay', false), link, problems };
 }

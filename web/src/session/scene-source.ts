@@ -276,15 +276,21 @@ function linkBase(link: string): string {
 }
 
 /** Loads the scene a link names into `runtime`, its models fetched behind it until `signal`
- * aborts; on a bad link, or a link with no scene in it, says why, and loads the demo. Rejects,
- * having said why, when no scene can run at all (the engine's files did not load). */
+ * aborts; on a bad link, or a link with no scene in it, says why, and the scene that runs goes on
+ * (an element given a new link), or with none the demo loads. Rejects, having said why, when no
+ * scene can run at all (the engine's files did not load). */
 export async function loadLinked(
   runtime: Runtime,
   link: string | null,
   report: (message: string) => void,
   signal: AbortSignal,
 ): Promise<void> {
-  const demo = async () => runtime.load((await runtime.presets())[0][1], true, 'frame');
+  // A bad link takes nothing away: a writer's running flight stayed no longer than a typo.
+  const running = runtime.scene() !== null;
+  const instead = running ? 'the scene before it goes on' : 'showing the demo';
+  const demo = async () => {
+    if (!running) await runtime.load((await runtime.presets())[0][1], true, 'frame');
+  };
   try {
     let json: string | null = null;
     const given = link?.trim() ?? '';
@@ -293,11 +299,11 @@ export async function loadLinked(
       if (json === null && given !== '' && given !== '#') {
         const shown = given.length > 80 ? `${given.slice(0, 80)}…` : given;
         report(
-          `The scene's link (${shown}) has no scene in it: a scene's link ends in #s= and the scene, as Copy link gives it; showing the demo.`,
+          `The scene's link (${shown}) has no scene in it: a scene's link ends in #s= and the scene, as Copy link gives it; ${instead}.`,
         );
       }
     } catch (error) {
-      report(`The scene's link could not be read (${reasonOf(error)}); showing the demo.`);
+      report(`The scene's link could not be read (${reasonOf(error)}); ${instead}.`);
     }
     if (json === null) return await demo();
     let opened: Opened;
@@ -305,7 +311,7 @@ export async function loadLinked(
       opened = await openSceneText(runtime, json);
     } catch (error) {
       if (!runtime.engine.usable) throw error;
-      report(`The scene's link could not be opened (${reasonOf(error)}); showing the demo.`);
+      report(`The scene's link could not be opened (${reasonOf(error)}); ${instead}.`);
       return await demo();
     }
     for (const note of opened.notes) report(note);

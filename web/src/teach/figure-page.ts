@@ -183,6 +183,10 @@ export class FigurePage {
       const { x, y, size } = model.volume;
       const on = (c: number, lo: number) => Math.min(lo + size * 0.999, Math.max(lo + size * 0.001, c));
       view.probe = { x: on(view.probe.x, x), y: on(view.probe.y, y) };
+      // The probe in an empty leaf makes it Figure 3's subject, as pointing at it does.
+      const { x: px, y: py } = view.probe;
+      const under = model.leaves.findIndex((l) => l.count === 0 && px >= l.x && px < l.x + l.size && py >= l.y && py < l.y + l.size);
+      if (under >= 0) view.focus = under;
     }
     const active = document.activeElement as HTMLElement | null;
     const refocus = active?.dataset.vertex ?? active?.dataset.leaf ?? (active?.classList.contains('probe') ? 'probe' : undefined);
@@ -239,6 +243,12 @@ export class FigurePage {
             : `Level ${level} of ${model.depth}: no cell split, as none held more than ${n}.`) + drawnLater,
     );
     this.showProbe();
+  }
+
+  /** The empty leaf `target` draws, by its index, or null (Figure 3's subjects). */
+  emptyLeafOf(target: EventTarget | null): number | null {
+    const leaf = (target as SVGElement | null)?.dataset?.leaf;
+    return leaf !== undefined && this.model.leaves[Number(leaf)]?.count === 0 ? Number(leaf) : null;
   }
 
   /** Redraws Figure 3's highlight alone, for the leaf now under the pointer or focused. */

@@ -49,7 +49,7 @@ export function wireKeyboard(page: FigurePage): void {
   // Focus only redraws the highlight: redrawing the figure would replace the focused leaf and
   // focus its copy, which would come back here.
   box.addEventListener('focusin', (e) => {
-    const leaf = (e.target as SVGElement).dataset?.leaf;
-    if (leaf !== undefined && page.state.layers.parent) page.showHighlight(Number(leaf));
+    const leaf = page.emptyLeafOf(e.target);
+    if (leaf !== null && page.state.layers.parent) page.showHighlight(leaf);
   });
 }

@@ -98,9 +98,10 @@ export function wirePointer(page: FigurePage): void {
       const spacing = page.model.volume.size * 0.01;
       if (Math.hypot(p.x - pts[pts.length - 2], p.y - pts[pts.length - 1]) > spacing) pts.push(p.x, p.y);
     } else {
-      const leaf = (e.target as SVGElement).dataset?.leaf;
-      const focus = leaf === undefined ? null : Number(leaf);
-      if (focus !== page.view.focus && page.state.layers.parent) page.showHighlight(focus);
+      // An empty leaf becomes the subject; pointing elsewhere (a surface leaf, off the figure)
+      // keeps the last one, so that the figure always shows one.
+      const focus = page.emptyLeafOf(e.target);
+      if (focus !== null && focus !== page.view.focus && page.state.layers.parent) page.showHighlight(focus);
     }
   });
   const end = () => {

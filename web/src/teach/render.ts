@@ -192,14 +192,16 @@ function segment(cls: string, s: SegmentModel): string {
   return `<line class="${cls}" x1="${f(s.x0)}" y1="${Y(s.y0)}" x2="${f(s.x1)}" y2="${Y(s.y1)}"/>`;
 }
 
-/** Figure 3 over the drawing: the empty leaf pointed at or focused (else the deepest), its
- * parent in bold, and the segments its direction came from in red. Redrawn alone as the
- * pointer or the focus moves, so the element under either stays where it is. */
+/** Figure 3 over the drawing: the empty leaf pointed at, focused or probed last (else, or once
+ * a new tree has no such leaf, the deepest), its parent in bold, and the segments its direction
+ * came from in red. Redrawn alone as the pointer or the focus moves, so the element under
+ * either stays where it is. */
 export function renderHighlight(model: FigureModel, state: FigureState, view: ViewState): string {
   if (!state.layers.parent || view.level !== null) return '';
-  const focus = view.focus ?? defaultFocus(model);
-  const focused = focus === null ? undefined : model.leaves[focus];
-  if (!focused || focused.count > 0) return '';
+  const chosen = view.focus === null ? undefined : model.leaves[view.focus];
+  const fallback = defaultFocus(model);
+  const focused = chosen?.count === 0 ? chosen : fallback === null ? undefined : model.leaves[fallback];
+  if (!focused) return '';
   const out: string[] = [];
   const parent = parentOf(focused);
   if (parent) {

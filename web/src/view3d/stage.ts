@@ -49,6 +49,10 @@ export class Stage {
   /** Called before a frame is drawn, the camera placed (its matrices are the last frame's
    * until `updateMatrices`): what is laid out on screen (the inspector's labels). */
   readonly beforeDraw = new Set<() => void>();
+  /** Called when the browser takes the drawing context back (a page may hold only about 16:
+   * the oldest goes), so that the page can say why the view stopped. Not on `dispose`. */
+  readonly lost = new Set<() => void>();
+  private disposed = false;
 
   constructor(readonly container: HTMLElement) {
     // Transparent: the sky behind it is the page's (sky.ts).
@@ -85,12 +89,16 @@ export class Stage {
     this.sun.shadow.normalBias = 0.4;
     this.scene.add(this.sun, this.sun.target);
     canvas.addEventListener('keydown', (e) => this.key(e));
+    canvas.addEventListener('webglcontextlost', () => {
+      if (!this.disposed) for (const said of this.lost) said();
+    });
     this.resizes.observe(container);
     this.resize();
   }
 
   /** Lets go of the GPU context (browsers allow a page only a few) and the observers. */
   dispose(): void {
+    this.disposed = true;
     this.resizes.disconnect();
     this.controls.dispose();
     this.renderer.dispose();
