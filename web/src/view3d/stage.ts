@@ -34,6 +34,9 @@ export const SUN_DIRECTION = new THREE.Vector3(0.55, 0.75, 0.35).normalize();
  * (three.js's default). */
 const DAMPING_AT_60 = 0.05;
 
+/** How near, in world units, a riding camera eases to where it is going before it is there. */
+const SETTLED = 1e-3;
+
 export class Stage {
   readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
@@ -199,22 +202,25 @@ export class Stage {
   ride(mode: Exclude<CameraMode, 'orbit'>, object: THREE.Object3D, dt: number | null): void {
     const [flat, wanted] = this.scratch;
     const k = dt === null ? 1 : 1 - Math.exp(-dt / 0.4);
+    // Within a thousandth of a unit (well under a pixel) it is there: eased on, it never quite
+    // was, and a paused flight's camera moved by a few billionths a frame for good.
+    const ease = (v: THREE.Vector3, to: THREE.Vector3) => (v.distanceToSquared(to) < SETTLED * SETTLED ? v.copy(to) : v.lerp(to, k));
     if (mode === 'follow') {
       flat.set(1, 0, 0).applyQuaternion(object.quaternion).setY(0).normalize();
       wanted
         .copy(object.position)
         .addScaledVector(flat, -FOLLOW_BEHIND)
         .setY(wanted.y + FOLLOW_ABOVE);
-      this.camera.position.lerp(wanted, k);
+      ease(this.camera.position, wanted);
       wanted.copy(object.position).addScaledVector(flat, FOLLOW_AHEAD);
     } else {
       // Straight down, +x to the right of the picture as in Figure 5 (a hair towards +z, so
       // that the orbit controls know which way is up).
       wanted.copy(object.position).add(flat.set(0, OVERHEAD_HEIGHT, 0.01 * OVERHEAD_HEIGHT));
-      this.camera.position.lerp(wanted, k);
+      ease(this.camera.position, wanted);
       wanted.copy(object.position);
     }
-    this.controls.target.lerp(wanted, k);
+    ease(this.controls.target, wanted);
     this.camera.lookAt(this.controls.target);
     if (dt === null) this.changed = true;
   }
