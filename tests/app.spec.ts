@@ -294,9 +294,21 @@ test('paused, the timeline shows the step the engine stopped at, not the last on
     await page.getByRole('button', { name: 'Play', exact: true }).click();
     await page.waitForTimeout(700 + 150 * round);
     await page.getByRole('button', { name: 'Pause' }).click();
-    await page.waitForTimeout(400);
-    const shown = await clock.textContent();
-    // Asked now, the engine says where it is (no step taken): the same step.
+    // The timeline once it holds still (on a busy machine the numbers take a while to come).
+    let shown: string | null = null;
+    await expect
+      .poll(
+        async () => {
+          const now = await clock.textContent();
+          const still = now === shown;
+          shown = now;
+          return still;
+        },
+        { intervals: [400] },
+      )
+      .toBe(true);
+    // Asked now, the engine says where it is (no step taken): the same step (it showed one
+    // whose numbers came back before, 1-2 behind).
     const at = await page.evaluate(async () => {
       await window.octofield.step(0);
       return window.octofield.stats()!.steps;
