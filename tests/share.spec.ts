@@ -236,6 +236,17 @@ test('a model added from a link rides along in the scene link', async ({ page, b
   await expect.poll(() => fresh.evaluate(() => window.octofield.view().objects.map((o) => o.index))).toEqual([1]);
 });
 
+test('a link whose one object is a model from a file, left out, keys no objects in the legend', async ({ page }) => {
+  await open(page);
+  const scene = (await sceneOf(page))!;
+  const fromFile = { ...scene, objects: [stillObject('mine.glb', { kind: 'imported', name: 'mine.glb', url: null }, [0, 10, 0])] };
+  await open(page, `./?paused${fragment(JSON.stringify(fromFile))}`);
+  await expectMessage(page, /Left out: mine\.glb/);
+  const legend = page.locator('.legend');
+  await expect(legend).toContainText('Particles of the cloud');
+  await expect(legend).not.toContainText('Objects');
+});
+
 test('a .gltf at an address brings its .bin from beside it, again when its link is opened, and names the one it cannot have', async ({
   page,
   browser,

@@ -315,7 +315,8 @@ export class App {
 
   private showLegend(): void {
     const scene = this.runtime.scene();
-    if (scene) this.legend.show({ scene, view: this.runtime.view, overlay: this.runtime.overlay.legend });
+    if (scene)
+      this.legend.show({ scene, view: this.runtime.view, overlay: this.runtime.overlay.legend, objects: this.runtime.objects.count });
   }
 
   /** The scene's actions are disabled in the page's HTML until the first scene runs (`loaded`):

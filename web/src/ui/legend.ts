@@ -12,6 +12,8 @@ export interface LegendInput {
   view: ViewSettings;
   /** The overlay's drawn geometry (null until it is first shown, or when it is too large). */
   overlay: { deepest: number; scale: ArrowScale } | null;
+  /** The objects drawn: a scene's whose models did not come (a link's from files) are not. */
+  objects: number;
 }
 
 const css = (c: THREE.Color) => `#${c.getHexString()}`;
@@ -39,13 +41,13 @@ export class Legend {
     parent.appendChild(this.element);
   }
 
-  show({ scene, view, overlay }: LegendInput): void {
+  show({ scene, view, overlay, objects }: LegendInput): void {
     const rows: string[] = [];
     if (scene.emitters.length > 0) {
       rows.push(row('background:#fff;border:1px solid #8796ad;border-radius:50%;width:12px', 'Particles of the cloud'));
       rows.push(row('border:1px dashed #9fb8d6;border-radius:50%;width:12px', 'Emitter', 'where its particles start'));
     }
-    if (scene.objects.length > 0) rows.push(row('background:#d64933', 'Objects', 'each with an octree field of its own'));
+    if (objects > 0) rows.push(row('background:#d64933', 'Objects', 'each with an octree field of its own'));
     if (view.fields) {
       const kinds = [...new Set(scene.fields.map((f) => f.kind))] as FieldKind[];
       for (const kind of kinds) {
