@@ -187,6 +187,20 @@ test('the element takes a scene link, and a bad one a message, the scene before 
   expect(edited).not.toEqual(demo);
 });
 
+test('step(n) asked of an element before its scene runs waits for it, then takes the n steps', async ({ page }) => {
+  await page.goto('examples/element.html');
+  await expect(page.locator('#log')).toHaveText('The scene is running.');
+  const steps = await page.evaluate(async () => {
+    type El = HTMLElement & { step(n: number): Promise<void>; stats: { steps: number } | null };
+    const element = document.createElement('octofield-scene') as El;
+    document.body.append(element);
+    // At once, as a page's script does after adding it (it was refused: "no scene is loaded").
+    await element.step(5);
+    return element.stats?.steps ?? null;
+  });
+  expect(steps).toBe(5);
+});
+
 test('an element whose drawing the browser takes back says so in its box and by its error event', async ({ page }) => {
   await page.goto('examples/element.html');
   await expect(page.locator('#log')).toHaveText('The scene is running.');

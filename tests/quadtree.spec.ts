@@ -774,6 +774,18 @@ test('the probe reads the leaf under it and draws the path of a released particl
   expect(await page.evaluate(() => (window as unknown as { writes: string[] }).writes)).toEqual([]);
 });
 
+test('the Probe box ticked by the keyboard hands the keyboard to the probe, which the arrow keys then move', async ({ page }) => {
+  await openFigure(page);
+  await page.getByLabel('Probe').focus();
+  await page.keyboard.press('Space');
+  const probe = page.locator('circle.probe');
+  await expect(probe).toBeFocused();
+  const before = await probe.getAttribute('cx');
+  for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+  expect(Number(await probe.getAttribute('cx'))).toBeGreaterThan(Number(before));
+  await expect(probe).toBeFocused();
+});
+
 test("each leaf's label says where it is and what it pushes, as the probe reads it there", async ({ page }) => {
   await openFigure(page);
   await page.getByLabel('Probe').check();

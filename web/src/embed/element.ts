@@ -299,8 +299,10 @@ export class OctofieldScene extends HTMLElement {
     return this.playButton?.replay() ?? Promise.resolve();
   }
 
-  step(n: number): Promise<void> {
-    return this.runtime ? this.runtime.step(Math.max(0, Math.floor(n))) : Promise.resolve();
+  /** Steps once the scene runs: asked before (by a page's script as it loads), it waits. */
+  async step(n: number): Promise<void> {
+    await this.whenReady();
+    await this.runtime?.step(Math.max(0, Math.floor(n)));
   }
 
   get scene(): Scene | null {

@@ -97,6 +97,9 @@ export function wireControls(page: FigurePage): void {
     const v = page.model.volume;
     view.probe = (e.target as HTMLInputElement).checked ? { x: v.x + v.size * 0.12, y: v.y + v.size * 0.88 } : null;
     page.draw();
+    // The keyboard goes to it, to move it by the arrow keys at once: it is drawn, and so
+    // reached by Tab, after every leaf and vertex (77 stops on from the box in Figure 3).
+    if (view.probe) page.figureBox.querySelector<SVGElement>('.probe')?.focus({ preventScroll: true });
   });
   $('.hint').textContent = HINTS[page.mode];
   for (const radio of document.querySelectorAll<HTMLInputElement>('[name=mode]')) {
