@@ -260,6 +260,16 @@ test("the element's scene property takes a link, whenReady gives the scene, and 
   const said = 'The attribute "contols" is not read: it reads scene, autoplay, controls, overlay and height.';
   await expect(page.locator('octofield-scene').nth(1).locator('.message')).toContainText(said);
   expect(warnings).toContain(`<octofield-scene> ${said}`);
+  // A typo and a height that is none: both are in the box (only the last one was).
+  await page.evaluate(() => {
+    const both = document.createElement('octofield-scene');
+    both.setAttribute('contols', '');
+    both.setAttribute('height', 'tall');
+    document.body.append(both);
+  });
+  const box = page.locator('octofield-scene').nth(2).locator('.message');
+  await expect(box).toContainText(said);
+  await expect(box).toContainText('height="tall"');
 });
 
 test('the element\'s height is a length or a number of pixels, a height that is none is said, and autoplay="false" is off', async ({

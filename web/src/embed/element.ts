@@ -262,8 +262,9 @@ export class OctofieldScene extends HTMLElement {
       if (ticket !== this.asked || !this.runtime) return;
       runtime = this.runtime;
       this.messages!.clear();
-      if (this.heightNote) this.messages!.error(this.heightNote, 'field:height');
-      if (this.unknownNote) this.messages!.error(this.unknownNote);
+      // Both in one message: one shown after the other took its place (only the last was seen).
+      const notes = [this.unknownNote, this.heightNote].filter((n) => n !== null).join(' ');
+      if (notes) this.messages!.error(notes, this.heightNote ? 'field:height' : undefined);
       this.models.abort();
       this.models = new AbortController();
       return loadLinked(runtime, this.getAttribute('scene'), (text) => left() || this.fail(text), this.models.signal);
