@@ -187,6 +187,31 @@ test('the element takes a scene link, and a bad one a message, the scene before 
   expect(edited).not.toEqual(demo);
 });
 
+test('a flight in an embed offers no turning of its camera, which rides with the airplane', async ({ page }) => {
+  await page.goto('?paused');
+  await page.evaluate(() => window.octofield.ready);
+  await page.getByLabel('Scene', { exact: true }).selectOption({ label: 'Airplane through a canyon (Figure 5)' });
+  await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
+  const link = await page.evaluate(() => window.octofield.link());
+  await page.goto(`embed.html?autoplay=0${link.slice(link.indexOf('#'))}`);
+  await page.waitForFunction(() => window.octofield !== undefined);
+  await page.evaluate(() => window.octofield.ready);
+  const canvas = page.locator('canvas');
+  // It said "Drag, or use the arrow keys, to orbit", and the wheel "Ctrl and scroll to zoom":
+  // neither did anything to a camera that follows the airplane.
+  await expect(canvas).toHaveAttribute('aria-label', /seen as the scene sets it.*it does not turn/);
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, 200);
+  await page.waitForTimeout(300);
+  await expect(page.getByText('Ctrl and scroll to zoom the scene')).toHaveCount(0);
+  // The cloud's camera is the reader's: offered as before.
+  await page.goto('embed.html?autoplay=0');
+  await page.waitForFunction(() => window.octofield !== undefined);
+  await page.evaluate(() => window.octofield.ready);
+  await expect(page.locator('canvas')).toHaveAttribute('aria-label', /Drag, or use the arrow keys, to orbit/);
+});
+
 test('step(n) asked of an element before its scene runs waits for it, then takes the n steps', async ({ page }) => {
   await page.goto('examples/element.html');
   await expect(page.locator('#log')).toHaveText('The scene is running.');

@@ -39,8 +39,12 @@ export class Gizmo {
     });
     // Its handles light up under the pointer and follow a drag: each is a change to draw.
     this.controls.addEventListener('change', () => stage.invalidate());
+    // The orbit controls let go while a handle is dragged, and come back as they were (off
+    // while the camera rides or is held).
+    let turnable = true;
     this.controls.addEventListener('dragging-changed', (e) => {
-      stage.controls.enabled = !e.value;
+      if (e.value) turnable = stage.controls.enabled;
+      stage.controls.enabled = !e.value && turnable;
       const now = new THREE.Matrix4().compose(this.proxy.position, this.proxy.quaternion, this.proxy.scale);
       if (e.value) this.pressed.copy(now);
       else if (!this.pressed.equals(now)) this.finish();

@@ -240,7 +240,7 @@ export class Runtime {
         if (how === 'frame') this.frameScene();
       }
     }
-    this.stage.controls.enabled = camera.kind !== 'fixed';
+    this.stage.setTurnable(camera.kind === 'orbit');
     this.stage.invalidate();
   }
 

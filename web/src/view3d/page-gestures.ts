@@ -20,10 +20,8 @@ export function sharePageScrolling(stage: Stage): void {
   controls.touches = { ONE: null, TWO: TOUCH.DOLLY_ROTATE };
   // The browser pans the page for one finger; two fingers are the scene's (`touchmove`).
   canvas.style.touchAction = 'pan-x pan-y';
-  canvas.setAttribute(
-    'aria-label',
-    `3D view. Drag, or use the arrow keys, to orbit; Shift and the arrow keys to pan; ${MAC ? '⌘' : 'Ctrl'} and the wheel, two fingers, or + and − to zoom.`,
-  );
+  stage.orbitLabel = `3D view. Drag, or use the arrow keys, to orbit; Shift and the arrow keys to pan; ${MAC ? '⌘' : 'Ctrl'} and the wheel, two fingers, or + and − to zoom.`;
+  stage.setTurnable(controls.enabled);
   const hint = hintIn(container);
   let hide = 0;
   const show = (text: string) => {
@@ -47,7 +45,8 @@ export function sharePageScrolling(stage: Stage): void {
     'wheel',
     (e) => {
       controls.enableZoom = e.ctrlKey || e.metaKey;
-      if (!controls.enableZoom) show(WHEEL_HINT);
+      // A camera the scene holds (a flight's) is not the reader's to zoom: nothing to offer.
+      if (!controls.enableZoom && controls.enabled) show(WHEEL_HINT);
       seen = keys._controlActive;
       const notch = e.deltaMode !== WheelEvent.DOM_DELTA_PIXEL || (Math.abs(e.deltaY) >= 50 && Number.isInteger(e.deltaY));
       if (e.ctrlKey && notch) keys._controlActive = true;
@@ -68,7 +67,7 @@ export function sharePageScrolling(stage: Stage): void {
       if (e.touches.length >= 2) {
         // Not the page's to pan: the orbit controls turn and zoom the scene.
         if (e.cancelable) e.preventDefault();
-      } else {
+      } else if (controls.enabled) {
         show(TOUCH_HINT);
       }
     },

@@ -34,6 +34,9 @@ export const SUN_DIRECTION = new THREE.Vector3(0.55, 0.75, 0.35).normalize();
  * (three.js's default). */
 const DAMPING_AT_60 = 0.05;
 
+/** What the canvas says of itself while its camera is the scene's (`setTurnable`). */
+const HELD_LABEL = '3D view, seen as the scene sets it (riding with an object, or held where it was framed): it does not turn.';
+
 /** How near, in world units, a riding camera eases to where it is going before it is there. */
 const SETTLED = 1e-3;
 
@@ -56,6 +59,9 @@ export class Stage {
    * the oldest goes), so that the page can say why the view stopped. Not on `dispose`. */
   readonly lost = new Set<() => void>();
   private disposed = false;
+  /** What the canvas says of itself while the reader can turn the camera (the embeds, sharing
+   * the page's scrolling, say their own: `page-gestures.ts`). */
+  orbitLabel = '3D view. Drag, or use the arrow keys, to orbit; Shift and the arrow keys to pan; the wheel, pinch, or + and − to zoom.';
 
   constructor(readonly container: HTMLElement) {
     // Transparent: the sky behind it is the page's (sky.ts).
@@ -71,10 +77,7 @@ export class Stage {
     canvas.tabIndex = 0;
     canvas.setAttribute('role', 'application');
     canvas.setAttribute('aria-roledescription', '3D view');
-    canvas.setAttribute(
-      'aria-label',
-      '3D view. Drag, or use the arrow keys, to orbit; Shift and the arrow keys to pan; the wheel, pinch, or + and − to zoom.',
-    );
+    canvas.setAttribute('aria-label', this.orbitLabel);
     container.appendChild(canvas);
     this.sky = new Sky(this.scene, container);
     // Looking along -z from a little right of the middle and above, so the paper's wind
@@ -97,6 +100,14 @@ export class Stage {
     });
     this.resizes.observe(container);
     this.resize();
+  }
+
+  /** Whether the reader can turn the camera: not while it rides with an object or is held
+   * where the scene's author framed it (a drag did nothing then, where the label and the hints
+   * offered it). */
+  setTurnable(on: boolean): void {
+    this.controls.enabled = on;
+    this.renderer.domElement.setAttribute('aria-label', on ? this.orbitLabel : HELD_LABEL);
   }
 
   /** Lets go of the GPU context (browsers allow a page only a few) and the observers. */
