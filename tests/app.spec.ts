@@ -241,6 +241,23 @@ test('a broken parameter shows a message and the previous scene keeps running', 
   await expect.poll(async () => (await page.evaluate(() => window.octofield.stats()))!.steps).toBeGreaterThan(steps);
 });
 
+test("'too many leaves to draw' goes once the overlay draws again", async ({ page }) => {
+  await open(page);
+  const scene = (await page.evaluate(() => window.octofield.scene()))!;
+  // N = 1 over a 513 x 513 terrain: more leaves than the overlay draws.
+  const dense = { ...scene, terrain: { ...scene.terrain, resolution: 513 }, tree: { ...scene.tree, max_per_leaf: 1, max_depth: 10 } };
+  await page.evaluate((s) => window.octofield.load(s), dense);
+  const leaves = page.getByLabel('Octree leaves');
+  await leaves.check();
+  await expectMessage(page, /too many leaves to draw/);
+  // The tree made small again, and the leaves drawn: the message was still under them.
+  await page.evaluate((s) => window.octofield.load(s), scene);
+  await leaves.uncheck();
+  await leaves.check();
+  await expect.poll(() => page.evaluate(() => window.octofield.view().overlayBoxes)).toBeGreaterThan(0);
+  await expect(page.getByRole('alert')).toBeHidden();
+});
+
 test("the cloud's Particles take no more than the other clouds leave of the scene's limit, and say so", async ({ page }) => {
   await open(page);
   const sceneOf = () => page.evaluate(() => window.octofield.scene());
