@@ -289,6 +289,10 @@ test('copying the link of a scene with a model from a file tells its author the 
   await expectMessage(page, /^Link copied\. It leaves out box\.glb: a model added from a file cannot travel in a link/);
   await page.getByRole('button', { name: 'Copy embed code' }).click();
   await expectMessage(page, /^Embed code copied\. It leaves out box\.glb/);
+  // A preset chosen after: that is about a scene no longer shown (it stayed over the new one).
+  await page.getByLabel('Scene', { exact: true }).selectOption({ label: 'Airplane through a canyon (Figure 5)' });
+  await expect.poll(() => page.evaluate(() => window.octofield.view().objects.length)).toBe(1);
+  await expect(page.getByRole('alert')).toBeHidden();
 });
 
 test("a link's model never takes the place of another model of the same name", async ({ page }) => {
