@@ -293,6 +293,26 @@ test("Figure 3 keeps an empty leaf as its subject under the pointer's wanderings
   await expect.poll(focusOutline).toBe(await at(page.locator('rect.leaf.empty').nth(5)));
 });
 
+test('the figure keeps its size and place at depth limits of 3 and 2, so that depths can be compared', async ({ page }) => {
+  await openFigure(page);
+  // The square the leaves tile, on the screen: its left, top and side.
+  const square = () =>
+    page.locator('rect.leaf').evaluateAll((rects) => {
+      const boxes = rects.map((r) => r.getBoundingClientRect());
+      const [left, top] = [Math.min(...boxes.map((b) => b.left)), Math.min(...boxes.map((b) => b.top))];
+      return [left, top, Math.max(...boxes.map((b) => b.right)) - left];
+    });
+  const atFour = await square();
+  for (const depth of ['3', '2']) {
+    await page.getByLabel('Max depth').fill(depth);
+    await page.getByLabel('Max depth').press('Enter');
+    await expect(page.locator('#summary')).toContainText(`depth ${depth},`);
+    // It was 563 px across at depth 3 and 476 at depth 2, against 620.
+    const now = await square();
+    for (let i = 0; i < 3; i++) expect(Math.abs(now[i] - atFour[i])).toBeLessThan(1);
+  }
+});
+
 test('Figure 1 gives each depth the page allows, up to twelve, a tint of its own', async ({ page }) => {
   await openFigure(page);
   for (const [label, value] of [

@@ -108,7 +108,10 @@ export function render(model: FigureModel, state: FigureState, view: ViewState):
   // Room around the square for the arrows of its edge leaves (Figure 2): an arrow reaches 0.85
   // of the smallest leaf from its leaf's centre (arrows.ts), past a smallest leaf's edge by 0.35
   // of it, and its head's half width further.
-  const smallest = Math.min(...model.leaves.map((l) => l.size));
+  // The arrows' and marks' unit: the smallest leaf, but no larger than one of depth 4. Sized by
+  // the big leaves of a depth limit of 2 or 3, they needed a room that shrank the square and the
+  // shape in it (476 px at depth 2 against 620), where a teacher compares depths.
+  const smallest = Math.min(...model.leaves.map((l) => l.size), v.size / 8);
   const margin = Math.max(v.size * 0.04, smallest * 0.45);
   const viewBox = [v.x - margin, -(v.y + v.size) - margin, v.size + 2 * margin, v.size + 2 * margin].map(f).join(' ');
   // A group, not an image: its leaves, vertices and probe can be focused, and an image's parts
