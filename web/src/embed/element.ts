@@ -38,13 +38,13 @@ const STYLE = `
   [hidden] { display: none !important; }
 `;
 
-/** The element's stylesheet, made once and adopted by each element's shadow root: a docs page's
- * Content Security Policy that allows no inline styles blocks a <style> element, not this. */
 /** Said when the browser took the scene's drawing away: most often the seventeenth scene drawn on
  * one page, which costs the oldest its context (Chrome's limit is 16). */
 const LOST =
   'This scene can no longer be drawn: the browser took back its drawing context, as it does from the oldest when a page draws more than about 16 scenes at once. Reload the page, or put fewer scenes on it.';
 
+/** The element's stylesheet, made once and adopted by each element's shadow root: a docs page's
+ * Content Security Policy that allows no inline styles blocks a <style> element, not this. */
 let sheet: CSSStyleSheet | null = null;
 function styleSheet(): CSSStyleSheet {
   if (!sheet) {

@@ -10,8 +10,8 @@ import type { Pose } from '../runtime/runtime';
 import { LogSlider } from './logslider';
 import { display } from './typing';
 
-/** Shows emitter `index`'s count of `scene` on `slider`, which then takes no more than the
- * core's limit of `most` particles in all leaves it beside the other emitters'. */
+/** Shows emitter `index`'s count of `scene` on `slider`, which then takes no more than the other
+ * emitters leave of the `most` particles the core takes in all. */
 export function showParticles(slider: LogSlider, scene: Scene, index: number, most: number): void {
   const others = scene.emitters.reduce((sum, e, i) => (i === index ? sum : sum + e.count), 0);
   const clouds = scene.emitters.length === 2 ? 'the other cloud has' : 'the other clouds have';
