@@ -30,10 +30,16 @@ export function watchTyping(root: HTMLElement | Document): void {
     (e) => {
       const field = e.target;
       if ((e as KeyboardEvent).key !== 'Enter' || !(field instanceof HTMLInputElement) || !isTextField(field) || touchOnly()) return;
-      // After the field's own handler has blurred it and its value was taken.
-      setTimeout(() => {
-        if (field.isConnected && !field.disabled && document.activeElement !== field) field.focus({ preventScroll: true });
-      });
+      // On the field itself, so after its own handler (lil-gui's, added first) has blurred it and
+      // its value was taken, in the same keypress: a timer could come after the next key (Tab)
+      // and take the keyboard back from where that key had put it.
+      field.addEventListener(
+        'keydown',
+        () => {
+          if (field.isConnected && !field.disabled && document.activeElement !== field) field.focus({ preventScroll: true });
+        },
+        { once: true },
+      );
     },
     true,
   );
